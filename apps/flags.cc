@@ -1,0 +1,180 @@
+// Registry-driven gflags flags, argument parsing and help.
+#include "apps/flags.h"
+
+#include <gflags/gflags.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <deque>
+#include <sstream>
+
+#include "core/parameters.h"
+
+DEFINE_string(out, "", "Write the result JSON to this file instead of stdout");
+DEFINE_string(method, "", "Planning method: teb or teb_vs (overrides the problem file)");
+
+namespace tebvs::app {
+namespace {
+
+// Flag storage lives as long as the program (gflags keeps pointers to it).
+struct FlagStorage {
+  std::deque<double> doubles;
+  std::deque<gflags::int32> ints;
+  std::deque<bool> bools;
+};
+
+FlagStorage& Storage() {
+  static FlagStorage storage;
+  return storage;
+}
+
+}  // namespace
+
+void RegisterParameterFlags() {
+  static const bool registered = [] {
+    const PlannerConfig defaults;
+    FlagStorage& s = Storage();
+    for (const ParamInfo& p : Parameters()) {
+      const double d = p.Get(defaults);
+      switch (p.type) {
+        case ParamType::kDouble: {
+          s.doubles.push_back(d);
+          s.doubles.push_back(d);
+          double* cur = &s.doubles[s.doubles.size() - 2];
+          double* def = &s.doubles.back();
+          gflags::FlagRegisterer reg(p.name, p.doc, "tebvs", cur, def);
+          break;
+        }
+        case ParamType::kInt: {
+          s.ints.push_back(static_cast<gflags::int32>(d));
+          s.ints.push_back(static_cast<gflags::int32>(d));
+          gflags::int32* cur = &s.ints[s.ints.size() - 2];
+          gflags::int32* def = &s.ints.back();
+          gflags::FlagRegisterer reg(p.name, p.doc, "tebvs", cur, def);
+          break;
+        }
+        case ParamType::kBool: {
+          s.bools.push_back(d != 0);
+          s.bools.push_back(d != 0);
+          bool* cur = &s.bools[s.bools.size() - 2];
+          bool* def = &s.bools.back();
+          gflags::FlagRegisterer reg(p.name, p.doc, "tebvs", cur, def);
+          break;
+        }
+      }
+    }
+    return true;
+  }();
+  (void)registered;
+}
+
+StatusOr<ParsedArgs> ParseArgs(int argc, char** argv) {
+  ParsedArgs out;
+  for (int i = 1; i < argc; ++i) {
+    std::string arg = argv[i];
+    if (arg == "--help" || arg == "-h" || arg == "-help" || arg == "--helpfull") {
+      out.help = true;
+      continue;
+    }
+    if (arg.size() < 2 || arg[0] != '-') {
+      out.positional.push_back(arg);
+      continue;
+    }
+    std::string body = arg.substr(arg[1] == '-' ? 2 : 1);
+    std::string name = body, value;
+    bool has_value = false;
+    if (const size_t eq = body.find('='); eq != std::string::npos) {
+      name = body.substr(0, eq);
+      value = body.substr(eq + 1);
+      has_value = true;
+    }
+    gflags::CommandLineFlagInfo info;
+    if (!gflags::GetCommandLineFlagInfo(name.c_str(), &info)) {
+      // --noflag for booleans.
+      if (!has_value && name.rfind("no", 0) == 0 &&
+          gflags::GetCommandLineFlagInfo(name.substr(2).c_str(), &info) && info.type == "bool") {
+        name = name.substr(2);
+        value = "false";
+        has_value = true;
+      } else {
+        return InvalidArgumentError("unknown flag --" + name + " (see tebvs --help)");
+      }
+    }
+    if (!has_value) {
+      if (info.type == "bool") {
+        value = "true";
+      } else if (i + 1 < argc) {
+        value = argv[++i];
+      } else {
+        return InvalidArgumentError("--" + name + ": expected a value");
+      }
+    }
+    if (gflags::SetCommandLineOption(name.c_str(), value.c_str()).empty()) {
+      return InvalidArgumentError("--" + name + ": expected " +
+                                  (info.type == "bool" ? std::string("true or false")
+                                                       : "a value of type " + info.type) +
+                                  ", got '" + value + "'");
+    }
+  }
+  return out;
+}
+
+bool FlagWasSet(const char* name) {
+  gflags::CommandLineFlagInfo info;
+  return gflags::GetCommandLineFlagInfo(name, &info) && !info.is_default;
+}
+
+std::string FlagString(const char* name) {
+  std::string value;
+  gflags::GetCommandLineOption(name, &value);
+  return value;
+}
+
+Status ApplyParameterFlags(PlannerConfig* config) {
+  for (const ParamInfo& p : Parameters()) {
+    if (!FlagWasSet(p.name)) continue;
+    const std::string text = FlagString(p.name);
+    double value = 0.0;
+    if (p.type == ParamType::kBool) {
+      value = text == "true" ? 1.0 : 0.0;
+    } else {
+      char* end = nullptr;
+      value = std::strtod(text.c_str(), &end);
+    }
+    Status s = SetParameter(p, value, std::string("--") + p.name, config);
+    if (!s.ok()) return s;
+  }
+  return ValidateConfig(*config);
+}
+
+std::string HelpText(const std::string& command) {
+  const PlannerConfig defaults;
+  std::ostringstream o;
+  o << "Usage:\n"
+    << "  tebvs solve [PROBLEM.json] [--out FILE] [--method=teb|teb_vs] [--PARAM=VALUE ...]\n"
+    << "      Plans for PROBLEM.json (without it: the embedded demo problem, the paper's\n"
+    << "      rotate-then-drive case) and prints the result JSON, or writes it to FILE.\n"
+    << "  tebvs --help | tebvs solve --help\n\n"
+    << "Exit codes: 0 a result was written (its status says how good it is), 2 invalid input\n"
+    << "or usage, 1 any other failure.\n\n"
+    << "Flags of " << (command.empty() ? "tebvs" : "tebvs " + command) << ":\n"
+    << "  --out (string) default \"\": write the result JSON to this file\n"
+    << "  --method (string) default from the file: teb or teb_vs\n\n"
+    << "Parameters (each overrides the field of the same name in the problem file):\n";
+  std::string section;
+  for (const ParamInfo& p : Parameters()) {
+    if (section != p.section) {
+      section = p.section;
+      o << "\n  [" << (section == "obstacles" ? "obstacle_options" : section) << "]\n";
+    }
+    const double d = p.Get(defaults);
+    std::string dflt = p.type == ParamType::kBool ? (d != 0 ? "true" : "false") : FormatNumber(d);
+    o << "  --" << p.name << " (" << (p.type == ParamType::kDouble ? "double"
+                                      : p.type == ParamType::kInt  ? "int"
+                                                                   : "bool")
+      << ") default " << dflt << ", " << p.RangeText() << ": " << p.doc << "\n";
+  }
+  return o.str();
+}
+
+}  // namespace tebvs::app

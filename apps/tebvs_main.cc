@@ -1,0 +1,99 @@
+// The tebvs program: `tebvs solve [PROBLEM.json] [--out FILE] [--method=...] [--PARAM=...]`.
+// Exit codes (../shared/spec/problem-format.md): 0 a result was written, 2 invalid input or
+// usage (one line on stderr naming the file, the JSON path and what was expected), 1 other.
+#include <cstdio>
+#include <iostream>
+#include <string>
+
+#include "apps/demo_problem.h"
+#include "apps/flags.h"
+#include "core/json_io.h"
+#include "teb/planner.h"
+
+namespace tebvs::app {
+namespace {
+
+constexpr int kExitOk = 0;
+constexpr int kExitFailure = 1;
+constexpr int kExitUsage = 2;
+
+int Usage(const std::string& message) {
+  std::cerr << "tebvs: " << message << "\n";
+  return kExitUsage;
+}
+
+int Solve(const ParsedArgs& args) {
+  if (args.positional.size() > 2) return Usage("solve takes at most one PROBLEM.json");
+  const bool demo = args.positional.size() < 2;
+  const std::string source = demo ? kDemoProblemName : args.positional[1];
+  StatusOr<Problem> loaded = demo ? ParseProblem(kDemoProblem) : LoadProblemFile(source);
+  if (!loaded.ok()) {
+    const std::string& m = loaded.status().message();
+    return Usage(demo ? source + ": " + m : m);
+  }
+  Problem problem = std::move(loaded).value();
+  if (FlagWasSet("method")) {
+    const std::string m = FlagString("method");
+    if (m == "teb") {
+      problem.method = Method::kTeb;
+    } else if (m == "teb_vs") {
+      problem.method = Method::kTebVs;
+    } else {
+      return Usage("--method: expected teb or teb_vs, got '" + m + "'");
+    }
+  }
+  if (Status s = ApplyParameterFlags(&problem.config); !s.ok()) {
+    // Cross-field rules name the JSON path; say which file the other value came from.
+    return Usage(s.message().rfind("--", 0) == 0 ? s.message() : source + ": " + s.message());
+  }
+  Planner planner;
+  StatusOr<Result> result = planner.Plan(problem);
+  if (!result.ok()) {
+    if (result.status().code() == StatusCode::kInvalidArgument) {
+      return Usage(source + ": " + result.status().message());
+    }
+    std::cerr << "tebvs: " << source << ": " << result.status().message() << "\n";
+    return kExitFailure;
+  }
+  const std::string json = ResultToJson(*result);
+  const std::string out = FlagString("out");
+  if (out.empty()) {
+    std::cout << json;
+    std::cout.flush();
+    if (!std::cout) {
+      std::cerr << "tebvs: cannot write to stdout\n";
+      return kExitFailure;
+    }
+  } else if (Status s = WriteFileAtomically(out, json); !s.ok()) {
+    std::cerr << "tebvs: " << s.message() << "\n";
+    return kExitFailure;
+  }
+  const Result& r = *result;
+  std::fprintf(stderr,
+               "tebvs: %s: %s, %d poses, duration %.2f s, solve %.2f ms, command v=%.3f "
+               "omega=%.3f, worst excess: velocity %.3g m/s, acceleration %.3g m/s^2\n",
+               source.c_str(), PlanStatusName(r.status), r.stats.poses, r.duration,
+               r.stats.solve_time_ms, r.command.v, r.command.omega, r.violations.velocity,
+               r.violations.acceleration);
+  for (const std::string& w : r.warnings) std::cerr << "tebvs: warning: " << w << "\n";
+  return kExitOk;
+}
+
+int Main(int argc, char** argv) {
+  RegisterParameterFlags();
+  StatusOr<ParsedArgs> args = ParseArgs(argc, argv);
+  if (!args.ok()) return Usage(args.status().message());
+  const std::string command = args->positional.empty() ? "" : args->positional[0];
+  if (args->help) {
+    std::cout << HelpText(command);
+    return kExitOk;
+  }
+  if (command.empty()) return Usage("missing command (try: tebvs solve, tebvs --help)");
+  if (command == "solve") return Solve(*args);
+  return Usage("unknown command '" + command + "' (try: tebvs --help)");
+}
+
+}  // namespace
+}  // namespace tebvs::app
+
+int main(int argc, char** argv) { return tebvs::app::Main(argc, argv); }

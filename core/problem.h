@@ -1,0 +1,64 @@
+// A planning problem as read from a problem file (../shared/spec/problem-format.md):
+// start state, goal, optional initial path and via-points, obstacles and map as plain
+// geometry, the method and the options.
+#ifndef TEBVS_CORE_PROBLEM_H_
+#define TEBVS_CORE_PROBLEM_H_
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/options.h"
+#include "core/se2.h"
+
+namespace tebvs {
+
+struct StartState {
+  Pose2 pose;
+  double v = 0.0;      // measured linear velocity [m/s]
+  double vy = 0.0;     // measured lateral velocity [m/s] (omni)
+  double omega = 0.0;  // measured angular velocity [rad/s]
+};
+
+struct GoalState {
+  Pose2 pose;
+  double v = 0.0;  // velocity wanted at the goal [m/s]
+};
+
+struct Obstacle {
+  enum class Type { kPoint, kCircle, kSegment, kPolygon };
+  Type type = Type::kPoint;
+  Vec2 position;  // point; circle centre
+  double radius = 0.0;
+  Vec2 start, end;             // segment
+  std::vector<Vec2> vertices;  // polygon, world frame
+  bool dynamic = false;        // moves with constant `velocity`
+  Vec2 velocity;               // [m/s]
+};
+
+// An occupancy grid, row-major from `origin` (lower-left corner of cell 0), values 0 free,
+// 100 occupied, -1 unknown (nav_msgs/OccupancyGrid). Or a ROS map_server YAML to load.
+struct MapSpec {
+  double resolution = 0.0;
+  Vec2 origin;
+  int width = 0;
+  int height = 0;
+  std::vector<int8_t> data;
+  std::string yaml_path;  // set instead of the grid: resolved against the problem file
+};
+
+struct Problem {
+  StartState start;
+  GoalState goal;
+  std::vector<Vec2> initial_path;
+  std::vector<Vec2> via_points;
+  std::vector<Obstacle> obstacles;
+  std::optional<MapSpec> map;
+  Method method = Method::kTeb;
+  PlannerConfig config;
+};
+
+}  // namespace tebvs
+
+#endif  // TEBVS_CORE_PROBLEM_H_

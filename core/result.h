@@ -1,0 +1,81 @@
+// The outcome of one plan: termination state, the trajectory with time stamps and velocities,
+// the command, violations recomputed from the returned band, and solver statistics.
+#ifndef TEBVS_CORE_RESULT_H_
+#define TEBVS_CORE_RESULT_H_
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/options.h"
+
+namespace tebvs {
+
+enum class PlanStatus { kConverged, kIterationLimit, kTimeLimit, kInfeasible, kFailed };
+const char* PlanStatusName(PlanStatus s);
+
+struct TrajectoryPoint {
+  double t = 0.0;
+  double x = 0.0, y = 0.0, theta = 0.0;
+  double v = 0.0;      // of the segment starting here (last point: goal velocity)
+  double vy = 0.0;     // omni robots
+  double omega = 0.0;
+};
+
+struct VelocityCommand {
+  double v = 0.0;
+  double vy = 0.0;
+  double omega = 0.0;
+  double steering_angle = 0.0;  // car-like robots: atan(wheelbase * omega / v)
+};
+
+// The largest amount by which the band exceeds each limit (0 if none), in the limit's unit.
+struct Violations {
+  double velocity = 0.0;              // m/s (omni: vx, vy and the translational limit)
+  double angular_velocity = 0.0;      // rad/s
+  double acceleration = 0.0;          // m/s^2 (omni: ax and ay)
+  double angular_acceleration = 0.0;  // rad/s^2
+  double kinematics = 0.0;            // |non-holonomic residual| (0 for omni)
+  double clearance = 0.0;             // m below min_obstacle_dist
+  double turning_radius = 0.0;        // m below min_turning_radius (car-like)
+};
+
+struct PlanStats {
+  int poses = 0;
+  double solve_time_ms = 0.0;
+  int outer_iterations = 0;
+  int ceres_iterations = 0;
+  int admm_iterations = 0;
+  int problem_builds = 0;
+  std::map<std::string, double> cost;  // final cost per term family (Ceres 1/2 |r|^2)
+};
+
+struct AdmmIteration {
+  int iteration = 0;
+  double augmented_lagrangian = 0.0;
+  double objective = 0.0;
+  double primal_residual = 0.0;
+  double dual_residual = 0.0;
+  double rho = 0.0;
+  int ceres_iterations = 0;
+};
+
+struct Result {
+  PlanStatus status = PlanStatus::kFailed;
+  std::string message;  // why, in words
+  Method method = Method::kTeb;
+  bool feasible = true;
+  std::vector<TrajectoryPoint> trajectory;
+  VelocityCommand command;
+  double duration = 0.0;
+  std::optional<double> min_clearance;  // none without obstacles
+  Violations violations;
+  PlanStats stats;
+  std::vector<AdmmIteration> admm_history;
+  std::vector<std::string> warnings;
+};
+
+}  // namespace tebvs
+
+#endif  // TEBVS_CORE_RESULT_H_

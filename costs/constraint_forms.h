@@ -1,0 +1,121 @@
+// The residual forms a constraint functor enters the least-squares problem in. A constraint
+// functor computes only its constraint values g(x) (inequalities g <= 0) or c(x) (equalities
+// c = 0); a form decides how they become residuals:
+//
+//   classic TEB (PenaltyForm):   r_i = s_i * max(0, g_i + eps_i)   (inequality)
+//                                r_i = s_i * c_i                   (equality)
+//   TEB-VS (augmented Lagrangian, the TEB-VS issue adds it here beside PenaltyForm, reading
+//   v, eta, zeta, rho, gamma through a pointer fixed when the block is added).
+//
+// Weight mapping. g2o (teb_local_planner) minimizes chi^2 = sum_i w_i e_i^2 with the
+// information matrix diag(w); Ceres minimizes 1/2 sum_i r_i^2. With s_i = sqrt(2 w_i) the
+// two are equal term by term, so a band's Ceres cost equals teb_local_planner's chi^2 for the
+// same weights (test/teb/teb_problem_test.cc checks it). `scale` (may be null) multiplies
+// every w_i at evaluation time: obstacle weights grow by weight_adapt_factor each outer round
+// without rebuilding the problem.
+//
+// This header includes Ceres autodiff: include it only from costs/*.cc.
+#ifndef TEBVS_COSTS_CONSTRAINT_FORMS_H_
+#define TEBVS_COSTS_CONSTRAINT_FORMS_H_
+
+#include <array>
+#include <cmath>
+
+#include "ceres/autodiff_cost_function.h"
+#include "costs/penalty_spec.h"
+
+namespace tebvs {
+
+template <class Constraint>
+class PenaltyForm {
+ public:
+  static constexpr int kNum = Constraint::kNumConstraints;
+
+  PenaltyForm(const Constraint& constraint, const PenaltySpec<kNum>& spec)
+      : constraint_(constraint), spec_(spec) {
+    for (int i = 0; i < kNum; ++i) sqrt_2w_[i] = std::sqrt(2.0 * spec.weight[i]);
+  }
+
+  template <typename T>
+  bool operator()(const T* p0, const T* p1, T* r) const {
+    T g[kNum];
+    if (!constraint_(p0, p1, g)) return false;
+    return Apply(g, r);
+  }
+  template <typename T>
+  bool operator()(const T* p0, const T* p1, const T* p2, T* r) const {
+    T g[kNum];
+    if (!constraint_(p0, p1, p2, g)) return false;
+    return Apply(g, r);
+  }
+  template <typename T>
+  bool operator()(const T* p0, const T* p1, const T* p2, const T* p3, const T* p4,
+                  T* r) const {
+    T g[kNum];
+    if (!constraint_(p0, p1, p2, p3, p4, g)) return false;
+    return Apply(g, r);
+  }
+
+ private:
+  template <typename T>
+  bool Apply(const T* g, T* r) const {
+    const double scale = spec_.scale == nullptr ? 1.0 : std::sqrt(*spec_.scale);
+    for (int i = 0; i < kNum; ++i) {
+      const double s = scale * sqrt_2w_[i];
+      if constexpr (Constraint::kIsEquality) {
+        r[i] = s * g[i];
+      } else {
+        const T shifted = g[i] + T(spec_.epsilon[i]);
+        r[i] = shifted > T(0.0) ? s * shifted : T(0.0);
+      }
+    }
+    return true;
+  }
+
+  const Constraint constraint_;
+  const PenaltySpec<kNum> spec_;
+  std::array<double, kNum> sqrt_2w_;  // sqrt(2 w_i): Ceres cost equals g2o chi^2
+};
+
+// r = g: the bare constraint values, for derivative checks and for evaluating g with Ceres.
+template <class Constraint>
+class ValueForm {
+ public:
+  static constexpr int kNum = Constraint::kNumConstraints;
+  explicit ValueForm(const Constraint& c) : constraint_(c) {}
+  template <typename T>
+  bool operator()(const T* p0, const T* p1, T* r) const {
+    return constraint_(p0, p1, r);
+  }
+  template <typename T>
+  bool operator()(const T* p0, const T* p1, const T* p2, T* r) const {
+    return constraint_(p0, p1, p2, r);
+  }
+  template <typename T>
+  bool operator()(const T* p0, const T* p1, const T* p2, const T* p3, const T* p4,
+                  T* r) const {
+    return constraint_(p0, p1, p2, p3, p4, r);
+  }
+
+ private:
+  const Constraint constraint_;
+};
+
+// Autodiff cost function of a constraint in the penalty form; Blocks are the parameter block
+// sizes in the order the functor takes them.
+template <class Constraint, int... Blocks>
+ceres::CostFunction* MakePenaltyCost(const Constraint& c,
+                                     const PenaltySpec<Constraint::kNumConstraints>& spec) {
+  return new ceres::AutoDiffCostFunction<PenaltyForm<Constraint>, Constraint::kNumConstraints,
+                                         Blocks...>(new PenaltyForm<Constraint>(c, spec));
+}
+
+template <class Constraint, int... Blocks>
+ceres::CostFunction* MakeValueCost(const Constraint& c) {
+  return new ceres::AutoDiffCostFunction<ValueForm<Constraint>, Constraint::kNumConstraints,
+                                         Blocks...>(new ValueForm<Constraint>(c));
+}
+
+}  // namespace tebvs
+
+#endif  // TEBVS_COSTS_CONSTRAINT_FORMS_H_

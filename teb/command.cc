@@ -1,0 +1,60 @@
+// Velocity command extraction and saturation.
+#include "teb/command.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/trajectory.h"
+
+namespace tebvs {
+
+VelocityCommand ExtractCommand(const Band& band, const PlannerConfig& config) {
+  VelocityCommand cmd;
+  if (band.num_poses() < 2) return cmd;
+  int look_ahead =
+      std::max(1, std::min(config.trajectory.control_look_ahead_poses, band.num_poses() - 1));
+  double dt = 0.0;
+  for (int k = 0; k < look_ahead; ++k) {
+    dt += band.dt(k);
+    if (dt >= config.trajectory.dt_ref * look_ahead) {
+      look_ahead = k + 1;
+      break;
+    }
+  }
+  if (dt <= 0) return cmd;
+  const double* a = band.pose(0).data();
+  const double* b = band.pose(look_ahead).data();
+  if (config.robot.kinematics == Kinematics::kOmni) {
+    OmniVelocity(a, b, dt, &cmd.v, &cmd.vy, &cmd.omega);
+  } else {
+    DiffDriveVelocity(a, b, dt, &cmd.v, &cmd.omega);
+  }
+  return SaturateCommand(cmd, config.robot);
+}
+
+VelocityCommand SaturateCommand(VelocityCommand cmd, const RobotOptions& r) {
+  cmd.v = std::clamp(cmd.v, -r.max_vel_x_backwards, r.max_vel_x);
+  cmd.omega = std::clamp(cmd.omega, -r.max_vel_theta, r.max_vel_theta);
+  if (r.kinematics == Kinematics::kOmni) {
+    cmd.vy = std::clamp(cmd.vy, -r.max_vel_y, r.max_vel_y);
+    const double trans = std::hypot(cmd.v, cmd.vy);
+    const double limit = EffectiveMaxVelTrans(r);
+    if (trans > limit) {
+      cmd.v *= limit / trans;
+      cmd.vy *= limit / trans;
+    }
+  } else {
+    cmd.vy = 0.0;
+  }
+  cmd.steering_angle = 0.0;
+  if (r.kinematics == Kinematics::kCarLike && cmd.v != 0.0 && cmd.omega != 0.0) {
+    double radius = cmd.v / cmd.omega;
+    if (std::abs(radius) < r.min_turning_radius) {
+      radius = std::copysign(r.min_turning_radius, radius);
+    }
+    cmd.steering_angle = std::atan(r.wheelbase / radius);
+  }
+  return cmd;
+}
+
+}  // namespace tebvs

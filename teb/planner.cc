@@ -1,0 +1,188 @@
+// The classic TEB loop: no_outer_iterations rounds of {resize if needed, rebuild the Ceres
+// problem only if the band changed, no_inner_iterations Levenberg-Marquardt iterations},
+// with obstacle weights multiplied by weight_adapt_factor after each round as
+// teb_local_planner does, inside an optional time budget.
+//
+// Linear solver: SPARSE_NORMAL_CHOLESKY. The Jacobian of a band is banded (each residual
+// touches at most three consecutive poses); on 20-200 poses sparse Cholesky beats the dense
+// solvers, which grow cubically (measured in bench/teb_bench.cc, README "Benchmarks").
+#include "teb/planner.h"
+
+#include <chrono>
+#include <cmath>
+
+#include "ceres/solver.h"
+#include "core/trajectory.h"
+#include "teb/command.h"
+#include "teb/teb_problem.h"
+
+namespace tebvs {
+
+struct Planner::Impl {
+  SolverSettings settings;
+  Band band;
+};
+
+Planner::Planner() : Planner(SolverSettings()) {}
+Planner::Planner(SolverSettings settings) : impl_(std::make_unique<Impl>()) {
+  impl_->settings = settings;
+}
+Planner::~Planner() = default;
+Planner::Planner(Planner&&) noexcept = default;
+Planner& Planner::operator=(Planner&&) noexcept = default;
+
+void Planner::Reset() { impl_->band = Band(); }
+const Band& Planner::band() const { return impl_->band; }
+
+namespace {
+
+bool Finite(const Pose2& p) {
+  return std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.theta());
+}
+
+bool BandFinite(const Band& band) {
+  for (const Pose2& p : band.poses()) {
+    if (!Finite(p)) return false;
+  }
+  for (double dt : band.dts()) {
+    if (!std::isfinite(dt) || dt <= 0) return false;
+  }
+  return true;
+}
+
+Status ValidateProblem(const Problem& p) {
+  Status s = ValidateConfig(p.config);
+  if (!s.ok()) return s;
+  if (!Finite(p.start.pose)) return InvalidArgumentError("/start: must be finite");
+  if (!Finite(p.goal.pose)) return InvalidArgumentError("/goal: must be finite");
+  if (!std::isfinite(p.start.v) || !std::isfinite(p.start.omega) || !std::isfinite(p.goal.v)) {
+    return InvalidArgumentError("/start: velocities must be finite");
+  }
+  if (p.method == Method::kTebVs) {
+    return InvalidArgumentError(
+        "/method: \"teb_vs\" is not available in this version yet; use \"teb\"");
+  }
+  return Status::Ok();
+}
+
+}  // namespace
+
+StatusOr<Result> Planner::Plan(const Problem& p) {
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point t0 = Clock::now();
+  auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
+  Status status = ValidateProblem(p);
+  if (!status.ok()) return status;
+  const PlannerConfig& cfg = p.config;
+  const TrajectoryOptions& tr = cfg.trajectory;
+  Band& band = impl_->band;
+
+  // Warm start or (re)initialize.
+  bool warm = false;
+  if (band.num_poses() >= 2) {
+    const Pose2& old_goal = band.poses().back();
+    warm = std::hypot(p.goal.pose.x() - old_goal.x(), p.goal.pose.y() - old_goal.y()) <
+               tr.force_reinit_new_goal_dist &&
+           std::abs(NormalizeAngle(p.goal.pose.theta() - old_goal.theta())) <
+               tr.force_reinit_new_goal_angular;
+  }
+  if (warm) {
+    band.UpdateStart(p.start.pose, tr.min_samples);
+    band.SetGoal(p.goal.pose);
+  } else if (p.initial_path.size() >= 2) {
+    band.InitAlongPath(p.start.pose, p.initial_path, p.goal.pose, BandInitOptions::From(cfg));
+  } else {
+    band.InitStraight(p.start.pose, p.goal.pose, BandInitOptions::From(cfg));
+  }
+
+  Result result;
+  result.method = p.method;
+  if (!p.obstacles.empty() || p.map) {
+    result.warnings.push_back(
+        "obstacles and maps are read and validated but this version does not plan around "
+        "them yet: the trajectory ignores them");
+  }
+
+  ceres::Solver::Options options;
+  options.linear_solver_type = impl_->settings.dense_linear_solver
+                                   ? ceres::DENSE_QR
+                                   : ceres::SPARSE_NORMAL_CHOLESKY;
+  options.logging_type = ceres::SILENT;
+  options.minimizer_progress_to_stdout = false;
+  options.num_threads = 1;
+  options.max_num_iterations = cfg.optimization.no_inner_iterations;
+  options.initial_trust_region_radius = impl_->settings.initial_trust_region_radius;
+  const DtLowerBound dt_mode = impl_->settings.dt_bound_with_manifold
+                                   ? DtLowerBound::kManifold
+                                   : DtLowerBound::kParameterBound;
+
+  const double budget = cfg.optimization.max_solve_time;
+  std::unique_ptr<TebProblem> teb;
+  std::vector<int> via;
+  double weight_multiplier = 1.0;
+  bool time_up = false;
+  bool failed = false;
+  ceres::TerminationType last = ceres::NO_CONVERGENCE;
+  for (int round = 0; round < cfg.optimization.no_outer_iterations; ++round) {
+    if (budget > 0 && elapsed() >= budget) {
+      time_up = true;
+      break;
+    }
+    if (tr.teb_autosize &&
+        band.NeedsResize(tr.dt_ref, tr.dt_hysteresis, tr.min_samples, tr.max_samples)) {
+      teb.reset();  // it points into the band's storage
+      band.AutoResize(tr.dt_ref, tr.dt_hysteresis, tr.min_samples, tr.max_samples);
+    }
+    std::vector<int> new_via = AttachViaPoints(band, p.via_points, tr.via_points_ordered);
+    if (new_via != via) {
+      via = std::move(new_via);
+      teb.reset();
+    }
+    if (!teb) {
+      teb = std::make_unique<TebProblem>(&band, p, via, dt_mode);
+      ++result.stats.problem_builds;
+    }
+    *teb->obstacle_weight_scale() = weight_multiplier;
+    if (budget > 0) options.max_solver_time_in_seconds = std::max(budget - elapsed(), 1e-6);
+    ceres::Solver::Summary summary;
+    ceres::Solve(options, &teb->problem(), &summary);
+    ++result.stats.outer_iterations;
+    result.stats.ceres_iterations += summary.num_successful_steps + summary.num_unsuccessful_steps;
+    last = summary.termination_type;
+    if (last == ceres::FAILURE || !BandFinite(band)) {
+      failed = true;
+      result.message = "Ceres: " + summary.message;
+      break;
+    }
+    if (budget > 0 && elapsed() >= budget) {
+      time_up = true;
+      break;
+    }
+    weight_multiplier *= cfg.optimization.weight_adapt_factor;
+  }
+
+  if (failed || !BandFinite(band)) {
+    result.status = PlanStatus::kFailed;
+    if (result.message.empty()) result.message = "the band became non-finite";
+  } else if (time_up) {
+    result.status = PlanStatus::kTimeLimit;
+    result.message = "max_solve_time reached";
+  } else if (last == ceres::CONVERGENCE) {
+    result.status = PlanStatus::kConverged;
+  } else {
+    result.status = PlanStatus::kIterationLimit;
+  }
+  if (teb && !failed) result.stats.cost = teb->CostPerTerm();
+  teb.reset();
+
+  result.trajectory = MakeTrajectory(band, p);
+  result.duration = band.Duration();
+  result.violations = ComputeViolations(band, p);
+  result.command = ExtractCommand(band, cfg);
+  result.stats.poses = band.num_poses();
+  result.stats.solve_time_ms = 1e3 * elapsed();
+  if (result.status == PlanStatus::kFailed) Reset();  // start afresh next time
+  return result;
+}
+
+}  // namespace tebvs

@@ -1,0 +1,56 @@
+// The planner interface: one object per robot, Plan() once per control cycle. The first call
+// initializes a band; later calls warm-start from the previous band (passed poses dropped,
+// start moved) unless the goal moved farther than force_reinit_new_goal_dist or turned more
+// than force_reinit_new_goal_angular. A Planner holds no global state: two planners in two
+// threads share nothing.
+#ifndef TEBVS_TEB_PLANNER_H_
+#define TEBVS_TEB_PLANNER_H_
+
+#include <memory>
+
+#include "core/band.h"
+#include "core/problem.h"
+#include "core/result.h"
+#include "core/status.h"
+
+namespace tebvs {
+
+// Solver choices that are implementation details rather than TEB parameters.
+struct SolverSettings {
+  // How dt >= dt_min is kept: a manifold that cannot cross it (default, fewer Jacobian
+  // evaluations) or Ceres parameter bounds.
+  bool dt_bound_with_manifold = true;
+  // Ceres linear solver: sparse normal Cholesky (default) or dense QR, for comparison.
+  bool dense_linear_solver = false;
+  // Levenberg-Marquardt's first trust region radius in every round. Ceres's default (1e4) is
+  // close to Gauss-Newton: on a fresh band most steps are rejected and later rounds stall
+  // (reference_A: 4 of 5 steps rejected per round, acceleration excess 1.45 m/s^2). 1 to 10
+  // converge within 4 x 5 iterations (0.06 m/s^2); measured with bench/teb_bench.cc.
+  double initial_trust_region_radius = 3.0;
+};
+
+class Planner {
+ public:
+  Planner();
+  explicit Planner(SolverSettings settings);
+  ~Planner();
+  Planner(Planner&&) noexcept;
+  Planner& operator=(Planner&&) noexcept;
+
+  // Plans for `problem` (method teb). Returns an error Status for invalid input; otherwise a
+  // Result whose status says how good it is.
+  StatusOr<Result> Plan(const Problem& problem);
+
+  // Forgets the previous band: the next Plan() initializes afresh.
+  void Reset();
+  // The band of the last Plan() (empty before the first).
+  const Band& band() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace tebvs
+
+#endif  // TEBVS_TEB_PLANNER_H_

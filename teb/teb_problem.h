@@ -1,0 +1,56 @@
+// Assembling the TEB terms on a band into one ceres::Problem (internal to the library).
+// One parameter block per pose (3) and per interval (1); the start and goal poses are held
+// constant; zero-weight terms are skipped; each residual block is recorded with its term
+// name so the final cost can be reported per term.
+#ifndef TEBVS_TEB_TEB_PROBLEM_H_
+#define TEBVS_TEB_TEB_PROBLEM_H_
+
+#include <map>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "ceres/problem.h"
+#include "core/band.h"
+#include "core/problem.h"
+#include "teb/dt_manifold.h"
+
+namespace tebvs {
+
+// How dt >= dt_min is enforced (measured in bench/teb_bench.cc).
+enum class DtLowerBound { kManifold, kParameterBound };
+
+// The pose each via-point is attached to: the nearest pose other than start and goal; with
+// `ordered`, searched from the pose after the previous via-point's. -1: not attached (a band of
+// fewer than 3 poses).
+std::vector<int> AttachViaPoints(const Band& band, const std::vector<Vec2>& via_points,
+                                 bool ordered);
+
+class TebProblem {
+ public:
+  // Builds the problem on `band`, whose pose and dt storage the problem points into: the band
+  // must not be resized while the problem lives. `via_attachment` from AttachViaPoints.
+  TebProblem(Band* band, const Problem& problem, const std::vector<int>& via_attachment,
+             DtLowerBound dt_lower_bound);
+
+  ceres::Problem& problem() { return *problem_; }
+  // Multiplier of the obstacle weights (weight_adapt_factor^round); read at evaluation time.
+  double* obstacle_weight_scale() { return &obstacle_weight_scale_; }
+  // Final cost (Ceres 1/2 |r|^2) summed per term name.
+  std::map<std::string, double> CostPerTerm();
+  double TotalCost();
+  int num_residual_blocks() const { return static_cast<int>(blocks_.size()); }
+
+ private:
+  void Add(const char* term, ceres::CostFunction* cost, std::vector<double*> blocks);
+
+  std::unique_ptr<DtLowerBoundManifold> dt_manifold_;  // outlives problem_
+  double obstacle_weight_scale_ = 1.0;
+  std::unique_ptr<ceres::Problem> problem_;
+  std::vector<std::pair<const char*, ceres::ResidualBlockId>> blocks_;
+};
+
+}  // namespace tebvs
+
+#endif  // TEBVS_TEB_TEB_PROBLEM_H_

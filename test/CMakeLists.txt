@@ -1,0 +1,37 @@
+# Test suites, one executable per layer; gtest_discover_tests makes each TEST a ctest test.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+set(TEBVS_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH
+    "The project's shared/ folder (reference problems, datasets)")
+
+# tebvs_add_test(NAME SOURCES...): one test executable linked against the library.
+function(tebvs_add_test name)
+  add_executable(${name} ${ARGN})
+  target_compile_options(${name} PRIVATE ${TEBVS_WARNINGS})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE tebvs Ceres::ceres Eigen3::Eigen GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    TEBVS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    TEBVS_SHARED_DIR="${TEBVS_SHARED_DIR}"
+    TEBVS_BINARY="$<TARGET_FILE:tebvs_app>")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+file(GLOB CORE_TESTS CONFIGURE_DEPENDS core/*_test.cc)
+file(GLOB COSTS_TESTS CONFIGURE_DEPENDS costs/*_test.cc)
+file(GLOB TEB_TESTS CONFIGURE_DEPENDS teb/*_test.cc)
+file(GLOB APPS_TESTS CONFIGURE_DEPENDS apps/*_test.cc)
+tebvs_add_test(core_tests ${CORE_TESTS})
+tebvs_add_test(costs_tests ${COSTS_TESTS})
+tebvs_add_test(teb_tests ${TEB_TESTS})
+tebvs_add_test(apps_tests ${APPS_TESTS})
+add_dependencies(apps_tests tebvs_app)
+
+# The installed package: install to a prefix, build examples/consumer against it, run it.
+add_test(NAME consumer_install
+  COMMAND ${CMAKE_COMMAND}
+    -DBUILD_DIR=${PROJECT_BINARY_DIR}
+    -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -DWORK_DIR=${PROJECT_BINARY_DIR}/consumer_test
+    -P ${PROJECT_SOURCE_DIR}/test/consumer_install.cmake)

@@ -1,0 +1,55 @@
+#include "core/trajectory.h"
+
+#include <gtest/gtest.h>
+
+namespace tebvs {
+namespace {
+
+// A hand-made band: 0.6 m in 1 s (0.6 m/s), then 0.2 m in 1 s turning 0.5 rad.
+Band HandBand() {
+  Band b;
+  b.poses() = {Pose2(0, 0, 0), Pose2(0.6, 0, 0), Pose2(0.8, 0, 0.5)};
+  b.dts() = {1.0, 1.0};
+  return b;
+}
+
+TEST(ComputeViolations, LargestExcessPerLimit) {
+  Problem p;
+  p.config.robot.max_vel_x = 0.5;
+  p.config.robot.max_vel_theta = 0.3;
+  p.config.robot.acc_lim_x = 0.5;
+  p.config.robot.acc_lim_theta = 0.5;
+  const Violations v = ComputeViolations(HandBand(), p);
+  EXPECT_NEAR(v.velocity, 0.1, 1e-12);          // 0.6 - 0.5
+  EXPECT_NEAR(v.angular_velocity, 0.2, 1e-12);  // 0.5 - 0.3
+  // Start: 0 -> 0.6 in 1 s = 0.6; middle: 2 (0.2 - 0.6) / 2 = -0.4; goal: -0.2 / 1.
+  EXPECT_NEAR(v.acceleration, 0.1, 1e-12);
+  // omega: 0 -> 0 -> 0.5 -> 0: middle 0.5, goal -0.5: within 0.5.
+  EXPECT_NEAR(v.angular_acceleration, 0.0, 1e-12);
+  // Segment 2 turns 0.5 rad over 0.2 m straight ahead: not an arc.
+  double a[3] = {0.6, 0, 0}, b[3] = {0.8, 0, 0.5};
+  EXPECT_NEAR(v.kinematics, std::abs(NonholonomicResidual(a, b)), 1e-15);
+  EXPECT_GT(v.kinematics, 0.0);
+  EXPECT_EQ(v.turning_radius, 0.0);  // diff-drive
+}
+
+TEST(ComputeViolations, CarLikeTurningRadius) {
+  Problem p;
+  p.config.robot.kinematics = Kinematics::kCarLike;
+  p.config.robot.min_turning_radius = 1.0;
+  EXPECT_NEAR(ComputeViolations(HandBand(), p).turning_radius, 1.0 - 0.2 / 0.5, 1e-12);
+}
+
+TEST(MakeTrajectory, TimeStampsAndSegmentVelocities) {
+  Problem p;
+  p.goal.v = 0.1;
+  const auto t = MakeTrajectory(HandBand(), p);
+  ASSERT_EQ(t.size(), 3u);
+  EXPECT_EQ(t[1].t, 1.0);
+  EXPECT_NEAR(t[0].v, 0.6, 1e-12);
+  EXPECT_NEAR(t[1].omega, 0.5, 1e-12);
+  EXPECT_EQ(t[2].v, 0.1);  // goal velocity
+}
+
+}  // namespace
+}  // namespace tebvs

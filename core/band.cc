@@ -191,13 +191,17 @@ bool Band::NeedsResize(double dt_ref, double dt_hysteresis, int min_samples,
   return false;
 }
 
-void Band::UpdateStart(const Pose2& new_start, int min_samples) {
+void Band::UpdateStart(const Pose2& new_start, int min_samples, double heading_scale) {
   if (poses_.empty()) return;
-  double best = Dist(new_start, poses_[0]);
+  auto dist = [&](const Pose2& p) {
+    return std::hypot(Dist(new_start, p),
+                      heading_scale * NormalizeAngle(p.theta() - new_start.theta()));
+  };
+  double best = dist(poses_[0]);
   int nearest = 0;
   const int lookahead = std::min(num_poses() - min_samples, 10);
   for (int i = 1; i <= lookahead; ++i) {
-    const double d = Dist(new_start, poses_[i]);
+    const double d = dist(poses_[i]);
     if (d >= best) break;
     best = d;
     nearest = i;

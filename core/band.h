@@ -59,8 +59,11 @@ class Band {
   bool NeedsResize(double dt_ref, double dt_hysteresis, int min_samples, int max_samples) const;
 
   // Warm start: drop the poses the robot has passed (the nearest of the first 10, keeping
-  // min_samples) and move the start pose.
-  void UpdateStart(const Pose2& new_start, int min_samples);
+  // min_samples) and move the start pose. Nearest by hypot(|dp|, heading_scale * |dtheta|):
+  // teb_local_planner uses the position alone, which cannot see progress while the robot
+  // rotates in place (all those poses share one position); heading_scale = max_vel_x /
+  // max_vel_theta [m/rad] weighs a turn by the distance driven in the same time.
+  void UpdateStart(const Pose2& new_start, int min_samples, double heading_scale = 0.0);
   void SetGoal(const Pose2& goal);
 
   // t_0 = 0, t_i = sum_{k<i} dT_k.

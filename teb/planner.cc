@@ -8,6 +8,7 @@
 // solvers, which grow cubically (measured in bench/teb_bench.cc, README "Benchmarks").
 #include "teb/planner.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -65,6 +66,27 @@ Status ValidateProblem(const Problem& p) {
   return Status::Ok();
 }
 
+// Without an initial path, a band with via-points starts along start -> via-points -> goal:
+// pulling a straight band sideways against the stiff kinematics term takes hundreds of
+// iterations (examples/via_points.json: 0.78 m short of the via-point after 4 x 5).
+// Unordered via-points are visited in the order of their projection on start -> goal.
+std::vector<Vec2> ViaPointPath(const Problem& p) {
+  std::vector<Vec2> vias = p.via_points;
+  if (!p.config.trajectory.via_points_ordered) {
+    const double dx = p.goal.pose.x() - p.start.pose.x();
+    const double dy = p.goal.pose.y() - p.start.pose.y();
+    auto along = [&](const Vec2& v) {
+      return (v.x - p.start.pose.x()) * dx + (v.y - p.start.pose.y()) * dy;
+    };
+    std::stable_sort(vias.begin(), vias.end(),
+                     [&](const Vec2& a, const Vec2& b) { return along(a) < along(b); });
+  }
+  std::vector<Vec2> path = {p.start.pose.position()};
+  path.insert(path.end(), vias.begin(), vias.end());
+  path.push_back(p.goal.pose.position());
+  return path;
+}
+
 }  // namespace
 
 StatusOr<Result> Planner::Plan(const Problem& p) {
@@ -87,10 +109,13 @@ StatusOr<Result> Planner::Plan(const Problem& p) {
                tr.force_reinit_new_goal_angular;
   }
   if (warm) {
-    band.UpdateStart(p.start.pose, tr.min_samples);
+    band.UpdateStart(p.start.pose, tr.min_samples,
+                     cfg.robot.max_vel_x / cfg.robot.max_vel_theta);
     band.SetGoal(p.goal.pose);
   } else if (p.initial_path.size() >= 2) {
     band.InitAlongPath(p.start.pose, p.initial_path, p.goal.pose, BandInitOptions::From(cfg));
+  } else if (!p.via_points.empty()) {
+    band.InitAlongPath(p.start.pose, ViaPointPath(p), p.goal.pose, BandInitOptions::From(cfg));
   } else {
     band.InitStraight(p.start.pose, p.goal.pose, BandInitOptions::From(cfg));
   }
@@ -112,6 +137,7 @@ StatusOr<Result> Planner::Plan(const Problem& p) {
   options.num_threads = 1;
   options.max_num_iterations = cfg.optimization.no_inner_iterations;
   options.initial_trust_region_radius = impl_->settings.initial_trust_region_radius;
+  options.min_lm_diagonal = impl_->settings.min_lm_diagonal;
   const DtLowerBound dt_mode = impl_->settings.dt_bound_with_manifold
                                    ? DtLowerBound::kManifold
                                    : DtLowerBound::kParameterBound;

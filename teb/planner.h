@@ -25,8 +25,13 @@ struct SolverSettings {
   // Levenberg-Marquardt's first trust region radius in every round. Ceres's default (1e4) is
   // close to Gauss-Newton: on a fresh band most steps are rejected and later rounds stall
   // (reference_A: 4 of 5 steps rejected per round, acceleration excess 1.45 m/s^2). 1 to 10
-  // converge within 4 x 5 iterations (0.06 m/s^2); measured with bench/teb_bench.cc.
-  double initial_trust_region_radius = 3.0;
+  // converge within 4 x 5 iterations (0.06 m/s^2).
+  double initial_trust_region_radius = 1.0;
+  // Floor of LM's damping diagonal (Ceres default 1e-6). Ceres damps with diag(J^T J), g2o
+  // with lambda * I; directions of almost no curvature (an omni robot's headings) then get
+  // almost no damping and steps 10^4 times the radius. 0.1 restores g2o-like behaviour:
+  // examples/omni.json acceleration excess 1.14 -> 0.05 m/s^2, other examples unchanged.
+  double min_lm_diagonal = 0.1;
 };
 
 class Planner {

@@ -127,6 +127,18 @@ TEST(Band, UpdateStartDropsPassedPoses) {
   EXPECT_EQ(band.num_intervals(), band.num_poses() - 1);
 }
 
+TEST(Band, UpdateStartSeesProgressOfARotationInPlace) {
+  Band band;
+  band.InitStraight(Pose2(2, 5, kPi), Pose2(9, 5, 0), Opts());  // 11 rotation poses first
+  Band position_only = band;
+  const Pose2 turned(2, 5, band.pose(4).theta());
+  position_only.UpdateStart(turned, 3);  // teb_local_planner's rule: sees no progress
+  EXPECT_EQ(position_only.num_poses(), band.num_poses());
+  band.UpdateStart(turned, 3, 0.5 / 1.0);
+  EXPECT_EQ(band.num_poses(), position_only.num_poses() - 4);
+  EXPECT_EQ(band.pose(0).theta(), turned.theta());
+}
+
 TEST(Band, EstimateDeltaT) {
   EXPECT_DOUBLE_EQ(EstimateDeltaT(Pose2(0, 0, 0), Pose2(1, 0, 0), 0.5, 1.0, 0.01), 2.0);
   EXPECT_DOUBLE_EQ(EstimateDeltaT(Pose2(0, 0, 0), Pose2(0, 0, 3.0), 0.5, 1.0, 0.01), 3.0);

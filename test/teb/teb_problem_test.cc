@@ -1,0 +1,140 @@
+#include "teb/teb_problem.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "costs/penalty_spec.h"
+
+namespace tebvs {
+namespace {
+
+// A wiggly band: a straight line with noise on every free value.
+Band NoisyBand(int poses, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Band b;
+  for (int i = 0; i < poses; ++i) {
+    b.poses().emplace_back(0.15 * i + 0.05 * u(rng), 0.05 * u(rng), 0.3 * u(rng));
+    if (i > 0) b.dts().push_back(0.3 + 0.1 * u(rng));
+  }
+  return b;
+}
+
+double Sign(double x) { return x < 0 ? -1.0 : 1.0; }
+
+// teb_local_planner's chi^2 of a band, written from its edge definitions (exact direction sign
+// instead of its fast_sigmoid): sum over edges of e^T diag(w) e.
+double TebChiSquare(const Band& b, const Problem& p) {
+  const RobotOptions& r = p.config.robot;
+  const OptimizationOptions& o = p.config.optimization;
+  const double eps = o.penalty_epsilon;
+  const int n = b.num_intervals();
+  std::vector<double> v(n), w(n);
+  double chi2 = 0;
+  for (int i = 0; i < n; ++i) {
+    const Pose2& a = b.pose(i);
+    const Pose2& c = b.pose(i + 1);
+    const double dx = c.x() - a.x(), dy = c.y() - a.y();
+    v[i] = Sign(std::cos(a.theta()) * dx + std::sin(a.theta()) * dy) * std::hypot(dx, dy) / b.dt(i);
+    w[i] = NormalizeAngle(c.theta() - a.theta()) / b.dt(i);
+    const double ev = PenaltyBoundToInterval(v[i], -r.max_vel_x_backwards, r.max_vel_x, eps);
+    const double ew = PenaltyBoundToInterval(w[i], r.max_vel_theta, eps);
+    chi2 += o.weight_max_vel_x * ev * ev + o.weight_max_vel_theta * ew * ew;
+    const double nh = std::abs((std::cos(a.theta()) + std::cos(c.theta())) * dy -
+                               (std::sin(a.theta()) + std::sin(c.theta())) * dx);
+    const double fd = PenaltyBoundFromBelow(std::cos(a.theta()) * dx + std::sin(a.theta()) * dy, 0, 0);
+    chi2 += o.weight_kinematics_nh * nh * nh + o.weight_kinematics_forward_drive * fd * fd;
+    chi2 += o.weight_optimaltime * b.dt(i) * b.dt(i);
+  }
+  auto acc = [&](double v1, double v2, double w1, double w2, double dt_sum) {
+    const double ea = PenaltyBoundToInterval(2 * (v2 - v1) / dt_sum, r.acc_lim_x, eps);
+    const double et = PenaltyBoundToInterval(2 * (w2 - w1) / dt_sum, r.acc_lim_theta, eps);
+    return o.weight_acc_lim_x * ea * ea + o.weight_acc_lim_theta * et * et;
+  };
+  chi2 += acc(p.start.v, v[0], p.start.omega, w[0], 2 * b.dt(0));
+  for (int i = 0; i + 1 < n; ++i) chi2 += acc(v[i], v[i + 1], w[i], w[i + 1], b.dt(i) + b.dt(i + 1));
+  chi2 += acc(v[n - 1], p.goal.v, w[n - 1], 0.0, 2 * b.dt(n - 1));
+  return chi2;
+}
+
+TEST(TebProblem, CeresCostEqualsTebLocalPlannerChiSquare) {
+  for (unsigned seed = 1; seed <= 20; ++seed) {
+    Band band = NoisyBand(30, seed);
+    Problem p;
+    p.start.v = 0.1;
+    p.config.robot.max_vel_x = 0.3;  // make the velocity penalties bite
+    const double expected = TebChiSquare(band, p);
+    TebProblem teb(&band, p, {}, DtLowerBound::kManifold);
+    EXPECT_NEAR(teb.TotalCost(), expected, 1e-9 * expected) << seed;
+    EXPECT_GT(expected, 1.0);
+  }
+}
+
+TEST(TebProblem, ZeroWeightTermsAreSkippedAndEndsHeldConstant) {
+  Band band = NoisyBand(10, 3);
+  Problem p;
+  TebProblem full(&band, p, {}, DtLowerBound::kManifold);
+  // 9 intervals: velocity 9, acceleration 10, kinematics 9, forward 9, time 9.
+  EXPECT_EQ(full.num_residual_blocks(), 9 + 10 + 9 + 9 + 9);
+  EXPECT_TRUE(full.problem().IsParameterBlockConstant(band.poses()[0].data()));
+  EXPECT_TRUE(full.problem().IsParameterBlockConstant(band.poses()[9].data()));
+  EXPECT_FALSE(full.problem().IsParameterBlockConstant(band.poses()[5].data()));
+  p.config.optimization.weight_max_vel_x = 0;
+  p.config.optimization.weight_max_vel_theta = 0;
+  p.config.optimization.weight_kinematics_forward_drive = 0;
+  TebProblem reduced(&band, p, {}, DtLowerBound::kManifold);
+  EXPECT_EQ(reduced.num_residual_blocks(), 10 + 9 + 9);
+  EXPECT_EQ(reduced.CostPerTerm().count("velocity"), 0u);
+}
+
+TEST(TebProblem, TermsFollowTheKinematics) {
+  Band band = NoisyBand(6, 4);
+  Problem p;
+  p.config.robot.kinematics = Kinematics::kCarLike;
+  p.config.robot.min_turning_radius = 1.0;
+  auto terms = TebProblem(&band, p, {}, DtLowerBound::kManifold).CostPerTerm();
+  EXPECT_EQ(terms.count("turning_radius"), 1u);
+  EXPECT_EQ(terms.count("forward_drive"), 0u);
+  p.config.robot.kinematics = Kinematics::kOmni;
+  p.config.robot.max_vel_y = 0.3;
+  terms = TebProblem(&band, p, {}, DtLowerBound::kManifold).CostPerTerm();
+  EXPECT_EQ(terms.count("kinematics"), 0u);
+  EXPECT_EQ(terms.count("turning_radius"), 0u);
+}
+
+TEST(AttachViaPoints, NearestInnerPoseOrderedOrNot) {
+  Band band;
+  for (int i = 0; i < 6; ++i) band.poses().emplace_back(i, 0, 0);
+  band.dts().assign(5, 0.3);
+  // Via-points near poses 4 and 2; the first also near the goal (5) which is never chosen.
+  const std::vector<Vec2> vias = {{4.2, 0.1}, {2.1, 0}};
+  EXPECT_EQ(AttachViaPoints(band, vias, false), (std::vector<int>{4, 2}));
+  EXPECT_EQ(AttachViaPoints(band, vias, true), (std::vector<int>{4, -1}));
+  EXPECT_EQ(AttachViaPoints(band, {{-5, 0}}, false), (std::vector<int>{1}));  // not the start
+}
+
+TEST(DtLowerBoundManifold, NeverCrossesDtMinAndIsLocallyTheIdentity) {
+  DtLowerBoundManifold m(0.01);
+  double x = 0.3, out, d;
+  for (double delta : {-1.0, -0.29, -0.01, 0.0, 0.5}) {
+    ASSERT_TRUE(m.Plus(&x, &delta, &out));
+    EXPECT_GT(out, 0.01) << delta;
+    ASSERT_TRUE(m.Minus(&out, &x, &d));
+    EXPECT_NEAR(d, delta, 1e-9 * (1 + std::abs(delta))) << delta;
+  }
+  const double far = -10.0;
+  ASSERT_TRUE(m.Plus(&x, &far, &out));
+  EXPECT_GT(out, 0.01);
+  const double h = 1e-7, mh = -1e-7;
+  double up, down;
+  m.Plus(&x, &h, &up);
+  m.Plus(&x, &mh, &down);
+  EXPECT_NEAR((up - down) / (2 * h), 1.0, 1e-6);  // PlusJacobian = 1
+  double jac;
+  ASSERT_TRUE(m.PlusJacobian(&x, &jac));
+  EXPECT_EQ(jac, 1.0);
+}
+
+}  // namespace
+}  // namespace tebvs

@@ -1,1 +1,9 @@
-
+# Google Benchmark programs; bench/compare.py runs them and prints the comparison table.
+find_package(benchmark REQUIRED)
+add_executable(teb_bench teb_bench.cc)
+target_compile_options(teb_bench PRIVATE ${TEBVS_WARNINGS})
+target_include_directories(teb_bench PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(teb_bench PRIVATE tebvs benchmark::benchmark)
+target_compile_definitions(teb_bench PRIVATE
+  TEBVS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  TEBVS_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")

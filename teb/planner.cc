@@ -138,6 +138,8 @@ StatusOr<Result> Planner::Plan(const Problem& p) {
   options.max_num_iterations = cfg.optimization.no_inner_iterations;
   options.initial_trust_region_radius = impl_->settings.initial_trust_region_radius;
   options.min_lm_diagonal = impl_->settings.min_lm_diagonal;
+  const bool use_banded =
+      impl_->settings.banded_solver && impl_->settings.dt_bound_with_manifold;
   const DtLowerBound dt_mode = impl_->settings.dt_bound_with_manifold
                                    ? DtLowerBound::kManifold
                                    : DtLowerBound::kParameterBound;
@@ -170,14 +172,31 @@ StatusOr<Result> Planner::Plan(const Problem& p) {
     }
     *teb->obstacle_weight_scale() = weight_multiplier;
     if (budget > 0) options.max_solver_time_in_seconds = std::max(budget - elapsed(), 1e-6);
-    ceres::Solver::Summary summary;
-    ceres::Solve(options, &teb->problem(), &summary);
+    if (use_banded) {
+      BandedLmOptions lm;
+      lm.max_iterations = cfg.optimization.no_inner_iterations;
+      lm.initial_trust_region_radius = impl_->settings.initial_trust_region_radius;
+      lm.min_lm_diagonal = impl_->settings.min_lm_diagonal;
+      lm.max_time_seconds = budget > 0 ? options.max_solver_time_in_seconds : 0.0;
+      const BandedLmSummary summary = teb->MakeBandedSolver().Solve(lm);
+      result.stats.ceres_iterations += summary.iterations;
+      last = summary.termination == BandedLmSummary::Termination::kConvergence
+                 ? ceres::CONVERGENCE
+                 : (summary.termination == BandedLmSummary::Termination::kFailure
+                        ? ceres::FAILURE
+                        : ceres::NO_CONVERGENCE);
+      if (last == ceres::FAILURE) result.message = "the band could not be evaluated";
+    } else {
+      ceres::Solver::Summary summary;
+      ceres::Solve(options, &teb->problem(), &summary);
+      result.stats.ceres_iterations +=
+          summary.num_successful_steps + summary.num_unsuccessful_steps;
+      last = summary.termination_type;
+      if (last == ceres::FAILURE) result.message = "Ceres: " + summary.message;
+    }
     ++result.stats.outer_iterations;
-    result.stats.ceres_iterations += summary.num_successful_steps + summary.num_unsuccessful_steps;
-    last = summary.termination_type;
     if (last == ceres::FAILURE || !BandFinite(band)) {
       failed = true;
-      result.message = "Ceres: " + summary.message;
       break;
     }
     if (budget > 0 && elapsed() >= budget) {

@@ -17,6 +17,10 @@ namespace tebvs {
 
 // Solver choices that are implementation details rather than TEB parameters.
 struct SolverSettings {
+  // Solve each round with BandedLevenbergMarquardt (teb/banded_lm.h: Ceres's LM iteration on
+  // the band's banded J^T J) instead of ceres::Solve on the same residual blocks. Measured on
+  // reference_A: see README "Benchmarks". Requires dt_bound_with_manifold.
+  bool banded_solver = true;
   // How dt >= dt_min is kept: a manifold that cannot cross it (default, fewer Jacobian
   // evaluations) or Ceres parameter bounds.
   bool dt_bound_with_manifold = true;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "ceres/cost_function.h"
 #include "core/trajectory.h"
 #include "costs/acceleration.h"
 #include "costs/forward_drive.h"
@@ -42,8 +43,32 @@ std::vector<int> AttachViaPoints(const Band& band, const std::vector<Vec2>& via_
   return out;
 }
 
+int TebProblem::OffsetOf(const double* block) const {
+  if (block >= first_dt_ && block < first_dt_ + num_intervals_) {
+    return 4 * static_cast<int>(block - first_dt_);
+  }
+  const int pose = static_cast<int>((block - first_pose_) / 3);
+  return pose == 0 || pose == num_intervals_ ? -1 : 4 * pose - 3;
+}
+
 void TebProblem::Add(const char* term, ceres::CostFunction* cost, std::vector<double*> blocks) {
   blocks_.emplace_back(term, problem_->AddResidualBlock(cost, nullptr, blocks));
+  BandResidualBlock b;
+  b.cost = cost;
+  b.num_blocks = static_cast<int>(blocks.size());
+  for (int k = 0; k < b.num_blocks; ++k) {
+    b.values[k] = blocks[k];
+    b.offset[k] = OffsetOf(blocks[k]);
+    b.size[k] = cost->parameter_block_sizes()[k];
+  }
+  band_blocks_.push_back(b);
+}
+
+BandedLevenbergMarquardt TebProblem::MakeBandedSolver() const {
+  const int unknowns = std::max(0, 4 * num_intervals_ - 3);
+  std::vector<bool> is_dt(unknowns, false);
+  for (int k = 0; k < num_intervals_; ++k) is_dt[4 * k] = true;
+  return BandedLevenbergMarquardt(band_blocks_, unknowns, std::move(is_dt), dt_manifold_.get());
 }
 
 TebProblem::TebProblem(Band* band, const Problem& p, const std::vector<int>& via_attachment,
@@ -60,6 +85,10 @@ TebProblem::TebProblem(Band* band, const Problem& p, const std::vector<int>& via
 
   std::vector<Pose2>& poses = band->poses();
   std::vector<double>& dts = band->dts();
+  static_assert(sizeof(Pose2) == 3 * sizeof(double), "poses must be contiguous triples");
+  first_pose_ = poses[0].data();
+  first_dt_ = dts.data();
+  num_intervals_ = n;
   auto pose = [&](int i) { return poses[i].data(); };
   auto dt = [&](int i) { return &dts[i]; };
 

@@ -14,6 +14,7 @@
 #include "ceres/problem.h"
 #include "core/band.h"
 #include "core/problem.h"
+#include "teb/banded_lm.h"
 #include "teb/dt_manifold.h"
 
 namespace tebvs {
@@ -42,13 +43,23 @@ class TebProblem {
   double TotalCost();
   int num_residual_blocks() const { return static_cast<int>(blocks_.size()); }
 
+  // The same residual blocks for BandedLevenbergMarquardt, unknowns ordered along the band:
+  // dt_k at 4k, pose i (1 <= i < n) at 4i - 3 .. 4i - 1; start and goal held constant.
+  // Requires the manifold form of dt (kManifold).
+  BandedLevenbergMarquardt MakeBandedSolver() const;
+
  private:
   void Add(const char* term, ceres::CostFunction* cost, std::vector<double*> blocks);
+  int OffsetOf(const double* block) const;
 
   std::unique_ptr<DtLowerBoundManifold> dt_manifold_;  // outlives problem_
   double obstacle_weight_scale_ = 1.0;
   std::unique_ptr<ceres::Problem> problem_;
   std::vector<std::pair<const char*, ceres::ResidualBlockId>> blocks_;
+  std::vector<BandResidualBlock> band_blocks_;
+  const double* first_pose_ = nullptr;  // poses and dts are contiguous in the band
+  const double* first_dt_ = nullptr;
+  int num_intervals_ = 0;
 };
 
 }  // namespace tebvs

@@ -1,0 +1,243 @@
+// The banded Levenberg-Marquardt iteration.
+#include "teb/banded_lm.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "ceres/cost_function.h"
+#include "teb/dt_manifold.h"
+
+namespace tebvs {
+
+bool SolveBandedCholesky(int n, int w, std::vector<double>* band, std::vector<double>* b) {
+  std::vector<double>& a = *band;
+  auto at = [&](int i, int j) -> double& { return a[i * (w + 1) + (i - j)]; };
+  for (int j = 0; j < n; ++j) {
+    double s = at(j, j);
+    for (int k = std::max(0, j - w); k < j; ++k) s -= at(j, k) * at(j, k);
+    if (!(s > 0.0)) return false;
+    const double d = std::sqrt(s);
+    at(j, j) = d;
+    for (int i = j + 1; i <= std::min(n - 1, j + w); ++i) {
+      double t = at(i, j);
+      for (int k = std::max(0, i - w); k < j; ++k) t -= at(i, k) * at(j, k);
+      at(i, j) = t / d;
+    }
+  }
+  std::vector<double>& x = *b;
+  for (int i = 0; i < n; ++i) {  // L y = b
+    double s = x[i];
+    for (int k = std::max(0, i - w); k < i; ++k) s -= at(i, k) * x[k];
+    x[i] = s / at(i, i);
+  }
+  for (int i = n - 1; i >= 0; --i) {  // L^T x = y
+    double s = x[i];
+    for (int k = i + 1; k <= std::min(n - 1, i + w); ++k) s -= at(k, i) * x[k];
+    x[i] = s / at(i, i);
+  }
+  return true;
+}
+
+BandedLevenbergMarquardt::BandedLevenbergMarquardt(std::vector<BandResidualBlock> blocks,
+                                                   int num_unknowns, std::vector<bool> is_dt,
+                                                   const DtLowerBoundManifold* dt_manifold)
+    : blocks_(std::move(blocks)),
+      n_(num_unknowns),
+      is_dt_(std::move(is_dt)),
+      value_of_(num_unknowns, nullptr),
+      dt_manifold_(dt_manifold) {
+  int max_jac = 0;
+  for (const BandResidualBlock& b : blocks_) {
+    int lo = n_, hi = -1, cols = 0;
+    for (int k = 0; k < b.num_blocks; ++k) {
+      cols += b.size[k];
+      if (b.offset[k] < 0) continue;
+      for (int j = 0; j < b.size[k]; ++j) value_of_[b.offset[k] + j] = b.values[k] + j;
+      lo = std::min(lo, b.offset[k]);
+      hi = std::max(hi, b.offset[k] + b.size[k] - 1);
+    }
+    if (hi >= lo) bandwidth_ = std::max(bandwidth_, hi - lo);
+    max_residuals_ = std::max(max_residuals_, b.cost->num_residuals());
+    max_jac = std::max(max_jac, b.cost->num_residuals() * cols);
+  }
+  h_.assign(static_cast<size_t>(n_) * (bandwidth_ + 1), 0.0);
+  g_.assign(n_, 0.0);
+  residuals_.resize(max_residuals_);
+  jacobian_storage_.resize(max_jac);
+}
+
+void BandedLevenbergMarquardt::Gather(std::vector<double>* x) const {
+  x->resize(n_);
+  for (int i = 0; i < n_; ++i) (*x)[i] = *value_of_[i];
+}
+
+void BandedLevenbergMarquardt::Scatter(const std::vector<double>& x) {
+  for (int i = 0; i < n_; ++i) *value_of_[i] = x[i];
+}
+
+bool BandedLevenbergMarquardt::EvaluateCost(double* cost) {
+  double c = 0.0;
+  for (const BandResidualBlock& b : blocks_) {
+    if (!b.cost->Evaluate(b.values.data(), residuals_.data(), nullptr)) return false;
+    for (int i = 0; i < b.cost->num_residuals(); ++i) c += residuals_[i] * residuals_[i];
+  }
+  *cost = 0.5 * c;
+  return std::isfinite(*cost);
+}
+
+double BandedLevenbergMarquardt::Cost() {
+  double c = 0.0;
+  return EvaluateCost(&c) ? c : std::numeric_limits<double>::infinity();
+}
+
+bool BandedLevenbergMarquardt::Linearize(double* cost) {
+  std::fill(h_.begin(), h_.end(), 0.0);
+  std::fill(g_.begin(), g_.end(), 0.0);
+  const int w1 = bandwidth_ + 1;
+  double c = 0.0;
+  std::array<double*, BandResidualBlock::kMaxBlocks> jac{};
+  for (const BandResidualBlock& b : blocks_) {
+    const int m = b.cost->num_residuals();
+    double* next = jacobian_storage_.data();
+    for (int k = 0; k < b.num_blocks; ++k) {
+      jac[k] = b.offset[k] < 0 ? nullptr : next;
+      next += m * b.size[k];
+    }
+    if (!b.cost->Evaluate(b.values.data(), residuals_.data(), jac.data())) return false;
+    for (int i = 0; i < m; ++i) c += residuals_[i] * residuals_[i];
+    // Accumulate J^T J (lower band) and J^T r block by block.
+    for (int p = 0; p < b.num_blocks; ++p) {
+      if (b.offset[p] < 0) continue;
+      const double* jp = jac[p];
+      for (int a = 0; a < b.size[p]; ++a) {
+        const int row = b.offset[p] + a;
+        double gr = 0.0;
+        for (int i = 0; i < m; ++i) gr += jp[i * b.size[p] + a] * residuals_[i];
+        g_[row] += gr;
+        for (int q = 0; q < b.num_blocks; ++q) {
+          if (b.offset[q] < 0) continue;
+          const double* jq = jac[q];
+          for (int e = 0; e < b.size[q]; ++e) {
+            const int col = b.offset[q] + e;
+            if (col > row) continue;
+            double s = 0.0;
+            for (int i = 0; i < m; ++i) s += jp[i * b.size[p] + a] * jq[i * b.size[q] + e];
+            h_[row * w1 + (row - col)] += s;
+          }
+        }
+      }
+    }
+  }
+  *cost = 0.5 * c;
+  return std::isfinite(*cost);
+}
+
+BandedLmSummary BandedLevenbergMarquardt::Solve(const BandedLmOptions& o) {
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point start = Clock::now();
+  BandedLmSummary sum;
+  const int w1 = bandwidth_ + 1;
+  double radius = o.initial_trust_region_radius;
+  double nu = 2.0;
+  double cost = 0.0;
+  if (!Linearize(&cost)) {
+    sum.termination = BandedLmSummary::Termination::kFailure;
+    return sum;
+  }
+  sum.initial_cost = sum.final_cost = cost;
+  std::vector<double> x, x_new, step, band, rhs, scale(n_);
+  Gather(&x);
+  bool need_linearize = false;
+  while (sum.iterations < o.max_iterations) {
+    if (o.max_time_seconds > 0 &&
+        std::chrono::duration<double>(Clock::now() - start).count() >= o.max_time_seconds) {
+      sum.time_limit = true;
+      break;
+    }
+    if (need_linearize && !Linearize(&cost)) {
+      sum.termination = BandedLmSummary::Termination::kFailure;
+      break;
+    }
+    need_linearize = false;
+    double gmax = 0.0;
+    for (int i = 0; i < n_; ++i) gmax = std::max(gmax, std::abs(g_[i]));
+    if (gmax <= 1e-10) {
+      sum.termination = BandedLmSummary::Termination::kConvergence;
+      break;
+    }
+    // Damped system in unscaled unknowns: (H + diag(damp)) step = -g.
+    band = h_;
+    rhs.resize(n_);
+    for (int j = 0; j < n_; ++j) {
+      const double hjj = h_[j * w1];
+      const double s = 1.0 / (1.0 + std::sqrt(std::max(hjj, 0.0)));
+      const double scaled = std::clamp(hjj * s * s, o.min_lm_diagonal, 1e32);
+      band[j * w1] += scaled / (s * s) / radius;
+      rhs[j] = -g_[j];
+    }
+    ++sum.iterations;
+    step = rhs;
+    if (!SolveBandedCholesky(n_, bandwidth_, &band, &step)) {
+      radius /= nu;
+      nu *= 2.0;
+      continue;
+    }
+    // Predicted decrease of the Gauss-Newton model: -(g^T d + 1/2 d^T H d).
+    double gd = 0.0, dhd = 0.0, step_norm = 0.0, x_norm = 0.0;
+    for (int i = 0; i < n_; ++i) {
+      gd += g_[i] * step[i];
+      step_norm += step[i] * step[i];
+      x_norm += x[i] * x[i];
+      double hd = h_[i * w1] * step[i];
+      for (int j = std::max(0, i - bandwidth_); j < i; ++j) hd += h_[i * w1 + (i - j)] * step[j];
+      for (int j = i + 1; j <= std::min(n_ - 1, i + bandwidth_); ++j) {
+        hd += h_[j * w1 + (j - i)] * step[j];
+      }
+      dhd += step[i] * hd;
+    }
+    if (std::sqrt(step_norm) <= 1e-8 * (std::sqrt(x_norm) + 1e-8)) {
+      sum.termination = BandedLmSummary::Termination::kConvergence;
+      break;
+    }
+    const double predicted = -(gd + 0.5 * dhd);
+    x_new = x;
+    for (int i = 0; i < n_; ++i) {
+      if (is_dt_[i] && dt_manifold_ != nullptr) {
+        dt_manifold_->Plus(&x[i], &step[i], &x_new[i]);
+      } else {
+        x_new[i] = x[i] + step[i];
+      }
+    }
+    Scatter(x_new);
+    double new_cost = 0.0;
+    const bool ok = EvaluateCost(&new_cost);
+    const double rho = ok && predicted > 0 ? (cost - new_cost) / predicted : -1.0;
+    if (ok && rho > 1e-3) {
+      ++sum.successful_steps;
+      const double change = cost - new_cost;
+      x.swap(x_new);
+      cost = new_cost;
+      sum.final_cost = cost;
+      radius = std::min(1e16, radius / std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * rho - 1.0, 3)));
+      nu = 2.0;
+      need_linearize = true;
+      if (change <= o.function_tolerance * (cost + change)) {
+        sum.termination = BandedLmSummary::Termination::kConvergence;
+        break;
+      }
+    } else {
+      Scatter(x);
+      radius /= nu;
+      nu *= 2.0;
+      if (radius < 1e-32) {
+        sum.termination = BandedLmSummary::Termination::kConvergence;
+        break;
+      }
+    }
+  }
+  Scatter(x);
+  return sum;
+}
+
+}  // namespace tebvs

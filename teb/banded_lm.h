@@ -1,0 +1,94 @@
+// Levenberg-Marquardt on the band's own structure. Ceres's general sparse machinery (block
+// Jacobian writer, J^T J outer products, CHOLMOD) costs about 0.2 ms per iteration on a
+// 60-pose band, 90% of a plan; the autodiff functors are 5%. With the unknowns ordered along
+// the band (dt_0, pose_1, dt_1, pose_2, ...), every residual touches at most 11 consecutive
+// unknowns, so J^T J is a band matrix of half-bandwidth <= 10 and one damped Gauss-Newton
+// step is a banded Cholesky: O(n * 10^2) flops, microseconds.
+//
+// The iteration copies Ceres's Levenberg-Marquardt so that both give the same steps: Jacobi
+// column scaling s_j = 1 / (1 + |J_j|), damping diag clamp(s_j^2 H_jj, min_lm_diagonal, 1e32)
+// / (s_j^2 radius), step acceptance when the actual / predicted decrease > 1e-3, radius update
+// radius /= max(1/3, 1 - (2 rho - 1)^3) on success and radius /= nu, nu *= 2 on failure, and
+// the stopping tolerances (function 1e-6, gradient 1e-10, parameter 1e-8).
+// Interval blocks are updated through DtLowerBoundManifold::Plus, so dt > dt_min holds.
+#ifndef TEBVS_TEB_BANDED_LM_H_
+#define TEBVS_TEB_BANDED_LM_H_
+
+#include <array>
+#include <vector>
+
+namespace ceres {
+class CostFunction;
+}
+
+namespace tebvs {
+
+class DtLowerBoundManifold;
+
+// One residual block: its cost function and, per parameter block, where its values live and
+// where its unknowns start in the band ordering (-1: held constant).
+struct BandResidualBlock {
+  static constexpr int kMaxBlocks = 5;
+  const ceres::CostFunction* cost = nullptr;
+  int num_blocks = 0;
+  std::array<double*, kMaxBlocks> values{};
+  std::array<int, kMaxBlocks> offset{};
+  std::array<int, kMaxBlocks> size{};
+};
+
+struct BandedLmOptions {
+  int max_iterations = 5;
+  double initial_trust_region_radius = 1.0;
+  double min_lm_diagonal = 0.1;
+  double max_time_seconds = 0.0;  // 0: unlimited
+  double function_tolerance = 1e-6;  // stop when a step lowers the cost by less (relative)
+};
+
+struct BandedLmSummary {
+  enum class Termination { kConvergence, kNoConvergence, kFailure };
+  Termination termination = Termination::kNoConvergence;
+  int iterations = 0;  // successful + unsuccessful steps, as Ceres counts them
+  int successful_steps = 0;
+  double initial_cost = 0.0;
+  double final_cost = 0.0;
+  bool time_limit = false;
+};
+
+class BandedLevenbergMarquardt {
+ public:
+  // `num_unknowns` is the length of the band ordering; `dt_offsets` marks which unknowns are
+  // intervals (updated through `dt_manifold`), the rest are pose coordinates (plain +).
+  BandedLevenbergMarquardt(std::vector<BandResidualBlock> blocks, int num_unknowns,
+                           std::vector<bool> is_dt, const DtLowerBoundManifold* dt_manifold);
+
+  BandedLmSummary Solve(const BandedLmOptions& options);
+  // Half-bandwidth of J^T J in this ordering.
+  int bandwidth() const { return bandwidth_; }
+  // Cost 1/2 |r|^2 at the current values.
+  double Cost();
+
+ private:
+  bool Linearize(double* cost);  // fills h_ (band), g_, cost
+  bool EvaluateCost(double* cost);
+  void Gather(std::vector<double>* x) const;
+  void Scatter(const std::vector<double>& x);
+
+  std::vector<BandResidualBlock> blocks_;
+  int n_;
+  std::vector<bool> is_dt_;
+  std::vector<double*> value_of_;  // unknown -> its storage
+  const DtLowerBoundManifold* dt_manifold_;
+  int bandwidth_ = 0;
+  int max_residuals_ = 0;
+  std::vector<double> h_;  // lower band of J^T J: h_[i * (w + 1) + (i - j)], j in [i - w, i]
+  std::vector<double> g_;  // J^T r
+  std::vector<double> residuals_, jacobian_storage_;
+};
+
+// Cholesky of a symmetric positive definite band matrix (lower band as above, half-bandwidth
+// w) and solve of A x = b in place. Returns false if A is not positive definite.
+bool SolveBandedCholesky(int n, int w, std::vector<double>* band, std::vector<double>* b);
+
+}  // namespace tebvs
+
+#endif  // TEBVS_TEB_BANDED_LM_H_

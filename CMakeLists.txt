@@ -66,8 +66,11 @@ install(TARGETS tebvs tebvs_app EXPORT tebvsTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 foreach(layer core costs teb)
+  # Headers that include Ceres are internal: public headers use only the standard library.
   install(DIRECTORY ${layer}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/tebvs/${layer}
-    FILES_MATCHING PATTERN "*.h")
+    FILES_MATCHING PATTERN "*.h"
+    PATTERN "constraint_forms.h" EXCLUDE PATTERN "teb_problem.h" EXCLUDE
+    PATTERN "dt_manifold.h" EXCLUDE)
 endforeach()
 install(FILES tebvs.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/tebvs)
 install(EXPORT tebvsTargets NAMESPACE tebvs:: FILE tebvsTargets.cmake

@@ -1,5 +1,6 @@
-// tebvs: Timed-Elastic-Band trajectory optimization for mobile robots. Include this one header
-// to use the library: load or build a Problem, hand it to a Planner, read the Result.
+// tebvs: Timed-Elastic-Band trajectory optimization for mobile robots. Include
+// this one header to use the library: load or build a Problem, hand it to a
+// Planner, read the Result.
 #ifndef TEBVS_TEBVS_H_
 #define TEBVS_TEBVS_H_
 

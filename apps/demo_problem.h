@@ -1,6 +1,7 @@
-// The embedded demo problem that `tebvs solve` plans when given no file: the paper's manoeuvre
-// (start (2, 5) facing -x, goal (9, 5) facing +x: rotate, then drive) for a TurtleBot2-like
-// differential-drive robot. Same as examples/paper_case.json.
+// The embedded demo problem that `tebvs solve` plans when given no file: the
+// paper's manoeuvre (start (2, 5) facing -x, goal (9, 5) facing +x: rotate,
+// then drive) for a TurtleBot2-like differential-drive robot. Same as
+// examples/paper_case.json.
 #ifndef TEBVS_APPS_DEMO_PROBLEM_H_
 #define TEBVS_APPS_DEMO_PROBLEM_H_
 

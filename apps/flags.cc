@@ -11,7 +11,8 @@
 #include "core/parameters.h"
 
 DEFINE_string(out, "", "Write the result JSON to this file instead of stdout");
-DEFINE_string(method, "", "Planning method: teb or teb_vs (overrides the problem file)");
+DEFINE_string(method, "",
+              "Planning method: teb or teb_vs (overrides the problem file)");
 
 namespace tebvs::app {
 namespace {
@@ -72,7 +73,8 @@ StatusOr<ParsedArgs> ParseArgs(int argc, char** argv) {
   ParsedArgs out;
   for (int i = 1; i < argc; ++i) {
     std::string arg = argv[i];
-    if (arg == "--help" || arg == "-h" || arg == "-help" || arg == "--helpfull") {
+    if (arg == "--help" || arg == "-h" || arg == "-help" ||
+        arg == "--helpfull") {
       out.help = true;
       continue;
     }
@@ -92,12 +94,14 @@ StatusOr<ParsedArgs> ParseArgs(int argc, char** argv) {
     if (!gflags::GetCommandLineFlagInfo(name.c_str(), &info)) {
       // --noflag for booleans.
       if (!has_value && name.rfind("no", 0) == 0 &&
-          gflags::GetCommandLineFlagInfo(name.substr(2).c_str(), &info) && info.type == "bool") {
+          gflags::GetCommandLineFlagInfo(name.substr(2).c_str(), &info) &&
+          info.type == "bool") {
         name = name.substr(2);
         value = "false";
         has_value = true;
       } else {
-        return InvalidArgumentError("unknown flag --" + name + " (see tebvs --help)");
+        return InvalidArgumentError("unknown flag --" + name +
+                                    " (see tebvs --help)");
       }
     }
     if (!has_value) {
@@ -111,8 +115,9 @@ StatusOr<ParsedArgs> ParseArgs(int argc, char** argv) {
     }
     if (gflags::SetCommandLineOption(name.c_str(), value.c_str()).empty()) {
       return InvalidArgumentError("--" + name + ": expected " +
-                                  (info.type == "bool" ? std::string("true or false")
-                                                       : "a value of type " + info.type) +
+                                  (info.type == "bool"
+                                       ? std::string("true or false")
+                                       : "a value of type " + info.type) +
                                   ", got '" + value + "'");
     }
   }
@@ -151,27 +156,35 @@ std::string HelpText(const std::string& command) {
   const PlannerConfig defaults;
   std::ostringstream o;
   o << "Usage:\n"
-    << "  tebvs solve [PROBLEM.json] [--out FILE] [--method=teb|teb_vs] [--PARAM=VALUE ...]\n"
-    << "      Plans for PROBLEM.json (without it: the embedded demo problem, the paper's\n"
-    << "      rotate-then-drive case) and prints the result JSON, or writes it to FILE.\n"
+    << "  tebvs solve [PROBLEM.json] [--out FILE] [--method=teb|teb_vs] "
+       "[--PARAM=VALUE ...]\n"
+    << "      Plans for PROBLEM.json (without it: the embedded demo problem, "
+       "the paper's\n"
+    << "      rotate-then-drive case) and prints the result JSON, or writes it "
+       "to FILE.\n"
     << "  tebvs --help | tebvs solve --help\n\n"
-    << "Exit codes: 0 a result was written (its status says how good it is), 2 invalid input\n"
+    << "Exit codes: 0 a result was written (its status says how good it is), 2 "
+       "invalid input\n"
     << "or usage, 1 any other failure.\n\n"
     << "Flags of " << (command.empty() ? "tebvs" : "tebvs " + command) << ":\n"
     << "  --out (string) default \"\": write the result JSON to this file\n"
     << "  --method (string) default from the file: teb or teb_vs\n\n"
-    << "Parameters (each overrides the field of the same name in the problem file):\n";
+    << "Parameters (each overrides the field of the same name in the problem "
+       "file):\n";
   std::string section;
   for (const ParamInfo& p : Parameters()) {
     if (section != p.section) {
       section = p.section;
-      o << "\n  [" << (section == "obstacles" ? "obstacle_options" : section) << "]\n";
+      o << "\n  [" << (section == "obstacles" ? "obstacle_options" : section)
+        << "]\n";
     }
     const double d = p.Get(defaults);
-    std::string dflt = p.type == ParamType::kBool ? (d != 0 ? "true" : "false") : FormatNumber(d);
-    o << "  --" << p.name << " (" << (p.type == ParamType::kDouble ? "double"
-                                      : p.type == ParamType::kInt  ? "int"
-                                                                   : "bool")
+    std::string dflt = p.type == ParamType::kBool ? (d != 0 ? "true" : "false")
+                                                  : FormatNumber(d);
+    o << "  --" << p.name << " ("
+      << (p.type == ParamType::kDouble ? "double"
+          : p.type == ParamType::kInt  ? "int"
+                                       : "bool")
       << ") default " << dflt << ", " << p.RangeText() << ": " << p.doc << "\n";
   }
   return o.str();

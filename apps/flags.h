@@ -1,6 +1,7 @@
 // Command-line flags of the tebvs program. Every parameter of the registry
-// (core/parameters.h) is registered as a gflags flag of the same name at start-up, so the
-// file format, the flags and --help cannot drift apart. Flags live in apps/ only.
+// (core/parameters.h) is registered as a gflags flag of the same name at
+// start-up, so the file format, the flags and --help cannot drift apart. Flags
+// live in apps/ only.
 #ifndef TEBVS_APPS_FLAGS_H_
 #define TEBVS_APPS_FLAGS_H_
 
@@ -15,8 +16,9 @@ namespace tebvs::app {
 // Registers the registry flags with gflags (once per process).
 void RegisterParameterFlags();
 
-// Parses argv: `--name=value`, `--name value`, `--bool_flag`, `--nobool_flag`; everything
-// else is positional. Unknown flags and bad values are usage errors. `help` is set by
+// Parses argv: `--name=value`, `--name value`, `--bool_flag`, `--nobool_flag`;
+// everything else is positional. Unknown flags and bad values are usage errors.
+// `help` is set by
 // --help / -h.
 struct ParsedArgs {
   std::vector<std::string> positional;
@@ -24,8 +26,9 @@ struct ParsedArgs {
 };
 StatusOr<ParsedArgs> ParseArgs(int argc, char** argv);
 
-// Applies the registry flags that were set on the command line to `config`, each checked
-// against its range ("--max_vel_x: must be > 0, got -1"), then the cross-field rules.
+// Applies the registry flags that were set on the command line to `config`,
+// each checked against its range ("--max_vel_x: must be > 0, got -1"), then the
+// cross-field rules.
 Status ApplyParameterFlags(PlannerConfig* config);
 
 // The flags of the program's own (not registry): --out, --method.

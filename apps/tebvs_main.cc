@@ -1,6 +1,7 @@
-// The tebvs program: `tebvs solve [PROBLEM.json] [--out FILE] [--method=...] [--PARAM=...]`.
-// Exit codes (../shared/spec/problem-format.md): 0 a result was written, 2 invalid input or
-// usage (one line on stderr naming the file, the JSON path and what was expected), 1 other.
+// The tebvs program: `tebvs solve [PROBLEM.json] [--out FILE] [--method=...]
+// [--PARAM=...]`. Exit codes (../shared/spec/problem-format.md): 0 a result was
+// written, 2 invalid input or usage (one line on stderr naming the file, the
+// JSON path and what was expected), 1 other.
 #include <cstdio>
 #include <iostream>
 #include <string>
@@ -23,10 +24,12 @@ int Usage(const std::string& message) {
 }
 
 int Solve(const ParsedArgs& args) {
-  if (args.positional.size() > 2) return Usage("solve takes at most one PROBLEM.json");
+  if (args.positional.size() > 2)
+    return Usage("solve takes at most one PROBLEM.json");
   const bool demo = args.positional.size() < 2;
   const std::string source = demo ? kDemoProblemName : args.positional[1];
-  StatusOr<Problem> loaded = demo ? ParseProblem(kDemoProblem) : LoadProblemFile(source);
+  StatusOr<Problem> loaded =
+      demo ? ParseProblem(kDemoProblem) : LoadProblemFile(source);
   if (!loaded.ok()) {
     const std::string& m = loaded.status().message();
     return Usage(demo ? source + ": " + m : m);
@@ -43,8 +46,10 @@ int Solve(const ParsedArgs& args) {
     }
   }
   if (Status s = ApplyParameterFlags(&problem.config); !s.ok()) {
-    // Cross-field rules name the JSON path; say which file the other value came from.
-    return Usage(s.message().rfind("--", 0) == 0 ? s.message() : source + ": " + s.message());
+    // Cross-field rules name the JSON path; say which file the other value came
+    // from.
+    return Usage(s.message().rfind("--", 0) == 0 ? s.message()
+                                                 : source + ": " + s.message());
   }
   Planner planner;
   StatusOr<Result> result = planner.Plan(problem);
@@ -52,7 +57,8 @@ int Solve(const ParsedArgs& args) {
     if (result.status().code() == StatusCode::kInvalidArgument) {
       return Usage(source + ": " + result.status().message());
     }
-    std::cerr << "tebvs: " << source << ": " << result.status().message() << "\n";
+    std::cerr << "tebvs: " << source << ": " << result.status().message()
+              << "\n";
     return kExitFailure;
   }
   const std::string json = ResultToJson(*result);
@@ -69,13 +75,15 @@ int Solve(const ParsedArgs& args) {
     return kExitFailure;
   }
   const Result& r = *result;
-  std::fprintf(stderr,
-               "tebvs: %s: %s, %d poses, duration %.2f s, solve %.2f ms, command v=%.3f "
-               "omega=%.3f, worst excess: velocity %.3g m/s, acceleration %.3g m/s^2\n",
-               source.c_str(), PlanStatusName(r.status), r.stats.poses, r.duration,
-               r.stats.solve_time_ms, r.command.v, r.command.omega, r.violations.velocity,
-               r.violations.acceleration);
-  for (const std::string& w : r.warnings) std::cerr << "tebvs: warning: " << w << "\n";
+  std::fprintf(
+      stderr,
+      "tebvs: %s: %s, %d poses, duration %.2f s, solve %.2f ms, command v=%.3f "
+      "omega=%.3f, worst excess: velocity %.3g m/s, acceleration %.3g m/s^2\n",
+      source.c_str(), PlanStatusName(r.status), r.stats.poses, r.duration,
+      r.stats.solve_time_ms, r.command.v, r.command.omega,
+      r.violations.velocity, r.violations.acceleration);
+  for (const std::string& w : r.warnings)
+    std::cerr << "tebvs: warning: " << w << "\n";
   return kExitOk;
 }
 
@@ -83,12 +91,14 @@ int Main(int argc, char** argv) {
   RegisterParameterFlags();
   StatusOr<ParsedArgs> args = ParseArgs(argc, argv);
   if (!args.ok()) return Usage(args.status().message());
-  const std::string command = args->positional.empty() ? "" : args->positional[0];
+  const std::string command =
+      args->positional.empty() ? "" : args->positional[0];
   if (args->help) {
     std::cout << HelpText(command);
     return kExitOk;
   }
-  if (command.empty()) return Usage("missing command (try: tebvs solve, tebvs --help)");
+  if (command.empty())
+    return Usage("missing command (try: tebvs solve, tebvs --help)");
   if (command == "solve") return Solve(*args);
   return Usage("unknown command '" + command + "' (try: tebvs --help)");
 }

@@ -1,8 +1,10 @@
-// One classic TEB plan, cold (fresh planner) and warm (the previous solution, start moved by
-// one 0.1 s control step along it), on straight bands of about 20, 50, 100 and 200 poses and
-// on ../shared/bench/reference_A.json; and the solver choices measured against their
-// alternatives (dt kept above dt_min by bounds instead of the manifold, dense QR instead of
-// sparse Cholesky). Counters: poses of the returned band, Ceres iterations.
+// One classic TEB plan, cold (fresh planner) and warm (the previous solution,
+// start moved by one 0.1 s control step along it), on straight bands of about
+// 20, 50, 100 and 200 poses and on ../shared/bench/reference_A.json; and the
+// solver choices measured against their alternatives (dt kept above dt_min by
+// bounds instead of the manifold, dense QR instead of sparse Cholesky,
+// ceres::Solve instead of the banded LM). Counters: poses of the returned band,
+// Ceres iterations.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -14,7 +16,8 @@
 namespace tebvs {
 namespace {
 
-// A straight drive whose band settles at about `poses` poses (0.5 m/s, dt_ref 0.3 s).
+// A straight drive whose band settles at about `poses` poses (0.5 m/s, dt_ref
+// 0.3 s).
 Problem StraightProblem(int poses) {
   Problem p;
   p.config.robot.max_vel_x = 0.5;
@@ -22,15 +25,16 @@ Problem StraightProblem(int poses) {
   p.config.robot.acc_lim_x = 0.5;
   p.config.robot.acc_lim_theta = 1.0;
   p.config.trajectory.max_samples = 1000;
-  const double length = 0.5 * 0.3 * (poses - 1) * 0.93;  // ramps slow the band down a little
+  const double length =
+      0.5 * 0.3 * (poses - 1) * 0.93;  // ramps slow the band down a little
   p.start.pose = Pose2(0, 0, 0);
   p.goal.pose = Pose2(length, 0, 0);
   return p;
 }
 
 Problem ReferenceProblem(const char* name) {
-  StatusOr<Problem> p =
-      LoadProblemFile(std::string(TEBVS_SHARED_DIR) + "/bench/" + name + ".json");
+  StatusOr<Problem> p = LoadProblemFile(std::string(TEBVS_SHARED_DIR) +
+                                        "/bench/" + name + ".json");
   return p.ok() ? *p : StraightProblem(56);
 }
 
@@ -56,7 +60,8 @@ void Cold(benchmark::State& state, const Problem& p, SolverSettings settings) {
   Report(state, last);
 }
 
-// The receding-horizon case: the planner keeps its band; the robot has moved 0.1 s along it.
+// The receding-horizon case: the planner keeps its band; the robot has moved
+// 0.1 s along it.
 void Warm(benchmark::State& state, const Problem& p) {
   Planner planner;
   StatusOr<Result> first = planner.Plan(p);
@@ -75,9 +80,9 @@ void Warm(benchmark::State& state, const Problem& p) {
     size_t i = 0;
     while (i + 2 < T.size() && T[i + 1].t < 0.1) ++i;
     const double f = std::min(1.0, (0.1 - T[i].t) / (T[i + 1].t - T[i].t));
-    moved.start.pose = Pose2(T[i].x + f * (T[i + 1].x - T[i].x),
-                             T[i].y + f * (T[i + 1].y - T[i].y),
-                             T[i].theta + f * std::remainder(T[i + 1].theta - T[i].theta, 2 * M_PI));
+    moved.start.pose = Pose2(
+        T[i].x + f * (T[i + 1].x - T[i].x), T[i].y + f * (T[i + 1].y - T[i].y),
+        T[i].theta + f * std::remainder(T[i + 1].theta - T[i].theta, 2 * M_PI));
     moved.start.v = T[i].v;
     moved.start.omega = T[i].omega;
     state.ResumeTiming();
@@ -91,33 +96,70 @@ void Warm(benchmark::State& state, const Problem& p) {
 void BM_PlanCold(benchmark::State& state) {
   Cold(state, StraightProblem(state.range(0)), SolverSettings());
 }
-void BM_PlanWarm(benchmark::State& state) { Warm(state, StraightProblem(state.range(0))); }
+void BM_PlanWarm(benchmark::State& state) {
+  Warm(state, StraightProblem(state.range(0)));
+}
 void BM_PlanCold_DtBounds(benchmark::State& state) {
   SolverSettings s;
   s.dt_bound_with_manifold = false;
   Cold(state, StraightProblem(state.range(0)), s);
 }
+void BM_PlanCold_CeresSparse(benchmark::State& state) {
+  SolverSettings s;
+  s.banded_solver = false;
+  Cold(state, StraightProblem(state.range(0)), s);
+}
 void BM_PlanCold_DenseQR(benchmark::State& state) {
   SolverSettings s;
+  s.banded_solver = false;
   s.dense_linear_solver = true;
   Cold(state, StraightProblem(state.range(0)), s);
 }
 void BM_ReferenceA_Cold(benchmark::State& state) {
   Cold(state, ReferenceProblem("reference_A"), SolverSettings());
 }
-void BM_ReferenceA_Warm(benchmark::State& state) { Warm(state, ReferenceProblem("reference_A")); }
+void BM_ReferenceA_Warm(benchmark::State& state) {
+  Warm(state, ReferenceProblem("reference_A"));
+}
+void BM_ReferenceA_Cold_CeresSparse(benchmark::State& state) {
+  SolverSettings s;
+  s.banded_solver = false;
+  Cold(state, ReferenceProblem("reference_A"), s);
+}
 void BM_ReferenceA_Cold_DtBounds(benchmark::State& state) {
   SolverSettings s;
   s.dt_bound_with_manifold = false;
   Cold(state, ReferenceProblem("reference_A"), s);
 }
 
-BENCHMARK(BM_PlanCold)->Arg(20)->Arg(50)->Arg(100)->Arg(200)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_PlanWarm)->Arg(20)->Arg(50)->Arg(100)->Arg(200)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_PlanCold_DtBounds)->Arg(20)->Arg(50)->Arg(100)->Arg(200)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PlanCold)
+    ->Arg(20)
+    ->Arg(50)
+    ->Arg(100)
+    ->Arg(200)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PlanWarm)
+    ->Arg(20)
+    ->Arg(50)
+    ->Arg(100)
+    ->Arg(200)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PlanCold_DtBounds)
+    ->Arg(20)
+    ->Arg(50)
+    ->Arg(100)
+    ->Arg(200)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PlanCold_CeresSparse)
+    ->Arg(20)
+    ->Arg(50)
+    ->Arg(100)
+    ->Arg(200)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PlanCold_DenseQR)->Arg(20)->Arg(50)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ReferenceA_Cold)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ReferenceA_Warm)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ReferenceA_Cold_CeresSparse)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ReferenceA_Cold_DtBounds)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -7,7 +7,8 @@
 namespace tebvs {
 
 namespace {
-constexpr double kRotateThreshold = 1e-3;  // rad: smaller heading changes need no rotation
+constexpr double kRotateThreshold =
+    1e-3;  // rad: smaller heading changes need no rotation
 double Dist(const Pose2& a, const Pose2& b) {
   return std::hypot(b.x() - a.x(), b.y() - a.y());
 }
@@ -26,21 +27,24 @@ BandInitOptions BandInitOptions::From(const PlannerConfig& c) {
   return o;
 }
 
-double EstimateDeltaT(const Pose2& a, const Pose2& b, double max_vel_x, double max_vel_theta,
-                      double dt_min) {
+double EstimateDeltaT(const Pose2& a, const Pose2& b, double max_vel_x,
+                      double max_vel_theta, double dt_min) {
   const double t_lin = Dist(a, b) / max_vel_x;
-  const double t_rot = std::abs(NormalizeAngle(b.theta() - a.theta())) / max_vel_theta;
+  const double t_rot =
+      std::abs(NormalizeAngle(b.theta() - a.theta())) / max_vel_theta;
   return std::max({t_lin, t_rot, dt_min});
 }
 
 Pose2 Band::Average(const Pose2& a, const Pose2& b) {
-  return Pose2(0.5 * (a.x() + b.x()), 0.5 * (a.y() + b.y()),
-               NormalizeAngle(a.theta() + 0.5 * NormalizeAngle(b.theta() - a.theta())));
+  return Pose2(
+      0.5 * (a.x() + b.x()), 0.5 * (a.y() + b.y()),
+      NormalizeAngle(a.theta() + 0.5 * NormalizeAngle(b.theta() - a.theta())));
 }
 
 void Band::AddPose(const Pose2& pose, const BandInitOptions& o) {
   if (!poses_.empty()) {
-    dts_.push_back(EstimateDeltaT(poses_.back(), pose, o.max_vel_x, o.max_vel_theta, o.dt_min));
+    dts_.push_back(EstimateDeltaT(poses_.back(), pose, o.max_vel_x,
+                                  o.max_vel_theta, o.dt_min));
   }
   poses_.push_back(pose);
 }
@@ -50,16 +54,20 @@ void Band::AppendRotation(double target_theta, const BandInitOptions& o) {
   const double delta = NormalizeAngle(target_theta - from.theta());
   if (std::abs(delta) <= kRotateThreshold) return;
   const int steps =
-      std::max(1, static_cast<int>(std::ceil(std::abs(delta) / (o.max_vel_theta * o.dt_ref))));
+      std::max(1, static_cast<int>(std::ceil(std::abs(delta) /
+                                             (o.max_vel_theta * o.dt_ref))));
   for (int k = 1; k <= steps; ++k) {
-    AddPose(Pose2(from.x(), from.y(), NormalizeAngle(from.theta() + delta * k / steps)), o);
+    AddPose(Pose2(from.x(), from.y(),
+                  NormalizeAngle(from.theta() + delta * k / steps)),
+            o);
   }
 }
 
 void Band::EnsureMinSamples(int min_samples) {
   // Split the longest interval until there are enough poses.
   while (num_poses() < min_samples && num_poses() >= 2) {
-    const int i = static_cast<int>(std::max_element(dts_.begin(), dts_.end()) - dts_.begin());
+    const int i = static_cast<int>(std::max_element(dts_.begin(), dts_.end()) -
+                                   dts_.begin());
     const double half = 0.5 * dts_[i];
     dts_[i] = half;
     poses_.insert(poses_.begin() + i + 1, Average(poses_[i], poses_[i + 1]));
@@ -67,7 +75,8 @@ void Band::EnsureMinSamples(int min_samples) {
   }
 }
 
-void Band::InitStraight(const Pose2& start, const Pose2& goal, const BandInitOptions& o) {
+void Band::InitStraight(const Pose2& start, const Pose2& goal,
+                        const BandInitOptions& o) {
   poses_.clear();
   dts_.clear();
   poses_.push_back(start);
@@ -77,7 +86,8 @@ void Band::InitStraight(const Pose2& start, const Pose2& goal, const BandInitOpt
   const double step = o.max_vel_x * o.dt_ref;
   if (dist > 1e-9) {
     double heading = std::atan2(dy, dx);
-    if (o.allow_backwards && dx * std::cos(start.theta()) + dy * std::sin(start.theta()) < 0) {
+    if (o.allow_backwards &&
+        dx * std::cos(start.theta()) + dy * std::sin(start.theta()) < 0) {
       heading = NormalizeAngle(heading + kPi);
     }
     if (o.rotate_in_place) AppendRotation(heading, o);
@@ -87,11 +97,12 @@ void Band::InitStraight(const Pose2& start, const Pose2& goal, const BandInitOpt
       const double f = static_cast<double>(k) / n;
       double theta = heading;
       if (!o.rotate_in_place) {
-        // Car-like robots keep the start heading on the first pose; omni robots turn
-        // gradually from start to goal heading.
+        // Car-like robots keep the start heading on the first pose; omni robots
+        // turn gradually from start to goal heading.
         theta = o.interpolate_heading
-                    ? NormalizeAngle(start.theta() +
-                                     f * NormalizeAngle(goal.theta() - start.theta()))
+                    ? NormalizeAngle(
+                          start.theta() +
+                          f * NormalizeAngle(goal.theta() - start.theta()))
                     : heading;
       }
       if (k == n && !o.rotate_in_place) theta = goal.theta();
@@ -110,8 +121,8 @@ void Band::InitStraight(const Pose2& start, const Pose2& goal, const BandInitOpt
   EnsureMinSamples(o.min_samples);
 }
 
-void Band::InitAlongPath(const Pose2& start, const std::vector<Vec2>& path, const Pose2& goal,
-                         const BandInitOptions& o) {
+void Band::InitAlongPath(const Pose2& start, const std::vector<Vec2>& path,
+                         const Pose2& goal, const BandInitOptions& o) {
   if (path.size() < 3) {
     InitStraight(start, goal, o);
     return;
@@ -125,11 +136,14 @@ void Band::InitAlongPath(const Pose2& start, const std::vector<Vec2>& path, cons
     double heading = std::atan2(q.y - p.y, q.x - p.x);
     if (o.allow_backwards && i == 1) {
       const Pose2& s = poses_.front();
-      if ((p.x - s.x()) * std::cos(s.theta()) + (p.y - s.y()) * std::sin(s.theta()) < 0) {
+      if ((p.x - s.x()) * std::cos(s.theta()) +
+              (p.y - s.y()) * std::sin(s.theta()) <
+          0) {
         heading = NormalizeAngle(heading + kPi);
       }
     }
-    if (std::hypot(p.x - poses_.back().x(), p.y - poses_.back().y()) < 1e-6) continue;
+    if (std::hypot(p.x - poses_.back().x(), p.y - poses_.back().y()) < 1e-6)
+      continue;
     if (o.rotate_in_place && num_poses() == 1) {
       AppendRotation(std::atan2(p.y - start.y(), p.x - start.x()), o);
     }
@@ -137,7 +151,8 @@ void Band::InitAlongPath(const Pose2& start, const std::vector<Vec2>& path, cons
   }
   if (o.rotate_in_place && num_poses() > 1) {
     const Pose2 last = poses_.back();
-    AddPose(Pose2(goal.x(), goal.y(), std::atan2(goal.y() - last.y(), goal.x() - last.x())),
+    AddPose(Pose2(goal.x(), goal.y(),
+                  std::atan2(goal.y() - last.y(), goal.x() - last.x())),
             o);
     AppendRotation(goal.theta(), o);
     poses_.back() = goal;
@@ -147,7 +162,8 @@ void Band::InitAlongPath(const Pose2& start, const std::vector<Vec2>& path, cons
   EnsureMinSamples(o.min_samples);
 }
 
-bool Band::AutoResize(double dt_ref, double dt_hysteresis, int min_samples, int max_samples) {
+bool Band::AutoResize(double dt_ref, double dt_hysteresis, int min_samples,
+                      int max_samples) {
   bool changed = false;
   bool modified = true;
   for (int rep = 0; rep < 100 && modified; ++rep) {
@@ -156,18 +172,20 @@ bool Band::AutoResize(double dt_ref, double dt_hysteresis, int min_samples, int 
       if (dts_[i] > dt_ref + dt_hysteresis && num_poses() < max_samples) {
         const double half = 0.5 * dts_[i];
         dts_[i] = half;
-        poses_.insert(poses_.begin() + i + 1, Average(poses_[i], poses_[i + 1]));
+        poses_.insert(poses_.begin() + i + 1,
+                      Average(poses_[i], poses_[i + 1]));
         dts_.insert(dts_.begin() + i + 1, half);
         modified = true;
-      } else if (dts_[i] < dt_ref - dt_hysteresis && num_poses() > min_samples &&
-                 num_intervals() > 1) {
+      } else if (dts_[i] < dt_ref - dt_hysteresis &&
+                 num_poses() > min_samples && num_intervals() > 1) {
         if (i < num_intervals() - 1) {
           // Merge with the next interval, dropping the pose between them.
           dts_[i + 1] += dts_[i];
           dts_.erase(dts_.begin() + i);
           poses_.erase(poses_.begin() + i + 1);
         } else {
-          // The last interval ends at the goal, which stays: merge with the one before.
+          // The last interval ends at the goal, which stays: merge with the one
+          // before.
           dts_[i - 1] += dts_[i];
           dts_.erase(dts_.begin() + i);
           poses_.erase(poses_.begin() + i);
@@ -184,18 +202,21 @@ bool Band::NeedsResize(double dt_ref, double dt_hysteresis, int min_samples,
                        int max_samples) const {
   for (double dt : dts_) {
     if (dt > dt_ref + dt_hysteresis && num_poses() < max_samples) return true;
-    if (dt < dt_ref - dt_hysteresis && num_poses() > min_samples && num_intervals() > 1) {
+    if (dt < dt_ref - dt_hysteresis && num_poses() > min_samples &&
+        num_intervals() > 1) {
       return true;
     }
   }
   return false;
 }
 
-void Band::UpdateStart(const Pose2& new_start, int min_samples, double heading_scale) {
+void Band::UpdateStart(const Pose2& new_start, int min_samples,
+                       double heading_scale) {
   if (poses_.empty()) return;
   auto dist = [&](const Pose2& p) {
-    return std::hypot(Dist(new_start, p),
-                      heading_scale * NormalizeAngle(p.theta() - new_start.theta()));
+    return std::hypot(
+        Dist(new_start, p),
+        heading_scale * NormalizeAngle(p.theta() - new_start.theta()));
   };
   double best = dist(poses_[0]);
   int nearest = 0;
@@ -207,8 +228,8 @@ void Band::UpdateStart(const Pose2& new_start, int min_samples, double heading_s
     nearest = i;
   }
   if (nearest > 0) {
-    // Poses 1..nearest are passed; the interval that led to pose `nearest` is the first to keep
-    // ending past it, so intervals 0..nearest-1 go.
+    // Poses 1..nearest are passed; the interval that led to pose `nearest` is
+    // the first to keep ending past it, so intervals 0..nearest-1 go.
     poses_.erase(poses_.begin() + 1, poses_.begin() + nearest + 1);
     dts_.erase(dts_.begin(), dts_.begin() + nearest);
   }

@@ -1,6 +1,6 @@
-// The timed elastic band: poses s_0..s_n and intervals dT_0..dT_{n-1} (dT_i between s_i and
-// s_{i+1}). Initialization, resizing, warm start and derived time stamps, after
-// teb_local_planner's TimedElasticBand.
+// The timed elastic band: poses s_0..s_n and intervals dT_0..dT_{n-1} (dT_i
+// between s_i and s_{i+1}). Initialization, resizing, warm start and derived
+// time stamps, after teb_local_planner's TimedElasticBand.
 #ifndef TEBVS_CORE_BAND_H_
 #define TEBVS_CORE_BAND_H_
 
@@ -19,9 +19,10 @@ struct BandInitOptions {
   double dt_min = 0.01;
   int min_samples = 3;
   bool allow_backwards = false;
-  // Diff-drive: insert rotation in place at the start (and before the goal) when the heading
-  // differs from the direction of travel. Car-like robots cannot; omni robots need not (they
-  // turn while they drive: headings are interpolated).
+  // Diff-drive: insert rotation in place at the start (and before the goal)
+  // when the heading differs from the direction of travel. Car-like robots
+  // cannot; omni robots need not (they turn while they drive: headings are
+  // interpolated).
   bool rotate_in_place = true;
   bool interpolate_heading = false;  // omni
   static BandInitOptions From(const PlannerConfig& config);
@@ -41,29 +42,37 @@ class Band {
   const Pose2& pose(int i) const { return poses_[i]; }
   double dt(int i) const { return dts_[i]; }
 
-  // Straight line from start to goal: rotation in place towards the goal (diff-drive), poses
-  // spaced max_vel_x * dt_ref along the line with the line's heading, rotation in place to
-  // the goal heading. Each dt is max(|d| / max_vel_x, |dtheta| / max_vel_theta, dt_min).
-  void InitStraight(const Pose2& start, const Pose2& goal, const BandInitOptions& options);
+  // Straight line from start to goal: rotation in place towards the goal
+  // (diff-drive), poses spaced max_vel_x * dt_ref along the line with the
+  // line's heading, rotation in place to the goal heading. Each dt is max(|d| /
+  // max_vel_x, |dtheta| / max_vel_theta, dt_min).
+  void InitStraight(const Pose2& start, const Pose2& goal,
+                    const BandInitOptions& options);
 
-  // Along a path (e.g. a global plan): the path's first and last points stand for the start
-  // and the goal; the points between become poses headed along the path.
-  void InitAlongPath(const Pose2& start, const std::vector<Vec2>& path, const Pose2& goal,
-                     const BandInitOptions& options);
+  // Along a path (e.g. a global plan): the path's first and last points stand
+  // for the start and the goal; the points between become poses headed along
+  // the path.
+  void InitAlongPath(const Pose2& start, const std::vector<Vec2>& path,
+                     const Pose2& goal, const BandInitOptions& options);
 
-  // teb_local_planner's autoResize: split an interval > dt_ref + dt_hysteresis (inserting the
-  // mean pose), merge one < dt_ref - dt_hysteresis, within [min_samples, max_samples] poses,
-  // repeated until nothing changes (at most 100 sweeps). Returns whether the band changed.
-  bool AutoResize(double dt_ref, double dt_hysteresis, int min_samples, int max_samples);
+  // teb_local_planner's autoResize: split an interval > dt_ref + dt_hysteresis
+  // (inserting the mean pose), merge one < dt_ref - dt_hysteresis, within
+  // [min_samples, max_samples] poses, repeated until nothing changes (at most
+  // 100 sweeps). Returns whether the band changed.
+  bool AutoResize(double dt_ref, double dt_hysteresis, int min_samples,
+                  int max_samples);
   // Whether AutoResize with these arguments would change the band.
-  bool NeedsResize(double dt_ref, double dt_hysteresis, int min_samples, int max_samples) const;
+  bool NeedsResize(double dt_ref, double dt_hysteresis, int min_samples,
+                   int max_samples) const;
 
-  // Warm start: drop the poses the robot has passed (the nearest of the first 10, keeping
-  // min_samples) and move the start pose. Nearest by hypot(|dp|, heading_scale * |dtheta|):
-  // teb_local_planner uses the position alone, which cannot see progress while the robot
-  // rotates in place (all those poses share one position); heading_scale = max_vel_x /
-  // max_vel_theta [m/rad] weighs a turn by the distance driven in the same time.
-  void UpdateStart(const Pose2& new_start, int min_samples, double heading_scale = 0.0);
+  // Warm start: drop the poses the robot has passed (the nearest of the first
+  // 10, keeping min_samples) and move the start pose. Nearest by hypot(|dp|,
+  // heading_scale * |dtheta|): teb_local_planner uses the position alone, which
+  // cannot see progress while the robot rotates in place (all those poses share
+  // one position); heading_scale = max_vel_x / max_vel_theta [m/rad] weighs a
+  // turn by the distance driven in the same time.
+  void UpdateStart(const Pose2& new_start, int min_samples,
+                   double heading_scale = 0.0);
   void SetGoal(const Pose2& goal);
 
   // t_0 = 0, t_i = sum_{k<i} dT_k.
@@ -82,9 +91,10 @@ class Band {
   std::vector<double> dts_;
 };
 
-// Time to move from a to b at the velocity limits: max(|d| / v_max, |dtheta| / w_max, dt_min).
-double EstimateDeltaT(const Pose2& a, const Pose2& b, double max_vel_x, double max_vel_theta,
-                      double dt_min);
+// Time to move from a to b at the velocity limits: max(|d| / v_max, |dtheta| /
+// w_max, dt_min).
+double EstimateDeltaT(const Pose2& a, const Pose2& b, double max_vel_x,
+                      double max_vel_theta, double dt_min);
 
 }  // namespace tebvs
 

@@ -1,13 +1,14 @@
-// JSON problem reader and result writer. Inside this file errors are thrown as JsonError and
-// caught at the two entry points, where they become a Status carrying the JSON path.
+// JSON problem reader and result writer. Inside this file errors are thrown as
+// JsonError and caught at the two entry points, where they become a Status
+// carrying the JSON path.
 #include "core/json_io.h"
 
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <initializer_list>
-#include <sstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "core/parameters.h"
 
@@ -62,7 +63,9 @@ void CheckKeys(const json& obj, const std::string& path,
   for (auto it = obj.begin(); it != obj.end(); ++it) {
     bool known = false;
     for (const char* a : allowed) known = known || it.key() == a;
-    if (!known) Fail(path + "/" + it.key(), "unknown key (expected one of: " + Join(allowed) + ")");
+    if (!known)
+      Fail(path + "/" + it.key(),
+           "unknown key (expected one of: " + Join(allowed) + ")");
   }
 }
 
@@ -79,7 +82,8 @@ double Number(const json& v, const std::string& path) {
   return d;
 }
 
-double OptionalNumber(const json& obj, const char* key, const std::string& path, double dflt) {
+double OptionalNumber(const json& obj, const char* key, const std::string& path,
+                      double dflt) {
   auto it = obj.find(key);
   return it == obj.end() ? dflt : Number(*it, path + "/" + key);
 }
@@ -104,20 +108,23 @@ std::string String(const json& v, const std::string& path) {
 }
 
 Vec2 Point(const json& v, const std::string& path) {
-  if (!v.is_array() || v.size() != 2) Fail(path, "expected [x, y], got " + Describe(v));
+  if (!v.is_array() || v.size() != 2)
+    Fail(path, "expected [x, y], got " + Describe(v));
   return {Number(v[0], path + "/0"), Number(v[1], path + "/1")};
 }
 
-std::vector<Vec2> Points(const json& v, const std::string& path, size_t min_count,
-                         const char* what) {
-  if (!v.is_array()) Fail(path, "expected an array of [x, y], got " + Describe(v));
+std::vector<Vec2> Points(const json& v, const std::string& path,
+                         size_t min_count, const char* what) {
+  if (!v.is_array())
+    Fail(path, "expected an array of [x, y], got " + Describe(v));
   if (v.size() < min_count) {
-    Fail(path, "expected at least " + std::to_string(min_count) + " " + what + ", got " +
-                   std::to_string(v.size()));
+    Fail(path, "expected at least " + std::to_string(min_count) + " " + what +
+                   ", got " + std::to_string(v.size()));
   }
   std::vector<Vec2> out;
   out.reserve(v.size());
-  for (size_t i = 0; i < v.size(); ++i) out.push_back(Point(v[i], path + "/" + std::to_string(i)));
+  for (size_t i = 0; i < v.size(); ++i)
+    out.push_back(Point(v[i], path + "/" + std::to_string(i)));
   return out;
 }
 
@@ -137,9 +144,11 @@ Pose2 ReadPose(const json& obj, const std::string& path) {
                Number(Require(obj, "theta", path), path + "/theta"));
 }
 
-// Reads the registered parameters of one section; `extra` are the keys handled elsewhere.
+// Reads the registered parameters of one section; `extra` are the keys handled
+// elsewhere.
 void ReadSection(const json& obj, const char* section, const std::string& path,
-                 std::initializer_list<const char*> extra, PlannerConfig* config) {
+                 std::initializer_list<const char*> extra,
+                 PlannerConfig* config) {
   Object(obj, path);
   for (auto it = obj.begin(); it != obj.end(); ++it) {
     const std::string key_path = path + "/" + it.key();
@@ -150,20 +159,23 @@ void ReadSection(const json& obj, const char* section, const std::string& path,
     if (p == nullptr) {
       std::string names;
       for (const ParamInfo& q : Parameters()) {
-        if (std::string(q.section) == section) names += (names.empty() ? "" : ", ") + std::string(q.name);
+        if (std::string(q.section) == section)
+          names += (names.empty() ? "" : ", ") + std::string(q.name);
       }
       for (const char* e : extra) names += ", " + std::string(e);
       Fail(key_path, "unknown key (expected one of: " + names + ")");
     }
     double value = 0.0;
     if (p->type == ParamType::kBool) {
-      if (!it->is_boolean()) Fail(key_path, "expected true or false, got " + Describe(*it));
+      if (!it->is_boolean())
+        Fail(key_path, "expected true or false, got " + Describe(*it));
       value = it->get<bool>() ? 1.0 : 0.0;
     } else {
       value = Number(*it, key_path);
     }
     Status s = SetParameter(*p, value, key_path, config);
-    if (!s.ok()) throw JsonError{key_path, s.message().substr(key_path.size() + 2)};
+    if (!s.ok())
+      throw JsonError{key_path, s.message().substr(key_path.size() + 2)};
   }
 }
 
@@ -179,12 +191,18 @@ FootprintSpec ReadFootprint(const json& v, const std::string& path) {
     f.type = FootprintSpec::Type::kCircle;
     f.radius = Positive(Require(v, "radius", path), path + "/radius");
   } else if (type == "two_circles") {
-    CheckKeys(v, path, {"type", "front_offset", "front_radius", "rear_offset", "rear_radius"});
+    CheckKeys(
+        v, path,
+        {"type", "front_offset", "front_radius", "rear_offset", "rear_radius"});
     f.type = FootprintSpec::Type::kTwoCircles;
-    f.front_offset = Number(Require(v, "front_offset", path), path + "/front_offset");
-    f.front_radius = Positive(Require(v, "front_radius", path), path + "/front_radius");
-    f.rear_offset = Number(Require(v, "rear_offset", path), path + "/rear_offset");
-    f.rear_radius = Positive(Require(v, "rear_radius", path), path + "/rear_radius");
+    f.front_offset =
+        Number(Require(v, "front_offset", path), path + "/front_offset");
+    f.front_radius =
+        Positive(Require(v, "front_radius", path), path + "/front_radius");
+    f.rear_offset =
+        Number(Require(v, "rear_offset", path), path + "/rear_offset");
+    f.rear_radius =
+        Positive(Require(v, "rear_radius", path), path + "/rear_radius");
   } else if (type == "line") {
     CheckKeys(v, path, {"type", "start", "end"});
     f.type = FootprintSpec::Type::kLine;
@@ -196,11 +214,15 @@ FootprintSpec ReadFootprint(const json& v, const std::string& path) {
   } else if (type == "polygon") {
     CheckKeys(v, path, {"type", "vertices"});
     f.type = FootprintSpec::Type::kPolygon;
-    f.vertices = Points(Require(v, "vertices", path), path + "/vertices", 3, "vertices");
-    if (std::abs(PolygonArea2(f.vertices)) < 1e-12) Fail(path + "/vertices", "polygon has zero area");
+    f.vertices =
+        Points(Require(v, "vertices", path), path + "/vertices", 3, "vertices");
+    if (std::abs(PolygonArea2(f.vertices)) < 1e-12)
+      Fail(path + "/vertices", "polygon has zero area");
   } else {
-    Fail(path + "/type", "expected one of \"point\", \"circle\", \"two_circles\", \"line\", "
-                         "\"polygon\", got " + Describe(v["type"]));
+    Fail(path + "/type",
+         "expected one of \"point\", \"circle\", \"two_circles\", \"line\", "
+         "\"polygon\", got " +
+             Describe(v["type"]));
   }
   return f;
 }
@@ -216,8 +238,9 @@ void ReadRobot(const json& v, const std::string& path, PlannerConfig* config) {
     } else if (k == "omni") {
       config->robot.kinematics = Kinematics::kOmni;
     } else {
-      Fail(path + "/kinematics", "expected one of \"diff_drive\", \"car_like\", \"omni\", got " +
-                                     Describe(*it));
+      Fail(path + "/kinematics",
+           "expected one of \"diff_drive\", \"car_like\", \"omni\", got " +
+               Describe(*it));
     }
   }
   if (auto it = v.find("footprint"); it != v.end()) {
@@ -243,15 +266,20 @@ Obstacle ReadObstacle(const json& v, const std::string& path) {
     o.type = Obstacle::Type::kSegment;
     o.start = Point(Require(v, "start", path), path + "/start");
     o.end = Point(Require(v, "end", path), path + "/end");
-    if (o.start.x == o.end.x && o.start.y == o.end.y) Fail(path + "/end", "must differ from start");
+    if (o.start.x == o.end.x && o.start.y == o.end.y)
+      Fail(path + "/end", "must differ from start");
   } else if (type == "polygon") {
     CheckKeys(v, path, {"type", "vertices", "velocity"});
     o.type = Obstacle::Type::kPolygon;
-    o.vertices = Points(Require(v, "vertices", path), path + "/vertices", 3, "vertices");
-    if (std::abs(PolygonArea2(o.vertices)) < 1e-12) Fail(path + "/vertices", "polygon has zero area");
+    o.vertices =
+        Points(Require(v, "vertices", path), path + "/vertices", 3, "vertices");
+    if (std::abs(PolygonArea2(o.vertices)) < 1e-12)
+      Fail(path + "/vertices", "polygon has zero area");
   } else {
-    Fail(path + "/type", "expected one of \"point\", \"circle\", \"segment\", \"polygon\", got " +
-                             Describe(v["type"]));
+    Fail(path + "/type",
+         "expected one of \"point\", \"circle\", \"segment\", \"polygon\", "
+         "got " +
+             Describe(v["type"]));
   }
   if (auto it = v.find("velocity"); it != v.end()) {
     o.velocity = Point(*it, path + "/velocity");
@@ -260,34 +288,45 @@ Obstacle ReadObstacle(const json& v, const std::string& path) {
   return o;
 }
 
-MapSpec ReadMap(const json& v, const std::string& path, const std::string& base_dir) {
+MapSpec ReadMap(const json& v, const std::string& path,
+                const std::string& base_dir) {
   Object(v, path);
   MapSpec m;
   if (v.contains("yaml")) {
     CheckKeys(v, path, {"yaml"});
     const std::string rel = String(v["yaml"], path + "/yaml");
-    if (rel.empty()) Fail(path + "/yaml", "expected a file name, got an empty string");
-    m.yaml_path = (rel[0] == '/' || base_dir.empty()) ? rel : base_dir + "/" + rel;
+    if (rel.empty())
+      Fail(path + "/yaml", "expected a file name, got an empty string");
+    m.yaml_path =
+        (rel[0] == '/' || base_dir.empty()) ? rel : base_dir + "/" + rel;
     return m;
   }
-  CheckKeys(v, path, {"resolution", "origin", "width", "height", "data", "yaml"});
+  CheckKeys(v, path,
+            {"resolution", "origin", "width", "height", "data", "yaml"});
   m.resolution = Positive(Require(v, "resolution", path), path + "/resolution");
   m.origin = Point(Require(v, "origin", path), path + "/origin");
   m.width = Integer(Require(v, "width", path), path + "/width");
   m.height = Integer(Require(v, "height", path), path + "/height");
-  if (m.width <= 0) Fail(path + "/width", "must be an integer > 0, got " + std::to_string(m.width));
-  if (m.height <= 0) Fail(path + "/height", "must be an integer > 0, got " + std::to_string(m.height));
+  if (m.width <= 0)
+    Fail(path + "/width",
+         "must be an integer > 0, got " + std::to_string(m.width));
+  if (m.height <= 0)
+    Fail(path + "/height",
+         "must be an integer > 0, got " + std::to_string(m.height));
   const json& data = Require(v, "data", path);
-  if (!data.is_array()) Fail(path + "/data", "expected an array of cell values, got " + Describe(data));
+  if (!data.is_array())
+    Fail(path + "/data",
+         "expected an array of cell values, got " + Describe(data));
   const double cells = static_cast<double>(m.width) * m.height;
   if (static_cast<double>(data.size()) != cells) {
-    Fail(path + "/data", "expected width * height = " + FormatNumber(cells) + " cells, got " +
-                             std::to_string(data.size()));
+    Fail(path + "/data", "expected width * height = " + FormatNumber(cells) +
+                             " cells, got " + std::to_string(data.size()));
   }
   m.data.resize(data.size());
   for (size_t i = 0; i < data.size(); ++i) {
     const json& c = data[i];
-    const bool ok = c.is_number_integer() && c.get<int64_t>() >= -1 && c.get<int64_t>() <= 100;
+    const bool ok = c.is_number_integer() && c.get<int64_t>() >= -1 &&
+                    c.get<int64_t>() <= 100;
     if (!ok) {
       Fail(path + "/data/" + std::to_string(i),
            "expected an integer -1 (unknown) or 0..100, got " + Describe(c));
@@ -301,14 +340,19 @@ void ReadAdmm(const json& v, const std::string& path, PlannerConfig* config) {
   ReadSection(v, "admm", path, {"preset", "split"}, config);
   if (auto it = v.find("preset"); it != v.end()) {
     const std::string p = String(*it, path + "/preset");
-    if (p != "paper") Fail(path + "/preset", "expected \"paper\", got " + Describe(*it));
+    if (p != "paper")
+      Fail(path + "/preset", "expected \"paper\", got " + Describe(*it));
     config->admm.preset = p;
   }
   if (auto it = v.find("split"); it != v.end()) {
-    if (!it->is_array()) Fail(path + "/split", "expected an array of family names, got " + Describe(*it));
+    if (!it->is_array())
+      Fail(path + "/split",
+           "expected an array of family names, got " + Describe(*it));
     static constexpr const char* kFamilies[] = {
-        "velocity",       "angular_velocity", "acceleration",  "angular_acceleration",
-        "clearance",      "dynamic_clearance", "turning_radius", "forward_drive",
+        "velocity",       "angular_velocity",
+        "acceleration",   "angular_acceleration",
+        "clearance",      "dynamic_clearance",
+        "turning_radius", "forward_drive",
         "kinematics"};
     for (size_t i = 0; i < it->size(); ++i) {
       const std::string p = path + "/split/" + std::to_string(i);
@@ -317,8 +361,10 @@ void ReadAdmm(const json& v, const std::string& path, PlannerConfig* config) {
       for (const char* f : kFamilies) known = known || name == f;
       if (!known) {
         std::string all;
-        for (const char* f : kFamilies) all += (all.empty() ? "" : ", ") + std::string(f);
-        Fail(p, "expected a constraint family (" + all + "), got " + Describe((*it)[i]));
+        for (const char* f : kFamilies)
+          all += (all.empty() ? "" : ", ") + std::string(f);
+        Fail(p, "expected a constraint family (" + all + "), got " +
+                    Describe((*it)[i]));
       }
       config->admm.split.push_back(name);
     }
@@ -327,8 +373,10 @@ void ReadAdmm(const json& v, const std::string& path, PlannerConfig* config) {
 
 Problem ReadProblem(const json& root, const std::string& base_dir) {
   Object(root, "");
-  CheckKeys(root, "", {"start", "goal", "initial_path", "via_points", "robot", "obstacles", "map",
-                       "method", "trajectory", "obstacle_options", "optimization", "admm"});
+  CheckKeys(root, "",
+            {"start", "goal", "initial_path", "via_points", "robot",
+             "obstacles", "map", "method", "trajectory", "obstacle_options",
+             "optimization", "admm"});
   Problem p;
   {
     const json& s = Object(Require(root, "start", ""), "/start");
@@ -352,12 +400,16 @@ Problem ReadProblem(const json& root, const std::string& base_dir) {
     p.via_points = Points(*it, "/via_points", 0, "points");
   }
   if (auto it = root.find("obstacles"); it != root.end()) {
-    if (!it->is_array()) Fail("/obstacles", "expected an array of obstacles, got " + Describe(*it));
+    if (!it->is_array())
+      Fail("/obstacles",
+           "expected an array of obstacles, got " + Describe(*it));
     for (size_t i = 0; i < it->size(); ++i) {
-      p.obstacles.push_back(ReadObstacle((*it)[i], "/obstacles/" + std::to_string(i)));
+      p.obstacles.push_back(
+          ReadObstacle((*it)[i], "/obstacles/" + std::to_string(i)));
     }
   }
-  if (auto it = root.find("map"); it != root.end()) p.map = ReadMap(*it, "/map", base_dir);
+  if (auto it = root.find("map"); it != root.end())
+    p.map = ReadMap(*it, "/map", base_dir);
   if (auto it = root.find("method"); it != root.end()) {
     const std::string m = String(*it, "/method");
     if (m == "teb") {
@@ -377,25 +429,30 @@ Problem ReadProblem(const json& root, const std::string& base_dir) {
   if (auto it = root.find("optimization"); it != root.end()) {
     ReadSection(*it, "optimization", "/optimization", {}, &p.config);
   }
-  if (auto it = root.find("admm"); it != root.end()) ReadAdmm(*it, "/admm", &p.config);
+  if (auto it = root.find("admm"); it != root.end())
+    ReadAdmm(*it, "/admm", &p.config);
   return p;
 }
 
 std::string StripNlohmannPrefix(const std::string& what) {
-  // "[json.exception.parse_error.101] parse error at line 1, ..." -> "parse error at line 1, ..."
+  // "[json.exception.parse_error.101] parse error at line 1, ..." -> "parse
+  // error at line 1, ..."
   const size_t close = what.find("] ");
-  return (!what.empty() && what[0] == '[' && close != std::string::npos) ? what.substr(close + 2)
-                                                                         : what;
+  return (!what.empty() && what[0] == '[' && close != std::string::npos)
+             ? what.substr(close + 2)
+             : what;
 }
 
 }  // namespace
 
-StatusOr<Problem> ParseProblem(const std::string& text, const std::string& base_dir) {
+StatusOr<Problem> ParseProblem(const std::string& text,
+                               const std::string& base_dir) {
   json root;
   try {
     root = json::parse(text);
   } catch (const json::exception& e) {
-    return InvalidArgumentError("invalid JSON: " + StripNlohmannPrefix(e.what()));
+    return InvalidArgumentError("invalid JSON: " +
+                                StripNlohmannPrefix(e.what()));
   }
   Problem problem;
   try {
@@ -403,7 +460,8 @@ StatusOr<Problem> ParseProblem(const std::string& text, const std::string& base_
   } catch (const JsonError& e) {
     return InvalidArgumentError(e.path + ": " + e.what);
   } catch (const json::exception& e) {
-    return InvalidArgumentError("invalid problem: " + StripNlohmannPrefix(e.what()));
+    return InvalidArgumentError("invalid problem: " +
+                                StripNlohmannPrefix(e.what()));
   }
   Status s = ValidateConfig(problem.config);
   if (!s.ok()) return s;
@@ -417,9 +475,11 @@ StatusOr<Problem> LoadProblemFile(const std::string& path) {
   buffer << in.rdbuf();
   if (in.bad()) return NotFoundError(path + ": cannot read file");
   const size_t slash = path.find_last_of('/');
-  const std::string dir = slash == std::string::npos ? "." : path.substr(0, slash);
+  const std::string dir =
+      slash == std::string::npos ? "." : path.substr(0, slash);
   StatusOr<Problem> p = ParseProblem(buffer.str(), dir);
-  if (!p.ok()) return Status(p.status().code(), path + ": " + p.status().message());
+  if (!p.ok())
+    return Status(p.status().code(), path + ": " + p.status().message());
   return p;
 }
 
@@ -432,14 +492,22 @@ std::string ResultToJson(const Result& r, int indent) {
   j["feasible"] = r.feasible;
   ojson traj = ojson::array();
   for (const TrajectoryPoint& p : r.trajectory) {
-    traj.push_back({{"t", p.t}, {"x", p.x}, {"y", p.y}, {"theta", p.theta}, {"v", p.v},
-                    {"vy", p.vy}, {"omega", p.omega}});
+    traj.push_back({{"t", p.t},
+                    {"x", p.x},
+                    {"y", p.y},
+                    {"theta", p.theta},
+                    {"v", p.v},
+                    {"vy", p.vy},
+                    {"omega", p.omega}});
   }
   j["trajectory"] = std::move(traj);
-  j["command"] = {{"v", r.command.v}, {"vy", r.command.vy}, {"omega", r.command.omega},
+  j["command"] = {{"v", r.command.v},
+                  {"vy", r.command.vy},
+                  {"omega", r.command.omega},
                   {"steering_angle", r.command.steering_angle}};
   j["duration"] = r.duration;
-  j["min_clearance"] = r.min_clearance ? ojson(*r.min_clearance) : ojson(nullptr);
+  j["min_clearance"] =
+      r.min_clearance ? ojson(*r.min_clearance) : ojson(nullptr);
   const Violations& v = r.violations;
   j["violations"] = {{"velocity", v.velocity},
                      {"angular_velocity", v.angular_velocity},
@@ -473,7 +541,8 @@ std::string ResultToJson(const Result& r, int indent) {
   return j.dump(indent) + "\n";
 }
 
-Status WriteFileAtomically(const std::string& path, const std::string& contents) {
+Status WriteFileAtomically(const std::string& path,
+                           const std::string& contents) {
   const std::string tmp = path + ".tmp";
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
@@ -488,7 +557,8 @@ Status WriteFileAtomically(const std::string& path, const std::string& contents)
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
     std::remove(tmp.c_str());
-    return InternalError(path + ": cannot rename the temporary file into place");
+    return InternalError(path +
+                         ": cannot rename the temporary file into place");
   }
   return Status::Ok();
 }

@@ -1,5 +1,6 @@
-// Reading problems and writing results in the formats of ../shared/spec/problem-format.md.
-// Every error names the JSON path of the offending field and what was expected, e.g.
+// Reading problems and writing results in the formats of
+// ../shared/spec/problem-format.md. Every error names the JSON path of the
+// offending field and what was expected, e.g.
 // "/obstacles/3/radius: must be > 0, got -1"; unknown keys are errors.
 #ifndef TEBVS_CORE_JSON_IO_H_
 #define TEBVS_CORE_JSON_IO_H_
@@ -12,19 +13,23 @@
 
 namespace tebvs {
 
-// Parses a problem from JSON text. `base_dir` resolves relative paths (map.yaml).
-// Messages: "<json path>: <what was expected>".
-StatusOr<Problem> ParseProblem(const std::string& text, const std::string& base_dir = ".");
+// Parses a problem from JSON text. `base_dir` resolves relative paths
+// (map.yaml). Messages: "<json path>: <what was expected>".
+StatusOr<Problem> ParseProblem(const std::string& text,
+                               const std::string& base_dir = ".");
 
-// Reads and parses a problem file. Messages: "<file>: <json path>: <what was expected>".
+// Reads and parses a problem file. Messages: "<file>: <json path>: <what was
+// expected>".
 StatusOr<Problem> LoadProblemFile(const std::string& path);
 
-// The result as JSON text (pretty-printed with `indent` spaces; -1 for one line).
+// The result as JSON text (pretty-printed with `indent` spaces; -1 for one
+// line).
 std::string ResultToJson(const Result& result, int indent = 1);
 
-// Writes `contents` to `path` atomically: a temporary file beside it, then rename, so that a
-// failure never leaves a half-written file.
-Status WriteFileAtomically(const std::string& path, const std::string& contents);
+// Writes `contents` to `path` atomically: a temporary file beside it, then
+// rename, so that a failure never leaves a half-written file.
+Status WriteFileAtomically(const std::string& path,
+                           const std::string& contents);
 
 }  // namespace tebvs
 

@@ -1,4 +1,5 @@
-// Validation of PlannerConfig: registered ranges first, then the cross-field rules.
+// Validation of PlannerConfig: registered ranges first, then the cross-field
+// rules.
 #include "core/options.h"
 
 #include <cmath>
@@ -36,7 +37,9 @@ const char* FootprintTypeName(FootprintSpec::Type t) {
   return "?";
 }
 
-const char* MethodName(Method m) { return m == Method::kTeb ? "teb" : "teb_vs"; }
+const char* MethodName(Method m) {
+  return m == Method::kTeb ? "teb" : "teb_vs";
+}
 
 std::string FormatNumber(double value) {
   char buf[64];
@@ -46,9 +49,11 @@ std::string FormatNumber(double value) {
 
 namespace {
 
-Status Rule(bool ok, const std::string& path, const std::string& rule, double value) {
+Status Rule(bool ok, const std::string& path, const std::string& rule,
+            double value) {
   if (ok) return Status::Ok();
-  return InvalidArgumentError(path + ": must be " + rule + ", got " + FormatNumber(value));
+  return InvalidArgumentError(path + ": must be " + rule + ", got " +
+                              FormatNumber(value));
 }
 
 bool Finite(Vec2 p) { return std::isfinite(p.x) && std::isfinite(p.y); }
@@ -61,9 +66,11 @@ Status ValidateFootprint(const FootprintSpec& f) {
     case FootprintSpec::Type::kCircle:
       return Rule(f.radius > 0, base + "radius", "> 0", f.radius);
     case FootprintSpec::Type::kTwoCircles: {
-      Status s = Rule(f.front_radius > 0, base + "front_radius", "> 0", f.front_radius);
+      Status s = Rule(f.front_radius > 0, base + "front_radius", "> 0",
+                      f.front_radius);
       if (!s.ok()) return s;
-      return Rule(f.rear_radius > 0, base + "rear_radius", "> 0", f.rear_radius);
+      return Rule(f.rear_radius > 0, base + "rear_radius", "> 0",
+                  f.rear_radius);
     }
     case FootprintSpec::Type::kLine:
       if (f.line_start.x == f.line_end.x && f.line_start.y == f.line_end.y) {
@@ -72,14 +79,16 @@ Status ValidateFootprint(const FootprintSpec& f) {
       return Status::Ok();
     case FootprintSpec::Type::kPolygon: {
       if (f.vertices.size() < 3) {
-        return InvalidArgumentError(base + "vertices: expected at least 3 vertices, got " +
-                                    std::to_string(f.vertices.size()));
+        return InvalidArgumentError(
+            base + "vertices: expected at least 3 vertices, got " +
+            std::to_string(f.vertices.size()));
       }
       double area2 = 0.0;
       for (size_t i = 0; i < f.vertices.size(); ++i) {
         const Vec2 a = f.vertices[i];
         const Vec2 b = f.vertices[(i + 1) % f.vertices.size()];
-        if (!Finite(a)) return InvalidArgumentError(base + "vertices: must be finite");
+        if (!Finite(a))
+          return InvalidArgumentError(base + "vertices: must be finite");
         area2 += a.x * b.y - b.x * a.y;
       }
       if (std::abs(area2) < 1e-12) {
@@ -101,17 +110,20 @@ Status ValidateConfig(const PlannerConfig& c) {
   const TrajectoryOptions& t = c.trajectory;
   const RobotOptions& r = c.robot;
   Status s = Rule(t.dt_hysteresis < t.dt_ref, "/trajectory/dt_hysteresis",
-                  "< /trajectory/dt_ref (" + FormatNumber(t.dt_ref) + ")", t.dt_hysteresis);
+                  "< /trajectory/dt_ref (" + FormatNumber(t.dt_ref) + ")",
+                  t.dt_hysteresis);
   if (!s.ok()) return s;
   s = Rule(t.dt_min < t.dt_ref - t.dt_hysteresis, "/trajectory/dt_min",
-           "< dt_ref - dt_hysteresis (" + FormatNumber(t.dt_ref - t.dt_hysteresis) + ")",
+           "< dt_ref - dt_hysteresis (" +
+               FormatNumber(t.dt_ref - t.dt_hysteresis) + ")",
            t.dt_min);
   if (!s.ok()) return s;
   s = Rule(t.min_samples <= t.max_samples, "/trajectory/min_samples",
            "<= /trajectory/max_samples (" + std::to_string(t.max_samples) + ")",
            t.min_samples);
   if (!s.ok()) return s;
-  s = Rule(c.optimization.penalty_epsilon < r.max_vel_x, "/optimization/penalty_epsilon",
+  s = Rule(c.optimization.penalty_epsilon < r.max_vel_x,
+           "/optimization/penalty_epsilon",
            "< /robot/max_vel_x (" + FormatNumber(r.max_vel_x) + ")",
            c.optimization.penalty_epsilon);
   if (!s.ok()) return s;
@@ -121,7 +133,8 @@ Status ValidateConfig(const PlannerConfig& c) {
     if (!s.ok()) return s;
   }
   if (r.kinematics == Kinematics::kOmni) {
-    s = Rule(r.max_vel_y > 0, "/robot/max_vel_y", "> 0 for kinematics omni", r.max_vel_y);
+    s = Rule(r.max_vel_y > 0, "/robot/max_vel_y", "> 0 for kinematics omni",
+             r.max_vel_y);
     if (!s.ok()) return s;
   }
   return ValidateFootprint(r.footprint);

@@ -1,7 +1,8 @@
-// Option structs of the planner, with teb_local_planner's parameter names and defaults held in
-// the structs themselves. Every numeric field is declared once more in the parameter registry
-// (core/parameters.h) with its range and doc; ValidateConfig() checks ranges and the
-// cross-field rules and names the offending field by its JSON path.
+// Option structs of the planner, with teb_local_planner's parameter names and
+// defaults held in the structs themselves. Every numeric field is declared once
+// more in the parameter registry (core/parameters.h) with its range and doc;
+// ValidateConfig() checks ranges and the cross-field rules and names the
+// offending field by its JSON path.
 #ifndef TEBVS_CORE_OPTIONS_H_
 #define TEBVS_CORE_OPTIONS_H_
 
@@ -16,7 +17,8 @@ namespace tebvs {
 enum class Kinematics { kDiffDrive, kCarLike, kOmni };
 const char* KinematicsName(Kinematics k);
 
-// The robot's outline in its own frame (plain geometry; collision/ turns it into shapes).
+// The robot's outline in its own frame (plain geometry; collision/ turns it
+// into shapes).
 struct FootprintSpec {
   enum class Type { kPoint, kCircle, kTwoCircles, kLine, kPolygon };
   Type type = Type::kPoint;
@@ -34,46 +36,56 @@ const char* FootprintTypeName(FootprintSpec::Type t);
 struct RobotOptions {
   Kinematics kinematics = Kinematics::kDiffDrive;
   FootprintSpec footprint;
-  double max_vel_x = 0.4;            // forward velocity limit [m/s]
-  double max_vel_x_backwards = 0.2;  // backward velocity limit [m/s] (a magnitude)
-  double max_vel_y = 0.0;            // lateral velocity limit [m/s], omni robots only
-  double max_vel_trans = 0.0;        // translational speed limit [m/s], omni; 0: max_vel_x
-  double max_vel_theta = 0.3;        // angular velocity limit [rad/s]
-  double acc_lim_x = 0.5;            // forward acceleration limit [m/s^2]
-  double acc_lim_y = 0.5;            // lateral acceleration limit [m/s^2], omni
-  double acc_lim_theta = 0.5;        // angular acceleration limit [rad/s^2]
-  double min_turning_radius = 0.0;   // car-like robots [m]
-  double wheelbase = 1.0;            // car-like robots [m], for the steering angle command
+  double max_vel_x = 0.4;  // forward velocity limit [m/s]
+  double max_vel_x_backwards =
+      0.2;                 // backward velocity limit [m/s] (a magnitude)
+  double max_vel_y = 0.0;  // lateral velocity limit [m/s], omni robots only
+  double max_vel_trans =
+      0.0;  // translational speed limit [m/s], omni; 0: max_vel_x
+  double max_vel_theta = 0.3;       // angular velocity limit [rad/s]
+  double acc_lim_x = 0.5;           // forward acceleration limit [m/s^2]
+  double acc_lim_y = 0.5;           // lateral acceleration limit [m/s^2], omni
+  double acc_lim_theta = 0.5;       // angular acceleration limit [rad/s^2]
+  double min_turning_radius = 0.0;  // car-like robots [m]
+  double wheelbase =
+      1.0;  // car-like robots [m], for the steering angle command
 };
 
 struct TrajectoryOptions {
-  bool teb_autosize = true;   // resize the band between outer rounds
-  double dt_ref = 0.3;        // desired time resolution of the band [s]
-  double dt_hysteresis = 0.1;  // resize when dt leaves [dt_ref - h, dt_ref + h] [s]
-  int min_samples = 3;        // fewest poses in the band
-  int max_samples = 500;      // most poses in the band
-  double dt_min = 0.01;       // every interval stays >= dt_min > 0 [s] (tebvs)
-  bool allow_init_with_backwards_motion = false;  // initialize backwards if goal is behind
-  bool via_points_ordered = false;  // attach via-points in their order along the band
-  double force_reinit_new_goal_dist = 1.0;  // re-initialize if the goal moved farther [m]
+  bool teb_autosize = true;  // resize the band between outer rounds
+  double dt_ref = 0.3;       // desired time resolution of the band [s]
+  double dt_hysteresis =
+      0.1;                // resize when dt leaves [dt_ref - h, dt_ref + h] [s]
+  int min_samples = 3;    // fewest poses in the band
+  int max_samples = 500;  // most poses in the band
+  double dt_min = 0.01;   // every interval stays >= dt_min > 0 [s] (tebvs)
+  bool allow_init_with_backwards_motion =
+      false;  // initialize backwards if goal is behind
+  bool via_points_ordered =
+      false;  // attach via-points in their order along the band
+  double force_reinit_new_goal_dist =
+      1.0;  // re-initialize if the goal moved farther [m]
   double force_reinit_new_goal_angular = 0.5 * kPi;  // ... or turned more [rad]
   int control_look_ahead_poses = 1;  // pose the command is extracted towards
-  int feasibility_check_no_poses = 5;  // poses checked for collisions after the solve
+  int feasibility_check_no_poses =
+      5;  // poses checked for collisions after the solve
 };
 
 struct ObstacleOptions {
   double min_obstacle_dist = 0.5;  // desired clearance [m]
   double inflation_dist = 0.6;     // buffer zone with a small penalty [m]
-  double dynamic_obstacle_inflation_dist = 0.6;  // same for moving obstacles [m]
-  bool include_dynamic_obstacles = true;  // predict moving obstacles along the band
+  double dynamic_obstacle_inflation_dist =
+      0.6;  // same for moving obstacles [m]
+  bool include_dynamic_obstacles =
+      true;  // predict moving obstacles along the band
   double obstacle_association_force_inclusion_factor = 1.5;
   double obstacle_association_cutoff_factor = 5.0;
   bool unknown_is_occupied = false;  // map cells with value -1
 };
 
 struct OptimizationOptions {
-  int no_inner_iterations = 5;  // solver iterations per outer round
-  int no_outer_iterations = 4;  // rounds of {resize, solve}
+  int no_inner_iterations = 5;    // solver iterations per outer round
+  int no_outer_iterations = 4;    // rounds of {resize, solve}
   double penalty_epsilon = 0.05;  // safety margin that pulls each bound inside
   double weight_max_vel_x = 2.0;
   double weight_max_vel_y = 2.0;
@@ -91,8 +103,9 @@ struct OptimizationOptions {
   double weight_dynamic_obstacle = 50.0;
   double weight_dynamic_obstacle_inflation = 0.1;
   double weight_viapoint = 1.0;
-  double weight_adapt_factor = 2.0;  // obstacle weights grow by this factor each round
-  double max_solve_time = 0.0;       // time budget of one plan [s]; 0: unlimited
+  double weight_adapt_factor =
+      2.0;  // obstacle weights grow by this factor each round
+  double max_solve_time = 0.0;  // time budget of one plan [s]; 0: unlimited
 };
 
 struct AdmmOptions {
@@ -102,8 +115,9 @@ struct AdmmOptions {
   double primal_tolerance = 1e-4;
   double dual_tolerance = 1e-4;
   bool adaptive_rho = true;
-  std::string preset;               // "" or "paper" (split velocity only)
-  std::vector<std::string> split;   // families to split; empty with no preset: all
+  std::string preset;  // "" or "paper" (split velocity only)
+  std::vector<std::string>
+      split;  // families to split; empty with no preset: all
 };
 
 enum class Method { kTeb, kTebVs };
@@ -119,9 +133,10 @@ struct PlannerConfig {
 };
 
 // Ranges of every registered parameter, then the cross-field rules:
-// dt_hysteresis < dt_ref, dt_min < dt_ref - dt_hysteresis, penalty_epsilon < max_vel_x,
-// min_samples <= max_samples, car_like needs min_turning_radius > 0, omni needs max_vel_y > 0,
-// footprint geometry not degenerate. The message names the field by its JSON path.
+// dt_hysteresis < dt_ref, dt_min < dt_ref - dt_hysteresis, penalty_epsilon <
+// max_vel_x, min_samples <= max_samples, car_like needs min_turning_radius > 0,
+// omni needs max_vel_y > 0, footprint geometry not degenerate. The message
+// names the field by its JSON path.
 Status ValidateConfig(const PlannerConfig& config);
 
 // Formats a number for messages and help: shortest of %.10g.

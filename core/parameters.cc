@@ -1,5 +1,6 @@
-// The parameter table. Defaults are not repeated here: they live in the option structs
-// (core/options.h) and are read from a default-constructed PlannerConfig.
+// The parameter table. Defaults are not repeated here: they live in the option
+// structs (core/options.h) and are read from a default-constructed
+// PlannerConfig.
 #include "core/parameters.h"
 
 #include <cmath>
@@ -9,20 +10,21 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-#define TEBVS_DOUBLE(SECTION, MEMBER, NAME, MIN, MAX, MIN_EXCL, DOC)                    \
-  ParamInfo {                                                                          \
-    NAME, #SECTION, ParamType::kDouble, MIN, MAX, MIN_EXCL, DOC,                       \
-        [](PlannerConfig& c) -> double* { return &c.MEMBER; }, nullptr, nullptr       \
+#define TEBVS_DOUBLE(SECTION, MEMBER, NAME, MIN, MAX, MIN_EXCL, DOC)    \
+  ParamInfo {                                                           \
+    NAME, #SECTION, ParamType::kDouble, MIN, MAX, MIN_EXCL, DOC,        \
+        [](PlannerConfig& c) -> double* { return &c.MEMBER; }, nullptr, \
+        nullptr                                                         \
   }
-#define TEBVS_INT(SECTION, MEMBER, NAME, MIN, MAX, DOC)                                \
-  ParamInfo {                                                                          \
-    NAME, #SECTION, ParamType::kInt, MIN, MAX, false, DOC, nullptr,                    \
-        [](PlannerConfig& c) -> int* { return &c.MEMBER; }, nullptr                   \
+#define TEBVS_INT(SECTION, MEMBER, NAME, MIN, MAX, DOC)             \
+  ParamInfo {                                                       \
+    NAME, #SECTION, ParamType::kInt, MIN, MAX, false, DOC, nullptr, \
+        [](PlannerConfig& c) -> int* { return &c.MEMBER; }, nullptr \
   }
-#define TEBVS_BOOL(SECTION, MEMBER, NAME, DOC)                                         \
-  ParamInfo {                                                                          \
-    NAME, #SECTION, ParamType::kBool, 0, 1, false, DOC, nullptr, nullptr,              \
-        [](PlannerConfig& c) -> bool* { return &c.MEMBER; }                           \
+#define TEBVS_BOOL(SECTION, MEMBER, NAME, DOC)                            \
+  ParamInfo {                                                             \
+    NAME, #SECTION, ParamType::kBool, 0, 1, false, DOC, nullptr, nullptr, \
+        [](PlannerConfig& c) -> bool* { return &c.MEMBER; }               \
   }
 // Positive (> 0) and non-negative (>= 0) doubles are most of the table.
 #define TEBVS_POS(SECTION, FIELD, DOC) \
@@ -36,17 +38,21 @@ std::vector<ParamInfo> MakeTable() {
       TEBVS_POS(robot, max_vel_x, "Maximum forward velocity [m/s]"),
       TEBVS_NONNEG(robot, max_vel_x_backwards,
                    "Maximum backward velocity, a magnitude [m/s]"),
-      TEBVS_NONNEG(robot, max_vel_y, "Maximum lateral velocity, omni robots [m/s]"),
-      TEBVS_NONNEG(robot, max_vel_trans,
-                   "Maximum translational speed, omni robots; 0 means max_vel_x [m/s]"),
+      TEBVS_NONNEG(robot, max_vel_y,
+                   "Maximum lateral velocity, omni robots [m/s]"),
+      TEBVS_NONNEG(
+          robot, max_vel_trans,
+          "Maximum translational speed, omni robots; 0 means max_vel_x [m/s]"),
       TEBVS_POS(robot, max_vel_theta, "Maximum angular velocity [rad/s]"),
       TEBVS_POS(robot, acc_lim_x, "Maximum linear acceleration [m/s^2]"),
-      TEBVS_POS(robot, acc_lim_y, "Maximum lateral acceleration, omni robots [m/s^2]"),
+      TEBVS_POS(robot, acc_lim_y,
+                "Maximum lateral acceleration, omni robots [m/s^2]"),
       TEBVS_POS(robot, acc_lim_theta, "Maximum angular acceleration [rad/s^2]"),
       TEBVS_NONNEG(robot, min_turning_radius,
                    "Minimum turning radius, car-like robots [m]"),
-      TEBVS_POS(robot, wheelbase,
-                "Distance between axles, car-like robots (steering command) [m]"),
+      TEBVS_POS(
+          robot, wheelbase,
+          "Distance between axles, car-like robots (steering command) [m]"),
 
       TEBVS_BOOL(trajectory, trajectory.teb_autosize, "teb_autosize",
                  "Resize the band between outer rounds"),
@@ -58,15 +64,19 @@ std::vector<ParamInfo> MakeTable() {
       TEBVS_INT(trajectory, trajectory.max_samples, "max_samples", 2, 10000,
                 "Most poses in the band"),
       TEBVS_POS(trajectory, dt_min, "Lower bound of every time interval [s]"),
-      TEBVS_BOOL(trajectory, trajectory.allow_init_with_backwards_motion,
-                 "allow_init_with_backwards_motion",
-                 "Initialize driving backwards when the goal is behind the start"),
-      TEBVS_BOOL(trajectory, trajectory.via_points_ordered, "via_points_ordered",
+      TEBVS_BOOL(
+          trajectory, trajectory.allow_init_with_backwards_motion,
+          "allow_init_with_backwards_motion",
+          "Initialize driving backwards when the goal is behind the start"),
+      TEBVS_BOOL(trajectory, trajectory.via_points_ordered,
+                 "via_points_ordered",
                  "Attach via-points to poses in their given order"),
-      TEBVS_NONNEG(trajectory, force_reinit_new_goal_dist,
-                   "Re-initialize the band if the goal moved farther than this [m]"),
-      TEBVS_NONNEG(trajectory, force_reinit_new_goal_angular,
-                   "Re-initialize the band if the goal turned more than this [rad]"),
+      TEBVS_NONNEG(
+          trajectory, force_reinit_new_goal_dist,
+          "Re-initialize the band if the goal moved farther than this [m]"),
+      TEBVS_NONNEG(
+          trajectory, force_reinit_new_goal_angular,
+          "Re-initialize the band if the goal turned more than this [rad]"),
       TEBVS_INT(trajectory, trajectory.control_look_ahead_poses,
                 "control_look_ahead_poses", 1, 10000,
                 "Pose index the velocity command is extracted towards"),
@@ -74,42 +84,54 @@ std::vector<ParamInfo> MakeTable() {
                 "feasibility_check_no_poses", 0, 10000,
                 "Poses checked for collision after each plan"),
 
-      TEBVS_NONNEG(obstacles, min_obstacle_dist, "Desired clearance to obstacles [m]"),
+      TEBVS_NONNEG(obstacles, min_obstacle_dist,
+                   "Desired clearance to obstacles [m]"),
       TEBVS_NONNEG(obstacles, inflation_dist,
                    "Buffer zone around obstacles with a small penalty [m]"),
       TEBVS_NONNEG(obstacles, dynamic_obstacle_inflation_dist,
                    "Buffer zone around moving obstacles [m]"),
       TEBVS_BOOL(obstacles, obstacles.include_dynamic_obstacles,
-                 "include_dynamic_obstacles", "Predict moving obstacles along the band"),
+                 "include_dynamic_obstacles",
+                 "Predict moving obstacles along the band"),
       TEBVS_NONNEG(obstacles, obstacle_association_force_inclusion_factor,
                    "Obstacles within factor * min_obstacle_dist always count"),
       TEBVS_NONNEG(obstacles, obstacle_association_cutoff_factor,
                    "Obstacles beyond factor * min_obstacle_dist are ignored"),
-      TEBVS_BOOL(obstacles, obstacles.unknown_is_occupied, "unknown_is_occupied",
+      TEBVS_BOOL(obstacles, obstacles.unknown_is_occupied,
+                 "unknown_is_occupied",
                  "Treat unknown map cells (-1) as occupied"),
 
-      TEBVS_INT(optimization, optimization.no_inner_iterations, "no_inner_iterations",
-                1, 1000, "Solver iterations per outer round"),
-      TEBVS_INT(optimization, optimization.no_outer_iterations, "no_outer_iterations",
-                1, 1000, "Rounds of {resize, solve}"),
-      TEBVS_NONNEG(optimization, penalty_epsilon,
-                   "Safety margin pulling each bound inside, must be < max_vel_x"),
+      TEBVS_INT(optimization, optimization.no_inner_iterations,
+                "no_inner_iterations", 1, 1000,
+                "Solver iterations per outer round"),
+      TEBVS_INT(optimization, optimization.no_outer_iterations,
+                "no_outer_iterations", 1, 1000, "Rounds of {resize, solve}"),
+      TEBVS_NONNEG(
+          optimization, penalty_epsilon,
+          "Safety margin pulling each bound inside, must be < max_vel_x"),
       TEBVS_WEIGHT(weight_max_vel_x, "Weight of the linear velocity limit"),
-      TEBVS_WEIGHT(weight_max_vel_y, "Weight of the lateral velocity limit (omni)"),
-      TEBVS_WEIGHT(weight_max_vel_theta, "Weight of the angular velocity limit"),
+      TEBVS_WEIGHT(weight_max_vel_y,
+                   "Weight of the lateral velocity limit (omni)"),
+      TEBVS_WEIGHT(weight_max_vel_theta,
+                   "Weight of the angular velocity limit"),
       TEBVS_WEIGHT(weight_acc_lim_x, "Weight of the linear acceleration limit"),
-      TEBVS_WEIGHT(weight_acc_lim_y, "Weight of the lateral acceleration limit (omni)"),
-      TEBVS_WEIGHT(weight_acc_lim_theta, "Weight of the angular acceleration limit"),
-      TEBVS_WEIGHT(weight_kinematics_nh, "Weight of the non-holonomic kinematics"),
+      TEBVS_WEIGHT(weight_acc_lim_y,
+                   "Weight of the lateral acceleration limit (omni)"),
+      TEBVS_WEIGHT(weight_acc_lim_theta,
+                   "Weight of the angular acceleration limit"),
+      TEBVS_WEIGHT(weight_kinematics_nh,
+                   "Weight of the non-holonomic kinematics"),
       TEBVS_WEIGHT(weight_kinematics_forward_drive,
                    "Weight against backwards motion"),
       TEBVS_WEIGHT(weight_kinematics_turning_radius,
                    "Weight of the minimum turning radius (car-like)"),
-      TEBVS_WEIGHT(weight_optimaltime, "Weight of time optimality (sum of dt^2)"),
+      TEBVS_WEIGHT(weight_optimaltime,
+                   "Weight of time optimality (sum of dt^2)"),
       TEBVS_WEIGHT(weight_shortest_path, "Weight of the path length"),
       TEBVS_WEIGHT(weight_obstacle, "Weight of the obstacle clearance"),
       TEBVS_WEIGHT(weight_inflation, "Weight of the inflation buffer"),
-      TEBVS_WEIGHT(weight_dynamic_obstacle, "Weight of moving-obstacle clearance"),
+      TEBVS_WEIGHT(weight_dynamic_obstacle,
+                   "Weight of moving-obstacle clearance"),
       TEBVS_WEIGHT(weight_dynamic_obstacle_inflation,
                    "Weight of the moving-obstacle inflation buffer"),
       TEBVS_WEIGHT(weight_viapoint, "Weight of the via-point attraction"),
@@ -141,14 +163,16 @@ std::vector<ParamInfo> MakeTable() {
 
 std::string ParamInfo::Path() const {
   // The obstacles section is called obstacle_options in the problem file.
-  const std::string s = std::string(section) == "obstacles" ? "obstacle_options" : section;
+  const std::string s =
+      std::string(section) == "obstacles" ? "obstacle_options" : section;
   return "/" + s + "/" + name;
 }
 
 std::string ParamInfo::RangeText() const {
   if (type == ParamType::kBool) return "true or false";
   std::string lo, hi;
-  if (std::isfinite(min)) lo = (min_exclusive ? "> " : ">= ") + FormatNumber(min);
+  if (std::isfinite(min))
+    lo = (min_exclusive ? "> " : ">= ") + FormatNumber(min);
   if (std::isfinite(max)) hi = "<= " + FormatNumber(max);
   if (lo.empty() && hi.empty()) return "any number";
   if (lo.empty()) return hi;
@@ -170,7 +194,8 @@ double ParamInfo::Get(const PlannerConfig& config) const {
 }
 
 const std::vector<ParamInfo>& Parameters() {
-  static const std::vector<ParamInfo> table = MakeTable();  // immutable after init
+  static const std::vector<ParamInfo> table =
+      MakeTable();  // immutable after init
   return table;
 }
 
@@ -181,7 +206,8 @@ const ParamInfo* FindParameter(std::string_view name) {
   return nullptr;
 }
 
-const ParamInfo* FindParameter(std::string_view section, std::string_view name) {
+const ParamInfo* FindParameter(std::string_view section,
+                               std::string_view name) {
   for (const ParamInfo& p : Parameters()) {
     if (section == p.section && name == p.name) return &p;
   }
@@ -189,21 +215,24 @@ const ParamInfo* FindParameter(std::string_view section, std::string_view name) 
 }
 
 namespace {
-Status CheckValue(const ParamInfo& param, double value, const std::string& where) {
+Status CheckValue(const ParamInfo& param, double value,
+                  const std::string& where) {
   if (param.type == ParamType::kBool) return Status::Ok();
-  const bool below = param.min_exclusive ? !(value > param.min) : !(value >= param.min);
+  const bool below =
+      param.min_exclusive ? !(value > param.min) : !(value >= param.min);
   if (!std::isfinite(value) || below || value > param.max ||
       (param.type == ParamType::kInt && value != std::floor(value))) {
     const char* what = param.type == ParamType::kInt ? "an integer " : "";
-    return InvalidArgumentError(where + ": must be " + what + param.RangeText() +
-                                ", got " + FormatNumber(value));
+    return InvalidArgumentError(where + ": must be " + what +
+                                param.RangeText() + ", got " +
+                                FormatNumber(value));
   }
   return Status::Ok();
 }
 }  // namespace
 
-Status SetParameter(const ParamInfo& param, double value, const std::string& where,
-                    PlannerConfig* config) {
+Status SetParameter(const ParamInfo& param, double value,
+                    const std::string& where, PlannerConfig* config) {
   Status s = CheckValue(param, value, where);
   if (!s.ok()) return s;
   switch (param.type) {

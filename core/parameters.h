@@ -1,6 +1,7 @@
-// The registry of tunable parameters: each numeric or boolean option is declared here once
-// (name, section, type, range, doc, where it lives in PlannerConfig). The JSON loader,
-// ValidateConfig(), the gflags flags of the program and its --help read this one table.
+// The registry of tunable parameters: each numeric or boolean option is
+// declared here once (name, section, type, range, doc, where it lives in
+// PlannerConfig). The JSON loader, ValidateConfig(), the gflags flags of the
+// program and its --help read this one table.
 #ifndef TEBVS_CORE_PARAMETERS_H_
 #define TEBVS_CORE_PARAMETERS_H_
 
@@ -40,10 +41,11 @@ const std::vector<ParamInfo>& Parameters();
 const ParamInfo* FindParameter(std::string_view name);
 const ParamInfo* FindParameter(std::string_view section, std::string_view name);
 
-// Sets a parameter after checking its type and range. `where` prefixes the message
+// Sets a parameter after checking its type and range. `where` prefixes the
+// message
 // ("/robot/max_vel_x" or "--max_vel_x"): "<where>: must be > 0, got -1".
-Status SetParameter(const ParamInfo& param, double value, const std::string& where,
-                    PlannerConfig* config);
+Status SetParameter(const ParamInfo& param, double value,
+                    const std::string& where, PlannerConfig* config);
 
 // Checks one parameter's current value against its range.
 Status CheckParameter(const ParamInfo& param, const PlannerConfig& config);

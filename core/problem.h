@@ -1,6 +1,7 @@
-// A planning problem as read from a problem file (../shared/spec/problem-format.md):
-// start state, goal, optional initial path and via-points, obstacles and map as plain
-// geometry, the method and the options.
+// A planning problem as read from a problem file
+// (../shared/spec/problem-format.md): start state, goal, optional initial path
+// and via-points, obstacles and map as plain geometry, the method and the
+// options.
 #ifndef TEBVS_CORE_PROBLEM_H_
 #define TEBVS_CORE_PROBLEM_H_
 
@@ -37,15 +38,17 @@ struct Obstacle {
   Vec2 velocity;               // [m/s]
 };
 
-// An occupancy grid, row-major from `origin` (lower-left corner of cell 0), values 0 free,
-// 100 occupied, -1 unknown (nav_msgs/OccupancyGrid). Or a ROS map_server YAML to load.
+// An occupancy grid, row-major from `origin` (lower-left corner of cell 0),
+// values 0 free, 100 occupied, -1 unknown (nav_msgs/OccupancyGrid). Or a ROS
+// map_server YAML to load.
 struct MapSpec {
   double resolution = 0.0;
   Vec2 origin;
   int width = 0;
   int height = 0;
   std::vector<int8_t> data;
-  std::string yaml_path;  // set instead of the grid: resolved against the problem file
+  std::string
+      yaml_path;  // set instead of the grid: resolved against the problem file
 };
 
 struct Problem {

@@ -1,5 +1,6 @@
-// The outcome of one plan: termination state, the trajectory with time stamps and velocities,
-// the command, violations recomputed from the returned band, and solver statistics.
+// The outcome of one plan: termination state, the trajectory with time stamps
+// and velocities, the command, violations recomputed from the returned band,
+// and solver statistics.
 #ifndef TEBVS_CORE_RESULT_H_
 #define TEBVS_CORE_RESULT_H_
 
@@ -12,14 +13,20 @@
 
 namespace tebvs {
 
-enum class PlanStatus { kConverged, kIterationLimit, kTimeLimit, kInfeasible, kFailed };
+enum class PlanStatus {
+  kConverged,
+  kIterationLimit,
+  kTimeLimit,
+  kInfeasible,
+  kFailed
+};
 const char* PlanStatusName(PlanStatus s);
 
 struct TrajectoryPoint {
   double t = 0.0;
   double x = 0.0, y = 0.0, theta = 0.0;
-  double v = 0.0;      // of the segment starting here (last point: goal velocity)
-  double vy = 0.0;     // omni robots
+  double v = 0.0;   // of the segment starting here (last point: goal velocity)
+  double vy = 0.0;  // omni robots
   double omega = 0.0;
 };
 
@@ -30,9 +37,10 @@ struct VelocityCommand {
   double steering_angle = 0.0;  // car-like robots: atan(wheelbase * omega / v)
 };
 
-// The largest amount by which the band exceeds each limit (0 if none), in the limit's unit.
+// The largest amount by which the band exceeds each limit (0 if none), in the
+// limit's unit.
 struct Violations {
-  double velocity = 0.0;              // m/s (omni: vx, vy and the translational limit)
+  double velocity = 0.0;  // m/s (omni: vx, vy and the translational limit)
   double angular_velocity = 0.0;      // rad/s
   double acceleration = 0.0;          // m/s^2 (omni: ax and ay)
   double angular_acceleration = 0.0;  // rad/s^2
@@ -48,7 +56,8 @@ struct PlanStats {
   int ceres_iterations = 0;
   int admm_iterations = 0;
   int problem_builds = 0;
-  std::map<std::string, double> cost;  // final cost per term family (Ceres 1/2 |r|^2)
+  std::map<std::string, double>
+      cost;  // final cost per term family (Ceres 1/2 |r|^2)
 };
 
 struct AdmmIteration {

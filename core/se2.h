@@ -1,6 +1,7 @@
-// Pose2 and the SE2 / segment formulas of method.md section 1, templated on the scalar so that
-// both double and ceres::Jet pass through. The cost functors in costs/ and the violation
-// report in core/ use these same formulas, so a limit means the same thing everywhere.
+// Pose2 and the SE2 / segment formulas of method.md section 1, templated on the
+// scalar so that both double and ceres::Jet pass through. The cost functors in
+// costs/ and the violation report in core/ use these same formulas, so a limit
+// means the same thing everywhere.
 #ifndef TEBVS_CORE_SE2_H_
 #define TEBVS_CORE_SE2_H_
 
@@ -14,8 +15,8 @@ struct Vec2 {
   double y = 0.0;
 };
 
-// A planar pose (x [m], y [m], theta [rad]) stored as three contiguous doubles so that a
-// pose is one Ceres parameter block.
+// A planar pose (x [m], y [m], theta [rad]) stored as three contiguous doubles
+// so that a pose is one Ceres parameter block.
 class Pose2 {
  public:
   Pose2() = default;
@@ -36,8 +37,8 @@ class Pose2 {
 
 constexpr double kPi = 3.14159265358979323846;
 
-// Wraps an angle to [-pi, pi). Differentiable everywhere except at the wrap itself
-// (derivative 1): floor() of a Jet carries no derivative.
+// Wraps an angle to [-pi, pi). Differentiable everywhere except at the wrap
+// itself (derivative 1): floor() of a Jet carries no derivative.
 template <typename T>
 inline T NormalizeAngle(const T& angle) {
   using std::floor;
@@ -45,9 +46,10 @@ inline T NormalizeAngle(const T& angle) {
   return angle - two_pi * floor((angle + T(kPi)) / two_pi);
 }
 
-// |(x, y)| with the cone at the origin rounded off inside a radius of kNormSmoothing
-// (1e-9 m): value within 5e-10 of the true norm, and finite derivatives where poses
-// coincide (rotation in place), where sqrt would give NaN Jacobians.
+// |(x, y)| with the cone at the origin rounded off inside a radius of
+// kNormSmoothing (1e-9 m): value within 5e-10 of the true norm, and finite
+// derivatives where poses coincide (rotation in place), where sqrt would give
+// NaN Jacobians.
 constexpr double kNormSmoothing = 1e-9;
 template <typename T>
 inline T SafeNorm(const T& x, const T& y) {
@@ -58,11 +60,14 @@ inline T SafeNorm(const T& x, const T& y) {
 }
 
 // Linear and angular velocity of the segment a -> b of a non-holonomic robot:
-//   v = sign(cos(theta_a) dx + sin(theta_a) dy) |d| / dt,  omega = wrap(theta_b - theta_a) / dt.
-// The sign is exact (teb_local_planner smooths it with x / (1 + |x|), which under-reports
-// speed by 6% on a 0.15 m segment); its derivative is zero almost everywhere.
+//   v = sign(cos(theta_a) dx + sin(theta_a) dy) |d| / dt,  omega = wrap(theta_b
+//   - theta_a) / dt.
+// The sign is exact (teb_local_planner smooths it with x / (1 + |x|), which
+// under-reports speed by 6% on a 0.15 m segment); its derivative is zero almost
+// everywhere.
 template <typename T>
-inline void DiffDriveVelocity(const T* a, const T* b, const T& dt, T* v, T* omega) {
+inline void DiffDriveVelocity(const T* a, const T* b, const T& dt, T* v,
+                              T* omega) {
   using std::cos;
   using std::sin;
   const T dx = b[0] - a[0];
@@ -75,7 +80,8 @@ inline void DiffDriveVelocity(const T* a, const T* b, const T& dt, T* v, T* omeg
 
 // Velocity of the segment a -> b of a holonomic robot in the frame of pose a.
 template <typename T>
-inline void OmniVelocity(const T* a, const T* b, const T& dt, T* vx, T* vy, T* omega) {
+inline void OmniVelocity(const T* a, const T* b, const T& dt, T* vx, T* vy,
+                         T* omega) {
   using std::cos;
   using std::sin;
   const T dx = b[0] - a[0];
@@ -89,15 +95,17 @@ inline void OmniVelocity(const T* a, const T* b, const T& dt, T* vx, T* vy, T* o
 
 // Acceleration between two consecutive segments with intervals dt1, dt2:
 //   a = 2 (v2 - v1) / (dt1 + dt2).
-// At the start and the goal the missing neighbour is the measured start velocity or the goal
-// velocity, and the formula is used with dt1 = dt2 (so a = (v2 - v1) / dt).
+// At the start and the goal the missing neighbour is the measured start
+// velocity or the goal velocity, and the formula is used with dt1 = dt2 (so a =
+// (v2 - v1) / dt).
 template <typename T>
 inline T Acceleration(const T& v1, const T& v2, const T& dt1, const T& dt2) {
   return T(2.0) * (v2 - v1) / (dt1 + dt2);
 }
 
-// The non-holonomic kinematics residual of method.md: zero iff a and b lie on one arc of
-// constant curvature,  (cos th_a + cos th_b) dy - (sin th_a + sin th_b) dx.
+// The non-holonomic kinematics residual of method.md: zero iff a and b lie on
+// one arc of constant curvature,  (cos th_a + cos th_b) dy - (sin th_a + sin
+// th_b) dx.
 template <typename T>
 inline T NonholonomicResidual(const T* a, const T* b) {
   using std::cos;
@@ -107,7 +115,8 @@ inline T NonholonomicResidual(const T* a, const T* b) {
   return (cos(a[2]) + cos(b[2])) * dy - (sin(a[2]) + sin(b[2])) * dx;
 }
 
-// Signed progress of segment a -> b along the heading of a (negative: backwards motion).
+// Signed progress of segment a -> b along the heading of a (negative: backwards
+// motion).
 template <typename T>
 inline T ForwardProgress(const T* a, const T* b) {
   using std::cos;
@@ -115,15 +124,17 @@ inline T ForwardProgress(const T* a, const T* b) {
   return cos(a[2]) * (b[0] - a[0]) + sin(a[2]) * (b[1] - a[1]);
 }
 
-// Turning radius of segment a -> b, |d| / |dtheta| (teb_local_planner's approximation of the
-// arc); kStraightTurningRadius for segments that do not turn.
+// Turning radius of segment a -> b, |d| / |dtheta| (teb_local_planner's
+// approximation of the arc); kStraightTurningRadius for segments that do not
+// turn.
 constexpr double kStraightTurningRadius = 1e9;
 template <typename T>
 inline T TurningRadius(const T* a, const T* b) {
   using std::abs;
   const T turn = abs(NormalizeAngle(b[2] - a[2]));
   const T dist = SafeNorm(b[0] - a[0], b[1] - a[1]);
-  if (turn * T(kStraightTurningRadius) <= dist) return T(kStraightTurningRadius);
+  if (turn * T(kStraightTurningRadius) <= dist)
+    return T(kStraightTurningRadius);
   return dist / turn;
 }
 

@@ -1,5 +1,5 @@
-// The library's one error type. Bad user data comes back as a Status (never an abort);
-// its message names the JSON path of the offending field, e.g.
+// The library's one error type. Bad user data comes back as a Status (never an
+// abort); its message names the JSON path of the offending field, e.g.
 // "/robot/max_vel_x: must be > 0, got -1".
 #ifndef TEBVS_CORE_STATUS_H_
 #define TEBVS_CORE_STATUS_H_
@@ -55,7 +55,8 @@ class [[nodiscard]] StatusOr {
  public:
   StatusOr(T value) : value_(std::move(value)) {}  // NOLINT: implicit by design
   StatusOr(Status status) : status_(std::move(status)) {  // NOLINT
-    if (status_.ok()) status_ = InternalError("StatusOr built from an OK status");
+    if (status_.ok())
+      status_ = InternalError("StatusOr built from an OK status");
   }
   bool ok() const { return status_.ok(); }
   const Status& status() const { return status_; }

@@ -10,7 +10,8 @@ double EffectiveMaxVelTrans(const RobotOptions& robot) {
   return robot.max_vel_trans > 0 ? robot.max_vel_trans : robot.max_vel_x;
 }
 
-std::vector<SegmentVelocity> SegmentVelocities(const Band& band, Kinematics kinematics) {
+std::vector<SegmentVelocity> SegmentVelocities(const Band& band,
+                                               Kinematics kinematics) {
   std::vector<SegmentVelocity> out(band.num_intervals());
   for (int i = 0; i < band.num_intervals(); ++i) {
     const double* a = band.pose(i).data();
@@ -25,7 +26,8 @@ std::vector<SegmentVelocity> SegmentVelocities(const Band& band, Kinematics kine
   return out;
 }
 
-std::vector<TrajectoryPoint> MakeTrajectory(const Band& band, const Problem& problem) {
+std::vector<TrajectoryPoint> MakeTrajectory(const Band& band,
+                                            const Problem& problem) {
   const std::vector<SegmentVelocity> vel =
       SegmentVelocities(band, problem.config.robot.kinematics);
   const std::vector<double> t = band.TimeStamps();
@@ -55,7 +57,8 @@ Violations ComputeViolations(const Band& band, const Problem& problem) {
   Violations out;
   const RobotOptions& r = problem.config.robot;
   const bool omni = r.kinematics == Kinematics::kOmni;
-  const std::vector<SegmentVelocity> vel = SegmentVelocities(band, r.kinematics);
+  const std::vector<SegmentVelocity> vel =
+      SegmentVelocities(band, r.kinematics);
   const int n = band.num_intervals();
   for (int i = 0; i < n; ++i) {
     const SegmentVelocity& s = vel[i];
@@ -73,22 +76,27 @@ Violations ComputeViolations(const Band& band, const Problem& problem) {
       Raise(r.min_turning_radius - TurningRadius(a, b), &out.turning_radius);
     }
   }
-  // Accelerations: start (from the measured velocity), between segments, goal (to the goal
-  // velocity, zero angular velocity).
-  auto accel = [&](const SegmentVelocity& s1, const SegmentVelocity& s2, double dt1,
-                   double dt2) {
-    Raise(std::abs(Acceleration(s1.v, s2.v, dt1, dt2)) - r.acc_lim_x, &out.acceleration);
+  // Accelerations: start (from the measured velocity), between segments, goal
+  // (to the goal velocity, zero angular velocity).
+  auto accel = [&](const SegmentVelocity& s1, const SegmentVelocity& s2,
+                   double dt1, double dt2) {
+    Raise(std::abs(Acceleration(s1.v, s2.v, dt1, dt2)) - r.acc_lim_x,
+          &out.acceleration);
     if (omni) {
-      Raise(std::abs(Acceleration(s1.vy, s2.vy, dt1, dt2)) - r.acc_lim_y, &out.acceleration);
+      Raise(std::abs(Acceleration(s1.vy, s2.vy, dt1, dt2)) - r.acc_lim_y,
+            &out.acceleration);
     }
-    Raise(std::abs(Acceleration(s1.omega, s2.omega, dt1, dt2)) - r.acc_lim_theta,
-          &out.angular_acceleration);
+    Raise(
+        std::abs(Acceleration(s1.omega, s2.omega, dt1, dt2)) - r.acc_lim_theta,
+        &out.angular_acceleration);
   };
   if (n > 0) {
-    SegmentVelocity start{problem.start.v, problem.start.vy, problem.start.omega};
+    SegmentVelocity start{problem.start.v, problem.start.vy,
+                          problem.start.omega};
     SegmentVelocity goal{problem.goal.v, 0.0, 0.0};
     accel(start, vel[0], band.dt(0), band.dt(0));
-    for (int i = 0; i + 1 < n; ++i) accel(vel[i], vel[i + 1], band.dt(i), band.dt(i + 1));
+    for (int i = 0; i + 1 < n; ++i)
+      accel(vel[i], vel[i + 1], band.dt(i), band.dt(i + 1));
     accel(vel[n - 1], goal, band.dt(n - 1), band.dt(n - 1));
   }
   return out;

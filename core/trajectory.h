@@ -1,5 +1,6 @@
-// Quantities derived from a band: per-segment velocities, the trajectory with time stamps,
-// and the limit violations of the returned band (method.md section 1 formulas, core/se2.h).
+// Quantities derived from a band: per-segment velocities, the trajectory with
+// time stamps, and the limit violations of the returned band (method.md section
+// 1 formulas, core/se2.h).
 #ifndef TEBVS_CORE_TRAJECTORY_H_
 #define TEBVS_CORE_TRAJECTORY_H_
 
@@ -12,19 +13,24 @@
 namespace tebvs {
 
 struct SegmentVelocity {
-  double v = 0.0;   // diff-drive / car-like: signed speed; omni: vx in the segment's frame
+  double v = 0.0;   // diff-drive / car-like: signed speed; omni: vx in the
+                    // segment's frame
   double vy = 0.0;  // omni only
   double omega = 0.0;
 };
 
-std::vector<SegmentVelocity> SegmentVelocities(const Band& band, Kinematics kinematics);
+std::vector<SegmentVelocity> SegmentVelocities(const Band& band,
+                                               Kinematics kinematics);
 
-// Time stamps, poses and segment velocities; the last point carries the goal velocity.
-std::vector<TrajectoryPoint> MakeTrajectory(const Band& band, const Problem& problem);
+// Time stamps, poses and segment velocities; the last point carries the goal
+// velocity.
+std::vector<TrajectoryPoint> MakeTrajectory(const Band& band,
+                                            const Problem& problem);
 
-// The largest excess over every limit of the robot (velocity, acceleration including the
-// start acceleration from the measured start velocity and the goal acceleration towards the
-// goal velocity, kinematics, turning radius). Clearance is filled in by collision/.
+// The largest excess over every limit of the robot (velocity, acceleration
+// including the start acceleration from the measured start velocity and the
+// goal acceleration towards the goal velocity, kinematics, turning radius).
+// Clearance is filled in by collision/.
 Violations ComputeViolations(const Band& band, const Problem& problem);
 
 // max_vel_trans as used: 0 means max_vel_x.

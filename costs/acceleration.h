@@ -1,11 +1,14 @@
-// Acceleration limits of a diff-drive or car-like robot (teb_local_planner: EdgeAcceleration,
-// EdgeAccelerationStart, EdgeAccelerationGoal). With a = Acceleration(v1, v2, dt1, dt2)
-// = 2 (v2 - v1) / (dt1 + dt2) and alpha likewise from omega:
-//   g = [ a - acc_lim_x, -a - acc_lim_x, alpha - acc_lim_theta, -alpha - acc_lim_theta ] <= 0
+// Acceleration limits of a diff-drive or car-like robot (teb_local_planner:
+// EdgeAcceleration, EdgeAccelerationStart, EdgeAccelerationGoal). With a =
+// Acceleration(v1, v2, dt1, dt2) = 2 (v2 - v1) / (dt1 + dt2) and alpha likewise
+// from omega:
+//   g = [ a - acc_lim_x, -a - acc_lim_x, alpha - acc_lim_theta, -alpha -
+//   acc_lim_theta ] <= 0
 // Components 0-1 are the "acceleration" family, 2-3 "angular_acceleration".
 //   middle: segments (a, b, dt1) and (b, c, dt2)
-//   start:  the measured start velocity (v0, omega0), then segment (a, b, dt): a = (v1 - v0)/dt
-//   goal:   segment (a, b, dt), then the goal velocity (v_goal, 0): a = (v_goal - v)/dt
+//   start:  the measured start velocity (v0, omega0), then segment (a, b, dt):
+//   a = (v1 - v0)/dt goal:   segment (a, b, dt), then the goal velocity
+//   (v_goal, 0): a = (v_goal - v)/dt
 #ifndef TEBVS_COSTS_ACCELERATION_H_
 #define TEBVS_COSTS_ACCELERATION_H_
 
@@ -16,8 +19,8 @@ namespace tebvs {
 
 namespace internal {
 template <typename T>
-void AccelerationLimits(const T& a, const T& alpha, double acc_lim_x, double acc_lim_theta,
-                        T* g) {
+void AccelerationLimits(const T& a, const T& alpha, double acc_lim_x,
+                        double acc_lim_theta, T* g) {
   g[0] = a - T(acc_lim_x);
   g[1] = -a - T(acc_lim_x);
   g[2] = alpha - T(acc_lim_theta);
@@ -32,14 +35,14 @@ struct AccelerationConstraint {
   double acc_lim_theta;  // [rad/s^2]
 
   template <typename T>
-  bool operator()(const T* a, const T* b, const T* c, const T* dt1, const T* dt2,
-                  T* g) const {
+  bool operator()(const T* a, const T* b, const T* c, const T* dt1,
+                  const T* dt2, T* g) const {
     T v1, w1, v2, w2;
     DiffDriveVelocity(a, b, dt1[0], &v1, &w1);
     DiffDriveVelocity(b, c, dt2[0], &v2, &w2);
     internal::AccelerationLimits(Acceleration(v1, v2, dt1[0], dt2[0]),
-                                 Acceleration(w1, w2, dt1[0], dt2[0]), acc_lim_x,
-                                 acc_lim_theta, g);
+                                 Acceleration(w1, w2, dt1[0], dt2[0]),
+                                 acc_lim_x, acc_lim_theta, g);
     return true;
   }
 };
@@ -57,8 +60,8 @@ struct AccelerationStartConstraint {
     T v, w;
     DiffDriveVelocity(a, b, dt[0], &v, &w);
     internal::AccelerationLimits(Acceleration(T(start_v), v, dt[0], dt[0]),
-                                 Acceleration(T(start_omega), w, dt[0], dt[0]), acc_lim_x,
-                                 acc_lim_theta, g);
+                                 Acceleration(T(start_omega), w, dt[0], dt[0]),
+                                 acc_lim_x, acc_lim_theta, g);
     return true;
   }
 };
@@ -75,8 +78,8 @@ struct AccelerationGoalConstraint {
     T v, w;
     DiffDriveVelocity(a, b, dt[0], &v, &w);
     internal::AccelerationLimits(Acceleration(v, T(goal_v), dt[0], dt[0]),
-                                 Acceleration(w, T(0.0), dt[0], dt[0]), acc_lim_x,
-                                 acc_lim_theta, g);
+                                 Acceleration(w, T(0.0), dt[0], dt[0]),
+                                 acc_lim_x, acc_lim_theta, g);
     return true;
   }
 };
@@ -85,10 +88,10 @@ struct AccelerationGoalConstraint {
 ceres::CostFunction* CreateAccelerationPenalty(const AccelerationConstraint& c,
                                                const PenaltySpec<4>& spec);
 // Blocks: pose a, pose b (3 each), dt (1).
-ceres::CostFunction* CreateAccelerationStartPenalty(const AccelerationStartConstraint& c,
-                                                    const PenaltySpec<4>& spec);
-ceres::CostFunction* CreateAccelerationGoalPenalty(const AccelerationGoalConstraint& c,
-                                                   const PenaltySpec<4>& spec);
+ceres::CostFunction* CreateAccelerationStartPenalty(
+    const AccelerationStartConstraint& c, const PenaltySpec<4>& spec);
+ceres::CostFunction* CreateAccelerationGoalPenalty(
+    const AccelerationGoalConstraint& c, const PenaltySpec<4>& spec);
 
 }  // namespace tebvs
 

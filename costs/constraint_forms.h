@@ -1,18 +1,20 @@
-// The residual forms a constraint functor enters the least-squares problem in. A constraint
-// functor computes only its constraint values g(x) (inequalities g <= 0) or c(x) (equalities
-// c = 0); a form decides how they become residuals:
+// The residual forms a constraint functor enters the least-squares problem in.
+// A constraint functor computes only its constraint values g(x) (inequalities g
+// <= 0) or c(x) (equalities c = 0); a form decides how they become residuals:
 //
 //   classic TEB (PenaltyForm):   r_i = s_i * max(0, g_i + eps_i)   (inequality)
 //                                r_i = s_i * c_i                   (equality)
-//   TEB-VS (augmented Lagrangian, the TEB-VS issue adds it here beside PenaltyForm, reading
-//   v, eta, zeta, rho, gamma through a pointer fixed when the block is added).
+//   TEB-VS (augmented Lagrangian, the TEB-VS issue adds it here beside
+//   PenaltyForm, reading v, eta, zeta, rho, gamma through a pointer fixed when
+//   the block is added).
 //
-// Weight mapping. g2o (teb_local_planner) minimizes chi^2 = sum_i w_i e_i^2 with the
-// information matrix diag(w); Ceres minimizes 1/2 sum_i r_i^2. With s_i = sqrt(2 w_i) the
-// two are equal term by term, so a band's Ceres cost equals teb_local_planner's chi^2 for the
-// same weights (test/teb/teb_problem_test.cc checks it). `scale` (may be null) multiplies
-// every w_i at evaluation time: obstacle weights grow by weight_adapt_factor each outer round
-// without rebuilding the problem.
+// Weight mapping. g2o (teb_local_planner) minimizes chi^2 = sum_i w_i e_i^2
+// with the information matrix diag(w); Ceres minimizes 1/2 sum_i r_i^2. With
+// s_i = sqrt(2 w_i) the two are equal term by term, so a band's Ceres cost
+// equals teb_local_planner's chi^2 for the same weights
+// (test/teb/teb_problem_test.cc checks it). `scale` (may be null) multiplies
+// every w_i at evaluation time: obstacle weights grow by weight_adapt_factor
+// each outer round without rebuilding the problem.
 //
 // This header includes Ceres autodiff: include it only from costs/*.cc.
 #ifndef TEBVS_COSTS_CONSTRAINT_FORMS_H_
@@ -33,7 +35,8 @@ class PenaltyForm {
 
   PenaltyForm(const Constraint& constraint, const PenaltySpec<kNum>& spec)
       : constraint_(constraint), spec_(spec) {
-    for (int i = 0; i < kNum; ++i) sqrt_2w_[i] = std::sqrt(2.0 * spec.weight[i]);
+    for (int i = 0; i < kNum; ++i)
+      sqrt_2w_[i] = std::sqrt(2.0 * spec.weight[i]);
   }
 
   template <typename T>
@@ -49,8 +52,8 @@ class PenaltyForm {
     return Apply(g, r);
   }
   template <typename T>
-  bool operator()(const T* p0, const T* p1, const T* p2, const T* p3, const T* p4,
-                  T* r) const {
+  bool operator()(const T* p0, const T* p1, const T* p2, const T* p3,
+                  const T* p4, T* r) const {
     T g[kNum];
     if (!constraint_(p0, p1, p2, p3, p4, g)) return false;
     return Apply(g, r);
@@ -74,10 +77,12 @@ class PenaltyForm {
 
   const Constraint constraint_;
   const PenaltySpec<kNum> spec_;
-  std::array<double, kNum> sqrt_2w_;  // sqrt(2 w_i): Ceres cost equals g2o chi^2
+  std::array<double, kNum>
+      sqrt_2w_;  // sqrt(2 w_i): Ceres cost equals g2o chi^2
 };
 
-// r = g: the bare constraint values, for derivative checks and for evaluating g with Ceres.
+// r = g: the bare constraint values, for derivative checks and for evaluating g
+// with Ceres.
 template <class Constraint>
 class ValueForm {
  public:
@@ -92,8 +97,8 @@ class ValueForm {
     return constraint_(p0, p1, p2, r);
   }
   template <typename T>
-  bool operator()(const T* p0, const T* p1, const T* p2, const T* p3, const T* p4,
-                  T* r) const {
+  bool operator()(const T* p0, const T* p1, const T* p2, const T* p3,
+                  const T* p4, T* r) const {
     return constraint_(p0, p1, p2, p3, p4, r);
   }
 
@@ -101,19 +106,21 @@ class ValueForm {
   const Constraint constraint_;
 };
 
-// Autodiff cost function of a constraint in the penalty form; Blocks are the parameter block
-// sizes in the order the functor takes them.
+// Autodiff cost function of a constraint in the penalty form; Blocks are the
+// parameter block sizes in the order the functor takes them.
 template <class Constraint, int... Blocks>
-ceres::CostFunction* MakePenaltyCost(const Constraint& c,
-                                     const PenaltySpec<Constraint::kNumConstraints>& spec) {
-  return new ceres::AutoDiffCostFunction<PenaltyForm<Constraint>, Constraint::kNumConstraints,
-                                         Blocks...>(new PenaltyForm<Constraint>(c, spec));
+ceres::CostFunction* MakePenaltyCost(
+    const Constraint& c, const PenaltySpec<Constraint::kNumConstraints>& spec) {
+  return new ceres::AutoDiffCostFunction<
+      PenaltyForm<Constraint>, Constraint::kNumConstraints, Blocks...>(
+      new PenaltyForm<Constraint>(c, spec));
 }
 
 template <class Constraint, int... Blocks>
 ceres::CostFunction* MakeValueCost(const Constraint& c) {
-  return new ceres::AutoDiffCostFunction<ValueForm<Constraint>, Constraint::kNumConstraints,
-                                         Blocks...>(new ValueForm<Constraint>(c));
+  return new ceres::AutoDiffCostFunction<
+      ValueForm<Constraint>, Constraint::kNumConstraints, Blocks...>(
+      new ValueForm<Constraint>(c));
 }
 
 }  // namespace tebvs

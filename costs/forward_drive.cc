@@ -6,7 +6,8 @@
 namespace tebvs {
 
 ceres::CostFunction* CreateForwardDrivePenalty(const PenaltySpec<1>& spec) {
-  return MakePenaltyCost<ForwardDriveConstraint, 3, 3>(ForwardDriveConstraint{}, spec);
+  return MakePenaltyCost<ForwardDriveConstraint, 3, 3>(ForwardDriveConstraint{},
+                                                       spec);
 }
 
 }  // namespace tebvs

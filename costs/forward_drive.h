@@ -1,5 +1,6 @@
-// Forward drive: no backwards motion along the heading of the segment's first pose
-// (teb_local_planner's EdgeKinematicsDiffDrive second component, used with epsilon 0):
+// Forward drive: no backwards motion along the heading of the segment's first
+// pose (teb_local_planner's EdgeKinematicsDiffDrive second component, used with
+// epsilon 0):
 //   g = -(cos th_a dx + sin th_a dy) <= 0        Family "forward_drive".
 #ifndef TEBVS_COSTS_FORWARD_DRIVE_H_
 #define TEBVS_COSTS_FORWARD_DRIVE_H_

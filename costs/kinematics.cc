@@ -6,7 +6,8 @@
 namespace tebvs {
 
 ceres::CostFunction* CreateKinematicsPenalty(const PenaltySpec<1>& spec) {
-  return MakePenaltyCost<KinematicsConstraint, 3, 3>(KinematicsConstraint{}, spec);
+  return MakePenaltyCost<KinematicsConstraint, 3, 3>(KinematicsConstraint{},
+                                                     spec);
 }
 
 }  // namespace tebvs

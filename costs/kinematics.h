@@ -1,5 +1,6 @@
-// Non-holonomic kinematics of a diff-drive or car-like robot (an equality), teb_local_planner's
-// EdgeKinematicsDiffDrive / EdgeKinematicsCarlike first component:
+// Non-holonomic kinematics of a diff-drive or car-like robot (an equality),
+// teb_local_planner's EdgeKinematicsDiffDrive / EdgeKinematicsCarlike first
+// component:
 //   c = (cos th_a + cos th_b) dy - (sin th_a + sin th_b) dx = 0
 // (consecutive poses on one arc of constant curvature). Family "kinematics".
 #ifndef TEBVS_COSTS_KINEMATICS_H_

@@ -1,6 +1,7 @@
 // Acceleration limits of a holonomic (omni) robot (teb_local_planner:
-// EdgeAccelerationHolonomic and its start / goal variants). Each segment's (vx, vy, omega) is
-// taken in the frame of its first pose (OmniVelocity); with a = Acceleration(...) per axis:
+// EdgeAccelerationHolonomic and its start / goal variants). Each segment's (vx,
+// vy, omega) is taken in the frame of its first pose (OmniVelocity); with a =
+// Acceleration(...) per axis:
 //   g = [ ax - acc_lim_x, -ax - acc_lim_x, ay - acc_lim_y, -ay - acc_lim_y,
 //         alpha - acc_lim_theta, -alpha - acc_lim_theta ] <= 0
 // Components 0-3 are the "acceleration" family, 4-5 "angular_acceleration".
@@ -34,12 +35,13 @@ struct OmniAccelerationConstraint {
   OmniAccelerationLimits limits;
 
   template <typename T>
-  bool operator()(const T* a, const T* b, const T* c, const T* dt1, const T* dt2,
-                  T* g) const {
+  bool operator()(const T* a, const T* b, const T* c, const T* dt1,
+                  const T* dt2, T* g) const {
     T x1, y1, w1, x2, y2, w2;
     OmniVelocity(a, b, dt1[0], &x1, &y1, &w1);
     OmniVelocity(b, c, dt2[0], &x2, &y2, &w2);
-    limits.Fill(Acceleration(x1, x2, dt1[0], dt2[0]), Acceleration(y1, y2, dt1[0], dt2[0]),
+    limits.Fill(Acceleration(x1, x2, dt1[0], dt2[0]),
+                Acceleration(y1, y2, dt1[0], dt2[0]),
                 Acceleration(w1, w2, dt1[0], dt2[0]), g);
     return true;
   }
@@ -72,18 +74,19 @@ struct OmniAccelerationGoalConstraint {
   bool operator()(const T* a, const T* b, const T* dt, T* g) const {
     T x, y, w;
     OmniVelocity(a, b, dt[0], &x, &y, &w);
-    limits.Fill(Acceleration(x, T(goal_vx), dt[0], dt[0]), Acceleration(y, T(0.0), dt[0], dt[0]),
+    limits.Fill(Acceleration(x, T(goal_vx), dt[0], dt[0]),
+                Acceleration(y, T(0.0), dt[0], dt[0]),
                 Acceleration(w, T(0.0), dt[0], dt[0]), g);
     return true;
   }
 };
 
-ceres::CostFunction* CreateOmniAccelerationPenalty(const OmniAccelerationConstraint& c,
-                                                   const PenaltySpec<6>& spec);
+ceres::CostFunction* CreateOmniAccelerationPenalty(
+    const OmniAccelerationConstraint& c, const PenaltySpec<6>& spec);
 ceres::CostFunction* CreateOmniAccelerationStartPenalty(
     const OmniAccelerationStartConstraint& c, const PenaltySpec<6>& spec);
-ceres::CostFunction* CreateOmniAccelerationGoalPenalty(const OmniAccelerationGoalConstraint& c,
-                                                       const PenaltySpec<6>& spec);
+ceres::CostFunction* CreateOmniAccelerationGoalPenalty(
+    const OmniAccelerationGoalConstraint& c, const PenaltySpec<6>& spec);
 
 }  // namespace tebvs
 

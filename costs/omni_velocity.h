@@ -1,10 +1,13 @@
-// Velocity limits of a holonomic (omni) robot on one segment, velocities in the frame of the
-// segment's first pose (OmniVelocity, core/se2.h):
-//   g = [ vx - max_vel_x, -vx - max_vel_x_backwards, vy - max_vel_y, -vy - max_vel_y,
-//         omega - max_vel_theta, -omega - max_vel_theta, |(vx, vy)| - max_vel_trans ] <= 0
+// Velocity limits of a holonomic (omni) robot on one segment, velocities in the
+// frame of the segment's first pose (OmniVelocity, core/se2.h):
+//   g = [ vx - max_vel_x, -vx - max_vel_x_backwards, vy - max_vel_y, -vy -
+//   max_vel_y,
+//         omega - max_vel_theta, -omega - max_vel_theta, |(vx, vy)| -
+//         max_vel_trans ] <= 0
 // The coupled translational limit is the last component (teb_local_planner's
-// EdgeVelocityHolonomic shrinks the x and y limits instead; this is the same set, written
-// directly). Components 0-3 and 6 are the "velocity" family, 4-5 "angular_velocity".
+// EdgeVelocityHolonomic shrinks the x and y limits instead; this is the same
+// set, written directly). Components 0-3 and 6 are the "velocity" family, 4-5
+// "angular_velocity".
 #ifndef TEBVS_COSTS_OMNI_VELOCITY_H_
 #define TEBVS_COSTS_OMNI_VELOCITY_H_
 

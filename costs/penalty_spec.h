@@ -1,6 +1,7 @@
-// The numbers a penalty form needs per constraint component: weight (teb_local_planner's
-// weight_*), penalty epsilon, and an optional run-time weight multiplier. Also
-// teb_local_planner's penalty helpers, for reference implementations and tests.
+// The numbers a penalty form needs per constraint component: weight
+// (teb_local_planner's weight_*), penalty epsilon, and an optional run-time
+// weight multiplier. Also teb_local_planner's penalty helpers, for reference
+// implementations and tests.
 #ifndef TEBVS_COSTS_PENALTY_SPEC_H_
 #define TEBVS_COSTS_PENALTY_SPEC_H_
 
@@ -14,14 +15,17 @@ namespace tebvs {
 
 template <int N>
 struct PenaltySpec {
-  std::array<double, N> weight{};   // w_i >= 0
-  std::array<double, N> epsilon{};  // margin pulling bound i inside (inequalities)
-  const double* scale = nullptr;    // multiplies every w_i when not null
+  std::array<double, N> weight{};  // w_i >= 0
+  std::array<double, N>
+      epsilon{};  // margin pulling bound i inside (inequalities)
+  const double* scale = nullptr;  // multiplies every w_i when not null
 };
 
-// Builds a spec whose components take weights in the pattern given (e.g. {w_v, w_v, w_w, w_w}).
+// Builds a spec whose components take weights in the pattern given (e.g. {w_v,
+// w_v, w_w, w_w}).
 template <int N>
-PenaltySpec<N> MakeSpec(const std::array<double, N>& weight, const std::array<double, N>& eps,
+PenaltySpec<N> MakeSpec(const std::array<double, N>& weight,
+                        const std::array<double, N>& eps,
                         const double* scale = nullptr) {
   PenaltySpec<N> s;
   s.weight = weight;
@@ -30,9 +34,10 @@ PenaltySpec<N> MakeSpec(const std::array<double, N>& weight, const std::array<do
   return s;
 }
 
-// teb_local_planner's penalty helpers (penalties.h), kept as the reference the penalty form
-// reproduces: penaltyBoundToInterval(x, a, b, eps) is max(0, x - (b - eps)) above the interval
-// and max(0, (a + eps) - x) below; penaltyBoundFromBelow(x, a, eps) is max(0, a + eps - x).
+// teb_local_planner's penalty helpers (penalties.h), kept as the reference the
+// penalty form reproduces: penaltyBoundToInterval(x, a, b, eps) is max(0, x -
+// (b - eps)) above the interval and max(0, (a + eps) - x) below;
+// penaltyBoundFromBelow(x, a, eps) is max(0, a + eps - x).
 inline double PenaltyBoundToInterval(double x, double a, double b, double eps) {
   if (x < a + eps) return -x + (a + eps);
   if (x <= b - eps) return 0.0;

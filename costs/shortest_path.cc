@@ -6,7 +6,8 @@
 namespace tebvs {
 
 ceres::CostFunction* ShortestPathCost::Create(double weight) {
-  return new ceres::AutoDiffCostFunction<ShortestPathCost, 2, 3, 3>(new ShortestPathCost(weight));
+  return new ceres::AutoDiffCostFunction<ShortestPathCost, 2, 3, 3>(
+      new ShortestPathCost(weight));
 }
 
 }  // namespace tebvs

@@ -1,7 +1,8 @@
-// Shortest path (teb_local_planner's EdgeShortestPath): teb's error is the segment length
-// |d| with chi^2 = w |d|^2; here the residual is the 2-vector
+// Shortest path (teb_local_planner's EdgeShortestPath): teb's error is the
+// segment length |d| with chi^2 = w |d|^2; here the residual is the 2-vector
 //   r = sqrt(2 weight_shortest_path) * (x_b - x_a, y_b - y_a),
-// whose Ceres cost 1/2 |r|^2 = w |d|^2 is the same, without the kink of |d| at d = 0.
+// whose Ceres cost 1/2 |r|^2 = w |d|^2 is the same, without the kink of |d| at
+// d = 0.
 #ifndef TEBVS_COSTS_SHORTEST_PATH_H_
 #define TEBVS_COSTS_SHORTEST_PATH_H_
 
@@ -15,7 +16,8 @@ namespace tebvs {
 
 class ShortestPathCost {
  public:
-  explicit ShortestPathCost(double weight) : sqrt_2w_(std::sqrt(2.0 * weight)) {}
+  explicit ShortestPathCost(double weight)
+      : sqrt_2w_(std::sqrt(2.0 * weight)) {}
   template <typename T>
   bool operator()(const T* a, const T* b, T* r) const {
     r[0] = sqrt_2w_ * (b[0] - a[0]);

@@ -6,7 +6,8 @@
 namespace tebvs {
 
 ceres::CostFunction* TimeOptimalCost::Create(double weight) {
-  return new ceres::AutoDiffCostFunction<TimeOptimalCost, 1, 1>(new TimeOptimalCost(weight));
+  return new ceres::AutoDiffCostFunction<TimeOptimalCost, 1, 1>(
+      new TimeOptimalCost(weight));
 }
 
 }  // namespace tebvs

@@ -1,7 +1,8 @@
-// Time optimality (teb_local_planner's EdgeTimeOptimal): the residual of one interval is
+// Time optimality (teb_local_planner's EdgeTimeOptimal): the residual of one
+// interval is
 //   r = sqrt(2 weight_optimaltime) * dt,
-// so the Ceres cost is weight_optimaltime * sum dt_i^2, teb_local_planner's chi^2.
-// An objective term: one form, never split.
+// so the Ceres cost is weight_optimaltime * sum dt_i^2, teb_local_planner's
+// chi^2. An objective term: one form, never split.
 #ifndef TEBVS_COSTS_TIME_OPTIMAL_H_
 #define TEBVS_COSTS_TIME_OPTIMAL_H_
 

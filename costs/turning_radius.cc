@@ -5,8 +5,8 @@
 
 namespace tebvs {
 
-ceres::CostFunction* CreateTurningRadiusPenalty(const TurningRadiusConstraint& c,
-                                                const PenaltySpec<1>& spec) {
+ceres::CostFunction* CreateTurningRadiusPenalty(
+    const TurningRadiusConstraint& c, const PenaltySpec<1>& spec) {
   return MakePenaltyCost<TurningRadiusConstraint, 3, 3>(c, spec);
 }
 

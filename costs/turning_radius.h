@@ -1,5 +1,6 @@
-// Minimum turning radius of a car-like robot (teb_local_planner's EdgeKinematicsCarlike second
-// component, epsilon 0): with R = |d| / |wrap(th_b - th_a)| (TurningRadius, core/se2.h),
+// Minimum turning radius of a car-like robot (teb_local_planner's
+// EdgeKinematicsCarlike second component, epsilon 0): with R = |d| / |wrap(th_b
+// - th_a)| (TurningRadius, core/se2.h),
 //   g = min_turning_radius - R <= 0              Family "turning_radius".
 // A segment that does not turn has R = 1e9 m and g far below zero.
 #ifndef TEBVS_COSTS_TURNING_RADIUS_H_
@@ -23,8 +24,8 @@ struct TurningRadiusConstraint {
 };
 
 // Blocks: pose a, pose b (3 each).
-ceres::CostFunction* CreateTurningRadiusPenalty(const TurningRadiusConstraint& c,
-                                                const PenaltySpec<1>& spec);
+ceres::CostFunction* CreateTurningRadiusPenalty(
+    const TurningRadiusConstraint& c, const PenaltySpec<1>& spec);
 
 }  // namespace tebvs
 

@@ -1,8 +1,9 @@
-// Velocity limits of a diff-drive or car-like robot on one segment (pose a, pose b, dt):
+// Velocity limits of a diff-drive or car-like robot on one segment (pose a,
+// pose b, dt):
 //   g = [ v - max_vel_x,  -v - max_vel_x_backwards,  omega - max_vel_theta,
 //         -omega - max_vel_theta ] <= 0
-// with v, omega from DiffDriveVelocity (core/se2.h). Components 0-1 are the "velocity"
-// family, 2-3 "angular_velocity". teb_local_planner: EdgeVelocity.
+// with v, omega from DiffDriveVelocity (core/se2.h). Components 0-1 are the
+// "velocity" family, 2-3 "angular_velocity". teb_local_planner: EdgeVelocity.
 #ifndef TEBVS_COSTS_VELOCITY_H_
 #define TEBVS_COSTS_VELOCITY_H_
 

@@ -6,7 +6,8 @@
 namespace tebvs {
 
 ceres::CostFunction* ViaPointCost::Create(Vec2 via_point, double weight) {
-  return new ceres::AutoDiffCostFunction<ViaPointCost, 2, 3>(new ViaPointCost(via_point, weight));
+  return new ceres::AutoDiffCostFunction<ViaPointCost, 2, 3>(
+      new ViaPointCost(via_point, weight));
 }
 
 }  // namespace tebvs

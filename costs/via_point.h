@@ -1,7 +1,10 @@
-// Via-point attraction (teb_local_planner's EdgeViaPoint): teb's error is the distance of the
-// attached pose to the via-point with chi^2 = w dist^2; here the residual is the 2-vector
-//   r = sqrt(2 weight_viapoint) * (x - via_x, y - via_y),   1/2 |r|^2 = w dist^2.
-// Which pose a via-point is attached to (nearest; ordered or not) is the assembly's business.
+// Via-point attraction (teb_local_planner's EdgeViaPoint): teb's error is the
+// distance of the attached pose to the via-point with chi^2 = w dist^2; here
+// the residual is the 2-vector
+//   r = sqrt(2 weight_viapoint) * (x - via_x, y - via_y),   1/2 |r|^2 = w
+//   dist^2.
+// Which pose a via-point is attached to (nearest; ordered or not) is the
+// assembly's business.
 #ifndef TEBVS_COSTS_VIA_POINT_H_
 #define TEBVS_COSTS_VIA_POINT_H_
 

@@ -10,7 +10,8 @@
 
 namespace tebvs {
 
-bool SolveBandedCholesky(int n, int w, std::vector<double>* band, std::vector<double>* b) {
+bool SolveBandedCholesky(int n, int w, std::vector<double>* band,
+                         std::vector<double>* b) {
   std::vector<double>& a = *band;
   auto at = [&](int i, int j) -> double& { return a[i * (w + 1) + (i - j)]; };
   for (int j = 0; j < n; ++j) {
@@ -39,9 +40,9 @@ bool SolveBandedCholesky(int n, int w, std::vector<double>* band, std::vector<do
   return true;
 }
 
-BandedLevenbergMarquardt::BandedLevenbergMarquardt(std::vector<BandResidualBlock> blocks,
-                                                   int num_unknowns, std::vector<bool> is_dt,
-                                                   const DtLowerBoundManifold* dt_manifold)
+BandedLevenbergMarquardt::BandedLevenbergMarquardt(
+    std::vector<BandResidualBlock> blocks, int num_unknowns,
+    std::vector<bool> is_dt, const DtLowerBoundManifold* dt_manifold)
     : blocks_(std::move(blocks)),
       n_(num_unknowns),
       is_dt_(std::move(is_dt)),
@@ -53,7 +54,8 @@ BandedLevenbergMarquardt::BandedLevenbergMarquardt(std::vector<BandResidualBlock
     for (int k = 0; k < b.num_blocks; ++k) {
       cols += b.size[k];
       if (b.offset[k] < 0) continue;
-      for (int j = 0; j < b.size[k]; ++j) value_of_[b.offset[k] + j] = b.values[k] + j;
+      for (int j = 0; j < b.size[k]; ++j)
+        value_of_[b.offset[k] + j] = b.values[k] + j;
       lo = std::min(lo, b.offset[k]);
       hi = std::max(hi, b.offset[k] + b.size[k] - 1);
     }
@@ -79,8 +81,10 @@ void BandedLevenbergMarquardt::Scatter(const std::vector<double>& x) {
 bool BandedLevenbergMarquardt::EvaluateCost(double* cost) {
   double c = 0.0;
   for (const BandResidualBlock& b : blocks_) {
-    if (!b.cost->Evaluate(b.values.data(), residuals_.data(), nullptr)) return false;
-    for (int i = 0; i < b.cost->num_residuals(); ++i) c += residuals_[i] * residuals_[i];
+    if (!b.cost->Evaluate(b.values.data(), residuals_.data(), nullptr))
+      return false;
+    for (int i = 0; i < b.cost->num_residuals(); ++i)
+      c += residuals_[i] * residuals_[i];
   }
   *cost = 0.5 * c;
   return std::isfinite(*cost);
@@ -104,7 +108,8 @@ bool BandedLevenbergMarquardt::Linearize(double* cost) {
       jac[k] = b.offset[k] < 0 ? nullptr : next;
       next += m * b.size[k];
     }
-    if (!b.cost->Evaluate(b.values.data(), residuals_.data(), jac.data())) return false;
+    if (!b.cost->Evaluate(b.values.data(), residuals_.data(), jac.data()))
+      return false;
     for (int i = 0; i < m; ++i) c += residuals_[i] * residuals_[i];
     // Accumulate J^T J (lower band) and J^T r block by block.
     for (int p = 0; p < b.num_blocks; ++p) {
@@ -122,7 +127,8 @@ bool BandedLevenbergMarquardt::Linearize(double* cost) {
             const int col = b.offset[q] + e;
             if (col > row) continue;
             double s = 0.0;
-            for (int i = 0; i < m; ++i) s += jp[i * b.size[p] + a] * jq[i * b.size[q] + e];
+            for (int i = 0; i < m; ++i)
+              s += jp[i * b.size[p] + a] * jq[i * b.size[q] + e];
             h_[row * w1 + (row - col)] += s;
           }
         }
@@ -151,7 +157,8 @@ BandedLmSummary BandedLevenbergMarquardt::Solve(const BandedLmOptions& o) {
   bool need_linearize = false;
   while (sum.iterations < o.max_iterations) {
     if (o.max_time_seconds > 0 &&
-        std::chrono::duration<double>(Clock::now() - start).count() >= o.max_time_seconds) {
+        std::chrono::duration<double>(Clock::now() - start).count() >=
+            o.max_time_seconds) {
       sum.time_limit = true;
       break;
     }
@@ -190,7 +197,8 @@ BandedLmSummary BandedLevenbergMarquardt::Solve(const BandedLmOptions& o) {
       step_norm += step[i] * step[i];
       x_norm += x[i] * x[i];
       double hd = h_[i * w1] * step[i];
-      for (int j = std::max(0, i - bandwidth_); j < i; ++j) hd += h_[i * w1 + (i - j)] * step[j];
+      for (int j = std::max(0, i - bandwidth_); j < i; ++j)
+        hd += h_[i * w1 + (i - j)] * step[j];
       for (int j = i + 1; j <= std::min(n_ - 1, i + bandwidth_); ++j) {
         hd += h_[j * w1 + (j - i)] * step[j];
       }
@@ -212,14 +220,17 @@ BandedLmSummary BandedLevenbergMarquardt::Solve(const BandedLmOptions& o) {
     Scatter(x_new);
     double new_cost = 0.0;
     const bool ok = EvaluateCost(&new_cost);
-    const double rho = ok && predicted > 0 ? (cost - new_cost) / predicted : -1.0;
+    const double rho =
+        ok && predicted > 0 ? (cost - new_cost) / predicted : -1.0;
     if (ok && rho > 1e-3) {
       ++sum.successful_steps;
       const double change = cost - new_cost;
       x.swap(x_new);
       cost = new_cost;
       sum.final_cost = cost;
-      radius = std::min(1e16, radius / std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * rho - 1.0, 3)));
+      radius = std::min(
+          1e16,
+          radius / std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * rho - 1.0, 3)));
       nu = 2.0;
       need_linearize = true;
       if (change <= o.function_tolerance * (cost + change)) {

@@ -1,16 +1,18 @@
-// Levenberg-Marquardt on the band's own structure. Ceres's general sparse machinery (block
-// Jacobian writer, J^T J outer products, CHOLMOD) costs about 0.2 ms per iteration on a
-// 60-pose band, 90% of a plan; the autodiff functors are 5%. With the unknowns ordered along
-// the band (dt_0, pose_1, dt_1, pose_2, ...), every residual touches at most 11 consecutive
-// unknowns, so J^T J is a band matrix of half-bandwidth <= 10 and one damped Gauss-Newton
-// step is a banded Cholesky: O(n * 10^2) flops, microseconds.
+// Levenberg-Marquardt on the band's own structure. Ceres's general sparse
+// machinery (block Jacobian writer, J^T J outer products, CHOLMOD) costs about
+// 0.2 ms per iteration on a 60-pose band, 90% of a plan; the autodiff functors
+// are 5%. With the unknowns ordered along the band (dt_0, pose_1, dt_1, pose_2,
+// ...), every residual touches at most 11 consecutive unknowns, so J^T J is a
+// band matrix of half-bandwidth <= 10 and one damped Gauss-Newton step is a
+// banded Cholesky: O(n * 10^2) flops, microseconds.
 //
-// The iteration copies Ceres's Levenberg-Marquardt so that both give the same steps: Jacobi
-// column scaling s_j = 1 / (1 + |J_j|), damping diag clamp(s_j^2 H_jj, min_lm_diagonal, 1e32)
-// / (s_j^2 radius), step acceptance when the actual / predicted decrease > 1e-3, radius update
-// radius /= max(1/3, 1 - (2 rho - 1)^3) on success and radius /= nu, nu *= 2 on failure, and
-// the stopping tolerances (function 1e-6, gradient 1e-10, parameter 1e-8).
-// Interval blocks are updated through DtLowerBoundManifold::Plus, so dt > dt_min holds.
+// The iteration copies Ceres's Levenberg-Marquardt so that both give the same
+// steps: Jacobi column scaling s_j = 1 / (1 + |J_j|), damping diag clamp(s_j^2
+// H_jj, min_lm_diagonal, 1e32) / (s_j^2 radius), step acceptance when the
+// actual / predicted decrease > 1e-3, radius update radius /= max(1/3, 1 - (2
+// rho - 1)^3) on success and radius /= nu, nu *= 2 on failure, and the stopping
+// tolerances (function 1e-6, gradient 1e-10, parameter 1e-8). Interval blocks
+// are updated through DtLowerBoundManifold::Plus, so dt > dt_min holds.
 #ifndef TEBVS_TEB_BANDED_LM_H_
 #define TEBVS_TEB_BANDED_LM_H_
 
@@ -25,8 +27,9 @@ namespace tebvs {
 
 class DtLowerBoundManifold;
 
-// One residual block: its cost function and, per parameter block, where its values live and
-// where its unknowns start in the band ordering (-1: held constant).
+// One residual block: its cost function and, per parameter block, where its
+// values live and where its unknowns start in the band ordering (-1: held
+// constant).
 struct BandResidualBlock {
   static constexpr int kMaxBlocks = 5;
   const ceres::CostFunction* cost = nullptr;
@@ -41,7 +44,8 @@ struct BandedLmOptions {
   double initial_trust_region_radius = 1.0;
   double min_lm_diagonal = 0.1;
   double max_time_seconds = 0.0;  // 0: unlimited
-  double function_tolerance = 1e-6;  // stop when a step lowers the cost by less (relative)
+  double function_tolerance =
+      1e-6;  // stop when a step lowers the cost by less (relative)
 };
 
 struct BandedLmSummary {
@@ -56,10 +60,12 @@ struct BandedLmSummary {
 
 class BandedLevenbergMarquardt {
  public:
-  // `num_unknowns` is the length of the band ordering; `dt_offsets` marks which unknowns are
-  // intervals (updated through `dt_manifold`), the rest are pose coordinates (plain +).
-  BandedLevenbergMarquardt(std::vector<BandResidualBlock> blocks, int num_unknowns,
-                           std::vector<bool> is_dt, const DtLowerBoundManifold* dt_manifold);
+  // `num_unknowns` is the length of the band ordering; `dt_offsets` marks which
+  // unknowns are intervals (updated through `dt_manifold`), the rest are pose
+  // coordinates (plain +).
+  BandedLevenbergMarquardt(std::vector<BandResidualBlock> blocks,
+                           int num_unknowns, std::vector<bool> is_dt,
+                           const DtLowerBoundManifold* dt_manifold);
 
   BandedLmSummary Solve(const BandedLmOptions& options);
   // Half-bandwidth of J^T J in this ordering.
@@ -80,14 +86,17 @@ class BandedLevenbergMarquardt {
   const DtLowerBoundManifold* dt_manifold_;
   int bandwidth_ = 0;
   int max_residuals_ = 0;
-  std::vector<double> h_;  // lower band of J^T J: h_[i * (w + 1) + (i - j)], j in [i - w, i]
+  std::vector<double>
+      h_;  // lower band of J^T J: h_[i * (w + 1) + (i - j)], j in [i - w, i]
   std::vector<double> g_;  // J^T r
   std::vector<double> residuals_, jacobian_storage_;
 };
 
-// Cholesky of a symmetric positive definite band matrix (lower band as above, half-bandwidth
-// w) and solve of A x = b in place. Returns false if A is not positive definite.
-bool SolveBandedCholesky(int n, int w, std::vector<double>* band, std::vector<double>* b);
+// Cholesky of a symmetric positive definite band matrix (lower band as above,
+// half-bandwidth w) and solve of A x = b in place. Returns false if A is not
+// positive definite.
+bool SolveBandedCholesky(int n, int w, std::vector<double>* band,
+                         std::vector<double>* b);
 
 }  // namespace tebvs
 

@@ -12,7 +12,8 @@ VelocityCommand ExtractCommand(const Band& band, const PlannerConfig& config) {
   VelocityCommand cmd;
   if (band.num_poses() < 2) return cmd;
   int look_ahead =
-      std::max(1, std::min(config.trajectory.control_look_ahead_poses, band.num_poses() - 1));
+      std::max(1, std::min(config.trajectory.control_look_ahead_poses,
+                           band.num_poses() - 1));
   double dt = 0.0;
   for (int k = 0; k < look_ahead; ++k) {
     dt += band.dt(k);
@@ -47,7 +48,8 @@ VelocityCommand SaturateCommand(VelocityCommand cmd, const RobotOptions& r) {
     cmd.vy = 0.0;
   }
   cmd.steering_angle = 0.0;
-  if (r.kinematics == Kinematics::kCarLike && cmd.v != 0.0 && cmd.omega != 0.0) {
+  if (r.kinematics == Kinematics::kCarLike && cmd.v != 0.0 &&
+      cmd.omega != 0.0) {
     double radius = cmd.v / cmd.omega;
     if (std::abs(radius) < r.min_turning_radius) {
       radius = std::copysign(r.min_turning_radius, radius);

@@ -1,6 +1,7 @@
 // The velocity command from the first poses of a band (teb_local_planner's
-// getVelocityCommand): towards pose min(control_look_ahead_poses, n - 1), stopping earlier
-// once the elapsed time reaches dt_ref * look_ahead; then saturated to the robot's limits.
+// getVelocityCommand): towards pose min(control_look_ahead_poses, n - 1),
+// stopping earlier once the elapsed time reaches dt_ref * look_ahead; then
+// saturated to the robot's limits.
 #ifndef TEBVS_TEB_COMMAND_H_
 #define TEBVS_TEB_COMMAND_H_
 
@@ -12,9 +13,11 @@ namespace tebvs {
 
 VelocityCommand ExtractCommand(const Band& band, const PlannerConfig& config);
 
-// Clamps v to [-max_vel_x_backwards, max_vel_x], vy to [-max_vel_y, max_vel_y], omega to
-// [-max_vel_theta, max_vel_theta]; omni: (v, vy) scaled into max_vel_trans. Car-like: the
-// steering angle atan(wheelbase / R) with R = v / omega held >= min_turning_radius.
+// Clamps v to [-max_vel_x_backwards, max_vel_x], vy to [-max_vel_y, max_vel_y],
+// omega to
+// [-max_vel_theta, max_vel_theta]; omni: (v, vy) scaled into max_vel_trans.
+// Car-like: the steering angle atan(wheelbase / R) with R = v / omega held >=
+// min_turning_radius.
 VelocityCommand SaturateCommand(VelocityCommand cmd, const RobotOptions& robot);
 
 }  // namespace tebvs

@@ -6,7 +6,9 @@
 
 namespace tebvs {
 
-double DtLowerBoundManifold::Margin(double x) const { return std::max(x - dt_min_, 1e-12); }
+double DtLowerBoundManifold::Margin(double x) const {
+  return std::max(x - dt_min_, 1e-12);
+}
 
 bool DtLowerBoundManifold::Plus(const double* x, const double* delta,
                                 double* x_plus_delta) const {
@@ -19,12 +21,14 @@ bool DtLowerBoundManifold::Plus(const double* x, const double* delta,
   return true;
 }
 
-bool DtLowerBoundManifold::PlusJacobian(const double* /*x*/, double* jacobian) const {
+bool DtLowerBoundManifold::PlusJacobian(const double* /*x*/,
+                                        double* jacobian) const {
   jacobian[0] = 1.0;
   return true;
 }
 
-bool DtLowerBoundManifold::Minus(const double* y, const double* x, double* y_minus_x) const {
+bool DtLowerBoundManifold::Minus(const double* y, const double* x,
+                                 double* y_minus_x) const {
   if (y[0] >= x[0]) {
     y_minus_x[0] = y[0] - x[0];
   } else {
@@ -34,7 +38,8 @@ bool DtLowerBoundManifold::Minus(const double* y, const double* x, double* y_min
   return true;
 }
 
-bool DtLowerBoundManifold::MinusJacobian(const double* /*x*/, double* jacobian) const {
+bool DtLowerBoundManifold::MinusJacobian(const double* /*x*/,
+                                         double* jacobian) const {
   jacobian[0] = 1.0;
   return true;
 }

@@ -1,11 +1,13 @@
-// The classic TEB loop: no_outer_iterations rounds of {resize if needed, rebuild the Ceres
-// problem only if the band changed, no_inner_iterations Levenberg-Marquardt iterations},
-// with obstacle weights multiplied by weight_adapt_factor after each round as
-// teb_local_planner does, inside an optional time budget.
+// The classic TEB loop: no_outer_iterations rounds of {resize if needed,
+// rebuild the Ceres problem only if the band changed, no_inner_iterations
+// Levenberg-Marquardt iterations}, with obstacle weights multiplied by
+// weight_adapt_factor after each round as teb_local_planner does, inside an
+// optional time budget.
 //
-// Linear solver: SPARSE_NORMAL_CHOLESKY. The Jacobian of a band is banded (each residual
-// touches at most three consecutive poses); on 20-200 poses sparse Cholesky beats the dense
-// solvers, which grow cubically (measured in bench/teb_bench.cc, README "Benchmarks").
+// Linear solver: SPARSE_NORMAL_CHOLESKY. The Jacobian of a band is banded (each
+// residual touches at most three consecutive poses); on 20-200 poses sparse
+// Cholesky beats the dense solvers, which grow cubically (measured in
+// bench/teb_bench.cc, README "Benchmarks").
 #include "teb/planner.h"
 
 #include <algorithm>
@@ -38,7 +40,8 @@ const Band& Planner::band() const { return impl_->band; }
 namespace {
 
 bool Finite(const Pose2& p) {
-  return std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.theta());
+  return std::isfinite(p.x()) && std::isfinite(p.y()) &&
+         std::isfinite(p.theta());
 }
 
 bool BandFinite(const Band& band) {
@@ -54,22 +57,27 @@ bool BandFinite(const Band& band) {
 Status ValidateProblem(const Problem& p) {
   Status s = ValidateConfig(p.config);
   if (!s.ok()) return s;
-  if (!Finite(p.start.pose)) return InvalidArgumentError("/start: must be finite");
-  if (!Finite(p.goal.pose)) return InvalidArgumentError("/goal: must be finite");
-  if (!std::isfinite(p.start.v) || !std::isfinite(p.start.omega) || !std::isfinite(p.goal.v)) {
+  if (!Finite(p.start.pose))
+    return InvalidArgumentError("/start: must be finite");
+  if (!Finite(p.goal.pose))
+    return InvalidArgumentError("/goal: must be finite");
+  if (!std::isfinite(p.start.v) || !std::isfinite(p.start.omega) ||
+      !std::isfinite(p.goal.v)) {
     return InvalidArgumentError("/start: velocities must be finite");
   }
   if (p.method == Method::kTebVs) {
     return InvalidArgumentError(
-        "/method: \"teb_vs\" is not available in this version yet; use \"teb\"");
+        "/method: \"teb_vs\" is not available in this version yet; use "
+        "\"teb\"");
   }
   return Status::Ok();
 }
 
-// Without an initial path, a band with via-points starts along start -> via-points -> goal:
-// pulling a straight band sideways against the stiff kinematics term takes hundreds of
-// iterations (examples/via_points.json: 0.78 m short of the via-point after 4 x 5).
-// Unordered via-points are visited in the order of their projection on start -> goal.
+// Without an initial path, a band with via-points starts along start ->
+// via-points -> goal: pulling a straight band sideways against the stiff
+// kinematics term takes hundreds of iterations (examples/via_points.json: 0.78
+// m short of the via-point after 4 x 5). Unordered via-points are visited in
+// the order of their projection on start -> goal.
 std::vector<Vec2> ViaPointPath(const Problem& p) {
   std::vector<Vec2> vias = p.via_points;
   if (!p.config.trajectory.via_points_ordered) {
@@ -78,8 +86,9 @@ std::vector<Vec2> ViaPointPath(const Problem& p) {
     auto along = [&](const Vec2& v) {
       return (v.x - p.start.pose.x()) * dx + (v.y - p.start.pose.y()) * dy;
     };
-    std::stable_sort(vias.begin(), vias.end(),
-                     [&](const Vec2& a, const Vec2& b) { return along(a) < along(b); });
+    std::stable_sort(
+        vias.begin(), vias.end(),
+        [&](const Vec2& a, const Vec2& b) { return along(a) < along(b); });
   }
   std::vector<Vec2> path = {p.start.pose.position()};
   path.insert(path.end(), vias.begin(), vias.end());
@@ -92,7 +101,9 @@ std::vector<Vec2> ViaPointPath(const Problem& p) {
 StatusOr<Result> Planner::Plan(const Problem& p) {
   using Clock = std::chrono::steady_clock;
   const Clock::time_point t0 = Clock::now();
-  auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
+  auto elapsed = [&] {
+    return std::chrono::duration<double>(Clock::now() - t0).count();
+  };
   Status status = ValidateProblem(p);
   if (!status.ok()) return status;
   const PlannerConfig& cfg = p.config;
@@ -103,7 +114,8 @@ StatusOr<Result> Planner::Plan(const Problem& p) {
   bool warm = false;
   if (band.num_poses() >= 2) {
     const Pose2& old_goal = band.poses().back();
-    warm = std::hypot(p.goal.pose.x() - old_goal.x(), p.goal.pose.y() - old_goal.y()) <
+    warm = std::hypot(p.goal.pose.x() - old_goal.x(),
+                      p.goal.pose.y() - old_goal.y()) <
                tr.force_reinit_new_goal_dist &&
            std::abs(NormalizeAngle(p.goal.pose.theta() - old_goal.theta())) <
                tr.force_reinit_new_goal_angular;
@@ -113,9 +125,11 @@ StatusOr<Result> Planner::Plan(const Problem& p) {
                      cfg.robot.max_vel_x / cfg.robot.max_vel_theta);
     band.SetGoal(p.goal.pose);
   } else if (p.initial_path.size() >= 2) {
-    band.InitAlongPath(p.start.pose, p.initial_path, p.goal.pose, BandInitOptions::From(cfg));
+    band.InitAlongPath(p.start.pose, p.initial_path, p.goal.pose,
+                       BandInitOptions::From(cfg));
   } else if (!p.via_points.empty()) {
-    band.InitAlongPath(p.start.pose, ViaPointPath(p), p.goal.pose, BandInitOptions::From(cfg));
+    band.InitAlongPath(p.start.pose, ViaPointPath(p), p.goal.pose,
+                       BandInitOptions::From(cfg));
   } else {
     band.InitStraight(p.start.pose, p.goal.pose, BandInitOptions::From(cfg));
   }
@@ -124,7 +138,8 @@ StatusOr<Result> Planner::Plan(const Problem& p) {
   result.method = p.method;
   if (!p.obstacles.empty() || p.map) {
     result.warnings.push_back(
-        "obstacles and maps are read and validated but this version does not plan around "
+        "obstacles and maps are read and validated but this version does not "
+        "plan around "
         "them yet: the trajectory ignores them");
   }
 
@@ -136,7 +151,8 @@ StatusOr<Result> Planner::Plan(const Problem& p) {
   options.minimizer_progress_to_stdout = false;
   options.num_threads = 1;
   options.max_num_iterations = cfg.optimization.no_inner_iterations;
-  options.initial_trust_region_radius = impl_->settings.initial_trust_region_radius;
+  options.initial_trust_region_radius =
+      impl_->settings.initial_trust_region_radius;
   options.min_lm_diagonal = impl_->settings.min_lm_diagonal;
   const bool use_banded =
       impl_->settings.banded_solver && impl_->settings.dt_bound_with_manifold;
@@ -156,12 +172,14 @@ StatusOr<Result> Planner::Plan(const Problem& p) {
       time_up = true;
       break;
     }
-    if (tr.teb_autosize &&
-        band.NeedsResize(tr.dt_ref, tr.dt_hysteresis, tr.min_samples, tr.max_samples)) {
+    if (tr.teb_autosize && band.NeedsResize(tr.dt_ref, tr.dt_hysteresis,
+                                            tr.min_samples, tr.max_samples)) {
       teb.reset();  // it points into the band's storage
-      band.AutoResize(tr.dt_ref, tr.dt_hysteresis, tr.min_samples, tr.max_samples);
+      band.AutoResize(tr.dt_ref, tr.dt_hysteresis, tr.min_samples,
+                      tr.max_samples);
     }
-    std::vector<int> new_via = AttachViaPoints(band, p.via_points, tr.via_points_ordered);
+    std::vector<int> new_via =
+        AttachViaPoints(band, p.via_points, tr.via_points_ordered);
     if (new_via != via) {
       via = std::move(new_via);
       teb.reset();
@@ -171,21 +189,26 @@ StatusOr<Result> Planner::Plan(const Problem& p) {
       ++result.stats.problem_builds;
     }
     *teb->obstacle_weight_scale() = weight_multiplier;
-    if (budget > 0) options.max_solver_time_in_seconds = std::max(budget - elapsed(), 1e-6);
+    if (budget > 0)
+      options.max_solver_time_in_seconds = std::max(budget - elapsed(), 1e-6);
     if (use_banded) {
       BandedLmOptions lm;
       lm.max_iterations = cfg.optimization.no_inner_iterations;
-      lm.initial_trust_region_radius = impl_->settings.initial_trust_region_radius;
+      lm.initial_trust_region_radius =
+          impl_->settings.initial_trust_region_radius;
       lm.min_lm_diagonal = impl_->settings.min_lm_diagonal;
-      lm.max_time_seconds = budget > 0 ? options.max_solver_time_in_seconds : 0.0;
+      lm.max_time_seconds =
+          budget > 0 ? options.max_solver_time_in_seconds : 0.0;
       const BandedLmSummary summary = teb->MakeBandedSolver().Solve(lm);
       result.stats.ceres_iterations += summary.iterations;
-      last = summary.termination == BandedLmSummary::Termination::kConvergence
-                 ? ceres::CONVERGENCE
-                 : (summary.termination == BandedLmSummary::Termination::kFailure
-                        ? ceres::FAILURE
-                        : ceres::NO_CONVERGENCE);
-      if (last == ceres::FAILURE) result.message = "the band could not be evaluated";
+      last =
+          summary.termination == BandedLmSummary::Termination::kConvergence
+              ? ceres::CONVERGENCE
+              : (summary.termination == BandedLmSummary::Termination::kFailure
+                     ? ceres::FAILURE
+                     : ceres::NO_CONVERGENCE);
+      if (last == ceres::FAILURE)
+        result.message = "the band could not be evaluated";
     } else {
       ceres::Solver::Summary summary;
       ceres::Solve(options, &teb->problem(), &summary);

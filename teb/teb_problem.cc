@@ -1,5 +1,5 @@
-// The assembly: which terms go on which blocks, with which weights. Adding a term is one
-// Add() line here plus its file in costs/.
+// The assembly: which terms go on which blocks, with which weights. Adding a
+// term is one Add() line here plus its file in costs/.
 #include "teb/teb_problem.h"
 
 #include <algorithm>
@@ -21,7 +21,8 @@
 
 namespace tebvs {
 
-std::vector<int> AttachViaPoints(const Band& band, const std::vector<Vec2>& via_points,
+std::vector<int> AttachViaPoints(const Band& band,
+                                 const std::vector<Vec2>& via_points,
                                  bool ordered) {
   std::vector<int> out(via_points.size(), -1);
   const int n = band.num_poses();
@@ -51,7 +52,8 @@ int TebProblem::OffsetOf(const double* block) const {
   return pose == 0 || pose == num_intervals_ ? -1 : 4 * pose - 3;
 }
 
-void TebProblem::Add(const char* term, ceres::CostFunction* cost, std::vector<double*> blocks) {
+void TebProblem::Add(const char* term, ceres::CostFunction* cost,
+                     std::vector<double*> blocks) {
   blocks_.emplace_back(term, problem_->AddResidualBlock(cost, nullptr, blocks));
   BandResidualBlock b;
   b.cost = cost;
@@ -68,10 +70,12 @@ BandedLevenbergMarquardt TebProblem::MakeBandedSolver() const {
   const int unknowns = std::max(0, 4 * num_intervals_ - 3);
   std::vector<bool> is_dt(unknowns, false);
   for (int k = 0; k < num_intervals_; ++k) is_dt[4 * k] = true;
-  return BandedLevenbergMarquardt(band_blocks_, unknowns, std::move(is_dt), dt_manifold_.get());
+  return BandedLevenbergMarquardt(band_blocks_, unknowns, std::move(is_dt),
+                                  dt_manifold_.get());
 }
 
-TebProblem::TebProblem(Band* band, const Problem& p, const std::vector<int>& via_attachment,
+TebProblem::TebProblem(Band* band, const Problem& p,
+                       const std::vector<int>& via_attachment,
                        DtLowerBound dt_lower_bound) {
   ceres::Problem::Options po;
   po.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
@@ -85,7 +89,8 @@ TebProblem::TebProblem(Band* band, const Problem& p, const std::vector<int>& via
 
   std::vector<Pose2>& poses = band->poses();
   std::vector<double>& dts = band->dts();
-  static_assert(sizeof(Pose2) == 3 * sizeof(double), "poses must be contiguous triples");
+  static_assert(sizeof(Pose2) == 3 * sizeof(double),
+                "poses must be contiguous triples");
   first_pose_ = poses[0].data();
   first_dt_ = dts.data();
   num_intervals_ = n;
@@ -115,19 +120,25 @@ TebProblem::TebProblem(Band* band, const Problem& p, const std::vector<int>& via
                       (omni && o.weight_max_vel_y > 0);
   for (int i = 0; vel_on && i < n; ++i) {
     if (omni) {
-      const OmniVelocityConstraint c{r.max_vel_x, r.max_vel_x_backwards, r.max_vel_y,
-                                     r.max_vel_theta, EffectiveMaxVelTrans(r)};
-      const double wx = o.weight_max_vel_x, wy = o.weight_max_vel_y, wt = o.weight_max_vel_theta;
-      // teb_local_planner applies no epsilon to the lateral limit (vy is often near zero).
+      const OmniVelocityConstraint c{r.max_vel_x, r.max_vel_x_backwards,
+                                     r.max_vel_y, r.max_vel_theta,
+                                     EffectiveMaxVelTrans(r)};
+      const double wx = o.weight_max_vel_x, wy = o.weight_max_vel_y,
+                   wt = o.weight_max_vel_theta;
+      // teb_local_planner applies no epsilon to the lateral limit (vy is often
+      // near zero).
       Add("velocity",
           CreateOmniVelocityPenalty(
-              c, MakeSpec<7>({wx, wx, wy, wy, wt, wt, wx}, {eps, eps, 0, 0, eps, eps, eps})),
+              c, MakeSpec<7>({wx, wx, wy, wy, wt, wt, wx},
+                             {eps, eps, 0, 0, eps, eps, eps})),
           {pose(i), pose(i + 1), dt(i)});
     } else {
-      const VelocityConstraint c{r.max_vel_x, r.max_vel_x_backwards, r.max_vel_theta};
+      const VelocityConstraint c{r.max_vel_x, r.max_vel_x_backwards,
+                                 r.max_vel_theta};
       const double wx = o.weight_max_vel_x, wt = o.weight_max_vel_theta;
       Add("velocity",
-          CreateVelocityPenalty(c, MakeSpec<4>({wx, wx, wt, wt}, {eps, eps, eps, eps})),
+          CreateVelocityPenalty(
+              c, MakeSpec<4>({wx, wx, wt, wt}, {eps, eps, eps, eps})),
           {pose(i), pose(i + 1), dt(i)});
     }
   }
@@ -136,10 +147,13 @@ TebProblem::TebProblem(Band* band, const Problem& p, const std::vector<int>& via
   const bool acc_on = o.weight_acc_lim_x > 0 || o.weight_acc_lim_theta > 0 ||
                       (omni && o.weight_acc_lim_y > 0);
   if (acc_on && n >= 1) {
-    const double wx = o.weight_acc_lim_x, wy = o.weight_acc_lim_y, wt = o.weight_acc_lim_theta;
+    const double wx = o.weight_acc_lim_x, wy = o.weight_acc_lim_y,
+                 wt = o.weight_acc_lim_theta;
     if (omni) {
-      const OmniAccelerationLimits lim{r.acc_lim_x, r.acc_lim_y, r.acc_lim_theta};
-      const auto spec = MakeSpec<6>({wx, wx, wy, wy, wt, wt}, {eps, eps, eps, eps, eps, eps});
+      const OmniAccelerationLimits lim{r.acc_lim_x, r.acc_lim_y,
+                                       r.acc_lim_theta};
+      const auto spec =
+          MakeSpec<6>({wx, wx, wy, wy, wt, wt}, {eps, eps, eps, eps, eps, eps});
       Add("acceleration",
           CreateOmniAccelerationStartPenalty(
               {lim, p.start.v, p.start.vy, p.start.omega}, spec),
@@ -148,7 +162,8 @@ TebProblem::TebProblem(Band* band, const Problem& p, const std::vector<int>& via
         Add("acceleration", CreateOmniAccelerationPenalty({lim}, spec),
             {pose(i), pose(i + 1), pose(i + 2), dt(i), dt(i + 1)});
       }
-      Add("acceleration", CreateOmniAccelerationGoalPenalty({lim, p.goal.v}, spec),
+      Add("acceleration",
+          CreateOmniAccelerationGoalPenalty({lim, p.goal.v}, spec),
           {pose(n - 1), pose(n), dt(n - 1)});
     } else {
       const auto spec = MakeSpec<4>({wx, wx, wt, wt}, {eps, eps, eps, eps});
@@ -157,35 +172,41 @@ TebProblem::TebProblem(Band* band, const Problem& p, const std::vector<int>& via
               {r.acc_lim_x, r.acc_lim_theta, p.start.v, p.start.omega}, spec),
           {pose(0), pose(1), dt(0)});
       for (int i = 0; i + 1 < n; ++i) {
-        Add("acceleration", CreateAccelerationPenalty({r.acc_lim_x, r.acc_lim_theta}, spec),
+        Add("acceleration",
+            CreateAccelerationPenalty({r.acc_lim_x, r.acc_lim_theta}, spec),
             {pose(i), pose(i + 1), pose(i + 2), dt(i), dt(i + 1)});
       }
       Add("acceleration",
-          CreateAccelerationGoalPenalty({r.acc_lim_x, r.acc_lim_theta, p.goal.v}, spec),
+          CreateAccelerationGoalPenalty(
+              {r.acc_lim_x, r.acc_lim_theta, p.goal.v}, spec),
           {pose(n - 1), pose(n), dt(n - 1)});
     }
   }
 
-  // Kinematics: non-holonomic equality (diff-drive, car-like), forward drive (diff-drive;
-  // teb_local_planner's car-like edge has none: a car may reverse), turning radius (car-like).
+  // Kinematics: non-holonomic equality (diff-drive, car-like), forward drive
+  // (diff-drive; teb_local_planner's car-like edge has none: a car may
+  // reverse), turning radius (car-like).
   if (!omni) {
     for (int i = 0; o.weight_kinematics_nh > 0 && i < n; ++i) {
-      Add("kinematics", CreateKinematicsPenalty(MakeSpec<1>({o.weight_kinematics_nh}, {0.0})),
+      Add("kinematics",
+          CreateKinematicsPenalty(MakeSpec<1>({o.weight_kinematics_nh}, {0.0})),
           {pose(i), pose(i + 1)});
     }
   }
   if (r.kinematics == Kinematics::kDiffDrive) {
     for (int i = 0; o.weight_kinematics_forward_drive > 0 && i < n; ++i) {
       Add("forward_drive",
-          CreateForwardDrivePenalty(MakeSpec<1>({o.weight_kinematics_forward_drive}, {0.0})),
+          CreateForwardDrivePenalty(
+              MakeSpec<1>({o.weight_kinematics_forward_drive}, {0.0})),
           {pose(i), pose(i + 1)});
     }
   }
   if (r.kinematics == Kinematics::kCarLike) {
     for (int i = 0; o.weight_kinematics_turning_radius > 0 && i < n; ++i) {
       Add("turning_radius",
-          CreateTurningRadiusPenalty({r.min_turning_radius},
-                                     MakeSpec<1>({o.weight_kinematics_turning_radius}, {0.0})),
+          CreateTurningRadiusPenalty(
+              {r.min_turning_radius},
+              MakeSpec<1>({o.weight_kinematics_turning_radius}, {0.0})),
           {pose(i), pose(i + 1)});
     }
   }
@@ -200,7 +221,8 @@ TebProblem::TebProblem(Band* band, const Problem& p, const std::vector<int>& via
   }
   for (size_t k = 0; o.weight_viapoint > 0 && k < p.via_points.size(); ++k) {
     if (k < via_attachment.size() && via_attachment[k] > 0) {
-      Add("via_points", ViaPointCost::Create(p.via_points[k], o.weight_viapoint),
+      Add("via_points",
+          ViaPointCost::Create(p.via_points[k], o.weight_viapoint),
           {pose(via_attachment[k])});
     }
   }
@@ -210,8 +232,8 @@ std::map<std::string, double> TebProblem::CostPerTerm() {
   std::map<std::string, double> out;
   for (const auto& [term, id] : blocks_) {
     double cost = 0.0;
-    if (problem_->EvaluateResidualBlock(id, /*apply_loss_function=*/true, &cost, nullptr,
-                                        nullptr)) {
+    if (problem_->EvaluateResidualBlock(id, /*apply_loss_function=*/true, &cost,
+                                        nullptr, nullptr)) {
       out[term] += cost;
     }
   }
@@ -220,7 +242,8 @@ std::map<std::string, double> TebProblem::CostPerTerm() {
 
 double TebProblem::TotalCost() {
   double cost = 0.0;
-  problem_->Evaluate(ceres::Problem::EvaluateOptions(), &cost, nullptr, nullptr, nullptr);
+  problem_->Evaluate(ceres::Problem::EvaluateOptions(), &cost, nullptr, nullptr,
+                     nullptr);
   return cost;
 }
 

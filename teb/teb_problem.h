@@ -1,7 +1,8 @@
-// Assembling the TEB terms on a band into one ceres::Problem (internal to the library).
-// One parameter block per pose (3) and per interval (1); the start and goal poses are held
-// constant; zero-weight terms are skipped; each residual block is recorded with its term
-// name so the final cost can be reported per term.
+// Assembling the TEB terms on a band into one ceres::Problem (internal to the
+// library). One parameter block per pose (3) and per interval (1); the start
+// and goal poses are held constant; zero-weight terms are skipped; each
+// residual block is recorded with its term name so the final cost can be
+// reported per term.
 #ifndef TEBVS_TEB_TEB_PROBLEM_H_
 #define TEBVS_TEB_TEB_PROBLEM_H_
 
@@ -22,34 +23,39 @@ namespace tebvs {
 // How dt >= dt_min is enforced (measured in bench/teb_bench.cc).
 enum class DtLowerBound { kManifold, kParameterBound };
 
-// The pose each via-point is attached to: the nearest pose other than start and goal; with
-// `ordered`, searched from the pose after the previous via-point's. -1: not attached (a band of
-// fewer than 3 poses).
-std::vector<int> AttachViaPoints(const Band& band, const std::vector<Vec2>& via_points,
+// The pose each via-point is attached to: the nearest pose other than start and
+// goal; with `ordered`, searched from the pose after the previous via-point's.
+// -1: not attached (a band of fewer than 3 poses).
+std::vector<int> AttachViaPoints(const Band& band,
+                                 const std::vector<Vec2>& via_points,
                                  bool ordered);
 
 class TebProblem {
  public:
-  // Builds the problem on `band`, whose pose and dt storage the problem points into: the band
-  // must not be resized while the problem lives. `via_attachment` from AttachViaPoints.
-  TebProblem(Band* band, const Problem& problem, const std::vector<int>& via_attachment,
+  // Builds the problem on `band`, whose pose and dt storage the problem points
+  // into: the band must not be resized while the problem lives.
+  // `via_attachment` from AttachViaPoints.
+  TebProblem(Band* band, const Problem& problem,
+             const std::vector<int>& via_attachment,
              DtLowerBound dt_lower_bound);
 
   ceres::Problem& problem() { return *problem_; }
-  // Multiplier of the obstacle weights (weight_adapt_factor^round); read at evaluation time.
+  // Multiplier of the obstacle weights (weight_adapt_factor^round); read at
+  // evaluation time.
   double* obstacle_weight_scale() { return &obstacle_weight_scale_; }
   // Final cost (Ceres 1/2 |r|^2) summed per term name.
   std::map<std::string, double> CostPerTerm();
   double TotalCost();
   int num_residual_blocks() const { return static_cast<int>(blocks_.size()); }
 
-  // The same residual blocks for BandedLevenbergMarquardt, unknowns ordered along the band:
-  // dt_k at 4k, pose i (1 <= i < n) at 4i - 3 .. 4i - 1; start and goal held constant.
-  // Requires the manifold form of dt (kManifold).
+  // The same residual blocks for BandedLevenbergMarquardt, unknowns ordered
+  // along the band: dt_k at 4k, pose i (1 <= i < n) at 4i - 3 .. 4i - 1; start
+  // and goal held constant. Requires the manifold form of dt (kManifold).
   BandedLevenbergMarquardt MakeBandedSolver() const;
 
  private:
-  void Add(const char* term, ceres::CostFunction* cost, std::vector<double*> blocks);
+  void Add(const char* term, ceres::CostFunction* cost,
+           std::vector<double*> blocks);
   int OffsetOf(const double* block) const;
 
   std::unique_ptr<DtLowerBoundManifold> dt_manifold_;  // outlives problem_
@@ -57,7 +63,8 @@ class TebProblem {
   std::unique_ptr<ceres::Problem> problem_;
   std::vector<std::pair<const char*, ceres::ResidualBlockId>> blocks_;
   std::vector<BandResidualBlock> band_blocks_;
-  const double* first_pose_ = nullptr;  // poses and dts are contiguous in the band
+  const double* first_pose_ =
+      nullptr;  // poses and dts are contiguous in the band
   const double* first_dt_ = nullptr;
   int num_intervals_ = 0;
 };

@@ -35,3 +35,9 @@ add_test(NAME consumer_install
     -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
     -DWORK_DIR=${PROJECT_BINARY_DIR}/consumer_test
     -P ${PROJECT_SOURCE_DIR}/test/consumer_install.cmake)
+
+# docs/parameters.md is generated from the registry; it must match the program.
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME parameters_doc_up_to_date
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/gen_parameters_doc.py
+          $<TARGET_FILE:tebvs_app> --check)

@@ -1,7 +1,7 @@
 // Plans one problem through the installed library's C++ API.
-#include <iostream>
-
 #include <tebvs/tebvs.h>
+
+#include <iostream>
 
 int main(int argc, char** argv) {
   if (argc != 2) return std::cerr << "usage: consumer PROBLEM.json\n", 2;
@@ -10,8 +10,9 @@ int main(int argc, char** argv) {
   tebvs::Planner planner;
   tebvs::StatusOr<tebvs::Result> result = planner.Plan(*problem);
   if (!result.ok()) return std::cerr << result.status().message() << "\n", 1;
-  std::cout << tebvs::PlanStatusName(result->status) << ": " << result->stats.poses
-            << " poses, " << result->duration << " s, command v=" << result->command.v
+  std::cout << tebvs::PlanStatusName(result->status) << ": "
+            << result->stats.poses << " poses, " << result->duration
+            << " s, command v=" << result->command.v
             << " omega=" << result->command.omega << "\n";
   return 0;
 }

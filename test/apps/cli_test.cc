@@ -1,4 +1,5 @@
-// End-to-end tests of the tebvs program: exit codes, exact error messages, outputs, flags.
+// End-to-end tests of the tebvs program: exit codes, exact error messages,
+// outputs, flags.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -34,8 +35,9 @@ ProgramRun Tebvs(const std::string& args) {
   for (char& c : tag) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
   const std::string base = ::testing::TempDir() + "/tebvs_cli_" + tag;
   const std::string out = base + ".out", err = base + ".err";
-  const std::string cmd = std::string("cd ") + TEBVS_SOURCE_DIR + " && " + TEBVS_BINARY + " " +
-                          args + " > " + out + " 2> " + err + " < /dev/null";
+  const std::string cmd = std::string("cd ") + TEBVS_SOURCE_DIR + " && " +
+                          TEBVS_BINARY + " " + args + " > " + out + " 2> " +
+                          err + " < /dev/null";
   const int status = std::system(cmd.c_str());
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, Slurp(out), Slurp(err)};
 }
@@ -47,7 +49,9 @@ struct BadFile {
 
 const BadFile kBadFiles[] = {
     {"admm_unknown_family.json",
-     "/admm/split/0: expected a constraint family (velocity, angular_velocity, acceleration, angular_acceleration, clearance, dynamic_clearance, turning_radius, forward_drive, kinematics), got string \"speed\""},
+     "/admm/split/0: expected a constraint family (velocity, angular_velocity, "
+     "acceleration, angular_acceleration, clearance, dynamic_clearance, "
+     "turning_radius, forward_drive, kinematics), got string \"speed\""},
     {"bool_given_as_number.json",
      "/trajectory/teb_autosize: expected true or false, got 1"},
     {"car_like_without_turning_radius.json",
@@ -55,33 +59,36 @@ const BadFile kBadFiles[] = {
     {"dt_hysteresis_not_below_dt_ref.json",
      "/trajectory/dt_hysteresis: must be < /trajectory/dt_ref (0.3), got 0.3"},
     {"empty.json",
-     "invalid JSON: parse error at line 1, column 1: syntax error while parsing value - unexpected end of input; expected '[', '{', or a literal"},
+     "invalid JSON: parse error at line 1, column 1: syntax error while "
+     "parsing value - unexpected end of input; expected '[', '{', or a "
+     "literal"},
     {"footprint_polygon_zero_area.json",
      "/robot/footprint/vertices: polygon has zero area"},
     {"footprint_unknown_key.json",
      "/robot/footprint/radious: unknown key (expected one of: type, radius)"},
-    {"huge_number.json",
-     "invalid JSON: number overflow parsing '1e400'"},
+    {"huge_number.json", "invalid JSON: number overflow parsing '1e400'"},
     {"initial_path_one_point.json",
      "/initial_path: expected at least 2 points, got 1"},
     {"integer_given_as_fraction.json",
-     "/optimization/no_inner_iterations: must be an integer >= 1 and <= 1000, got 2.5"},
+     "/optimization/no_inner_iterations: must be an integer >= 1 and <= 1000, "
+     "got 2.5"},
     {"map_bad_cell_value.json",
      "/map/data/1: expected an integer -1 (unknown) or 0..100, got 101"},
     {"map_data_size_mismatch.json",
      "/map/data: expected width * height = 6 cells, got 4"},
     {"max_samples_absurd.json",
-     "/trajectory/max_samples: must be an integer >= 2 and <= 10000, got 100000000"},
+     "/trajectory/max_samples: must be an integer >= 2 and <= 10000, got "
+     "100000000"},
     {"min_samples_above_max_samples.json",
-     "/trajectory/min_samples: must be <= /trajectory/max_samples (10), got 20"},
-    {"missing_goal.json",
-     "/goal: missing required field"},
+     "/trajectory/min_samples: must be <= /trajectory/max_samples (10), got "
+     "20"},
+    {"missing_goal.json", "/goal: missing required field"},
     {"nan_as_string.json",
      "/robot/max_vel_theta: expected a number, got string \"NaN\""},
     {"nan_literal.json",
-     "invalid JSON: parse error at line 1, column 17: syntax error while parsing value - invalid literal; last read: '\"x\": N'"},
-    {"negative_max_vel_x.json",
-     "/robot/max_vel_x: must be > 0, got -1"},
+     "invalid JSON: parse error at line 1, column 17: syntax error while "
+     "parsing value - invalid literal; last read: '\"x\": N'"},
+    {"negative_max_vel_x.json", "/robot/max_vel_x: must be > 0, got -1"},
     {"negative_weight.json",
      "/optimization/weight_kinematics_nh: must be >= 0, got -5"},
     {"obstacle_negative_radius.json",
@@ -93,36 +100,41 @@ const BadFile kBadFiles[] = {
     {"omni_without_max_vel_y.json",
      "/robot/max_vel_y: must be > 0 for kinematics omni, got 0"},
     {"penalty_epsilon_not_below_max_vel_x.json",
-     "/optimization/penalty_epsilon: must be < /robot/max_vel_x (0.5), got 0.5"},
-    {"start_not_an_object.json",
-     "/start: expected an object, got 5"},
-    {"top_level_array.json",
-     "/: expected an object, got an array"},
+     "/optimization/penalty_epsilon: must be < /robot/max_vel_x (0.5), got "
+     "0.5"},
+    {"start_not_an_object.json", "/start: expected an object, got 5"},
+    {"top_level_array.json", "/: expected an object, got an array"},
     {"truncated.json",
-     "invalid JSON: parse error at line 9, column 9: syntax error while parsing object - unexpected end of input; expected '}'"},
+     "invalid JSON: parse error at line 9, column 9: syntax error while "
+     "parsing object - unexpected end of input; expected '}'"},
     {"unknown_kinematics.json",
-     "/robot/kinematics: expected one of \"diff_drive\", \"car_like\", \"omni\", got string \"tank\""},
+     "/robot/kinematics: expected one of \"diff_drive\", \"car_like\", "
+     "\"omni\", got string \"tank\""},
     {"unknown_method.json",
      "/method: expected \"teb\" or \"teb_vs\", got string \"dwa\""},
     {"unknown_obstacle_type.json",
-     "/obstacles/0/type: expected one of \"point\", \"circle\", \"segment\", \"polygon\", got string \"cone\""},
+     "/obstacles/0/type: expected one of \"point\", \"circle\", \"segment\", "
+     "\"polygon\", got string \"cone\""},
     {"unknown_robot_key.json",
-     "/robot/max_vel_xx: unknown key (expected one of: max_vel_x, max_vel_x_backwards, max_vel_y, max_vel_trans, max_vel_theta, acc_lim_x, acc_lim_y, acc_lim_theta, min_turning_radius, wheelbase, kinematics, footprint)"},
+     "/robot/max_vel_xx: unknown key (expected one of: max_vel_x, "
+     "max_vel_x_backwards, max_vel_y, max_vel_trans, max_vel_theta, acc_lim_x, "
+     "acc_lim_y, acc_lim_theta, min_turning_radius, wheelbase, kinematics, "
+     "footprint)"},
     {"unknown_top_level_key.json",
-     "/planer: unknown key (expected one of: start, goal, initial_path, via_points, robot, obstacles, map, method, trajectory, obstacle_options, optimization, admm)"},
+     "/planer: unknown key (expected one of: start, goal, initial_path, "
+     "via_points, robot, obstacles, map, method, trajectory, obstacle_options, "
+     "optimization, admm)"},
     {"via_point_three_coordinates.json",
      "/via_points/0: expected [x, y], got an array"},
-    {"x_is_a_string.json",
-     "/start/x: expected a number, got string \"a\""},
-    {"zero_acc_lim_x.json",
-     "/robot/acc_lim_x: must be > 0, got 0"},
+    {"x_is_a_string.json", "/start/x: expected a number, got string \"a\""},
+    {"zero_acc_lim_x.json", "/robot/acc_lim_x: must be > 0, got 0"},
 };
 
 class BadInputTest : public ::testing::TestWithParam<BadFile> {};
 
 TEST_P(BadInputTest, ExitCode2ExactMessageAndNoOutputFile) {
-  const std::string out =
-      ::testing::TempDir() + "/tebvs_bad_" + std::string(GetParam().file) + ".result";
+  const std::string out = ::testing::TempDir() + "/tebvs_bad_" +
+                          std::string(GetParam().file) + ".result";
   std::remove(out.c_str());
   const std::string file = std::string("test/data/bad/") + GetParam().file;
   const ProgramRun r = Tebvs("solve " + file + " --out " + out);
@@ -133,13 +145,15 @@ TEST_P(BadInputTest, ExitCode2ExactMessageAndNoOutputFile) {
   EXPECT_FALSE(Exists(out + ".tmp"));
 }
 
-INSTANTIATE_TEST_SUITE_P(AllBadFiles, BadInputTest, ::testing::ValuesIn(kBadFiles),
-                         [](const auto& info) {
+INSTANTIATE_TEST_SUITE_P(AllBadFiles, BadInputTest,
+                         ::testing::ValuesIn(kBadFiles), [](const auto& info) {
                            std::string n = info.param.file;
                            return n.substr(0, n.find('.'));
                          });
 
-TEST(BadInput, AtLeastTwentyDistinctFiles) { EXPECT_GE(std::size(kBadFiles), 20u); }
+TEST(BadInput, AtLeastTwentyDistinctFiles) {
+  EXPECT_GE(std::size(kBadFiles), 20u);
+}
 
 TEST(Cli, SolveWritesTheResultFile) {
   const std::string out = ::testing::TempDir() + "/tebvs_good_out.json";
@@ -164,13 +178,16 @@ TEST(Cli, EmbeddedDemoPrintsAResult) {
 
 TEST(Cli, FlagsOverrideTheFile) {
   const ProgramRun base = Tebvs("solve examples/straight.json");
-  const ProgramRun slow = Tebvs("solve examples/straight.json --max_vel_x=0.25 --no_outer_iterations 6");
+  const ProgramRun slow = Tebvs(
+      "solve examples/straight.json --max_vel_x=0.25 --no_outer_iterations 6");
   ASSERT_EQ(base.exit_code, 0);
   ASSERT_EQ(slow.exit_code, 0) << slow.err;
-  const auto jb = nlohmann::json::parse(base.out), js = nlohmann::json::parse(slow.out);
+  const auto jb = nlohmann::json::parse(base.out),
+             js = nlohmann::json::parse(slow.out);
   EXPECT_GT(js["duration"].get<double>(), 1.5 * jb["duration"].get<double>());
   EXPECT_EQ(js["stats"]["outer_iterations"], 6);
-  const ProgramRun noauto = Tebvs("solve examples/straight.json --noteb_autosize");
+  const ProgramRun noauto =
+      Tebvs("solve examples/straight.json --noteb_autosize");
   EXPECT_EQ(noauto.exit_code, 0) << noauto.err;
 }
 
@@ -180,14 +197,17 @@ TEST(Cli, BadFlagsAreUsageErrors) {
   EXPECT_EQ(r.err, "tebvs: --max_vel_x: must be > 0, got -1\n");
   r = Tebvs("solve examples/straight.json --max_vel_x=abc");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_EQ(r.err, "tebvs: --max_vel_x: expected a value of type double, got 'abc'\n");
+  EXPECT_EQ(r.err,
+            "tebvs: --max_vel_x: expected a value of type double, got 'abc'\n");
   r = Tebvs("solve examples/straight.json --no_such_flag=1");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.err, "tebvs: unknown flag --no_such_flag (see tebvs --help)\n");
   r = Tebvs("solve examples/straight.json --dt_hysteresis=0.5");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_EQ(r.err, "tebvs: examples/straight.json: /trajectory/dt_hysteresis: must be < "
-                   "/trajectory/dt_ref (0.3), got 0.5\n");
+  EXPECT_EQ(
+      r.err,
+      "tebvs: examples/straight.json: /trajectory/dt_hysteresis: must be < "
+      "/trajectory/dt_ref (0.3), got 0.5\n");
   r = Tebvs("solve examples/straight.json --method=rrt");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.err, "tebvs: --method: expected teb or teb_vs, got 'rrt'\n");
@@ -203,11 +223,14 @@ TEST(Cli, BadFlagsAreUsageErrors) {
 TEST(Cli, TebVsIsRejectedClearlyUntilItExists) {
   const ProgramRun r = Tebvs("solve examples/straight.json --method=teb_vs");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("/method: \"teb_vs\" is not available"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("/method: \"teb_vs\" is not available"),
+            std::string::npos)
+      << r.err;
 }
 
 TEST(Cli, UnwritableOutputIsExitCode1) {
-  const ProgramRun r = Tebvs("solve examples/straight.json --out /nonexistent/dir/out.json");
+  const ProgramRun r =
+      Tebvs("solve examples/straight.json --out /nonexistent/dir/out.json");
   EXPECT_EQ(r.exit_code, 1);
 }
 
@@ -215,11 +238,14 @@ TEST(Cli, HelpListsEveryParameterWithItsDefault) {
   for (const char* args : {"--help", "solve --help"}) {
     const ProgramRun r = Tebvs(args);
     EXPECT_EQ(r.exit_code, 0);
-    EXPECT_NE(r.out.find("--max_vel_x (double) default 0.4, > 0"), std::string::npos);
+    EXPECT_NE(r.out.find("--max_vel_x (double) default 0.4, > 0"),
+              std::string::npos);
     EXPECT_NE(r.out.find("--weight_kinematics_nh (double) default 1000, >= 0"),
               std::string::npos);
-    EXPECT_NE(r.out.find("--no_inner_iterations (int) default 5"), std::string::npos);
-    EXPECT_NE(r.out.find("--adaptive_rho (bool) default true"), std::string::npos);
+    EXPECT_NE(r.out.find("--no_inner_iterations (int) default 5"),
+              std::string::npos);
+    EXPECT_NE(r.out.find("--adaptive_rho (bool) default true"),
+              std::string::npos);
   }
 }
 

@@ -48,10 +48,12 @@ TEST(Band, RotatesInPlaceWhenTheHeadingDiffers) {
 TEST(Band, LateralGoalTurnsDrivesAndTurnsBack) {
   Band band;
   band.InitStraight(Pose2(0, 0, 0), Pose2(0, 1, 0), Opts());
-  EXPECT_NEAR(band.pose(1).theta(), kPi / 12, 1e-12);  // towards +y: pi/2 in 6 steps
+  EXPECT_NEAR(band.pose(1).theta(), kPi / 12,
+              1e-12);  // towards +y: pi/2 in 6 steps
   EXPECT_NEAR(band.pose(6).theta(), kPi / 2, 1e-12);
   EXPECT_EQ(band.pose(band.num_poses() - 1).theta(), 0.0);
-  EXPECT_NEAR(band.pose(band.num_poses() - 2).y(), 1.0, 1e-12);  // rotating back at the goal
+  EXPECT_NEAR(band.pose(band.num_poses() - 2).y(), 1.0,
+              1e-12);  // rotating back at the goal
 }
 
 TEST(Band, CarLikeAndOmniDoNotRotateInPlace) {
@@ -80,17 +82,20 @@ TEST(Band, MinSamplesForShortProblems) {
 TEST(Band, AlongPathUsesPathPointsWithPathHeadings) {
   Band band;
   BandInitOptions o = Opts();
-  band.InitAlongPath(Pose2(0, 0, 0), {{0, 0}, {1, 0}, {1, 1}, {2, 1}}, Pose2(2, 1, 0), o);
+  band.InitAlongPath(Pose2(0, 0, 0), {{0, 0}, {1, 0}, {1, 1}, {2, 1}},
+                     Pose2(2, 1, 0), o);
   EXPECT_EQ(band.pose(0).x(), 0.0);
   EXPECT_EQ(band.pose(1).x(), 1.0);
-  EXPECT_NEAR(band.pose(1).theta(), kPi / 2, 1e-12);  // towards the next path point
-  EXPECT_NEAR(band.dt(0), 2.0, 1e-12);                // 1 m at 0.5 m/s
+  EXPECT_NEAR(band.pose(1).theta(), kPi / 2,
+              1e-12);                   // towards the next path point
+  EXPECT_NEAR(band.dt(0), 2.0, 1e-12);  // 1 m at 0.5 m/s
   EXPECT_EQ(band.pose(band.num_poses() - 1).y(), 1.0);
 }
 
 TEST(Band, AutoResizeSplitsLongAndMergesShortIntervals) {
   Band band;
-  band.InitAlongPath(Pose2(0, 0, 0), {{0, 0}, {1, 0}, {2, 0}}, Pose2(2, 0, 0), Opts());
+  band.InitAlongPath(Pose2(0, 0, 0), {{0, 0}, {1, 0}, {2, 0}}, Pose2(2, 0, 0),
+                     Opts());
   ASSERT_EQ(band.num_intervals(), 2);  // two 2-second intervals
   EXPECT_TRUE(band.NeedsResize(0.3, 0.1, 3, 500));
   EXPECT_TRUE(band.AutoResize(0.3, 0.1, 3, 500));
@@ -111,14 +116,16 @@ TEST(Band, AutoResizeSplitsLongAndMergesShortIntervals) {
 
 TEST(Band, AutoResizeRespectsMaxSamples) {
   Band band;
-  band.InitAlongPath(Pose2(0, 0, 0), {{0, 0}, {5, 0}, {10, 0}}, Pose2(10, 0, 0), Opts());
+  band.InitAlongPath(Pose2(0, 0, 0), {{0, 0}, {5, 0}, {10, 0}}, Pose2(10, 0, 0),
+                     Opts());
   band.AutoResize(0.3, 0.1, 3, 12);
   EXPECT_EQ(band.num_poses(), 12);
 }
 
 TEST(Band, UpdateStartDropsPassedPoses) {
   Band band;
-  band.InitStraight(Pose2(0, 0, 0), Pose2(3, 0, 0), Opts());  // poses every 0.15 m
+  band.InitStraight(Pose2(0, 0, 0), Pose2(3, 0, 0),
+                    Opts());  // poses every 0.15 m
   band.UpdateStart(Pose2(0.46, 0.01, 0.0), 3);
   // Nearest was pose 3 (x = 0.45): poses 1..3 dropped, start replaced.
   EXPECT_EQ(band.num_poses(), 21 - 3);
@@ -129,10 +136,12 @@ TEST(Band, UpdateStartDropsPassedPoses) {
 
 TEST(Band, UpdateStartSeesProgressOfARotationInPlace) {
   Band band;
-  band.InitStraight(Pose2(2, 5, kPi), Pose2(9, 5, 0), Opts());  // 11 rotation poses first
+  band.InitStraight(Pose2(2, 5, kPi), Pose2(9, 5, 0),
+                    Opts());  // 11 rotation poses first
   Band position_only = band;
   const Pose2 turned(2, 5, band.pose(4).theta());
-  position_only.UpdateStart(turned, 3);  // teb_local_planner's rule: sees no progress
+  position_only.UpdateStart(turned,
+                            3);  // teb_local_planner's rule: sees no progress
   EXPECT_EQ(position_only.num_poses(), band.num_poses());
   band.UpdateStart(turned, 3, 0.5 / 1.0);
   EXPECT_EQ(band.num_poses(), position_only.num_poses() - 4);
@@ -140,9 +149,12 @@ TEST(Band, UpdateStartSeesProgressOfARotationInPlace) {
 }
 
 TEST(Band, EstimateDeltaT) {
-  EXPECT_DOUBLE_EQ(EstimateDeltaT(Pose2(0, 0, 0), Pose2(1, 0, 0), 0.5, 1.0, 0.01), 2.0);
-  EXPECT_DOUBLE_EQ(EstimateDeltaT(Pose2(0, 0, 0), Pose2(0, 0, 3.0), 0.5, 1.0, 0.01), 3.0);
-  EXPECT_DOUBLE_EQ(EstimateDeltaT(Pose2(0, 0, 0), Pose2(0, 0, 0), 0.5, 1.0, 0.01), 0.01);
+  EXPECT_DOUBLE_EQ(
+      EstimateDeltaT(Pose2(0, 0, 0), Pose2(1, 0, 0), 0.5, 1.0, 0.01), 2.0);
+  EXPECT_DOUBLE_EQ(
+      EstimateDeltaT(Pose2(0, 0, 0), Pose2(0, 0, 3.0), 0.5, 1.0, 0.01), 3.0);
+  EXPECT_DOUBLE_EQ(
+      EstimateDeltaT(Pose2(0, 0, 0), Pose2(0, 0, 0), 0.5, 1.0, 0.01), 0.01);
 }
 
 }  // namespace

@@ -70,21 +70,27 @@ TEST(ParseProblem, TheSpecExampleParses) {
 }
 
 TEST(ParseProblem, ErrorsNameTheJsonPath) {
-  auto msg = [](const std::string& text) { return ParseProblem(text).status().message(); };
+  auto msg = [](const std::string& text) {
+    return ParseProblem(text).status().message();
+  };
   EXPECT_EQ(msg(R"({"goal": {"x": 1, "y": 0, "theta": 0}, "robot": {}})"),
             "/start: missing required field");
   EXPECT_EQ(msg(R"({"start": {"x": "a", "y": 0, "theta": 0},
                     "goal": {"x": 1, "y": 0, "theta": 0}, "robot": {}})"),
             "/start/x: expected a number, got string \"a\"");
-  EXPECT_EQ(msg(R"({"start": {"x": 0, "y": 0, "theta": 0}, "goal": {"x": 1, "y": 0, "theta": 0},
+  EXPECT_EQ(
+      msg(R"({"start": {"x": 0, "y": 0, "theta": 0}, "goal": {"x": 1, "y": 0, "theta": 0},
                     "robot": {}, "obstacles": [{"type": "circle", "center": [0, 0], "radius": -1}]})"),
-            "/obstacles/0/radius: must be > 0, got -1");
-  EXPECT_EQ(msg(R"({"start": {"x": 0, "y": 0, "theta": 0}, "goal": {"x": 1, "y": 0, "theta": 0},
+      "/obstacles/0/radius: must be > 0, got -1");
+  EXPECT_EQ(
+      msg(R"({"start": {"x": 0, "y": 0, "theta": 0}, "goal": {"x": 1, "y": 0, "theta": 0},
                     "robot": {"max_vel_xx": 1}})")
-                .substr(0, 45),
-            "/robot/max_vel_xx: unknown key (expected one ");
-  EXPECT_EQ(msg(""), "invalid JSON: parse error at line 1, column 1: syntax error while "
-                     "parsing value - unexpected end of input; expected '[', '{', or a literal");
+          .substr(0, 45),
+      "/robot/max_vel_xx: unknown key (expected one ");
+  EXPECT_EQ(msg(""),
+            "invalid JSON: parse error at line 1, column 1: syntax error while "
+            "parsing value - unexpected end of input; expected '[', '{', or a "
+            "literal");
 }
 
 TEST(LoadProblemFile, PrefixesTheFileName) {
@@ -107,12 +113,13 @@ TEST(ResultToJson, WritesTheSpecFields) {
   EXPECT_EQ(j["duration"], 2.5);
   EXPECT_TRUE(j["min_clearance"].is_null());
   EXPECT_EQ(j["violations"]["velocity"], 0.01);
-  for (const char* k : {"angular_velocity", "acceleration", "angular_acceleration", "kinematics",
-                        "clearance", "turning_radius"}) {
+  for (const char* k :
+       {"angular_velocity", "acceleration", "angular_acceleration",
+        "kinematics", "clearance", "turning_radius"}) {
     EXPECT_TRUE(j["violations"].contains(k)) << k;
   }
-  for (const char* k : {"poses", "solve_time_ms", "outer_iterations", "ceres_iterations",
-                        "admm_iterations"}) {
+  for (const char* k : {"poses", "solve_time_ms", "outer_iterations",
+                        "ceres_iterations", "admm_iterations"}) {
     EXPECT_TRUE(j["stats"].contains(k)) << k;
   }
   EXPECT_EQ(j["stats"]["cost"]["velocity"], 0.5);
@@ -123,7 +130,8 @@ TEST(WriteFileAtomically, WritesWholeFileOrNothing) {
   const std::string path = ::testing::TempDir() + "/tebvs_atomic.json";
   ASSERT_TRUE(WriteFileAtomically(path, "{}\n").ok());
   std::ifstream in(path);
-  std::string s((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string s((std::istreambuf_iterator<char>(in)),
+                std::istreambuf_iterator<char>());
   EXPECT_EQ(s, "{}\n");
   EXPECT_FALSE(WriteFileAtomically("/nonexistent/dir/x.json", "{}").ok());
 }

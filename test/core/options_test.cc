@@ -29,15 +29,18 @@ TEST(Parameters, TebLocalPlannerDefaults) {
   EXPECT_EQ(FindParameter("no_inner_iterations")->Get(c), 5.0);
   EXPECT_EQ(FindParameter("optimization", "weight_obstacle")->Get(c), 50.0);
   EXPECT_EQ(FindParameter("robot", "weight_obstacle"), nullptr);
-  EXPECT_EQ(FindParameter("min_obstacle_dist")->Path(), "/obstacle_options/min_obstacle_dist");
+  EXPECT_EQ(FindParameter("min_obstacle_dist")->Path(),
+            "/obstacle_options/min_obstacle_dist");
 }
 
 TEST(Parameters, SetParameterChecksTypeAndRange) {
   PlannerConfig c;
-  Status s = SetParameter(*FindParameter("max_vel_x"), -1, "/robot/max_vel_x", &c);
+  Status s =
+      SetParameter(*FindParameter("max_vel_x"), -1, "/robot/max_vel_x", &c);
   EXPECT_EQ(s.message(), "/robot/max_vel_x: must be > 0, got -1");
   s = SetParameter(*FindParameter("max_samples"), 2.5, "--max_samples", &c);
-  EXPECT_EQ(s.message(), "--max_samples: must be an integer >= 2 and <= 10000, got 2.5");
+  EXPECT_EQ(s.message(),
+            "--max_samples: must be an integer >= 2 and <= 10000, got 2.5");
   EXPECT_TRUE(SetParameter(*FindParameter("max_samples"), 40, "x", &c).ok());
   EXPECT_EQ(c.trajectory.max_samples, 40);
   EXPECT_TRUE(SetParameter(*FindParameter("teb_autosize"), 0, "x", &c).ok());
@@ -47,28 +50,33 @@ TEST(Parameters, SetParameterChecksTypeAndRange) {
 TEST(ValidateConfig, CrossFieldRules) {
   PlannerConfig c;
   c.trajectory.dt_hysteresis = 0.3;
-  EXPECT_EQ(ValidateConfig(c).message(),
-            "/trajectory/dt_hysteresis: must be < /trajectory/dt_ref (0.3), got 0.3");
+  EXPECT_EQ(
+      ValidateConfig(c).message(),
+      "/trajectory/dt_hysteresis: must be < /trajectory/dt_ref (0.3), got 0.3");
   c = PlannerConfig();
   c.optimization.penalty_epsilon = 0.5;
   EXPECT_EQ(ValidateConfig(c).message(),
-            "/optimization/penalty_epsilon: must be < /robot/max_vel_x (0.4), got 0.5");
+            "/optimization/penalty_epsilon: must be < /robot/max_vel_x (0.4), "
+            "got 0.5");
   c = PlannerConfig();
   c.trajectory.min_samples = 600;
   EXPECT_EQ(ValidateConfig(c).message(),
-            "/trajectory/min_samples: must be <= /trajectory/max_samples (500), got 600");
+            "/trajectory/min_samples: must be <= /trajectory/max_samples "
+            "(500), got 600");
   c = PlannerConfig();
   c.robot.kinematics = Kinematics::kCarLike;
-  EXPECT_EQ(ValidateConfig(c).message(),
-            "/robot/min_turning_radius: must be > 0 for kinematics car_like, got 0");
+  EXPECT_EQ(
+      ValidateConfig(c).message(),
+      "/robot/min_turning_radius: must be > 0 for kinematics car_like, got 0");
   c = PlannerConfig();
   c.robot.kinematics = Kinematics::kOmni;
   EXPECT_EQ(ValidateConfig(c).message(),
             "/robot/max_vel_y: must be > 0 for kinematics omni, got 0");
   c = PlannerConfig();
   c.trajectory.dt_min = 0.25;
-  EXPECT_EQ(ValidateConfig(c).message(),
-            "/trajectory/dt_min: must be < dt_ref - dt_hysteresis (0.2), got 0.25");
+  EXPECT_EQ(
+      ValidateConfig(c).message(),
+      "/trajectory/dt_min: must be < dt_ref - dt_hysteresis (0.2), got 0.25");
   c = PlannerConfig();
   c.robot.footprint.type = FootprintSpec::Type::kPolygon;
   c.robot.footprint.vertices = {{0, 0}, {1, 0}};

@@ -20,7 +20,8 @@ TEST(SafeNorm, ExactAwayFromZeroAndFiniteAtZero) {
 }
 
 TEST(DiffDriveVelocity, SignFollowsTheHeading) {
-  double a[3] = {0, 0, kPi / 2}, fwd[3] = {0, 0.6, kPi / 2}, back[3] = {0, -0.6, kPi};
+  double a[3] = {0, 0, kPi / 2}, fwd[3] = {0, 0.6, kPi / 2},
+         back[3] = {0, -0.6, kPi};
   double v, w;
   DiffDriveVelocity(a, fwd, 2.0, &v, &w);
   EXPECT_DOUBLE_EQ(v, 0.3);
@@ -31,7 +32,8 @@ TEST(DiffDriveVelocity, SignFollowsTheHeading) {
 }
 
 TEST(OmniVelocity, InTheFrameOfTheFirstPose) {
-  double a[3] = {1, 1, kPi / 2}, b[3] = {0, 1, kPi / 2};  // moved -x = to the robot's left
+  double a[3] = {1, 1, kPi / 2},
+         b[3] = {0, 1, kPi / 2};  // moved -x = to the robot's left
   double vx, vy, w;
   OmniVelocity(a, b, 0.5, &vx, &vy, &w);
   EXPECT_NEAR(vx, 0.0, 1e-15);

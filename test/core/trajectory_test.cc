@@ -22,7 +22,8 @@ TEST(ComputeViolations, LargestExcessPerLimit) {
   const Violations v = ComputeViolations(HandBand(), p);
   EXPECT_NEAR(v.velocity, 0.1, 1e-12);          // 0.6 - 0.5
   EXPECT_NEAR(v.angular_velocity, 0.2, 1e-12);  // 0.5 - 0.3
-  // Start: 0 -> 0.6 in 1 s = 0.6; middle: 2 (0.2 - 0.6) / 2 = -0.4; goal: -0.2 / 1.
+  // Start: 0 -> 0.6 in 1 s = 0.6; middle: 2 (0.2 - 0.6) / 2 = -0.4; goal: -0.2
+  // / 1.
   EXPECT_NEAR(v.acceleration, 0.1, 1e-12);
   // omega: 0 -> 0 -> 0.5 -> 0: middle 0.5, goal -0.5: within 0.5.
   EXPECT_NEAR(v.angular_acceleration, 0.0, 1e-12);
@@ -37,7 +38,8 @@ TEST(ComputeViolations, CarLikeTurningRadius) {
   Problem p;
   p.config.robot.kinematics = Kinematics::kCarLike;
   p.config.robot.min_turning_radius = 1.0;
-  EXPECT_NEAR(ComputeViolations(HandBand(), p).turning_radius, 1.0 - 0.2 / 0.5, 1e-12);
+  EXPECT_NEAR(ComputeViolations(HandBand(), p).turning_radius, 1.0 - 0.2 / 0.5,
+              1e-12);
 }
 
 TEST(MakeTrajectory, TimeStampsAndSegmentVelocities) {

@@ -1,5 +1,6 @@
-// Helpers for the cost-term tests: evaluate a CostFunction, check its Jacobians against
-// numeric differentiation (ceres::GradientChecker), draw random segments.
+// Helpers for the cost-term tests: evaluate a CostFunction, check its Jacobians
+// against numeric differentiation (ceres::GradientChecker), draw random
+// segments.
 #ifndef TEBVS_TEST_COSTS_COST_TEST_UTIL_H_
 #define TEBVS_TEST_COSTS_COST_TEST_UTIL_H_
 
@@ -16,7 +17,8 @@ namespace tebvs::testing {
 
 using Params = std::vector<std::vector<double>>;
 
-inline std::vector<double> Evaluate(const ceres::CostFunction& cost, const Params& params) {
+inline std::vector<double> Evaluate(const ceres::CostFunction& cost,
+                                    const Params& params) {
   std::vector<const double*> ptrs;
   for (const auto& p : params) ptrs.push_back(p.data());
   std::vector<double> r(cost.num_residuals());
@@ -24,13 +26,14 @@ inline std::vector<double> Evaluate(const ceres::CostFunction& cost, const Param
   return r;
 }
 
-// True if the analytic (autodiff) Jacobians match central differences: |J - J_num| <=
-// 1e-6 (1 + |J_num|) per entry, step 1e-6 (1 + |x|). (ceres::GradientChecker of the packaged
-// Ceres 2.1 uses Ridders' extrapolation from a 1% step, which disagreed with both autodiff and
-// plain central differences on functions linear in the perturbed parameter; see
+// True if the analytic (autodiff) Jacobians match central differences: |J -
+// J_num| <= 1e-6 (1 + |J_num|) per entry, step 1e-6 (1 + |x|).
+// (ceres::GradientChecker of the packaged Ceres 2.1 uses Ridders' extrapolation
+// from a 1% step, which disagreed with both autodiff and plain central
+// differences on functions linear in the perturbed parameter; see
 // docs/design.md.)
-inline ::testing::AssertionResult JacobiansMatchNumeric(const ceres::CostFunction& cost,
-                                                        const Params& params) {
+inline ::testing::AssertionResult JacobiansMatchNumeric(
+    const ceres::CostFunction& cost, const Params& params) {
   const int m = cost.num_residuals();
   Params p = params;
   std::vector<const double*> ptrs;
@@ -59,8 +62,8 @@ inline ::testing::AssertionResult JacobiansMatchNumeric(const ceres::CostFunctio
         const double ana = jac[k][i * p[k].size() + j];
         if (!(std::abs(num - ana) <= 1e-6 * (1.0 + std::abs(num)))) {
           return ::testing::AssertionFailure()
-                 << "block " << k << " parameter " << j << " residual " << i << ": autodiff "
-                 << ana << ", central difference " << num;
+                 << "block " << k << " parameter " << j << " residual " << i
+                 << ": autodiff " << ana << ", central difference " << num;
         }
       }
     }
@@ -68,8 +71,9 @@ inline ::testing::AssertionResult JacobiansMatchNumeric(const ceres::CostFunctio
   return ::testing::AssertionSuccess();
 }
 
-// Random segment a -> b moving roughly forward (|heading change| < 1 rad, forward progress
-// clearly positive or negative as asked), away from the kinks of sign and angle wrap.
+// Random segment a -> b moving roughly forward (|heading change| < 1 rad,
+// forward progress clearly positive or negative as asked), away from the kinks
+// of sign and angle wrap.
 struct Segment {
   std::vector<double> a, b, dt;
 };
@@ -80,7 +84,8 @@ inline Segment RandomSegment(std::mt19937* rng, bool backwards = false) {
   s.a = {3 * u(*rng), 3 * u(*rng), th};
   const double len = 0.1 + 0.3 * (1 + u(*rng));
   const double dir = th + 0.4 * u(*rng) + (backwards ? M_PI : 0.0);
-  s.b = {s.a[0] + len * std::cos(dir), s.a[1] + len * std::sin(dir), th + 0.5 * u(*rng)};
+  s.b = {s.a[0] + len * std::cos(dir), s.a[1] + len * std::sin(dir),
+         th + 0.5 * u(*rng)};
   s.dt = {0.3 + 0.2 * u(*rng)};
   return s;
 }

@@ -15,9 +15,11 @@ TEST(TurningRadiusPenalty, ValueOfATightTurn) {
   // 0.5 m while turning 0.5 rad: R = 1 m against 2 m.
   std::unique_ptr<ceres::CostFunction> cost(
       CreateTurningRadiusPenalty({2.0}, MakeSpec<1>({1}, {0})));
-  EXPECT_NEAR(Evaluate(*cost, {{0, 0, 0}, {0.5, 0, 0.5}})[0], std::sqrt(2.0) * 1.0, 1e-12);
+  EXPECT_NEAR(Evaluate(*cost, {{0, 0, 0}, {0.5, 0, 0.5}})[0],
+              std::sqrt(2.0) * 1.0, 1e-12);
   // Rotation in place: R = 0, g = 2.
-  EXPECT_NEAR(Evaluate(*cost, {{0, 0, 0}, {0, 0, 0.5}})[0], std::sqrt(2.0) * 2.0, 1e-6);
+  EXPECT_NEAR(Evaluate(*cost, {{0, 0, 0}, {0, 0, 0.5}})[0],
+              std::sqrt(2.0) * 2.0, 1e-6);
 }
 
 TEST(TurningRadiusPenalty, ZeroForWideTurnsAndStraightLines) {
@@ -33,7 +35,8 @@ TEST(TurningRadiusConstraint, JacobianMatchesNumericDifferentiation) {
       MakeValueCost<TurningRadiusConstraint, 3, 3>({2.0}));
   for (int i = 0; i < 200; ++i) {
     auto s = testing::RandomSegment(&rng);
-    if (std::abs(s.b[2] - s.a[2]) < 0.05) s.b[2] += 0.1;  // away from the straight-line cap
+    if (std::abs(s.b[2] - s.a[2]) < 0.05)
+      s.b[2] += 0.1;  // away from the straight-line cap
     EXPECT_TRUE(JacobiansMatchNumeric(*value, {s.a, s.b}));
   }
 }

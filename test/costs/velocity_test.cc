@@ -12,7 +12,8 @@ using testing::Evaluate;
 using testing::JacobiansMatchNumeric;
 
 const VelocityConstraint kLimits{0.4, 0.2, 0.2};
-const PenaltySpec<4> kSpec = MakeSpec<4>({2, 2, 1, 1}, {0.05, 0.05, 0.05, 0.05});
+const PenaltySpec<4> kSpec =
+    MakeSpec<4>({2, 2, 1, 1}, {0.05, 0.05, 0.05, 0.05});
 
 TEST(VelocityConstraint, ValuesAgainstHandComputed) {
   // v = 0.6 m/s, omega = 0.3 rad/s.
@@ -25,7 +26,8 @@ TEST(VelocityConstraint, ValuesAgainstHandComputed) {
 }
 
 TEST(VelocityPenalty, ValueIsScaledExcessBeyondEpsilon) {
-  std::unique_ptr<ceres::CostFunction> cost(CreateVelocityPenalty(kLimits, kSpec));
+  std::unique_ptr<ceres::CostFunction> cost(
+      CreateVelocityPenalty(kLimits, kSpec));
   const auto r = Evaluate(*cost, {{0, 0, 0}, {0.6, 0, 0.3}, {1.0}});
   EXPECT_NEAR(r[0], std::sqrt(2 * 2.0) * 0.25, 1e-12);  // (0.6 - (0.4 - 0.05))
   EXPECT_EQ(r[1], 0.0);
@@ -34,7 +36,8 @@ TEST(VelocityPenalty, ValueIsScaledExcessBeyondEpsilon) {
 }
 
 TEST(VelocityPenalty, BackwardsMotionUsesBackwardsLimit) {
-  std::unique_ptr<ceres::CostFunction> cost(CreateVelocityPenalty(kLimits, kSpec));
+  std::unique_ptr<ceres::CostFunction> cost(
+      CreateVelocityPenalty(kLimits, kSpec));
   // Heading +x, moving to -x: v = -0.5 against max_vel_x_backwards 0.2.
   const auto r = Evaluate(*cost, {{0, 0, 0}, {-0.5, 0, 0}, {1.0}});
   EXPECT_EQ(r[0], 0.0);
@@ -42,22 +45,27 @@ TEST(VelocityPenalty, BackwardsMotionUsesBackwardsLimit) {
 }
 
 TEST(VelocityPenalty, ZeroWhenSatisfied) {
-  std::unique_ptr<ceres::CostFunction> cost(CreateVelocityPenalty(kLimits, kSpec));
-  for (const auto& r : {Evaluate(*cost, {{0, 0, 0}, {0.3, 0, 0.1}, {1.0}}),
-                        Evaluate(*cost, {{1, 1, 0}, {1, 1, 0}, {0.5}}),  // standing still
-                        Evaluate(*cost, {{0, 0, 0}, {-0.1, 0, -0.1}, {1.0}})}) {
+  std::unique_ptr<ceres::CostFunction> cost(
+      CreateVelocityPenalty(kLimits, kSpec));
+  for (const auto& r :
+       {Evaluate(*cost, {{0, 0, 0}, {0.3, 0, 0.1}, {1.0}}),
+        Evaluate(*cost, {{1, 1, 0}, {1, 1, 0}, {0.5}}),  // standing still
+        Evaluate(*cost, {{0, 0, 0}, {-0.1, 0, -0.1}, {1.0}})}) {
     for (double x : r) EXPECT_EQ(x, 0.0);
   }
 }
 
 TEST(VelocityConstraint, JacobianMatchesNumericDifferentiation) {
   std::mt19937 rng(1);
-  std::unique_ptr<ceres::CostFunction> value(MakeValueCost<VelocityConstraint, 3, 3, 1>(kLimits));
-  std::unique_ptr<ceres::CostFunction> penalty(CreateVelocityPenalty({0.01, 0.01, 0.01}, kSpec));
+  std::unique_ptr<ceres::CostFunction> value(
+      MakeValueCost<VelocityConstraint, 3, 3, 1>(kLimits));
+  std::unique_ptr<ceres::CostFunction> penalty(
+      CreateVelocityPenalty({0.01, 0.01, 0.01}, kSpec));
   for (int i = 0; i < 200; ++i) {
     const auto s = testing::RandomSegment(&rng, i % 2 == 1);
     EXPECT_TRUE(JacobiansMatchNumeric(*value, {s.a, s.b, s.dt}));
-    EXPECT_TRUE(JacobiansMatchNumeric(*penalty, {s.a, s.b, s.dt}));  // active limits
+    EXPECT_TRUE(
+        JacobiansMatchNumeric(*penalty, {s.a, s.b, s.dt}));  // active limits
   }
 }
 

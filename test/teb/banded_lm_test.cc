@@ -17,18 +17,22 @@ TEST(SolveBandedCholesky, MatchesADenseSolve) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (int w : {0, 1, 4, 10}) {
     const int n = 37;
-    // A = B B^T + I with B lower-banded: symmetric positive definite, half-bandwidth w.
+    // A = B B^T + I with B lower-banded: symmetric positive definite,
+    // half-bandwidth w.
     Eigen::MatrixXd b = Eigen::MatrixXd::Zero(n, n);
     for (int i = 0; i < n; ++i)
       for (int j = std::max(0, i - w / 2); j <= i; ++j) b(i, j) = u(rng);
-    const Eigen::MatrixXd a = b * b.transpose() + Eigen::MatrixXd::Identity(n, n);
+    const Eigen::MatrixXd a =
+        b * b.transpose() + Eigen::MatrixXd::Identity(n, n);
     const Eigen::VectorXd rhs = Eigen::VectorXd::Random(n);
     std::vector<double> band(n * (w + 1), 0.0), x(rhs.data(), rhs.data() + n);
     for (int i = 0; i < n; ++i)
-      for (int j = std::max(0, i - w); j <= i; ++j) band[i * (w + 1) + (i - j)] = a(i, j);
+      for (int j = std::max(0, i - w); j <= i; ++j)
+        band[i * (w + 1) + (i - j)] = a(i, j);
     ASSERT_TRUE(SolveBandedCholesky(n, w, &band, &x));
     const Eigen::VectorXd expected = a.ldlt().solve(rhs);
-    for (int i = 0; i < n; ++i) EXPECT_NEAR(x[i], expected[i], 1e-10) << w << " " << i;
+    for (int i = 0; i < n; ++i)
+      EXPECT_NEAR(x[i], expected[i], 1e-10) << w << " " << i;
   }
 }
 
@@ -40,7 +44,8 @@ TEST(SolveBandedCholesky, RejectsAnIndefiniteMatrix) {
 }
 
 Problem PaperCase() {
-  StatusOr<Problem> p = LoadProblemFile(std::string(TEBVS_SOURCE_DIR) + "/examples/paper_case.json");
+  StatusOr<Problem> p = LoadProblemFile(std::string(TEBVS_SOURCE_DIR) +
+                                        "/examples/paper_case.json");
   EXPECT_TRUE(p.ok());
   return *p;
 }
@@ -51,10 +56,12 @@ TEST(BandedLevenbergMarquardt, BandwidthIsTenInBandOrder) {
   band.InitStraight(p.start.pose, p.goal.pose, BandInitOptions::From(p.config));
   TebProblem teb(&band, p, {}, DtLowerBound::kManifold);
   EXPECT_EQ(teb.MakeBandedSolver().bandwidth(), 10);
-  EXPECT_NEAR(teb.MakeBandedSolver().Cost(), teb.TotalCost(), 1e-12 * teb.TotalCost());
+  EXPECT_NEAR(teb.MakeBandedSolver().Cost(), teb.TotalCost(),
+              1e-12 * teb.TotalCost());
 }
 
-// Run to convergence, the banded iteration and ceres::Solve reach the same band.
+// Run to convergence, the banded iteration and ceres::Solve reach the same
+// band.
 TEST(BandedLevenbergMarquardt, ConvergesToTheSameBandAsCeres) {
   const Problem p = PaperCase();
   Band a;

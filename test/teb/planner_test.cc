@@ -1,5 +1,6 @@
-// End-to-end tests of the classic TEB planner on the example problems: every check is made
-// from the returned poses and times alone, with formulas written again here.
+// End-to-end tests of the classic TEB planner on the example problems: every
+// check is made from the returned poses and times alone, with formulas written
+// again here.
 #include "teb/planner.h"
 
 #include <gtest/gtest.h>
@@ -15,7 +16,8 @@ namespace tebvs {
 namespace {
 
 Problem Load(const std::string& rel) {
-  StatusOr<Problem> p = LoadProblemFile(std::string(TEBVS_SOURCE_DIR) + "/" + rel);
+  StatusOr<Problem> p =
+      LoadProblemFile(std::string(TEBVS_SOURCE_DIR) + "/" + rel);
   EXPECT_TRUE(p.ok()) << p.status().message();
   return p.ok() ? *p : Problem();
 }
@@ -39,7 +41,8 @@ Violations Recompute(const Result& r, const Problem& p) {
       v[i] = (c * dx + s * dy) / dt[i];
       vy[i] = (-s * dx + c * dy) / dt[i];
       raise(std::abs(vy[i]) - rb.max_vel_y, &out.velocity);
-      const double trans = rb.max_vel_trans > 0 ? rb.max_vel_trans : rb.max_vel_x;
+      const double trans =
+          rb.max_vel_trans > 0 ? rb.max_vel_trans : rb.max_vel_x;
       raise(std::hypot(v[i], vy[i]) - trans, &out.velocity);
     } else {
       v[i] = (c * dx + s * dy < 0 ? -1 : 1) * std::hypot(dx, dy) / dt[i];
@@ -50,23 +53,30 @@ Violations Recompute(const Result& r, const Problem& p) {
     raise(v[i] - rb.max_vel_x, &out.velocity);
     raise(-v[i] - rb.max_vel_x_backwards, &out.velocity);
     raise(std::abs(w[i]) - rb.max_vel_theta, &out.angular_velocity);
-    if (rb.kinematics == Kinematics::kCarLike && std::abs(Wrap(T[i + 1].theta - T[i].theta)) > 0) {
-      const double radius = std::hypot(dx, dy) / std::abs(Wrap(T[i + 1].theta - T[i].theta));
+    if (rb.kinematics == Kinematics::kCarLike &&
+        std::abs(Wrap(T[i + 1].theta - T[i].theta)) > 0) {
+      const double radius =
+          std::hypot(dx, dy) / std::abs(Wrap(T[i + 1].theta - T[i].theta));
       raise(rb.min_turning_radius - radius, &out.turning_radius);
     }
   }
-  auto acc = [&](double v1, double v2, double y1, double y2, double w1, double w2, double dts) {
+  auto acc = [&](double v1, double v2, double y1, double y2, double w1,
+                 double w2, double dts) {
     raise(std::abs(2 * (v2 - v1) / dts) - rb.acc_lim_x, &out.acceleration);
-    if (omni) raise(std::abs(2 * (y2 - y1) / dts) - rb.acc_lim_y, &out.acceleration);
-    raise(std::abs(2 * (w2 - w1) / dts) - rb.acc_lim_theta, &out.angular_acceleration);
+    if (omni)
+      raise(std::abs(2 * (y2 - y1) / dts) - rb.acc_lim_y, &out.acceleration);
+    raise(std::abs(2 * (w2 - w1) / dts) - rb.acc_lim_theta,
+          &out.angular_acceleration);
   };
   acc(p.start.v, v[0], p.start.vy, vy[0], p.start.omega, w[0], 2 * dt[0]);
-  for (int i = 0; i + 1 < n; ++i) acc(v[i], v[i + 1], vy[i], vy[i + 1], w[i], w[i + 1], dt[i] + dt[i + 1]);
+  for (int i = 0; i + 1 < n; ++i)
+    acc(v[i], v[i + 1], vy[i], vy[i + 1], w[i], w[i + 1], dt[i] + dt[i + 1]);
   acc(v[n - 1], p.goal.v, vy[n - 1], 0, w[n - 1], 0, 2 * dt[n - 1]);
   return out;
 }
 
-// Time to drive `dist` from rest to rest at max velocity with the acceleration ramps.
+// Time to drive `dist` from rest to rest at max velocity with the acceleration
+// ramps.
 double TrapezoidTime(double dist, double v_max, double a_max) {
   if (dist >= v_max * v_max / a_max) return dist / v_max + v_max / a_max;
   return 2 * std::sqrt(dist / a_max);
@@ -74,7 +84,8 @@ double TrapezoidTime(double dist, double v_max, double a_max) {
 
 struct Example {
   const char* file;
-  bool duration_within_25_percent;  // false: rotation dominates, the simple bound is loose
+  bool duration_within_25_percent;  // false: rotation dominates, the simple
+                                    // bound is loose
 };
 
 class ExampleTest : public ::testing::TestWithParam<Example> {};
@@ -96,7 +107,8 @@ TEST_P(ExampleTest, SolutionHoldsEndsLimitsAndReportsItsViolations) {
   EXPECT_EQ(T.back().theta, p.goal.pose.theta());
   EXPECT_EQ(T.front().t, 0.0);
   for (size_t i = 0; i + 1 < T.size(); ++i) {
-    EXPECT_GE(T[i + 1].t - T[i].t, p.config.trajectory.dt_min * (1 - 1e-12)) << i;
+    EXPECT_GE(T[i + 1].t - T[i].t, p.config.trajectory.dt_min * (1 - 1e-12))
+        << i;
   }
   // Reported violations equal an independent recomputation.
   const Violations v = Recompute(*r, p);
@@ -115,8 +127,10 @@ TEST_P(ExampleTest, SolutionHoldsEndsLimitsAndReportsItsViolations) {
   const double dist = std::hypot(p.goal.pose.x() - p.start.pose.x(),
                                  p.goal.pose.y() - p.start.pose.y());
   const RobotOptions& rb = p.config.robot;
-  const double v_max = rb.kinematics == Kinematics::kOmni && rb.max_vel_trans > 0
-                           ? rb.max_vel_trans : rb.max_vel_x;
+  const double v_max =
+      rb.kinematics == Kinematics::kOmni && rb.max_vel_trans > 0
+          ? rb.max_vel_trans
+          : rb.max_vel_x;
   const double bound = TrapezoidTime(dist, v_max, rb.acc_lim_x);
   EXPECT_DOUBLE_EQ(r->duration, T.back().t);
   if (GetParam().duration_within_25_percent) {
@@ -125,42 +139,48 @@ TEST_P(ExampleTest, SolutionHoldsEndsLimitsAndReportsItsViolations) {
     EXPECT_GE(r->duration, bound);
     EXPECT_LE(r->duration, 2.5 * bound);
   }
-  // Plausible per-limit excess for a penalty method (TEB-VS will hold them exactly).
+  // Plausible per-limit excess for a penalty method (TEB-VS will hold them
+  // exactly).
   EXPECT_LE(v.velocity, 0.15);
   EXPECT_LE(v.acceleration, 0.3);
   EXPECT_LE(v.angular_velocity, 0.1);
   EXPECT_LE(v.angular_acceleration, 0.3);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Examples, ExampleTest,
-    ::testing::Values(Example{"straight.json", true}, Example{"paper_case.json", true},
-                      Example{"lateral_offset.json", false}, Example{"goal_behind.json", false},
-                      Example{"car_like_turn.json", true}, Example{"via_points.json", true},
-                      Example{"omni.json", true}),
-    [](const auto& info) {
-      std::string n = info.param.file;
-      return n.substr(0, n.find('.'));
-    });
+INSTANTIATE_TEST_SUITE_P(Examples, ExampleTest,
+                         ::testing::Values(Example{"straight.json", true},
+                                           Example{"paper_case.json", true},
+                                           Example{"lateral_offset.json",
+                                                   false},
+                                           Example{"goal_behind.json", false},
+                                           Example{"car_like_turn.json", true},
+                                           Example{"via_points.json", true},
+                                           Example{"omni.json", true}),
+                         [](const auto& info) {
+                           std::string n = info.param.file;
+                           return n.substr(0, n.find('.'));
+                         });
 
 TEST(Planner, ViaPointAttractsTheBand) {
   const Problem p = Load("examples/via_points.json");
   StatusOr<Result> r = Planner().Plan(p);
   ASSERT_TRUE(r.ok());
   double best = 1e9;
-  for (const auto& q : r->trajectory) best = std::min(best, std::hypot(q.x - 2.0, q.y - 0.8));
+  for (const auto& q : r->trajectory)
+    best = std::min(best, std::hypot(q.x - 2.0, q.y - 0.8));
   EXPECT_LT(best, 0.15);
 }
 
 TEST(Planner, ReferenceAViolationsNoWorseThanTebLocalPlanner) {
-  const std::string path = std::string(TEBVS_SHARED_DIR) + "/bench/reference_A.json";
+  const std::string path =
+      std::string(TEBVS_SHARED_DIR) + "/bench/reference_A.json";
   if (!std::ifstream(path)) GTEST_SKIP() << "no " << path;
   StatusOr<Problem> p = LoadProblemFile(path);
   ASSERT_TRUE(p.ok());
   StatusOr<Result> r = Planner().Plan(*p);
   ASSERT_TRUE(r.ok());
-  // teb_local_planner 0.9.1 on the same problem (../shared/bench/README.md): 0.17 m/s over
-  // the velocity limit, 0.17 m/s^2 over the acceleration limit.
+  // teb_local_planner 0.9.1 on the same problem (../shared/bench/README.md):
+  // 0.17 m/s over the velocity limit, 0.17 m/s^2 over the acceleration limit.
   EXPECT_LE(r->violations.velocity, 0.17);
   EXPECT_LE(r->violations.acceleration, 0.17);
   EXPECT_NEAR(r->duration, 17.5, 17.5 * 0.1);
@@ -171,7 +191,8 @@ TEST(Planner, WarmStartDropsPassedPosesAndKeepsTheNewStart) {
   Planner planner;
   StatusOr<Result> first = planner.Plan(p);
   ASSERT_TRUE(first.ok());
-  const TrajectoryPoint& q = first->trajectory[6];  // within the 10 poses searched
+  const TrajectoryPoint& q =
+      first->trajectory[6];  // within the 10 poses searched
   p.start.pose = Pose2(q.x + 0.01, q.y, q.theta);
   p.start.v = q.v;
   p.start.omega = q.omega;
@@ -180,7 +201,8 @@ TEST(Planner, WarmStartDropsPassedPosesAndKeepsTheNewStart) {
   EXPECT_EQ(second->trajectory.front().x, q.x + 0.01);
   EXPECT_LT(second->stats.poses, first->stats.poses);
   EXPECT_NEAR(second->duration, first->duration - q.t, 0.15 * first->duration);
-  // A fresh planner on the moved problem re-initializes from scratch: a different band.
+  // A fresh planner on the moved problem re-initializes from scratch: a
+  // different band.
   StatusOr<Result> fresh = Planner().Plan(p);
   ASSERT_TRUE(fresh.ok());
   EXPECT_NE(fresh->stats.poses, 0);
@@ -224,8 +246,10 @@ TEST(Planner, TwoPlannersInTwoThreadsMatchSingleThreadedRuns) {
   });
   t1.join();
   t2.join();
-  for (const Result& r : out1) EXPECT_EQ(r.trajectory.back().t, ref1.trajectory.back().t);
-  for (const Result& r : out2) EXPECT_EQ(r.trajectory.back().t, ref2.trajectory.back().t);
+  for (const Result& r : out1)
+    EXPECT_EQ(r.trajectory.back().t, ref1.trajectory.back().t);
+  for (const Result& r : out2)
+    EXPECT_EQ(r.trajectory.back().t, ref2.trajectory.back().t);
 }
 
 TEST(Planner, TimeBudgetStopsEarlyWithStatusTimeLimit) {
@@ -234,14 +258,16 @@ TEST(Planner, TimeBudgetStopsEarlyWithStatusTimeLimit) {
   StatusOr<Result> r = Planner().Plan(p);
   ASSERT_TRUE(r.ok());
   EXPECT_EQ(r->status, PlanStatus::kTimeLimit);
-  EXPECT_LT(r->stats.outer_iterations, p.config.optimization.no_outer_iterations);
+  EXPECT_LT(r->stats.outer_iterations,
+            p.config.optimization.no_outer_iterations);
   EXPECT_FALSE(r->trajectory.empty());  // the best band so far comes back
 }
 
 TEST(Planner, RejectsInvalidInputAndTebVsForNow) {
   Problem p = Load("examples/straight.json");
   p.config.robot.max_vel_x = -1;
-  EXPECT_EQ(Planner().Plan(p).status().message(), "/robot/max_vel_x: must be > 0, got -1");
+  EXPECT_EQ(Planner().Plan(p).status().message(),
+            "/robot/max_vel_x: must be > 0, got -1");
   p = Load("examples/straight.json");
   p.start.pose.x() = NAN;
   EXPECT_EQ(Planner().Plan(p).status().code(), StatusCode::kInvalidArgument);

@@ -15,7 +15,8 @@ Band NoisyBand(int poses, unsigned seed) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   Band b;
   for (int i = 0; i < poses; ++i) {
-    b.poses().emplace_back(0.15 * i + 0.05 * u(rng), 0.05 * u(rng), 0.3 * u(rng));
+    b.poses().emplace_back(0.15 * i + 0.05 * u(rng), 0.05 * u(rng),
+                           0.3 * u(rng));
     if (i > 0) b.dts().push_back(0.3 + 0.1 * u(rng));
   }
   return b;
@@ -23,8 +24,8 @@ Band NoisyBand(int poses, unsigned seed) {
 
 double Sign(double x) { return x < 0 ? -1.0 : 1.0; }
 
-// teb_local_planner's chi^2 of a band, written from its edge definitions (exact direction sign
-// instead of its fast_sigmoid): sum over edges of e^T diag(w) e.
+// teb_local_planner's chi^2 of a band, written from its edge definitions (exact
+// direction sign instead of its fast_sigmoid): sum over edges of e^T diag(w) e.
 double TebChiSquare(const Band& b, const Problem& p) {
   const RobotOptions& r = p.config.robot;
   const OptimizationOptions& o = p.config.optimization;
@@ -36,24 +37,32 @@ double TebChiSquare(const Band& b, const Problem& p) {
     const Pose2& a = b.pose(i);
     const Pose2& c = b.pose(i + 1);
     const double dx = c.x() - a.x(), dy = c.y() - a.y();
-    v[i] = Sign(std::cos(a.theta()) * dx + std::sin(a.theta()) * dy) * std::hypot(dx, dy) / b.dt(i);
+    v[i] = Sign(std::cos(a.theta()) * dx + std::sin(a.theta()) * dy) *
+           std::hypot(dx, dy) / b.dt(i);
     w[i] = NormalizeAngle(c.theta() - a.theta()) / b.dt(i);
-    const double ev = PenaltyBoundToInterval(v[i], -r.max_vel_x_backwards, r.max_vel_x, eps);
+    const double ev =
+        PenaltyBoundToInterval(v[i], -r.max_vel_x_backwards, r.max_vel_x, eps);
     const double ew = PenaltyBoundToInterval(w[i], r.max_vel_theta, eps);
     chi2 += o.weight_max_vel_x * ev * ev + o.weight_max_vel_theta * ew * ew;
-    const double nh = std::abs((std::cos(a.theta()) + std::cos(c.theta())) * dy -
-                               (std::sin(a.theta()) + std::sin(c.theta())) * dx);
-    const double fd = PenaltyBoundFromBelow(std::cos(a.theta()) * dx + std::sin(a.theta()) * dy, 0, 0);
-    chi2 += o.weight_kinematics_nh * nh * nh + o.weight_kinematics_forward_drive * fd * fd;
+    const double nh =
+        std::abs((std::cos(a.theta()) + std::cos(c.theta())) * dy -
+                 (std::sin(a.theta()) + std::sin(c.theta())) * dx);
+    const double fd = PenaltyBoundFromBelow(
+        std::cos(a.theta()) * dx + std::sin(a.theta()) * dy, 0, 0);
+    chi2 += o.weight_kinematics_nh * nh * nh +
+            o.weight_kinematics_forward_drive * fd * fd;
     chi2 += o.weight_optimaltime * b.dt(i) * b.dt(i);
   }
   auto acc = [&](double v1, double v2, double w1, double w2, double dt_sum) {
-    const double ea = PenaltyBoundToInterval(2 * (v2 - v1) / dt_sum, r.acc_lim_x, eps);
-    const double et = PenaltyBoundToInterval(2 * (w2 - w1) / dt_sum, r.acc_lim_theta, eps);
+    const double ea =
+        PenaltyBoundToInterval(2 * (v2 - v1) / dt_sum, r.acc_lim_x, eps);
+    const double et =
+        PenaltyBoundToInterval(2 * (w2 - w1) / dt_sum, r.acc_lim_theta, eps);
     return o.weight_acc_lim_x * ea * ea + o.weight_acc_lim_theta * et * et;
   };
   chi2 += acc(p.start.v, v[0], p.start.omega, w[0], 2 * b.dt(0));
-  for (int i = 0; i + 1 < n; ++i) chi2 += acc(v[i], v[i + 1], w[i], w[i + 1], b.dt(i) + b.dt(i + 1));
+  for (int i = 0; i + 1 < n; ++i)
+    chi2 += acc(v[i], v[i + 1], w[i], w[i + 1], b.dt(i) + b.dt(i + 1));
   chi2 += acc(v[n - 1], p.goal.v, w[n - 1], 0.0, 2 * b.dt(n - 1));
   return chi2;
 }
@@ -107,11 +116,13 @@ TEST(AttachViaPoints, NearestInnerPoseOrderedOrNot) {
   Band band;
   for (int i = 0; i < 6; ++i) band.poses().emplace_back(i, 0, 0);
   band.dts().assign(5, 0.3);
-  // Via-points near poses 4 and 2; the first also near the goal (5) which is never chosen.
+  // Via-points near poses 4 and 2; the first also near the goal (5) which is
+  // never chosen.
   const std::vector<Vec2> vias = {{4.2, 0.1}, {2.1, 0}};
   EXPECT_EQ(AttachViaPoints(band, vias, false), (std::vector<int>{4, 2}));
   EXPECT_EQ(AttachViaPoints(band, vias, true), (std::vector<int>{4, -1}));
-  EXPECT_EQ(AttachViaPoints(band, {{-5, 0}}, false), (std::vector<int>{1}));  // not the start
+  EXPECT_EQ(AttachViaPoints(band, {{-5, 0}}, false),
+            (std::vector<int>{1}));  // not the start
 }
 
 TEST(DtLowerBoundManifold, NeverCrossesDtMinAndIsLocallyTheIdentity) {

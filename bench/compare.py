@@ -1,0 +1,62 @@
+#!/usr/bin/env python3
+"""Runs bench/teb_bench and prints tebvs against teb_local_planner (../shared/bench/README.md).
+
+usage: python3 bench/compare.py [BUILD_DIR] [--min_time SECONDS]
+All ratios come from one run on one machine; the machine is shared, so rerun before quoting.
+"""
+import json
+import subprocess
+import sys
+
+build = "build"
+min_time = "0.5"
+args = sys.argv[1:]
+if args and not args[0].startswith("--"):
+    build = args.pop(0)
+if "--min_time" in args:
+    min_time = args[args.index("--min_time") + 1]
+
+out = subprocess.run([f"{build}/bench/teb_bench", f"--benchmark_min_time={min_time}",
+                      "--benchmark_format=json"], check=True, capture_output=True, text=True).stdout
+rows = {b["name"]: b for b in json.loads(out)["benchmarks"]}
+
+def ms(name):
+    b = rows[name]
+    scale = {"ms": 1.0, "us": 1e-3, "ns": 1e-6}[b["time_unit"]]
+    return b["real_time"] * scale
+
+# teb_local_planner 0.9.1 (g2o, CSparse) per plan() on reference_A, median of 100.
+TEB = {"cold": 6.0, "warm": 5.0, "poses": 56, "velocity": 0.17, "acceleration": 0.17}
+
+print("reference_A (paper manoeuvre, no obstacles), one plan:")
+print(f"| planner | cold [ms] | warm [ms] | poses | velocity excess [m/s] | acceleration excess [m/s^2] |")
+print(f"| --- | --- | --- | --- | --- | --- |")
+c, w = rows["BM_ReferenceA_Cold"], rows["BM_ReferenceA_Warm"]
+print(f"| tebvs teb (banded LM) | {ms('BM_ReferenceA_Cold'):.2f} | {ms('BM_ReferenceA_Warm'):.2f} | "
+      f"{c['poses']:.0f} | {c['velocity_excess']:.3f} | {c['acceleration_excess']:.3f} |")
+if "BM_ReferenceA_Cold_CeresSparse" in rows:
+    b = rows["BM_ReferenceA_Cold_CeresSparse"]
+    print(f"| tebvs teb (ceres::Solve, sparse Cholesky, dt manifold) | "
+          f"{ms('BM_ReferenceA_Cold_CeresSparse'):.2f} | - | "
+          f"{b['poses']:.0f} | {b['velocity_excess']:.3f} | {b['acceleration_excess']:.3f} |")
+if "BM_ReferenceA_Cold_DtBounds" in rows:
+    b = rows["BM_ReferenceA_Cold_DtBounds"]
+    print(f"| tebvs teb (ceres::Solve, dt bounds) | {ms('BM_ReferenceA_Cold_DtBounds'):.2f} | - | "
+          f"{b['poses']:.0f} | {b['velocity_excess']:.3f} | {b['acceleration_excess']:.3f} |")
+print(f"| teb_local_planner 0.9.1 | {TEB['cold']:.1f} | {TEB['warm']:.1f} | {TEB['poses']} | "
+      f"{TEB['velocity']:.2f} | {TEB['acceleration']:.2f} |")
+print(f"\nspeed-up over teb_local_planner: cold {TEB['cold'] / ms('BM_ReferenceA_Cold'):.1f}x, "
+      f"warm {TEB['warm'] / ms('BM_ReferenceA_Warm'):.1f}x")
+
+print("\nScaling with band length (straight drive), one plan [ms]:")
+print("| poses | cold | warm | cold, ceres::Solve sparse | cold, ceres::Solve + dt bounds | cold, ceres::Solve dense QR | cold ms per pose |")
+print("| --- | --- | --- | --- | --- | --- | --- |")
+for n in (20, 50, 100, 200):
+    cold = f"BM_PlanCold/{n}"
+    if cold not in rows:
+        continue
+    def opt(name):
+        return f"{ms(name):.2f}" if name in rows else "-"
+    print(f"| {rows[cold]['poses']:.0f} | {ms(cold):.2f} | {ms(f'BM_PlanWarm/{n}'):.2f} | "
+          f"{opt(f'BM_PlanCold_CeresSparse/{n}')} | {opt(f'BM_PlanCold_DtBounds/{n}')} | "
+          f"{opt(f'BM_PlanCold_DenseQR/{n}')} | {ms(cold) / rows[cold]['poses']:.4f} |")

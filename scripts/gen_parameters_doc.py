@@ -1,0 +1,36 @@
+#!/usr/bin/env python3
+"""Writes docs/parameters.md from `tebvs --help` (the parameter registry), or with --check
+fails if the file is out of date.  usage: gen_parameters_doc.py TEBVS_BINARY [--check]"""
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+binary = sys.argv[1]
+check = "--check" in sys.argv
+doc = Path(__file__).resolve().parent.parent / "docs" / "parameters.md"
+help_text = subprocess.run([binary, "--help"], check=True, capture_output=True, text=True).stdout
+lines = ["# Parameters", "",
+         "Generated from the parameter registry (`core/parameters.cc`) by",
+         "`scripts/gen_parameters_doc.py build/tebvs`; a test fails when it is out of date.",
+         "Each is a field of the named section of the problem file and a flag of the same name.",
+         "Defaults are teb_local_planner's unless the name is tebvs's own (see docs/formats.md).",
+         ""]
+section = None
+for line in help_text.splitlines():
+    m = re.match(r"^  \[(\w+)\]$", line)
+    if m:
+        section = m.group(1)
+        lines += ["", f"## `{section}`", "", "| name | type | default | range | meaning |",
+                  "| --- | --- | --- | --- | --- |"]
+        continue
+    m = re.match(r"^  --(\w+) \((\w+)\) default ([^,]+), (.+?): (.+)$", line)
+    if m and section:
+        name, typ, default, rng, meaning = m.groups()
+        lines.append(f"| `{name}` | {typ} | {default} | {rng} | {meaning} |")
+text = "\n".join(lines) + "\n"
+if check:
+    if not doc.exists() or doc.read_text() != text:
+        sys.exit(f"{doc} is out of date: run scripts/gen_parameters_doc.py {binary}")
+else:
+    doc.write_text(text)

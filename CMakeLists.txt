@@ -21,6 +21,8 @@ find_package(Ceres 2.1 REQUIRED)
 find_package(glog 0.6 REQUIRED CONFIG)
 find_package(gflags 2.2 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(fcl 0.7 REQUIRED)        # target `fcl`; only collision/ includes its headers
+find_package(yaml-cpp REQUIRED)       # target `yaml-cpp`; ROS map_server YAML files
 
 # Debian's Ceres::ceres points at the static archive; every executable would then
 # link 3.8 MB of Ceres. The shared library sits beside it (see
@@ -38,12 +40,14 @@ endif()
 
 set(TEBVS_WARNINGS -Wall -Wextra)
 
-# One library with the layers as folders: core/ costs/ teb/ (collision/ admm/ sim/ join later).
+# One library with the layers as folders: core/ costs/ collision/ teb/ (admm/ sim/ join later).
 # Cost terms are one translation unit each so the two cores compile autodiff in parallel.
 file(GLOB TEBVS_CORE_SOURCES CONFIGURE_DEPENDS core/*.cc)
 file(GLOB TEBVS_COSTS_SOURCES CONFIGURE_DEPENDS costs/*.cc)
+file(GLOB TEBVS_COLLISION_SOURCES CONFIGURE_DEPENDS collision/*.cc)
 file(GLOB TEBVS_TEB_SOURCES CONFIGURE_DEPENDS teb/*.cc)
-add_library(tebvs SHARED ${TEBVS_CORE_SOURCES} ${TEBVS_COSTS_SOURCES} ${TEBVS_TEB_SOURCES})
+add_library(tebvs SHARED ${TEBVS_CORE_SOURCES} ${TEBVS_COSTS_SOURCES} ${TEBVS_COLLISION_SOURCES}
+            ${TEBVS_TEB_SOURCES})
 add_library(tebvs::tebvs ALIAS tebvs)
 target_compile_options(tebvs PRIVATE ${TEBVS_WARNINGS})
 target_include_directories(tebvs PUBLIC
@@ -51,7 +55,8 @@ target_include_directories(tebvs PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/tebvs>)
 # Public headers include only the standard library; Ceres, Eigen and nlohmann_json stay private.
-target_link_libraries(tebvs PRIVATE Ceres::ceres Eigen3::Eigen nlohmann_json::nlohmann_json)
+target_link_libraries(tebvs PRIVATE Ceres::ceres Eigen3::Eigen nlohmann_json::nlohmann_json fcl
+                      yaml-cpp)
 set_target_properties(tebvs PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
 
 # The program. gflags flags live here and only here.
@@ -65,12 +70,12 @@ install(TARGETS tebvs tebvs_app EXPORT tebvsTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-foreach(layer core costs teb)
+foreach(layer core costs collision teb)
   # Headers that include Ceres are internal: public headers use only the standard library.
   install(DIRECTORY ${layer}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/tebvs/${layer}
     FILES_MATCHING PATTERN "*.h"
     PATTERN "constraint_forms.h" EXCLUDE PATTERN "teb_problem.h" EXCLUDE
-    PATTERN "dt_manifold.h" EXCLUDE)
+    PATTERN "dt_manifold.h" EXCLUDE PATTERN "teb_problem.h" EXCLUDE)
 endforeach()
 install(FILES tebvs.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/tebvs)
 install(EXPORT tebvsTargets NAMESPACE tebvs:: FILE tebvsTargets.cmake

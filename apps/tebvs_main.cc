@@ -54,7 +54,8 @@ int Solve(const ParsedArgs& args) {
   Planner planner;
   StatusOr<Result> result = planner.Plan(problem);
   if (!result.ok()) {
-    if (result.status().code() == StatusCode::kInvalidArgument) {
+    if (result.status().code() == StatusCode::kInvalidArgument ||
+        result.status().code() == StatusCode::kNotFound) {
       return Usage(source + ": " + result.status().message());
     }
     std::cerr << "tebvs: " << source << ": " << result.status().message()

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "core/geometry.h"
 #include "core/parameters.h"
 
 namespace tebvs {
@@ -128,14 +129,11 @@ std::vector<Vec2> Points(const json& v, const std::string& path,
   return out;
 }
 
-double PolygonArea2(const std::vector<Vec2>& p) {
-  double a = 0.0;
-  for (size_t i = 0; i < p.size(); ++i) {
-    const Vec2& u = p[i];
-    const Vec2& w = p[(i + 1) % p.size()];
-    a += u.x * w.y - w.x * u.y;
-  }
-  return a;
+// Polygons must be convex and simple (not decomposed): a clear error otherwise.
+void CheckConvex(const std::vector<Vec2>& vertices, const std::string& path) {
+  ConvexShape shape;
+  Status s = MakeConvexPolygon(vertices, path, &shape);
+  if (!s.ok()) throw JsonError{path, s.message().substr(path.size() + 2)};
 }
 
 Pose2 ReadPose(const json& obj, const std::string& path) {
@@ -216,8 +214,7 @@ FootprintSpec ReadFootprint(const json& v, const std::string& path) {
     f.type = FootprintSpec::Type::kPolygon;
     f.vertices =
         Points(Require(v, "vertices", path), path + "/vertices", 3, "vertices");
-    if (std::abs(PolygonArea2(f.vertices)) < 1e-12)
-      Fail(path + "/vertices", "polygon has zero area");
+    CheckConvex(f.vertices, path + "/vertices");
   } else {
     Fail(path + "/type",
          "expected one of \"point\", \"circle\", \"two_circles\", \"line\", "
@@ -273,8 +270,7 @@ Obstacle ReadObstacle(const json& v, const std::string& path) {
     o.type = Obstacle::Type::kPolygon;
     o.vertices =
         Points(Require(v, "vertices", path), path + "/vertices", 3, "vertices");
-    if (std::abs(PolygonArea2(o.vertices)) < 1e-12)
-      Fail(path + "/vertices", "polygon has zero area");
+    CheckConvex(o.vertices, path + "/vertices");
   } else {
     Fail(path + "/type",
          "expected one of \"point\", \"circle\", \"segment\", \"polygon\", "

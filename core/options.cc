@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/geometry.h"
 #include "core/parameters.h"
 
 namespace tebvs {

@@ -59,6 +59,14 @@ inline T SafeNorm(const T& x, const T& y) {
   return sq / T(2.0 * kNormSmoothing) + T(0.5 * kNormSmoothing);
 }
 
+// sqrt(x) for x >= 0 with the same rounding as SafeNorm near 0 (finite derivative at 0).
+template <typename T>
+inline T SafeSqrt(const T& x) {
+  using std::sqrt;
+  if (x > T(kNormSmoothing * kNormSmoothing)) return sqrt(x);
+  return x / T(2.0 * kNormSmoothing) + T(0.5 * kNormSmoothing);
+}
+
 // Linear and angular velocity of the segment a -> b of a non-holonomic robot:
 //   v = sign(cos(theta_a) dx + sin(theta_a) dy) |d| / dt,  omega = wrap(theta_b
 //   - theta_a) / dt.

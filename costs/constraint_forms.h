@@ -40,6 +40,12 @@ class PenaltyForm {
   }
 
   template <typename T>
+  bool operator()(const T* p0, T* r) const {
+    T g[kNum];
+    if (!constraint_(p0, g)) return false;
+    return Apply(g, r);
+  }
+  template <typename T>
   bool operator()(const T* p0, const T* p1, T* r) const {
     T g[kNum];
     if (!constraint_(p0, p1, g)) return false;
@@ -64,7 +70,7 @@ class PenaltyForm {
   bool Apply(const T* g, T* r) const {
     const double scale = spec_.scale == nullptr ? 1.0 : std::sqrt(*spec_.scale);
     for (int i = 0; i < kNum; ++i) {
-      const double s = scale * sqrt_2w_[i];
+      const double s = (spec_.unscaled[i] ? 1.0 : scale) * sqrt_2w_[i];
       if constexpr (Constraint::kIsEquality) {
         r[i] = s * g[i];
       } else {
@@ -88,6 +94,10 @@ class ValueForm {
  public:
   static constexpr int kNum = Constraint::kNumConstraints;
   explicit ValueForm(const Constraint& c) : constraint_(c) {}
+  template <typename T>
+  bool operator()(const T* p0, T* r) const {
+    return constraint_(p0, r);
+  }
   template <typename T>
   bool operator()(const T* p0, const T* p1, T* r) const {
     return constraint_(p0, p1, r);

@@ -18,7 +18,8 @@ struct PenaltySpec {
   std::array<double, N> weight{};  // w_i >= 0
   std::array<double, N>
       epsilon{};  // margin pulling bound i inside (inequalities)
-  const double* scale = nullptr;  // multiplies every w_i when not null
+  const double* scale = nullptr;   // multiplies w_i when not null ...
+  std::array<bool, N> unscaled{};  // ... except for the components marked here
 };
 
 // Builds a spec whose components take weights in the pattern given (e.g. {w_v,

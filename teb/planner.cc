@@ -15,6 +15,8 @@
 #include <cmath>
 
 #include "ceres/solver.h"
+#include "collision/association.h"
+#include "collision/scene.h"
 #include "core/trajectory.h"
 #include "teb/command.h"
 #include "teb/teb_problem.h"
@@ -136,11 +138,22 @@ StatusOr<Result> Planner::Plan(const Problem& p) {
 
   Result result;
   result.method = p.method;
+  // The collision scene (broad phase, map cells) and the footprint.
+  std::shared_ptr<const CollisionScene> scene;
   if (!p.obstacles.empty() || p.map) {
-    result.warnings.push_back(
-        "obstacles and maps are read and validated but this version does not "
-        "plan around "
-        "them yet: the trajectory ignores them");
+    StatusOr<std::shared_ptr<const CollisionScene>> built = CollisionScene::Build(p);
+    if (!built.ok()) return built.status();
+    scene = std::move(built).value();
+  }
+  const Footprint footprint = Footprint::From(cfg.robot.footprint);
+  std::vector<std::vector<int>> association;
+  ObstacleTerms obstacle_terms;
+  obstacle_terms.scene = scene.get();
+  obstacle_terms.footprint = &footprint;
+  obstacle_terms.association = &association;
+  bool moving_obstacles = false;
+  for (int k = 0; scene && k < scene->size(); ++k) {
+    moving_obstacles = moving_obstacles || scene->obstacle(k).dynamic;
   }
 
   ceres::Solver::Options options;
@@ -184,8 +197,17 @@ StatusOr<Result> Planner::Plan(const Problem& p) {
       via = std::move(new_via);
       teb.reset();
     }
+    if (scene) {
+      // Re-associate each round; moving obstacles move with the band's time stamps.
+      std::vector<std::vector<int>> assoc = AssociateObstacles(*scene, footprint, band, cfg.obstacles);
+      if (assoc != association || moving_obstacles) {
+        association = std::move(assoc);
+        obstacle_terms.stamps = band.TimeStamps();
+        teb.reset();
+      }
+    }
     if (!teb) {
-      teb = std::make_unique<TebProblem>(&band, p, via, dt_mode);
+      teb = std::make_unique<TebProblem>(&band, p, via, dt_mode, scene ? &obstacle_terms : nullptr);
       ++result.stats.problem_builds;
     }
     *teb->obstacle_weight_scale() = weight_multiplier;
@@ -248,6 +270,21 @@ StatusOr<Result> Planner::Plan(const Problem& p) {
   result.violations = ComputeViolations(band, p);
   result.command = ExtractCommand(band, cfg);
   result.stats.poses = band.num_poses();
+  if (scene && !scene->empty()) {
+    // Exact clearance over all poses and samples between them; teb_local_planner's feasibility
+    // check over the first feasibility_check_no_poses poses.
+    const BandClearance c = CheckBand(*scene, footprint, band, tr.feasibility_check_no_poses);
+    if (std::isfinite(c.min_clearance)) result.min_clearance = c.min_clearance;
+    result.violations.clearance =
+        std::max(0.0, cfg.obstacles.min_obstacle_dist - c.min_clearance);
+    result.feasible = !c.collides;
+    if (!result.feasible && result.status != PlanStatus::kFailed) {
+      result.status = PlanStatus::kInfeasible;
+      result.message = c.first_poses_collide
+                           ? "the first poses of the band collide (feasibility check)"
+                           : "the band collides with an obstacle";
+    }
+  }
   result.stats.solve_time_ms = 1e3 * elapsed();
   if (result.status == PlanStatus::kFailed) Reset();  // start afresh next time
   return result;

@@ -11,6 +11,7 @@
 #include "costs/acceleration.h"
 #include "costs/forward_drive.h"
 #include "costs/kinematics.h"
+#include "costs/obstacle.h"
 #include "costs/omni_acceleration.h"
 #include "costs/omni_velocity.h"
 #include "costs/shortest_path.h"
@@ -76,7 +77,8 @@ BandedLevenbergMarquardt TebProblem::MakeBandedSolver() const {
 
 TebProblem::TebProblem(Band* band, const Problem& p,
                        const std::vector<int>& via_attachment,
-                       DtLowerBound dt_lower_bound) {
+                       DtLowerBound dt_lower_bound,
+                       const ObstacleTerms* obstacles) {
   ceres::Problem::Options po;
   po.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
   problem_ = std::make_unique<ceres::Problem>(po);
@@ -218,6 +220,25 @@ TebProblem::TebProblem(Band* band, const Problem& p,
   for (int i = 0; o.weight_shortest_path > 0 && i < n; ++i) {
     Add("shortest_path", ShortestPathCost::Create(o.weight_shortest_path),
         {pose(i), pose(i + 1)});
+  }
+  // Obstacles: clearance with inflation, static or moving (predicted at the pose's time stamp).
+  // Only the clearance component grows with weight_adapt_factor, as in teb_local_planner.
+  if (obstacles != nullptr && obstacles->scene != nullptr) {
+    const ObstacleOptions& oo = p.config.obstacles;
+    for (int i = 1; i < n; ++i) {
+      for (int k : (*obstacles->association)[i]) {
+        const bool moving = obstacles->scene->obstacle(k).dynamic;
+        const double w0 = moving ? o.weight_dynamic_obstacle : o.weight_obstacle;
+        const double w1 = moving ? o.weight_dynamic_obstacle_inflation : o.weight_inflation;
+        if (w0 <= 0 && w1 <= 0) continue;
+        ObstacleConstraint c{*obstacles->footprint, obstacles->scene->ShapeAt(k, obstacles->stamps[i]),
+                             oo.min_obstacle_dist,
+                             moving ? oo.dynamic_obstacle_inflation_dist : oo.inflation_dist};
+        PenaltySpec<2> spec = MakeSpec<2>({w0, w1}, {eps, 0.0}, &obstacle_weight_scale_);
+        spec.unscaled = {false, true};
+        Add(moving ? "dynamic_obstacle" : "obstacle", CreateObstaclePenalty(c, spec), {pose(i)});
+      }
+    }
   }
   for (size_t k = 0; o.weight_viapoint > 0 && k < p.via_points.size(); ++k) {
     if (k < via_attachment.size() && via_attachment[k] > 0) {

@@ -13,6 +13,8 @@
 #include <vector>
 
 #include "ceres/problem.h"
+#include "collision/scene.h"
+#include "core/footprint.h"
 #include "core/band.h"
 #include "core/problem.h"
 #include "teb/banded_lm.h"
@@ -30,6 +32,16 @@ std::vector<int> AttachViaPoints(const Band& band,
                                  const std::vector<Vec2>& via_points,
                                  bool ordered);
 
+// What the obstacle terms need: the scene, the footprint, the obstacles associated with each
+// pose and the poses' time stamps (moving obstacles are predicted there, fixed for the round as
+// in teb_local_planner).
+struct ObstacleTerms {
+  const CollisionScene* scene = nullptr;
+  const Footprint* footprint = nullptr;
+  const std::vector<std::vector<int>>* association = nullptr;
+  std::vector<double> stamps;
+};
+
 class TebProblem {
  public:
   // Builds the problem on `band`, whose pose and dt storage the problem points
@@ -37,7 +49,7 @@ class TebProblem {
   // `via_attachment` from AttachViaPoints.
   TebProblem(Band* band, const Problem& problem,
              const std::vector<int>& via_attachment,
-             DtLowerBound dt_lower_bound);
+             DtLowerBound dt_lower_bound, const ObstacleTerms* obstacles = nullptr);
 
   ceres::Problem& problem() { return *problem_; }
   // Multiplier of the obstacle weights (weight_adapt_factor^round); read at

@@ -1,0 +1,84 @@
+// Obstacle association and band clearance.
+#include "collision/association.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tebvs {
+
+std::vector<std::vector<int>> AssociateObstacles(const CollisionScene& scene,
+                                                 const Footprint& fp, const Band& band,
+                                                 const ObstacleOptions& o) {
+  const int n = band.num_poses();
+  std::vector<std::vector<int>> out(n);
+  if (scene.empty() || n < 3) return out;
+  const std::vector<double> t = band.TimeStamps();
+  const double force = o.obstacle_association_force_inclusion_factor * o.min_obstacle_dist;
+  const double cutoff = o.obstacle_association_cutoff_factor * o.min_obstacle_dist;
+  const double radius = std::max({cutoff, force, o.inflation_dist,
+                                  o.dynamic_obstacle_inflation_dist}) + fp.bounding_radius;
+  std::vector<int> candidates;
+  for (int i = 1; i + 1 < n; ++i) {
+    const Pose2& p = band.pose(i);
+    scene.Query(p.x(), p.y(), radius, t[i], &candidates);
+    int left = -1, right = -1;
+    double left_d = std::numeric_limits<double>::infinity(), right_d = left_d;
+    for (int k : candidates) {
+      const ConvexShape shape = scene.ShapeAt(k, t[i]);
+      const double d = fp.SignedDistanceTo(p.data(), shape);
+      if (d < force) {
+        out[i].push_back(k);
+        continue;
+      }
+      if (d > cutoff) continue;
+      double cx = 0, cy = 0;
+      for (const Vec2& v : shape.vertices) {
+        cx += v.x / shape.vertices.size();
+        cy += v.y / shape.vertices.size();
+      }
+      const double side = std::cos(p.theta()) * (cy - p.y()) - std::sin(p.theta()) * (cx - p.x());
+      if (side > 0) {
+        if (d < left_d) left_d = d, left = k;
+      } else if (d < right_d) {
+        right_d = d, right = k;
+      }
+    }
+    if (left >= 0) out[i].push_back(left);
+    if (right >= 0) out[i].push_back(right);
+    std::sort(out[i].begin(), out[i].end());
+  }
+  return out;
+}
+
+BandClearance CheckBand(const CollisionScene& scene, const Footprint& fp, const Band& band,
+                        int check_poses, double step, double angle_step) {
+  BandClearance out;
+  if (scene.empty() || band.empty()) return out;
+  const std::vector<double> t = band.TimeStamps();
+  auto visit = [&](const Pose2& pose, double time, bool checked) {
+    const double d = scene.Clearance(fp, pose, time).distance;
+    out.min_clearance = std::min(out.min_clearance, d);
+    if (d < 0) {
+      out.collides = true;
+      if (checked) out.first_poses_collide = true;
+    }
+  };
+  for (int i = 0; i < band.num_poses(); ++i) {
+    const bool checked = i < check_poses;
+    visit(band.pose(i), t[i], checked);
+    if (i + 1 == band.num_poses()) break;
+    const Pose2& a = band.pose(i);
+    const Pose2& b = band.pose(i + 1);
+    const double dist = std::hypot(b.x() - a.x(), b.y() - a.y());
+    const double turn = NormalizeAngle(b.theta() - a.theta());
+    const int samples = static_cast<int>(std::ceil(std::max(dist / step, std::abs(turn) / angle_step)));
+    for (int k = 1; k < samples; ++k) {
+      const double f = static_cast<double>(k) / samples;
+      visit(Pose2(a.x() + f * (b.x() - a.x()), a.y() + f * (b.y() - a.y()), a.theta() + f * turn),
+            t[i] + f * band.dt(i), checked && i + 1 < check_poses);
+    }
+  }
+  return out;
+}
+
+}  // namespace tebvs

@@ -1,0 +1,182 @@
+// Exact 2D signed distance between convex shapes, templated on the scalar so that obstacle
+// residuals can differentiate through it (ceres::Jet) and the clearance report can use the
+// same code with doubles.
+//
+// A ConvexShape is a convex core (1 vertex: a point, 2: a segment, >= 3: a polygon in
+// counter-clockwise order) grown by `radius`: points, circles, segments, capsules, polygons.
+// Signed distance of two shapes = signed distance of the cores - both radii, where the cores'
+// signed distance is their Euclidean distance when apart and minus the penetration depth when
+// they overlap (the depth is the smallest overlap over the separating-axis candidates, i.e. the
+// edge normals of both cores, which are the facet normals of their Minkowski difference).
+// The derivative is exact wherever the nearest feature pair is unique (almost everywhere).
+#ifndef TEBVS_CORE_GEOMETRY_H_
+#define TEBVS_CORE_GEOMETRY_H_
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "core/se2.h"
+#include "core/status.h"
+
+namespace tebvs {
+
+struct ConvexShape {
+  std::vector<Vec2> vertices;  // counter-clockwise if >= 3
+  double radius = 0.0;
+};
+
+// Makes a polygon counter-clockwise and checks it: >= 3 vertices, non-zero area, convex,
+// not self-intersecting. `path` names it in the message.
+Status MakeConvexPolygon(std::vector<Vec2> vertices, const std::string& path, ConvexShape* out);
+
+// Radius of the smallest origin-centred circle containing the shape.
+double BoundingRadius(const ConvexShape& shape);
+
+namespace geometry_internal {
+
+template <typename T>
+struct P2 {
+  T x, y;
+};
+
+template <typename T>
+T SegmentDistance2(const P2<T>& p, const P2<T>& a, const P2<T>& b) {
+  const T ex = b.x - a.x, ey = b.y - a.y;
+  const T len2 = ex * ex + ey * ey;
+  T t = len2 > T(0.0) ? ((p.x - a.x) * ex + (p.y - a.y) * ey) / len2 : T(0.0);
+  if (t < T(0.0)) t = T(0.0);
+  if (t > T(1.0)) t = T(1.0);
+  const T dx = p.x - (a.x + t * ex), dy = p.y - (a.y + t * ey);
+  return dx * dx + dy * dy;
+}
+
+// Squared distance from p to the core (point, segment or polygon boundary).
+template <typename T>
+T CoreBoundaryDistance2(const P2<T>& p, const std::vector<P2<T>>& c) {
+  if (c.size() == 1) {
+    const T dx = p.x - c[0].x, dy = p.y - c[0].y;
+    return dx * dx + dy * dy;
+  }
+  T best = SegmentDistance2(p, c[0], c[1]);
+  if (c.size() == 2) return best;
+  for (size_t i = 1; i < c.size(); ++i) {
+    const T d = SegmentDistance2(p, c[i], c[(i + 1) % c.size()]);
+    if (d < best) best = d;
+  }
+  return best;
+}
+
+template <typename T>
+T Cross(const P2<T>& o, const P2<T>& a, const P2<T>& b) {
+  return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
+}
+
+template <typename T>
+bool SegmentsIntersect(const P2<T>& a, const P2<T>& b, const P2<T>& c, const P2<T>& d) {
+  const T d1 = Cross(c, d, a), d2 = Cross(c, d, b), d3 = Cross(a, b, c), d4 = Cross(a, b, d);
+  return ((d1 > T(0.0) && d2 < T(0.0)) || (d1 < T(0.0) && d2 > T(0.0))) &&
+         ((d3 > T(0.0) && d4 < T(0.0)) || (d3 < T(0.0) && d4 > T(0.0)));
+}
+
+// Whether p lies inside (or on) the counter-clockwise polygon c.
+template <typename T>
+bool InsidePolygon(const P2<T>& p, const std::vector<P2<T>>& c) {
+  if (c.size() < 3) return false;
+  for (size_t i = 0; i < c.size(); ++i) {
+    if (Cross(c[i], c[(i + 1) % c.size()], p) < T(0.0)) return false;
+  }
+  return true;
+}
+
+// Whether the cores overlap (share a point).
+template <typename T>
+bool CoresOverlap(const std::vector<P2<T>>& a, const std::vector<P2<T>>& b) {
+  if (InsidePolygon(a[0], b) || InsidePolygon(b[0], a)) return true;
+  if (a.size() < 2 || b.size() < 2) return false;
+  const size_t na = a.size() == 2 ? 1 : a.size(), nb = b.size() == 2 ? 1 : b.size();
+  for (size_t i = 0; i < na; ++i) {
+    for (size_t j = 0; j < nb; ++j) {
+      if (SegmentsIntersect(a[i], a[(i + 1) % a.size()], b[j], b[(j + 1) % b.size()])) {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+// Penetration depth of overlapping cores: min over candidate axes of the overlap.
+template <typename T>
+T PenetrationDepth(const std::vector<P2<T>>& a, const std::vector<P2<T>>& b) {
+  using std::sqrt;
+  bool have = false;
+  T best(0.0);
+  auto axes_of = [&](const std::vector<P2<T>>& c) {
+    const size_t edges = c.size() == 2 ? 1 : (c.size() >= 3 ? c.size() : 0);
+    for (size_t i = 0; i < edges; ++i) {
+      const P2<T>& u = c[i];
+      const P2<T>& w = c[(i + 1) % c.size()];
+      const T nx = w.y - u.y, ny = u.x - w.x;
+      const T len = sqrt(nx * nx + ny * ny);
+      if (!(len > T(0.0))) continue;
+      T amin(0.0), amax(0.0), bmin(0.0), bmax(0.0);
+      for (size_t k = 0; k < a.size(); ++k) {
+        const T s = (a[k].x * nx + a[k].y * ny) / len;
+        if (k == 0 || s < amin) amin = s;
+        if (k == 0 || s > amax) amax = s;
+      }
+      for (size_t k = 0; k < b.size(); ++k) {
+        const T s = (b[k].x * nx + b[k].y * ny) / len;
+        if (k == 0 || s < bmin) bmin = s;
+        if (k == 0 || s > bmax) bmax = s;
+      }
+      const T o1 = amax - bmin, o2 = bmax - amin;
+      const T overlap = o1 < o2 ? o1 : o2;
+      if (!have || overlap < best) {
+        best = overlap;
+        have = true;
+      }
+    }
+  };
+  axes_of(a);
+  axes_of(b);
+  return best;
+}
+
+}  // namespace geometry_internal
+
+// Signed distance between `robot` (in the robot frame, placed at `pose` = x, y, theta) and
+// `obstacle` (world frame): > 0 apart, < 0 overlapping (minus the penetration depth).
+template <typename T>
+T SignedDistance(const T* pose, const ConvexShape& robot, const ConvexShape& obstacle) {
+  using geometry_internal::P2;
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  const T c = cos(pose[2]), s = sin(pose[2]);
+  std::vector<P2<T>> a(robot.vertices.size()), b(obstacle.vertices.size());
+  for (size_t i = 0; i < a.size(); ++i) {
+    const Vec2& v = robot.vertices[i];
+    a[i] = {pose[0] + c * v.x - s * v.y, pose[1] + s * v.x + c * v.y};
+  }
+  for (size_t i = 0; i < b.size(); ++i) b[i] = {T(obstacle.vertices[i].x), T(obstacle.vertices[i].y)};
+  const T radii(robot.radius + obstacle.radius);
+  if (geometry_internal::CoresOverlap(a, b)) {
+    return -geometry_internal::PenetrationDepth(a, b) - radii;
+  }
+  // Apart: the nearest pair involves a vertex of one core and a feature of the other.
+  T best2 = geometry_internal::CoreBoundaryDistance2(a[0], b);
+  for (size_t i = 1; i < a.size(); ++i) {
+    const T d = geometry_internal::CoreBoundaryDistance2(a[i], b);
+    if (d < best2) best2 = d;
+  }
+  for (size_t i = 0; i < b.size(); ++i) {
+    const T d = geometry_internal::CoreBoundaryDistance2(b[i], a);
+    if (d < best2) best2 = d;
+  }
+  return SafeSqrt(best2) - radii;
+}
+
+}  // namespace tebvs
+
+#endif  // TEBVS_CORE_GEOMETRY_H_

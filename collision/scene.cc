@@ -180,6 +180,7 @@ ClearanceQuery CollisionScene::Clearance(const Footprint& fp, const Pose2& pose,
     if (best.distance <= radius - fp.bounding_radius) break;
     if (radius > far && (dynamic_.empty() || radius > 1e6)) break;
   }
+  if (best.obstacle >= 0) best.witness = fp.SignedDistanceWithWitness(pose, ShapeAt(best.obstacle, t));
   return best;
 }
 

@@ -29,6 +29,7 @@ struct SceneObstacle {
 struct ClearanceQuery {
   double distance = std::numeric_limits<double>::infinity();  // signed; +inf: no obstacle
   int obstacle = -1;
+  DistanceResult witness;  // witness points and separating direction, if obstacle >= 0
 };
 
 class CollisionScene {

@@ -37,4 +37,14 @@ Footprint Footprint::From(const FootprintSpec& f) {
   return out;
 }
 
+DistanceResult Footprint::SignedDistanceWithWitness(const Pose2& pose,
+                                                    const ConvexShape& obstacle) const {
+  DistanceResult best = tebvs::SignedDistanceWithWitness(pose, parts[0], obstacle);
+  for (size_t i = 1; i < parts.size(); ++i) {
+    const DistanceResult d = tebvs::SignedDistanceWithWitness(pose, parts[i], obstacle);
+    if (d.distance < best.distance) best = d;
+  }
+  return best;
+}
+
 }  // namespace tebvs

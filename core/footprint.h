@@ -26,6 +26,8 @@ struct Footprint {
     }
     return best;
   }
+  // The same with witness points (core/geometry.h), from the nearest part.
+  DistanceResult SignedDistanceWithWitness(const Pose2& pose, const ConvexShape& obstacle) const;
 };
 
 }  // namespace tebvs

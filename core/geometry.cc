@@ -2,6 +2,7 @@
 #include "core/geometry.h"
 
 #include <algorithm>
+#include <limits>
 
 #include "core/options.h"
 
@@ -41,6 +42,46 @@ Status MakeConvexPolygon(std::vector<Vec2> v, const std::string& path, ConvexSha
   out->vertices = std::move(v);
   out->radius = 0.0;
   return Status::Ok();
+}
+
+DistanceResult SignedDistanceWithWitness(const Pose2& pose, const ConvexShape& robot,
+                                         const ConvexShape& obstacle) {
+  using geometry_internal::P2;
+  const double c = std::cos(pose.theta()), s = std::sin(pose.theta());
+  std::vector<P2<double>> a(robot.vertices.size()), b(obstacle.vertices.size());
+  for (size_t i = 0; i < a.size(); ++i) {
+    const Vec2& v = robot.vertices[i];
+    a[i] = {pose.x() + c * v.x - s * v.y, pose.y() + s * v.x + c * v.y};
+  }
+  for (size_t i = 0; i < b.size(); ++i) b[i] = {obstacle.vertices[i].x, obstacle.vertices[i].y};
+  DistanceResult out;
+  P2<double> pa{0, 0}, pb{0, 0}, n{1, 0};
+  if (geometry_internal::CoresOverlap(a, b)) {
+    const double depth = geometry_internal::PenetrationDepth(a, b, &pa, &pb, &n);
+    out.distance = -depth - robot.radius - obstacle.radius;
+    // The robot's deepest point is its support point against n, grown by its radius.
+    out.on_robot = {pa.x - robot.radius * n.x, pa.y - robot.radius * n.y};
+    out.on_obstacle = {pb.x + obstacle.radius * n.x, pb.y + obstacle.radius * n.y};
+    out.normal = {n.x, n.y};
+    return out;
+  }
+  double best = std::numeric_limits<double>::infinity();
+  P2<double> q;
+  for (const P2<double>& v : a) {
+    const double d = geometry_internal::CoreBoundaryDistance2(v, b, &q);
+    if (d < best) best = d, pa = v, pb = q;
+  }
+  for (const P2<double>& v : b) {
+    const double d = geometry_internal::CoreBoundaryDistance2(v, a, &q);
+    if (d < best) best = d, pa = q, pb = v;
+  }
+  const double core = std::sqrt(best);
+  n = core > 0 ? P2<double>{(pa.x - pb.x) / core, (pa.y - pb.y) / core} : P2<double>{1, 0};
+  out.distance = core - robot.radius - obstacle.radius;
+  out.on_robot = {pa.x - robot.radius * n.x, pa.y - robot.radius * n.y};
+  out.on_obstacle = {pb.x + obstacle.radius * n.x, pb.y + obstacle.radius * n.y};
+  out.normal = {n.x, n.y};
+  return out;
 }
 
 double BoundingRadius(const ConvexShape& shape) {

@@ -40,30 +40,39 @@ struct P2 {
   T x, y;
 };
 
+// Squared distance from p to segment ab; the closest point goes to *q when q is not null.
 template <typename T>
-T SegmentDistance2(const P2<T>& p, const P2<T>& a, const P2<T>& b) {
+T SegmentDistance2(const P2<T>& p, const P2<T>& a, const P2<T>& b, P2<T>* q = nullptr) {
   const T ex = b.x - a.x, ey = b.y - a.y;
   const T len2 = ex * ex + ey * ey;
   T t = len2 > T(0.0) ? ((p.x - a.x) * ex + (p.y - a.y) * ey) / len2 : T(0.0);
   if (t < T(0.0)) t = T(0.0);
   if (t > T(1.0)) t = T(1.0);
-  const T dx = p.x - (a.x + t * ex), dy = p.y - (a.y + t * ey);
+  const T cx = a.x + t * ex, cy = a.y + t * ey;
+  if (q != nullptr) *q = {cx, cy};
+  const T dx = p.x - cx, dy = p.y - cy;
   return dx * dx + dy * dy;
 }
 
-// Squared distance from p to the core (point, segment or polygon boundary).
+// Squared distance from p to the core (point, segment or polygon boundary); the closest point
+// goes to *q when q is not null.
 template <typename T>
-T CoreBoundaryDistance2(const P2<T>& p, const std::vector<P2<T>>& c) {
+T CoreBoundaryDistance2(const P2<T>& p, const std::vector<P2<T>>& c, P2<T>* q = nullptr) {
   if (c.size() == 1) {
+    if (q != nullptr) *q = c[0];
     const T dx = p.x - c[0].x, dy = p.y - c[0].y;
     return dx * dx + dy * dy;
   }
-  T best = SegmentDistance2(p, c[0], c[1]);
-  if (c.size() == 2) return best;
-  for (size_t i = 1; i < c.size(); ++i) {
-    const T d = SegmentDistance2(p, c[i], c[(i + 1) % c.size()]);
-    if (d < best) best = d;
+  P2<T> best_q, cand;
+  T best = SegmentDistance2(p, c[0], c[1], &best_q);
+  for (size_t i = 1; c.size() > 2 && i < c.size(); ++i) {
+    const T d = SegmentDistance2(p, c[i], c[(i + 1) % c.size()], &cand);
+    if (d < best) {
+      best = d;
+      best_q = cand;
+    }
   }
+  if (q != nullptr) *q = best_q;
   return best;
 }
 
@@ -105,9 +114,12 @@ bool CoresOverlap(const std::vector<P2<T>>& a, const std::vector<P2<T>>& b) {
   return false;
 }
 
-// Penetration depth of overlapping cores: min over candidate axes of the overlap.
+// Penetration depth of overlapping cores: min over candidate axes of the overlap. With `wa`,
+// `wb` not null, the deepest points: A's support point along the separating direction n
+// and B's along -n (n points from B into A's way out).
 template <typename T>
-T PenetrationDepth(const std::vector<P2<T>>& a, const std::vector<P2<T>>& b) {
+T PenetrationDepth(const std::vector<P2<T>>& a, const std::vector<P2<T>>& b,
+                   P2<T>* wa = nullptr, P2<T>* wb = nullptr, P2<T>* dir = nullptr) {
   using std::sqrt;
   bool have = false;
   T best(0.0);
@@ -120,21 +132,27 @@ T PenetrationDepth(const std::vector<P2<T>>& a, const std::vector<P2<T>>& b) {
       const T len = sqrt(nx * nx + ny * ny);
       if (!(len > T(0.0))) continue;
       T amin(0.0), amax(0.0), bmin(0.0), bmax(0.0);
+      size_t ia_min = 0, ia_max = 0, ib_min = 0, ib_max = 0;
       for (size_t k = 0; k < a.size(); ++k) {
         const T s = (a[k].x * nx + a[k].y * ny) / len;
-        if (k == 0 || s < amin) amin = s;
-        if (k == 0 || s > amax) amax = s;
+        if (k == 0 || s < amin) amin = s, ia_min = k;
+        if (k == 0 || s > amax) amax = s, ia_max = k;
       }
       for (size_t k = 0; k < b.size(); ++k) {
         const T s = (b[k].x * nx + b[k].y * ny) / len;
-        if (k == 0 || s < bmin) bmin = s;
-        if (k == 0 || s > bmax) bmax = s;
+        if (k == 0 || s < bmin) bmin = s, ib_min = k;
+        if (k == 0 || s > bmax) bmax = s, ib_max = k;
       }
       const T o1 = amax - bmin, o2 = bmax - amin;
-      const T overlap = o1 < o2 ? o1 : o2;
+      const bool first = o1 < o2;
+      const T overlap = first ? o1 : o2;
       if (!have || overlap < best) {
         best = overlap;
         have = true;
+        // o1: A leaves along -n (its deepest point is its max along n); o2: along +n.
+        if (wa != nullptr) *wa = a[first ? ia_max : ia_min];
+        if (wb != nullptr) *wb = b[first ? ib_min : ib_max];
+        if (dir != nullptr) *dir = first ? P2<T>{-nx / len, -ny / len} : P2<T>{nx / len, ny / len};
       }
     }
   };
@@ -144,6 +162,19 @@ T PenetrationDepth(const std::vector<P2<T>>& a, const std::vector<P2<T>>& b) {
 }
 
 }  // namespace geometry_internal
+
+// The signed distance with its witness points: the nearest points of the two shapes when
+// apart; when overlapping, the deepest point of each along `normal`, the direction in which
+// moving the robot by |distance| ends the overlap. Always
+// distance = (on_robot - on_obstacle) . normal.
+struct DistanceResult {
+  double distance = 0.0;
+  Vec2 on_robot;     // world frame
+  Vec2 on_obstacle;  // world frame
+  Vec2 normal;       // unit: moving the robot along it increases the distance
+};
+DistanceResult SignedDistanceWithWitness(const Pose2& pose, const ConvexShape& robot,
+                                         const ConvexShape& obstacle);
 
 // Signed distance between `robot` (in the robot frame, placed at `pose` = x, y, theta) and
 // `obstacle` (world frame): > 0 apart, < 0 overlapping (minus the penetration depth).

@@ -98,6 +98,56 @@ TEST(SignedDistance, PolygonRobot) {
   EXPECT_NEAR(D(T::kPolygon, Pose2(3, 4.1, 0), kCircle), -1.1, 1e-12);  // centre 0.1 inside
 }
 
+TEST(SignedDistanceWithWitness, HandComputedWitnessPoints) {
+  const ConvexShape circle_robot{{{0, 0}}, 0.5};
+  DistanceResult r = SignedDistanceWithWitness(Pose2(0, 0, 0), circle_robot, kSquare);
+  EXPECT_NEAR(r.distance, 1.5, 1e-12);
+  EXPECT_NEAR(r.on_robot.x, 0.5, 1e-12);
+  EXPECT_NEAR(r.on_obstacle.x, 2.0, 1e-12);
+  EXPECT_NEAR(r.normal.x, -1.0, 1e-12);
+  r = SignedDistanceWithWitness(Pose2(2.2, 0.1, 0), ConvexShape{{{0, 0}}, 0}, kSquare);
+  EXPECT_NEAR(r.distance, -0.2, 1e-12);  // inside, 0.2 from the left edge
+  EXPECT_NEAR(r.normal.x, -1.0, 1e-12);
+  EXPECT_NEAR(r.on_obstacle.x, 2.0, 1e-12);
+}
+
+// Witness points lie on the shapes, distance = (on_robot - on_obstacle) . normal, and moving
+// the robot by -distance along the normal brings it to contact.
+TEST(SignedDistanceWithWitness, PropertiesOnRandomPoses) {
+  std::mt19937 rng(24);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const ConvexShape obstacles[] = {kPoint, kCircle, kSegment, kSquare};
+  int overlapping = 0;
+  for (T type : {T::kPoint, T::kCircle, T::kTwoCircles, T::kLine, T::kPolygon}) {
+    const Footprint fp = Footprint::From(Spec(type));
+    for (const ConvexShape& obs : obstacles) {
+      for (int i = 0; i < 200; ++i) {
+        const Pose2 pose(obs.vertices[0].x + 1.5 * u(rng), obs.vertices[0].y + 1.5 * u(rng), 3 * u(rng));
+        const DistanceResult r = fp.SignedDistanceWithWitness(pose, obs);
+        EXPECT_NEAR(r.distance, fp.SignedDistanceTo(pose.data(), obs), 1e-12);
+        EXPECT_NEAR(std::hypot(r.normal.x, r.normal.y), 1.0, 1e-12);
+        EXPECT_NEAR((r.on_robot.x - r.on_obstacle.x) * r.normal.x +
+                        (r.on_robot.y - r.on_obstacle.y) * r.normal.y,
+                    r.distance, 1e-9);
+        // On the obstacle's boundary, and on the robot's.
+        const double on_obs = SignedDistance(Pose2(r.on_obstacle.x, r.on_obstacle.y, 0).data(),
+                                             ConvexShape{{{0, 0}}, 0}, obs);
+        EXPECT_NEAR(on_obs, 0.0, 1e-8);
+        EXPECT_NEAR(fp.SignedDistanceTo(pose.data(), ConvexShape{{r.on_robot}, 0}), 0.0, 1e-8);
+        // Moving out the nearest part reaches contact; for a union (two circles) the other part
+        // may still overlap, so that check is for single-part footprints.
+        if (r.distance < 0 && fp.parts.size() == 1) {
+          ++overlapping;
+          const Pose2 moved(pose.x() - r.distance * r.normal.x, pose.y() - r.distance * r.normal.y,
+                            pose.theta());
+          EXPECT_NEAR(fp.SignedDistanceTo(moved.data(), obs), 0.0, 1e-8);
+        }
+      }
+    }
+  }
+  EXPECT_GT(overlapping, 300);
+}
+
 TEST(MakeConvexPolygon, OrientsAndRejectsBadPolygons) {
   ConvexShape s;
   ASSERT_TRUE(MakeConvexPolygon({{0, 0}, {0, 1}, {1, 1}, {1, 0}}, "/p", &s).ok());

@@ -155,7 +155,9 @@ BandedLmSummary BandedLevenbergMarquardt::Solve(const BandedLmOptions& o) {
   std::vector<double> x, x_new, step, band, rhs, scale(n_);
   Gather(&x);
   bool need_linearize = false;
-  while (sum.iterations < o.max_iterations) {
+  int trials = 0;  // rejected steps since the last accepted one
+  while (sum.successful_steps < o.max_iterations) {
+    if (trials >= o.max_trials_per_iteration) break;  // no acceptable step: as g2o, give up
     if (o.max_time_seconds > 0 &&
         std::chrono::duration<double>(Clock::now() - start).count() >=
             o.max_time_seconds) {
@@ -188,6 +190,7 @@ BandedLmSummary BandedLevenbergMarquardt::Solve(const BandedLmOptions& o) {
     if (!SolveBandedCholesky(n_, bandwidth_, &band, &step)) {
       radius /= nu;
       nu *= 2.0;
+      ++trials;
       continue;
     }
     // Predicted decrease of the Gauss-Newton model: -(g^T d + 1/2 d^T H d).
@@ -224,6 +227,7 @@ BandedLmSummary BandedLevenbergMarquardt::Solve(const BandedLmOptions& o) {
         ok && predicted > 0 ? (cost - new_cost) / predicted : -1.0;
     if (ok && rho > 1e-3) {
       ++sum.successful_steps;
+      trials = 0;
       const double change = cost - new_cost;
       x.swap(x_new);
       cost = new_cost;
@@ -239,6 +243,7 @@ BandedLmSummary BandedLevenbergMarquardt::Solve(const BandedLmOptions& o) {
       }
     } else {
       Scatter(x);
+      ++trials;
       radius /= nu;
       nu *= 2.0;
       if (radius < 1e-32) {

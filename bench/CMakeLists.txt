@@ -7,3 +7,10 @@ target_link_libraries(teb_bench PRIVATE tebvs benchmark::benchmark)
 target_compile_definitions(teb_bench PRIVATE
   TEBVS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   TEBVS_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+
+add_executable(collision_bench collision_bench.cc)
+target_compile_options(collision_bench PRIVATE ${TEBVS_WARNINGS})
+target_include_directories(collision_bench PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(collision_bench PRIVATE tebvs benchmark::benchmark nlohmann_json::nlohmann_json)
+target_compile_definitions(collision_bench PRIVATE
+  TEBVS_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")

@@ -60,3 +60,32 @@ for n in (20, 50, 100, 200):
     print(f"| {rows[cold]['poses']:.0f} | {ms(cold):.2f} | {ms(f'BM_PlanWarm/{n}'):.2f} | "
           f"{opt(f'BM_PlanCold_CeresSparse/{n}')} | {opt(f'BM_PlanCold_DtBounds/{n}')} | "
           f"{opt(f'BM_PlanCold_DenseQR/{n}')} | {ms(cold) / rows[cold]['poses']:.4f} |")
+
+# Obstacles (bench/collision_bench).
+out = subprocess.run([f"{build}/bench/collision_bench", f"--benchmark_min_time={min_time}",
+                      "--benchmark_format=json"], check=True, capture_output=True, text=True).stdout
+rows = {b["name"]: b for b in json.loads(out)["benchmarks"]}
+TEB_REF = {"BM_ReferenceB": (6.5, 0.24, 0.21), "BM_ReferenceC": (6.0, 0.16, 0.18)}
+print("\nReference problems with obstacles, one cold plan:")
+print("| problem | tebvs [ms] | teb_local_planner [ms] | velocity excess tebvs / teb | acceleration excess tebvs / teb | min clearance [m] |")
+print("| --- | --- | --- | --- | --- | --- |")
+for name, (t, v, a) in TEB_REF.items():
+    b = rows[name]
+    print(f"| {name[3:]} | {ms(name):.2f} | {t:.1f} | {b['velocity_excess']:.3f} / {v:.2f} | "
+          f"{b['acceleration_excess']:.3f} / {a:.2f} | {b['min_clearance']:.3f} |")
+print("\nSolve time against obstacle count (reference_A's manoeuvre, random points 0.6 m off the line):")
+print("| point obstacles | plan [ms] | ratio to no obstacles |")
+print("| --- | --- | --- |")
+base = ms("BM_PlanPointObstacles/0")
+for n in (0, 10, 100, 1000):
+    print(f"| {n} | {ms(f'BM_PlanPointObstacles/{n}'):.2f} | {ms(f'BM_PlanPointObstacles/{n}') / base:.2f} |")
+for name, what in (("BM_Barn0", "BARN world 0 (116 circles, global path)"),
+                   ("BM_MrpbOffice", "MRPB office01add map (YAML loaded and boxed every plan)"),
+                   ("BM_SceneBuild_MrpbOffice", "building the MRPB office scene alone")):
+    print(f"| {what} | {ms(name):.2f} | |")
+print("\nOne exact signed-distance query, footprint vs a box obstacle:")
+print("| footprint | ns |")
+print("| --- | --- |")
+for k in range(5):
+    b = rows[f"BM_DistanceQuery/{k}"]
+    print(f"| {b['label'].split(' vs')[0]} | {ms(f'BM_DistanceQuery/{k}') * 1e6:.0f} |")

@@ -7,16 +7,20 @@
 namespace tebvs {
 
 std::vector<std::vector<int>> AssociateObstacles(const CollisionScene& scene,
-                                                 const Footprint& fp, const Band& band,
+                                                 const Footprint& fp,
+                                                 const Band& band,
                                                  const ObstacleOptions& o) {
   const int n = band.num_poses();
   std::vector<std::vector<int>> out(n);
   if (scene.empty() || n < 3) return out;
   const std::vector<double> t = band.TimeStamps();
-  const double force = o.obstacle_association_force_inclusion_factor * o.min_obstacle_dist;
-  const double cutoff = o.obstacle_association_cutoff_factor * o.min_obstacle_dist;
+  const double force =
+      o.obstacle_association_force_inclusion_factor * o.min_obstacle_dist;
+  const double cutoff =
+      o.obstacle_association_cutoff_factor * o.min_obstacle_dist;
   const double radius = std::max({cutoff, force, o.inflation_dist,
-                                  o.dynamic_obstacle_inflation_dist}) + fp.bounding_radius;
+                                  o.dynamic_obstacle_inflation_dist}) +
+                        fp.bounding_radius;
   std::vector<int> candidates;
   for (int i = 1; i + 1 < n; ++i) {
     const Pose2& p = band.pose(i);
@@ -36,7 +40,8 @@ std::vector<std::vector<int>> AssociateObstacles(const CollisionScene& scene,
         cx += v.x / shape.vertices.size();
         cy += v.y / shape.vertices.size();
       }
-      const double side = std::cos(p.theta()) * (cy - p.y()) - std::sin(p.theta()) * (cx - p.x());
+      const double side = std::cos(p.theta()) * (cy - p.y()) -
+                          std::sin(p.theta()) * (cx - p.x());
       if (side > 0) {
         if (d < left_d) left_d = d, left = k;
       } else if (d < right_d) {
@@ -50,8 +55,9 @@ std::vector<std::vector<int>> AssociateObstacles(const CollisionScene& scene,
   return out;
 }
 
-BandClearance CheckBand(const CollisionScene& scene, const Footprint& fp, const Band& band,
-                        int check_poses, double step, double angle_step) {
+BandClearance CheckBand(const CollisionScene& scene, const Footprint& fp,
+                        const Band& band, int check_poses, double step,
+                        double angle_step) {
   BandClearance out;
   if (scene.empty() || band.empty()) return out;
   const std::vector<double> t = band.TimeStamps();
@@ -71,10 +77,12 @@ BandClearance CheckBand(const CollisionScene& scene, const Footprint& fp, const 
     const Pose2& b = band.pose(i + 1);
     const double dist = std::hypot(b.x() - a.x(), b.y() - a.y());
     const double turn = NormalizeAngle(b.theta() - a.theta());
-    const int samples = static_cast<int>(std::ceil(std::max(dist / step, std::abs(turn) / angle_step)));
+    const int samples = static_cast<int>(
+        std::ceil(std::max(dist / step, std::abs(turn) / angle_step)));
     for (int k = 1; k < samples; ++k) {
       const double f = static_cast<double>(k) / samples;
-      visit(Pose2(a.x() + f * (b.x() - a.x()), a.y() + f * (b.y() - a.y()), a.theta() + f * turn),
+      visit(Pose2(a.x() + f * (b.x() - a.x()), a.y() + f * (b.y() - a.y()),
+                  a.theta() + f * turn),
             t[i] + f * band.dt(i), checked && i + 1 < check_poses);
     }
   }

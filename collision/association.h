@@ -1,8 +1,10 @@
-// Which obstacles constrain which pose (teb_local_planner's default association): obstacles
-// within obstacle_association_force_inclusion_factor * min_obstacle_dist of the footprint
-// always; beyond obstacle_association_cutoff_factor * min_obstacle_dist never; otherwise the
-// nearest on the left and the nearest on the right of the pose's heading. Candidates come from
-// the scene's broad phase; distances are exact. Moving obstacles are taken at the pose's time.
+// Which obstacles constrain which pose (teb_local_planner's default
+// association): obstacles within obstacle_association_force_inclusion_factor *
+// min_obstacle_dist of the footprint always; beyond
+// obstacle_association_cutoff_factor * min_obstacle_dist never; otherwise the
+// nearest on the left and the nearest on the right of the pose's heading.
+// Candidates come from the scene's broad phase; distances are exact. Moving
+// obstacles are taken at the pose's time.
 #ifndef TEBVS_COLLISION_ASSOCIATION_H_
 #define TEBVS_COLLISION_ASSOCIATION_H_
 
@@ -15,21 +17,24 @@
 
 namespace tebvs {
 
-// Per pose, the associated obstacle indices (empty for start and goal, which are fixed).
-std::vector<std::vector<int>> AssociateObstacles(const CollisionScene& scene,
-                                                 const Footprint& footprint, const Band& band,
-                                                 const ObstacleOptions& options);
+// Per pose, the associated obstacle indices (empty for start and goal, which
+// are fixed).
+std::vector<std::vector<int>> AssociateObstacles(
+    const CollisionScene& scene, const Footprint& footprint, const Band& band,
+    const ObstacleOptions& options);
 
-// The smallest clearance over the band's poses and samples between them (at most `step` m and
-// `angle_step` rad apart), and whether the first `check_poses` poses (with the samples between
-// them) are collision-free, as teb_local_planner's feasibility check.
+// The smallest clearance over the band's poses and samples between them (at
+// most `step` m and `angle_step` rad apart), and whether the first
+// `check_poses` poses (with the samples between them) are collision-free, as
+// teb_local_planner's feasibility check.
 struct BandClearance {
   double min_clearance = std::numeric_limits<double>::infinity();
-  bool collides = false;           // anywhere along the band
+  bool collides = false;  // anywhere along the band
   bool first_poses_collide = false;
 };
-BandClearance CheckBand(const CollisionScene& scene, const Footprint& footprint, const Band& band,
-                        int check_poses, double step = 0.05, double angle_step = 0.1);
+BandClearance CheckBand(const CollisionScene& scene, const Footprint& footprint,
+                        const Band& band, int check_poses, double step = 0.05,
+                        double angle_step = 0.1);
 
 }  // namespace tebvs
 

@@ -51,7 +51,8 @@ bool Token(std::istream& in, std::string* out) {
   return true;
 }
 
-Status ReadPgm(const std::string& path, int* width, int* height, std::vector<int>* pixels) {
+Status ReadPgm(const std::string& path, int* width, int* height,
+               std::vector<int>* pixels) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return NotFoundError(path + ": cannot open image");
   std::string magic, w, h, maxval;
@@ -62,9 +63,11 @@ Status ReadPgm(const std::string& path, int* width, int* height, std::vector<int
     return InvalidArgumentError(path + ": truncated PGM header");
   }
   char* end = nullptr;
-  const long iw = std::strtol(w.c_str(), &end, 10), ih = std::strtol(h.c_str(), &end, 10);
+  const long iw = std::strtol(w.c_str(), &end, 10),
+             ih = std::strtol(h.c_str(), &end, 10);
   const long imax = std::strtol(maxval.c_str(), &end, 10);
-  if (iw <= 0 || ih <= 0 || iw > 100000 || ih > 100000 || imax <= 0 || imax > 65535) {
+  if (iw <= 0 || ih <= 0 || iw > 100000 || ih > 100000 || imax <= 0 ||
+      imax > 65535) {
     return InvalidArgumentError(path + ": bad PGM size or maxval");
   }
   *width = static_cast<int>(iw);
@@ -75,10 +78,12 @@ Status ReadPgm(const std::string& path, int* width, int* height, std::vector<int
     in.get();  // the single whitespace after maxval
     const int bytes = imax < 256 ? 1 : 2;
     std::vector<unsigned char> raw(n * bytes);
-    in.read(reinterpret_cast<char*>(raw.data()), static_cast<std::streamsize>(raw.size()));
+    in.read(reinterpret_cast<char*>(raw.data()),
+            static_cast<std::streamsize>(raw.size()));
     if (static_cast<size_t>(in.gcount()) != raw.size()) {
-      return InvalidArgumentError(path + ": image data shorter than " + std::to_string(iw) +
-                                  " x " + std::to_string(ih));
+      return InvalidArgumentError(path + ": image data shorter than " +
+                                  std::to_string(iw) + " x " +
+                                  std::to_string(ih));
     }
     for (size_t i = 0; i < n; ++i) {
       const int v = bytes == 1 ? raw[i] : (raw[2 * i] << 8) | raw[2 * i + 1];
@@ -87,8 +92,10 @@ Status ReadPgm(const std::string& path, int* width, int* height, std::vector<int
   } else {
     for (size_t i = 0; i < n; ++i) {
       std::string t;
-      if (!Token(in, &t)) return InvalidArgumentError(path + ": image data too short");
-      (*pixels)[i] = static_cast<int>(std::lround(255.0 * std::strtol(t.c_str(), &end, 10) / imax));
+      if (!Token(in, &t))
+        return InvalidArgumentError(path + ": image data too short");
+      (*pixels)[i] = static_cast<int>(
+          std::lround(255.0 * std::strtol(t.c_str(), &end, 10) / imax));
     }
   }
   return Status::Ok();
@@ -105,14 +112,17 @@ StatusOr<OccupancyGrid> LoadRosMap(const std::string& yaml_path) {
   } catch (const YAML::Exception& e) {
     return InvalidArgumentError(yaml_path + ": invalid YAML: " + e.what());
   }
-  if (!y.IsMap()) return InvalidArgumentError(yaml_path + ": expected a map_server YAML mapping");
+  if (!y.IsMap())
+    return InvalidArgumentError(yaml_path +
+                                ": expected a map_server YAML mapping");
   std::string image;
   double resolution = 0, occupied = 0.65, free_t = 0.196;
   int negate = 0;
   std::vector<double> origin;
   try {
     for (const char* key : {"image", "resolution", "origin"}) {
-      if (!y[key]) return InvalidArgumentError(yaml_path + ": missing key '" + key + "'");
+      if (!y[key])
+        return InvalidArgumentError(yaml_path + ": missing key '" + key + "'");
     }
     image = y["image"].as<std::string>();
     resolution = y["resolution"].as<double>();
@@ -121,7 +131,8 @@ StatusOr<OccupancyGrid> LoadRosMap(const std::string& yaml_path) {
     if (y["occupied_thresh"]) occupied = y["occupied_thresh"].as<double>();
     if (y["free_thresh"]) free_t = y["free_thresh"].as<double>();
     if (y["mode"] && y["mode"].as<std::string>() != "trinary") {
-      return InvalidArgumentError(yaml_path + ": mode: only 'trinary' maps are supported");
+      return InvalidArgumentError(yaml_path +
+                                  ": mode: only 'trinary' maps are supported");
     }
   } catch (const YAML::Exception& e) {
     return InvalidArgumentError(yaml_path + ": wrong type: " + e.what());
@@ -129,18 +140,23 @@ StatusOr<OccupancyGrid> LoadRosMap(const std::string& yaml_path) {
   if (!(resolution > 0) || !std::isfinite(resolution)) {
     return InvalidArgumentError(yaml_path + ": resolution: must be > 0");
   }
-  if (origin.size() != 3 || !std::isfinite(origin[0]) || !std::isfinite(origin[1])) {
+  if (origin.size() != 3 || !std::isfinite(origin[0]) ||
+      !std::isfinite(origin[1])) {
     return InvalidArgumentError(yaml_path + ": origin: expected [x, y, yaw]");
   }
   if (std::abs(origin[2]) > 1e-9) {
-    return InvalidArgumentError(yaml_path + ": origin: a rotated map (yaw != 0) is not supported");
+    return InvalidArgumentError(
+        yaml_path + ": origin: a rotated map (yaw != 0) is not supported");
   }
   if (!(free_t >= 0 && free_t < occupied && occupied <= 1)) {
-    return InvalidArgumentError(yaml_path + ": expected 0 <= free_thresh < occupied_thresh <= 1");
+    return InvalidArgumentError(
+        yaml_path + ": expected 0 <= free_thresh < occupied_thresh <= 1");
   }
   const size_t slash = yaml_path.find_last_of('/');
-  const std::string dir = slash == std::string::npos ? "." : yaml_path.substr(0, slash);
-  const std::string image_path = image.empty() || image[0] == '/' ? image : dir + "/" + image;
+  const std::string dir =
+      slash == std::string::npos ? "." : yaml_path.substr(0, slash);
+  const std::string image_path =
+      image.empty() || image[0] == '/' ? image : dir + "/" + image;
   int w = 0, h = 0;
   std::vector<int> pixels;
   Status s = ReadPgm(image_path, &w, &h, &pixels);
@@ -153,15 +169,18 @@ StatusOr<OccupancyGrid> LoadRosMap(const std::string& yaml_path) {
   g.cells.resize(pixels.size());
   for (int r = 0; r < h; ++r) {
     for (int c = 0; c < w; ++c) {
-      const int p = pixels[static_cast<size_t>(h - 1 - r) * w + c];  // top image row = max y
+      const int p = pixels[static_cast<size_t>(h - 1 - r) * w +
+                           c];  // top image row = max y
       const double occ = negate ? p / 255.0 : (255 - p) / 255.0;
-      g.cells[static_cast<size_t>(r) * w + c] = occ > occupied ? 100 : (occ < free_t ? 0 : -1);
+      g.cells[static_cast<size_t>(r) * w + c] =
+          occ > occupied ? 100 : (occ < free_t ? 0 : -1);
     }
   }
   return g;
 }
 
-std::vector<ConvexShape> OccupiedBoxes(const OccupancyGrid& g, bool unknown_is_occupied) {
+std::vector<ConvexShape> OccupiedBoxes(const OccupancyGrid& g,
+                                       bool unknown_is_occupied) {
   std::vector<ConvexShape> boxes;
   auto occupied = [&](int c, int r) {
     const int v = g.At(c, r);
@@ -176,7 +195,8 @@ std::vector<ConvexShape> OccupiedBoxes(const OccupancyGrid& g, bool unknown_is_o
       }
       const int start = c;
       while (c < g.width && occupied(c, r)) ++c;
-      const double x0 = g.origin.x + start * g.resolution, x1 = g.origin.x + c * g.resolution;
+      const double x0 = g.origin.x + start * g.resolution,
+                   x1 = g.origin.x + c * g.resolution;
       const double y0 = g.origin.y + r * g.resolution, y1 = y0 + g.resolution;
       boxes.push_back({{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}, 0.0});
     }

@@ -1,5 +1,5 @@
-// Occupancy grids: the problem's `map.data` grid or a ROS map_server map (YAML + PGM image),
-// and their occupied cells as boxes.
+// Occupancy grids: the problem's `map.data` grid or a ROS map_server map (YAML
+// + PGM image), and their occupied cells as boxes.
 #ifndef TEBVS_COLLISION_OCCUPANCY_MAP_H_
 #define TEBVS_COLLISION_OCCUPANCY_MAP_H_
 
@@ -13,8 +13,8 @@
 
 namespace tebvs {
 
-// Row-major from `origin` (lower-left corner of cell 0; row 0 is the lowest y), values as
-// nav_msgs/OccupancyGrid: 0 free, 100 occupied, -1 unknown.
+// Row-major from `origin` (lower-left corner of cell 0; row 0 is the lowest y),
+// values as nav_msgs/OccupancyGrid: 0 free, 100 occupied, -1 unknown.
 struct OccupancyGrid {
   double resolution = 0.0;
   Vec2 origin;
@@ -22,23 +22,27 @@ struct OccupancyGrid {
   int height = 0;
   std::vector<int8_t> cells;
 
-  int8_t At(int col, int row) const { return cells[static_cast<size_t>(row) * width + col]; }
+  int8_t At(int col, int row) const {
+    return cells[static_cast<size_t>(row) * width + col];
+  }
   // Cell containing (x, y); false outside the grid.
   bool CellOf(double x, double y, int* col, int* row) const;
 };
 
-// Loads a map_server map: `image`, `resolution`, `origin` [x, y, yaw = 0], `negate`,
-// `occupied_thresh`, `free_thresh` (mode trinary). The image (binary or ASCII PGM) is resolved
-// against the YAML's folder; its top row is the highest y. Pixel p gives occupancy
-// (255 - p) / 255 (p / 255 with negate): above occupied_thresh occupied, below free_thresh free,
-// otherwise unknown. Errors name the file and the key.
+// Loads a map_server map: `image`, `resolution`, `origin` [x, y, yaw = 0],
+// `negate`, `occupied_thresh`, `free_thresh` (mode trinary). The image (binary
+// or ASCII PGM) is resolved against the YAML's folder; its top row is the
+// highest y. Pixel p gives occupancy (255 - p) / 255 (p / 255 with negate):
+// above occupied_thresh occupied, below free_thresh free, otherwise unknown.
+// Errors name the file and the key.
 StatusOr<OccupancyGrid> LoadRosMap(const std::string& yaml_path);
 
 OccupancyGrid GridFromSpec(const MapSpec& spec);
 
 // Cells with value >= 65 (map_server's default occupied threshold), and -1 if
 // `unknown_is_occupied`, merged into horizontal runs: one box per run.
-std::vector<ConvexShape> OccupiedBoxes(const OccupancyGrid& grid, bool unknown_is_occupied);
+std::vector<ConvexShape> OccupiedBoxes(const OccupancyGrid& grid,
+                                       bool unknown_is_occupied);
 
 }  // namespace tebvs
 

@@ -1,6 +1,7 @@
-// CollisionScene: FCL's dynamic AABB tree over the static obstacles (broad phase), exact 2D
-// distances (narrow phase). Static obstacles are baked into world coordinates with an identity
-// rotation and a flat box (height 0.1 m) so that their AABBs stay tight
+// CollisionScene: FCL's dynamic AABB tree over the static obstacles (broad
+// phase), exact 2D distances (narrow phase). Static obstacles are baked into
+// world coordinates with an identity rotation and a flat box (height 0.1 m) so
+// that their AABBs stay tight
 // (../shared/docs/dependency-notes.md: rotated or tall shapes get huge AABBs).
 #include "collision/scene.h"
 
@@ -26,7 +27,8 @@ CollisionScene::~CollisionScene() = default;
 
 namespace {
 
-void Bounds(const ConvexShape& s, double* x0, double* y0, double* x1, double* y1) {
+void Bounds(const ConvexShape& s, double* x0, double* y0, double* x1,
+            double* y1) {
   *x0 = *y0 = std::numeric_limits<double>::infinity();
   *x1 = *y1 = -std::numeric_limits<double>::infinity();
   for (const Vec2& v : s.vertices) {
@@ -58,17 +60,20 @@ ConvexShape FromObstacle(const Obstacle& o) {
   return {};
 }
 
-bool CollectCandidates(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* data) {
+bool CollectCandidates(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b,
+                       void* data) {
   auto* out = static_cast<std::vector<int>*>(data);
   // One of the two is the query object, whose user data is null.
-  const void* ud = a->getUserData() != nullptr ? a->getUserData() : b->getUserData();
+  const void* ud =
+      a->getUserData() != nullptr ? a->getUserData() : b->getUserData();
   if (ud != nullptr) out->push_back(*static_cast<const int*>(ud));
   return false;  // keep going: the broad phase alone decides
 }
 
 }  // namespace
 
-StatusOr<std::shared_ptr<const CollisionScene>> CollisionScene::Build(const Problem& p) {
+StatusOr<std::shared_ptr<const CollisionScene>> CollisionScene::Build(
+    const Problem& p) {
   std::shared_ptr<CollisionScene> scene(new CollisionScene());
   for (size_t i = 0; i < p.obstacles.size(); ++i) {
     const Obstacle& o = p.obstacles[i];
@@ -88,7 +93,8 @@ StatusOr<std::shared_ptr<const CollisionScene>> CollisionScene::Build(const Prob
     } else {
       grid = GridFromSpec(*p.map);
     }
-    for (ConvexShape& box : OccupiedBoxes(grid, p.config.obstacles.unknown_is_occupied)) {
+    for (ConvexShape& box :
+         OccupiedBoxes(grid, p.config.obstacles.unknown_is_occupied)) {
       scene->obstacles_.push_back({std::move(box), false, {}, -1});
       ++scene->num_map_boxes_;
     }
@@ -97,7 +103,8 @@ StatusOr<std::shared_ptr<const CollisionScene>> CollisionScene::Build(const Prob
   Fcl& f = *scene->fcl_;
   f.index.reserve(scene->obstacles_.size());
   std::vector<fcl::CollisionObjectd*> raw;
-  double gx0 = std::numeric_limits<double>::infinity(), gy0 = gx0, gx1 = -gx0, gy1 = -gx0;
+  double gx0 = std::numeric_limits<double>::infinity(), gy0 = gx0, gx1 = -gx0,
+         gy1 = -gx0;
   for (int i = 0; i < scene->size(); ++i) {
     if (scene->obstacles_[i].dynamic) {
       scene->dynamic_.push_back(i);
@@ -112,7 +119,8 @@ StatusOr<std::shared_ptr<const CollisionScene>> CollisionScene::Build(const Prob
     gy0 = std::min(gy0, y0);
     gx1 = std::max(gx1, x1);
     gy1 = std::max(gy1, y1);
-    auto box = std::make_shared<fcl::Boxd>(std::max(x1 - x0, 1e-6), std::max(y1 - y0, 1e-6), 0.1);
+    auto box = std::make_shared<fcl::Boxd>(std::max(x1 - x0, 1e-6),
+                                           std::max(y1 - y0, 1e-6), 0.1);
     fcl::Transform3d tf = fcl::Transform3d::Identity();
     tf.translation() << 0.5 * (x0 + x1), 0.5 * (y0 + y1), 0.0;
     f.objects.push_back(std::make_unique<fcl::CollisionObjectd>(box, tf));
@@ -154,20 +162,24 @@ void CollisionScene::Query(double x, double y, double radius, double t,
   for (int i : dynamic_) {
     double x0, y0, x1, y1;
     Bounds(ShapeAt(i, t), &x0, &y0, &x1, &y1);
-    if (x0 <= x + radius && x1 >= x - radius && y0 <= y + radius && y1 >= y - radius) {
+    if (x0 <= x + radius && x1 >= x - radius && y0 <= y + radius &&
+        y1 >= y - radius) {
       out->push_back(i);
     }
   }
   std::sort(out->begin(), out->end());
 }
 
-ClearanceQuery CollisionScene::Clearance(const Footprint& fp, const Pose2& pose, double t) const {
+ClearanceQuery CollisionScene::Clearance(const Footprint& fp, const Pose2& pose,
+                                         double t) const {
   ClearanceQuery best;
   if (obstacles_.empty()) return best;
   std::vector<int> candidates;
-  // Grow the query until the nearest candidate is provably the nearest obstacle: any obstacle
-  // closer than radius - bounding radius overlaps the query box.
-  const double far = std::hypot(pose.x() - centre_.x, pose.y() - centre_.y) + extent_ + 1.0;
+  // Grow the query until the nearest candidate is provably the nearest
+  // obstacle: any obstacle closer than radius - bounding radius overlaps the
+  // query box.
+  const double far =
+      std::hypot(pose.x() - centre_.x, pose.y() - centre_.y) + extent_ + 1.0;
   for (double radius = fp.bounding_radius + 1.0;; radius *= 2.0) {
     Query(pose.x(), pose.y(), radius, t, &candidates);
     for (int i : candidates) {
@@ -180,7 +192,9 @@ ClearanceQuery CollisionScene::Clearance(const Footprint& fp, const Pose2& pose,
     if (best.distance <= radius - fp.bounding_radius) break;
     if (radius > far && (dynamic_.empty() || radius > 1e6)) break;
   }
-  if (best.obstacle >= 0) best.witness = fp.SignedDistanceWithWitness(pose, ShapeAt(best.obstacle, t));
+  if (best.obstacle >= 0)
+    best.witness =
+        fp.SignedDistanceWithWitness(pose, ShapeAt(best.obstacle, t));
   return best;
 }
 

@@ -23,10 +23,12 @@ Footprint Footprint::From(const FootprintSpec& f) {
       break;
     case FootprintSpec::Type::kPolygon: {
       ConvexShape shape;
-      if (MakeConvexPolygon(f.vertices, "/robot/footprint/vertices", &shape).ok()) {
+      if (MakeConvexPolygon(f.vertices, "/robot/footprint/vertices", &shape)
+              .ok()) {
         out.parts.push_back(shape);
       } else {
-        out.parts.push_back({f.vertices, 0.0});  // validated before; kept as given
+        out.parts.push_back(
+            {f.vertices, 0.0});  // validated before; kept as given
       }
       break;
     }
@@ -37,11 +39,13 @@ Footprint Footprint::From(const FootprintSpec& f) {
   return out;
 }
 
-DistanceResult Footprint::SignedDistanceWithWitness(const Pose2& pose,
-                                                    const ConvexShape& obstacle) const {
-  DistanceResult best = tebvs::SignedDistanceWithWitness(pose, parts[0], obstacle);
+DistanceResult Footprint::SignedDistanceWithWitness(
+    const Pose2& pose, const ConvexShape& obstacle) const {
+  DistanceResult best =
+      tebvs::SignedDistanceWithWitness(pose, parts[0], obstacle);
   for (size_t i = 1; i < parts.size(); ++i) {
-    const DistanceResult d = tebvs::SignedDistanceWithWitness(pose, parts[i], obstacle);
+    const DistanceResult d =
+        tebvs::SignedDistanceWithWitness(pose, parts[i], obstacle);
     if (d.distance < best.distance) best = d;
   }
   return best;

@@ -8,7 +8,8 @@
 
 namespace tebvs {
 
-Status MakeConvexPolygon(std::vector<Vec2> v, const std::string& path, ConvexShape* out) {
+Status MakeConvexPolygon(std::vector<Vec2> v, const std::string& path,
+                         ConvexShape* out) {
   if (v.size() < 3) {
     return InvalidArgumentError(path + ": expected at least 3 vertices, got " +
                                 std::to_string(v.size()));
@@ -19,10 +20,11 @@ Status MakeConvexPolygon(std::vector<Vec2> v, const std::string& path, ConvexSha
     const Vec2& b = v[(i + 1) % v.size()];
     area2 += a.x * b.y - b.x * a.y;
   }
-  if (std::abs(area2) < 1e-12) return InvalidArgumentError(path + ": polygon has zero area");
+  if (std::abs(area2) < 1e-12)
+    return InvalidArgumentError(path + ": polygon has zero area");
   if (area2 < 0) std::reverse(v.begin(), v.end());
-  // Convex and simple: every turn is a left turn (collinear vertices allowed) and the
-  // polygon winds once (the turning angles add up to 2 pi).
+  // Convex and simple: every turn is a left turn (collinear vertices allowed)
+  // and the polygon winds once (the turning angles add up to 2 pi).
   double winding = 0.0;
   for (size_t i = 0; i < v.size(); ++i) {
     const Vec2& a = v[i];
@@ -32,7 +34,8 @@ Status MakeConvexPolygon(std::vector<Vec2> v, const std::string& path, ConvexSha
     const double dot = (b.x - a.x) * (c.x - b.x) + (b.y - a.y) * (c.y - b.y);
     if (cross < -1e-12) {
       return InvalidArgumentError(path + ": polygon must be convex (vertex " +
-                                  std::to_string((i + 1) % v.size()) + " turns right)");
+                                  std::to_string((i + 1) % v.size()) +
+                                  " turns right)");
     }
     winding += std::atan2(cross, dot);
   }
@@ -44,7 +47,8 @@ Status MakeConvexPolygon(std::vector<Vec2> v, const std::string& path, ConvexSha
   return Status::Ok();
 }
 
-DistanceResult SignedDistanceWithWitness(const Pose2& pose, const ConvexShape& robot,
+DistanceResult SignedDistanceWithWitness(const Pose2& pose,
+                                         const ConvexShape& robot,
                                          const ConvexShape& obstacle) {
   using geometry_internal::P2;
   const double c = std::cos(pose.theta()), s = std::sin(pose.theta());
@@ -53,15 +57,19 @@ DistanceResult SignedDistanceWithWitness(const Pose2& pose, const ConvexShape& r
     const Vec2& v = robot.vertices[i];
     a[i] = {pose.x() + c * v.x - s * v.y, pose.y() + s * v.x + c * v.y};
   }
-  for (size_t i = 0; i < b.size(); ++i) b[i] = {obstacle.vertices[i].x, obstacle.vertices[i].y};
+  for (size_t i = 0; i < b.size(); ++i)
+    b[i] = {obstacle.vertices[i].x, obstacle.vertices[i].y};
   DistanceResult out;
   P2<double> pa{0, 0}, pb{0, 0}, n{1, 0};
   if (geometry_internal::CoresOverlap(a, b)) {
-    const double depth = geometry_internal::PenetrationDepth(a, b, &pa, &pb, &n);
+    const double depth =
+        geometry_internal::PenetrationDepth(a, b, &pa, &pb, &n);
     out.distance = -depth - robot.radius - obstacle.radius;
-    // The robot's deepest point is its support point against n, grown by its radius.
+    // The robot's deepest point is its support point against n, grown by its
+    // radius.
     out.on_robot = {pa.x - robot.radius * n.x, pa.y - robot.radius * n.y};
-    out.on_obstacle = {pb.x + obstacle.radius * n.x, pb.y + obstacle.radius * n.y};
+    out.on_obstacle = {pb.x + obstacle.radius * n.x,
+                       pb.y + obstacle.radius * n.y};
     out.normal = {n.x, n.y};
     return out;
   }
@@ -76,10 +84,12 @@ DistanceResult SignedDistanceWithWitness(const Pose2& pose, const ConvexShape& r
     if (d < best) best = d, pa = q, pb = v;
   }
   const double core = std::sqrt(best);
-  n = core > 0 ? P2<double>{(pa.x - pb.x) / core, (pa.y - pb.y) / core} : P2<double>{1, 0};
+  n = core > 0 ? P2<double>{(pa.x - pb.x) / core, (pa.y - pb.y) / core}
+               : P2<double>{1, 0};
   out.distance = core - robot.radius - obstacle.radius;
   out.on_robot = {pa.x - robot.radius * n.x, pa.y - robot.radius * n.y};
-  out.on_obstacle = {pb.x + obstacle.radius * n.x, pb.y + obstacle.radius * n.y};
+  out.on_obstacle = {pb.x + obstacle.radius * n.x,
+                     pb.y + obstacle.radius * n.y};
   out.normal = {n.x, n.y};
   return out;
 }

@@ -1,14 +1,16 @@
-// Exact 2D signed distance between convex shapes, templated on the scalar so that obstacle
-// residuals can differentiate through it (ceres::Jet) and the clearance report can use the
-// same code with doubles.
+// Exact 2D signed distance between convex shapes, templated on the scalar so
+// that obstacle residuals can differentiate through it (ceres::Jet) and the
+// clearance report can use the same code with doubles.
 //
-// A ConvexShape is a convex core (1 vertex: a point, 2: a segment, >= 3: a polygon in
-// counter-clockwise order) grown by `radius`: points, circles, segments, capsules, polygons.
-// Signed distance of two shapes = signed distance of the cores - both radii, where the cores'
-// signed distance is their Euclidean distance when apart and minus the penetration depth when
-// they overlap (the depth is the smallest overlap over the separating-axis candidates, i.e. the
-// edge normals of both cores, which are the facet normals of their Minkowski difference).
-// The derivative is exact wherever the nearest feature pair is unique (almost everywhere).
+// A ConvexShape is a convex core (1 vertex: a point, 2: a segment, >= 3: a
+// polygon in counter-clockwise order) grown by `radius`: points, circles,
+// segments, capsules, polygons. Signed distance of two shapes = signed distance
+// of the cores - both radii, where the cores' signed distance is their
+// Euclidean distance when apart and minus the penetration depth when they
+// overlap (the depth is the smallest overlap over the separating-axis
+// candidates, i.e. the edge normals of both cores, which are the facet normals
+// of their Minkowski difference). The derivative is exact wherever the nearest
+// feature pair is unique (almost everywhere).
 #ifndef TEBVS_CORE_GEOMETRY_H_
 #define TEBVS_CORE_GEOMETRY_H_
 
@@ -26,9 +28,10 @@ struct ConvexShape {
   double radius = 0.0;
 };
 
-// Makes a polygon counter-clockwise and checks it: >= 3 vertices, non-zero area, convex,
-// not self-intersecting. `path` names it in the message.
-Status MakeConvexPolygon(std::vector<Vec2> vertices, const std::string& path, ConvexShape* out);
+// Makes a polygon counter-clockwise and checks it: >= 3 vertices, non-zero
+// area, convex, not self-intersecting. `path` names it in the message.
+Status MakeConvexPolygon(std::vector<Vec2> vertices, const std::string& path,
+                         ConvexShape* out);
 
 // Radius of the smallest origin-centred circle containing the shape.
 double BoundingRadius(const ConvexShape& shape);
@@ -40,9 +43,11 @@ struct P2 {
   T x, y;
 };
 
-// Squared distance from p to segment ab; the closest point goes to *q when q is not null.
+// Squared distance from p to segment ab; the closest point goes to *q when q is
+// not null.
 template <typename T>
-T SegmentDistance2(const P2<T>& p, const P2<T>& a, const P2<T>& b, P2<T>* q = nullptr) {
+T SegmentDistance2(const P2<T>& p, const P2<T>& a, const P2<T>& b,
+                   P2<T>* q = nullptr) {
   const T ex = b.x - a.x, ey = b.y - a.y;
   const T len2 = ex * ex + ey * ey;
   T t = len2 > T(0.0) ? ((p.x - a.x) * ex + (p.y - a.y) * ey) / len2 : T(0.0);
@@ -54,10 +59,11 @@ T SegmentDistance2(const P2<T>& p, const P2<T>& a, const P2<T>& b, P2<T>* q = nu
   return dx * dx + dy * dy;
 }
 
-// Squared distance from p to the core (point, segment or polygon boundary); the closest point
-// goes to *q when q is not null.
+// Squared distance from p to the core (point, segment or polygon boundary); the
+// closest point goes to *q when q is not null.
 template <typename T>
-T CoreBoundaryDistance2(const P2<T>& p, const std::vector<P2<T>>& c, P2<T>* q = nullptr) {
+T CoreBoundaryDistance2(const P2<T>& p, const std::vector<P2<T>>& c,
+                        P2<T>* q = nullptr) {
   if (c.size() == 1) {
     if (q != nullptr) *q = c[0];
     const T dx = p.x - c[0].x, dy = p.y - c[0].y;
@@ -82,8 +88,10 @@ T Cross(const P2<T>& o, const P2<T>& a, const P2<T>& b) {
 }
 
 template <typename T>
-bool SegmentsIntersect(const P2<T>& a, const P2<T>& b, const P2<T>& c, const P2<T>& d) {
-  const T d1 = Cross(c, d, a), d2 = Cross(c, d, b), d3 = Cross(a, b, c), d4 = Cross(a, b, d);
+bool SegmentsIntersect(const P2<T>& a, const P2<T>& b, const P2<T>& c,
+                       const P2<T>& d) {
+  const T d1 = Cross(c, d, a), d2 = Cross(c, d, b), d3 = Cross(a, b, c),
+          d4 = Cross(a, b, d);
   return ((d1 > T(0.0) && d2 < T(0.0)) || (d1 < T(0.0) && d2 > T(0.0))) &&
          ((d3 > T(0.0) && d4 < T(0.0)) || (d3 < T(0.0) && d4 > T(0.0)));
 }
@@ -103,10 +111,12 @@ template <typename T>
 bool CoresOverlap(const std::vector<P2<T>>& a, const std::vector<P2<T>>& b) {
   if (InsidePolygon(a[0], b) || InsidePolygon(b[0], a)) return true;
   if (a.size() < 2 || b.size() < 2) return false;
-  const size_t na = a.size() == 2 ? 1 : a.size(), nb = b.size() == 2 ? 1 : b.size();
+  const size_t na = a.size() == 2 ? 1 : a.size(),
+               nb = b.size() == 2 ? 1 : b.size();
   for (size_t i = 0; i < na; ++i) {
     for (size_t j = 0; j < nb; ++j) {
-      if (SegmentsIntersect(a[i], a[(i + 1) % a.size()], b[j], b[(j + 1) % b.size()])) {
+      if (SegmentsIntersect(a[i], a[(i + 1) % a.size()], b[j],
+                            b[(j + 1) % b.size()])) {
         return true;
       }
     }
@@ -114,12 +124,14 @@ bool CoresOverlap(const std::vector<P2<T>>& a, const std::vector<P2<T>>& b) {
   return false;
 }
 
-// Penetration depth of overlapping cores: min over candidate axes of the overlap. With `wa`,
-// `wb` not null, the deepest points: A's support point along the separating direction n
-// and B's along -n (n points from B into A's way out).
+// Penetration depth of overlapping cores: min over candidate axes of the
+// overlap. With `wa`, `wb` not null, the deepest points: A's support point
+// along the separating direction n and B's along -n (n points from B into A's
+// way out).
 template <typename T>
 T PenetrationDepth(const std::vector<P2<T>>& a, const std::vector<P2<T>>& b,
-                   P2<T>* wa = nullptr, P2<T>* wb = nullptr, P2<T>* dir = nullptr) {
+                   P2<T>* wa = nullptr, P2<T>* wb = nullptr,
+                   P2<T>* dir = nullptr) {
   using std::sqrt;
   bool have = false;
   T best(0.0);
@@ -149,10 +161,13 @@ T PenetrationDepth(const std::vector<P2<T>>& a, const std::vector<P2<T>>& b,
       if (!have || overlap < best) {
         best = overlap;
         have = true;
-        // o1: A leaves along -n (its deepest point is its max along n); o2: along +n.
+        // o1: A leaves along -n (its deepest point is its max along n); o2:
+        // along +n.
         if (wa != nullptr) *wa = a[first ? ia_max : ia_min];
         if (wb != nullptr) *wb = b[first ? ib_min : ib_max];
-        if (dir != nullptr) *dir = first ? P2<T>{-nx / len, -ny / len} : P2<T>{nx / len, ny / len};
+        if (dir != nullptr)
+          *dir =
+              first ? P2<T>{-nx / len, -ny / len} : P2<T>{nx / len, ny / len};
       }
     }
   };
@@ -163,23 +178,26 @@ T PenetrationDepth(const std::vector<P2<T>>& a, const std::vector<P2<T>>& b,
 
 }  // namespace geometry_internal
 
-// The signed distance with its witness points: the nearest points of the two shapes when
-// apart; when overlapping, the deepest point of each along `normal`, the direction in which
-// moving the robot by |distance| ends the overlap. Always
-// distance = (on_robot - on_obstacle) . normal.
+// The signed distance with its witness points: the nearest points of the two
+// shapes when apart; when overlapping, the deepest point of each along
+// `normal`, the direction in which moving the robot by |distance| ends the
+// overlap. Always distance = (on_robot - on_obstacle) . normal.
 struct DistanceResult {
   double distance = 0.0;
   Vec2 on_robot;     // world frame
   Vec2 on_obstacle;  // world frame
   Vec2 normal;       // unit: moving the robot along it increases the distance
 };
-DistanceResult SignedDistanceWithWitness(const Pose2& pose, const ConvexShape& robot,
+DistanceResult SignedDistanceWithWitness(const Pose2& pose,
+                                         const ConvexShape& robot,
                                          const ConvexShape& obstacle);
 
-// Signed distance between `robot` (in the robot frame, placed at `pose` = x, y, theta) and
-// `obstacle` (world frame): > 0 apart, < 0 overlapping (minus the penetration depth).
+// Signed distance between `robot` (in the robot frame, placed at `pose` = x, y,
+// theta) and `obstacle` (world frame): > 0 apart, < 0 overlapping (minus the
+// penetration depth).
 template <typename T>
-T SignedDistance(const T* pose, const ConvexShape& robot, const ConvexShape& obstacle) {
+T SignedDistance(const T* pose, const ConvexShape& robot,
+                 const ConvexShape& obstacle) {
   using geometry_internal::P2;
   using std::cos;
   using std::sin;
@@ -190,12 +208,14 @@ T SignedDistance(const T* pose, const ConvexShape& robot, const ConvexShape& obs
     const Vec2& v = robot.vertices[i];
     a[i] = {pose[0] + c * v.x - s * v.y, pose[1] + s * v.x + c * v.y};
   }
-  for (size_t i = 0; i < b.size(); ++i) b[i] = {T(obstacle.vertices[i].x), T(obstacle.vertices[i].y)};
+  for (size_t i = 0; i < b.size(); ++i)
+    b[i] = {T(obstacle.vertices[i].x), T(obstacle.vertices[i].y)};
   const T radii(robot.radius + obstacle.radius);
   if (geometry_internal::CoresOverlap(a, b)) {
     return -geometry_internal::PenetrationDepth(a, b) - radii;
   }
-  // Apart: the nearest pair involves a vertex of one core and a feature of the other.
+  // Apart: the nearest pair involves a vertex of one core and a feature of the
+  // other.
   T best2 = geometry_internal::CoreBoundaryDistance2(a[0], b);
   for (size_t i = 1; i < a.size(); ++i) {
     const T d = geometry_internal::CoreBoundaryDistance2(a[i], b);

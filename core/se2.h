@@ -59,7 +59,8 @@ inline T SafeNorm(const T& x, const T& y) {
   return sq / T(2.0 * kNormSmoothing) + T(0.5 * kNormSmoothing);
 }
 
-// sqrt(x) for x >= 0 with the same rounding as SafeNorm near 0 (finite derivative at 0).
+// sqrt(x) for x >= 0 with the same rounding as SafeNorm near 0 (finite
+// derivative at 0).
 template <typename T>
 inline T SafeSqrt(const T& x) {
   using std::sqrt;

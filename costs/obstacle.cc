@@ -5,7 +5,8 @@
 
 namespace tebvs {
 
-ceres::CostFunction* CreateObstaclePenalty(const ObstacleConstraint& c, const PenaltySpec<2>& spec) {
+ceres::CostFunction* CreateObstaclePenalty(const ObstacleConstraint& c,
+                                           const PenaltySpec<2>& spec) {
   return MakePenaltyCost<ObstacleConstraint, 3>(c, spec);
 }
 

@@ -1,11 +1,13 @@
-// Obstacle clearance with its inflation zone (teb_local_planner: EdgeInflatedObstacle and
-// EdgeDynamicObstacle): with d the exact signed distance of the footprint at the pose to the
-// obstacle (core/geometry.h; negative inside),
+// Obstacle clearance with its inflation zone (teb_local_planner:
+// EdgeInflatedObstacle and EdgeDynamicObstacle): with d the exact signed
+// distance of the footprint at the pose to the obstacle (core/geometry.h;
+// negative inside),
 //   g = [ min_obstacle_dist - d,  inflation_dist - d ] <= 0
-// Component 0 is the "clearance" family (or "dynamic_clearance" for a moving obstacle, whose
-// shape the assembly predicts at the pose's time stamp), component 1 the inflation buffer.
-// The derivative is exact almost everywhere: autodiff through the closed-form distance to the
-// nearest feature pair, chosen again at every evaluation (no stale witness points).
+// Component 0 is the "clearance" family (or "dynamic_clearance" for a moving
+// obstacle, whose shape the assembly predicts at the pose's time stamp),
+// component 1 the inflation buffer. The derivative is exact almost everywhere:
+// autodiff through the closed-form distance to the nearest feature pair, chosen
+// again at every evaluation (no stale witness points).
 #ifndef TEBVS_COSTS_OBSTACLE_H_
 #define TEBVS_COSTS_OBSTACLE_H_
 
@@ -18,8 +20,8 @@ namespace tebvs {
 struct ObstacleConstraint {
   static constexpr int kNumConstraints = 2;
   static constexpr bool kIsEquality = false;
-  Footprint footprint;    // robot frame
-  ConvexShape obstacle;   // world frame (predicted at the pose's time if moving)
+  Footprint footprint;   // robot frame
+  ConvexShape obstacle;  // world frame (predicted at the pose's time if moving)
   double min_obstacle_dist;  // [m]
   double inflation_dist;     // [m]
 
@@ -33,7 +35,8 @@ struct ObstacleConstraint {
 };
 
 // Blocks: pose (3).
-ceres::CostFunction* CreateObstaclePenalty(const ObstacleConstraint& c, const PenaltySpec<2>& spec);
+ceres::CostFunction* CreateObstaclePenalty(const ObstacleConstraint& c,
+                                           const PenaltySpec<2>& spec);
 
 }  // namespace tebvs
 

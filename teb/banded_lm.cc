@@ -157,7 +157,8 @@ BandedLmSummary BandedLevenbergMarquardt::Solve(const BandedLmOptions& o) {
   bool need_linearize = false;
   int trials = 0;  // rejected steps since the last accepted one
   while (sum.successful_steps < o.max_iterations) {
-    if (trials >= o.max_trials_per_iteration) break;  // no acceptable step: as g2o, give up
+    if (trials >= o.max_trials_per_iteration)
+      break;  // no acceptable step: as g2o, give up
     if (o.max_time_seconds > 0 &&
         std::chrono::duration<double>(Clock::now() - start).count() >=
             o.max_time_seconds) {

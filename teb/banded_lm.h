@@ -40,9 +40,10 @@ struct BandResidualBlock {
 };
 
 struct BandedLmOptions {
-  // Iterations in g2o's sense (teb_local_planner's no_inner_iterations): an iteration ends with
-  // an accepted step; up to max_trials_per_iteration rejected steps (damping raised each time)
-  // are part of it, as in g2o's OptimizationAlgorithmLevenberg. Ceres counts every trial.
+  // Iterations in g2o's sense (teb_local_planner's no_inner_iterations): an
+  // iteration ends with an accepted step; up to max_trials_per_iteration
+  // rejected steps (damping raised each time) are part of it, as in g2o's
+  // OptimizationAlgorithmLevenberg. Ceres counts every trial.
   int max_iterations = 5;
   int max_trials_per_iteration = 10;
   double initial_trust_region_radius = 1.0;
@@ -55,7 +56,8 @@ struct BandedLmOptions {
 struct BandedLmSummary {
   enum class Termination { kConvergence, kNoConvergence, kFailure };
   Termination termination = Termination::kNoConvergence;
-  int iterations = 0;  // successful + unsuccessful steps (trials), as Ceres counts them
+  int iterations =
+      0;  // successful + unsuccessful steps (trials), as Ceres counts them
   int successful_steps = 0;  // g2o's iterations
   double initial_cost = 0.0;
   double final_cost = 0.0;

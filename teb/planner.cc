@@ -141,7 +141,8 @@ StatusOr<Result> Planner::Plan(const Problem& p) {
   // The collision scene (broad phase, map cells) and the footprint.
   std::shared_ptr<const CollisionScene> scene;
   if (!p.obstacles.empty() || p.map) {
-    StatusOr<std::shared_ptr<const CollisionScene>> built = CollisionScene::Build(p);
+    StatusOr<std::shared_ptr<const CollisionScene>> built =
+        CollisionScene::Build(p);
     if (!built.ok()) return built.status();
     scene = std::move(built).value();
   }
@@ -198,8 +199,10 @@ StatusOr<Result> Planner::Plan(const Problem& p) {
       teb.reset();
     }
     if (scene) {
-      // Re-associate each round; moving obstacles move with the band's time stamps.
-      std::vector<std::vector<int>> assoc = AssociateObstacles(*scene, footprint, band, cfg.obstacles);
+      // Re-associate each round; moving obstacles move with the band's time
+      // stamps.
+      std::vector<std::vector<int>> assoc =
+          AssociateObstacles(*scene, footprint, band, cfg.obstacles);
       if (assoc != association || moving_obstacles) {
         association = std::move(assoc);
         obstacle_terms.stamps = band.TimeStamps();
@@ -207,7 +210,8 @@ StatusOr<Result> Planner::Plan(const Problem& p) {
       }
     }
     if (!teb) {
-      teb = std::make_unique<TebProblem>(&band, p, via, dt_mode, scene ? &obstacle_terms : nullptr);
+      teb = std::make_unique<TebProblem>(&band, p, via, dt_mode,
+                                         scene ? &obstacle_terms : nullptr);
       ++result.stats.problem_builds;
     }
     *teb->obstacle_weight_scale() = weight_multiplier;
@@ -271,18 +275,21 @@ StatusOr<Result> Planner::Plan(const Problem& p) {
   result.command = ExtractCommand(band, cfg);
   result.stats.poses = band.num_poses();
   if (scene && !scene->empty()) {
-    // Exact clearance over all poses and samples between them; teb_local_planner's feasibility
-    // check over the first feasibility_check_no_poses poses.
-    const BandClearance c = CheckBand(*scene, footprint, band, tr.feasibility_check_no_poses);
+    // Exact clearance over all poses and samples between them;
+    // teb_local_planner's feasibility check over the first
+    // feasibility_check_no_poses poses.
+    const BandClearance c =
+        CheckBand(*scene, footprint, band, tr.feasibility_check_no_poses);
     if (std::isfinite(c.min_clearance)) result.min_clearance = c.min_clearance;
     result.violations.clearance =
         std::max(0.0, cfg.obstacles.min_obstacle_dist - c.min_clearance);
     result.feasible = !c.collides;
     if (!result.feasible && result.status != PlanStatus::kFailed) {
       result.status = PlanStatus::kInfeasible;
-      result.message = c.first_poses_collide
-                           ? "the first poses of the band collide (feasibility check)"
-                           : "the band collides with an obstacle";
+      result.message =
+          c.first_poses_collide
+              ? "the first poses of the band collide (feasibility check)"
+              : "the band collides with an obstacle";
     }
   }
   result.stats.solve_time_ms = 1e3 * elapsed();

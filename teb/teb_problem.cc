@@ -221,22 +221,29 @@ TebProblem::TebProblem(Band* band, const Problem& p,
     Add("shortest_path", ShortestPathCost::Create(o.weight_shortest_path),
         {pose(i), pose(i + 1)});
   }
-  // Obstacles: clearance with inflation, static or moving (predicted at the pose's time stamp).
-  // Only the clearance component grows with weight_adapt_factor, as in teb_local_planner.
+  // Obstacles: clearance with inflation, static or moving (predicted at the
+  // pose's time stamp). Only the clearance component grows with
+  // weight_adapt_factor, as in teb_local_planner.
   if (obstacles != nullptr && obstacles->scene != nullptr) {
     const ObstacleOptions& oo = p.config.obstacles;
     for (int i = 1; i < n; ++i) {
       for (int k : (*obstacles->association)[i]) {
         const bool moving = obstacles->scene->obstacle(k).dynamic;
-        const double w0 = moving ? o.weight_dynamic_obstacle : o.weight_obstacle;
-        const double w1 = moving ? o.weight_dynamic_obstacle_inflation : o.weight_inflation;
+        const double w0 =
+            moving ? o.weight_dynamic_obstacle : o.weight_obstacle;
+        const double w1 =
+            moving ? o.weight_dynamic_obstacle_inflation : o.weight_inflation;
         if (w0 <= 0 && w1 <= 0) continue;
-        ObstacleConstraint c{*obstacles->footprint, obstacles->scene->ShapeAt(k, obstacles->stamps[i]),
-                             oo.min_obstacle_dist,
-                             moving ? oo.dynamic_obstacle_inflation_dist : oo.inflation_dist};
-        PenaltySpec<2> spec = MakeSpec<2>({w0, w1}, {eps, 0.0}, &obstacle_weight_scale_);
+        ObstacleConstraint c{
+            *obstacles->footprint,
+            obstacles->scene->ShapeAt(k, obstacles->stamps[i]),
+            oo.min_obstacle_dist,
+            moving ? oo.dynamic_obstacle_inflation_dist : oo.inflation_dist};
+        PenaltySpec<2> spec =
+            MakeSpec<2>({w0, w1}, {eps, 0.0}, &obstacle_weight_scale_);
         spec.unscaled = {false, true};
-        Add(moving ? "dynamic_obstacle" : "obstacle", CreateObstaclePenalty(c, spec), {pose(i)});
+        Add(moving ? "dynamic_obstacle" : "obstacle",
+            CreateObstaclePenalty(c, spec), {pose(i)});
       }
     }
   }

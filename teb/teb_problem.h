@@ -14,8 +14,8 @@
 
 #include "ceres/problem.h"
 #include "collision/scene.h"
-#include "core/footprint.h"
 #include "core/band.h"
+#include "core/footprint.h"
 #include "core/problem.h"
 #include "teb/banded_lm.h"
 #include "teb/dt_manifold.h"
@@ -32,9 +32,9 @@ std::vector<int> AttachViaPoints(const Band& band,
                                  const std::vector<Vec2>& via_points,
                                  bool ordered);
 
-// What the obstacle terms need: the scene, the footprint, the obstacles associated with each
-// pose and the poses' time stamps (moving obstacles are predicted there, fixed for the round as
-// in teb_local_planner).
+// What the obstacle terms need: the scene, the footprint, the obstacles
+// associated with each pose and the poses' time stamps (moving obstacles are
+// predicted there, fixed for the round as in teb_local_planner).
 struct ObstacleTerms {
   const CollisionScene* scene = nullptr;
   const Footprint* footprint = nullptr;
@@ -49,7 +49,8 @@ class TebProblem {
   // `via_attachment` from AttachViaPoints.
   TebProblem(Band* band, const Problem& problem,
              const std::vector<int>& via_attachment,
-             DtLowerBound dt_lower_bound, const ObstacleTerms* obstacles = nullptr);
+             DtLowerBound dt_lower_bound,
+             const ObstacleTerms* obstacles = nullptr);
 
   ceres::Problem& problem() { return *problem_; }
   // Multiplier of the obstacle weights (weight_adapt_factor^round); read at

@@ -1,6 +1,6 @@
-// Occupancy grids: the real map_server maps of ../shared/datasets/maps (cell counts and known
-// occupied and free coordinates, computed from the PGM pixels independently), JSON grids, the
-// occupied boxes, and bad map files.
+// Occupancy grids: the real map_server maps of ../shared/datasets/maps (cell
+// counts and known occupied and free coordinates, computed from the PGM pixels
+// independently), JSON grids, the occupied boxes, and bad map files.
 #include "collision/occupancy_map.h"
 
 #include <gtest/gtest.h>
@@ -30,7 +30,8 @@ class RealMapTest : public ::testing::TestWithParam<RealMap> {};
 
 TEST_P(RealMapTest, LoadsWithTheRightCellsAndCoordinates) {
   const RealMap& m = GetParam();
-  const std::string yaml = std::string(TEBVS_SHARED_DIR) + "/datasets/maps/" + m.folder + "/map.yaml";
+  const std::string yaml = std::string(TEBVS_SHARED_DIR) + "/datasets/maps/" +
+                           m.folder + "/map.yaml";
   if (!std::ifstream(yaml)) GTEST_SKIP() << "no " << yaml;
   StatusOr<OccupancyGrid> g = LoadRosMap(yaml);
   ASSERT_TRUE(g.ok()) << g.status().message();
@@ -43,11 +44,12 @@ TEST_P(RealMapTest, LoadsWithTheRightCellsAndCoordinates) {
   EXPECT_EQ(occ, m.occupied);
   EXPECT_EQ(fr, m.free);
   EXPECT_EQ(unk, m.unknown);
-  // Pixel (col, row) with row 0 at the top covers x = origin + (col + 0.5) res and
-  // y = origin + (size - 1 - row + 0.5) res.
+  // Pixel (col, row) with row 0 at the top covers x = origin + (col + 0.5) res
+  // and y = origin + (size - 1 - row + 0.5) res.
   auto at = [&](int col, int row) {
     int c, r;
-    const double x = m.origin + (col + 0.5) * 0.05, y = m.origin + (m.size - 1 - row + 0.5) * 0.05;
+    const double x = m.origin + (col + 0.5) * 0.05,
+                 y = m.origin + (m.size - 1 - row + 0.5) * 0.05;
     EXPECT_TRUE(g->CellOf(x, y, &c, &r));
     return g->At(c, r);
   };
@@ -58,19 +60,24 @@ TEST_P(RealMapTest, LoadsWithTheRightCellsAndCoordinates) {
   // Occupied boxes cover exactly the occupied cells.
   double area = 0;
   for (const ConvexShape& b : OccupiedBoxes(*g, false)) {
-    area += (b.vertices[2].x - b.vertices[0].x) * (b.vertices[2].y - b.vertices[0].y);
+    area += (b.vertices[2].x - b.vertices[0].x) *
+            (b.vertices[2].y - b.vertices[0].y);
   }
   EXPECT_NEAR(area, m.occupied * 0.05 * 0.05, 1e-9);
-  EXPECT_LT(OccupiedBoxes(*g, false).size(), static_cast<size_t>(m.occupied));  // runs merged
+  EXPECT_LT(OccupiedBoxes(*g, false).size(),
+            static_cast<size_t>(m.occupied));  // runs merged
   double with_unknown = 0;
   for (const ConvexShape& b : OccupiedBoxes(*g, true)) {
-    with_unknown += (b.vertices[2].x - b.vertices[0].x) * (b.vertices[2].y - b.vertices[0].y);
+    with_unknown += (b.vertices[2].x - b.vertices[0].x) *
+                    (b.vertices[2].y - b.vertices[0].y);
   }
   EXPECT_NEAR(with_unknown, (m.occupied + m.unknown) * 0.05 * 0.05, 1e-9);
 }
 
-INSTANTIATE_TEST_SUITE_P(SharedDatasets, RealMapTest, ::testing::ValuesIn(kMaps),
-                         [](const auto& info) { return std::string(info.param.folder); });
+INSTANTIATE_TEST_SUITE_P(SharedDatasets, RealMapTest,
+                         ::testing::ValuesIn(kMaps), [](const auto& info) {
+                           return std::string(info.param.folder);
+                         });
 
 TEST(OccupiedBoxes, MergesRunsOfAJsonGrid) {
   MapSpec spec;
@@ -85,7 +92,7 @@ TEST(OccupiedBoxes, MergesRunsOfAJsonGrid) {
   EXPECT_EQ(boxes[0].vertices[0].x, 1.5);  // cells 1-2 of row 0
   EXPECT_EQ(boxes[0].vertices[2].x, 2.5);
   EXPECT_EQ(boxes[0].vertices[2].y, 2.5);
-  EXPECT_EQ(boxes[1].vertices[0].y, 2.5);  // row 1
+  EXPECT_EQ(boxes[1].vertices[0].y, 2.5);        // row 1
   EXPECT_EQ(OccupiedBoxes(g, true).size(), 3u);  // the unknown cell too
 }
 
@@ -97,28 +104,40 @@ std::string Write(const std::string& name, const std::string& text) {
 
 TEST(LoadRosMap, BadFilesAreClearErrors) {
   const std::string pgm = Write("tebvs_ok.pgm", "P2\n2 1\n255\n0 254\n");
-  auto msg = [](const std::string& path) { return LoadRosMap(path).status().message(); };
-  const std::string ok = Write("tebvs_ok.yaml", "image: tebvs_ok.pgm\nresolution: 0.1\norigin: [0, 0, 0]\n");
+  auto msg = [](const std::string& path) {
+    return LoadRosMap(path).status().message();
+  };
+  const std::string ok =
+      Write("tebvs_ok.yaml",
+            "image: tebvs_ok.pgm\nresolution: 0.1\norigin: [0, 0, 0]\n");
   StatusOr<OccupancyGrid> g = LoadRosMap(ok);
   ASSERT_TRUE(g.ok()) << g.status().message();
   EXPECT_EQ(g->cells, (std::vector<int8_t>{100, 0}));
-  EXPECT_EQ(msg("/nonexistent/map.yaml"), "/nonexistent/map.yaml: cannot open map file");
-  std::string y = Write("tebvs_nores.yaml", "image: tebvs_ok.pgm\norigin: [0, 0, 0]\n");
+  EXPECT_EQ(msg("/nonexistent/map.yaml"),
+            "/nonexistent/map.yaml: cannot open map file");
+  std::string y =
+      Write("tebvs_nores.yaml", "image: tebvs_ok.pgm\norigin: [0, 0, 0]\n");
   EXPECT_EQ(msg(y), y + ": missing key 'resolution'");
-  y = Write("tebvs_noimg.yaml", "image: missing.pgm\nresolution: 0.1\norigin: [0, 0, 0]\n");
+  y = Write("tebvs_noimg.yaml",
+            "image: missing.pgm\nresolution: 0.1\norigin: [0, 0, 0]\n");
   EXPECT_EQ(msg(y), ::testing::TempDir() + "/missing.pgm: cannot open image");
-  y = Write("tebvs_yaw.yaml", "image: tebvs_ok.pgm\nresolution: 0.1\norigin: [0, 0, 0.5]\n");
+  y = Write("tebvs_yaw.yaml",
+            "image: tebvs_ok.pgm\nresolution: 0.1\norigin: [0, 0, 0.5]\n");
   EXPECT_EQ(msg(y), y + ": origin: a rotated map (yaw != 0) is not supported");
   y = Write("tebvs_bad.yaml", "image: [unclosed\n");
   EXPECT_EQ(msg(y).rfind(y + ": invalid YAML: ", 0), 0u) << msg(y);
-  y = Write("tebvs_type.yaml", "image: tebvs_ok.pgm\nresolution: fine\norigin: [0, 0, 0]\n");
+  y = Write("tebvs_type.yaml",
+            "image: tebvs_ok.pgm\nresolution: fine\norigin: [0, 0, 0]\n");
   EXPECT_EQ(msg(y).rfind(y + ": wrong type", 0), 0u) << msg(y);
   const std::string short_pgm = Write("tebvs_short.pgm", "P5\n4 4\n255\nab");
-  y = Write("tebvs_short.yaml", "image: tebvs_short.pgm\nresolution: 0.1\norigin: [0, 0, 0]\n");
+  y = Write("tebvs_short.yaml",
+            "image: tebvs_short.pgm\nresolution: 0.1\norigin: [0, 0, 0]\n");
   EXPECT_EQ(msg(y), short_pgm + ": image data shorter than 4 x 4");
   Write("tebvs_txt.pgm", "hello");
-  y = Write("tebvs_txt.yaml", "image: tebvs_txt.pgm\nresolution: 0.1\norigin: [0, 0, 0]\n");
-  EXPECT_EQ(msg(y), ::testing::TempDir() + "/tebvs_txt.pgm: expected a PGM image (P5 or P2)");
+  y = Write("tebvs_txt.yaml",
+            "image: tebvs_txt.pgm\nresolution: 0.1\norigin: [0, 0, 0]\n");
+  EXPECT_EQ(msg(y), ::testing::TempDir() +
+                        "/tebvs_txt.pgm: expected a PGM image (P5 or P2)");
 }
 
 }  // namespace

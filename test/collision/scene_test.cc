@@ -1,5 +1,6 @@
-// The collision scene: broad phase against brute force, exact clearance, moving-obstacle
-// prediction, concurrent queries, and teb_local_planner's association rule.
+// The collision scene: broad phase against brute force, exact clearance,
+// moving-obstacle prediction, concurrent queries, and teb_local_planner's
+// association rule.
 #include "collision/scene.h"
 
 #include <gtest/gtest.h>
@@ -18,7 +19,9 @@ Problem RandomObstacles(int count, unsigned seed) {
   Problem p;
   for (int i = 0; i < count; ++i) {
     Obstacle o;
-    o.type = i % 3 == 0 ? Obstacle::Type::kPoint : (i % 3 == 1 ? Obstacle::Type::kCircle : Obstacle::Type::kSegment);
+    o.type = i % 3 == 0 ? Obstacle::Type::kPoint
+                        : (i % 3 == 1 ? Obstacle::Type::kCircle
+                                      : Obstacle::Type::kSegment);
     o.position = {u(rng), u(rng)};
     o.radius = 0.1;
     o.start = o.position;
@@ -41,7 +44,8 @@ TEST(CollisionScene, BroadPhaseReturnsEveryObstacleWithinTheRadius) {
     const double radius = 0.2 + u(rng) / 10;
     (*scene)->Query(q.x(), q.y(), radius, 0.0, &found);
     for (int i = 0; i < (*scene)->size(); ++i) {
-      const double d = point.SignedDistanceTo(q.data(), (*scene)->obstacle(i).shape);
+      const double d =
+          point.SignedDistanceTo(q.data(), (*scene)->obstacle(i).shape);
       if (d <= radius) {
         EXPECT_TRUE(std::binary_search(found.begin(), found.end(), i)) << i;
       }
@@ -64,7 +68,8 @@ TEST(CollisionScene, ClearanceIsTheExactMinimumOverAllObstacles) {
     const Pose2 q(u(rng), u(rng), u(rng));
     double brute = std::numeric_limits<double>::infinity();
     for (int i = 0; i < (*scene)->size(); ++i) {
-      brute = std::min(brute, fp.SignedDistanceTo(q.data(), (*scene)->obstacle(i).shape));
+      brute = std::min(
+          brute, fp.SignedDistanceTo(q.data(), (*scene)->obstacle(i).shape));
     }
     EXPECT_DOUBLE_EQ((*scene)->Clearance(fp, q, 0.0).distance, brute);
   }
@@ -83,9 +88,12 @@ TEST(CollisionScene, MovingObstaclesArePredictedAtTheirTime) {
   ASSERT_TRUE(scene.ok());
   EXPECT_EQ((*scene)->ShapeAt(0, 1.5).vertices[0].y, 3.0);
   const Footprint point = Footprint::From(FootprintSpec());
-  // 1e-9: the distance between cores is rounded off within 1e-9 m of contact (SafeSqrt).
-  EXPECT_NEAR((*scene)->Clearance(point, Pose2(1, 3, 0), 1.5).distance, -0.5, 1e-9);
-  EXPECT_NEAR((*scene)->Clearance(point, Pose2(1, 3, 0), 0.0).distance, 2.5, 1e-12);
+  // 1e-9: the distance between cores is rounded off within 1e-9 m of contact
+  // (SafeSqrt).
+  EXPECT_NEAR((*scene)->Clearance(point, Pose2(1, 3, 0), 1.5).distance, -0.5,
+              1e-9);
+  EXPECT_NEAR((*scene)->Clearance(point, Pose2(1, 3, 0), 0.0).distance, 2.5,
+              1e-12);
   std::vector<int> found;
   (*scene)->Query(1, 3, 0.1, 1.5, &found);
   EXPECT_EQ(found, std::vector<int>{0});
@@ -94,7 +102,8 @@ TEST(CollisionScene, MovingObstaclesArePredictedAtTheirTime) {
   // Not predicted when moving obstacles are switched off: static at t = 0.
   p.config.obstacles.include_dynamic_obstacles = false;
   auto fixed = CollisionScene::Build(p);
-  EXPECT_NEAR((*fixed)->Clearance(point, Pose2(1, 3, 0), 1.5).distance, 2.5, 1e-12);
+  EXPECT_NEAR((*fixed)->Clearance(point, Pose2(1, 3, 0), 1.5).distance, 2.5,
+              1e-12);
 }
 
 TEST(CollisionScene, TwoThreadsQueryOneScene) {
@@ -107,7 +116,9 @@ TEST(CollisionScene, TwoThreadsQueryOneScene) {
     single[k] = (*scene)->Clearance(point, Pose2(0.025 * k, 5, 0), 0).distance;
   }
   auto run = [&](std::vector<double>* out) {
-    for (int k = 0; k < 400; ++k) (*out)[k] = (*scene)->Clearance(point, Pose2(0.025 * k, 5, 0), 0).distance;
+    for (int k = 0; k < 400; ++k)
+      (*out)[k] =
+          (*scene)->Clearance(point, Pose2(0.025 * k, 5, 0), 0).distance;
   };
   std::thread t1(run, &a), t2(run, &b);
   t1.join();
@@ -124,19 +135,22 @@ TEST(AssociateObstacles, TebLocalPlannersRule) {
     o.position = {x, y};
     return o;
   };
-  // Pose 1 at the origin heading +x; min_obstacle_dist 0.5: forced within 0.75, cut off at 2.5.
-  p.obstacles = {point(0.3, 0.5), point(0, 1.0), point(0, 2.0), point(0.2, -1.5),
-                 point(0, -2.2), point(4, 0), point(-0.6, 0.1)};
+  // Pose 1 at the origin heading +x; min_obstacle_dist 0.5: forced within 0.75,
+  // cut off at 2.5.
+  p.obstacles = {point(0.3, 0.5),  point(0, 1.0),  point(0, 2.0),
+                 point(0.2, -1.5), point(0, -2.2), point(4, 0),
+                 point(-0.6, 0.1)};
   auto scene = CollisionScene::Build(p);
   ASSERT_TRUE(scene.ok());
   Band band;
   band.poses() = {Pose2(-1, 0, 0), Pose2(0, 0, 0), Pose2(1, 0, 0)};
   band.dts() = {1, 1};
-  const auto assoc = AssociateObstacles(**scene, Footprint::From(FootprintSpec()), band,
-                                        p.config.obstacles);
+  const auto assoc = AssociateObstacles(
+      **scene, Footprint::From(FootprintSpec()), band, p.config.obstacles);
   EXPECT_TRUE(assoc[0].empty());
   EXPECT_TRUE(assoc[2].empty());
-  // Forced: 0 (0.58 m) and 6 (0.61 m); nearest left beyond that: 1; nearest right: 3.
+  // Forced: 0 (0.58 m) and 6 (0.61 m); nearest left beyond that: 1; nearest
+  // right: 3.
   EXPECT_EQ(assoc[1], (std::vector<int>{0, 1, 3, 6}));
 }
 
@@ -154,10 +168,12 @@ TEST(CheckBand, ClearanceAlongTheBandIncludesSamplesBetweenPoses) {
   circle.type = FootprintSpec::Type::kCircle;
   circle.radius = 0.1;
   const BandClearance c = CheckBand(**scene, Footprint::From(circle), band, 2);
-  EXPECT_NEAR(c.min_clearance, -0.05, 1e-12);  // between poses 0 and 1, not at them
+  EXPECT_NEAR(c.min_clearance, -0.05,
+              1e-12);  // between poses 0 and 1, not at them
   EXPECT_TRUE(c.collides);
   EXPECT_TRUE(c.first_poses_collide);
-  const BandClearance late = CheckBand(**scene, Footprint::From(circle), band, 1);
+  const BandClearance late =
+      CheckBand(**scene, Footprint::From(circle), band, 1);
   EXPECT_FALSE(late.first_poses_collide);
 }
 

@@ -1,7 +1,8 @@
-// End-to-end planning with obstacles: each obstacle type, a polygon robot in a corridor, a map
-// from a map_server YAML, a gap narrower than the robot, a moving obstacle, a start inside an
-// obstacle, and BARN worlds with their global path as initial path. Checks use the returned
-// band and exact distances recomputed here.
+// End-to-end planning with obstacles: each obstacle type, a polygon robot in a
+// corridor, a map from a map_server YAML, a gap narrower than the robot, a
+// moving obstacle, a start inside an obstacle, and BARN worlds with their
+// global path as initial path. Checks use the returned band and exact distances
+// recomputed here.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -21,8 +22,9 @@ Problem Load(const std::string& path) {
   return p.ok() ? *p : Problem();
 }
 
-// Smallest exact clearance of the returned poses (and 20 samples between each pair) to the
-// problem's obstacles at the poses' times: an independent recomputation of min_clearance.
+// Smallest exact clearance of the returned poses (and 20 samples between each
+// pair) to the problem's obstacles at the poses' times: an independent
+// recomputation of min_clearance.
 double RecomputedClearance(const Result& r, const Problem& p) {
   auto scene = CollisionScene::Build(p);
   EXPECT_TRUE(scene.ok());
@@ -37,7 +39,8 @@ double RecomputedClearance(const Result& r, const Problem& p) {
                     a.theta + f * NormalizeAngle(b.theta - a.theta));
       const double t = a.t + f * (b.t - a.t);
       for (int j = 0; j < (*scene)->size(); ++j) {
-        best = std::min(best, fp.SignedDistanceTo(q.data(), (*scene)->ShapeAt(j, t)));
+        best = std::min(best,
+                        fp.SignedDistanceTo(q.data(), (*scene)->ShapeAt(j, t)));
       }
     }
   }
@@ -46,21 +49,27 @@ double RecomputedClearance(const Result& r, const Problem& p) {
 
 void ExpectClearOf(const Result& r, const Problem& p) {
   ASSERT_TRUE(r.min_clearance.has_value());
-  const double required = p.config.obstacles.min_obstacle_dist - p.config.optimization.penalty_epsilon;
+  const double required = p.config.obstacles.min_obstacle_dist -
+                          p.config.optimization.penalty_epsilon;
   EXPECT_TRUE(r.feasible) << r.message;
   EXPECT_NE(r.status, PlanStatus::kInfeasible);
   EXPECT_GE(*r.min_clearance, required);
-  // Reported clearance: the exact minimum over poses and samples (ours samples more finely
-  // than every 0.05 m, the recomputation 20 times per segment).
+  // Reported clearance: the exact minimum over poses and samples (ours samples
+  // more finely than every 0.05 m, the recomputation 20 times per segment).
   EXPECT_NEAR(*r.min_clearance, RecomputedClearance(r, p), 2e-3);
-  EXPECT_NEAR(r.violations.clearance, std::max(0.0, p.config.obstacles.min_obstacle_dist - *r.min_clearance), 1e-12);
+  EXPECT_NEAR(
+      r.violations.clearance,
+      std::max(0.0, p.config.obstacles.min_obstacle_dist - *r.min_clearance),
+      1e-12);
 }
 
 Problem OneObstacle(const std::string& obstacle_json) {
-  const std::string text = R"({"start": {"x": 0, "y": 0, "theta": 0}, "goal": {"x": 4, "y": 0, "theta": 0},
+  const std::string text =
+      R"({"start": {"x": 0, "y": 0, "theta": 0}, "goal": {"x": 4, "y": 0, "theta": 0},
     "robot": {"footprint": {"type": "circle", "radius": 0.2}, "max_vel_x": 0.5, "max_vel_theta": 1.0,
               "acc_lim_x": 0.5, "acc_lim_theta": 1.0},
-    "obstacles": [)" + obstacle_json + R"(],
+    "obstacles": [)" +
+      obstacle_json + R"(],
     "obstacle_options": {"min_obstacle_dist": 0.2, "inflation_dist": 0.35}})";
   StatusOr<Problem> p = ParseProblem(text);
   EXPECT_TRUE(p.ok()) << p.status().message();
@@ -69,28 +78,32 @@ Problem OneObstacle(const std::string& obstacle_json) {
 
 class ObstacleTypeTest : public ::testing::TestWithParam<const char*> {};
 
-// An obstacle 0.35 m beside the straight line, 0.15 m inside the wanted clearance: the band
-// must bend away.
+// An obstacle 0.35 m beside the straight line, 0.15 m inside the wanted
+// clearance: the band must bend away.
 TEST_P(ObstacleTypeTest, BandKeepsItsDistance) {
   const Problem p = OneObstacle(GetParam());
   StatusOr<Result> r = Planner().Plan(p);
   ASSERT_TRUE(r.ok()) << r.status().message();
   ExpectClearOf(*r, p);
   double deviation = 0;
-  for (const auto& q : r->trajectory) deviation = std::max(deviation, std::abs(q.y));
+  for (const auto& q : r->trajectory)
+    deviation = std::max(deviation, std::abs(q.y));
   EXPECT_GT(deviation, 0.02);
 }
 
 INSTANTIATE_TEST_SUITE_P(
     EachType, ObstacleTypeTest,
-    ::testing::Values(R"({"type": "point", "position": [2.0, 0.35]})",
-                      R"({"type": "circle", "center": [2.0, -0.55], "radius": 0.2})",
-                      R"({"type": "segment", "start": [2.0, 0.35], "end": [2.0, 1.35]})",
-                      R"({"type": "polygon", "vertices": [[1.8, 0.35], [2.2, 0.35], [2.2, 0.85], [1.8, 0.85]]})"));
+    ::testing::Values(
+        R"({"type": "point", "position": [2.0, 0.35]})",
+        R"({"type": "circle", "center": [2.0, -0.55], "radius": 0.2})",
+        R"({"type": "segment", "start": [2.0, 0.35], "end": [2.0, 1.35]})",
+        R"({"type": "polygon", "vertices": [[1.8, 0.35], [2.2, 0.35], [2.2, 0.85], [1.8, 0.85]]})"));
 
 TEST(Obstacles, MovingObstacleIsAvoidedWhereItWillBe) {
-  // On the path at t = 0, gone (2.25 m up) when the robot arrives after ~4.5 s: no detour.
-  const Problem p = OneObstacle(R"({"type": "circle", "center": [2.0, 0.0], "radius": 0.2, "velocity": [0.0, 0.5]})");
+  // On the path at t = 0, gone (2.25 m up) when the robot arrives after ~4.5 s:
+  // no detour.
+  const Problem p = OneObstacle(
+      R"({"type": "circle", "center": [2.0, 0.0], "radius": 0.2, "velocity": [0.0, 0.5]})");
   StatusOr<Result> r = Planner().Plan(p);
   ASSERT_TRUE(r.ok());
   ExpectClearOf(*r, p);
@@ -101,27 +114,32 @@ TEST(Obstacles, MovingObstacleIsAvoidedWhereItWillBe) {
   StatusOr<Result> f = Planner().Plan(frozen);
   ASSERT_TRUE(f.ok());
   double deviation = 0;
-  for (const auto& q : f->trajectory) deviation = std::max(deviation, std::abs(q.y));
+  for (const auto& q : f->trajectory)
+    deviation = std::max(deviation, std::abs(q.y));
   EXPECT_TRUE(deviation > 0.1 || !f->feasible);
 }
 
 TEST(Obstacles, PolygonRobotInACorridor) {
-  const Problem p = Load(std::string(TEBVS_SOURCE_DIR) + "/examples/corridor_polygon_robot.json");
+  const Problem p = Load(std::string(TEBVS_SOURCE_DIR) +
+                         "/examples/corridor_polygon_robot.json");
   StatusOr<Result> r = Planner().Plan(p);
   ASSERT_TRUE(r.ok());
   ExpectClearOf(*r, p);
 }
 
 TEST(Obstacles, MapServerMap) {
-  const Problem p = Load(std::string(TEBVS_SOURCE_DIR) + "/examples/map_room.json");
+  const Problem p =
+      Load(std::string(TEBVS_SOURCE_DIR) + "/examples/map_room.json");
   StatusOr<Result> r = Planner().Plan(p);
   ASSERT_TRUE(r.ok()) << r.status().message();
   ExpectClearOf(*r, p);
 }
 
 TEST(Obstacles, GridMapFromJson) {
-  // 6 x 2 m at 0.1 m; a block of cells at x in [1.8, 2.2], y in [0.6, 1.0] next to the line y = 0.4.
-  nlohmann::json j = nlohmann::json::parse(R"({"start": {"x": 0.3, "y": 0.4, "theta": 0},
+  // 6 x 2 m at 0.1 m; a block of cells at x in [1.8, 2.2], y in [0.6, 1.0] next
+  // to the line y = 0.4.
+  nlohmann::json j =
+      nlohmann::json::parse(R"({"start": {"x": 0.3, "y": 0.4, "theta": 0},
     "goal": {"x": 5.0, "y": 0.4, "theta": 0},
     "robot": {"footprint": {"type": "circle", "radius": 0.15}, "max_vel_x": 0.5, "max_vel_theta": 1.0,
               "acc_lim_x": 0.5, "acc_lim_theta": 1.0},
@@ -129,7 +147,11 @@ TEST(Obstacles, GridMapFromJson) {
   std::vector<int> data(60 * 20, 0);
   for (int r = 6; r < 10; ++r)
     for (int c = 18; c < 22; ++c) data[r * 60 + c] = 100;
-  j["map"] = {{"resolution", 0.1}, {"origin", {0.0, 0.0}}, {"width", 60}, {"height", 20}, {"data", data}};
+  j["map"] = {{"resolution", 0.1},
+              {"origin", {0.0, 0.0}},
+              {"width", 60},
+              {"height", 20},
+              {"data", data}};
   StatusOr<Problem> p = ParseProblem(j.dump());
   ASSERT_TRUE(p.ok()) << p.status().message();
   StatusOr<Result> r = Planner().Plan(*p);
@@ -138,7 +160,8 @@ TEST(Obstacles, GridMapFromJson) {
 }
 
 TEST(Obstacles, GapNarrowerThanTheRobotIsNotPassed) {
-  const Problem p = Load(std::string(TEBVS_SOURCE_DIR) + "/examples/narrow_gap.json");
+  const Problem p =
+      Load(std::string(TEBVS_SOURCE_DIR) + "/examples/narrow_gap.json");
   StatusOr<Result> r = Planner().Plan(p);
   ASSERT_TRUE(r.ok());
   // Either reported infeasible, or a detour that never collides.
@@ -152,7 +175,8 @@ TEST(Obstacles, GapNarrowerThanTheRobotIsNotPassed) {
 }
 
 TEST(Obstacles, StartInsideAnObstacleIsInfeasibleButTriesToLeave) {
-  const Problem p = Load(std::string(TEBVS_SOURCE_DIR) + "/examples/start_in_obstacle.json");
+  const Problem p =
+      Load(std::string(TEBVS_SOURCE_DIR) + "/examples/start_in_obstacle.json");
   StatusOr<Result> r = Planner().Plan(p);
   ASSERT_TRUE(r.ok());  // not an input error
   EXPECT_EQ(r->status, PlanStatus::kInfeasible);
@@ -164,7 +188,8 @@ TEST(Obstacles, StartInsideAnObstacleIsInfeasibleButTriesToLeave) {
     return (*scene)->Clearance(fp, Pose2(q.x, q.y, q.theta), q.t).distance;
   };
   EXPECT_LT(clearance(r->trajectory[0]), 0.0);
-  EXPECT_GT(clearance(r->trajectory[2]), clearance(r->trajectory[0]));  // on its way out
+  EXPECT_GT(clearance(r->trajectory[2]),
+            clearance(r->trajectory[0]));  // on its way out
   EXPECT_GT(clearance(r->trajectory.back()), 0.0);
   EXPECT_GT(r->command.v, 0.0);  // a command comes back with the status
 }
@@ -172,7 +197,9 @@ TEST(Obstacles, StartInsideAnObstacleIsInfeasibleButTriesToLeave) {
 TEST(Obstacles, BarnWorldsWithTheirGlobalPath) {
   int solved = 0;
   for (int k = 0; k <= 27; k += 3) {
-    const std::string path = std::string(TEBVS_SHARED_DIR) + "/datasets/barn/barn_" + std::to_string(k) + ".json";
+    const std::string path = std::string(TEBVS_SHARED_DIR) +
+                             "/datasets/barn/barn_" + std::to_string(k) +
+                             ".json";
     std::ifstream in(path);
     if (!in) GTEST_SKIP() << "no " << path;
     std::stringstream s;

@@ -94,6 +94,18 @@ void BM_ReferenceC(benchmark::State& state) {
 void BM_Barn0(benchmark::State& state) { Plan(state, Barn(0)); }
 void BM_MrpbOffice(benchmark::State& state) { Plan(state, Mrpb()); }
 
+// A control loop's case: the planner (and its scene) is kept, the problem
+// planned again.
+void BM_MrpbOffice_Replan(benchmark::State& state) {
+  const Problem p = Mrpb();
+  Planner planner;
+  if (!planner.Plan(p).ok()) return state.SkipWithError("plan failed");
+  for (auto _ : state) {
+    planner.Reset();  // same cold band each time; only the scene is reused
+    benchmark::DoNotOptimize(planner.Plan(p).ok());
+  }
+}
+
 void BM_SceneBuild_MrpbOffice(benchmark::State& state) {
   const Problem p = Mrpb();
   for (auto _ : state) benchmark::DoNotOptimize(CollisionScene::Build(p).ok());
@@ -130,6 +142,7 @@ BENCHMARK(BM_ReferenceB)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ReferenceC)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Barn0)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MrpbOffice)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MrpbOffice_Replan)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SceneBuild_MrpbOffice)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DistanceQuery)->DenseRange(0, 4)->Unit(benchmark::kNanosecond);
 

@@ -21,11 +21,7 @@ bool OccupancyGrid::CellOf(double x, double y, int* col, int* row) const {
 
 OccupancyGrid GridFromSpec(const MapSpec& spec) {
   OccupancyGrid g;
-  g.resolution = spec.resolution;
-  g.origin = spec.origin;
-  g.width = spec.width;
-  g.height = spec.height;
-  g.cells = spec.data;
+  static_cast<MapSpec&>(g) = spec;
   return g;
 }
 
@@ -166,13 +162,13 @@ StatusOr<OccupancyGrid> LoadRosMap(const std::string& yaml_path) {
   g.origin = {origin[0], origin[1]};
   g.width = w;
   g.height = h;
-  g.cells.resize(pixels.size());
+  g.data.resize(pixels.size());
   for (int r = 0; r < h; ++r) {
     for (int c = 0; c < w; ++c) {
       const int p = pixels[static_cast<size_t>(h - 1 - r) * w +
                            c];  // top image row = max y
       const double occ = negate ? p / 255.0 : (255 - p) / 255.0;
-      g.cells[static_cast<size_t>(r) * w + c] =
+      g.data[static_cast<size_t>(r) * w + c] =
           occ > occupied ? 100 : (occ < free_t ? 0 : -1);
     }
   }

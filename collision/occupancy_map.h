@@ -13,17 +13,12 @@
 
 namespace tebvs {
 
-// Row-major from `origin` (lower-left corner of cell 0; row 0 is the lowest y),
-// values as nav_msgs/OccupancyGrid: 0 free, 100 occupied, -1 unknown.
-struct OccupancyGrid {
-  double resolution = 0.0;
-  Vec2 origin;
-  int width = 0;
-  int height = 0;
-  std::vector<int8_t> cells;
-
+// A problem's MapSpec grid with cell look-ups: row-major from `origin`
+// (lower-left corner of cell 0; row 0 is the lowest y), values as
+// nav_msgs/OccupancyGrid: 0 free, 100 occupied, -1 unknown.
+struct OccupancyGrid : MapSpec {
   int8_t At(int col, int row) const {
-    return cells[static_cast<size_t>(row) * width + col];
+    return data[static_cast<size_t>(row) * width + col];
   }
   // Cell containing (x, y); false outside the grid.
   bool CellOf(double x, double y, int* col, int* row) const;

@@ -51,6 +51,20 @@ struct MapSpec {
       yaml_path;  // set instead of the grid: resolved against the problem file
 };
 
+inline bool operator==(const Vec2& a, const Vec2& b) {
+  return a.x == b.x && a.y == b.y;
+}
+inline bool operator==(const Obstacle& a, const Obstacle& b) {
+  return a.type == b.type && a.position == b.position && a.radius == b.radius &&
+         a.start == b.start && a.end == b.end && a.vertices == b.vertices &&
+         a.dynamic == b.dynamic && a.velocity == b.velocity;
+}
+inline bool operator==(const MapSpec& a, const MapSpec& b) {
+  return a.resolution == b.resolution && a.origin == b.origin &&
+         a.width == b.width && a.height == b.height && a.data == b.data &&
+         a.yaml_path == b.yaml_path;
+}
+
 struct Problem {
   StartState start;
   GoalState goal;

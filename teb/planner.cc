@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 
 #include "ceres/solver.h"
 #include "collision/association.h"
@@ -26,6 +27,12 @@ namespace tebvs {
 struct Planner::Impl {
   SolverSettings settings;
   Band band;
+  // The scene and what it was built from.
+  std::shared_ptr<const CollisionScene> scene;
+  std::vector<Obstacle> scene_obstacles;
+  std::optional<MapSpec> scene_map;
+  bool scene_dynamic = true;
+  bool scene_unknown_occupied = false;
 };
 
 Planner::Planner() : Planner(SolverSettings()) {}
@@ -38,6 +45,9 @@ Planner& Planner::operator=(Planner&&) noexcept = default;
 
 void Planner::Reset() { impl_->band = Band(); }
 const Band& Planner::band() const { return impl_->band; }
+std::shared_ptr<const CollisionScene> Planner::scene() const {
+  return impl_->scene;
+}
 
 namespace {
 
@@ -139,13 +149,25 @@ StatusOr<Result> Planner::Plan(const Problem& p) {
   Result result;
   result.method = p.method;
   // The collision scene (broad phase, map cells) and the footprint.
-  std::shared_ptr<const CollisionScene> scene;
-  if (!p.obstacles.empty() || p.map) {
-    StatusOr<std::shared_ptr<const CollisionScene>> built =
-        CollisionScene::Build(p);
-    if (!built.ok()) return built.status();
-    scene = std::move(built).value();
+  Impl& im = *impl_;
+  const bool same_scene =
+      im.scene && im.scene_obstacles == p.obstacles && im.scene_map == p.map &&
+      im.scene_dynamic == cfg.obstacles.include_dynamic_obstacles &&
+      im.scene_unknown_occupied == cfg.obstacles.unknown_is_occupied;
+  if (!same_scene) {
+    im.scene.reset();
+    if (!p.obstacles.empty() || p.map) {
+      StatusOr<std::shared_ptr<const CollisionScene>> built =
+          CollisionScene::Build(p);
+      if (!built.ok()) return built.status();
+      im.scene = std::move(built).value();
+      im.scene_obstacles = p.obstacles;
+      im.scene_map = p.map;
+      im.scene_dynamic = cfg.obstacles.include_dynamic_obstacles;
+      im.scene_unknown_occupied = cfg.obstacles.unknown_is_occupied;
+    }
   }
+  const std::shared_ptr<const CollisionScene> scene = im.scene;
   const Footprint footprint = Footprint::From(cfg.robot.footprint);
   std::vector<std::vector<int>> association;
   ObstacleTerms obstacle_terms;

@@ -15,6 +15,8 @@
 
 namespace tebvs {
 
+class CollisionScene;
+
 // Solver choices that are implementation details rather than TEB parameters.
 struct SolverSettings {
   // Solve each round with BandedLevenbergMarquardt (teb/banded_lm.h: Ceres's LM
@@ -58,6 +60,11 @@ class Planner {
   void Reset();
   // The band of the last Plan() (empty before the first).
   const Band& band() const;
+  // The collision scene of the last Plan() (null without obstacles). It is
+  // kept, not rebuilt, while the problem's obstacles, map,
+  // include_dynamic_obstacles and unknown_is_occupied stay the same: a map is
+  // read once, not every control cycle.
+  std::shared_ptr<const CollisionScene> scene() const;
 
  private:
   struct Impl;

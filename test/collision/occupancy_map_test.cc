@@ -40,7 +40,7 @@ TEST_P(RealMapTest, LoadsWithTheRightCellsAndCoordinates) {
   EXPECT_EQ(g->resolution, 0.05);
   EXPECT_EQ(g->origin.x, m.origin);
   int occ = 0, fr = 0, unk = 0;
-  for (int8_t c : g->cells) (c == 100 ? occ : c == 0 ? fr : unk)++;
+  for (int8_t c : g->data) (c == 100 ? occ : c == 0 ? fr : unk)++;
   EXPECT_EQ(occ, m.occupied);
   EXPECT_EQ(fr, m.free);
   EXPECT_EQ(unk, m.unknown);
@@ -112,7 +112,7 @@ TEST(LoadRosMap, BadFilesAreClearErrors) {
             "image: tebvs_ok.pgm\nresolution: 0.1\norigin: [0, 0, 0]\n");
   StatusOr<OccupancyGrid> g = LoadRosMap(ok);
   ASSERT_TRUE(g.ok()) << g.status().message();
-  EXPECT_EQ(g->cells, (std::vector<int8_t>{100, 0}));
+  EXPECT_EQ(g->data, (std::vector<int8_t>{100, 0}));
   EXPECT_EQ(msg("/nonexistent/map.yaml"),
             "/nonexistent/map.yaml: cannot open map file");
   std::string y =

@@ -135,6 +135,24 @@ TEST(Obstacles, MapServerMap) {
   ExpectClearOf(*r, p);
 }
 
+TEST(Obstacles, PlannerKeepsItsSceneWhileObstaclesAndMapStayTheSame) {
+  Problem p = Load(std::string(TEBVS_SOURCE_DIR) + "/examples/map_room.json");
+  Planner planner;
+  ASSERT_TRUE(planner.Plan(p).ok());
+  const auto first = planner.scene();
+  ASSERT_NE(first, nullptr);
+  EXPECT_GT(first->num_map_boxes(), 0);
+  p.start.pose = Pose2(0.7, 1.5, 0.0);  // the robot moved: same world
+  ASSERT_TRUE(planner.Plan(p).ok());
+  EXPECT_EQ(planner.scene(), first);
+  Obstacle o;
+  o.position = {4.0, 1.0};
+  p.obstacles.push_back(o);  // the world changed
+  ASSERT_TRUE(planner.Plan(p).ok());
+  EXPECT_NE(planner.scene(), first);
+  EXPECT_EQ(planner.scene()->size(), first->size() + 1);
+}
+
 TEST(Obstacles, GridMapFromJson) {
   // 6 x 2 m at 0.1 m; a block of cells at x in [1.8, 2.2], y in [0.6, 1.0] next
   // to the line y = 0.4.

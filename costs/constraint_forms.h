@@ -70,6 +70,13 @@ class PenaltyForm {
   bool Apply(const T* g, T* r) const {
     const double scale = spec_.scale == nullptr ? 1.0 : std::sqrt(*spec_.scale);
     for (int i = 0; i < kNum; ++i) {
+      if (spec_.split[i]) {  // augmented Lagrangian (TEB-VS)
+        const double rho = *spec_.rho;
+        const double shift = spec_.multiplier[i] / rho +
+                             (Constraint::kIsEquality ? 0.0 : spec_.slack[i]);
+        r[i] = std::sqrt(rho) * (g[i] + T(shift));
+        continue;
+      }
       const double s = (spec_.unscaled[i] ? 1.0 : scale) * sqrt_2w_[i];
       if constexpr (Constraint::kIsEquality) {
         r[i] = s * g[i];

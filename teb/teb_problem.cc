@@ -3,6 +3,7 @@
 #include "teb/teb_problem.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -45,6 +46,93 @@ std::vector<int> AttachViaPoints(const Band& band,
   return out;
 }
 
+namespace {
+constexpr int kV = static_cast<int>(Family::kVelocity);
+constexpr int kW = static_cast<int>(Family::kAngularVelocity);
+constexpr int kA = static_cast<int>(Family::kAcceleration);
+constexpr int kAA = static_cast<int>(Family::kAngularAcceleration);
+constexpr int kC = static_cast<int>(Family::kClearance);
+constexpr int kDC = static_cast<int>(Family::kDynamicClearance);
+constexpr int kTR = static_cast<int>(Family::kTurningRadius);
+constexpr int kFD = static_cast<int>(Family::kForwardDrive);
+constexpr int kK = static_cast<int>(Family::kKinematics);
+constexpr const char* kFamilyNames[kNumFamilies] = {
+    "velocity",  "angular_velocity",  "acceleration",   "angular_acceleration",
+    "clearance", "dynamic_clearance", "turning_radius", "forward_drive",
+    "kinematics"};
+}  // namespace
+
+const char* FamilyName(Family f) { return kFamilyNames[static_cast<int>(f)]; }
+
+std::array<bool, kNumFamilies> SplitFamilies(const AdmmOptions& admm) {
+  std::array<bool, kNumFamilies> out{};
+  if (!admm.split.empty()) {
+    for (const std::string& name : admm.split) {
+      for (int f = 0; f < kNumFamilies; ++f)
+        out[f] = out[f] || name == kFamilyNames[f];
+    }
+  } else if (admm.preset == "paper") {
+    out[kV] = out[kW] = true;
+  } else {
+    out.fill(true);
+  }
+  return out;
+}
+
+template <int N>
+PenaltySpec<N> TebProblem::Bind(PenaltySpec<N> spec, const char* term,
+                                bool equality, const std::array<int, N>& family,
+                                int anchor_pose, int obstacle) {
+  if (split_families_ == nullptr) return spec;
+  bool any = false;
+  for (int i = 0; i < N; ++i) {
+    spec.split[i] = family[i] >= 0 && (*split_families_)[family[i]];
+    any = any || spec.split[i];
+  }
+  if (!any) return spec;
+  split_storage_.push_back(std::make_unique<double[]>(2 * N));  // zeros
+  double* slack = split_storage_.back().get();
+  double* multiplier = slack + N;
+  spec.slack = slack;
+  spec.multiplier = multiplier;
+  spec.rho = equality ? &gamma_ : &rho_;
+  const int block = static_cast<int>(band_blocks_.size());
+  split_blocks_.push_back(block);
+  for (int i = 0; i < N; ++i) {
+    if (!spec.split[i]) continue;
+    split_.push_back({static_cast<Family>(family[i]), equality, term,
+                      anchor_pose, i, obstacle, block, slack + i,
+                      multiplier + i});
+  }
+  return spec;
+}
+
+void TebProblem::EvaluateSplit(std::vector<double>* g, double* objective) {
+  g->assign(split_.size(), 0.0);
+  std::vector<double> r;
+  std::vector<char> is_split;
+  double f = 0.0;
+  size_t next = 0;  // split_ is ordered by block
+  for (int b = 0; b < static_cast<int>(band_blocks_.size()); ++b) {
+    const BandResidualBlock& blk = band_blocks_[b];
+    const int m = blk.cost->num_residuals();
+    r.resize(m);
+    is_split.assign(m, 0);
+    blk.cost->Evaluate(blk.values.data(), r.data(), nullptr);
+    for (; next < split_.size() && split_[next].block == b; ++next) {
+      const SplitComponent& c = split_[next];
+      const double rho = c.equality ? gamma_ : rho_;
+      (*g)[next] = r[c.component] / std::sqrt(rho) - *c.multiplier / rho -
+                   (c.equality ? 0.0 : *c.slack);
+      is_split[c.component] = 1;
+    }
+    for (int i = 0; i < m; ++i) {
+      if (!is_split[i]) f += 0.5 * r[i] * r[i];
+    }
+  }
+  *objective = f;
+}
+
 int TebProblem::OffsetOf(const double* block) const {
   if (block >= first_dt_ && block < first_dt_ + num_intervals_) {
     return 4 * static_cast<int>(block - first_dt_);
@@ -78,7 +166,16 @@ BandedLevenbergMarquardt TebProblem::MakeBandedSolver() const {
 TebProblem::TebProblem(Band* band, const Problem& p,
                        const std::vector<int>& via_attachment,
                        DtLowerBound dt_lower_bound,
-                       const ObstacleTerms* obstacles) {
+                       const ObstacleTerms* obstacles,
+                       const std::array<bool, kNumFamilies>* split) {
+  split_families_ = split;
+  if (split != nullptr) {
+    rho_ = p.config.admm.rho;
+    gamma_ = p.config.admm.gamma;
+  }
+  auto Splits = [&](int family) {
+    return split != nullptr && (*split)[family];
+  };
   ceres::Problem::Options po;
   po.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
   problem_ = std::make_unique<ceres::Problem>(po);
@@ -119,7 +216,8 @@ TebProblem::TebProblem(Band* band, const Problem& p,
 
   // Velocity.
   const bool vel_on = o.weight_max_vel_x > 0 || o.weight_max_vel_theta > 0 ||
-                      (omni && o.weight_max_vel_y > 0);
+                      (omni && o.weight_max_vel_y > 0) || Splits(kV) ||
+                      Splits(kW);
   for (int i = 0; vel_on && i < n; ++i) {
     if (omni) {
       const OmniVelocityConstraint c{r.max_vel_x, r.max_vel_x_backwards,
@@ -131,8 +229,9 @@ TebProblem::TebProblem(Band* band, const Problem& p,
       // near zero).
       Add("velocity",
           CreateOmniVelocityPenalty(
-              c, MakeSpec<7>({wx, wx, wy, wy, wt, wt, wx},
-                             {eps, eps, 0, 0, eps, eps, eps})),
+              c, Bind<7>(MakeSpec<7>({wx, wx, wy, wy, wt, wt, wx},
+                                     {eps, eps, 0, 0, eps, eps, eps}),
+                         "velocity", false, {kV, kV, kV, kV, kW, kW, kV}, i)),
           {pose(i), pose(i + 1), dt(i)});
     } else {
       const VelocityConstraint c{r.max_vel_x, r.max_vel_x_backwards,
@@ -140,14 +239,16 @@ TebProblem::TebProblem(Band* band, const Problem& p,
       const double wx = o.weight_max_vel_x, wt = o.weight_max_vel_theta;
       Add("velocity",
           CreateVelocityPenalty(
-              c, MakeSpec<4>({wx, wx, wt, wt}, {eps, eps, eps, eps})),
+              c, Bind<4>(MakeSpec<4>({wx, wx, wt, wt}, {eps, eps, eps, eps}),
+                         "velocity", false, {kV, kV, kW, kW}, i)),
           {pose(i), pose(i + 1), dt(i)});
     }
   }
 
   // Acceleration: start, between segments, goal.
   const bool acc_on = o.weight_acc_lim_x > 0 || o.weight_acc_lim_theta > 0 ||
-                      (omni && o.weight_acc_lim_y > 0);
+                      (omni && o.weight_acc_lim_y > 0) || Splits(kA) ||
+                      Splits(kAA);
   if (acc_on && n >= 1) {
     const double wx = o.weight_acc_lim_x, wy = o.weight_acc_lim_y,
                  wt = o.weight_acc_lim_theta;
@@ -156,31 +257,42 @@ TebProblem::TebProblem(Band* band, const Problem& p,
                                        r.acc_lim_theta};
       const auto spec =
           MakeSpec<6>({wx, wx, wy, wy, wt, wt}, {eps, eps, eps, eps, eps, eps});
+      const std::array<int, 6> fam = {kA, kA, kA, kA, kAA, kAA};
       Add("acceleration",
           CreateOmniAccelerationStartPenalty(
-              {lim, p.start.v, p.start.vy, p.start.omega}, spec),
-          {pose(0), pose(1), dt(0)});
-      for (int i = 0; i + 1 < n; ++i) {
-        Add("acceleration", CreateOmniAccelerationPenalty({lim}, spec),
-            {pose(i), pose(i + 1), pose(i + 2), dt(i), dt(i + 1)});
-      }
-      Add("acceleration",
-          CreateOmniAccelerationGoalPenalty({lim, p.goal.v}, spec),
-          {pose(n - 1), pose(n), dt(n - 1)});
-    } else {
-      const auto spec = MakeSpec<4>({wx, wx, wt, wt}, {eps, eps, eps, eps});
-      Add("acceleration",
-          CreateAccelerationStartPenalty(
-              {r.acc_lim_x, r.acc_lim_theta, p.start.v, p.start.omega}, spec),
+              {lim, p.start.v, p.start.vy, p.start.omega},
+              Bind<6>(spec, "acceleration_start", false, fam, 0)),
           {pose(0), pose(1), dt(0)});
       for (int i = 0; i + 1 < n; ++i) {
         Add("acceleration",
-            CreateAccelerationPenalty({r.acc_lim_x, r.acc_lim_theta}, spec),
+            CreateOmniAccelerationPenalty(
+                {lim}, Bind<6>(spec, "acceleration", false, fam, i)),
+            {pose(i), pose(i + 1), pose(i + 2), dt(i), dt(i + 1)});
+      }
+      Add("acceleration",
+          CreateOmniAccelerationGoalPenalty(
+              {lim, p.goal.v},
+              Bind<6>(spec, "acceleration_goal", false, fam, n - 1)),
+          {pose(n - 1), pose(n), dt(n - 1)});
+    } else {
+      const auto spec = MakeSpec<4>({wx, wx, wt, wt}, {eps, eps, eps, eps});
+      const std::array<int, 4> fam = {kA, kA, kAA, kAA};
+      Add("acceleration",
+          CreateAccelerationStartPenalty(
+              {r.acc_lim_x, r.acc_lim_theta, p.start.v, p.start.omega},
+              Bind<4>(spec, "acceleration_start", false, fam, 0)),
+          {pose(0), pose(1), dt(0)});
+      for (int i = 0; i + 1 < n; ++i) {
+        Add("acceleration",
+            CreateAccelerationPenalty(
+                {r.acc_lim_x, r.acc_lim_theta},
+                Bind<4>(spec, "acceleration", false, fam, i)),
             {pose(i), pose(i + 1), pose(i + 2), dt(i), dt(i + 1)});
       }
       Add("acceleration",
           CreateAccelerationGoalPenalty(
-              {r.acc_lim_x, r.acc_lim_theta, p.goal.v}, spec),
+              {r.acc_lim_x, r.acc_lim_theta, p.goal.v},
+              Bind<4>(spec, "acceleration_goal", false, fam, n - 1)),
           {pose(n - 1), pose(n), dt(n - 1)});
     }
   }
@@ -189,26 +301,33 @@ TebProblem::TebProblem(Band* band, const Problem& p,
   // (diff-drive; teb_local_planner's car-like edge has none: a car may
   // reverse), turning radius (car-like).
   if (!omni) {
-    for (int i = 0; o.weight_kinematics_nh > 0 && i < n; ++i) {
+    for (int i = 0; (o.weight_kinematics_nh > 0 || Splits(kK)) && i < n; ++i) {
       Add("kinematics",
-          CreateKinematicsPenalty(MakeSpec<1>({o.weight_kinematics_nh}, {0.0})),
+          CreateKinematicsPenalty(
+              Bind<1>(MakeSpec<1>({o.weight_kinematics_nh}, {0.0}),
+                      "kinematics", true, {kK}, i)),
           {pose(i), pose(i + 1)});
     }
   }
   if (r.kinematics == Kinematics::kDiffDrive) {
-    for (int i = 0; o.weight_kinematics_forward_drive > 0 && i < n; ++i) {
+    for (int i = 0;
+         (o.weight_kinematics_forward_drive > 0 || Splits(kFD)) && i < n; ++i) {
       Add("forward_drive",
           CreateForwardDrivePenalty(
-              MakeSpec<1>({o.weight_kinematics_forward_drive}, {0.0})),
+              Bind<1>(MakeSpec<1>({o.weight_kinematics_forward_drive}, {0.0}),
+                      "forward_drive", false, {kFD}, i)),
           {pose(i), pose(i + 1)});
     }
   }
   if (r.kinematics == Kinematics::kCarLike) {
-    for (int i = 0; o.weight_kinematics_turning_radius > 0 && i < n; ++i) {
+    for (int i = 0;
+         (o.weight_kinematics_turning_radius > 0 || Splits(kTR)) && i < n;
+         ++i) {
       Add("turning_radius",
           CreateTurningRadiusPenalty(
               {r.min_turning_radius},
-              MakeSpec<1>({o.weight_kinematics_turning_radius}, {0.0})),
+              Bind<1>(MakeSpec<1>({o.weight_kinematics_turning_radius}, {0.0}),
+                      "turning_radius", false, {kTR}, i)),
           {pose(i), pose(i + 1)});
     }
   }
@@ -233,7 +352,7 @@ TebProblem::TebProblem(Band* band, const Problem& p,
             moving ? o.weight_dynamic_obstacle : o.weight_obstacle;
         const double w1 =
             moving ? o.weight_dynamic_obstacle_inflation : o.weight_inflation;
-        if (w0 <= 0 && w1 <= 0) continue;
+        if (w0 <= 0 && w1 <= 0 && !Splits(moving ? kDC : kC)) continue;
         ObstacleConstraint c{
             *obstacles->footprint,
             obstacles->scene->ShapeAt(k, obstacles->stamps[i]),
@@ -242,8 +361,11 @@ TebProblem::TebProblem(Band* band, const Problem& p,
         PenaltySpec<2> spec =
             MakeSpec<2>({w0, w1}, {eps, 0.0}, &obstacle_weight_scale_);
         spec.unscaled = {false, true};
-        Add(moving ? "dynamic_obstacle" : "obstacle",
-            CreateObstaclePenalty(c, spec), {pose(i)});
+        const char* term = moving ? "dynamic_obstacle" : "obstacle";
+        Add(term,
+            CreateObstaclePenalty(
+                c, Bind<2>(spec, term, false, {moving ? kDC : kC, -1}, i, k)),
+            {pose(i)});
       }
     }
   }

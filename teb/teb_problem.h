@@ -6,6 +6,7 @@
 #ifndef TEBVS_TEB_TEB_PROBLEM_H_
 #define TEBVS_TEB_TEB_PROBLEM_H_
 
+#include <array>
 #include <map>
 #include <memory>
 #include <string>
@@ -17,6 +18,7 @@
 #include "core/band.h"
 #include "core/footprint.h"
 #include "core/problem.h"
+#include "costs/penalty_spec.h"
 #include "teb/banded_lm.h"
 #include "teb/dt_manifold.h"
 
@@ -42,6 +44,42 @@ struct ObstacleTerms {
   std::vector<double> stamps;
 };
 
+// Constraint families, as named in admm.split.
+enum class Family : int8_t {
+  kVelocity,
+  kAngularVelocity,
+  kAcceleration,
+  kAngularAcceleration,
+  kClearance,
+  kDynamicClearance,
+  kTurningRadius,
+  kForwardDrive,
+  kKinematics,
+  kCount
+};
+constexpr int kNumFamilies = static_cast<int>(Family::kCount);
+const char* FamilyName(Family f);
+
+// Which families take the split (augmented-Lagrangian) form: admm.split by
+// name; the preset "paper" splits the velocity limits (linear and angular: the
+// paper's velocity edge); neither given: all families.
+std::array<bool, kNumFamilies> SplitFamilies(const AdmmOptions& admm);
+
+// One split constraint component and its state, for the ADMM coordinator
+// (admm/).
+struct SplitComponent {
+  Family family;
+  bool equality;       // uses gamma and no slack
+  const char* term;    // the term it belongs to
+  int anchor_pose;     // first pose of its residual block (for carrying state
+                       // over)
+  int component;       // index within the residual block
+  int obstacle;        // scene obstacle index, or -1
+  int block;           // residual block index
+  double* slack;       // v (inequalities), read by the residual
+  double* multiplier;  // eta or zeta, read by the residual
+};
+
 class TebProblem {
  public:
   // Builds the problem on `band`, whose pose and dt storage the problem points
@@ -50,7 +88,8 @@ class TebProblem {
   TebProblem(Band* band, const Problem& problem,
              const std::vector<int>& via_attachment,
              DtLowerBound dt_lower_bound,
-             const ObstacleTerms* obstacles = nullptr);
+             const ObstacleTerms* obstacles = nullptr,
+             const std::array<bool, kNumFamilies>* split = nullptr);
 
   ceres::Problem& problem() { return *problem_; }
   // Multiplier of the obstacle weights (weight_adapt_factor^round); read at
@@ -61,6 +100,14 @@ class TebProblem {
   double TotalCost();
   int num_residual_blocks() const { return static_cast<int>(blocks_.size()); }
 
+  // TEB-VS state: the split components (empty without `split`), the penalty
+  // parameters their residuals read, and g(x) of every split component with the
+  // cost F(x) of everything else.
+  const std::vector<SplitComponent>& split_components() const { return split_; }
+  double& rho() { return rho_; }
+  double& gamma() { return gamma_; }
+  void EvaluateSplit(std::vector<double>* g, double* objective);
+
   // The same residual blocks for BandedLevenbergMarquardt, unknowns ordered
   // along the band: dt_k at 4k, pose i (1 <= i < n) at 4i - 3 .. 4i - 1; start
   // and goal held constant. Requires the manifold form of dt (kManifold).
@@ -69,6 +116,13 @@ class TebProblem {
  private:
   void Add(const char* term, ceres::CostFunction* cost,
            std::vector<double*> blocks);
+  // Marks the components of the next residual block whose family is split and
+  // gives them state storage. `family[i] < 0`: never split (e.g. the inflation
+  // buffer).
+  template <int N>
+  PenaltySpec<N> Bind(PenaltySpec<N> spec, const char* term, bool equality,
+                      const std::array<int, N>& family, int anchor_pose,
+                      int obstacle = -1);
   int OffsetOf(const double* block) const;
 
   std::unique_ptr<DtLowerBoundManifold> dt_manifold_;  // outlives problem_
@@ -76,6 +130,13 @@ class TebProblem {
   std::unique_ptr<ceres::Problem> problem_;
   std::vector<std::pair<const char*, ceres::ResidualBlockId>> blocks_;
   std::vector<BandResidualBlock> band_blocks_;
+  const std::array<bool, kNumFamilies>* split_families_ = nullptr;
+  std::vector<std::unique_ptr<double[]>>
+      split_storage_;  // per block: N slacks, N multipliers
+  std::vector<SplitComponent> split_;
+  std::vector<int> split_blocks_;  // residual blocks with a split component
+  double rho_ = 10.0;
+  double gamma_ = 10.0;
   const double* first_pose_ =
       nullptr;  // poses and dts are contiguous in the band
   const double* first_dt_ = nullptr;

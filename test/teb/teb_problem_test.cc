@@ -4,6 +4,7 @@
 
 #include <random>
 
+#include "core/se2.h"
 #include "costs/penalty_spec.h"
 
 namespace tebvs {
@@ -110,6 +111,80 @@ TEST(TebProblem, TermsFollowTheKinematics) {
   terms = TebProblem(&band, p, {}, DtLowerBound::kManifold).CostPerTerm();
   EXPECT_EQ(terms.count("kinematics"), 0u);
   EXPECT_EQ(terms.count("turning_radius"), 0u);
+}
+
+TEST(SplitFamilies, FromAdmmOptions) {
+  AdmmOptions a;
+  auto all = SplitFamilies(a);
+  for (bool b : all) EXPECT_TRUE(b);
+  a.preset = "paper";
+  auto paper = SplitFamilies(a);
+  EXPECT_TRUE(paper[static_cast<int>(Family::kVelocity)]);
+  EXPECT_TRUE(paper[static_cast<int>(Family::kAngularVelocity)]);
+  EXPECT_FALSE(paper[static_cast<int>(Family::kAcceleration)]);
+  a.split = {"acceleration", "kinematics"};
+  auto listed = SplitFamilies(a);
+  EXPECT_FALSE(listed[static_cast<int>(Family::kVelocity)]);
+  EXPECT_TRUE(listed[static_cast<int>(Family::kAcceleration)]);
+  EXPECT_TRUE(listed[static_cast<int>(Family::kKinematics)]);
+  EXPECT_STREQ(FamilyName(Family::kDynamicClearance), "dynamic_clearance");
+}
+
+// Split components read their state at evaluation time; g(x) recovered from the
+// residuals is the constraint value whatever the state; F(x) is the cost of
+// everything not split.
+TEST(TebProblem, SplitComponentsExposeTheirConstraintValues) {
+  Band band = NoisyBand(10, 5);
+  Problem p;
+  p.config.admm.split = {"velocity", "angular_velocity", "kinematics"};
+  const auto families = SplitFamilies(p.config.admm);
+  TebProblem teb(&band, p, {}, DtLowerBound::kManifold, nullptr, &families);
+  const auto& split = teb.split_components();
+  ASSERT_EQ(split.size(),
+            9u * 4 + 9u);  // 9 segments: 4 velocity components, 1 kinematics
+  std::mt19937 rng(6);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (const SplitComponent& c : split) {
+    *c.slack = u(rng);
+    *c.multiplier = u(rng);
+  }
+  teb.rho() = 7.0;
+  teb.gamma() = 3.0;
+  std::vector<double> g;
+  double objective = 0;
+  teb.EvaluateSplit(&g, &objective);
+  double al_terms = 0;
+  for (size_t k = 0; k < split.size(); ++k) {
+    const SplitComponent& c = split[k];
+    const double* a = band.pose(c.anchor_pose).data();
+    const double* b = band.pose(c.anchor_pose + 1).data();
+    double expected;
+    if (c.family == Family::kKinematics) {
+      EXPECT_TRUE(c.equality);
+      expected = NonholonomicResidual(a, b);
+    } else {
+      double v, w;
+      DiffDriveVelocity(a, b, band.dt(c.anchor_pose), &v, &w);
+      const double values[4] = {
+          v - p.config.robot.max_vel_x, -v - p.config.robot.max_vel_x_backwards,
+          w - p.config.robot.max_vel_theta, -w - p.config.robot.max_vel_theta};
+      expected = values[c.component];
+    }
+    EXPECT_NEAR(g[k], expected, 1e-12) << k;
+    const double rho = c.equality ? 3.0 : 7.0;
+    const double shifted =
+        g[k] + (c.equality ? 0.0 : *c.slack) + *c.multiplier / rho;
+    al_terms += 0.5 * rho * shifted * shifted;
+  }
+  // Total Ceres cost = F(x) + sum rho/2 (g + v + eta/rho)^2.
+  EXPECT_NEAR(teb.TotalCost(), objective + al_terms, 1e-9 * teb.TotalCost());
+  // F(x) holds the unsplit terms: acceleration penalties, forward drive and
+  // time.
+  double time_cost = 0;
+  for (double dt : band.dts()) time_cost += dt * dt;
+  EXPECT_GE(objective, time_cost - 1e-12);
+  teb.rho() = 70.0;  // read at evaluation time
+  EXPECT_NE(teb.TotalCost(), objective + al_terms);
 }
 
 TEST(AttachViaPoints, NearestInnerPoseOrderedOrNot) {

@@ -40,14 +40,15 @@ endif()
 
 set(TEBVS_WARNINGS -Wall -Wextra)
 
-# One library with the layers as folders: core/ costs/ collision/ teb/ (admm/ sim/ join later).
+# One library with the layers as folders: core/ costs/ collision/ teb/ admm/ (sim/ joins later).
 # Cost terms are one translation unit each so the two cores compile autodiff in parallel.
 file(GLOB TEBVS_CORE_SOURCES CONFIGURE_DEPENDS core/*.cc)
 file(GLOB TEBVS_COSTS_SOURCES CONFIGURE_DEPENDS costs/*.cc)
 file(GLOB TEBVS_COLLISION_SOURCES CONFIGURE_DEPENDS collision/*.cc)
 file(GLOB TEBVS_TEB_SOURCES CONFIGURE_DEPENDS teb/*.cc)
+file(GLOB TEBVS_ADMM_SOURCES CONFIGURE_DEPENDS admm/*.cc)
 add_library(tebvs SHARED ${TEBVS_CORE_SOURCES} ${TEBVS_COSTS_SOURCES} ${TEBVS_COLLISION_SOURCES}
-            ${TEBVS_TEB_SOURCES})
+            ${TEBVS_TEB_SOURCES} ${TEBVS_ADMM_SOURCES})
 add_library(tebvs::tebvs ALIAS tebvs)
 target_compile_options(tebvs PRIVATE ${TEBVS_WARNINGS})
 target_include_directories(tebvs PUBLIC
@@ -70,12 +71,13 @@ install(TARGETS tebvs tebvs_app EXPORT tebvsTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-foreach(layer core costs collision teb)
+foreach(layer core costs collision teb admm)
   # Headers that include Ceres are internal: public headers use only the standard library.
   install(DIRECTORY ${layer}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/tebvs/${layer}
     FILES_MATCHING PATTERN "*.h"
     PATTERN "constraint_forms.h" EXCLUDE PATTERN "teb_problem.h" EXCLUDE
-    PATTERN "dt_manifold.h" EXCLUDE PATTERN "teb_problem.h" EXCLUDE)
+    PATTERN "dt_manifold.h" EXCLUDE PATTERN "teb_problem.h" EXCLUDE
+    PATTERN "round_solver.h" EXCLUDE PATTERN "admm_coordinator.h" EXCLUDE)
 endforeach()
 install(FILES tebvs.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/tebvs)
 install(EXPORT tebvsTargets NAMESPACE tebvs:: FILE tebvsTargets.cmake

@@ -4,6 +4,7 @@
 #ifndef TEBVS_TEBVS_H_
 #define TEBVS_TEBVS_H_
 
+#include "admm/admm.h"
 #include "core/band.h"
 #include "core/json_io.h"
 #include "core/options.h"

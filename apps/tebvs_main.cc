@@ -9,7 +9,7 @@
 #include "apps/demo_problem.h"
 #include "apps/flags.h"
 #include "core/json_io.h"
-#include "teb/planner.h"
+#include "admm/admm.h"
 
 namespace tebvs::app {
 namespace {
@@ -51,7 +51,7 @@ int Solve(const ParsedArgs& args) {
     return Usage(s.message().rfind("--", 0) == 0 ? s.message()
                                                  : source + ": " + s.message());
   }
-  Planner planner;
+  Planner planner = MakePlanner();
   StatusOr<Result> result = planner.Plan(problem);
   if (!result.ok()) {
     if (result.status().code() == StatusCode::kInvalidArgument ||

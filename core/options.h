@@ -114,7 +114,11 @@ struct AdmmOptions {
   int max_iterations = 30;
   double primal_tolerance = 1e-4;
   double dual_tolerance = 1e-4;
-  bool adaptive_rho = true;
+  // Residual balancing. Off by default: on the paper's manoeuvre it lowered rho
+  // from 10 to 2.5 (the dual residual is dominated by slacks that track
+  // inactive constraints) and left a velocity excess of 6.2e-3 m/s after 100
+  // iterations against 3.9e-3 with rho fixed.
+  bool adaptive_rho = false;
   std::string preset;  // "" or "paper" (split velocity only)
   std::vector<std::string>
       split;  // families to split; empty with no preset: all

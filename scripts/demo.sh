@@ -14,7 +14,10 @@ print(f"status {r['status']}, {r['stats']['poses']} poses, duration {r['duration
       f"solve {r['stats']['solve_time_ms']:.2f} ms; first command v={r['command']['v']:.3f} m/s "
       f"omega={r['command']['omega']:.3f} rad/s")
 print("   t      x      y   theta      v  omega")
-for p in r["trajectory"][::6] + [r["trajectory"][-1]]:
+rows = r["trajectory"][::6]
+if rows[-1] is not r["trajectory"][-1]:
+    rows.append(r["trajectory"][-1])
+for p in rows:
     print(f"{p['t']:5.2f} {p['x']:6.3f} {p['y']:6.3f} {p['theta']:6.3f} {p['v']:6.3f} {p['omega']:6.3f}")
 print("violations:", ", ".join(f"{k} {v:.3g}" for k, v in r["violations"].items()))
 print("full result: build/demo_result.json")

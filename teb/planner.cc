@@ -20,12 +20,14 @@
 #include "collision/scene.h"
 #include "core/trajectory.h"
 #include "teb/command.h"
+#include "teb/round_solver.h"
 #include "teb/teb_problem.h"
 
 namespace tebvs {
 
 struct Planner::Impl {
   SolverSettings settings;
+  std::shared_ptr<RoundSolver> split_solver;  // TEB-VS (admm/), may be null
   Band band;
   // The scene and what it was built from.
   std::shared_ptr<const CollisionScene> scene;
@@ -36,6 +38,11 @@ struct Planner::Impl {
 };
 
 Planner::Planner() : Planner(SolverSettings()) {}
+Planner::Planner(SolverSettings settings,
+                 std::shared_ptr<RoundSolver> split_solver)
+    : Planner(settings) {
+  impl_->split_solver = std::move(split_solver);
+}
 Planner::Planner(SolverSettings settings) : impl_(std::make_unique<Impl>()) {
   impl_->settings = settings;
 }
@@ -77,11 +84,6 @@ Status ValidateProblem(const Problem& p) {
       !std::isfinite(p.goal.v)) {
     return InvalidArgumentError("/start: velocities must be finite");
   }
-  if (p.method == Method::kTebVs) {
-    return InvalidArgumentError(
-        "/method: \"teb_vs\" is not available in this version yet; use "
-        "\"teb\"");
-  }
   return Status::Ok();
 }
 
@@ -118,6 +120,13 @@ StatusOr<Result> Planner::Plan(const Problem& p) {
   };
   Status status = ValidateProblem(p);
   if (!status.ok()) return status;
+  const bool split = p.method == Method::kTebVs;
+  RoundSolver* const split_solver = impl_->split_solver.get();
+  if (split && split_solver == nullptr) {
+    return InvalidArgumentError(
+        "/method: \"teb_vs\" needs a planner from tebvs::MakePlanner() "
+        "(admm/)");
+  }
   const PlannerConfig& cfg = p.config;
   const TrajectoryOptions& tr = cfg.trajectory;
   Band& band = impl_->band;
@@ -190,9 +199,16 @@ StatusOr<Result> Planner::Plan(const Problem& p) {
   options.initial_trust_region_radius =
       impl_->settings.initial_trust_region_radius;
   options.min_lm_diagonal = impl_->settings.min_lm_diagonal;
-  const bool use_banded =
-      impl_->settings.banded_solver && impl_->settings.dt_bound_with_manifold;
-  const DtLowerBound dt_mode = impl_->settings.dt_bound_with_manifold
+  // TEB-VS always runs on the banded solver (its x-step re-solves the same
+  // residual blocks).
+  const bool use_banded = split || (impl_->settings.banded_solver &&
+                                    impl_->settings.dt_bound_with_manifold);
+  std::array<bool, kNumFamilies> families{};
+  if (split) {
+    families = split_solver->SplitFamiliesFor(p);
+    split_solver->BeginPlan(p, warm);
+  }
+  const DtLowerBound dt_mode = impl_->settings.dt_bound_with_manifold || split
                                    ? DtLowerBound::kManifold
                                    : DtLowerBound::kParameterBound;
 
@@ -231,15 +247,34 @@ StatusOr<Result> Planner::Plan(const Problem& p) {
         teb.reset();
       }
     }
+    bool rebuilt = false;
     if (!teb) {
       teb = std::make_unique<TebProblem>(&band, p, via, dt_mode,
-                                         scene ? &obstacle_terms : nullptr);
+                                         scene ? &obstacle_terms : nullptr,
+                                         split ? &families : nullptr);
       ++result.stats.problem_builds;
+      rebuilt = true;
     }
     *teb->obstacle_weight_scale() = weight_multiplier;
     if (budget > 0)
       options.max_solver_time_in_seconds = std::max(budget - elapsed(), 1e-6);
-    if (use_banded) {
+    if (split) {
+      BandedLmOptions lm;
+      lm.max_iterations = cfg.optimization.no_inner_iterations;
+      lm.initial_trust_region_radius =
+          impl_->settings.initial_trust_region_radius;
+      lm.min_lm_diagonal = impl_->settings.min_lm_diagonal;
+      const RoundOutcome out = split_solver->SolveRound(
+          teb.get(), band, rebuilt,
+          round + 1 == cfg.optimization.no_outer_iterations, lm,
+          budget > 0 ? options.max_solver_time_in_seconds : 0.0, &result);
+      result.stats.ceres_iterations += out.lm_iterations;
+      last = out.failed
+                 ? ceres::FAILURE
+                 : (out.converged ? ceres::CONVERGENCE : ceres::NO_CONVERGENCE);
+      if (out.failed) result.message = "the band could not be evaluated";
+      if (out.time_limit) time_up = true;
+    } else if (use_banded) {
       BandedLmOptions lm;
       lm.max_iterations = cfg.optimization.no_inner_iterations;
       lm.initial_trust_region_radius =

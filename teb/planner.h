@@ -16,6 +16,7 @@
 namespace tebvs {
 
 class CollisionScene;
+class RoundSolver;
 
 // Solver choices that are implementation details rather than TEB parameters.
 struct SolverSettings {
@@ -48,6 +49,9 @@ class Planner {
  public:
   Planner();
   explicit Planner(SolverSettings settings);
+  // With a solver for method teb_vs (admm/: tebvs::MakePlanner() installs the
+  // ADMM coordinator). A planner without one rejects teb_vs.
+  Planner(SolverSettings settings, std::shared_ptr<RoundSolver> split_solver);
   ~Planner();
   Planner(Planner&&) noexcept;
   Planner& operator=(Planner&&) noexcept;

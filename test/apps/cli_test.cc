@@ -220,12 +220,15 @@ TEST(Cli, BadFlagsAreUsageErrors) {
   EXPECT_EQ(r.err, "tebvs: no/such/file.json: cannot open file\n");
 }
 
-TEST(Cli, TebVsIsRejectedClearlyUntilItExists) {
-  const ProgramRun r = Tebvs("solve examples/straight.json --method=teb_vs");
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("/method: \"teb_vs\" is not available"),
-            std::string::npos)
-      << r.err;
+TEST(Cli, TebVsRunsTheAdmmCoordinator) {
+  const ProgramRun r =
+      Tebvs("solve examples/straight.json --method=teb_vs --max_iterations=5");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["method"], "teb_vs");
+  EXPECT_EQ(j["admm_history"].size(), 5u);
+  EXPECT_EQ(j["stats"]["admm_iterations"], 5);
+  EXPECT_EQ(j["admm_history"][0]["iteration"], 1);
 }
 
 TEST(Cli, UnwritableOutputIsExitCode1) {
@@ -244,7 +247,7 @@ TEST(Cli, HelpListsEveryParameterWithItsDefault) {
               std::string::npos);
     EXPECT_NE(r.out.find("--no_inner_iterations (int) default 5"),
               std::string::npos);
-    EXPECT_NE(r.out.find("--adaptive_rho (bool) default true"),
+    EXPECT_NE(r.out.find("--adaptive_rho (bool) default false"),
               std::string::npos);
   }
 }

@@ -115,8 +115,12 @@ TEST(TebProblem, TermsFollowTheKinematics) {
 
 TEST(SplitFamilies, FromAdmmOptions) {
   AdmmOptions a;
-  auto all = SplitFamilies(a);
-  for (bool b : all) EXPECT_TRUE(b);
+  auto limits = SplitFamilies(a);
+  EXPECT_TRUE(limits[static_cast<int>(Family::kVelocity)]);
+  EXPECT_TRUE(limits[static_cast<int>(Family::kClearance)]);
+  EXPECT_TRUE(limits[static_cast<int>(Family::kTurningRadius)]);
+  EXPECT_FALSE(limits[static_cast<int>(Family::kKinematics)]);
+  EXPECT_FALSE(limits[static_cast<int>(Family::kForwardDrive)]);
   a.preset = "paper";
   auto paper = SplitFamilies(a);
   EXPECT_TRUE(paper[static_cast<int>(Family::kVelocity)]);

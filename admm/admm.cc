@@ -1,0 +1,168 @@
+// The ADMM coordinator of TEB-VS.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+#include "admm/admm_coordinator.h"
+
+namespace tebvs {
+
+InequalityUpdate UpdateInequality(double g, double slack, double multiplier,
+                                  double rho) {
+  InequalityUpdate u;
+  u.slack = std::max(0.0, -g - multiplier / rho);
+  // eta + rho (g + v) with v as above, written as max(0, eta + rho g): the same
+  // value, and exactly non-negative (the sum form rounds to -1e-16).
+  u.multiplier = std::max(0.0, multiplier + rho * g);
+  u.primal = std::abs(g + u.slack);
+  u.dual = rho * std::abs(u.slack - slack);
+  return u;
+}
+
+std::array<bool, kNumFamilies> AdmmCoordinator::SplitFamiliesFor(
+    const Problem& p) const {
+  std::array<bool, kNumFamilies> f = SplitFamilies(p.config.admm);
+  // Families the robot does not have stay unsplit (their terms are not built
+  // anyway).
+  if (p.config.robot.kinematics != Kinematics::kCarLike) {
+    f[static_cast<int>(Family::kTurningRadius)] = false;
+  }
+  return f;
+}
+
+void AdmmCoordinator::BeginPlan(const Problem& p, bool warm) {
+  options_ = p.config.admm;
+  heading_scale_ = p.config.robot.max_vel_x / p.config.robot.max_vel_theta;
+  iterations_ = 0;
+  if (!warm || rho0_ != options_.rho) {
+    saved_.clear();
+    rho0_ = rho_ = options_.rho;
+    gamma_ = options_.gamma;
+  }
+}
+
+void AdmmCoordinator::Attach(TebProblem* problem, const Band& band) {
+  std::vector<double> g;
+  double objective = 0;
+  problem->rho() = rho_;
+  problem->gamma() = gamma_;
+  problem->EvaluateSplit(&g, &objective);
+  const auto& comps = problem->split_components();
+  for (size_t k = 0; k < comps.size(); ++k) {
+    const SplitComponent& c = comps[k];
+    const Pose2& a = band.pose(c.anchor_pose);
+    const Saved* best = nullptr;
+    double best_d = 0.5;  // m
+    for (const Saved& s : saved_) {
+      if (s.component != c.component || s.obstacle != c.obstacle ||
+          std::strcmp(s.term, c.term) != 0) {
+        continue;
+      }
+      const double d = std::hypot(
+          std::hypot(s.anchor.x() - a.x(), s.anchor.y() - a.y()),
+          heading_scale_ * NormalizeAngle(s.anchor.theta() - a.theta()));
+      if (d < best_d) best_d = d, best = &s;
+    }
+    if (best != nullptr) {
+      *c.slack = best->slack;
+      *c.multiplier = best->multiplier;
+    } else {
+      *c.slack = c.equality
+                     ? 0.0
+                     : std::max(0.0, -g[k]);  // feasible slack, no price yet
+      *c.multiplier = 0.0;
+    }
+  }
+}
+
+void AdmmCoordinator::Save(const TebProblem& problem, const Band& band) {
+  saved_.clear();
+  for (const SplitComponent& c : problem.split_components()) {
+    saved_.push_back({c.term, c.component, c.obstacle, band.pose(c.anchor_pose),
+                      *c.slack, *c.multiplier});
+  }
+}
+
+RoundOutcome AdmmCoordinator::SolveRound(TebProblem* problem, const Band& band,
+                                         bool rebuilt, bool last_round,
+                                         const BandedLmOptions& lm,
+                                         double time_left, Result* result) {
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point t0 = Clock::now();
+  RoundOutcome out;
+  if (rebuilt) Attach(problem, band);
+  problem->rho() = rho_;
+  problem->gamma() = gamma_;
+  const auto& comps = problem->split_components();
+  // Rounds that resize the band get one iteration; the last one iterates to
+  // convergence.
+  const int budget =
+      last_round ? std::max(1, options_.max_iterations - iterations_) : 1;
+  std::vector<double> g;
+  for (int it = 0; it < budget && iterations_ < options_.max_iterations; ++it) {
+    const double spent =
+        std::chrono::duration<double>(Clock::now() - t0).count();
+    if (time_left > 0 && spent >= time_left) {
+      out.time_limit = true;
+      break;
+    }
+    BandedLmOptions x_step = lm;
+    if (time_left > 0)
+      x_step.max_time_seconds = std::max(time_left - spent, 1e-6);
+    const BandedLmSummary s = problem->MakeBandedSolver().Solve(x_step);
+    out.lm_iterations += s.iterations;
+    if (s.termination == BandedLmSummary::Termination::kFailure) {
+      out.failed = true;
+      break;
+    }
+    double objective = 0;
+    problem->EvaluateSplit(&g, &objective);
+    double lagrangian = objective, primal = 0, dual = 0;
+    for (size_t k = 0; k < comps.size(); ++k) {
+      const SplitComponent& c = comps[k];
+      if (c.equality) {
+        lagrangian += *c.multiplier * g[k] + 0.5 * gamma_ * g[k] * g[k];
+        *c.multiplier += gamma_ * g[k];
+        primal = std::max(primal, std::abs(g[k]));
+      } else {
+        const InequalityUpdate u =
+            UpdateInequality(g[k], *c.slack, *c.multiplier, rho_);
+        const double r = g[k] + u.slack;
+        lagrangian += *c.multiplier * r + 0.5 * rho_ * r * r;
+        *c.slack = u.slack;
+        *c.multiplier = u.multiplier;
+        primal = std::max(primal, u.primal);
+        dual = std::max(dual, u.dual);
+      }
+    }
+    ++iterations_;
+    result->admm_history.push_back(
+        {iterations_, lagrangian, objective, primal, dual, rho_, s.iterations});
+    result->stats.admm_iterations = iterations_;
+    if (primal <= options_.primal_tolerance &&
+        dual <= options_.dual_tolerance) {
+      out.converged = true;
+      break;
+    }
+    if (options_.adaptive_rho) {
+      double factor = 1.0;
+      if (primal > 10.0 * dual) factor = 2.0;
+      if (dual > 10.0 * primal) factor = 0.5;
+      const double next = std::clamp(rho_ * factor, rho0_ * 1e-2, rho0_ * 1e4);
+      gamma_ *= next / rho_;
+      rho_ = next;
+      problem->rho() = rho_;
+      problem->gamma() = gamma_;
+    }
+  }
+  Save(*problem, band);
+  return out;
+}
+
+Planner MakePlanner(SolverSettings settings) {
+  return Planner(settings, std::make_shared<AdmmCoordinator>());
+}
+
+}  // namespace tebvs

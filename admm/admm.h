@@ -1,0 +1,41 @@
+// The TEB-VS coordinator (method.md section 4): every split inequality p(x) <=
+// 0 gets a slack v >= 0 and a multiplier eta, every split equality c(x) = 0 a
+// multiplier zeta. One iteration:
+//   x-step:  the augmented TEB solve on the same problem (banded
+//   Levenberg-Marquardt), whose
+//            split residuals read v, eta, zeta, rho, gamma
+//   v     <- max(0, -p(x) - eta / rho)
+//   eta   <- eta + rho (p(x) + v)        (>= 0 by construction)
+//   zeta  <- zeta + gamma c(x)
+// Stops when the primal residual max(|p + v|, |c|) <= primal_tolerance and the
+// dual residual rho |v_new - v_old| <= dual_tolerance, at max_iterations, or at
+// the time budget. Residual balancing (adaptive_rho): rho and gamma double when
+// the primal residual exceeds 10 x the dual one and halve in the opposite case,
+// within [rho0 / 100, rho0 * 10^4]; the multipliers are stored unscaled, so
+// nothing needs rescaling. State is carried over when the problem is rebuilt
+// (band resized, obstacles re-associated) and from one plan to the next: each
+// split component takes the state of the component of the same term, index and
+// obstacle whose anchor pose was nearest (poses within 0.5 m).
+#ifndef TEBVS_ADMM_ADMM_H_
+#define TEBVS_ADMM_ADMM_H_
+
+#include "teb/planner.h"
+
+namespace tebvs {
+
+// The closed-form updates of one split inequality; returns the new (v, eta) and
+// its primal
+// (|g + v|) and dual (rho |v - v_old|) residuals.
+struct InequalityUpdate {
+  double slack, multiplier, primal, dual;
+};
+InequalityUpdate UpdateInequality(double g, double slack, double multiplier,
+                                  double rho);
+
+// A planner whose method teb_vs runs the ADMM coordinator (teb runs classic TEB
+// as always).
+Planner MakePlanner(SolverSettings settings = SolverSettings());
+
+}  // namespace tebvs
+
+#endif  // TEBVS_ADMM_ADMM_H_

@@ -1,0 +1,43 @@
+// The ADMM coordinator class (internal: it includes Ceres through
+// teb/round_solver.h). The algorithm is described in admm/admm.h.
+#ifndef TEBVS_ADMM_ADMM_COORDINATOR_H_
+#define TEBVS_ADMM_ADMM_COORDINATOR_H_
+
+#include <array>
+#include <vector>
+
+#include "admm/admm.h"
+#include "teb/round_solver.h"
+
+namespace tebvs {
+
+class AdmmCoordinator : public RoundSolver {
+ public:
+  std::array<bool, kNumFamilies> SplitFamiliesFor(
+      const Problem& problem) const override;
+  void BeginPlan(const Problem& problem, bool warm) override;
+  RoundOutcome SolveRound(TebProblem* problem, const Band& band, bool rebuilt,
+                          bool last_round, const BandedLmOptions& lm,
+                          double time_left, Result* result) override;
+
+ private:
+  struct Saved {
+    const char* term;
+    int component;
+    int obstacle;
+    Pose2 anchor;
+    double slack, multiplier;
+  };
+  void Attach(TebProblem* problem, const Band& band);
+  void Save(const TebProblem& problem, const Band& band);
+
+  AdmmOptions options_;
+  double heading_scale_ = 1.0;  // m/rad when matching anchor poses
+  double rho0_ = 10.0, rho_ = 10.0, gamma_ = 10.0;
+  int iterations_ = 0;  // this plan
+  std::vector<Saved> saved_;
+};
+
+}  // namespace tebvs
+
+#endif  // TEBVS_ADMM_ADMM_COORDINATOR_H_

@@ -119,6 +119,11 @@ struct AdmmOptions {
   // inactive constraints) and left a velocity excess of 6.2e-3 m/s after 100
   // iterations against 3.9e-3 with rho fixed.
   bool adaptive_rho = false;
+  // x-step with each slack held fixed (the paper's alternating ADMM) or
+  // minimized jointly with x (r = sqrt(rho) max(0, g + eta / rho), the method
+  // of multipliers); the updates after the x-step are the same. Measured in the
+  // README (Status).
+  bool joint_slack = false;
   std::string preset;  // "" or "paper" (split velocity only)
   std::vector<std::string>
       split;  // families to split; empty with no preset: all

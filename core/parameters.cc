@@ -149,6 +149,9 @@ std::vector<ParamInfo> MakeTable() {
       TEBVS_POS(admm, dual_tolerance, "ADMM dual residual tolerance"),
       TEBVS_BOOL(admm, admm.adaptive_rho, "adaptive_rho",
                  "Balance rho between primal and dual residuals"),
+      TEBVS_BOOL(
+          admm, admm.joint_slack, "joint_slack",
+          "Minimize the slacks with x in the x-step (method of multipliers)"),
   };
 }
 

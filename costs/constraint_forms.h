@@ -71,10 +71,19 @@ class PenaltyForm {
     const double scale = spec_.scale == nullptr ? 1.0 : std::sqrt(*spec_.scale);
     for (int i = 0; i < kNum; ++i) {
       if (spec_.split[i]) {  // augmented Lagrangian (TEB-VS)
+        if (spec_.value_mode != nullptr && *spec_.value_mode) {
+          r[i] = g[i];  // the constraint value itself, for the ADMM updates
+          continue;
+        }
         const double rho = *spec_.rho;
-        const double shift = spec_.multiplier[i] / rho +
-                             (Constraint::kIsEquality ? 0.0 : spec_.slack[i]);
-        r[i] = std::sqrt(rho) * (g[i] + T(shift));
+        const T shifted = g[i] + T(spec_.multiplier[i] / rho);
+        if (Constraint::kIsEquality) {
+          r[i] = std::sqrt(rho) * shifted;
+        } else if (spec_.slack != nullptr) {
+          r[i] = std::sqrt(rho) * (shifted + T(spec_.slack[i]));
+        } else {  // slack minimized with x
+          r[i] = shifted > T(0.0) ? std::sqrt(rho) * shifted : T(0.0);
+        }
         continue;
       }
       const double s = (spec_.unscaled[i] ? 1.0 : scale) * sqrt_2w_[i];

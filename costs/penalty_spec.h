@@ -20,18 +20,20 @@ struct PenaltySpec {
       epsilon{};  // margin pulling bound i inside (inequalities)
   const double* scale = nullptr;   // multiplies w_i when not null ...
   std::array<bool, N> unscaled{};  // ... except for the components marked here
-  // TEB-VS: components marked `split` take the augmented-Lagrangian form
-  // instead of the penalty, reading their state through these pointers (owned
-  // by admm/, fixed when the residual block is added; the values change between
-  // solves, the problem is not rebuilt):
-  //   inequality: r_i = sqrt(rho) (g_i + v_i + eta_i / rho)   (v_i >= 0 the
-  //   slack) equality:   r_i = sqrt(rho) (c_i + eta_i / rho)         (rho is
-  //   gamma, eta is zeta)
+  // TEB-VS. Components marked `split` take the augmented-Lagrangian form
+  // instead of the penalty, reading their state through these pointers (the
+  // storage belongs to TebProblem, the values to admm/; they change between
+  // solves without a rebuild):
+  //   inequality, slack given:  r = sqrt(rho) (g + v + eta / rho)
+  //   inequality, slack null:   r = sqrt(rho) max(0, g + eta / rho)
+  //                             (the slack minimized jointly with x)
+  //   equality:                 r = sqrt(gamma) (c + zeta / gamma)
+  // While *value_mode is true, split components return g itself.
   std::array<bool, N> split{};
-  const double* slack = nullptr;  // v_0 .. v_{N-1} (inequalities)
-  const double* multiplier =
-      nullptr;                  // eta_0 .. eta_{N-1} (zeta for equalities)
-  const double* rho = nullptr;  // the family's penalty parameter
+  const double* slack = nullptr;       // v per component (inequalities)
+  const double* multiplier = nullptr;  // eta (zeta for equalities)
+  const double* rho = nullptr;         // rho (gamma for equalities)
+  const bool* value_mode = nullptr;
 };
 
 // Builds a spec whose components take weights in the pattern given (e.g. {w_v,

@@ -98,8 +98,9 @@ PenaltySpec<N> TebProblem::Bind(PenaltySpec<N> spec, const char* term,
   split_storage_.push_back(std::make_unique<double[]>(2 * N));  // zeros
   double* slack = split_storage_.back().get();
   double* multiplier = slack + N;
-  spec.slack = slack;
+  spec.slack = joint_slack_ && !equality ? nullptr : slack;
   spec.multiplier = multiplier;
+  spec.value_mode = &value_mode_;
   spec.rho = equality ? &gamma_ : &rho_;
   const int block = static_cast<int>(band_blocks_.size());
   split_blocks_.push_back(block);
@@ -114,6 +115,7 @@ PenaltySpec<N> TebProblem::Bind(PenaltySpec<N> spec, const char* term,
 
 void TebProblem::EvaluateSplit(std::vector<double>* g, double* objective) {
   g->assign(split_.size(), 0.0);
+  value_mode_ = true;  // split components return g; the others their residuals
   std::vector<double> r;
   std::vector<char> is_split;
   double f = 0.0;
@@ -126,15 +128,14 @@ void TebProblem::EvaluateSplit(std::vector<double>* g, double* objective) {
     blk.cost->Evaluate(blk.values.data(), r.data(), nullptr);
     for (; next < split_.size() && split_[next].block == b; ++next) {
       const SplitComponent& c = split_[next];
-      const double rho = c.equality ? gamma_ : rho_;
-      (*g)[next] = r[c.component] / std::sqrt(rho) - *c.multiplier / rho -
-                   (c.equality ? 0.0 : *c.slack);
+      (*g)[next] = r[c.component];  // value mode: the residual is g
       is_split[c.component] = 1;
     }
     for (int i = 0; i < m; ++i) {
       if (!is_split[i]) f += 0.5 * r[i] * r[i];
     }
   }
+  value_mode_ = false;
   *objective = f;
 }
 
@@ -177,6 +178,7 @@ TebProblem::TebProblem(Band* band, const Problem& p,
   if (split != nullptr) {
     rho_ = p.config.admm.rho;
     gamma_ = p.config.admm.gamma;
+    joint_slack_ = p.config.admm.joint_slack;
   }
   auto Splits = [&](int family) {
     return split != nullptr && (*split)[family];

@@ -137,6 +137,8 @@ class TebProblem {
   std::vector<int> split_blocks_;  // residual blocks with a split component
   double rho_ = 10.0;
   double gamma_ = 10.0;
+  bool joint_slack_ = false;
+  bool value_mode_ = false;  // read by the split residuals (EvaluateSplit)
   const double* first_pose_ =
       nullptr;  // poses and dts are contiguous in the band
   const double* first_dt_ = nullptr;

@@ -53,6 +53,29 @@ TEST(SplitForm, EqualityUsesNoSlack) {
               std::sqrt(5.0) * (-0.6 + 0.6), 1e-12);
 }
 
+TEST(SplitForm, JointSlackAndValueMode) {
+  double eta[4] = {2.0, 0.0, 1.0, 0.0}, rho = 10.0;
+  bool value_mode = false;
+  PenaltySpec<4> spec = MakeSpec<4>({2, 2, 1, 1}, {0.05, 0.05, 0.05, 0.05});
+  spec.split = {true, true, true, true};
+  spec.multiplier = eta;
+  spec.rho = &rho;
+  spec.value_mode = &value_mode;  // no slack: minimized with x
+  std::unique_ptr<ceres::CostFunction> cost(
+      CreateVelocityPenalty({0.4, 0.2, 0.2}, spec));
+  // g = [0.2, -0.8, 0.1, -0.5]: r = sqrt(rho) max(0, g + eta / rho).
+  auto r = Evaluate(*cost, {{0, 0, 0}, {0.6, 0, 0.3}, {1.0}});
+  EXPECT_NEAR(r[0], std::sqrt(10.0) * 0.4, 1e-12);
+  EXPECT_EQ(r[1], 0.0);
+  EXPECT_NEAR(r[2], std::sqrt(10.0) * 0.2, 1e-12);
+  EXPECT_EQ(r[3], 0.0);
+  value_mode = true;  // the constraint values themselves
+  r = Evaluate(*cost, {{0, 0, 0}, {0.6, 0, 0.3}, {1.0}});
+  EXPECT_NEAR(r[0], 0.2, 1e-12);
+  EXPECT_NEAR(r[1], -0.8, 1e-12);
+  EXPECT_NEAR(r[3], -0.5, 1e-12);
+}
+
 TEST(SplitForm, JacobianMatchesNumericDifferentiation) {
   double slack[4] = {0.1, 0.2, 0.0, 0.3}, eta[4] = {1.0, 0.5, 0.0, 2.0},
          rho = 7.0;

@@ -36,6 +36,7 @@ void AdmmCoordinator::BeginPlan(const Problem& p, bool warm) {
   options_ = p.config.admm;
   heading_scale_ = p.config.robot.max_vel_x / p.config.robot.max_vel_theta;
   iterations_ = 0;
+  last_primal_ = std::numeric_limits<double>::infinity();
   if (!warm || rho0_ != options_.rho) {
     saved_.clear();
     rho0_ = rho_ = options_.rho;
@@ -146,7 +147,16 @@ RoundOutcome AdmmCoordinator::SolveRound(TebProblem* problem, const Band& band,
       out.converged = true;
       break;
     }
-    if (options_.adaptive_rho) {
+    if (options_.rho_growth && primal > options_.primal_tolerance &&
+        primal > 0.25 * last_primal_) {
+      // The method of multipliers' rule: the primal residual did not fall to a
+      // quarter.
+      const double next = std::min(rho_ * 2.0, rho0_ * 1e4);
+      gamma_ *= next / rho_;
+      rho_ = next;
+      problem->rho() = rho_;
+      problem->gamma() = gamma_;
+    } else if (options_.adaptive_rho) {
       double factor = 1.0;
       if (primal > 10.0 * dual) factor = 2.0;
       if (dual > 10.0 * primal) factor = 0.5;
@@ -156,6 +166,7 @@ RoundOutcome AdmmCoordinator::SolveRound(TebProblem* problem, const Band& band,
       problem->rho() = rho_;
       problem->gamma() = gamma_;
     }
+    last_primal_ = primal;
   }
   Save(*problem, band);
   return out;

@@ -119,6 +119,11 @@ struct AdmmOptions {
   // inactive constraints) and left a velocity excess of 6.2e-3 m/s after 100
   // iterations against 3.9e-3 with rho fixed.
   bool adaptive_rho = false;
+  // The method of multipliers' penalty growth: rho (and gamma) double after an
+  // iteration whose primal residual is above primal_tolerance and did not fall
+  // to a quarter of the previous one, up to 10^4 times the initial rho.
+  // Measured in the README (Status).
+  bool rho_growth = true;
   // x-step with each slack held fixed (the paper's alternating ADMM) or
   // minimized jointly with x (r = sqrt(rho) max(0, g + eta / rho), the method
   // of multipliers); the updates after the x-step are the same. Measured in the

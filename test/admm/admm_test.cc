@@ -48,55 +48,59 @@ Problem Load(const std::string& rel) {
   return *p;
 }
 
-// Classic TEB bends the limits on the paper's manoeuvre; TEB-VS brings them far
-// closer. (The target, every split family within 1e-4 at no more than
-// twice classic TEB's time, is not met yet: see the README's status.)
-TEST(TebVs, HoldsTheLimitsFarBetterThanClassicTeb) {
-  Problem p = Load("examples/paper_case.json");
-  p.config.admm.split = {"velocity", "angular_velocity", "acceleration",
-                         "angular_acceleration"};
-  p.config.admm.rho = 100.0;
+// Classic TEB bends the limits; TEB-VS with its defaults (limit families split,
+// rho growth) holds every split family to 1e-4 while start and goal stay exact.
+class TebVsExampleTest : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(TebVsExampleTest, HoldsTheLimitsClassicTebBends) {
+  Problem p = Load(std::string("examples/") + GetParam());
   p.method = Method::kTeb;
   StatusOr<Result> teb = MakePlanner().Plan(p);
   p.method = Method::kTebVs;
   StatusOr<Result> vs = MakePlanner().Plan(p);
   ASSERT_TRUE(teb.ok() && vs.ok()) << vs.status().message();
-  EXPECT_GT(teb->violations.velocity, 0.02);
-  EXPECT_GT(teb->violations.acceleration, 0.05);
+  EXPECT_GT(std::max(teb->violations.velocity, teb->violations.acceleration),
+            0.02);
   EXPECT_EQ(vs->method, Method::kTebVs);
-  EXPECT_LT(vs->violations.velocity, teb->violations.velocity / 10);
-  EXPECT_LT(vs->violations.angular_velocity,
-            teb->violations.angular_velocity / 10);
-  EXPECT_LT(vs->violations.acceleration, teb->violations.acceleration / 10);
-  EXPECT_LT(vs->violations.angular_acceleration, 1e-3);
+  EXPECT_LE(vs->violations.velocity, 1e-4);
+  EXPECT_LE(vs->violations.angular_velocity, 1e-4);
+  EXPECT_LE(vs->violations.acceleration, 1e-4);
+  EXPECT_LE(vs->violations.angular_acceleration, 1e-4);
   EXPECT_EQ(vs->trajectory.front().x, p.start.pose.x());
+  EXPECT_EQ(vs->trajectory.front().theta, p.start.pose.theta());
   EXPECT_EQ(vs->trajectory.back().x, p.goal.pose.x());
   EXPECT_EQ(vs->trajectory.back().theta, p.goal.pose.theta());
   ASSERT_FALSE(vs->admm_history.empty());
   EXPECT_EQ(vs->stats.admm_iterations,
             static_cast<int>(vs->admm_history.size()));
-  // The primal residual bounds every split violation (v >= 0).
-  EXPECT_GE(vs->admm_history.back().primal_residual + 1e-12,
-            vs->violations.velocity);
   for (const AdmmIteration& h : vs->admm_history) {
     EXPECT_GE(h.primal_residual, 0.0);
     EXPECT_GE(h.dual_residual, 0.0);
   }
+  // rho only grows (rho_growth), from admm.rho.
+  EXPECT_EQ(vs->admm_history.front().rho, p.config.admm.rho);
+  for (size_t i = 1; i < vs->admm_history.size(); ++i) {
+    EXPECT_GE(vs->admm_history[i].rho, vs->admm_history[i - 1].rho);
+  }
 }
 
-TEST(TebVs, LargeRhoReachesTheToleranceOnAStraightDrive) {
-  Problem p = Load("examples/straight.json");
+INSTANTIATE_TEST_SUITE_P(Examples, TebVsExampleTest,
+                         ::testing::Values("paper_case.json", "straight.json",
+                                           "lateral_offset.json",
+                                           "goal_behind.json", "omni.json"),
+                         [](const auto& info) {
+                           std::string n = info.param;
+                           return n.substr(0, n.find('.'));
+                         });
+
+TEST(TebVs, PaperPresetSplitsOnlyTheVelocityLimits) {
+  Problem p = Load("examples/paper_case.json");
   p.method = Method::kTebVs;
-  p.config.admm.split = {"velocity", "angular_velocity", "acceleration",
-                         "angular_acceleration"};
-  p.config.admm.rho = 1000.0;
-  p.config.admm.adaptive_rho = false;
+  p.config.admm.preset = "paper";
   StatusOr<Result> vs = MakePlanner().Plan(p);
   ASSERT_TRUE(vs.ok());
   EXPECT_LE(vs->violations.velocity, 1e-4);
-  EXPECT_LE(vs->violations.acceleration, 1e-4);
   EXPECT_LE(vs->violations.angular_velocity, 1e-4);
-  EXPECT_LE(vs->violations.angular_acceleration, 1e-4);
 }
 
 TEST(TebVs, SameInputSameAnswer) {

@@ -171,7 +171,7 @@ void CollisionScene::Query(double x, double y, double radius, double t,
 }
 
 ClearanceQuery CollisionScene::Clearance(const Footprint& fp, const Pose2& pose,
-                                         double t) const {
+                                         double t, bool with_witness) const {
   ClearanceQuery best;
   if (obstacles_.empty()) return best;
   std::vector<int> candidates;
@@ -192,7 +192,7 @@ ClearanceQuery CollisionScene::Clearance(const Footprint& fp, const Pose2& pose,
     if (best.distance <= radius - fp.bounding_radius) break;
     if (radius > far && (dynamic_.empty() || radius > 1e6)) break;
   }
-  if (best.obstacle >= 0)
+  if (with_witness && best.obstacle >= 0)
     best.witness =
         fp.SignedDistanceWithWitness(pose, ShapeAt(best.obstacle, t));
   return best;

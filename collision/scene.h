@@ -61,7 +61,7 @@ class CollisionScene {
   // Exact minimum signed distance from the footprint at `pose` to all obstacles
   // at time t.
   ClearanceQuery Clearance(const Footprint& footprint, const Pose2& pose,
-                           double t) const;
+                           double t, bool with_witness = false) const;
 
  private:
   CollisionScene();

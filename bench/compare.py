@@ -48,6 +48,19 @@ print(f"| teb_local_planner 0.9.1 | {TEB['cold']:.1f} | {TEB['warm']:.1f} | {TEB
 print(f"\nspeed-up over teb_local_planner: cold {TEB['cold'] / ms('BM_ReferenceA_Cold'):.1f}x, "
       f"warm {TEB['warm'] / ms('BM_ReferenceA_Warm'):.1f}x")
 
+print("\nTEB-VS against classic TEB, one cold plan each, same run:")
+print("| problem | TEB [ms] | TEB-VS [ms] | ratio | velocity excess TEB / TEB-VS | acceleration excess TEB / TEB-VS | ADMM iterations |")
+print("| --- | --- | --- | --- | --- | --- | --- |")
+pairs = [("reference_A", "BM_ReferenceA_Cold", "BM_ReferenceA_TebVs")]
+pairs += [(f"straight, {n} poses", f"BM_PlanCold/{n}", f"BM_PlanCold_TebVs/{n}") for n in (20, 50, 100)]
+for label, a, b in pairs:
+    if a in rows and b in rows:
+        ra, rb = rows[a], rows[b]
+        print(f"| {label} | {ms(a):.2f} | {ms(b):.2f} | {ms(b) / ms(a):.1f}x | "
+              f"{ra['velocity_excess']:.3f} / {rb['velocity_excess']:.1e} | "
+              f"{ra['acceleration_excess']:.3f} / {rb['acceleration_excess']:.1e} | "
+              f"{rb['admm_iterations']:.0f} |")
+
 print("\nScaling with band length (straight drive), one plan [ms]:")
 print("| poses | cold | warm | cold, ceres::Solve sparse | cold, ceres::Solve + dt bounds | cold, ceres::Solve dense QR | cold ms per pose |")
 print("| --- | --- | --- | --- | --- | --- | --- |")

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "core/json_io.h"
+#include "admm/admm.h"
 #include "teb/planner.h"
 
 namespace tebvs {
@@ -115,6 +116,29 @@ void BM_PlanCold_DenseQR(benchmark::State& state) {
   s.dense_linear_solver = true;
   Cold(state, StraightProblem(state.range(0)), s);
 }
+// TEB-VS (admm/) on the same problems, for the side-by-side ratio.
+void ColdTebVs(benchmark::State& state, Problem p) {
+  p.method = Method::kTebVs;
+  Result last;
+  for (auto _ : state) {
+    StatusOr<Result> r = MakePlanner().Plan(p);
+    if (!r.ok()) {
+      state.SkipWithError(r.status().message().c_str());
+      return;
+    }
+    last = std::move(r).value();
+    benchmark::DoNotOptimize(last.duration);
+  }
+  Report(state, last);
+  state.counters["admm_iterations"] = last.stats.admm_iterations;
+}
+void BM_ReferenceA_TebVs(benchmark::State& state) {
+  ColdTebVs(state, ReferenceProblem("reference_A"));
+}
+void BM_PlanCold_TebVs(benchmark::State& state) {
+  ColdTebVs(state, StraightProblem(state.range(0)));
+}
+
 void BM_ReferenceA_Cold(benchmark::State& state) {
   Cold(state, ReferenceProblem("reference_A"), SolverSettings());
 }
@@ -158,6 +182,8 @@ BENCHMARK(BM_PlanCold_CeresSparse)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PlanCold_DenseQR)->Arg(20)->Arg(50)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ReferenceA_Cold)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ReferenceA_TebVs)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PlanCold_TebVs)->Arg(20)->Arg(50)->Arg(100)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ReferenceA_Warm)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ReferenceA_Cold_CeresSparse)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ReferenceA_Cold_DtBounds)->Unit(benchmark::kMillisecond);

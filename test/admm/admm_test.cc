@@ -7,6 +7,7 @@
 #include <random>
 
 #include "core/json_io.h"
+#include "teb/teb_problem.h"
 
 namespace tebvs {
 namespace {
@@ -101,6 +102,74 @@ TEST(TebVs, PaperPresetSplitsOnlyTheVelocityLimits) {
   ASSERT_TRUE(vs.ok());
   EXPECT_LE(vs->violations.velocity, 1e-4);
   EXPECT_LE(vs->violations.angular_velocity, 1e-4);
+}
+
+// A receding-horizon step: the multipliers of the previous plan seed the next
+// one, which starts much closer to feasibility than a cold plan of the same
+// problem.
+TEST(TebVs, WarmStartCarriesTheMultipliers) {
+  Problem p = Load("examples/straight.json");
+  p.method = Method::kTebVs;
+  Planner planner = MakePlanner();
+  StatusOr<Result> first = planner.Plan(p);
+  ASSERT_TRUE(first.ok());
+  const TrajectoryPoint& q = first->trajectory[2];
+  p.start.pose = Pose2(q.x, q.y, q.theta);
+  p.start.v = q.v;
+  p.start.omega = q.omega;
+  StatusOr<Result> warm = planner.Plan(p);
+  StatusOr<Result> cold = MakePlanner().Plan(p);
+  ASSERT_TRUE(warm.ok() && cold.ok());
+  EXPECT_LT(warm->admm_history.front().primal_residual,
+            0.1 * cold->admm_history.front().primal_residual);
+  EXPECT_LE(warm->violations.velocity, 1e-4);
+  EXPECT_LE(warm->violations.acceleration, 1e-4);
+}
+
+// Three ADMM iterations on one problem re-solved after each multiplier update,
+// against the same iterations with the problem rebuilt from scratch every time:
+// the same bands to 1e-9.
+TEST(TebVs, ResolvingEqualsRebuilding) {
+  Problem p = Load("examples/paper_case.json");
+  const auto families = SplitFamilies(p.config.admm);
+  Band init;
+  init.InitStraight(p.start.pose, p.goal.pose, BandInitOptions::From(p.config));
+  init.AutoResize(0.3, 0.1, 3, 500);
+  BandedLmOptions lm;
+  auto iterate = [&](TebProblem* t, std::vector<double>* slack,
+                     std::vector<double>* eta) {
+    t->rho() = 10.0;
+    const auto& comps = t->split_components();
+    for (size_t k = 0; k < comps.size(); ++k) {
+      *comps[k].slack = (*slack)[k];
+      *comps[k].multiplier = (*eta)[k];
+    }
+    t->MakeBandedSolver().Solve(lm);
+    std::vector<double> g;
+    double f;
+    t->EvaluateSplit(&g, &f);
+    for (size_t k = 0; k < comps.size(); ++k) {
+      const InequalityUpdate u =
+          UpdateInequality(g[k], (*slack)[k], (*eta)[k], 10.0);
+      (*slack)[k] = u.slack;
+      (*eta)[k] = u.multiplier;
+    }
+  };
+  Band a = init, b = init;
+  TebProblem kept(&a, p, {}, DtLowerBound::kManifold, nullptr, &families);
+  const size_t n = kept.split_components().size();
+  ASSERT_GT(n, 100u);
+  std::vector<double> sa(n, 0.0), ea(n, 0.0), sb(n, 0.0), eb(n, 0.0);
+  for (int it = 0; it < 3; ++it) {
+    iterate(&kept, &sa, &ea);
+    TebProblem fresh(&b, p, {}, DtLowerBound::kManifold, nullptr, &families);
+    iterate(&fresh, &sb, &eb);
+  }
+  for (int i = 0; i < a.num_poses(); ++i) {
+    EXPECT_NEAR(a.pose(i).x(), b.pose(i).x(), 1e-9);
+    EXPECT_NEAR(a.pose(i).theta(), b.pose(i).theta(), 1e-9);
+  }
+  for (size_t k = 0; k < n; ++k) EXPECT_NEAR(ea[k], eb[k], 1e-9);
 }
 
 TEST(TebVs, SameInputSameAnswer) {

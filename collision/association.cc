@@ -22,13 +22,14 @@ std::vector<std::vector<int>> AssociateObstacles(const CollisionScene& scene,
                                   o.dynamic_obstacle_inflation_dist}) +
                         fp.bounding_radius;
   std::vector<int> candidates;
+  ConvexShape scratch;  // a moving obstacle's predicted shape
   for (int i = 1; i + 1 < n; ++i) {
     const Pose2& p = band.pose(i);
     scene.Query(p.x(), p.y(), radius, t[i], &candidates);
     int left = -1, right = -1;
     double left_d = std::numeric_limits<double>::infinity(), right_d = left_d;
     for (int k : candidates) {
-      const ConvexShape shape = scene.ShapeAt(k, t[i]);
+      const ConvexShape& shape = scene.ShapeAt(k, t[i], &scratch);
       const double d = fp.SignedDistanceTo(p.data(), shape);
       if (d < force) {
         out[i].push_back(k);

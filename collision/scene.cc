@@ -137,6 +137,14 @@ StatusOr<std::shared_ptr<const CollisionScene>> CollisionScene::Build(
   return std::shared_ptr<const CollisionScene>(scene);
 }
 
+const ConvexShape& CollisionScene::ShapeAt(int i, double t,
+                                           ConvexShape* scratch) const {
+  const SceneObstacle& o = obstacles_[i];
+  if (!o.dynamic || t == 0.0) return o.shape;
+  *scratch = ShapeAt(i, t);
+  return *scratch;
+}
+
 ConvexShape CollisionScene::ShapeAt(int i, double t) const {
   const SceneObstacle& o = obstacles_[i];
   if (!o.dynamic || t == 0.0) return o.shape;
@@ -161,7 +169,8 @@ void CollisionScene::Query(double x, double y, double radius, double t,
   }
   for (int i : dynamic_) {
     double x0, y0, x1, y1;
-    Bounds(ShapeAt(i, t), &x0, &y0, &x1, &y1);
+    ConvexShape moved;
+    Bounds(ShapeAt(i, t, &moved), &x0, &y0, &x1, &y1);
     if (x0 <= x + radius && x1 >= x - radius && y0 <= y + radius &&
         y1 >= y - radius) {
       out->push_back(i);
@@ -175,6 +184,7 @@ ClearanceQuery CollisionScene::Clearance(const Footprint& fp, const Pose2& pose,
   ClearanceQuery best;
   if (obstacles_.empty()) return best;
   std::vector<int> candidates;
+  ConvexShape scratch;
   // Grow the query until the nearest candidate is provably the nearest
   // obstacle: any obstacle closer than radius - bounding radius overlaps the
   // query box.
@@ -183,7 +193,8 @@ ClearanceQuery CollisionScene::Clearance(const Footprint& fp, const Pose2& pose,
   for (double radius = fp.bounding_radius + 1.0;; radius *= 2.0) {
     Query(pose.x(), pose.y(), radius, t, &candidates);
     for (int i : candidates) {
-      const double d = fp.SignedDistanceTo(pose.data(), ShapeAt(i, t));
+      const double d =
+          fp.SignedDistanceTo(pose.data(), ShapeAt(i, t, &scratch));
       if (d < best.distance) {
         best.distance = d;
         best.obstacle = i;

@@ -51,6 +51,9 @@ class CollisionScene {
 
   // Obstacle i at time t (moving obstacles translated by velocity * t).
   ConvexShape ShapeAt(int i, double t) const;
+  // The same without a copy for static obstacles: returns obstacle(i).shape, or
+  // fills and returns *scratch for a moving one.
+  const ConvexShape& ShapeAt(int i, double t, ConvexShape* scratch) const;
 
   // Every obstacle that can be within `radius` of (x, y) at time t (a superset,
   // from the broad phase and the moving obstacles' bounds), in increasing index

@@ -10,8 +10,8 @@
 #include <cmath>
 #include <string>
 
-#include "core/json_io.h"
 #include "admm/admm.h"
+#include "core/json_io.h"
 #include "teb/planner.h"
 
 namespace tebvs {
@@ -44,13 +44,14 @@ void Report(benchmark::State& state, const Result& r) {
   state.counters["ceres_iterations"] = r.stats.ceres_iterations;
   state.counters["velocity_excess"] = r.violations.velocity;
   state.counters["acceleration_excess"] = r.violations.acceleration;
+  state.counters["admm_iterations"] = r.stats.admm_iterations;
 }
 
 void Cold(benchmark::State& state, const Problem& p, SolverSettings settings) {
   Result last;
   for (auto _ : state) {
-    Planner planner(settings);
-    StatusOr<Result> r = planner.Plan(p);
+    // MakePlanner plans method teb exactly as Planner does, and teb_vs too.
+    StatusOr<Result> r = MakePlanner(settings).Plan(p);
     if (!r.ok()) {
       state.SkipWithError(r.status().message().c_str());
       return;
@@ -119,18 +120,7 @@ void BM_PlanCold_DenseQR(benchmark::State& state) {
 // TEB-VS (admm/) on the same problems, for the side-by-side ratio.
 void ColdTebVs(benchmark::State& state, Problem p) {
   p.method = Method::kTebVs;
-  Result last;
-  for (auto _ : state) {
-    StatusOr<Result> r = MakePlanner().Plan(p);
-    if (!r.ok()) {
-      state.SkipWithError(r.status().message().c_str());
-      return;
-    }
-    last = std::move(r).value();
-    benchmark::DoNotOptimize(last.duration);
-  }
-  Report(state, last);
-  state.counters["admm_iterations"] = last.stats.admm_iterations;
+  Cold(state, p, SolverSettings());
 }
 void BM_ReferenceA_TebVs(benchmark::State& state) {
   ColdTebVs(state, ReferenceProblem("reference_A"));
@@ -183,7 +173,11 @@ BENCHMARK(BM_PlanCold_CeresSparse)
 BENCHMARK(BM_PlanCold_DenseQR)->Arg(20)->Arg(50)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ReferenceA_Cold)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ReferenceA_TebVs)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_PlanCold_TebVs)->Arg(20)->Arg(50)->Arg(100)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PlanCold_TebVs)
+    ->Arg(20)
+    ->Arg(50)
+    ->Arg(100)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ReferenceA_Warm)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ReferenceA_Cold_CeresSparse)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ReferenceA_Cold_DtBounds)->Unit(benchmark::kMillisecond);

@@ -3,6 +3,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/deps.sh
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+# Explicit ON: scripts/demo.sh configures the same build/ with tests off, and the cache keeps it.
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DTEBVS_BUILD_TESTS=ON \
+  -DTEBVS_BUILD_BENCH=ON >/dev/null
 cmake --build build
-ctest --test-dir build --output-on-failure -j2
+ctest --test-dir build --output-on-failure --no-tests=error -j2

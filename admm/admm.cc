@@ -36,6 +36,7 @@ void AdmmCoordinator::BeginPlan(const Problem& p, bool warm) {
   options_ = p.config.admm;
   heading_scale_ = p.config.robot.max_vel_x / p.config.robot.max_vel_theta;
   iterations_ = 0;
+  radius_ = 0.0;
   last_primal_ = std::numeric_limits<double>::infinity();
   if (!warm || rho0_ != options_.rho) {
     saved_.clear();
@@ -98,7 +99,9 @@ RoundOutcome AdmmCoordinator::SolveRound(TebProblem* problem, const Band& band,
   problem->gamma() = gamma_;
   const auto& comps = problem->split_components();
   // Rounds that resize the band get one iteration; the last one iterates to
-  // convergence.
+  // convergence. (Spreading the iterations over the rounds instead, so that
+  // autoResize runs between them, did not keep the band of
+  // examples/obstacles.json off its obstacles either: README, Status.)
   const int budget =
       last_round ? std::max(1, options_.max_iterations - iterations_) : 1;
   std::vector<double> g;
@@ -110,10 +113,17 @@ RoundOutcome AdmmCoordinator::SolveRound(TebProblem* problem, const Band& band,
       break;
     }
     BandedLmOptions x_step = lm;
+    if (options_.x_step_iterations > 0)
+      x_step.max_iterations = options_.x_step_iterations;
+    // Continue with the trust region the previous x-step ended with: restarting
+    // from the initial radius spends every short x-step on damped steps.
+    if (radius_ > 0) x_step.initial_trust_region_radius = radius_;
     if (time_left > 0)
       x_step.max_time_seconds = std::max(time_left - spent, 1e-6);
     const BandedLmSummary s = problem->MakeBandedSolver().Solve(x_step);
     out.lm_iterations += s.iterations;
+    radius_ =
+        std::max(s.final_trust_region_radius, lm.initial_trust_region_radius);
     if (s.termination == BandedLmSummary::Termination::kFailure) {
       out.failed = true;
       break;
@@ -123,15 +133,17 @@ RoundOutcome AdmmCoordinator::SolveRound(TebProblem* problem, const Band& band,
     double lagrangian = objective, primal = 0, dual = 0;
     for (size_t k = 0; k < comps.size(); ++k) {
       const SplitComponent& c = comps[k];
+      // L at the new iterate (x, v, eta, zeta after their updates), the
+      // quantity of the paper's Lemma 1.
       if (c.equality) {
-        lagrangian += *c.multiplier * g[k] + 0.5 * gamma_ * g[k] * g[k];
         *c.multiplier += gamma_ * g[k];
+        lagrangian += *c.multiplier * g[k] + 0.5 * gamma_ * g[k] * g[k];
         primal = std::max(primal, std::abs(g[k]));
       } else {
         const InequalityUpdate u =
             UpdateInequality(g[k], *c.slack, *c.multiplier, rho_);
         const double r = g[k] + u.slack;
-        lagrangian += *c.multiplier * r + 0.5 * rho_ * r * r;
+        lagrangian += u.multiplier * r + 0.5 * rho_ * r * r;
         *c.slack = u.slack;
         *c.multiplier = u.multiplier;
         primal = std::max(primal, u.primal);
@@ -151,7 +163,7 @@ RoundOutcome AdmmCoordinator::SolveRound(TebProblem* problem, const Band& band,
         primal > 0.25 * last_primal_) {
       // The method of multipliers' rule: the primal residual did not fall to a
       // quarter.
-      const double next = std::min(rho_ * 2.0, rho0_ * 1e4);
+      const double next = std::min(rho_ * 2.0, rho0_ * options_.max_rho_factor);
       gamma_ *= next / rho_;
       rho_ = next;
       problem->rho() = rho_;

@@ -34,7 +34,8 @@ class AdmmCoordinator : public RoundSolver {
   AdmmOptions options_;
   double heading_scale_ = 1.0;  // m/rad when matching anchor poses
   double rho0_ = 10.0, rho_ = 10.0, gamma_ = 10.0;
-  int iterations_ = 0;        // this plan
+  double radius_ = 0.0;  // trust region carried from x-step to x-step; 0: none
+  int iterations_ = 0;   // this plan
   double last_primal_ = 0.0;  // previous iteration's primal residual
   std::vector<Saved> saved_;
 };

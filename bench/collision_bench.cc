@@ -5,11 +5,9 @@
 // query per footprint type; building a map scene.
 #include <benchmark/benchmark.h>
 
-#include <fstream>
-#include <nlohmann/json.hpp>
 #include <random>
-#include <sstream>
 
+#include "bench/bench_problems.h"
 #include "collision/scene.h"
 #include "core/json_io.h"
 #include "teb/planner.h"
@@ -17,14 +15,9 @@
 namespace tebvs {
 namespace {
 
-std::string Shared(const std::string& rel) {
-  return std::string(TEBVS_SHARED_DIR) + "/" + rel;
-}
-
-Problem Reference(const char* name) {
-  StatusOr<Problem> p = LoadProblemFile(Shared("bench/") + name + ".json");
-  return p.ok() ? *p : Problem();
-}
+using bench::Barn;
+using bench::Reference;
+using bench::Shared;
 
 Problem WithPointObstacles(int count) {
   Problem p = Reference("reference_A");
@@ -37,19 +30,6 @@ Problem WithPointObstacles(int count) {
     p.obstacles.push_back(o);
   }
   return p;
-}
-
-Problem Barn(int k) {
-  std::ifstream in(Shared("datasets/barn/barn_" + std::to_string(k) + ".json"));
-  std::stringstream s;
-  s << in.rdbuf();
-  nlohmann::json scenario = nlohmann::json::parse(s.str(), nullptr, false);
-  if (scenario.is_discarded()) return Problem();
-  nlohmann::json problem = scenario["problem"];
-  problem["initial_path"] = scenario["global_path"];
-  problem["method"] = "teb";
-  StatusOr<Problem> p = ParseProblem(problem.dump());
-  return p.ok() ? *p : Problem();
 }
 
 Problem Mrpb() {

@@ -61,6 +61,24 @@ for label, a, b in pairs:
               f"{ra['acceleration_excess']:.3f} / {rb['acceleration_excess']:.1e} | "
               f"{rb['admm_iterations']:.0f} |")
 
+print("\nTEB-VS against classic TEB on the examples and BARN worlds (global path as initial_path),")
+print("one cold plan each, same run; limit excess: the largest of velocity, angular velocity,")
+print("acceleration, angular acceleration, turning radius and clearance:")
+print("| problem | TEB [ms] | TEB-VS [ms] | ratio | limit excess TEB / TEB-VS | kinematics TEB / TEB-VS |")
+print("| --- | --- | --- | --- | --- | --- |")
+ratios = []
+for name in [n[len("BM_Method/teb/"):] for n in rows if n.startswith("BM_Method/teb/")]:
+    a, b = f"BM_Method/teb/{name}", f"BM_Method/teb_vs/{name}"
+    if b not in rows:
+        continue
+    ra, rb = rows[a], rows[b]
+    ratios.append(ms(b) / ms(a))
+    print(f"| {name} | {ms(a):.2f} | {ms(b):.2f} | {ms(b) / ms(a):.2f}x | "
+          f"{ra['limit_excess']:.3f} / {rb['limit_excess']:.1e} | "
+          f"{ra['kinematics_excess']:.1e} / {rb['kinematics_excess']:.1e} |")
+if ratios:
+    print(f"ratio: mean {sum(ratios) / len(ratios):.2f}x, largest {max(ratios):.2f}x")
+
 print("\nScaling with band length (straight drive), one plan [ms]:")
 print("| poses | cold | warm | cold, ceres::Solve sparse | cold, ceres::Solve + dt bounds | cold, ceres::Solve dense QR | cold ms per pose |")
 print("| --- | --- | --- | --- | --- | --- | --- |")

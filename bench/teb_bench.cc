@@ -7,10 +7,14 @@
 // Ceres iterations.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "admm/admm.h"
+#include "bench/bench_problems.h"
 #include "core/json_io.h"
 #include "teb/planner.h"
 
@@ -34,12 +38,17 @@ Problem StraightProblem(int poses) {
 }
 
 Problem ReferenceProblem(const char* name) {
-  StatusOr<Problem> p = LoadProblemFile(std::string(TEBVS_SHARED_DIR) +
-                                        "/bench/" + name + ".json");
+  StatusOr<Problem> p =
+      LoadProblemFile(bench::Shared("bench/") + name + ".json");
   return p.ok() ? *p : StraightProblem(56);
 }
 
 void Report(benchmark::State& state, const Result& r) {
+  const Violations& v = r.violations;
+  state.counters["limit_excess"] =
+      std::max({v.velocity, v.angular_velocity, v.acceleration,
+                v.angular_acceleration, v.turning_radius, v.clearance});
+  state.counters["kinematics_excess"] = v.kinematics;
   state.counters["poses"] = r.stats.poses;
   state.counters["ceres_iterations"] = r.stats.ceres_iterations;
   state.counters["velocity_excess"] = r.violations.velocity;
@@ -182,7 +191,38 @@ BENCHMARK(BM_ReferenceA_Warm)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ReferenceA_Cold_CeresSparse)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ReferenceA_Cold_DtBounds)->Unit(benchmark::kMillisecond);
 
+// Classic TEB and TEB-VS side by side (cold plans) on every example and a few
+// BARN worlds: BM_Method/teb/NAME and BM_Method/teb_vs/NAME.
+void RegisterMethodComparison() {
+  std::vector<std::pair<std::string, Problem>> problems;
+  for (const char* name : {"paper_case", "straight", "lateral_offset",
+                           "goal_behind", "car_like_turn", "via_points", "omni",
+                           "corridor_polygon_robot", "obstacles"}) {
+    problems.emplace_back(name, bench::Example(name));
+  }
+  for (int k : {0, 24, 51, 99}) {
+    problems.emplace_back("barn_" + std::to_string(k), bench::Barn(k));
+  }
+  for (const auto& [name, problem] : problems) {
+    for (Method m : {Method::kTeb, Method::kTebVs}) {
+      Problem p = problem;
+      p.method = m;
+      benchmark::RegisterBenchmark(
+          ("BM_Method/" + std::string(MethodName(m)) + "/" + name).c_str(),
+          [p](benchmark::State& state) { Cold(state, p, SolverSettings()); })
+          ->Unit(benchmark::kMillisecond);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace tebvs
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  tebvs::RegisterMethodComparison();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -109,9 +109,12 @@ struct OptimizationOptions {
 };
 
 struct AdmmOptions {
-  double rho = 10.0;    // penalty parameter of split inequalities
-  double gamma = 10.0;  // penalty parameter of split equalities
-  int max_iterations = 30;
+  double rho = 10.0;  // penalty parameter of split inequalities
+  // Penalty parameter of split equalities. 2000 starts the kinematics equality
+  // where classic TEB's penalty (weight_kinematics_nh 1000, r = sqrt(2 w) c)
+  // is; at gamma 10 it started 200x weaker and ended 100x worse.
+  double gamma = 2000.0;
+  int max_iterations = 20;  // 30 met the limits no better (README, Status)
   double primal_tolerance = 1e-4;
   double dual_tolerance = 1e-4;
   // Residual balancing. Off by default: on the paper's manoeuvre it lowered rho
@@ -121,9 +124,16 @@ struct AdmmOptions {
   bool adaptive_rho = false;
   // The method of multipliers' penalty growth: rho (and gamma) double after an
   // iteration whose primal residual is above primal_tolerance and did not fall
-  // to a quarter of the previous one, up to 10^4 times the initial rho.
+  // to a quarter of the previous one, up to max_rho_factor times the initial
+  // rho.
   // Measured in the README (Status).
   bool rho_growth = true;
+  double max_rho_factor = 1e3;  // rho_growth stops at rho * max_rho_factor
+  // Levenberg-Marquardt iterations of one x-step; 0: no_inner_iterations. One
+  // iteration per x-step (an inexact ADMM), with the trust region carried from
+  // x-step to x-step, met the limits to 2e-5 at 1.4-1.9x classic TEB's time;
+  // five met them no better at 4-5x (README, Status).
+  int x_step_iterations = 1;
   // x-step with each slack held fixed (the paper's alternating ADMM) or
   // minimized jointly with x (r = sqrt(rho) max(0, g + eta / rho), the method
   // of multipliers); the updates after the x-step are the same. Measured in the

@@ -152,6 +152,12 @@ std::vector<ParamInfo> MakeTable() {
       TEBVS_BOOL(
           admm, admm.joint_slack, "joint_slack",
           "Minimize the slacks with x in the x-step (method of multipliers)"),
+      TEBVS_BOOL(admm, admm.rho_growth, "rho_growth",
+                 "Double rho while the primal residual falls too slowly"),
+      TEBVS_DOUBLE(admm, admm.max_rho_factor, "max_rho_factor", 1.0, kInf,
+                   false, "rho_growth stops at this multiple of rho"),
+      TEBVS_INT(admm, admm.x_step_iterations, "x_step_iterations", 0, 1000,
+                "Solver iterations per ADMM x-step; 0: no_inner_iterations"),
   };
 }
 

@@ -254,6 +254,7 @@ BandedLmSummary BandedLevenbergMarquardt::Solve(const BandedLmOptions& o) {
     }
   }
   Scatter(x);
+  sum.final_trust_region_radius = radius;
   return sum;
 }
 

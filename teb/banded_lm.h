@@ -62,6 +62,7 @@ struct BandedLmSummary {
   double initial_cost = 0.0;
   double final_cost = 0.0;
   bool time_limit = false;
+  double final_trust_region_radius = 0.0;  // to continue where this solve ended
 };
 
 class BandedLevenbergMarquardt {

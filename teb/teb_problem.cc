@@ -74,12 +74,12 @@ std::array<bool, kNumFamilies> SplitFamilies(const AdmmOptions& admm) {
   } else if (admm.preset == "paper") {
     out[kV] = out[kW] = true;
   } else {
-    // Default: every limit; kinematics and forward drive stay penalties. Split
-    // at gamma 10, the kinematics equality ended 100x worse than its penalty
-    // (weight 1000): residual 3.8e-2 against 3.3e-4 on the paper's manoeuvre
-    // after 30 iterations.
+    // Default: every limit and the kinematics equality; forward drive stays a
+    // penalty (split, it is a sign constraint on every segment that the
+    // examples never need hard, and it stalled car_like_turn). Measured in the
+    // README (Status).
     out.fill(true);
-    out[kK] = out[kFD] = false;
+    out[kFD] = false;
   }
   return out;
 }

@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "core/json_io.h"
@@ -49,8 +52,44 @@ Problem Load(const std::string& rel) {
   return *p;
 }
 
-// Classic TEB bends the limits; TEB-VS with its defaults (limit families split,
-// rho growth) holds every split family to 1e-4 while start and goal stay exact.
+// The straight initial band of `p`, resized to dt_ref 0.3 s.
+Band StraightBand(const Problem& p) {
+  Band band;
+  band.InitStraight(p.start.pose, p.goal.pose, BandInitOptions::From(p.config));
+  band.AutoResize(0.3, 0.1, 3, 500);
+  return band;
+}
+
+// One ADMM iteration by hand on `t`, whose component storage holds v, eta and
+// zeta: the x-step (continuing the trust region in `lm`), then the closed-form
+// updates at t's rho and gamma. Returns the primal residual; `g` gets the
+// constraint values at the new x.
+double IterateByHand(TebProblem* t, BandedLmOptions* lm,
+                     std::vector<double>* g) {
+  lm->initial_trust_region_radius =
+      std::max(1.0, t->MakeBandedSolver().Solve(*lm).final_trust_region_radius);
+  double f = 0, primal = 0;
+  t->EvaluateSplit(g, &f);
+  const auto& comps = t->split_components();
+  for (size_t k = 0; k < comps.size(); ++k) {
+    const double gk = (*g)[k];
+    if (comps[k].equality) {
+      *comps[k].multiplier += t->gamma() * gk;
+      primal = std::max(primal, std::abs(gk));
+      continue;
+    }
+    const InequalityUpdate u =
+        UpdateInequality(gk, *comps[k].slack, *comps[k].multiplier, t->rho());
+    *comps[k].slack = u.slack;
+    *comps[k].multiplier = u.multiplier;
+    primal = std::max(primal, u.primal);
+  }
+  return primal;
+}
+
+// Classic TEB bends the limits; TEB-VS with its defaults (limit families and
+// kinematics split, rho growth) holds every split family to 1e-4 while start
+// and goal stay exact.
 class TebVsExampleTest : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(TebVsExampleTest, HoldsTheLimitsClassicTebBends) {
@@ -67,6 +106,7 @@ TEST_P(TebVsExampleTest, HoldsTheLimitsClassicTebBends) {
   EXPECT_LE(vs->violations.angular_velocity, 1e-4);
   EXPECT_LE(vs->violations.acceleration, 1e-4);
   EXPECT_LE(vs->violations.angular_acceleration, 1e-4);
+  EXPECT_LE(vs->violations.kinematics, 1e-4);  // split too (equality)
   EXPECT_EQ(vs->trajectory.front().x, p.start.pose.x());
   EXPECT_EQ(vs->trajectory.front().theta, p.start.pose.theta());
   EXPECT_EQ(vs->trajectory.back().x, p.goal.pose.x());
@@ -88,7 +128,9 @@ TEST_P(TebVsExampleTest, HoldsTheLimitsClassicTebBends) {
 INSTANTIATE_TEST_SUITE_P(Examples, TebVsExampleTest,
                          ::testing::Values("paper_case.json", "straight.json",
                                            "lateral_offset.json",
-                                           "goal_behind.json", "omni.json"),
+                                           "goal_behind.json", "omni.json",
+                                           "via_points.json",
+                                           "corridor_polygon_robot.json"),
                          [](const auto& info) {
                            std::string n = info.param;
                            return n.substr(0, n.find('.'));
@@ -132,27 +174,21 @@ TEST(TebVs, WarmStartCarriesTheMultipliers) {
 TEST(TebVs, ResolvingEqualsRebuilding) {
   Problem p = Load("examples/paper_case.json");
   const auto families = SplitFamilies(p.config.admm);
-  Band init;
-  init.InitStraight(p.start.pose, p.goal.pose, BandInitOptions::From(p.config));
-  init.AutoResize(0.3, 0.1, 3, 500);
-  BandedLmOptions lm;
-  auto iterate = [&](TebProblem* t, std::vector<double>* slack,
-                     std::vector<double>* eta) {
+  const Band init = StraightBand(p);
+  BandedLmOptions lm_kept, lm_fresh;
+  auto iterate = [&](TebProblem* t, BandedLmOptions* lm,
+                     std::vector<double>* slack, std::vector<double>* eta) {
     t->rho() = 10.0;
     const auto& comps = t->split_components();
     for (size_t k = 0; k < comps.size(); ++k) {
       *comps[k].slack = (*slack)[k];
       *comps[k].multiplier = (*eta)[k];
     }
-    t->MakeBandedSolver().Solve(lm);
     std::vector<double> g;
-    double f;
-    t->EvaluateSplit(&g, &f);
+    IterateByHand(t, lm, &g);
     for (size_t k = 0; k < comps.size(); ++k) {
-      const InequalityUpdate u =
-          UpdateInequality(g[k], (*slack)[k], (*eta)[k], 10.0);
-      (*slack)[k] = u.slack;
-      (*eta)[k] = u.multiplier;
+      (*slack)[k] = *comps[k].slack;
+      (*eta)[k] = *comps[k].multiplier;
     }
   };
   Band a = init, b = init;
@@ -161,15 +197,93 @@ TEST(TebVs, ResolvingEqualsRebuilding) {
   ASSERT_GT(n, 100u);
   std::vector<double> sa(n, 0.0), ea(n, 0.0), sb(n, 0.0), eb(n, 0.0);
   for (int it = 0; it < 3; ++it) {
-    iterate(&kept, &sa, &ea);
+    iterate(&kept, &lm_kept, &sa, &ea);
     TebProblem fresh(&b, p, {}, DtLowerBound::kManifold, nullptr, &families);
-    iterate(&fresh, &sb, &eb);
+    iterate(&fresh, &lm_fresh, &sb, &eb);
   }
   for (int i = 0; i < a.num_poses(); ++i) {
     EXPECT_NEAR(a.pose(i).x(), b.pose(i).x(), 1e-9);
     EXPECT_NEAR(a.pose(i).theta(), b.pose(i).theta(), 1e-9);
   }
   for (size_t k = 0; k < n; ++k) EXPECT_NEAR(ea[k], eb[k], 1e-9);
+}
+
+// The paper's Lemma 1: L(x, v, eta, zeta) does not increase from one iteration
+// to the next when rho e_c^2 + gamma e_p^2 > e_x, i.e. when rho and gamma are
+// large against the curvature of the objective. Straight drive without
+// obstacles with rho fixed at 1000 (rho_growth off: growing rho raises L by
+// construction), a fixed band (teb_autosize off: resizing changes the
+// problem) and x-steps of 5 iterations (the lemma assumes the x-step
+// minimizes). The constants of the condition hold near the solution, so L is
+// compared from the first iterate whose primal residual is below 1e-2 on.
+TEST(TebVs, AugmentedLagrangianDoesNotIncreaseUnderThePapersCondition) {
+  Problem p = Load("examples/straight.json");
+  p.method = Method::kTebVs;
+  p.config.trajectory.teb_autosize = false;
+  p.config.admm.rho_growth = false;
+  p.config.admm.rho = 1000.0;
+  p.config.admm.x_step_iterations = 5;
+  p.config.admm.max_iterations = 20;
+  StatusOr<Result> r = MakePlanner().Plan(p);
+  ASSERT_TRUE(r.ok());
+  const auto& h = r->admm_history;
+  size_t first = 0;
+  while (first < h.size() && h[first].primal_residual >= 1e-2) ++first;
+  ASSERT_LE(first, 6u);  // the neighbourhood is reached early
+  ASSERT_GE(h.size() - first, 10u);
+  for (size_t i = first + 1; i < h.size(); ++i) {
+    EXPECT_LE(h[i].augmented_lagrangian,
+              h[i - 1].augmented_lagrangian +
+                  1e-9 * std::abs(h[i - 1].augmented_lagrangian))
+        << "iteration " << h[i].iteration;
+  }
+  EXPECT_LT(h.back().augmented_lagrangian, h[first].augmented_lagrangian);
+  EXPECT_LE(r->violations.velocity, 1e-4);
+}
+
+// At the end of the iteration on a fixed band (x-steps of 5 iterations, rho
+// 1000): every multiplier is >= 0, and complementary slackness holds: a
+// constraint with a positive multiplier is active (g ~ 0), one that is clearly
+// inactive has a zero multiplier.
+TEST(TebVs, ComplementarySlacknessAtTheEnd) {
+  Problem p = Load("examples/paper_case.json");
+  const auto families = SplitFamilies(p.config.admm);
+  Band band = StraightBand(p);
+  TebProblem t(&band, p, {}, DtLowerBound::kManifold, nullptr, &families);
+  const double rho = 1000.0;
+  t.rho() = rho;
+  t.gamma() = p.config.admm.gamma;
+  const auto& comps = t.split_components();
+  std::vector<double> g;
+  double f = 0;
+  t.EvaluateSplit(&g, &f);
+  for (size_t k = 0; k < comps.size(); ++k) {
+    *comps[k].slack = comps[k].equality ? 0.0 : std::max(0.0, -g[k]);
+    *comps[k].multiplier = 0.0;
+  }
+  BandedLmOptions lm;
+  double primal = 0;
+  for (int it = 0; it < 100; ++it) primal = IterateByHand(&t, &lm, &g);
+  int active = 0;
+  EXPECT_LE(primal, 1e-4);
+  double max_eta = 0, worst = 0;
+  for (size_t k = 0; k < comps.size(); ++k) {
+    if (comps[k].equality) continue;
+    const double eta = *comps[k].multiplier;
+    ASSERT_GE(eta, 0.0);
+    max_eta = std::max(max_eta, eta);
+    worst = std::max(worst, std::abs(eta * g[k]));
+    if (eta > 1e-3) ++active;
+    if (g[k] < -1e-2) {
+      EXPECT_EQ(eta, 0.0) << comps[k].term;
+    }
+  }
+  EXPECT_GT(active, 5);  // the velocity limit binds on the straight part
+  EXPECT_GT(max_eta, 1e-2);
+  EXPECT_LE(worst, 1e-4 * std::max(1.0, max_eta));
+  std::printf(
+      "complementary slackness: max |eta g| %.2e, max eta %.3f, %d active\n",
+      worst, max_eta, active);
 }
 
 TEST(TebVs, SameInputSameAnswer) {

@@ -60,15 +60,30 @@ TEST(BandedLevenbergMarquardt, BandwidthIsTenInBandOrder) {
               1e-12 * teb.TotalCost());
 }
 
+// Two copies of p's straight initial band, a TEB problem on each.
+struct TwoCopies {
+  explicit TwoCopies(const Problem &p)
+      : a(Straight(p)),
+        b(a),
+        ta(&a, p, {}, DtLowerBound::kManifold),
+        tb(&b, p, {}, DtLowerBound::kManifold) {}
+  static Band Straight(const Problem &p) {
+    Band band;
+    band.InitStraight(p.start.pose, p.goal.pose,
+                      BandInitOptions::From(p.config));
+    return band;
+  }
+  Band a, b;
+  TebProblem ta, tb;
+};
+
 // Run to convergence, the banded iteration and ceres::Solve reach the same
 // band.
 TEST(BandedLevenbergMarquardt, ConvergesToTheSameBandAsCeres) {
   const Problem p = PaperCase();
-  Band a;
-  a.InitStraight(p.start.pose, p.goal.pose, BandInitOptions::From(p.config));
-  Band b = a;
-  TebProblem ta(&a, p, {}, DtLowerBound::kManifold);
-  TebProblem tb(&b, p, {}, DtLowerBound::kManifold);
+  TwoCopies c(p);
+  Band &a = c.a, &b = c.b;
+  TebProblem &ta = c.ta, &tb = c.tb;
   BandedLmOptions lm;
   lm.max_iterations = 500;
   lm.function_tolerance = 1e-12;
@@ -103,6 +118,34 @@ TEST(BandedLevenbergMarquardt, StopsAtTheIterationLimitAndKeepsEndsFixed) {
   EXPECT_EQ(band.pose(0).theta(), start.theta());
   EXPECT_EQ(band.poses().back().x(), goal.x());
   EXPECT_NEAR(s.final_cost, teb.TotalCost(), 1e-12 * s.final_cost);
+}
+
+// TEB-VS's x-steps continue with the trust region the previous one ended with:
+// two 2-iteration solves, the second started at the first's final radius,
+// take the same steps as one 4-iteration solve (nu restarts at 2 after every
+// accepted step, so the radius is all the state there is).
+TEST(BandedLevenbergMarquardt, ContinuesFromTheFinalTrustRegionRadius) {
+  const Problem p = PaperCase();
+  TwoCopies c(p);
+  Band &a = c.a, &b = c.b;
+  TebProblem &ta = c.ta, &tb = c.tb;
+  BandedLmOptions lm;
+  lm.function_tolerance = 0;  // only the iteration limit stops
+  lm.max_iterations = 4;
+  const BandedLmSummary whole = ta.MakeBandedSolver().Solve(lm);
+  lm.max_iterations = 2;
+  const BandedLmSummary first = tb.MakeBandedSolver().Solve(lm);
+  EXPECT_GT(first.final_trust_region_radius, lm.initial_trust_region_radius);
+  lm.initial_trust_region_radius = first.final_trust_region_radius;
+  const BandedLmSummary second = tb.MakeBandedSolver().Solve(lm);
+  EXPECT_EQ(whole.successful_steps, 4);
+  EXPECT_EQ(first.successful_steps + second.successful_steps, 4);
+  EXPECT_NEAR(second.final_cost, whole.final_cost, 1e-12 * whole.final_cost);
+  EXPECT_EQ(second.final_trust_region_radius, whole.final_trust_region_radius);
+  for (int i = 0; i < a.num_poses(); ++i) {
+    EXPECT_NEAR(a.pose(i).x(), b.pose(i).x(), 1e-12);
+    EXPECT_NEAR(a.pose(i).theta(), b.pose(i).theta(), 1e-12);
+  }
 }
 
 }  // namespace

@@ -119,7 +119,7 @@ TEST(SplitFamilies, FromAdmmOptions) {
   EXPECT_TRUE(limits[static_cast<int>(Family::kVelocity)]);
   EXPECT_TRUE(limits[static_cast<int>(Family::kClearance)]);
   EXPECT_TRUE(limits[static_cast<int>(Family::kTurningRadius)]);
-  EXPECT_FALSE(limits[static_cast<int>(Family::kKinematics)]);
+  EXPECT_TRUE(limits[static_cast<int>(Family::kKinematics)]);
   EXPECT_FALSE(limits[static_cast<int>(Family::kForwardDrive)]);
   a.preset = "paper";
   auto paper = SplitFamilies(a);

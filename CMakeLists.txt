@@ -13,6 +13,14 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 option(TEBVS_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(TEBVS_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(TEBVS_SHARED_CERES "Link Debian's libceres.so instead of libceres.a (faster links)" ON)
+set(TEBVS_SANITIZE "" CACHE STRING
+    "Build everything with -fsanitize=VALUE (address,undefined or thread); scripts/sanitize.sh")
+if(TEBVS_SANITIZE)
+  # Any report fails the test that triggered it (no recovery).
+  add_compile_options(-fsanitize=${TEBVS_SANITIZE} -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=${TEBVS_SANITIZE})
+endif()
 
 include(GNUInstallDirs)
 

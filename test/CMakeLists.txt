@@ -34,12 +34,16 @@ tebvs_add_test(apps_tests ${APPS_TESTS})
 add_dependencies(apps_tests tebvs_app)
 
 # The installed package: install to a prefix, build examples/consumer against it, run it.
+# Not in a sanitizer build: the consumer is built without the sanitizer, and an
+# uninstrumented program cannot load the instrumented libtebvs.so (the runtime must come first).
+if(NOT TEBVS_SANITIZE)
 add_test(NAME consumer_install
   COMMAND ${CMAKE_COMMAND}
     -DBUILD_DIR=${PROJECT_BINARY_DIR}
     -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
     -DWORK_DIR=${PROJECT_BINARY_DIR}/consumer_test
     -P ${PROJECT_SOURCE_DIR}/test/consumer_install.cmake)
+endif()
 
 # docs/parameters.md is generated from the registry; it must match the program.
 find_package(Python3 COMPONENTS Interpreter REQUIRED)

@@ -7,7 +7,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <random>
+#include <thread>
+#include <vector>
 
 #include "core/json_io.h"
 #include "teb/teb_problem.h"
@@ -297,6 +300,50 @@ TEST(TebVs, SameInputSameAnswer) {
     EXPECT_EQ(a->trajectory[i].x, b->trajectory[i].x);
     EXPECT_EQ(a->trajectory[i].t, b->trajectory[i].t);
   }
+}
+
+void ExpectSameTrajectory(const Result& a, const Result& b) {
+  ASSERT_EQ(a.trajectory.size(), b.trajectory.size());
+  for (size_t i = 0; i < a.trajectory.size(); ++i) {
+    EXPECT_EQ(a.trajectory[i].x, b.trajectory[i].x);
+    EXPECT_EQ(a.trajectory[i].y, b.trajectory[i].y);
+    EXPECT_EQ(a.trajectory[i].theta, b.trajectory[i].theta);
+    EXPECT_EQ(a.trajectory[i].t, b.trajectory[i].t);
+  }
+  EXPECT_EQ(a.status, b.status);
+}
+
+// Two planners in two threads, classic TEB on a problem with obstacles and
+// TEB-VS on another, each planning repeatedly (cold and warm): the same bands
+// as single-threaded runs, bit for bit. CI runs this under ThreadSanitizer
+// (scripts/sanitize.sh).
+TEST(Threads, ClassicAndTebVsInTwoThreadsMatchSingleThreadedRuns) {
+  Problem classic = Load("examples/corridor_polygon_robot.json");
+  classic.method = Method::kTeb;
+  Problem vs = Load("examples/paper_case.json");
+  vs.method = Method::kTebVs;
+  auto run = [](const Problem& p, std::vector<Result>* out) {
+    for (int i = 0; i < 4; ++i) {
+      Planner planner = MakePlanner();  // cold, then a warm re-plan
+      out->push_back(*planner.Plan(p));
+      out->push_back(*planner.Plan(p));
+    }
+  };
+  std::vector<Result> ref_classic, ref_vs, out_classic, out_vs;
+  run(classic, &ref_classic);
+  run(vs, &ref_vs);
+  std::thread t1(run, std::cref(classic), &out_classic);
+  std::thread t2(run, std::cref(vs), &out_vs);
+  t1.join();
+  t2.join();
+  ASSERT_EQ(out_classic.size(), ref_classic.size());
+  ASSERT_EQ(out_vs.size(), ref_vs.size());
+  for (size_t i = 0; i < ref_classic.size(); ++i) {
+    ExpectSameTrajectory(out_classic[i], ref_classic[i]);
+    ExpectSameTrajectory(out_vs[i], ref_vs[i]);
+  }
+  EXPECT_EQ(ref_vs[0].method, Method::kTebVs);
+  EXPECT_FALSE(ref_vs[0].admm_history.empty());
 }
 
 TEST(TebVs, PlainPlannerRejectsItClearly) {

@@ -101,7 +101,8 @@ RoundOutcome AdmmCoordinator::SolveRound(TebProblem* problem, const Band& band,
   // Rounds that resize the band get one iteration; the last one iterates to
   // convergence. (Spreading the iterations over the rounds instead, so that
   // autoResize runs between them, did not keep the band of
-  // examples/obstacles.json off its obstacles either: README, Status.)
+  // examples/obstacles.json off its obstacles either: docs/design.md,
+  // Known failures.)
   const int budget =
       last_round ? std::max(1, options_.max_iterations - iterations_) : 1;
   std::vector<double> g;

@@ -131,7 +131,7 @@ struct AdmmOptions {
   double max_rho_factor = 1e3;  // rho_growth stops at rho * max_rho_factor
   // Levenberg-Marquardt iterations of one x-step; 0: no_inner_iterations. One
   // iteration per x-step (an inexact ADMM), with the trust region carried from
-  // x-step to x-step, met the limits to 2e-5 at 1.4-1.9x classic TEB's time;
+  // x-step to x-step, met the limits to 2e-5 at 1.1-2.0x classic TEB's time;
   // five met them no better at 4-5x (README, Status).
   int x_step_iterations = 1;
   // x-step with each slack held fixed (the paper's alternating ADMM) or

@@ -15,6 +15,10 @@ option(TEBVS_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(TEBVS_SHARED_CERES "Link Debian's libceres.so instead of libceres.a (faster links)" ON)
 set(TEBVS_SANITIZE "" CACHE STRING
     "Build everything with -fsanitize=VALUE (address,undefined or thread); scripts/sanitize.sh")
+option(TEBVS_FUZZ "Build the libFuzzer targets of test/fuzz (clang; test/fuzz/run.sh)" OFF)
+if(TEBVS_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 if(TEBVS_SANITIZE)
   # Any report fails the test that triggered it (no recovery).
   add_compile_options(-fsanitize=${TEBVS_SANITIZE} -fno-sanitize-recover=all
@@ -106,4 +110,7 @@ if(TEBVS_BUILD_TESTS)
 endif()
 if(TEBVS_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(TEBVS_FUZZ)
+  add_subdirectory(test/fuzz)
 endif()

@@ -2,8 +2,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstring>
+#include <cstdint>
 #include <limits>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
 
 #include "admm/admm_coordinator.h"
 
@@ -45,27 +48,70 @@ void AdmmCoordinator::BeginPlan(const Problem& p, bool warm) {
   }
 }
 
+namespace {
+
+constexpr double kMatchRadius = 0.5;  // m: farther anchors never match
+
+// Saved components bucketed by (term, component, obstacle) and the 0.5 m cell
+// of their anchor, so that matching a band of n components against the
+// previous one is O(n), not O(n^2) (a 470-pose band with 1000 obstacles spent
+// tens of milliseconds in the pairwise search, past its time budget).
+struct CellKey {
+  std::string_view term;
+  int component, obstacle;
+  int64_t cx, cy;
+  bool operator==(const CellKey& o) const {
+    return component == o.component && obstacle == o.obstacle && cx == o.cx &&
+           cy == o.cy && term == o.term;
+  }
+};
+struct CellKeyHash {
+  size_t operator()(const CellKey& k) const {
+    size_t h = std::hash<std::string_view>()(k.term);
+    for (int64_t v : {int64_t{k.component}, int64_t{k.obstacle}, k.cx, k.cy})
+      h = h * 1000003u ^ std::hash<int64_t>()(v);
+    return h;
+  }
+};
+int64_t Cell(double v) {
+  return static_cast<int64_t>(std::floor(v / kMatchRadius));
+}
+
+}  // namespace
+
 void AdmmCoordinator::Attach(TebProblem* problem, const Band& band) {
   std::vector<double> g;
   double objective = 0;
   problem->rho() = rho_;
   problem->gamma() = gamma_;
   problem->EvaluateSplit(&g, &objective);
+  std::unordered_map<CellKey, std::vector<const Saved*>, CellKeyHash> cells;
+  cells.reserve(saved_.size());
+  for (const Saved& s : saved_) {
+    cells[{s.term, s.component, s.obstacle, Cell(s.anchor.x()),
+           Cell(s.anchor.y())}]
+        .push_back(&s);
+  }
   const auto& comps = problem->split_components();
   for (size_t k = 0; k < comps.size(); ++k) {
     const SplitComponent& c = comps[k];
     const Pose2& a = band.pose(c.anchor_pose);
     const Saved* best = nullptr;
-    double best_d = 0.5;  // m
-    for (const Saved& s : saved_) {
-      if (s.component != c.component || s.obstacle != c.obstacle ||
-          std::strcmp(s.term, c.term) != 0) {
-        continue;
+    double best_d = kMatchRadius;
+    // The distance is at least the planar one, so the 3 x 3 cells around the
+    // anchor hold every candidate.
+    const int64_t cx = Cell(a.x()), cy = Cell(a.y());
+    for (int64_t x = cx - 1; x <= cx + 1; ++x) {
+      for (int64_t y = cy - 1; y <= cy + 1; ++y) {
+        auto it = cells.find({c.term, c.component, c.obstacle, x, y});
+        if (it == cells.end()) continue;
+        for (const Saved* s : it->second) {
+          const double d = std::hypot(
+              std::hypot(s->anchor.x() - a.x(), s->anchor.y() - a.y()),
+              heading_scale_ * NormalizeAngle(s->anchor.theta() - a.theta()));
+          if (d < best_d) best_d = d, best = s;
+        }
       }
-      const double d = std::hypot(
-          std::hypot(s.anchor.x() - a.x(), s.anchor.y() - a.y()),
-          heading_scale_ * NormalizeAngle(s.anchor.theta() - a.theta()));
-      if (d < best_d) best_d = d, best = &s;
     }
     if (best != nullptr) {
       *c.slack = best->slack;

@@ -4,8 +4,10 @@
 #ifndef TEBVS_BENCH_BENCH_PROBLEMS_H_
 #define TEBVS_BENCH_BENCH_PROBLEMS_H_
 
+#include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <random>
 #include <sstream>
 #include <string>
 
@@ -42,6 +44,28 @@ inline Problem Barn(int k) {
   problem["method"] = "teb";
   StatusOr<Problem> p = ParseProblem(problem.dump());
   return p.ok() ? *p : Problem();
+}
+
+// A straight 70 m drive (about 500 poses at dt_ref 0.3 s) among 1000 random
+// point obstacles kept 0.8 m off the line: the time-budget case of issue 7.
+inline Problem LargeProblem() {
+  Problem p;
+  p.config.robot.max_vel_x = 0.5;
+  p.config.robot.max_vel_theta = 1.0;
+  p.config.robot.acc_lim_x = 0.5;
+  p.config.robot.acc_lim_theta = 1.0;
+  p.config.trajectory.max_samples = 1000;
+  p.start.pose = Pose2(0, 0, 0);
+  p.goal.pose = Pose2(70, 0, 0);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> ux(0.0, 70.0), uy(-10.0, 10.0);
+  while (p.obstacles.size() < 1000) {
+    Obstacle o;
+    o.position = {ux(rng), uy(rng)};
+    if (std::abs(o.position.y) < 0.8) continue;
+    p.obstacles.push_back(o);
+  }
+  return p;
 }
 
 }  // namespace bench

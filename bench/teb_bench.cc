@@ -191,6 +191,38 @@ BENCHMARK(BM_ReferenceA_Warm)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ReferenceA_Cold_CeresSparse)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ReferenceA_Cold_DtBounds)->Unit(benchmark::kMillisecond);
 
+// A plan with max_solve_time far below the solve time of a large problem
+// (bench::LargeProblem): how long past the budget the planner returns.
+// Counter overrun_ms = solve time - budget; time_limit = 1 when the status
+// says so.
+void BM_TimeBudget(benchmark::State& state) {
+  Problem p = bench::LargeProblem();
+  p.method = state.range(0) ? Method::kTebVs : Method::kTeb;
+  const double budget = state.range(1) * 1e-3;
+  p.config.optimization.max_solve_time = budget;
+  Result last;
+  double worst = 0.0;
+  for (auto _ : state) {
+    StatusOr<Result> r = MakePlanner().Plan(p);
+    if (!r.ok()) {
+      state.SkipWithError(r.status().message().c_str());
+      return;
+    }
+    last = std::move(r).value();
+    worst = std::max(worst, last.stats.solve_time_ms - budget * 1e3);
+  }
+  state.counters["overrun_ms"] = last.stats.solve_time_ms - budget * 1e3;
+  state.counters["worst_overrun_ms"] = worst;
+  state.counters["time_limit"] = last.status == PlanStatus::kTimeLimit;
+  state.counters["poses"] = last.stats.poses;
+}
+BENCHMARK(BM_TimeBudget)
+    ->Args({0, 5})
+    ->Args({0, 20})
+    ->Args({1, 5})
+    ->Args({1, 20})
+    ->Unit(benchmark::kMillisecond);
+
 // Classic TEB and TEB-VS side by side (cold plans) on every example and a few
 // BARN worlds: BM_Method/teb/NAME and BM_Method/teb_vs/NAME.
 void RegisterMethodComparison() {

@@ -1,0 +1,13 @@
+# libFuzzer targets (clang only; configure with -DTEBVS_FUZZ=ON, see test/fuzz/run.sh). The
+# library is built with -fsanitize=fuzzer-no-link,address,undefined, the targets with
+# -fsanitize=fuzzer.
+function(tebvs_add_fuzzer name source)
+  add_executable(${name} ${source})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE tebvs)
+  target_compile_options(${name} PRIVATE -fsanitize=fuzzer)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+endfunction()
+
+tebvs_add_fuzzer(fuzz_problem_json fuzz_problem_json.cc)
+tebvs_add_fuzzer(fuzz_ros_map fuzz_ros_map.cc)

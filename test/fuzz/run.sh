@@ -10,9 +10,13 @@ shift || true
 [ "${1:-}" = "--" ] && shift
 extra=("$@")
 bash scripts/deps.sh
-if ! command -v clang++ >/dev/null || ! ls /usr/lib/llvm-*/lib/clang/*/lib/linux/libclang_rt.fuzzer-x86_64.a >/dev/null 2>&1; then
-  if [ "$(id -u)" = 0 ]; then apt-get install -y -q clang libclang-rt-dev >/dev/null 2>&1 ||
-    apt-get install -y -q clang >/dev/null; else sudo apt-get install -y -q clang >/dev/null; fi
+# clang and its runtime (libFuzzer), from Debian 12's packages.
+if ! command -v clang++ >/dev/null ||
+   ! ls /usr/lib/llvm-*/lib/clang/*/lib/linux/libclang_rt.fuzzer-x86_64.a >/dev/null 2>&1; then
+  sudo=""
+  [ "$(id -u)" = 0 ] || sudo=sudo
+  $sudo apt-get update -q >/dev/null
+  $sudo apt-get install -y -q clang libclang-rt-14-dev >/dev/null
 fi
 CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" -DTEBVS_FUZZ=ON -DTEBVS_SANITIZE=address,undefined \

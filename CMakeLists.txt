@@ -77,7 +77,7 @@ file(GLOB TEBVS_APP_SOURCES CONFIGURE_DEPENDS apps/*.cc)
 add_executable(tebvs_app ${TEBVS_APP_SOURCES})
 set_target_properties(tebvs_app PROPERTIES OUTPUT_NAME tebvs)
 target_compile_options(tebvs_app PRIVATE ${TEBVS_WARNINGS})
-target_link_libraries(tebvs_app PRIVATE tebvs gflags)
+target_link_libraries(tebvs_app PRIVATE tebvs gflags nlohmann_json::nlohmann_json)
 
 install(TARGETS tebvs tebvs_app EXPORT tebvsTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -4,13 +4,16 @@
 #include <gflags/gflags.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <deque>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "core/parameters.h"
 
 DEFINE_string(out, "", "Write the result JSON to this file instead of stdout");
+DEFINE_bool(json, false, "tebvs params: print the parameters as JSON");
 DEFINE_string(method, "",
               "Planning method: teb or teb_vs (overrides the problem file)");
 
@@ -152,8 +155,63 @@ Status ApplyParameterFlags(PlannerConfig* config) {
   return ValidateConfig(*config);
 }
 
+namespace {
+
+const char* TypeName(const ParamInfo& p) {
+  return p.type == ParamType::kDouble ? "double"
+         : p.type == ParamType::kInt  ? "int"
+                                      : "bool";
+}
+
+std::string DefaultText(const ParamInfo& p) {
+  const double d = p.Get(PlannerConfig());
+  return p.type == ParamType::kBool ? (d != 0 ? "true" : "false")
+                                    : FormatNumber(d);
+}
+
+}  // namespace
+
+std::string ParamsText(bool json) {
+  if (json) {
+    nlohmann::ordered_json all = nlohmann::ordered_json::array();
+    const PlannerConfig defaults;
+    for (const ParamInfo& p : Parameters()) {
+      nlohmann::ordered_json j;
+      j["name"] = p.name;
+      j["path"] = p.Path();
+      j["type"] = TypeName(p);
+      const double d = p.Get(defaults);
+      if (p.type == ParamType::kBool) {
+        j["default"] = d != 0;
+      } else if (p.type == ParamType::kInt) {
+        j["default"] = static_cast<int64_t>(d);
+      } else {
+        j["default"] = d;
+      }
+      if (p.type != ParamType::kBool) {
+        // Unbounded ends are null.
+        j["min"] = std::isfinite(p.min) ? nlohmann::ordered_json(p.min)
+                                        : nlohmann::ordered_json();
+        j["max"] = std::isfinite(p.max) ? nlohmann::ordered_json(p.max)
+                                        : nlohmann::ordered_json();
+        j["min_exclusive"] = p.min_exclusive;
+      }
+      j["range"] = p.RangeText();
+      j["doc"] = p.doc;
+      all.push_back(std::move(j));
+    }
+    return all.dump(1) + "\n";
+  }
+  std::ostringstream o;
+  o << "name\ttype\tdefault\trange\tpath\tdoc\n";
+  for (const ParamInfo& p : Parameters()) {
+    o << p.name << "\t" << TypeName(p) << "\t" << DefaultText(p) << "\t"
+      << p.RangeText() << "\t" << p.Path() << "\t" << p.doc << "\n";
+  }
+  return o.str();
+}
+
 std::string HelpText(const std::string& command) {
-  const PlannerConfig defaults;
   std::ostringstream o;
   o << "Usage:\n"
     << "  tebvs solve [PROBLEM.json] [--out FILE] [--method=teb|teb_vs] "
@@ -162,6 +220,10 @@ std::string HelpText(const std::string& command) {
        "the paper's\n"
     << "      rotate-then-drive case) and prints the result JSON, or writes it "
        "to FILE.\n"
+    << "  tebvs params [--json]\n"
+    << "      Lists every parameter: name, type, default, range, JSON path, "
+       "doc (tab-separated,\n"
+    << "      or a JSON array).\n"
     << "  tebvs --help | tebvs solve --help\n\n"
     << "Exit codes: 0 a result was written (its status says how good it is), 2 "
        "invalid input\n"
@@ -178,14 +240,8 @@ std::string HelpText(const std::string& command) {
       o << "\n  [" << (section == "obstacles" ? "obstacle_options" : section)
         << "]\n";
     }
-    const double d = p.Get(defaults);
-    std::string dflt = p.type == ParamType::kBool ? (d != 0 ? "true" : "false")
-                                                  : FormatNumber(d);
-    o << "  --" << p.name << " ("
-      << (p.type == ParamType::kDouble ? "double"
-          : p.type == ParamType::kInt  ? "int"
-                                       : "bool")
-      << ") default " << dflt << ", " << p.RangeText() << ": " << p.doc << "\n";
+    o << "  --" << p.name << " (" << TypeName(p) << ") default "
+      << DefaultText(p) << ", " << p.RangeText() << ": " << p.doc << "\n";
   }
   return o.str();
 }

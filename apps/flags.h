@@ -38,6 +38,12 @@ bool FlagWasSet(const char* name);
 // Help text listing every flag with its default and range.
 std::string HelpText(const std::string& command);
 
+// `tebvs params`: one tab-separated line per registered parameter (name, type,
+// default, range, JSON path, doc) after a header line, or with `json` an array
+// of objects with the same fields plus numeric min / max (null when unbounded)
+// and min_exclusive.
+std::string ParamsText(bool json);
+
 }  // namespace tebvs::app
 
 #endif  // TEBVS_APPS_FLAGS_H_

@@ -6,10 +6,10 @@
 #include <iostream>
 #include <string>
 
+#include "admm/admm.h"
 #include "apps/demo_problem.h"
 #include "apps/flags.h"
 #include "core/json_io.h"
-#include "admm/admm.h"
 
 namespace tebvs::app {
 namespace {
@@ -101,6 +101,12 @@ int Main(int argc, char** argv) {
   if (command.empty())
     return Usage("missing command (try: tebvs solve, tebvs --help)");
   if (command == "solve") return Solve(*args);
+  if (command == "params") {
+    if (args->positional.size() > 1)
+      return Usage("params takes no arguments besides --json");
+    std::cout << ParamsText(FlagWasSet("json") && FlagString("json") == "true");
+    return kExitOk;
+  }
   return Usage("unknown command '" + command + "' (try: tebvs --help)");
 }
 

@@ -252,4 +252,49 @@ TEST(Cli, HelpListsEveryParameterWithItsDefault) {
   }
 }
 
+// `tebvs params`: every parameter once, with the defaults and ranges the help
+// shows; `--json` the same as an array scripts can read.
+TEST(Cli, ParamsListsEveryParameterAsTextAndJson) {
+  const ProgramRun text = Tebvs("params");
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  std::istringstream lines(text.out);
+  std::string line;
+  std::getline(lines, line);
+  EXPECT_EQ(line, "name\ttype\tdefault\trange\tpath\tdoc");
+  int rows = 0;
+  bool saw_vel = false, saw_gamma = false;
+  while (std::getline(lines, line)) {
+    ++rows;
+    saw_vel =
+        saw_vel ||
+        line.rfind("max_vel_x\tdouble\t0.4\t> 0\t/robot/max_vel_x\t", 0) == 0;
+    saw_gamma = saw_gamma ||
+                line.rfind("gamma\tdouble\t2000\t> 0\t/admm/gamma\t", 0) == 0;
+  }
+  EXPECT_TRUE(saw_vel);
+  EXPECT_TRUE(saw_gamma);
+
+  const ProgramRun json = Tebvs("params --json");
+  ASSERT_EQ(json.exit_code, 0) << json.err;
+  const nlohmann::json all = nlohmann::json::parse(json.out);
+  ASSERT_TRUE(all.is_array());
+  EXPECT_EQ(static_cast<int>(all.size()), rows);
+  bool found = false;
+  for (const auto& p : all) {
+    if (p["name"] != "no_inner_iterations") continue;
+    found = true;
+    EXPECT_EQ(p["type"], "int");
+    EXPECT_EQ(p["default"], 5);
+    EXPECT_EQ(p["min"], 1.0);
+    EXPECT_EQ(p["max"], 1000.0);
+    EXPECT_EQ(p["path"], "/optimization/no_inner_iterations");
+  }
+  EXPECT_TRUE(found);
+  EXPECT_TRUE(all[0]["max"].is_null());  // max_vel_x has no upper bound
+
+  const ProgramRun bad = Tebvs("params extra");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_EQ(bad.err, "tebvs: params takes no arguments besides --json\n");
+}
+
 }  // namespace

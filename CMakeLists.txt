@@ -73,11 +73,19 @@ target_link_libraries(tebvs PRIVATE Ceres::ceres Eigen3::Eigen nlohmann_json::nl
 set_target_properties(tebvs PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
 
 # The program. gflags flags live here and only here.
+# apps/ minus main() is a static library, so that test/apps can unit-test it.
 file(GLOB TEBVS_APP_SOURCES CONFIGURE_DEPENDS apps/*.cc)
-add_executable(tebvs_app ${TEBVS_APP_SOURCES})
+list(REMOVE_ITEM TEBVS_APP_SOURCES ${PROJECT_SOURCE_DIR}/apps/tebvs_main.cc)
+add_library(tebvs_cli STATIC ${TEBVS_APP_SOURCES})
+target_compile_options(tebvs_cli PRIVATE ${TEBVS_WARNINGS})
+target_include_directories(tebvs_cli PUBLIC ${PROJECT_SOURCE_DIR})
+find_package(Threads REQUIRED)
+target_link_libraries(tebvs_cli PUBLIC tebvs gflags nlohmann_json::nlohmann_json
+                      Threads::Threads)
+add_executable(tebvs_app apps/tebvs_main.cc)
 set_target_properties(tebvs_app PROPERTIES OUTPUT_NAME tebvs)
 target_compile_options(tebvs_app PRIVATE ${TEBVS_WARNINGS})
-target_link_libraries(tebvs_app PRIVATE tebvs gflags nlohmann_json::nlohmann_json)
+target_link_libraries(tebvs_app PRIVATE tebvs_cli)
 
 install(TARGETS tebvs tebvs_app EXPORT tebvsTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -14,6 +14,21 @@
 
 DEFINE_string(out, "", "Write the result JSON to this file instead of stdout");
 DEFINE_bool(json, false, "tebvs params: print the parameters as JSON");
+// tebvs sweep / sweep-summary (docs/sweeps.md).
+DEFINE_string(grid, "",
+              "sweep: the parameter space, name=v1,v2;name=start:step:end");
+DEFINE_int32(random, 0,
+             "sweep: this many seeded random samples of the --grid ranges");
+DEFINE_int64(seed, 1, "sweep: seed of --random");
+DEFINE_string(methods, "teb,teb_vs",
+              "sweep: methods to run, teb and/or teb_vs");
+DEFINE_int32(threads, 0, "sweep: worker threads; 0: all cores");
+DEFINE_string(shard, "", "sweep: run only part i of n (i/n, 0 <= i < n)");
+DEFINE_string(by, "", "sweep-summary: group rows by these parameters");
+DEFINE_string(metric, "solve_time_ms",
+              "sweep-summary: the metric that picks the best setting and is "
+              "plotted");
+DEFINE_string(svg, "", "sweep-summary: write the plot of --metric here");
 DEFINE_string(method, "",
               "Planning method: teb or teb_vs (overrides the problem file)");
 
@@ -224,6 +239,18 @@ std::string HelpText(const std::string& command) {
     << "      Lists every parameter: name, type, default, range, JSON path, "
        "doc (tab-separated,\n"
     << "      or a JSON array).\n"
+    << "  tebvs sweep PROBLEM.json|GLOB... --out FILE.csv|.jsonl "
+       "[--grid=SPACE] [--random=N --seed=S]\n"
+    << "        [--methods=teb,teb_vs] [--threads=N] [--shard=i/n]\n"
+    << "      Plans every problem with every method at every point of the "
+       "space, one row per job;\n"
+    << "      resumes a partial FILE. SPACE: name=v1,v2;name=start:step:end "
+       "(with --random:\n"
+    << "      name=lo:hi or name for its declared range). docs/sweeps.md.\n"
+    << "  tebvs sweep-summary FILE... --by=PARAM[,PARAM] "
+       "[--metric=solve_time_ms] [--svg=PLOT.svg]\n"
+    << "      Mean and spread of the metrics per method and setting, the best "
+       "marked.\n"
     << "  tebvs --help | tebvs solve --help\n\n"
     << "Exit codes: 0 a result was written (its status says how good it is), 2 "
        "invalid input\n"

@@ -5,10 +5,12 @@
 #include <cstdio>
 #include <iostream>
 #include <string>
+#include <vector>
 
 #include "admm/admm.h"
 #include "apps/demo_problem.h"
 #include "apps/flags.h"
+#include "apps/sweep_command.h"
 #include "core/json_io.h"
 
 namespace tebvs::app {
@@ -101,6 +103,11 @@ int Main(int argc, char** argv) {
   if (command.empty())
     return Usage("missing command (try: tebvs solve, tebvs --help)");
   if (command == "solve") return Solve(*args);
+  if (command == "sweep" || command == "sweep-summary") {
+    const std::vector<std::string> inputs(args->positional.begin() + 1,
+                                          args->positional.end());
+    return command == "sweep" ? RunSweep(inputs) : RunSweepSummary(inputs);
+  }
   if (command == "params") {
     if (args->positional.size() > 1)
       return Usage("params takes no arguments besides --json");

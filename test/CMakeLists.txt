@@ -31,7 +31,17 @@ target_link_libraries(collision_tests PRIVATE fcl)
 tebvs_add_test(teb_tests ${TEB_TESTS})
 tebvs_add_test(admm_tests ${ADMM_TESTS})
 tebvs_add_test(apps_tests ${APPS_TESTS})
+target_link_libraries(apps_tests PRIVATE tebvs_cli)
 add_dependencies(apps_tests tebvs_app)
+
+# docs/sweeps.md's GNU parallel recipe, when Debian's `parallel` is installed (scripts/deps.sh
+# installs it).
+find_program(TEBVS_GNU_PARALLEL parallel)
+if(TEBVS_GNU_PARALLEL)
+  add_test(NAME sweep_gnu_parallel_recipe
+    COMMAND bash ${PROJECT_SOURCE_DIR}/test/apps/parallel_recipe.sh $<TARGET_FILE:tebvs_app>
+            ${PROJECT_BINARY_DIR}/parallel_recipe)
+endif()
 
 # The installed package: install to a prefix, build examples/consumer against it, run it.
 # Not in a sanitizer build: the consumer is built without the sanitizer, and an

@@ -10,37 +10,14 @@
 #include <sstream>
 #include <string>
 
+#include "test/apps/program_run.h"
+
 namespace {
 
-struct ProgramRun {
-  int exit_code;
-  std::string out;
-  std::string err;
-};
-
-std::string Slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-bool Exists(const std::string& path) { return std::ifstream(path).good(); }
-
-// Runs `tebvs ARGS` in the source directory, capturing stdout and stderr.
-ProgramRun Tebvs(const std::string& args) {
-  // One pair of files per test: ctest runs tests in parallel.
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  std::string tag = std::string(info->test_suite_name()) + "." + info->name();
-  for (char& c : tag) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
-  const std::string base = ::testing::TempDir() + "/tebvs_cli_" + tag;
-  const std::string out = base + ".out", err = base + ".err";
-  const std::string cmd = std::string("cd ") + TEBVS_SOURCE_DIR + " && " +
-                          TEBVS_BINARY + " " + args + " > " + out + " 2> " +
-                          err + " < /dev/null";
-  const int status = std::system(cmd.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, Slurp(out), Slurp(err)};
-}
+using tebvs_test::Exists;
+using tebvs_test::ProgramRun;
+using tebvs_test::Slurp;
+using tebvs_test::Tebvs;
 
 struct BadFile {
   const char* file;

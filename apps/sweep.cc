@@ -1,0 +1,634 @@
+// Parameter sweeps: parsing, job lists, rows, summaries (see apps/sweep.h).
+#include "apps/sweep.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <set>
+#include <sstream>
+
+namespace tebvs::app {
+namespace {
+
+constexpr int kMaxValuesPerAxis = 100000;
+
+std::vector<std::string> Split(const std::string& s, char sep) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char c : s) {
+    if (c == sep) {
+      out.push_back(cur);
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  out.push_back(cur);
+  return out;
+}
+
+std::string Trim(const std::string& s) {
+  const size_t a = s.find_first_not_of(" \t");
+  if (a == std::string::npos) return "";
+  const size_t b = s.find_last_not_of(" \t");
+  return s.substr(a, b - a + 1);
+}
+
+// A number, or true / false for booleans.
+bool ParseValue(const ParamInfo& p, const std::string& text, double* out) {
+  const std::string t = Trim(text);
+  if (p.type == ParamType::kBool) {
+    if (t == "true" || t == "1") return *out = 1.0, true;
+    if (t == "false" || t == "0") return *out = 0.0, true;
+    return false;
+  }
+  if (t.empty()) return false;
+  char* end = nullptr;
+  const double v = std::strtod(t.c_str(), &end);
+  if (end != t.c_str() + t.size() || !std::isfinite(v)) return false;
+  if (p.type == ParamType::kInt && v != std::floor(v)) return false;
+  *out = v;
+  return true;
+}
+
+Status CheckInRange(const ParamInfo& p, double v, const std::string& where) {
+  PlannerConfig scratch;
+  return SetParameter(p, v, where, &scratch);
+}
+
+std::string ValueText(const ParamInfo& p, double v) {
+  if (p.type == ParamType::kBool) return v != 0 ? "true" : "false";
+  return FormatNumber(v);
+}
+
+std::string Num(double v) {
+  if (!std::isfinite(v)) return "";
+  return FormatNumber(v);
+}
+
+}  // namespace
+
+StatusOr<std::vector<SweepAxis>> ParseGrid(const std::string& text,
+                                           bool random) {
+  std::vector<SweepAxis> axes;
+  if (Trim(text).empty()) return axes;
+  std::set<std::string> seen;
+  for (const std::string& raw : Split(text, ';')) {
+    const std::string item = Trim(raw);
+    if (item.empty()) continue;
+    const size_t eq = item.find('=');
+    const std::string name = Trim(item.substr(0, eq));
+    const ParamInfo* p = FindParameter(name);
+    if (p == nullptr)
+      return InvalidArgumentError("--grid: unknown parameter '" + name +
+                                  "' (see tebvs params)");
+    if (!seen.insert(name).second)
+      return InvalidArgumentError("--grid: '" + name + "' given twice");
+    SweepAxis axis;
+    axis.param = p;
+    const std::string where = "--grid: " + name;
+    if (random) {
+      axis.random = true;
+      if (eq == std::string::npos) {
+        if (p->type == ParamType::kBool) {
+          axis.lo = 0, axis.hi = 1;
+        } else if (!std::isfinite(p->min) || !std::isfinite(p->max)) {
+          return InvalidArgumentError(
+              where + ": its declared range (" + p->RangeText() +
+              ") is unbounded; give one as " + name + "=lo:hi");
+        } else {
+          axis.lo = p->min, axis.hi = p->max;
+        }
+      } else {
+        const std::vector<std::string> b = Split(item.substr(eq + 1), ':');
+        if (b.size() != 2 || !ParseValue(*p, b[0], &axis.lo) ||
+            !ParseValue(*p, b[1], &axis.hi) || axis.hi < axis.lo) {
+          return InvalidArgumentError(where +
+                                      ": expected lo:hi with lo <= hi, got '" +
+                                      item.substr(eq + 1) + "'");
+        }
+        for (double v : {axis.lo, axis.hi}) {
+          if (Status s = CheckInRange(*p, v, where); !s.ok()) return s;
+        }
+      }
+      axes.push_back(axis);
+      continue;
+    }
+    if (eq == std::string::npos || Trim(item.substr(eq + 1)).empty())
+      return InvalidArgumentError(where +
+                                  ": expected name=v1,v2,... or "
+                                  "name=start:step:end");
+    for (const std::string& part : Split(item.substr(eq + 1), ',')) {
+      const std::vector<std::string> r = Split(part, ':');
+      if (r.size() == 1) {
+        double v = 0;
+        if (!ParseValue(*p, r[0], &v))
+          return InvalidArgumentError(
+              where + ": expected " +
+              (p->type == ParamType::kBool  ? std::string("true or false")
+               : p->type == ParamType::kInt ? "an integer"
+                                            : "a number") +
+              ", got '" + Trim(r[0]) + "'");
+        axis.values.push_back(v);
+      } else if (r.size() == 3 && p->type != ParamType::kBool) {
+        double a = 0, step = 0, b = 0;
+        if (!ParseValue(*p, r[0], &a) || !ParseValue(*p, r[1], &step) ||
+            !ParseValue(*p, r[2], &b) || step <= 0 || b < a) {
+          return InvalidArgumentError(
+              where +
+              ": expected start:step:end with step > 0 and end >= "
+              "start, got '" +
+              Trim(part) + "'");
+        }
+        const double n = std::floor((b - a) / step + 1e-9);
+        if (n + 1 > kMaxValuesPerAxis)
+          return InvalidArgumentError(where + ": more than " +
+                                      std::to_string(kMaxValuesPerAxis) +
+                                      " values");
+        for (int k = 0; k <= static_cast<int>(n); ++k) {
+          // Computed from the start, not accumulated: 0.1:0.1:0.5 ends at 0.5.
+          double v = a + k * step;
+          v = std::round(v * 1e12) / 1e12;
+          axis.values.push_back(v);
+        }
+      } else {
+        return InvalidArgumentError(
+            where + ": expected a value or start:step:end, got '" + Trim(part) +
+            "'");
+      }
+    }
+    for (double v : axis.values) {
+      if (Status s = CheckInRange(*p, v, where); !s.ok()) return s;
+    }
+    axes.push_back(axis);
+  }
+  return axes;
+}
+
+std::vector<std::vector<double>> SweepPoints(const std::vector<SweepAxis>& axes,
+                                             int samples, uint64_t seed) {
+  std::vector<std::vector<double>> points;
+  const bool random =
+      !axes.empty() && std::all_of(axes.begin(), axes.end(),
+                                   [](const SweepAxis& a) { return a.random; });
+  if (random) {
+    std::mt19937_64 rng(seed);
+    for (int i = 0; i < samples; ++i) {
+      std::vector<double> pt;
+      for (const SweepAxis& a : axes) {
+        // Uniform in [0, 1) from 53 bits: the same on every standard library.
+        const double u = static_cast<double>(rng() >> 11) * 0x1.0p-53;
+        double v = a.lo + u * (a.hi - a.lo);
+        if (a.param->type == ParamType::kInt) {
+          v = std::floor(a.lo + u * (a.hi - a.lo + 1));
+          v = std::min(v, a.hi);
+        }
+        if (a.param->type == ParamType::kBool) v = u < 0.5 ? 0.0 : 1.0;
+        // A sampled exclusive bound (u == 0) is nudged inside.
+        if (a.param->min_exclusive && v <= a.param->min)
+          v = std::nextafter(a.param->min, a.hi);
+        pt.push_back(v);
+      }
+      points.push_back(pt);
+    }
+    return points;
+  }
+  points.push_back({});
+  for (const SweepAxis& a : axes) {
+    std::vector<std::vector<double>> next;
+    for (const auto& pt : points) {
+      for (double v : a.values) {
+        next.push_back(pt);
+        next.back().push_back(v);
+      }
+    }
+    points = std::move(next);
+  }
+  return points;
+}
+
+std::string SweepJob::Key(const std::vector<SweepAxis>& axes) const {
+  std::string k = problem + "|" + MethodName(method) + "|";
+  for (size_t i = 0; i < axes.size(); ++i) {
+    if (i) k += ";";
+    k += std::string(axes[i].param->name) + "=" +
+         ValueText(*axes[i].param, values[i]);
+  }
+  return k;
+}
+
+std::vector<SweepJob> MakeJobs(const std::vector<std::string>& problems,
+                               const std::vector<Method>& methods,
+                               const std::vector<std::vector<double>>& points) {
+  std::vector<SweepJob> jobs;
+  for (const auto& pt : points) {
+    for (const std::string& problem : problems) {
+      for (Method m : methods) {
+        SweepJob j;
+        j.index = static_cast<int>(jobs.size());
+        j.problem = problem;
+        j.method = m;
+        j.values = pt;
+        jobs.push_back(std::move(j));
+      }
+    }
+  }
+  return jobs;
+}
+
+StatusOr<Shard> ParseShard(const std::string& text) {
+  Shard s;
+  if (text.empty()) return s;
+  const std::vector<std::string> p = Split(text, '/');
+  char* e1 = nullptr;
+  char* e2 = nullptr;
+  if (p.size() == 2 && !p[0].empty() && !p[1].empty()) {
+    const long i = std::strtol(p[0].c_str(), &e1, 10);
+    const long n = std::strtol(p[1].c_str(), &e2, 10);
+    if (*e1 == '\0' && *e2 == '\0' && n >= 1 && n <= 1000000 && i >= 0 &&
+        i < n) {
+      s.index = static_cast<int>(i);
+      s.count = static_cast<int>(n);
+      return s;
+    }
+  }
+  return InvalidArgumentError("--shard: expected i/n with 0 <= i < n, got '" +
+                              text + "'");
+}
+
+std::vector<SweepJob> SelectShard(const std::vector<SweepJob>& jobs, Shard s) {
+  std::vector<SweepJob> out;
+  for (const SweepJob& j : jobs)
+    if (j.index % s.count == s.index) out.push_back(j);
+  return out;
+}
+
+Status ApplyPoint(const std::vector<SweepAxis>& axes,
+                  const std::vector<double>& values, PlannerConfig* config) {
+  for (size_t i = 0; i < axes.size(); ++i) {
+    Status s =
+        SetParameter(*axes[i].param, values[i],
+                     std::string("--grid: ") + axes[i].param->name, config);
+    if (!s.ok()) return s;
+  }
+  return ValidateConfig(*config);
+}
+
+const std::vector<std::string>& MetricNames() {
+  static const std::vector<std::string> names = {
+      "feasible",
+      "duration_s",
+      "poses",
+      "solve_time_ms",
+      "ceres_iterations",
+      "admm_iterations",
+      "min_clearance_m",
+      "violation_velocity",
+      "violation_angular_velocity",
+      "violation_acceleration",
+      "violation_angular_acceleration",
+      "violation_kinematics",
+      "violation_clearance",
+      "violation_turning_radius"};
+  return names;
+}
+
+std::vector<std::string> RowColumns(const std::vector<SweepAxis>& axes) {
+  std::vector<std::string> c = {"job", "key", "problem", "method"};
+  for (const SweepAxis& a : axes) c.push_back(a.param->name);
+  c.push_back("status");
+  for (const std::string& m : MetricNames()) c.push_back(m);
+  return c;
+}
+
+std::vector<std::string> RowValues(const SweepJob& job,
+                                   const std::vector<SweepAxis>& axes,
+                                   const Result& r) {
+  std::vector<std::string> v = {std::to_string(job.index), job.Key(axes),
+                                job.problem, MethodName(job.method)};
+  for (size_t i = 0; i < axes.size(); ++i)
+    v.push_back(ValueText(*axes[i].param, job.values[i]));
+  v.push_back(PlanStatusName(r.status));
+  const Violations& x = r.violations;
+  for (double m :
+       {r.feasible ? 1.0 : 0.0, r.duration, static_cast<double>(r.stats.poses),
+        r.stats.solve_time_ms, static_cast<double>(r.stats.ceres_iterations),
+        static_cast<double>(r.stats.admm_iterations),
+        r.min_clearance ? *r.min_clearance
+                        : std::numeric_limits<double>::quiet_NaN(),
+        x.velocity, x.angular_velocity, x.acceleration, x.angular_acceleration,
+        x.kinematics, x.clearance, x.turning_radius}) {
+    v.push_back(Num(m));
+  }
+  return v;
+}
+
+std::string CsvLine(const std::vector<std::string>& fields) {
+  std::string out;
+  for (size_t i = 0; i < fields.size(); ++i) {
+    if (i) out += ',';
+    const std::string& f = fields[i];
+    if (f.find_first_of(",\"\n\r") == std::string::npos) {
+      out += f;
+      continue;
+    }
+    out += '"';
+    for (char c : f) {
+      if (c == '"') out += '"';
+      out += c;
+    }
+    out += '"';
+  }
+  return out;
+}
+
+StatusOr<std::vector<std::string>> ParseCsvLine(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cur;
+  bool quoted = false, was_quoted = false;
+  for (size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"') {
+        if (i + 1 < line.size() && line[i + 1] == '"') {
+          cur += '"';
+          ++i;
+        } else {
+          quoted = false;
+        }
+      } else {
+        cur += c;
+      }
+    } else if (c == '"' && cur.empty() && !was_quoted) {
+      quoted = was_quoted = true;
+    } else if (c == ',') {
+      out.push_back(cur);
+      cur.clear();
+      was_quoted = false;
+    } else if (was_quoted) {
+      return InvalidArgumentError("text after a closing quote");
+    } else {
+      cur += c;
+    }
+  }
+  if (quoted) return InvalidArgumentError("unterminated quote");
+  out.push_back(cur);
+  return out;
+}
+
+std::string JsonLine(const std::vector<std::string>& columns,
+                     const std::vector<std::string>& values) {
+  nlohmann::ordered_json j;
+  for (size_t i = 0; i < columns.size(); ++i) j[columns[i]] = values[i];
+  return j.dump();
+}
+
+StatusOr<RowTable> ReadRows(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return NotFoundError(path + ": cannot read the file");
+  std::stringstream buf;
+  buf << in.rdbuf();
+  const std::string text = buf.str();
+  RowTable t;
+  const bool jsonl =
+      path.size() >= 6 && path.substr(path.size() - 6) == ".jsonl";
+  size_t start = 0;
+  int line_no = 0;
+  while (start < text.size()) {
+    const size_t end = text.find('\n', start);
+    if (end == std::string::npos) break;  // cut off by an interrupted run
+    std::string line = text.substr(start, end - start);
+    start = end + 1;
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    const std::string where = path + ": line " + std::to_string(line_no) + ": ";
+    if (jsonl) {
+      nlohmann::ordered_json j =
+          nlohmann::ordered_json::parse(line, nullptr, false);
+      if (j.is_discarded() || !j.is_object())
+        return InvalidArgumentError(where + "expected a JSON object");
+      std::vector<std::string> cols, vals;
+      for (auto it = j.begin(); it != j.end(); ++it) {
+        cols.push_back(it.key());
+        vals.push_back(it->is_string() ? it->get<std::string>() : it->dump());
+      }
+      if (t.columns.empty()) t.columns = cols;
+      if (cols != t.columns)
+        return InvalidArgumentError(where + "other columns than line 1");
+      t.rows.push_back(std::move(vals));
+      continue;
+    }
+    StatusOr<std::vector<std::string>> f = ParseCsvLine(line);
+    if (!f.ok()) return InvalidArgumentError(where + f.status().message());
+    if (t.columns.empty()) {
+      t.columns = *f;
+      continue;
+    }
+    if (f->size() != t.columns.size())
+      return InvalidArgumentError(where + "expected " +
+                                  std::to_string(t.columns.size()) +
+                                  " fields, got " + std::to_string(f->size()));
+    t.rows.push_back(std::move(f).value());
+  }
+  return t;
+}
+
+StatusOr<std::vector<SummaryGroup>> Summarize(
+    const RowTable& table, const std::vector<std::string>& by) {
+  auto column = [&](const std::string& name) {
+    const auto it = std::find(table.columns.begin(), table.columns.end(), name);
+    return it == table.columns.end()
+               ? -1
+               : static_cast<int>(it - table.columns.begin());
+  };
+  const int method_col = column("method");
+  if (method_col < 0) return InvalidArgumentError("no 'method' column");
+  std::vector<int> by_cols;
+  for (const std::string& b : by) {
+    const int c = column(b);
+    if (c < 0) return InvalidArgumentError("--by: no column '" + b + "'");
+    by_cols.push_back(c);
+  }
+  std::vector<std::pair<std::string, int>> metrics;
+  for (const std::string& m : MetricNames())
+    if (const int c = column(m); c >= 0) metrics.push_back({m, c});
+  std::map<std::pair<std::string, std::vector<std::string>>,
+           std::map<std::string, std::vector<double>>>
+      samples;
+  std::vector<std::pair<std::string, std::vector<std::string>>> order;
+  for (const auto& row : table.rows) {
+    std::pair<std::string, std::vector<std::string>> key{row[method_col], {}};
+    for (int c : by_cols) key.second.push_back(row[c]);
+    if (!samples.count(key)) order.push_back(key);
+    auto& group = samples[key];
+    for (const auto& [name, c] : metrics) {
+      char* end = nullptr;
+      const double v = std::strtod(row[c].c_str(), &end);
+      if (!row[c].empty() && *end == '\0') group[name].push_back(v);
+    }
+  }
+  // Groups sorted by method, then by the numeric value of each by-column.
+  std::sort(order.begin(), order.end(), [](const auto& a, const auto& b) {
+    if (a.first != b.first) return a.first < b.first;
+    for (size_t i = 0; i < a.second.size(); ++i) {
+      const double x = std::strtod(a.second[i].c_str(), nullptr);
+      const double y = std::strtod(b.second[i].c_str(), nullptr);
+      if (x != y) return x < y;
+      if (a.second[i] != b.second[i]) return a.second[i] < b.second[i];
+    }
+    return false;
+  });
+  std::vector<SummaryGroup> out;
+  for (const auto& key : order) {
+    SummaryGroup g;
+    g.method = key.first;
+    g.by_values = key.second;
+    for (const auto& [name, v] : samples[key]) {
+      g.count = std::max(g.count, static_cast<int>(v.size()));
+      double mean = 0;
+      for (double x : v) mean += x;
+      mean /= v.size();
+      double var = 0;
+      for (double x : v) var += (x - mean) * (x - mean);
+      // Sample standard deviation (n - 1); 0 for a single row.
+      g.mean[name] = mean;
+      g.stddev[name] = v.size() > 1 ? std::sqrt(var / (v.size() - 1)) : 0.0;
+    }
+    out.push_back(std::move(g));
+  }
+  return out;
+}
+
+std::string SummaryTable(const std::vector<SummaryGroup>& groups,
+                         const std::vector<std::string>& by,
+                         const std::string& metric) {
+  std::ostringstream o;
+  const std::vector<std::string> shown = {
+      metric,     "duration_s",         "solve_time_ms",
+      "feasible", "violation_velocity", "violation_acceleration"};
+  std::vector<std::string> cols;
+  for (const std::string& m : shown)
+    if (std::find(cols.begin(), cols.end(), m) == cols.end()) cols.push_back(m);
+  int best = -1;
+  for (size_t i = 0; i < groups.size(); ++i) {
+    const auto it = groups[i].mean.find(metric);
+    if (it == groups[i].mean.end()) continue;
+    if (best < 0 || it->second < groups[best].mean.at(metric))
+      best = static_cast<int>(i);
+  }
+  o << "| method |";
+  for (const std::string& b : by) o << " " << b << " |";
+  o << " rows |";
+  for (const std::string& c : cols) o << " " << c << " mean (sd) |";
+  o << "\n|---|";
+  for (size_t i = 0; i < by.size() + 1 + cols.size(); ++i) o << "---|";
+  o << "\n";
+  for (size_t i = 0; i < groups.size(); ++i) {
+    const SummaryGroup& g = groups[i];
+    o << "| " << g.method << (static_cast<int>(i) == best ? " *" : "") << " |";
+    for (const std::string& v : g.by_values) o << " " << v << " |";
+    o << " " << g.count << " |";
+    for (const std::string& c : cols) {
+      const auto m = g.mean.find(c);
+      if (m == g.mean.end()) {
+        o << " - |";
+      } else {
+        char buf[64];
+        std::snprintf(buf, sizeof buf, " %.4g (%.2g) |", m->second,
+                      g.stddev.at(c));
+        o << buf;
+      }
+    }
+    o << "\n";
+  }
+  if (best >= 0) o << "\n* best: lowest mean " << metric << "\n";
+  return o.str();
+}
+
+std::string SummarySvg(const RowTable& table, const std::string& by,
+                       const std::string& metric) {
+  StatusOr<std::vector<SummaryGroup>> groups = Summarize(table, {by});
+  std::map<std::string, std::vector<std::pair<double, double>>> lines;
+  double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, y0 = x0,
+         y1 = -x0;
+  if (groups.ok()) {
+    for (const SummaryGroup& g : *groups) {
+      const auto m = g.mean.find(metric);
+      if (m == g.mean.end()) continue;
+      const double x = std::strtod(g.by_values[0].c_str(), nullptr);
+      lines[g.method].push_back({x, m->second});
+      x0 = std::min(x0, x), x1 = std::max(x1, x);
+      y0 = std::min(y0, m->second), y1 = std::max(y1, m->second);
+    }
+  }
+  if (!(x0 <= x1)) x0 = 0, x1 = 1, y0 = 0, y1 = 1;
+  if (x1 - x0 < 1e-12) x0 -= 0.5, x1 += 0.5;
+  if (y1 - y0 < 1e-12) y0 -= 0.5, y1 += 0.5;
+  const double W = 640, H = 400, L = 80, R = 160, T = 30, B = 60;
+  auto px = [&](double x) { return L + (x - x0) / (x1 - x0) * (W - L - R); };
+  auto py = [&](double y) {
+    return H - B - (y - y0) / (y1 - y0) * (H - T - B);
+  };
+  std::ostringstream o;
+  char buf[256];
+  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W
+    << "\" height=\"" << H
+    << "\" font-family=\"sans-serif\" font-size=\"12\">\n"
+    << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  std::snprintf(
+      buf, sizeof buf,
+      "<line x1=\"%g\" y1=\"%g\" x2=\"%g\" y2=\"%g\" stroke=\"black\"/>\n"
+      "<line x1=\"%g\" y1=\"%g\" x2=\"%g\" y2=\"%g\" stroke=\"black\"/>\n",
+      L, H - B, W - R, H - B, L, T, L, H - B);
+  o << buf;
+  for (int k = 0; k <= 4; ++k) {
+    const double x = x0 + k * (x1 - x0) / 4, y = y0 + k * (y1 - y0) / 4;
+    std::snprintf(buf, sizeof buf,
+                  "<text x=\"%g\" y=\"%g\" text-anchor=\"middle\">%.3g</text>\n"
+                  "<text x=\"%g\" y=\"%g\" text-anchor=\"end\">%.3g</text>\n",
+                  px(x), H - B + 18, x, L - 6, py(y) + 4, y);
+    o << buf;
+  }
+  std::snprintf(buf, sizeof buf,
+                "<text x=\"%g\" y=\"%g\" text-anchor=\"middle\">",
+                (L + W - R) / 2, H - 15);
+  o << buf << by << "</text>\n";
+  std::snprintf(buf, sizeof buf,
+                "<text x=\"15\" y=\"%g\" transform=\"rotate(-90 15 %g)\" "
+                "text-anchor=\"middle\">",
+                (T + H - B) / 2, (T + H - B) / 2);
+  o << buf << "mean " << metric << "</text>\n";
+  const char* colors[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd",
+                          "#ff7f0e"};
+  int k = 0;
+  for (auto& [method, pts] : lines) {
+    std::sort(pts.begin(), pts.end());
+    const char* c = colors[k % 5];
+    o << "<polyline fill=\"none\" stroke=\"" << c
+      << "\" stroke-width=\"2\" points=\"";
+    for (const auto& [x, y] : pts) o << px(x) << "," << py(y) << " ";
+    o << "\"/>\n";
+    for (const auto& [x, y] : pts) {
+      std::snprintf(buf, sizeof buf,
+                    "<circle cx=\"%g\" cy=\"%g\" r=\"3\" fill=\"%s\"/>\n",
+                    px(x), py(y), c);
+      o << buf;
+    }
+    std::snprintf(buf, sizeof buf,
+                  "<line x1=\"%g\" y1=\"%g\" x2=\"%g\" y2=\"%g\" stroke=\"%s\" "
+                  "stroke-width=\"2\"/><text x=\"%g\" y=\"%g\">",
+                  W - R + 15, T + 10 + 18.0 * k, W - R + 40, T + 10 + 18.0 * k,
+                  c, W - R + 46, T + 14 + 18.0 * k);
+    o << buf << method << "</text>\n";
+    ++k;
+  }
+  o << "</svg>\n";
+  return o.str();
+}
+
+}  // namespace tebvs::app

@@ -1,0 +1,119 @@
+// Parameter sweeps (`tebvs sweep`, `tebvs sweep-summary`): the parameter space
+// (grids, ranges, seeded random samples over declared ranges), the job list
+// and its shards, the rows written per job, and the summary of rows. Pure
+// logic: the threads, files and progress live in apps/sweep_command.cc.
+#ifndef TEBVS_APPS_SWEEP_H_
+#define TEBVS_APPS_SWEEP_H_
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "core/parameters.h"
+#include "core/problem.h"
+#include "core/result.h"
+#include "core/status.h"
+
+namespace tebvs::app {
+
+// One swept parameter. Grid axes list their values; random axes give the
+// interval [lo, hi] to sample from (ints rounded, bools 0 / 1).
+struct SweepAxis {
+  const ParamInfo* param = nullptr;
+  std::vector<double> values;  // grid
+  bool random = false;
+  double lo = 0.0, hi = 0.0;  // random
+};
+
+// Parses "name=v1,v2;name=start:step:end;..." (--grid). With `random`, every
+// axis is "name=lo:hi" or just "name" (the parameter's declared range, which
+// must be finite). Every value is checked against the parameter's range here,
+// before any job runs. Messages start with "--grid: ".
+StatusOr<std::vector<SweepAxis>> ParseGrid(const std::string& text,
+                                           bool random);
+
+// The points of the space, one value per axis in axis order: the Cartesian
+// product of grid axes (first axis slowest), or `samples` uniform samples of
+// random axes from a std::mt19937_64 seeded with `seed` (the same points on
+// every machine). Empty axes: one point with no values.
+std::vector<std::vector<double>> SweepPoints(const std::vector<SweepAxis>& axes,
+                                             int samples, uint64_t seed);
+
+struct SweepJob {
+  int index = 0;  // position in the whole (unsharded) job list
+  std::string problem;
+  Method method = Method::kTeb;
+  std::vector<double> values;  // one per axis
+  // "problem|method|name=value;..." : what identifies a job in an output file.
+  std::string Key(const std::vector<SweepAxis>& axes) const;
+};
+
+// Jobs in a fixed order: points, then problems (as given), then methods.
+std::vector<SweepJob> MakeJobs(const std::vector<std::string>& problems,
+                               const std::vector<Method>& methods,
+                               const std::vector<std::vector<double>>& points);
+
+// "--shard=i/n" with 0 <= i < n: the jobs whose index % n == i. Every job is in
+// exactly one of the n shards.
+struct Shard {
+  int index = 0, count = 1;
+};
+StatusOr<Shard> ParseShard(const std::string& text);
+std::vector<SweepJob> SelectShard(const std::vector<SweepJob>& jobs, Shard s);
+
+// Applies a point to a problem's configuration (range-checked, then the
+// cross-field rules). Messages name the parameter.
+Status ApplyPoint(const std::vector<SweepAxis>& axes,
+                  const std::vector<double>& values, PlannerConfig* config);
+
+// One output row: column names and values as text, in a fixed order: job, key,
+// problem, method, the swept parameters, then every metric.
+std::vector<std::string> RowColumns(const std::vector<SweepAxis>& axes);
+std::vector<std::string> RowValues(const SweepJob& job,
+                                   const std::vector<SweepAxis>& axes,
+                                   const Result& result);
+// The metric columns of a row (numbers), as sweep-summary reads them.
+const std::vector<std::string>& MetricNames();
+
+// CSV (RFC 4180 quoting where needed) and JSON Lines, one row per line.
+std::string CsvLine(const std::vector<std::string>& fields);
+StatusOr<std::vector<std::string>> ParseCsvLine(const std::string& line);
+std::string JsonLine(const std::vector<std::string>& columns,
+                     const std::vector<std::string>& values);
+
+// A table of rows read back (CSV with a header line, or JSON Lines).
+struct RowTable {
+  std::vector<std::string> columns;
+  std::vector<std::vector<std::string>> rows;
+};
+// Reads a sweep output file; complete lines only (a line cut off by an
+// interrupted run is dropped). Messages: "<file>: line N: ...".
+StatusOr<RowTable> ReadRows(const std::string& path);
+
+// sweep-summary: rows grouped by method and the values of `by`; per group the
+// count, mean and standard deviation of each metric.
+struct SummaryGroup {
+  std::string method;
+  std::vector<std::string> by_values;
+  int count = 0;
+  std::map<std::string, double> mean, stddev;  // by metric
+};
+StatusOr<std::vector<SummaryGroup>> Summarize(
+    const RowTable& table, const std::vector<std::string>& by);
+
+// The summary as a Markdown table, the best group (lowest mean of `metric`)
+// marked with "*".
+std::string SummaryTable(const std::vector<SummaryGroup>& groups,
+                         const std::vector<std::string>& by,
+                         const std::string& metric);
+
+// An SVG plot of the mean of `metric` against the first `by` parameter, one
+// line per method (other `by` parameters are averaged over), with axes, units
+// from the column name and a legend.
+std::string SummarySvg(const RowTable& table, const std::string& by,
+                       const std::string& metric);
+
+}  // namespace tebvs::app
+
+#endif  // TEBVS_APPS_SWEEP_H_

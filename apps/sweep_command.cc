@@ -1,0 +1,311 @@
+// `tebvs sweep` and `tebvs sweep-summary`: the job runner (threads, ordered
+// output, resume, progress) over apps/sweep.h.
+#include "apps/sweep_command.h"
+
+#include <glob.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <mutex>
+#include <optional>
+#include <set>
+#include <thread>
+
+#include "admm/admm.h"
+#include "apps/flags.h"
+#include "apps/sweep.h"
+#include "core/json_io.h"
+
+namespace tebvs::app {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Files and glob patterns, each pattern's matches sorted; a pattern that
+// matches nothing is an error.
+StatusOr<std::vector<std::string>> ExpandInputs(
+    const std::vector<std::string>& patterns) {
+  std::vector<std::string> out;
+  for (const std::string& p : patterns) {
+    glob_t g{};
+    const int rc = glob(p.c_str(), 0, nullptr, &g);
+    std::vector<std::string> matches;
+    if (rc == 0) {
+      for (size_t i = 0; i < g.gl_pathc; ++i) matches.push_back(g.gl_pathv[i]);
+    }
+    globfree(&g);
+    if (matches.empty()) return InvalidArgumentError(p + ": no such file");
+    std::sort(matches.begin(), matches.end());
+    out.insert(out.end(), matches.begin(), matches.end());
+  }
+  return out;
+}
+
+StatusOr<std::vector<Method>> ParseMethods(const std::string& text) {
+  std::vector<Method> out;
+  std::string cur;
+  for (size_t i = 0; i <= text.size(); ++i) {
+    if (i < text.size() && text[i] != ',') {
+      cur += text[i];
+      continue;
+    }
+    if (cur == "teb") {
+      out.push_back(Method::kTeb);
+    } else if (cur == "teb_vs") {
+      out.push_back(Method::kTebVs);
+    } else {
+      return InvalidArgumentError(
+          "--methods: expected teb and/or teb_vs, got '" + cur + "'");
+    }
+    cur.clear();
+  }
+  return out;
+}
+
+std::string Duration(double s) {
+  char buf[32];
+  if (s < 120) {
+    std::snprintf(buf, sizeof buf, "%.0f s", s);
+  } else {
+    std::snprintf(buf, sizeof buf, "%.0f min", s / 60);
+  }
+  return buf;
+}
+
+// A bar on a terminal, a line every 5 s otherwise.
+class Progress {
+ public:
+  explicit Progress(int total) : total_(total), tty_(isatty(fileno(stderr))) {}
+  void Update(int done, bool final) {
+    const double t =
+        std::chrono::duration<double>(Clock::now() - start_).count();
+    if (!final && !tty_ && t - last_ < 5.0) return;
+    if (!final && tty_ && t - last_ < 0.1) return;
+    last_ = t;
+    const double rate = t > 0 ? done / t : 0.0;
+    const double eta = rate > 0 ? (total_ - done) / rate : 0.0;
+    char buf[160];
+    if (tty_) {
+      const int width = 30;
+      const int filled = total_ ? width * done / total_ : width;
+      std::string bar(filled, '#');
+      bar += std::string(width - filled, '.');
+      std::snprintf(buf, sizeof buf, "\r[%s] %d/%d jobs, %.1f jobs/s, ETA %s ",
+                    bar.c_str(), done, total_, rate, Duration(eta).c_str());
+      std::fputs(buf, stderr);
+      if (final) std::fputs("\n", stderr);
+    } else {
+      std::snprintf(buf, sizeof buf,
+                    "tebvs sweep: %d/%d jobs, %.1f jobs/s, ETA %s\n", done,
+                    total_, rate, Duration(eta).c_str());
+      std::fputs(buf, stderr);
+    }
+    std::fflush(stderr);
+  }
+
+ private:
+  int total_;
+  bool tty_;
+  Clock::time_point start_ = Clock::now();
+  double last_ = -1e9;
+};
+
+int UsageError(const std::string& message) {
+  std::cerr << "tebvs: " << message << "\n";
+  return 2;
+}
+
+}  // namespace
+
+int RunSweep(const std::vector<std::string>& inputs) {
+  if (inputs.empty())
+    return UsageError("sweep needs PROBLEM.json files or globs");
+  const std::string out_path = FlagString("out");
+  if (out_path.empty())
+    return UsageError("sweep needs --out FILE (.csv or .jsonl)");
+  const bool jsonl =
+      out_path.size() >= 6 && out_path.substr(out_path.size() - 6) == ".jsonl";
+  const int random = std::stoi(FlagString("random"));
+  if (random < 0) return UsageError("--random: expected a count >= 0");
+  StatusOr<std::vector<SweepAxis>> axes =
+      ParseGrid(FlagString("grid"), random > 0);
+  if (!axes.ok()) return UsageError(axes.status().message());
+  if (random > 0 && axes->empty())
+    return UsageError("--random: name the parameters to sample in --grid");
+  StatusOr<std::vector<Method>> methods = ParseMethods(FlagString("methods"));
+  if (!methods.ok()) return UsageError(methods.status().message());
+  StatusOr<Shard> shard = ParseShard(FlagString("shard"));
+  if (!shard.ok()) return UsageError(shard.status().message());
+  int threads = std::stoi(FlagString("threads"));
+  if (threads <= 0) threads = std::max(1u, std::thread::hardware_concurrency());
+
+  StatusOr<std::vector<std::string>> files = ExpandInputs(inputs);
+  if (!files.ok()) return UsageError(files.status().message());
+  // Load and check every problem with every point before any job runs.
+  std::vector<Problem> problems;
+  const std::vector<std::vector<double>> points =
+      SweepPoints(*axes, random, std::stoull(FlagString("seed")));
+  for (const std::string& f : *files) {
+    StatusOr<Problem> p = LoadProblemFile(f);
+    if (!p.ok()) return UsageError(p.status().message());
+    for (const auto& pt : points) {
+      PlannerConfig c = p->config;
+      if (Status s = ApplyPoint(*axes, pt, &c); !s.ok())
+        return UsageError(f + ": " + s.message());
+    }
+    problems.push_back(std::move(p).value());
+  }
+  std::vector<SweepJob> all = MakeJobs(*files, *methods, points);
+  std::vector<SweepJob> jobs = SelectShard(all, *shard);
+  const std::vector<std::string> columns = RowColumns(*axes);
+
+  // Resume: keep the complete rows of an existing file, skip their jobs.
+  std::set<std::string> done;
+  bool write_header = !jsonl;
+  if (std::filesystem::exists(out_path) &&
+      std::filesystem::file_size(out_path) > 0) {
+    StatusOr<RowTable> old = ReadRows(out_path);
+    if (!old.ok()) return UsageError(old.status().message());
+    if (!old->columns.empty() && old->columns != columns)
+      return UsageError(out_path +
+                        ": its columns are not this sweep's (another grid?); "
+                        "use another --out");
+    const auto key_col =
+        std::find(columns.begin(), columns.end(), "key") - columns.begin();
+    for (const auto& row : old->rows) done.insert(row[key_col]);
+    write_header = !jsonl && old->columns.empty();
+    // Drop a last line cut off by an interrupted run.
+    std::ifstream in(out_path, std::ios::binary);
+    std::string text((std::istreambuf_iterator<char>(in)), {});
+    const size_t keep =
+        text.rfind('\n') == std::string::npos ? 0 : text.rfind('\n') + 1;
+    if (keep != text.size()) std::filesystem::resize_file(out_path, keep);
+  }
+  std::vector<SweepJob> todo;
+  for (const SweepJob& j : jobs)
+    if (!done.count(j.Key(*axes))) todo.push_back(j);
+  std::ofstream out(out_path, std::ios::binary | std::ios::app);
+  if (!out) {
+    std::cerr << "tebvs: " << out_path << ": cannot write the file\n";
+    return 1;
+  }
+  if (write_header) out << CsvLine(columns) << "\n" << std::flush;
+  std::fprintf(
+      stderr,
+      "tebvs sweep: %zu jobs in all, %zu in this shard, %zu already in "
+      "%s, %zu to run on %d threads\n",
+      all.size(), jobs.size(), jobs.size() - todo.size(), out_path.c_str(),
+      todo.size(), threads);
+
+  std::map<std::string, size_t> problem_of;
+  for (size_t i = 0; i < files->size(); ++i) problem_of[(*files)[i]] = i;
+  std::vector<std::optional<std::vector<std::string>>> rows(todo.size());
+  std::mutex mu;
+  std::condition_variable cv;
+  std::atomic<size_t> next{0};
+  auto worker = [&] {
+    for (size_t k = next++; k < todo.size(); k = next++) {
+      const SweepJob& job = todo[k];
+      Problem p = problems[problem_of[job.problem]];
+      p.method = job.method;
+      std::vector<std::string> row;
+      if (Status s = ApplyPoint(*axes, job.values, &p.config); !s.ok()) {
+        row = RowValues(job, *axes, Result());
+        row[4 + axes->size()] = "error";
+      } else {
+        // Each job in its own planner: nothing is shared between jobs.
+        StatusOr<Result> r = MakePlanner().Plan(p);
+        row = RowValues(job, *axes, r.ok() ? *r : Result());
+        if (!r.ok()) row[4 + axes->size()] = "error";
+      }
+      std::lock_guard<std::mutex> lock(mu);
+      rows[k] = std::move(row);
+      cv.notify_one();
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
+  Progress progress(static_cast<int>(todo.size()));
+  for (size_t k = 0; k < todo.size(); ++k) {
+    std::vector<std::string> row;
+    {
+      std::unique_lock<std::mutex> lock(mu);
+      cv.wait(lock, [&] { return rows[k].has_value(); });
+      row = std::move(*rows[k]);
+      rows[k].reset();
+    }
+    // Rows go out in job order whatever the thread count.
+    out << (jsonl ? JsonLine(columns, row) : CsvLine(row)) << "\n"
+        << std::flush;
+    progress.Update(static_cast<int>(k + 1), false);
+  }
+  for (std::thread& t : pool) t.join();
+  progress.Update(static_cast<int>(todo.size()), true);
+  if (!out) {
+    std::cerr << "tebvs: " << out_path << ": write failed\n";
+    return 1;
+  }
+  return 0;
+}
+
+int RunSweepSummary(const std::vector<std::string>& inputs) {
+  if (inputs.empty())
+    return UsageError("sweep-summary needs the sweep output files");
+  const std::string by_text = FlagString("by");
+  if (by_text.empty())
+    return UsageError("sweep-summary needs --by=PARAM[,PARAM]");
+  std::vector<std::string> by;
+  std::string cur;
+  for (size_t i = 0; i <= by_text.size(); ++i) {
+    if (i == by_text.size() || by_text[i] == ',') {
+      by.push_back(cur);
+      cur.clear();
+    } else {
+      cur += by_text[i];
+    }
+  }
+  // Shards merge: rows of every file, duplicates (the same key) once.
+  RowTable merged;
+  std::set<std::string> keys;
+  for (const std::string& f : inputs) {
+    StatusOr<RowTable> t = ReadRows(f);
+    if (!t.ok()) return UsageError(t.status().message());
+    if (merged.columns.empty()) merged.columns = t->columns;
+    if (t->columns != merged.columns)
+      return UsageError(f + ": other columns than " + inputs[0]);
+    const auto key_col =
+        std::find(t->columns.begin(), t->columns.end(), "key") -
+        t->columns.begin();
+    for (auto& row : t->rows) {
+      if (key_col < static_cast<long>(row.size()) &&
+          !keys.insert(row[key_col]).second)
+        continue;
+      merged.rows.push_back(std::move(row));
+    }
+  }
+  const std::string metric = FlagString("metric");
+  if (std::find(MetricNames().begin(), MetricNames().end(), metric) ==
+      MetricNames().end())
+    return UsageError("--metric: unknown metric '" + metric + "'");
+  StatusOr<std::vector<SummaryGroup>> groups = Summarize(merged, by);
+  if (!groups.ok()) return UsageError(groups.status().message());
+  std::cout << SummaryTable(*groups, by, metric);
+  const std::string svg = FlagString("svg");
+  if (!svg.empty()) {
+    if (Status s = WriteFileAtomically(svg, SummarySvg(merged, by[0], metric));
+        !s.ok()) {
+      std::cerr << "tebvs: " << s.message() << "\n";
+      return 1;
+    }
+  }
+  return 0;
+}
+
+}  // namespace tebvs::app

@@ -1,0 +1,282 @@
+// tebvs sweep and sweep-summary: the parameter space, validation before any
+// job, shards, determinism across thread counts, resume, and the summary's
+// statistics.
+#include "apps/sweep.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "test/apps/program_run.h"
+
+namespace tebvs::app {
+namespace {
+
+using tebvs_test::Exists;
+using tebvs_test::ProgramRun;
+using tebvs_test::Slurp;
+using tebvs_test::Tebvs;
+
+TEST(SweepGrid, ListsAndRangesExpandToTheirCartesianProduct) {
+  StatusOr<std::vector<SweepAxis>> axes =
+      ParseGrid("weight_kinematics_nh=100,1000; dt_ref=0.1:0.1:0.5", false);
+  ASSERT_TRUE(axes.ok()) << axes.status().message();
+  ASSERT_EQ(axes->size(), 2u);
+  EXPECT_STREQ((*axes)[0].param->name, "weight_kinematics_nh");
+  EXPECT_EQ((*axes)[1].values, (std::vector<double>{0.1, 0.2, 0.3, 0.4, 0.5}));
+  const auto points = SweepPoints(*axes, 0, 1);
+  ASSERT_EQ(points.size(), 10u);
+  EXPECT_EQ(points[0], (std::vector<double>{100, 0.1}));  // first axis slowest
+  EXPECT_EQ(points[4], (std::vector<double>{100, 0.5}));
+  EXPECT_EQ(points[5], (std::vector<double>{1000, 0.1}));
+  EXPECT_EQ(points[9], (std::vector<double>{1000, 0.5}));
+  // Ranges and lists mix; a bool takes true / false.
+  axes =
+      ParseGrid("no_inner_iterations=1:2:7,10;teb_autosize=true,false", false);
+  ASSERT_TRUE(axes.ok()) << axes.status().message();
+  EXPECT_EQ((*axes)[0].values, (std::vector<double>{1, 3, 5, 7, 10}));
+  EXPECT_EQ((*axes)[1].values, (std::vector<double>{1, 0}));
+  EXPECT_EQ(SweepPoints(*axes, 0, 1).size(), 10u);
+  // No grid: one point, no values.
+  EXPECT_EQ(SweepPoints({}, 0, 1), (std::vector<std::vector<double>>{{}}));
+}
+
+TEST(SweepGrid, RandomSamplesStayInTheirRangesAndFollowTheSeed) {
+  StatusOr<std::vector<SweepAxis>> axes = ParseGrid(
+      "dt_ref=0.1:0.5;no_inner_iterations=2:6;weight_adapt_factor", true);
+  ASSERT_FALSE(axes.ok());  // weight_adapt_factor's declared range is unbounded
+  EXPECT_EQ(axes.status().message(),
+            "--grid: weight_adapt_factor: its declared range (>= 1) is "
+            "unbounded; give one as weight_adapt_factor=lo:hi");
+  axes = ParseGrid("dt_ref=0.1:0.5;no_inner_iterations=2:6", true);
+  ASSERT_TRUE(axes.ok()) << axes.status().message();
+  const auto a = SweepPoints(*axes, 64, 7), b = SweepPoints(*axes, 64, 7),
+             c = SweepPoints(*axes, 64, 8);
+  ASSERT_EQ(a.size(), 64u);
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, c);
+  std::set<double> ints;
+  for (const auto& p : a) {
+    EXPECT_GE(p[0], 0.1);
+    EXPECT_LE(p[0], 0.5);
+    EXPECT_EQ(p[1], std::floor(p[1]));
+    EXPECT_GE(p[1], 2);
+    EXPECT_LE(p[1], 6);
+    ints.insert(p[1]);
+  }
+  EXPECT_EQ(ints.size(), 5u);  // 64 samples hit every integer of 2..6
+}
+
+TEST(SweepGrid, BadSpacesAreRejectedWithTheirReason) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"speed=1,2", "--grid: unknown parameter 'speed' (see tebvs params)"},
+      {"max_vel_x=0.5,-1", "--grid: max_vel_x: must be > 0, got -1"},
+      {"dt_ref",
+       "--grid: dt_ref: expected name=v1,v2,... or name=start:step:end"},
+      {"dt_ref=0.1:0:0.5",
+       "--grid: dt_ref: expected start:step:end with step > 0 and end >= "
+       "start, "
+       "got '0.1:0:0.5'"},
+      {"dt_ref=abc", "--grid: dt_ref: expected a number, got 'abc'"},
+      {"no_inner_iterations=2.5",
+       "--grid: no_inner_iterations: expected an integer, got '2.5'"},
+      {"dt_ref=0.2;dt_ref=0.3", "--grid: 'dt_ref' given twice"},
+      {"dt_ref=1:2",
+       "--grid: dt_ref: expected a value or start:step:end, got '1:2'"},
+  };
+  for (const auto& [grid, message] : cases) {
+    StatusOr<std::vector<SweepAxis>> axes = ParseGrid(grid, false);
+    ASSERT_FALSE(axes.ok()) << grid;
+    EXPECT_EQ(axes.status().message(), message) << grid;
+  }
+}
+
+TEST(SweepShards, PartitionTheJobListExactly) {
+  const auto jobs =
+      MakeJobs({"a.json", "b.json", "c.json"}, {Method::kTeb, Method::kTebVs},
+               {{1.0}, {2.0}, {3.0}, {4.0}, {5.0}});
+  ASSERT_EQ(jobs.size(), 30u);
+  for (int n : {1, 2, 3, 7, 30, 31}) {
+    std::vector<int> seen(jobs.size(), 0);
+    for (int i = 0; i < n; ++i) {
+      for (const SweepJob& j : SelectShard(jobs, {i, n})) ++seen[j.index];
+    }
+    for (size_t k = 0; k < seen.size(); ++k)
+      EXPECT_EQ(seen[k], 1) << "n " << n << " job " << k;
+  }
+  EXPECT_TRUE(ParseShard("2/3").ok());
+  EXPECT_EQ(ParseShard("3/3").status().message(),
+            "--shard: expected i/n with 0 <= i < n, got '3/3'");
+  EXPECT_FALSE(ParseShard("1").ok());
+  EXPECT_FALSE(ParseShard("a/2").ok());
+}
+
+TEST(SweepRows, CsvQuotingRoundTrips) {
+  const std::vector<std::string> f = {"plain", "a,b", "say \"hi\"", ""};
+  StatusOr<std::vector<std::string>> back = ParseCsvLine(CsvLine(f));
+  ASSERT_TRUE(back.ok());
+  EXPECT_EQ(*back, f);
+  EXPECT_EQ(CsvLine(f), "plain,\"a,b\",\"say \"\"hi\"\"\",");
+}
+
+std::string Write(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+// Two shards of a fixture: means and sample standard deviations by hand.
+TEST(SweepSummary, MeansAndSpreadsAgainstHandValues) {
+  const std::string head =
+      "job,key,problem,method,dt_ref,status,duration_s,solve_time_ms\n";
+  const std::string a =
+      Write("summary_a.csv", head +
+                                 "0,k0,p1,teb,0.2,converged,10,1\n"
+                                 "1,k1,p2,teb,0.2,converged,14,3\n"
+                                 "2,k2,p1,teb,0.3,converged,9,2\n");
+  const std::string b = Write("summary_b.csv",
+                              head +
+                                  "3,k3,p2,teb,0.3,converged,7,6\n"
+                                  "4,k4,p1,teb_vs,0.2,converged,12,5\n"
+                                  "1,k1,p2,teb,0.2,converged,14,3\n");  // dup
+  RowTable t;
+  for (const std::string& f : {a, b}) {
+    StatusOr<RowTable> r = ReadRows(f);
+    ASSERT_TRUE(r.ok()) << r.status().message();
+    t.columns = r->columns;
+    for (auto& row : r->rows) t.rows.push_back(row);
+  }
+  t.rows.pop_back();  // the duplicate (the command drops it by key)
+  StatusOr<std::vector<SummaryGroup>> g = Summarize(t, {"dt_ref"});
+  ASSERT_TRUE(g.ok()) << g.status().message();
+  ASSERT_EQ(g->size(), 3u);
+  EXPECT_EQ((*g)[0].method, "teb");
+  EXPECT_EQ((*g)[0].by_values, std::vector<std::string>{"0.2"});
+  EXPECT_EQ((*g)[0].count, 2);
+  EXPECT_DOUBLE_EQ((*g)[0].mean.at("duration_s"), 12.0);
+  EXPECT_DOUBLE_EQ((*g)[0].stddev.at("duration_s"), std::sqrt(8.0));
+  EXPECT_DOUBLE_EQ((*g)[1].mean.at("duration_s"), 8.0);
+  EXPECT_DOUBLE_EQ((*g)[1].mean.at("solve_time_ms"), 4.0);
+  EXPECT_DOUBLE_EQ((*g)[1].stddev.at("solve_time_ms"), std::sqrt(8.0));
+  EXPECT_EQ((*g)[2].method, "teb_vs");
+  EXPECT_DOUBLE_EQ((*g)[2].stddev.at("duration_s"), 0.0);
+  const std::string table = SummaryTable(*g, {"dt_ref"}, "duration_s");
+  EXPECT_NE(table.find("| teb * | 0.3 | 2 | 8 (1.4) |"), std::string::npos)
+      << table;
+
+  // The command merges the shards (the duplicate once) and writes the plot.
+  const std::string svg = ::testing::TempDir() + "/summary.svg";
+  std::remove(svg.c_str());
+  const ProgramRun r = Tebvs("sweep-summary " + a + " " + b +
+                             " --by=dt_ref --metric=duration_s --svg=" + svg);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out, table);
+  const std::string plot = Slurp(svg);
+  EXPECT_NE(plot.find("<svg"), std::string::npos);
+  EXPECT_NE(plot.find(">teb</text>"), std::string::npos);  // legend
+  EXPECT_NE(plot.find(">teb_vs</text>"), std::string::npos);
+  EXPECT_NE(plot.find(">dt_ref</text>"), std::string::npos);  // x axis label
+  EXPECT_NE(plot.find("mean duration_s"), std::string::npos);
+}
+
+// Every column but the wall-clock solve time.
+std::vector<std::vector<std::string>> StableRows(const std::string& path) {
+  StatusOr<RowTable> t = ReadRows(path);
+  EXPECT_TRUE(t.ok()) << t.status().message();
+  if (!t.ok()) return {};
+  size_t skip = 0;
+  while (skip < t->columns.size() && t->columns[skip] != "solve_time_ms")
+    ++skip;
+  std::vector<std::vector<std::string>> rows = t->rows;
+  for (auto& row : rows) row.erase(row.begin() + skip);
+  return rows;
+}
+
+const char* kSweep =
+    "sweep examples/straight.json examples/omni.json "
+    "--grid=\"dt_ref=0.25,0.35;weight_kinematics_nh=500,1000\" --out ";
+
+TEST(SweepCommand, SameRowsForOneAndTwoThreadsAndResumeSkipsDoneJobs) {
+  const std::string one = ::testing::TempDir() + "/sweep_1.csv";
+  const std::string two = ::testing::TempDir() + "/sweep_2.csv";
+  std::remove(one.c_str());
+  std::remove(two.c_str());
+  ProgramRun r = Tebvs(std::string(kSweep) + one + " --threads=1");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = Tebvs(std::string(kSweep) + two + " --threads=2");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto rows = StableRows(one);
+  ASSERT_EQ(rows.size(), 16u);  // 4 points x 2 problems x 2 methods
+  EXPECT_EQ(StableRows(two), rows);
+  EXPECT_EQ(rows[0][3], "teb");
+  EXPECT_EQ(rows[1][3], "teb_vs");
+
+  // Interrupted after 5 rows, the 6th half written: resuming runs only the
+  // other 11 jobs and leaves the same rows.
+  std::string text = Slurp(one);
+  size_t cut = 0;
+  for (int line = 0; line < 6; ++line) cut = text.find('\n', cut) + 1;
+  const std::string partial = ::testing::TempDir() + "/sweep_partial.csv";
+  std::ofstream(partial) << text.substr(0, cut) << "5,examples/omni.json|te";
+  r = Tebvs(std::string(kSweep) + partial + " --threads=2");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("16 jobs in all, 16 in this shard, 5 already in"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(StableRows(partial), rows);
+
+  // Shards of the same sweep hold every job once, with its global index.
+  std::set<std::string> jobs;
+  for (int i = 0; i < 3; ++i) {
+    const std::string part =
+        ::testing::TempDir() + "/sweep_shard" + std::to_string(i) + ".jsonl";
+    std::remove(part.c_str());
+    r = Tebvs(std::string(kSweep) + part + " --shard=" + std::to_string(i) +
+              "/3");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    StatusOr<RowTable> t = ReadRows(part);
+    ASSERT_TRUE(t.ok());
+    for (const auto& row : t->rows) EXPECT_TRUE(jobs.insert(row[0]).second);
+  }
+  EXPECT_EQ(jobs.size(), 16u);
+}
+
+// Bad spaces and bad problems fail with exit code 2 before any job runs: no
+// output file appears.
+TEST(SweepCommand, InvalidSweepsStopBeforeAnyJob) {
+  const std::string out = ::testing::TempDir() + "/sweep_bad.csv";
+  const std::pair<std::string, std::string> cases[] = {
+      {"sweep examples/straight.json --grid=max_vel_x=-1 --out " + out,
+       "tebvs: --grid: max_vel_x: must be > 0, got -1\n"},
+      {"sweep examples/straight.json --grid=bogus=1 --out " + out,
+       "tebvs: --grid: unknown parameter 'bogus' (see tebvs params)\n"},
+      {"sweep examples/straight.json --grid=\"dt_ref=0.3,0.1\" --out " + out,
+       "tebvs: examples/straight.json: /trajectory/dt_hysteresis: must be < "
+       "/trajectory/dt_ref (0.1), got 0.1\n"},
+      {"sweep examples/nothing*.json --out " + out,
+       "tebvs: examples/nothing*.json: no such file\n"},
+      {"sweep examples/straight.json test/data/bad/x_is_a_string.json --out " +
+           out,
+       ""},
+      {"sweep examples/straight.json --methods=dwa --out " + out,
+       "tebvs: --methods: expected teb and/or teb_vs, got 'dwa'\n"},
+      {"sweep examples/straight.json",
+       "tebvs: sweep needs --out FILE (.csv or .jsonl)\n"},
+  };
+  for (const auto& [args, message] : cases) {
+    std::remove(out.c_str());
+    const ProgramRun r = Tebvs(args);
+    EXPECT_EQ(r.exit_code, 2) << args;
+    if (!message.empty()) {
+      EXPECT_EQ(r.err, message) << args;
+    }
+    EXPECT_FALSE(Exists(out)) << args;
+  }
+}
+
+}  // namespace
+}  // namespace tebvs::app

@@ -169,6 +169,19 @@ StatusOr<std::vector<SweepAxis>> ParseGrid(const std::string& text,
   return axes;
 }
 
+Status CheckSpaceSize(const std::vector<SweepAxis>& axes, int samples) {
+  double points = 1;
+  for (const SweepAxis& a : axes)
+    if (!a.random) points *= static_cast<double>(a.values.size());
+  if (!axes.empty() && axes[0].random) points = samples;
+  if (points > kMaxSweepPoints) {
+    return InvalidArgumentError("--grid: " + FormatNumber(points) +
+                                " points; at most " +
+                                FormatNumber(kMaxSweepPoints) + " per sweep");
+  }
+  return Status::Ok();
+}
+
 std::vector<std::vector<double>> SweepPoints(const std::vector<SweepAxis>& axes,
                                              int samples, uint64_t seed) {
   std::vector<std::vector<double>> points;

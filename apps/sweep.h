@@ -37,6 +37,12 @@ StatusOr<std::vector<SweepAxis>> ParseGrid(const std::string& text,
 // product of grid axes (first axis slowest), or `samples` uniform samples of
 // random axes from a std::mt19937_64 seeded with `seed` (the same points on
 // every machine). Empty axes: one point with no values.
+// The largest space a sweep expands: more points are refused before any is
+// made (a grid of three fine ranges would otherwise exhaust memory).
+constexpr double kMaxSweepPoints = 1e6;
+// OK when SweepPoints(axes, samples, ...) has at most kMaxSweepPoints points.
+Status CheckSpaceSize(const std::vector<SweepAxis>& axes, int samples);
+
 std::vector<std::vector<double>> SweepPoints(const std::vector<SweepAxis>& axes,
                                              int samples, uint64_t seed);
 

@@ -139,6 +139,8 @@ int RunSweep(const std::vector<std::string>& inputs) {
   if (!axes.ok()) return UsageError(axes.status().message());
   if (random > 0 && axes->empty())
     return UsageError("--random: name the parameters to sample in --grid");
+  if (Status s = CheckSpaceSize(*axes, random); !s.ok())
+    return UsageError(s.message());
   StatusOr<std::vector<Method>> methods = ParseMethods(FlagString("methods"));
   if (!methods.ok()) return UsageError(methods.status().message());
   StatusOr<Shard> shard = ParseShard(FlagString("shard"));

@@ -95,6 +95,20 @@ TEST(SweepGrid, BadSpacesAreRejectedWithTheirReason) {
   }
 }
 
+TEST(SweepGrid, SpacesBeyondAMillionPointsAreRefused) {
+  StatusOr<std::vector<SweepAxis>> axes = ParseGrid(
+      "dt_ref=0.1:0.00001:0.5;weight_obstacle=1:1:100;weight_inflation=0,1",
+      false);
+  ASSERT_TRUE(axes.ok()) << axes.status().message();
+  EXPECT_EQ(CheckSpaceSize(*axes, 0).message(),
+            "--grid: 8000200 points; at most 1000000 per sweep");
+  axes = ParseGrid("dt_ref=0.1:0.01:0.5;weight_obstacle=1:1:100", false);
+  EXPECT_TRUE(CheckSpaceSize(*axes, 0).ok());
+  axes = ParseGrid("dt_ref=0.1:0.5", true);
+  EXPECT_FALSE(CheckSpaceSize(*axes, 2000000).ok());
+  EXPECT_TRUE(CheckSpaceSize(*axes, 64).ok());
+}
+
 TEST(SweepShards, PartitionTheJobListExactly) {
   const auto jobs =
       MakeJobs({"a.json", "b.json", "c.json"}, {Method::kTeb, Method::kTebVs},

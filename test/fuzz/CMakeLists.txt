@@ -11,3 +11,5 @@ endfunction()
 
 tebvs_add_fuzzer(fuzz_problem_json fuzz_problem_json.cc)
 tebvs_add_fuzzer(fuzz_ros_map fuzz_ros_map.cc)
+tebvs_add_fuzzer(fuzz_sweep_grid fuzz_sweep_grid.cc)
+target_link_libraries(fuzz_sweep_grid PRIVATE tebvs_cli)

@@ -21,11 +21,11 @@ fi
 CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" -DTEBVS_FUZZ=ON -DTEBVS_SANITIZE=address,undefined \
   -DTEBVS_BUILD_TESTS=OFF -DTEBVS_BUILD_BENCH=OFF >/dev/null
-cmake --build build-fuzz --target fuzz_problem_json fuzz_ros_map
+cmake --build build-fuzz --target fuzz_problem_json fuzz_ros_map fuzz_sweep_grid
 
 corpus=build-fuzz/corpus
 rm -rf "$corpus"
-mkdir -p "$corpus/problem_json" "$corpus/ros_map" build-fuzz/artifacts
+mkdir -p "$corpus/problem_json" "$corpus/ros_map" "$corpus/sweep_grid" build-fuzz/artifacts
 cp examples/*.json test/data/bad/*.json "$corpus/problem_json/"
 cp ../shared/bench/*.json "$corpus/problem_json/" 2>/dev/null || true
 # BARN scenarios: their "problem" section is a problem file (a few, to keep the corpus small).
@@ -58,8 +58,14 @@ PY
   i=$((i + 1))
 done
 
+# Grid seeds: a mode byte (bit 0: random), then the --grid text.
+printf '\0%s' 'weight_kinematics_nh=100,1000;dt_ref=0.1:0.1:0.5' > "$corpus/sweep_grid/grid"
+printf '\0%s' 'no_inner_iterations=1:2:7,10;teb_autosize=true,false' > "$corpus/sweep_grid/mixed"
+printf '\x81%s' 'dt_ref=0.1:0.5;no_inner_iterations=2:6' > "$corpus/sweep_grid/random"
+printf '\x01%s' 'dt_ref;max_vel_x=0.2:0.5' > "$corpus/sweep_grid/declared"
+
 status=0
-for target in problem_json ros_map; do
+for target in problem_json ros_map sweep_grid; do
   echo "fuzz_$target: ${seconds} s"
   if ! build-fuzz/test/fuzz/fuzz_$target "$corpus/$target" -max_total_time="$seconds" \
        -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 \

@@ -58,10 +58,13 @@ Status ReadPgm(const std::string& path, int* width, int* height,
   if (!Token(in, &w) || !Token(in, &h) || !Token(in, &maxval)) {
     return InvalidArgumentError(path + ": truncated PGM header");
   }
-  char* end = nullptr;
-  const long iw = std::strtol(w.c_str(), &end, 10),
-             ih = std::strtol(h.c_str(), &end, 10);
-  const long imax = std::strtol(maxval.c_str(), &end, 10);
+  // Whole tokens only: "640x" is not a width.
+  auto number = [](const std::string& t) {
+    char* end = nullptr;
+    const long v = std::strtol(t.c_str(), &end, 10);
+    return end == t.c_str() + t.size() ? v : -1;
+  };
+  const long iw = number(w), ih = number(h), imax = number(maxval);
   if (iw <= 0 || ih <= 0 || iw > 100000 || ih > 100000 || imax <= 0 ||
       imax > 65535) {
     return InvalidArgumentError(path + ": bad PGM size or maxval");
@@ -69,10 +72,25 @@ Status ReadPgm(const std::string& path, int* width, int* height,
   *width = static_cast<int>(iw);
   *height = static_cast<int>(ih);
   const size_t n = static_cast<size_t>(iw) * static_cast<size_t>(ih);
+  if (magic == "P5") in.get();  // the single whitespace after maxval
+  // The pixels must be in the file before anything is allocated for them: a
+  // header that claims 64777 x 77777 pixels in a 142-byte file otherwise asks
+  // for 20 GB (found by test/fuzz/fuzz_ros_map).
+  const std::streampos here = in.tellg();
+  in.seekg(0, std::ios::end);
+  const std::streamoff left = in.tellg() - here;
+  in.seekg(here);
+  const int bytes = imax < 256 ? 1 : 2;
+  // P2: at least one character per pixel.
+  const size_t needed = magic == "P5" ? n * bytes : n;
+  if (here < 0 || left < 0 || static_cast<size_t>(left) < needed) {
+    return InvalidArgumentError(path + ": image data shorter than " +
+                                std::to_string(iw) + " x " +
+                                std::to_string(ih));
+  }
   pixels->assign(n, 0);
+  char* end = nullptr;
   if (magic == "P5") {
-    in.get();  // the single whitespace after maxval
-    const int bytes = imax < 256 ? 1 : 2;
     std::vector<unsigned char> raw(n * bytes);
     in.read(reinterpret_cast<char*>(raw.data()),
             static_cast<std::streamsize>(raw.size()));

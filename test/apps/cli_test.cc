@@ -53,6 +53,13 @@ const BadFile kBadFiles[] = {
      "/map/data/1: expected an integer -1 (unknown) or 0..100, got 101"},
     {"map_data_size_mismatch.json",
      "/map/data: expected width * height = 6 cells, got 4"},
+    // Found by test/fuzz/fuzz_ros_map: PGM headers that claim more pixels than
+    // the file holds (the loader allocated for them first: up to 20 GB).
+    {"map_pgm_fuzz_header.json",
+     "test/data/bad/maps/fuzz_header.pgm: bad PGM size or maxval"},
+    {"map_pgm_huge_claim.json",
+     "test/data/bad/maps/huge_claim.pgm: image data shorter than 60000 x "
+     "60000"},
     {"max_samples_absurd.json",
      "/trajectory/max_samples: must be an integer >= 2 and <= 10000, got "
      "100000000"},

@@ -43,9 +43,18 @@ void AdmmCoordinator::BeginPlan(const Problem& p, bool warm) {
   last_primal_ = std::numeric_limits<double>::infinity();
   if (!warm || rho0_ != options_.rho) {
     saved_.clear();
-    rho0_ = rho_ = options_.rho;
-    gamma_ = options_.gamma;
+  } else {
+    // Every plan starts at the initial penalties again and carries the
+    // *scaled* multipliers eta / rho: the residual shift eta / rho the next
+    // x-step sees is the one the last plan ended with. In closed loop
+    // (docs/simulation.md) carrying the grown rho ratcheted it to
+    // max_rho_factor within a few cycles, and carrying eta unscaled into rho0
+    // multiplied that shift by up to 1000: the band of BARN world 0 grew from
+    // 19 to 500 poses in two cycles.
+    for (Saved& sv : saved_) sv.multiplier *= options_.rho / rho_;
   }
+  rho0_ = rho_ = options_.rho;
+  gamma_ = options_.gamma;
 }
 
 namespace {

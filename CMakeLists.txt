@@ -52,15 +52,16 @@ endif()
 
 set(TEBVS_WARNINGS -Wall -Wextra)
 
-# One library with the layers as folders: core/ costs/ collision/ teb/ admm/ (sim/ joins later).
+# One library with the layers as folders: core/ costs/ collision/ teb/ admm/ sim/.
 # Cost terms are one translation unit each so the two cores compile autodiff in parallel.
 file(GLOB TEBVS_CORE_SOURCES CONFIGURE_DEPENDS core/*.cc)
 file(GLOB TEBVS_COSTS_SOURCES CONFIGURE_DEPENDS costs/*.cc)
 file(GLOB TEBVS_COLLISION_SOURCES CONFIGURE_DEPENDS collision/*.cc)
 file(GLOB TEBVS_TEB_SOURCES CONFIGURE_DEPENDS teb/*.cc)
 file(GLOB TEBVS_ADMM_SOURCES CONFIGURE_DEPENDS admm/*.cc)
+file(GLOB TEBVS_SIM_SOURCES CONFIGURE_DEPENDS sim/*.cc)
 add_library(tebvs SHARED ${TEBVS_CORE_SOURCES} ${TEBVS_COSTS_SOURCES} ${TEBVS_COLLISION_SOURCES}
-            ${TEBVS_TEB_SOURCES} ${TEBVS_ADMM_SOURCES})
+            ${TEBVS_TEB_SOURCES} ${TEBVS_ADMM_SOURCES} ${TEBVS_SIM_SOURCES})
 add_library(tebvs::tebvs ALIAS tebvs)
 target_compile_options(tebvs PRIVATE ${TEBVS_WARNINGS})
 target_include_directories(tebvs PUBLIC
@@ -91,7 +92,7 @@ install(TARGETS tebvs tebvs_app EXPORT tebvsTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-foreach(layer core costs collision teb admm)
+foreach(layer core costs collision teb admm sim)
   # Headers that include Ceres are internal: public headers use only the standard library.
   install(DIRECTORY ${layer}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/tebvs/${layer}
     FILES_MATCHING PATTERN "*.h"

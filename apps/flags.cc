@@ -22,13 +22,25 @@ DEFINE_int32(random, 0,
 DEFINE_int64(seed, 1, "sweep: seed of --random");
 DEFINE_string(methods, "teb,teb_vs",
               "sweep: methods to run, teb and/or teb_vs");
-DEFINE_int32(threads, 0, "sweep: worker threads; 0: all cores");
+DEFINE_int32(threads, 0,
+             "sweep: worker threads, 0: all cores; simulate: runs in "
+             "parallel (default 1, 0: all cores)");
 DEFINE_string(shard, "", "sweep: run only part i of n (i/n, 0 <= i < n)");
 DEFINE_string(by, "", "sweep-summary: group rows by these parameters");
 DEFINE_string(metric, "solve_time_ms",
               "sweep-summary: the metric that picks the best setting and is "
               "plotted");
-DEFINE_string(svg, "", "sweep-summary: write the plot of --metric here");
+DEFINE_string(svg, "",
+              "solve: draw the solution here; sweep-summary: write the plot "
+              "of --metric here");
+// tebvs simulate (docs/simulation.md).
+DEFINE_string(out_dir, "",
+              "simulate: write report.json, report.md, traces and plots here");
+DEFINE_string(planners, "",
+              "simulate: planners to run, of dwa,teb,teb_vs (default: the "
+              "scenario's list)");
+DEFINE_int32(seeds, 1,
+             "simulate: runs per planner, seeds seed .. seed + N - 1");
 DEFINE_string(method, "",
               "Planning method: teb or teb_vs (overrides the problem file)");
 
@@ -229,12 +241,21 @@ std::string ParamsText(bool json) {
 std::string HelpText(const std::string& command) {
   std::ostringstream o;
   o << "Usage:\n"
-    << "  tebvs solve [PROBLEM.json] [--out FILE] [--method=teb|teb_vs] "
-       "[--PARAM=VALUE ...]\n"
+    << "  tebvs solve [PROBLEM.json] [--out FILE] [--svg PLOT.svg] "
+       "[--method=teb|teb_vs] [--PARAM=VALUE ...]\n"
     << "      Plans for PROBLEM.json (without it: the embedded demo problem, "
        "the paper's\n"
     << "      rotate-then-drive case) and prints the result JSON, or writes it "
-       "to FILE.\n"
+       "to FILE;\n"
+    << "      --svg draws the solution over the obstacles and map.\n"
+    << "  tebvs simulate [SCENARIO.json] --out_dir DIR "
+       "[--planners=dwa,teb,teb_vs] [--seeds=N]\n"
+    << "        [--threads=N] [--PARAM=VALUE ...]\n"
+    << "      Drives a simulated robot with each planner (without a file: the "
+       "embedded paper\n"
+    << "      experiment) and writes report.json, report.md, a CSV trace per "
+       "planner and seed,\n"
+    << "      paths.svg and velocities.svg to DIR. docs/simulation.md.\n"
     << "  tebvs params [--json]\n"
     << "      Lists every parameter: name, type, default, range, JSON path, "
        "doc (tab-separated,\n"
@@ -257,9 +278,17 @@ std::string HelpText(const std::string& command) {
     << "or usage, 1 any other failure.\n\n"
     << "Flags of " << (command.empty() ? "tebvs" : "tebvs " + command) << ":\n"
     << "  --out (string) default \"\": write the result JSON to this file\n"
-    << "  --method (string) default from the file: teb or teb_vs\n\n"
+    << "  --method (string) default from the file: teb or teb_vs\n"
+    << "  --svg (string) default \"\": solve: draw the solution here; "
+       "sweep-summary: the plot\n"
+    << "  --out_dir (string): simulate: the output folder\n"
+    << "  --planners (string) default from the scenario: simulate: of "
+       "dwa,teb,teb_vs\n"
+    << "  --seeds (int) default 1: simulate: runs per planner, seeds seed .. "
+       "seed + N - 1\n\n"
     << "Parameters (each overrides the field of the same name in the problem "
-       "file):\n";
+       "or scenario\nfile; [dwa] and [simulation] are read by tebvs "
+       "simulate):\n";
   std::string section;
   for (const ParamInfo& p : Parameters()) {
     if (section != p.section) {

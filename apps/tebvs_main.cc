@@ -1,5 +1,7 @@
-// The tebvs program: `tebvs solve [PROBLEM.json] [--out FILE] [--method=...]
-// [--PARAM=...]`. Exit codes (../shared/spec/problem-format.md): 0 a result was
+// The tebvs program: `tebvs solve [PROBLEM.json] [--out FILE] [--svg FILE]
+// [--method=...] [--PARAM=...]`, `tebvs simulate [SCENARIO.json] --out_dir DIR`
+// (apps/simulate_command.h), `tebvs sweep`, `tebvs sweep-summary`,
+// `tebvs params`. Exit codes (../shared/spec/problem-format.md): 0 a result was
 // written, 2 invalid input or usage (one line on stderr naming the file, the
 // JSON path and what was expected), 1 other.
 #include <cstdio>
@@ -10,8 +12,10 @@
 #include "admm/admm.h"
 #include "apps/demo_problem.h"
 #include "apps/flags.h"
+#include "apps/simulate_command.h"
 #include "apps/sweep_command.h"
 #include "core/json_io.h"
+#include "sim/report.h"
 
 namespace tebvs::app {
 namespace {
@@ -77,6 +81,14 @@ int Solve(const ParsedArgs& args) {
     std::cerr << "tebvs: " << s.message() << "\n";
     return kExitFailure;
   }
+  const std::string svg = FlagString("svg");
+  if (!svg.empty()) {
+    if (Status s = WriteFileAtomically(svg, SolutionSvg(problem, *result));
+        !s.ok()) {
+      std::cerr << "tebvs: " << s.message() << "\n";
+      return kExitFailure;
+    }
+  }
   const Result& r = *result;
   std::fprintf(
       stderr,
@@ -107,6 +119,10 @@ int Main(int argc, char** argv) {
     const std::vector<std::string> inputs(args->positional.begin() + 1,
                                           args->positional.end());
     return command == "sweep" ? RunSweep(inputs) : RunSweepSummary(inputs);
+  }
+  if (command == "simulate") {
+    return RunSimulate(std::vector<std::string>(args->positional.begin() + 1,
+                                                args->positional.end()));
   }
   if (command == "params") {
     if (args->positional.size() > 1)

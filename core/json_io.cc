@@ -12,6 +12,7 @@
 
 #include "core/geometry.h"
 #include "core/parameters.h"
+#include "core/scenario.h"
 
 namespace tebvs {
 namespace {
@@ -372,7 +373,7 @@ Problem ReadProblem(const json& root, const std::string& base_dir) {
   CheckKeys(root, "",
             {"start", "goal", "initial_path", "via_points", "robot",
              "obstacles", "map", "method", "trajectory", "obstacle_options",
-             "optimization", "admm"});
+             "optimization", "admm", "dwa"});
   Problem p;
   {
     const json& s = Object(Require(root, "start", ""), "/start");
@@ -427,7 +428,70 @@ Problem ReadProblem(const json& root, const std::string& base_dir) {
   }
   if (auto it = root.find("admm"); it != root.end())
     ReadAdmm(*it, "/admm", &p.config);
+  if (auto it = root.find("dwa"); it != root.end()) {
+    ReadSection(*it, "dwa", "/dwa", {}, &p.config);
+  }
   return p;
+}
+
+// A scenario: ReadProblem's paths get the "/problem" prefix.
+Scenario ReadScenario(const json& root, const std::string& base_dir) {
+  Object(root, "");
+  CheckKeys(root, "",
+            {"name", "description", "source", "difficulty", "problem",
+             "global_path", "simulation", "planners"});
+  Scenario sc;
+  if (auto it = root.find("name"); it != root.end())
+    sc.name = String(*it, "/name");
+  if (auto it = root.find("description"); it != root.end())
+    sc.description = String(*it, "/description");
+  if (auto it = root.find("source"); it != root.end())
+    sc.source = String(*it, "/source");
+  if (auto it = root.find("difficulty"); it != root.end()) {
+    Object(*it, "/difficulty");
+    for (auto d = it->begin(); d != it->end(); ++d)
+      sc.difficulty[d.key()] = Number(*d, "/difficulty/" + d.key());
+  }
+  try {
+    sc.problem = ReadProblem(Require(root, "problem", ""), base_dir);
+  } catch (const JsonError& e) {
+    throw JsonError{"/problem" + (e.path == "/" ? "" : e.path), e.what};
+  }
+  if (auto it = root.find("global_path"); it != root.end())
+    sc.global_path = Points(*it, "/global_path", 2, "points");
+  if (auto it = root.find("simulation"); it != root.end()) {
+    ReadSection(*it, "simulation", "/simulation", {"seed", "noise"},
+                &sc.problem.config);
+    if (auto s = it->find("seed"); s != it->end()) {
+      const double seed = Number(*s, "/simulation/seed");
+      if (seed != std::floor(seed) || seed < 0 || seed > 9.0e15)
+        Fail("/simulation/seed",
+             "expected a whole number >= 0, got " + Describe(*s));
+      sc.seed = static_cast<int64_t>(seed);
+    }
+    if (auto n = it->find("noise"); n != it->end())
+      ReadSection(*n, "noise", "/simulation/noise", {}, &sc.problem.config);
+  }
+  if (auto it = root.find("planners"); it != root.end()) {
+    if (!it->is_array() || it->empty())
+      Fail("/planners",
+           "expected a non-empty array of planner names, got " + Describe(*it));
+    sc.planners.clear();
+    for (size_t i = 0; i < it->size(); ++i) {
+      const std::string p = "/planners/" + std::to_string(i);
+      const std::string name = String((*it)[i], p);
+      bool known = false;
+      for (const std::string& k : KnownPlanners()) known = known || name == k;
+      if (!known)
+        Fail(p, "expected \"dwa\", \"teb\" or \"teb_vs\", got " +
+                    Describe((*it)[i]));
+      for (const std::string& q : sc.planners) {
+        if (q == name) Fail(p, "planner \"" + name + "\" listed twice");
+      }
+      sc.planners.push_back(name);
+    }
+  }
+  return sc;
 }
 
 std::string StripNlohmannPrefix(const std::string& what) {
@@ -462,6 +526,53 @@ StatusOr<Problem> ParseProblem(const std::string& text,
   Status s = ValidateConfig(problem.config);
   if (!s.ok()) return s;
   return problem;
+}
+
+const std::vector<std::string>& KnownPlanners() {
+  static const std::vector<std::string> kPlanners = {"dwa", "teb", "teb_vs"};
+  return kPlanners;
+}
+
+StatusOr<Scenario> ParseScenario(const std::string& text,
+                                 const std::string& base_dir) {
+  json root;
+  try {
+    root = json::parse(text);
+  } catch (const json::exception& e) {
+    return InvalidArgumentError("invalid JSON: " +
+                                StripNlohmannPrefix(e.what()));
+  }
+  Scenario scenario;
+  try {
+    scenario = ReadScenario(root, base_dir);
+  } catch (const JsonError& e) {
+    return InvalidArgumentError(e.path + ": " + e.what);
+  } catch (const json::exception& e) {
+    return InvalidArgumentError("invalid scenario: " +
+                                StripNlohmannPrefix(e.what()));
+  }
+  Status s = ValidateConfig(scenario.problem.config);
+  if (!s.ok()) {
+    const std::string& m = s.message();
+    return Status(s.code(),
+                  m.rfind("/simulation", 0) == 0 ? m : "/problem" + m);
+  }
+  return scenario;
+}
+
+StatusOr<Scenario> LoadScenarioFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return NotFoundError(path + ": cannot open file");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  if (in.bad()) return NotFoundError(path + ": cannot read file");
+  const size_t slash = path.find_last_of('/');
+  const std::string dir =
+      slash == std::string::npos ? "." : path.substr(0, slash);
+  StatusOr<Scenario> sc = ParseScenario(buffer.str(), dir);
+  if (!sc.ok())
+    return Status(sc.status().code(), path + ": " + sc.status().message());
+  return sc;
 }
 
 StatusOr<Problem> LoadProblemFile(const std::string& path) {

@@ -144,6 +144,46 @@ struct AdmmOptions {
       split;  // families to split; empty with no preset: all
 };
 
+// The DWA baseline of `tebvs simulate` (sim/dwa.h), with ROS
+// dwa_local_planner's parameter names and defaults. Path and goal distances are
+// metres (ROS: costmap cells times the resolution, the same thing).
+struct DwaOptions {
+  double sim_time = 1.7;                 // rollout horizon of each sample [s]
+  double sim_granularity = 0.025;        // step between checked points [m]
+  double angular_sim_granularity = 0.1;  // ... or heading change [rad]
+  int vx_samples = 3;                    // samples of v in the dynamic window
+  int vy_samples = 10;                   // samples of vy (omni robots)
+  int vth_samples = 20;                  // samples of omega
+  double path_distance_bias = 32.0;      // weight of the distance to the path
+  double goal_distance_bias = 24.0;      // weight of the distance to the goal
+  double occdist_scale = 0.01;           // weight of the obstacle cost (0..252)
+  double forward_point_distance = 0.325;  // point ahead scored for alignment
+  double stop_time_buffer = 0.2;  // a rollout must stay free this long more [s]
+  double cost_scaling_factor = 10.0;  // obstacle cost 252 exp(-f d) [1/m]
+  // A rollout is rejected where the footprint comes closer than this to an
+  // obstacle (costmap_2d's footprint_padding): the rollout is at constant
+  // velocity, the robot ramps up to it.
+  double footprint_padding = 0.01;
+};
+
+// The closed-loop simulation of a scenario (sim/simulator.h).
+struct SimulationOptions {
+  double control_period = 0.1;      // one planning cycle [s]
+  double max_time = 120.0;          // a run ends (timeout) after this [s]
+  double xy_goal_tolerance = 0.1;   // goal reached within this distance [m]
+  double yaw_goal_tolerance = 0.1;  // ... and this heading error [rad]
+  double lookahead = 3.0;           // local goal this far along global_path [m]
+  double v_std = 0.0;      // noise on the executed linear velocity [m/s]
+  double omega_std = 0.0;  // noise on the executed angular velocity [rad/s]
+  double pose_std = 0.0;   // noise on the pose the planner sees [m, rad]
+  double actuator_time_constant = 0.0;  // first-order lag of v, omega [s]
+  // A command is in the rotation phase when its turning radius |v / omega| is
+  // below this (the robot turns more than it drives), else in the linear
+  // phase: the paper's Table I is computed per phase (docs/simulation.md).
+  double phase_radius = 0.5;
+  bool stop_on_collision = true;  // end a run at its first collision
+};
+
 enum class Method { kTeb, kTebVs };
 const char* MethodName(Method m);
 
@@ -154,6 +194,8 @@ struct PlannerConfig {
   ObstacleOptions obstacles;
   OptimizationOptions optimization;
   AdmmOptions admm;
+  DwaOptions dwa;
+  SimulationOptions simulation;  // read from scenarios only
 };
 
 // Ranges of every registered parameter, then the cross-field rules:

@@ -158,6 +158,59 @@ std::vector<ParamInfo> MakeTable() {
                    false, "rho_growth stops at this multiple of rho"),
       TEBVS_INT(admm, admm.x_step_iterations, "x_step_iterations", 0, 1000,
                 "Solver iterations per ADMM x-step; 0: no_inner_iterations"),
+
+      TEBVS_POS(dwa, sim_time, "DWA: rollout horizon of each sample [s]"),
+      TEBVS_POS(dwa, sim_granularity,
+                "DWA: distance between checked rollout points [m]"),
+      TEBVS_INT(dwa, dwa.vx_samples, "vx_samples", 1, 1000,
+                "DWA: samples of the linear velocity"),
+      TEBVS_INT(dwa, dwa.vy_samples, "vy_samples", 1, 1000,
+                "DWA: samples of the lateral velocity (omni)"),
+      TEBVS_INT(dwa, dwa.vth_samples, "vth_samples", 1, 1000,
+                "DWA: samples of the angular velocity"),
+      TEBVS_NONNEG(dwa, path_distance_bias,
+                   "DWA: weight of the distance to the global path"),
+      TEBVS_NONNEG(dwa, goal_distance_bias,
+                   "DWA: weight of the distance to the local goal"),
+      TEBVS_NONNEG(dwa, occdist_scale,
+                   "DWA: weight of the obstacle cost (0 to 252)"),
+      TEBVS_NONNEG(dwa, forward_point_distance,
+                   "DWA: point ahead of the rollout end scored for alignment "
+                   "[m]"),
+      TEBVS_POS(dwa, angular_sim_granularity,
+                "DWA: heading change between checked rollout points [rad]"),
+      TEBVS_NONNEG(dwa, stop_time_buffer,
+                   "DWA: a rollout must stay free this much longer [s]"),
+      TEBVS_NONNEG(dwa, cost_scaling_factor,
+                   "DWA: obstacle cost 252 exp(-factor * clearance) [1/m]"),
+      TEBVS_NONNEG(dwa, footprint_padding,
+                   "DWA: rollouts closer than this to an obstacle collide [m]"),
+
+      TEBVS_POS(simulation, control_period,
+                "Simulation: one planning cycle [s]"),
+      TEBVS_POS(simulation, max_time,
+                "Simulation: a run times out after this [s]"),
+      TEBVS_POS(simulation, xy_goal_tolerance,
+                "Simulation: goal reached within this distance [m]"),
+      TEBVS_POS(simulation, yaw_goal_tolerance,
+                "Simulation: ... and this heading error [rad]"),
+      TEBVS_POS(simulation, lookahead,
+                "Simulation: local goal this far along global_path [m]"),
+      TEBVS_DOUBLE(noise, simulation.v_std, "v_std", 0.0, kInf, false,
+                   "Simulation: noise std of the executed velocity [m/s]"),
+      TEBVS_DOUBLE(noise, simulation.omega_std, "omega_std", 0.0, kInf, false,
+                   "Simulation: noise std of the executed angular velocity "
+                   "[rad/s]"),
+      TEBVS_DOUBLE(noise, simulation.pose_std, "pose_std", 0.0, kInf, false,
+                   "Simulation: noise std of the pose the planner sees (x, "
+                   "y [m] and heading [rad])"),
+      TEBVS_NONNEG(simulation, actuator_time_constant,
+                   "Simulation: first-order lag of the executed velocity [s]"),
+      TEBVS_POS(simulation, phase_radius,
+                "Simulation: commands turning tighter than this radius are "
+                "the rotation phase [m]"),
+      TEBVS_BOOL(simulation, simulation.stop_on_collision, "stop_on_collision",
+                 "Simulation: end a run at its first collision"),
   };
 }
 
@@ -172,8 +225,11 @@ std::vector<ParamInfo> MakeTable() {
 
 std::string ParamInfo::Path() const {
   // The obstacles section is called obstacle_options in the problem file.
-  const std::string s =
-      std::string(section) == "obstacles" ? "obstacle_options" : section;
+  // The noise parameters sit in the simulation section's "noise" object.
+  const std::string sec = section;
+  const std::string s = sec == "obstacles" ? "obstacle_options"
+                        : sec == "noise"   ? "simulation/noise"
+                                           : sec;
   return "/" + s + "/" + name;
 }
 

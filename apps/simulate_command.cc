@@ -1,0 +1,183 @@
+#include "apps/simulate_command.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include "apps/demo_scenario.h"
+#include "apps/flags.h"
+#include "core/json_io.h"
+#include "core/scenario.h"
+#include "sim/report.h"
+#include "sim/simulator.h"
+
+namespace tebvs::app {
+namespace {
+
+constexpr int kExitOk = 0;
+constexpr int kExitFailure = 1;
+constexpr int kExitUsage = 2;
+
+int Usage(const std::string& message) {
+  std::cerr << "tebvs: " << message << "\n";
+  return kExitUsage;
+}
+
+std::vector<std::string> SplitComma(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream in(s);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    if (!item.empty()) out.push_back(item);
+  }
+  return out;
+}
+
+}  // namespace
+
+int RunSimulate(const std::vector<std::string>& inputs) {
+  if (inputs.size() > 1)
+    return Usage("simulate takes at most one SCENARIO.json");
+  const bool demo = inputs.empty();
+  const std::string source = demo ? kDemoScenarioName : inputs[0];
+  StatusOr<Scenario> loaded =
+      demo ? ParseScenario(kDemoScenario) : LoadScenarioFile(source);
+  if (!loaded.ok()) {
+    const std::string& m = loaded.status().message();
+    return Usage(demo ? source + ": " + m : m);
+  }
+  Scenario scenario = std::move(loaded).value();
+  if (Status s = ApplyParameterFlags(&scenario.problem.config); !s.ok()) {
+    return Usage(s.message().rfind("--", 0) == 0 ? s.message()
+                                                 : source + ": " + s.message());
+  }
+  std::vector<std::string> planners = scenario.planners;
+  if (FlagWasSet("planners")) {
+    planners = SplitComma(FlagString("planners"));
+    if (planners.empty())
+      return Usage("--planners: expected a list of dwa, teb, teb_vs");
+    for (size_t i = 0; i < planners.size(); ++i) {
+      const auto& known = KnownPlanners();
+      if (std::find(known.begin(), known.end(), planners[i]) == known.end())
+        return Usage("--planners: expected dwa, teb or teb_vs, got '" +
+                     planners[i] + "'");
+      if (std::find(planners.begin(), planners.begin() + i, planners[i]) !=
+          planners.begin() + i)
+        return Usage("--planners: '" + planners[i] + "' listed twice");
+    }
+  }
+  const int seeds = std::stoi(FlagString("seeds"));
+  if (seeds < 1 || seeds > 100000)
+    return Usage("--seeds: expected 1 to 100000, got " + std::to_string(seeds));
+  int threads = FlagWasSet("threads") ? std::stoi(FlagString("threads")) : 1;
+  if (threads < 0) return Usage("--threads: expected >= 0");
+  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+  const std::string out_dir = FlagString("out_dir");
+  if (out_dir.empty()) return Usage("simulate needs --out_dir DIR");
+
+  // Check the planners on the first cycle's input before anything is written.
+  for (const std::string& p : planners) {
+    StatusOr<std::unique_ptr<LocalPlanner>> made =
+        MakeLocalPlanner(p, scenario.problem);
+    if (!made.ok()) return Usage(source + ": " + made.status().message());
+  }
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir, ec);
+  if (ec) {
+    std::cerr << "tebvs: " << out_dir
+              << ": cannot create directory: " << ec.message() << "\n";
+    return kExitFailure;
+  }
+
+  // Jobs: planner-major, seeds in order; results land in their slot, so the
+  // report does not depend on --threads.
+  struct Job {
+    std::string planner;
+    int64_t seed;
+  };
+  std::vector<Job> jobs;
+  for (const std::string& p : planners) {
+    for (int k = 0; k < seeds; ++k) jobs.push_back({p, scenario.seed + k});
+  }
+  std::vector<StatusOr<RunResult>> results(
+      jobs.size(), StatusOr<RunResult>(InternalError("not run")));
+  std::atomic<size_t> next{0};
+  std::mutex progress_mutex;
+  size_t done = 0;
+  const bool tty = isatty(fileno(stderr));
+  auto worker = [&] {
+    for (size_t i = next++; i < jobs.size(); i = next++) {
+      results[i] = Simulate(scenario, jobs[i].planner, jobs[i].seed);
+      std::lock_guard<std::mutex> lock(progress_mutex);
+      ++done;
+      std::string line = "simulate: " + std::to_string(done) + "/" +
+                         std::to_string(jobs.size()) + " " + jobs[i].planner +
+                         " seed " + std::to_string(jobs[i].seed);
+      if (results[i].ok()) {
+        const RunMetrics& m = results[i]->metrics;
+        char buf[160];
+        std::snprintf(buf, sizeof buf,
+                      ": %s at %.1f s, end error %.3f m, %.2f ms/cycle",
+                      OutcomeName(m.outcome), m.time, m.end_position_error,
+                      m.plan_ms_mean);
+        line += buf;
+      }
+      if (tty) {
+        std::fprintf(stderr, "\r%-100s", line.c_str());
+        if (done == jobs.size()) std::fprintf(stderr, "\n");
+      } else {
+        std::fprintf(stderr, "%s\n", line.c_str());
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < std::min<int>(threads, jobs.size()); ++t)
+    pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
+
+  std::vector<RunResult> runs;
+  for (size_t i = 0; i < jobs.size(); ++i) {
+    if (!results[i].ok()) {
+      const Status& s = results[i].status();
+      if (s.code() == StatusCode::kInvalidArgument)
+        return Usage(source + ": " + s.message());
+      std::cerr << "tebvs: " << source << ": " << jobs[i].planner << ": "
+                << s.message() << "\n";
+      return kExitFailure;
+    }
+    runs.push_back(std::move(results[i]).value());
+  }
+  const std::filesystem::path dir(out_dir);
+  std::vector<std::pair<std::string, std::string>> files = {
+      {"report.json", ReportJson(scenario, planners, runs)},
+      {"report.md", ReportMarkdown(scenario, planners, runs)},
+      {"paths.svg", PathsSvg(scenario, planners, runs)},
+      {"velocities.svg", VelocitySvg(planners, runs)}};
+  for (const RunResult& r : runs) {
+    files.push_back(
+        {"trace_" + r.planner + "_seed" + std::to_string(r.seed) + ".csv",
+         TraceCsv(r)});
+  }
+  for (const auto& [name, contents] : files) {
+    if (Status s = WriteFileAtomically((dir / name).string(), contents);
+        !s.ok()) {
+      std::cerr << "tebvs: " << s.message() << "\n";
+      return kExitFailure;
+    }
+  }
+  std::cout << files[1].second;
+  std::cout.flush();
+  std::cerr << "simulate: wrote " << files.size() << " files to " << out_dir
+            << "\n";
+  return kExitOk;
+}
+
+}  // namespace tebvs::app

@@ -1,0 +1,91 @@
+#include "sim/local_planner.h"
+
+#include <utility>
+
+#include "admm/admm.h"
+#include "collision/scene.h"
+#include "sim/dwa.h"
+#include "teb/planner.h"
+
+namespace tebvs {
+namespace {
+
+// Classic TEB or TEB-VS through teb/planner.h. The band (and TEB-VS's
+// multipliers) persist in the Planner between cycles; a failed or infeasible
+// plan stops the robot and resets the band, as teb_local_planner does.
+class TebLocalPlanner final : public LocalPlanner {
+ public:
+  TebLocalPlanner(const Problem& world, Method method)
+      : planner_(MakePlanner()),
+        problem_(world),
+        world_obstacles_(world.obstacles) {
+    problem_.method = method;
+    problem_.via_points.clear();
+  }
+  const char* name() const override {
+    return problem_.method == Method::kTebVs ? "teb_vs" : "teb";
+  }
+  void Reset() override { planner_.Reset(); }
+
+  StatusOr<PlannerOutput> Compute(const PlannerInput& in) override {
+    problem_.start = in.state;
+    problem_.goal = in.goal;
+    problem_.initial_path = in.path.size() >= 2 ? in.path : std::vector<Vec2>{};
+    // Moving obstacles where they are now; the band predicts them from here.
+    for (size_t i = 0; i < world_obstacles_.size(); ++i) {
+      const Obstacle& o = world_obstacles_[i];
+      if (!o.dynamic) continue;
+      Obstacle& moved = problem_.obstacles[i];
+      const Vec2 d{o.velocity.x * in.time, o.velocity.y * in.time};
+      moved.position = {o.position.x + d.x, o.position.y + d.y};
+      moved.start = {o.start.x + d.x, o.start.y + d.y};
+      moved.end = {o.end.x + d.x, o.end.y + d.y};
+      for (size_t k = 0; k < o.vertices.size(); ++k)
+        moved.vertices[k] = {o.vertices[k].x + d.x, o.vertices[k].y + d.y};
+    }
+    StatusOr<Result> r = planner_.Plan(problem_);
+    if (!r.ok()) return r.status();
+    PlannerOutput out;
+    out.status = r->status;
+    out.iterations = r->stats.ceres_iterations;
+    out.plan = std::move(r->trajectory);
+    if (r->status == PlanStatus::kFailed || !r->feasible) {
+      out.ok = false;
+      out.message = r->message.empty() ? PlanStatusName(r->status) : r->message;
+      planner_.Reset();
+      return out;
+    }
+    out.command = r->command;
+    return out;
+  }
+
+ private:
+  Planner planner_;
+  Problem problem_;  // the world with this cycle's start and goal
+  std::vector<Obstacle> world_obstacles_;
+};
+
+}  // namespace
+
+StatusOr<std::unique_ptr<LocalPlanner>> MakeLocalPlanner(
+    const std::string& name, const Problem& world) {
+  if (name == "teb" || name == "teb_vs") {
+    return std::unique_ptr<LocalPlanner>(std::make_unique<TebLocalPlanner>(
+        world, name == "teb" ? Method::kTeb : Method::kTebVs));
+  }
+  if (name == "dwa") {
+    std::shared_ptr<const CollisionScene> scene;
+    if (!world.obstacles.empty() || world.map) {
+      StatusOr<std::shared_ptr<const CollisionScene>> built =
+          CollisionScene::Build(world);
+      if (!built.ok()) return built.status();
+      scene = std::move(built).value();
+    }
+    return std::unique_ptr<LocalPlanner>(
+        std::make_unique<DwaPlanner>(world.config, std::move(scene)));
+  }
+  return InvalidArgumentError("unknown planner '" + name +
+                              "' (expected dwa, teb or teb_vs)");
+}
+
+}  // namespace tebvs

@@ -1,0 +1,56 @@
+// The local-planner interface of the closed-loop simulation: once per control
+// cycle the planner gets the robot's measured state, the local goal and the
+// global path ahead, and returns a velocity command and its diagnostics.
+// Implementations: classic TEB and TEB-VS (teb/ and admm/, warm-started from
+// the previous band and multipliers every cycle, as teb_local_planner does)
+// and DWA (sim/dwa.h). A local planner is used from one thread; two of them
+// share nothing.
+#ifndef TEBVS_SIM_LOCAL_PLANNER_H_
+#define TEBVS_SIM_LOCAL_PLANNER_H_
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/problem.h"
+#include "core/result.h"
+#include "core/status.h"
+
+namespace tebvs {
+
+struct PlannerInput {
+  StartState state;        // measured pose and velocity
+  GoalState goal;          // the local goal (or the final goal)
+  bool final_goal = true;  // `goal` is the scenario's goal
+  std::vector<Vec2> path;  // the global path ahead: robot, ..., local goal
+  double time = 0.0;       // simulation time (moving obstacles) [s]
+};
+
+struct PlannerOutput {
+  VelocityCommand command;
+  bool ok = true;       // false: no usable plan, `command` is a stop
+  std::string message;  // why not, in words
+  PlanStatus status = PlanStatus::kConverged;  // TEB's status; DWA: converged
+  std::vector<TrajectoryPoint> plan;           // the planned trajectory, if any
+  int iterations = 0;  // TEB: solver (Ceres) iterations; DWA: samples scored
+};
+
+class LocalPlanner {
+ public:
+  virtual ~LocalPlanner() = default;
+  virtual const char* name() const = 0;
+  // Computes a command. An error Status only for invalid input (the first
+  // cycle of a bad scenario); a failed plan is `ok = false` with a stop.
+  virtual StatusOr<PlannerOutput> Compute(const PlannerInput& input) = 0;
+  // Forgets any state carried between cycles.
+  virtual void Reset() = 0;
+};
+
+// "dwa", "teb" or "teb_vs" over `world` (robot, obstacles at time 0, map,
+// options; its start and goal are ignored).
+StatusOr<std::unique_ptr<LocalPlanner>> MakeLocalPlanner(
+    const std::string& name, const Problem& world);
+
+}  // namespace tebvs
+
+#endif  // TEBVS_SIM_LOCAL_PLANNER_H_

@@ -1,0 +1,492 @@
+#include "sim/report.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "collision/scene.h"
+#include "core/footprint.h"
+#include "sim/svg.h"
+
+namespace tebvs {
+namespace {
+
+using ojson = nlohmann::ordered_json;
+
+constexpr const char* kVariationNames[4] = {"dv_rotation", "domega_rotation",
+                                            "dv_linear", "domega_linear"};
+
+ojson Optional(const std::optional<double>& v) {
+  return v ? ojson(*v) : ojson(nullptr);
+}
+
+ojson VariationJson(const std::array<VariationStats, 4>& v) {
+  ojson j = ojson::object();
+  for (int k = 0; k < 4; ++k) {
+    j[kVariationNames[k]] = {{"count", v[k].count},
+                             {"mean", v[k].mean},
+                             {"std", v[k].stddev},
+                             {"variance", v[k].variance}};
+  }
+  return j;
+}
+
+ojson MetricsJson(const RunResult& r) {
+  const RunMetrics& m = r.metrics;
+  return {{"seed", r.seed},
+          {"outcome", OutcomeName(m.outcome)},
+          {"reached", m.reached},
+          {"time_to_goal", m.reached ? ojson(m.time) : ojson(nullptr)},
+          {"time", m.time},
+          {"end_position_error", m.end_position_error},
+          {"end_heading_error", m.end_heading_error},
+          {"path_length", m.path_length},
+          {"min_clearance", Optional(m.min_clearance)},
+          {"collisions", m.collisions},
+          {"cycles", m.cycles},
+          {"failed_plans", m.failed_plans},
+          {"planning_ms",
+           {{"mean", m.plan_ms_mean},
+            {"p50", m.plan_ms_p50},
+            {"p95", m.plan_ms_p95},
+            {"max", m.plan_ms_max}}},
+          {"variation", VariationJson(m.variation)}};
+}
+
+std::string Fmt(const char* format, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, format, v);
+  return buf;
+}
+
+// Shortest of %.4g, or "-" for none.
+std::string G(const std::optional<double>& v) {
+  return v ? Fmt("%.4g", *v) : "-";
+}
+
+// The obstacles and map cells of a problem, drawn at time 0; fills the data
+// bounds.
+void DrawWorld(const Problem& problem, SvgPlot* plot) {
+  if (problem.obstacles.empty() && !problem.map) return;
+  StatusOr<std::shared_ptr<const CollisionScene>> scene =
+      CollisionScene::Build(problem);
+  if (!scene.ok()) return;
+  for (int i = 0; i < (*scene)->size(); ++i) {
+    const SceneObstacle& o = (*scene)->obstacle(i);
+    const std::string fill = o.source < 0 ? "#444444" : "#888888";
+    const ConvexShape& s = o.shape;
+    if (s.vertices.size() == 1) {
+      if (s.radius > 0) {
+        plot->Circle(s.vertices[0], s.radius, fill);
+      } else {
+        plot->Dot(s.vertices[0], 3, fill);
+      }
+    } else if (s.vertices.size() == 2) {
+      plot->Polyline(s.vertices, fill, 3);
+    } else {
+      plot->Polygon(s.vertices, fill);
+    }
+    if (o.dynamic) {
+      const Vec2 c = s.vertices[0];
+      plot->Polyline({c, {c.x + o.velocity.x, c.y + o.velocity.y}}, "#ff7f0e",
+                     2, "4,2");
+    }
+  }
+}
+
+// Bounds of everything drawn: obstacles (static at t = 0), map, points.
+struct Bounds {
+  double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, y0 = x0,
+         y1 = -x0;
+  void Add(double x, double y) {
+    x0 = std::min(x0, x), x1 = std::max(x1, x);
+    y0 = std::min(y0, y), y1 = std::max(y1, y);
+  }
+  void Add(const Vec2& p) { Add(p.x, p.y); }
+  void Pad(double m) { x0 -= m, x1 += m, y0 -= m, y1 += m; }
+};
+
+void AddWorldBounds(const Problem& p, Bounds* b) {
+  for (const Obstacle& o : p.obstacles) {
+    switch (o.type) {
+      case Obstacle::Type::kPoint:
+        b->Add(o.position);
+        break;
+      case Obstacle::Type::kCircle:
+        b->Add(o.position.x - o.radius, o.position.y - o.radius);
+        b->Add(o.position.x + o.radius, o.position.y + o.radius);
+        break;
+      case Obstacle::Type::kSegment:
+        b->Add(o.start), b->Add(o.end);
+        break;
+      case Obstacle::Type::kPolygon:
+        for (const Vec2& v : o.vertices) b->Add(v);
+        break;
+    }
+  }
+  if (p.map && p.map->yaml_path.empty() && p.map->width > 0) {
+    b->Add(p.map->origin);
+    b->Add(p.map->origin.x + p.map->width * p.map->resolution,
+           p.map->origin.y + p.map->height * p.map->resolution);
+  }
+  b->Add(p.start.pose.position());
+  b->Add(p.goal.pose.position());
+}
+
+void DrawFootprint(const Footprint& fp, const Pose2& pose,
+                   const std::string& color, SvgPlot* plot) {
+  const double c = std::cos(pose.theta()), s = std::sin(pose.theta());
+  auto world = [&](const Vec2& v) {
+    return Vec2{pose.x() + c * v.x - s * v.y, pose.y() + s * v.x + c * v.y};
+  };
+  for (const ConvexShape& part : fp.parts) {
+    if (part.vertices.size() == 1) {
+      if (part.radius > 0)
+        plot->Circle(world(part.vertices[0]), part.radius, "none", color);
+    } else {
+      std::vector<Vec2> pts;
+      for (const Vec2& v : part.vertices) pts.push_back(world(v));
+      if (pts.size() >= 3) pts.push_back(pts[0]);
+      plot->Polyline(pts, color, 1);
+    }
+  }
+}
+
+}  // namespace
+
+PlannerSummary Summarize(const std::vector<RunResult>& runs,
+                         const std::string& planner) {
+  PlannerSummary s;
+  s.planner = planner;
+  std::vector<double> plan_ms;
+  VariationSamples pooled;
+  double time_sum = 0.0;
+  int reached = 0, collided = 0, timed_out = 0;
+  for (const RunResult& r : runs) {
+    if (r.planner != planner) continue;
+    const RunMetrics& m = r.metrics;
+    ++s.runs;
+    reached += m.outcome == Outcome::kReached;
+    collided += m.outcome == Outcome::kCollision;
+    timed_out += m.outcome == Outcome::kTimeout;
+    if (m.outcome == Outcome::kReached) time_sum += m.time;
+    s.mean_end_position_error += m.end_position_error;
+    s.mean_end_heading_error += m.end_heading_error;
+    s.mean_path_length += m.path_length;
+    if (m.min_clearance) {
+      s.min_clearance = s.min_clearance
+                            ? std::min(*s.min_clearance, *m.min_clearance)
+                            : *m.min_clearance;
+    }
+    s.collisions += m.collisions;
+    s.failed_plans += m.failed_plans;
+    s.cycles += m.cycles;
+    for (const TraceSample& t : r.trace) {
+      if (t.has_command) plan_ms.push_back(t.planning_ms);
+    }
+    const VariationSamples v = CommandVariation(r.trace);
+    for (int k = 0; k < 4; ++k)
+      pooled[k].insert(pooled[k].end(), v[k].begin(), v[k].end());
+  }
+  if (s.runs == 0) return s;
+  s.success_rate = static_cast<double>(reached) / s.runs;
+  s.collision_rate = static_cast<double>(collided) / s.runs;
+  s.timeout_rate = static_cast<double>(timed_out) / s.runs;
+  if (reached > 0) s.mean_time_to_goal = time_sum / reached;
+  s.mean_end_position_error /= s.runs;
+  s.mean_end_heading_error /= s.runs;
+  s.mean_path_length /= s.runs;
+  if (!plan_ms.empty()) {
+    double sum = 0.0;
+    for (double x : plan_ms) sum += x;
+    s.plan_ms_mean = sum / plan_ms.size();
+    s.plan_ms_p50 = Quantile(plan_ms, 0.5);
+    s.plan_ms_p95 = Quantile(plan_ms, 0.95);
+    s.plan_ms_max = *std::max_element(plan_ms.begin(), plan_ms.end());
+  }
+  for (int k = 0; k < 4; ++k) s.variation[k] = Stats(pooled[k]);
+  return s;
+}
+
+std::string ReportJson(const Scenario& sc,
+                       const std::vector<std::string>& planners,
+                       const std::vector<RunResult>& runs) {
+  ojson j;
+  j["scenario"] = sc.name;
+  if (!sc.description.empty()) j["description"] = sc.description;
+  if (!sc.source.empty()) j["source"] = sc.source;
+  if (!sc.difficulty.empty()) {
+    ojson d = ojson::object();
+    for (const auto& [k, v] : sc.difficulty) d[k] = v;
+    j["difficulty"] = d;
+  }
+  ojson seeds = ojson::array();
+  for (const RunResult& r : runs) {
+    if (r.planner == planners.front()) seeds.push_back(r.seed);
+  }
+  j["seeds"] = seeds;
+  const SimulationOptions& sim = sc.problem.config.simulation;
+  j["phase_radius"] = sim.phase_radius;
+  ojson ps = ojson::object();
+  for (const std::string& name : planners) {
+    const PlannerSummary s = Summarize(runs, name);
+    ojson p;
+    p["summary"] = {{"runs", s.runs},
+                    {"success_rate", s.success_rate},
+                    {"collision_rate", s.collision_rate},
+                    {"timeout_rate", s.timeout_rate},
+                    {"mean_time_to_goal", Optional(s.mean_time_to_goal)},
+                    {"mean_end_position_error", s.mean_end_position_error},
+                    {"mean_end_heading_error", s.mean_end_heading_error},
+                    {"mean_path_length", s.mean_path_length},
+                    {"min_clearance", Optional(s.min_clearance)},
+                    {"collisions", s.collisions},
+                    {"cycles", s.cycles},
+                    {"failed_plans", s.failed_plans},
+                    {"planning_ms",
+                     {{"mean", s.plan_ms_mean},
+                      {"p50", s.plan_ms_p50},
+                      {"p95", s.plan_ms_p95},
+                      {"max", s.plan_ms_max}}},
+                    {"variation", VariationJson(s.variation)}};
+    ojson rs = ojson::array();
+    for (const RunResult& r : runs) {
+      if (r.planner == name) rs.push_back(MetricsJson(r));
+    }
+    p["runs"] = rs;
+    ps[name] = p;
+  }
+  j["planners"] = ps;
+  return j.dump(1) + "\n";
+}
+
+std::string ReportMarkdown(const Scenario& sc,
+                           const std::vector<std::string>& planners,
+                           const std::vector<RunResult>& runs) {
+  std::ostringstream o;
+  std::vector<PlannerSummary> sums;
+  for (const std::string& p : planners) sums.push_back(Summarize(runs, p));
+  const int seeds = sums.empty() ? 0 : sums[0].runs;
+  o << "# " << (sc.name.empty() ? "scenario" : sc.name) << "\n\n";
+  if (!sc.description.empty()) o << sc.description << "\n\n";
+  o << seeds << " run(s) per planner (seeds";
+  int shown = 0;
+  for (const RunResult& r : runs) {
+    if (r.planner == planners.front() && shown++ < 30) o << " " << r.seed;
+  }
+  o << (shown > 30 ? " ..." : "") << ").\n\n";
+  o << "| planner | success | collision | timeout | time to goal [s] | "
+       "end error [m] | end heading error [rad] | path [m] | min clearance "
+       "[m] | failed plans | plan mean / p50 / p95 / max [ms] |\n"
+       "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  for (const PlannerSummary& s : sums) {
+    o << "| " << s.planner << " | " << Fmt("%.2f", s.success_rate) << " | "
+      << Fmt("%.2f", s.collision_rate) << " | " << Fmt("%.2f", s.timeout_rate)
+      << " | " << G(s.mean_time_to_goal) << " | "
+      << Fmt("%.4f", s.mean_end_position_error) << " | "
+      << Fmt("%.4f", s.mean_end_heading_error) << " | "
+      << Fmt("%.2f", s.mean_path_length) << " | " << G(s.min_clearance) << " | "
+      << s.failed_plans << " | " << Fmt("%.2f", s.plan_ms_mean) << " / "
+      << Fmt("%.2f", s.plan_ms_p50) << " / " << Fmt("%.2f", s.plan_ms_p95)
+      << " / " << Fmt("%.2f", s.plan_ms_max) << " |\n";
+  }
+  o << "\nVelocity variation between consecutive commands (the paper's "
+       "Table I; rotation phase: commanded turning radius below "
+    << Fmt("%g", sc.problem.config.simulation.phase_radius)
+    << " m; pooled over all runs):\n\n"
+       "| variation | planner | pairs | mean | standard deviation | "
+       "variance |\n| --- | --- | --- | --- | --- | --- |\n";
+  const char* rows[4] = {
+      "angular velocity, rotation", "linear velocity, rotation",
+      "angular velocity, linear motion", "linear velocity, linear motion"};
+  const int index[4] = {1, 0, 3, 2};  // the paper's row order
+  for (int r = 0; r < 4; ++r) {
+    for (const PlannerSummary& s : sums) {
+      const VariationStats& v = s.variation[index[r]];
+      o << "| " << rows[r] << " | " << s.planner << " | " << v.count << " | "
+        << Fmt("%.5g", v.mean) << " | " << Fmt("%.5g", v.stddev) << " | "
+        << Fmt("%.5g", v.variance) << " |\n";
+    }
+  }
+  return o.str();
+}
+
+std::string TraceCsv(const RunResult& run) {
+  std::ostringstream o;
+  o << "t,x,y,theta,v,vy,omega,v_cmd,vy_cmd,omega_cmd,planning_ms,phase,"
+       "clearance,plan_ok,plan_status,plan_poses,plan_iterations\n";
+  char buf[512];
+  for (const TraceSample& s : run.trace) {
+    std::snprintf(buf, sizeof buf,
+                  "%.3f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.4f,%s,",
+                  s.t, s.pose.x(), s.pose.y(), s.pose.theta(), s.v, s.vy,
+                  s.omega, s.command.v, s.command.vy, s.command.omega,
+                  s.planning_ms,
+                  s.has_command ? MotionPhaseName(s.phase) : "end");
+    o << buf;
+    if (std::isfinite(s.clearance)) {
+      std::snprintf(buf, sizeof buf, "%.6f", s.clearance);
+      o << buf;
+    }
+    o << "," << (s.plan_ok ? 1 : 0) << ","
+      << (s.has_command ? PlanStatusName(s.plan_status) : "") << ","
+      << s.plan_poses << "," << s.plan_iterations << "\n";
+  }
+  return o.str();
+}
+
+std::string PathsSvg(const Scenario& sc,
+                     const std::vector<std::string>& planners,
+                     const std::vector<RunResult>& runs) {
+  Bounds b;
+  AddWorldBounds(sc.problem, &b);
+  for (const Vec2& p : sc.global_path) b.Add(p);
+  for (const RunResult& r : runs) {
+    for (const TraceSample& s : r.trace) b.Add(s.pose.position());
+  }
+  b.Pad(0.5);
+  SvgPlot::Options opt;
+  opt.width = 900;
+  opt.height = 640;
+  opt.equal_aspect = true;
+  opt.title = "Paths: " + (sc.name.empty() ? std::string("scenario") : sc.name);
+  opt.x_label = "x [m]";
+  opt.y_label = "y [m]";
+  SvgPlot plot(opt, b.x0, b.x1, b.y0, b.y1);
+  DrawWorld(sc.problem, &plot);
+  if (!sc.global_path.empty()) {
+    plot.Polyline(sc.global_path, "#999999", 1.5, "6,4");
+    plot.Legend("global path", "#999999", "6,4");
+  }
+  const Footprint fp = Footprint::From(sc.problem.config.robot.footprint);
+  DrawFootprint(fp, sc.problem.start.pose, "black", &plot);
+  DrawFootprint(fp, sc.problem.goal.pose, "#2ca02c", &plot);
+  plot.Arrow(sc.problem.start.pose, 0.5, "black");
+  plot.Arrow(sc.problem.goal.pose, 0.5, "#2ca02c");
+  for (size_t k = 0; k < planners.size(); ++k) {
+    const std::string color = SvgPlot::Color(static_cast<int>(k));
+    bool first = true;
+    for (const RunResult& r : runs) {
+      if (r.planner != planners[k]) continue;
+      std::vector<Vec2> pts;
+      for (const TraceSample& s : r.trace) pts.push_back(s.pose.position());
+      plot.Polyline(pts, color, first ? 2.0 : 0.6);
+      if (first && !r.trace.empty())
+        DrawFootprint(fp, r.trace.back().pose, color, &plot);
+      first = false;
+    }
+    plot.Legend(planners[k], color);
+  }
+  plot.Legend("start (black), goal (green)", "black");
+  return SvgPlot::Document({&plot});
+}
+
+std::string VelocitySvg(const std::vector<std::string>& planners,
+                        const std::vector<RunResult>& runs) {
+  double t1 = 1.0, v0 = 0.0, v1 = 0.0, w0 = 0.0, w1 = 0.0;
+  for (const RunResult& r : runs) {
+    for (const TraceSample& s : r.trace) {
+      t1 = std::max(t1, s.t);
+      v0 = std::min(v0, s.command.v), v1 = std::max(v1, s.command.v);
+      w0 = std::min(w0, s.command.omega), w1 = std::max(w1, s.command.omega);
+    }
+  }
+  SvgPlot::Options ov;
+  ov.height = 320;
+  ov.title = "Commanded linear velocity (first seed)";
+  ov.x_label = "t [s]";
+  ov.y_label = "v [m/s]";
+  SvgPlot pv(ov, 0.0, t1, v0 - 0.05, v1 + 0.05);
+  SvgPlot::Options ow = ov;
+  ow.title = "Commanded angular velocity (first seed)";
+  ow.y_label = "omega [rad/s]";
+  SvgPlot pw(ow, 0.0, t1, w0 - 0.05, w1 + 0.05);
+  for (size_t k = 0; k < planners.size(); ++k) {
+    const std::string color = SvgPlot::Color(static_cast<int>(k));
+    for (const RunResult& r : runs) {
+      if (r.planner != planners[k]) continue;
+      std::vector<Vec2> v, w;
+      for (const TraceSample& s : r.trace) {
+        if (!s.has_command) continue;
+        v.push_back({s.t, s.command.v});
+        w.push_back({s.t, s.command.omega});
+      }
+      pv.Polyline(v, color, 1.5);
+      pw.Polyline(w, color, 1.5);
+      break;
+    }
+    pv.Legend(planners[k], color);
+    pw.Legend(planners[k], color);
+  }
+  return SvgPlot::Document({&pv, &pw});
+}
+
+std::string SolutionSvg(const Problem& problem, const Result& result) {
+  Bounds b;
+  AddWorldBounds(problem, &b);
+  for (const TrajectoryPoint& p : result.trajectory) b.Add(p.x, p.y);
+  for (const Vec2& p : problem.via_points) b.Add(p);
+  b.Pad(0.5);
+  SvgPlot::Options opt;
+  opt.width = 900;
+  opt.height = 600;
+  opt.equal_aspect = true;
+  opt.title = std::string("Solution (") + MethodName(result.method) + ", " +
+              PlanStatusName(result.status) + ")";
+  opt.x_label = "x [m]";
+  opt.y_label = "y [m]";
+  SvgPlot plot(opt, b.x0, b.x1, b.y0, b.y1);
+  DrawWorld(problem, &plot);
+  if (!problem.initial_path.empty()) {
+    plot.Polyline(problem.initial_path, "#999999", 1.5, "6,4");
+    plot.Legend("initial path", "#999999", "6,4");
+  }
+  for (const Vec2& v : problem.via_points) plot.Dot(v, 4, "#9467bd");
+  if (!problem.via_points.empty()) plot.Legend("via-points", "#9467bd");
+  const Footprint fp = Footprint::From(problem.config.robot.footprint);
+  std::vector<Vec2> pts;
+  const size_t n = result.trajectory.size();
+  for (size_t i = 0; i < n; ++i) {
+    const TrajectoryPoint& p = result.trajectory[i];
+    pts.push_back({p.x, p.y});
+    if (i % std::max<size_t>(1, n / 12) == 0 || i + 1 == n)
+      DrawFootprint(fp, Pose2(p.x, p.y, p.theta), "#aec7e8", &plot);
+  }
+  plot.Polyline(pts, SvgPlot::Color(0), 2);
+  for (const TrajectoryPoint& p : result.trajectory)
+    plot.Arrow(Pose2(p.x, p.y, p.theta), 0.15, SvgPlot::Color(0));
+  plot.Legend("trajectory (poses)", SvgPlot::Color(0));
+  plot.Legend("footprint", "#aec7e8");
+  plot.Arrow(problem.goal.pose, 0.4, "#2ca02c");
+  plot.Legend("goal", "#2ca02c");
+
+  double t1 = 1e-3, v0 = 0, v1 = 0, w0 = 0, w1 = 0;
+  std::vector<Vec2> v, w;
+  for (size_t i = 0; i + 1 < n; ++i) {
+    const TrajectoryPoint& p = result.trajectory[i];
+    const double tn = result.trajectory[i + 1].t;
+    v.push_back({p.t, p.v}), v.push_back({tn, p.v});
+    w.push_back({p.t, p.omega}), w.push_back({tn, p.omega});
+    t1 = std::max(t1, tn);
+    v0 = std::min(v0, p.v), v1 = std::max(v1, p.v);
+    w0 = std::min(w0, p.omega), w1 = std::max(w1, p.omega);
+  }
+  SvgPlot::Options ov;
+  ov.width = 900;
+  ov.height = 300;
+  ov.title = "Velocity along the trajectory";
+  ov.x_label = "t [s]";
+  ov.y_label = "v [m/s] / omega [rad/s]";
+  SvgPlot pv(ov, 0.0, t1, std::min(v0, w0) - 0.05, std::max(v1, w1) + 0.05);
+  pv.Polyline(v, SvgPlot::Color(0), 1.5);
+  pv.Polyline(w, SvgPlot::Color(1), 1.5);
+  pv.Legend("v [m/s]", SvgPlot::Color(0));
+  pv.Legend("omega [rad/s]", SvgPlot::Color(1));
+  return SvgPlot::Document({&plot, &pv});
+}
+
+}  // namespace tebvs

@@ -1,0 +1,70 @@
+// The outputs of `tebvs simulate` and `tebvs solve --svg`: the per-planner
+// summary over seeds, report.json, report.md, one CSV trace per planner and
+// seed, and SVG plots (the paths of every planner over the obstacles and map
+// with equal aspect; v and omega over time; a single solution).
+#ifndef TEBVS_SIM_REPORT_H_
+#define TEBVS_SIM_REPORT_H_
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/problem.h"
+#include "core/result.h"
+#include "core/scenario.h"
+#include "sim/simulator.h"
+
+namespace tebvs {
+
+// One planner over all its runs (seeds). Rates are fractions of the runs;
+// time to goal is the mean over the runs that reached it; planning times and
+// the command variation are pooled over every cycle of every run.
+struct PlannerSummary {
+  std::string planner;
+  int runs = 0;
+  double success_rate = 0.0, collision_rate = 0.0, timeout_rate = 0.0;
+  std::optional<double> mean_time_to_goal;
+  double mean_end_position_error = 0.0, mean_end_heading_error = 0.0;
+  double mean_path_length = 0.0;
+  std::optional<double> min_clearance;
+  int collisions = 0;
+  int failed_plans = 0;
+  int cycles = 0;
+  double plan_ms_mean = 0.0, plan_ms_p50 = 0.0, plan_ms_p95 = 0.0,
+         plan_ms_max = 0.0;
+  std::array<VariationStats, 4> variation;  // as CommandVariation
+};
+
+// Summarizes the runs of `planner` among `runs`.
+PlannerSummary Summarize(const std::vector<RunResult>& runs,
+                         const std::string& planner);
+
+// report.json: the scenario's metadata, the seeds, per planner its summary
+// and every run's metrics.
+std::string ReportJson(const Scenario& scenario,
+                       const std::vector<std::string>& planners,
+                       const std::vector<RunResult>& runs);
+// report.md: the same as tables, the paper's Table I per phase.
+std::string ReportMarkdown(const Scenario& scenario,
+                           const std::vector<std::string>& planners,
+                           const std::vector<RunResult>& runs);
+// One row per sample: t, x, y, theta, v, vy, omega (executed), v_cmd,
+// vy_cmd, omega_cmd, planning_ms, phase, clearance, plan_ok, plan_status,
+// plan_poses, plan_iterations.
+std::string TraceCsv(const RunResult& run);
+// The paths of all runs (the first seed of each planner bold, other seeds
+// thin) over the obstacles and the map, start, goal and global path.
+std::string PathsSvg(const Scenario& scenario,
+                     const std::vector<std::string>& planners,
+                     const std::vector<RunResult>& runs);
+// Commanded v and omega over time, the first seed of each planner.
+std::string VelocitySvg(const std::vector<std::string>& planners,
+                        const std::vector<RunResult>& runs);
+// One planned trajectory over its problem's obstacles and map, with the
+// footprint along it, and its v and omega over time.
+std::string SolutionSvg(const Problem& problem, const Result& result);
+
+}  // namespace tebvs
+
+#endif  // TEBVS_SIM_REPORT_H_

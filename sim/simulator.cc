@@ -1,0 +1,273 @@
+#include "sim/simulator.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <utility>
+
+#include "collision/scene.h"
+#include "core/footprint.h"
+
+namespace tebvs {
+
+const char* MotionPhaseName(MotionPhase p) {
+  return p == MotionPhase::kRotation ? "rotation" : "linear";
+}
+
+const char* OutcomeName(Outcome o) {
+  switch (o) {
+    case Outcome::kReached:
+      return "reached";
+    case Outcome::kCollision:
+      return "collision";
+    case Outcome::kTimeout:
+      return "timeout";
+  }
+  return "timeout";
+}
+
+MotionPhase PhaseOf(const VelocityCommand& c, double phase_radius) {
+  const double v = std::hypot(c.v, c.vy);
+  return v < phase_radius * std::abs(c.omega) ? MotionPhase::kRotation
+                                              : MotionPhase::kLinear;
+}
+
+VariationStats Stats(const std::vector<double>& values) {
+  VariationStats s;
+  s.count = static_cast<int>(values.size());
+  if (values.empty()) return s;
+  double sum = 0.0;
+  for (double v : values) sum += v;
+  s.mean = sum / s.count;
+  double sq = 0.0;
+  for (double v : values) sq += (v - s.mean) * (v - s.mean);
+  s.variance = sq / s.count;
+  s.stddev = std::sqrt(s.variance);
+  return s;
+}
+
+VariationSamples CommandVariation(const std::vector<TraceSample>& trace) {
+  VariationSamples out;
+  // A failed plan's stop command counts: the robot was sent it.
+  for (size_t i = 1; i < trace.size(); ++i) {
+    if (!trace[i].has_command) continue;
+    const VelocityCommand& a = trace[i - 1].command;
+    const VelocityCommand& b = trace[i].command;
+    const int base = trace[i].phase == MotionPhase::kRotation ? 0 : 2;
+    out[base].push_back(
+        std::abs(std::hypot(b.v, b.vy) - std::hypot(a.v, a.vy)));
+    out[base + 1].push_back(std::abs(b.omega - a.omega));
+  }
+  return out;
+}
+
+double Quantile(std::vector<double> values, double p) {
+  if (values.empty()) return 0.0;
+  std::sort(values.begin(), values.end());
+  const size_t n = values.size();
+  size_t rank = static_cast<size_t>(std::ceil(p * n));
+  rank = std::clamp<size_t>(rank, 1, n);
+  return values[rank - 1];
+}
+
+PathFollower::PathFollower(std::vector<Vec2> path, const GoalState& goal,
+                           double lookahead)
+    : path_(std::move(path)), goal_(goal), lookahead_(lookahead) {
+  const Vec2 g = goal.pose.position();
+  if (!path_.empty() &&
+      std::hypot(path_.back().x - g.x, path_.back().y - g.y) > 1e-9) {
+    path_.push_back(g);
+  }
+  s_.assign(path_.size(), 0.0);
+  for (size_t i = 1; i < path_.size(); ++i) {
+    s_[i] = s_[i - 1] + std::hypot(path_[i].x - path_[i - 1].x,
+                                   path_[i].y - path_[i - 1].y);
+  }
+}
+
+void PathFollower::Target(const Pose2& p, PlannerInput* in) {
+  const Vec2 here = p.position();
+  if (path_.size() < 2) {
+    in->goal = goal_;
+    in->final_goal = true;
+    in->path.clear();
+    return;
+  }
+  // Progress: the nearest projection within [progress, progress + 2
+  // lookahead] of arc length, never moving backwards.
+  const double total = s_.back();
+  const double window = progress_ + 2.0 * lookahead_;
+  double best_d = std::numeric_limits<double>::infinity();
+  double best_s = progress_;
+  for (size_t i = 0; i + 1 < path_.size(); ++i) {
+    if (s_[i + 1] < progress_) continue;
+    if (s_[i] > window) break;
+    const Vec2 a = path_[i], b = path_[i + 1];
+    const double len = s_[i + 1] - s_[i];
+    double u =
+        len > 0
+            ? ((here.x - a.x) * (b.x - a.x) + (here.y - a.y) * (b.y - a.y)) /
+                  (len * len)
+            : 0.0;
+    u = std::clamp(u, 0.0, 1.0);
+    const double d = std::hypot(a.x + u * (b.x - a.x) - here.x,
+                                a.y + u * (b.y - a.y) - here.y);
+    if (d < best_d) {
+      best_d = d;
+      best_s = s_[i] + u * len;
+    }
+  }
+  progress_ = std::max(progress_, best_s);
+  const double target = progress_ + lookahead_;
+  in->path.assign(1, here);
+  if (target >= total) {
+    for (size_t i = 0; i < path_.size(); ++i) {
+      if (s_[i] > progress_) in->path.push_back(path_[i]);
+    }
+    in->goal = goal_;
+    in->final_goal = true;
+    return;
+  }
+  size_t k = 0;
+  while (k + 2 < path_.size() && s_[k + 1] <= target) ++k;
+  for (size_t i = 0; i <= k; ++i) {
+    if (s_[i] > progress_) in->path.push_back(path_[i]);
+  }
+  const Vec2 a = path_[k], b = path_[k + 1];
+  const double len = s_[k + 1] - s_[k];
+  const double u = len > 0 ? (target - s_[k]) / len : 0.0;
+  const Vec2 point{a.x + u * (b.x - a.x), a.y + u * (b.y - a.y)};
+  in->path.push_back(point);
+  in->goal.pose = Pose2(point.x, point.y, std::atan2(b.y - a.y, b.x - a.x));
+  in->goal.v = 0.0;
+  in->final_goal = false;
+}
+
+StatusOr<RunResult> Simulate(const Scenario& scenario,
+                             const std::string& planner, int64_t seed) {
+  StatusOr<std::unique_ptr<LocalPlanner>> made =
+      MakeLocalPlanner(planner, scenario.problem);
+  if (!made.ok()) return made.status();
+  return Simulate(scenario, made->get(), seed);
+}
+
+StatusOr<RunResult> Simulate(
+    const Scenario& scenario, LocalPlanner* planner, int64_t seed,
+    const std::function<void(const TraceSample&)>& on_cycle) {
+  const Problem& world = scenario.problem;
+  const SimulationOptions& sim = world.config.simulation;
+  std::shared_ptr<const CollisionScene> scene;
+  if (!world.obstacles.empty() || world.map) {
+    StatusOr<std::shared_ptr<const CollisionScene>> built =
+        CollisionScene::Build(world);
+    if (!built.ok()) return built.status();
+    scene = std::move(built).value();
+  }
+  const Footprint footprint = Footprint::From(world.config.robot.footprint);
+  SimRobot robot(world.config.robot, sim, static_cast<uint64_t>(seed));
+  robot.Reset(world.start);
+  planner->Reset();
+  PathFollower follower(scenario.global_path, world.goal, sim.lookahead);
+
+  RunResult run;
+  run.planner = planner->name();
+  run.seed = seed;
+  RunMetrics& m = run.metrics;
+  const Pose2 goal = world.goal.pose;
+  const int max_cycles =
+      static_cast<int>(std::ceil(sim.max_time / sim.control_period - 1e-9));
+  bool in_collision = false;
+  std::vector<double> plan_ms;
+  double min_clearance = std::numeric_limits<double>::infinity();
+  auto clearance_at = [&](const Pose2& p, double t) {
+    return scene ? scene->Clearance(footprint, p, t).distance
+                 : std::numeric_limits<double>::infinity();
+  };
+  for (int cycle = 0;; ++cycle) {
+    const double t = cycle * sim.control_period;
+    const RobotState& state = robot.state();
+    TraceSample s;
+    s.t = t;
+    s.pose = state.pose;
+    s.v = state.v;
+    s.vy = state.vy;
+    s.omega = state.omega;
+    s.clearance = clearance_at(state.pose, t);
+    min_clearance = std::min(min_clearance, s.clearance);
+    if (cycle > 0) {
+      m.path_length += std::hypot(s.pose.x() - run.trace.back().pose.x(),
+                                  s.pose.y() - run.trace.back().pose.y());
+    }
+    const bool colliding = s.clearance < 0.0;
+    if (colliding && !in_collision) ++m.collisions;
+    in_collision = colliding;
+    const double dist =
+        std::hypot(goal.x() - s.pose.x(), goal.y() - s.pose.y());
+    const double yaw = std::abs(NormalizeAngle(goal.theta() - s.pose.theta()));
+    m.time = t;
+    if (colliding && sim.stop_on_collision) {
+      m.outcome = Outcome::kCollision;
+    } else if (dist <= sim.xy_goal_tolerance && yaw <= sim.yaw_goal_tolerance) {
+      m.outcome = Outcome::kReached;
+      m.reached = m.collisions == 0;
+      if (!m.reached) m.outcome = Outcome::kCollision;
+    } else if (cycle >= max_cycles) {
+      m.outcome = m.collisions > 0 ? Outcome::kCollision : Outcome::kTimeout;
+    } else {
+      // Plan and execute.
+      PlannerInput in;
+      in.time = t;
+      in.state.pose = robot.MeasuredPose();
+      in.state.v = state.v;
+      in.state.vy = state.vy;
+      in.state.omega = state.omega;
+      follower.Target(in.state.pose, &in);
+      const auto t0 = std::chrono::steady_clock::now();
+      StatusOr<PlannerOutput> out = planner->Compute(in);
+      s.planning_ms = std::chrono::duration<double, std::milli>(
+                          std::chrono::steady_clock::now() - t0)
+                          .count();
+      if (!out.ok()) return out.status();
+      s.command = out->command;
+      s.plan_ok = out->ok;
+      s.plan_status = out->status;
+      s.plan_poses = static_cast<int>(out->plan.size());
+      s.plan_iterations = out->iterations;
+      if (!out->ok) ++m.failed_plans;
+      s.phase = PhaseOf(s.command, sim.phase_radius);
+      plan_ms.push_back(s.planning_ms);
+      run.trace.push_back(s);
+      if (on_cycle) on_cycle(run.trace.back());
+      robot.Step(s.command);
+      ++m.cycles;
+      continue;
+    }
+    // The final state: no command of its own (drawn with the last one).
+    s.has_command = false;
+    if (!run.trace.empty()) {
+      s.command = run.trace.back().command;
+      s.phase = run.trace.back().phase;
+    }
+    run.trace.push_back(s);
+    break;
+  }
+  const Pose2& end = run.trace.back().pose;
+  m.end_position_error = std::hypot(goal.x() - end.x(), goal.y() - end.y());
+  m.end_heading_error = std::abs(NormalizeAngle(goal.theta() - end.theta()));
+  if (scene) m.min_clearance = min_clearance;
+  if (!plan_ms.empty()) {
+    double sum = 0.0;
+    for (double x : plan_ms) sum += x;
+    m.plan_ms_mean = sum / plan_ms.size();
+    m.plan_ms_p50 = Quantile(plan_ms, 0.5);
+    m.plan_ms_p95 = Quantile(plan_ms, 0.95);
+    m.plan_ms_max = *std::max_element(plan_ms.begin(), plan_ms.end());
+  }
+  const VariationSamples var = CommandVariation(run.trace);
+  for (int k = 0; k < 4; ++k) m.variation[k] = Stats(var[k]);
+  return run;
+}
+
+}  // namespace tebvs

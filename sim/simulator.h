@@ -1,0 +1,123 @@
+// The closed-loop simulation of one scenario with one local planner and one
+// seed: every control period the planner gets the measured state and the local
+// goal on the global path, the simulated robot (sim/robot_model.h) executes
+// its command, and the true pose is checked for collisions with the real
+// footprint (collision/scene.h) and for the goal. Metrics follow
+// ../shared/spec/problem-format.md ("Scenario") and docs/simulation.md.
+#ifndef TEBVS_SIM_SIMULATOR_H_
+#define TEBVS_SIM_SIMULATOR_H_
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/result.h"
+#include "core/scenario.h"
+#include "core/se2.h"
+#include "core/status.h"
+#include "sim/local_planner.h"
+#include "sim/robot_model.h"
+
+namespace tebvs {
+
+enum class MotionPhase { kRotation, kLinear };
+const char* MotionPhaseName(MotionPhase p);
+// The phase of a command: rotation when its turning radius |v| / |omega| is
+// below `phase_radius` (|v| < phase_radius |omega|), linear otherwise
+// (including a stop). The same rule for every planner.
+MotionPhase PhaseOf(const VelocityCommand& command, double phase_radius);
+
+// The local goal on a global path: the point `lookahead` metres of arc length
+// ahead of the robot's progress (the nearest path point, searched forward from
+// the last progress so that a path passing near itself is not skipped), its
+// heading the path's direction there; the final goal once the path ends within
+// the lookahead. Without a path the goal is the target.
+class PathFollower {
+ public:
+  PathFollower(std::vector<Vec2> path, const GoalState& goal, double lookahead);
+  // Sets input->goal, ->final_goal and ->path for a robot at `p`.
+  void Target(const Pose2& p, PlannerInput* input);
+
+ private:
+  std::vector<Vec2> path_;
+  std::vector<double> s_;  // arc length at each vertex
+  GoalState goal_;
+  double lookahead_;
+  double progress_ = 0.0;  // arc length of the robot's projection
+};
+
+struct TraceSample {
+  double t = 0.0;
+  Pose2 pose;                             // true pose
+  double v = 0.0, vy = 0.0, omega = 0.0;  // executed velocity
+  VelocityCommand command;                // computed at t
+  double planning_ms = 0.0;
+  MotionPhase phase = MotionPhase::kLinear;
+  double clearance = 0.0;  // of the true pose (+inf without obstacles)
+  bool plan_ok = true;
+  PlanStatus plan_status = PlanStatus::kConverged;
+  int plan_poses = 0;       // poses of the planned trajectory
+  int plan_iterations = 0;  // PlannerOutput::iterations
+  bool has_command = true;  // false for the final state after the last cycle
+};
+
+// Mean, standard deviation and variance (population: divided by n, so that
+// variance = std^2 as in the paper's Table I) of a sample.
+struct VariationStats {
+  int count = 0;
+  double mean = 0.0, stddev = 0.0, variance = 0.0;
+};
+VariationStats Stats(const std::vector<double>& values);
+
+// |dv| and |domega| between consecutive commands, each pair in the phase of
+// its later command: [0] |dv| rotation, [1] |domega| rotation, [2] |dv|
+// linear, [3] |domega| linear.
+using VariationSamples = std::array<std::vector<double>, 4>;
+VariationSamples CommandVariation(const std::vector<TraceSample>& trace);
+
+enum class Outcome { kReached, kCollision, kTimeout };
+const char* OutcomeName(Outcome o);
+
+struct RunMetrics {
+  Outcome outcome = Outcome::kTimeout;
+  bool reached = false;
+  double time = 0.0;                // simulated time at the end of the run [s]
+  double end_position_error = 0.0;  // m from the goal at the end
+  double end_heading_error = 0.0;   // rad
+  double path_length = 0.0;         // m driven
+  std::optional<double> min_clearance;  // none without obstacles
+  int collisions = 0;                   // entries into collision
+  int cycles = 0;
+  int failed_plans = 0;  // cycles without a usable plan (the robot stopped)
+  double plan_ms_mean = 0.0, plan_ms_p50 = 0.0, plan_ms_p95 = 0.0,
+         plan_ms_max = 0.0;
+  std::array<VariationStats, 4> variation;  // as CommandVariation
+};
+
+// The p-quantile (0..1, nearest rank) of `values`; 0 for none.
+double Quantile(std::vector<double> values, double p);
+
+struct RunResult {
+  std::string planner;
+  int64_t seed = 0;
+  RunMetrics metrics;
+  std::vector<TraceSample> trace;  // one per cycle, then the final state
+};
+
+// Runs `planner` ("dwa", "teb" or "teb_vs") on `scenario` with `seed`. An
+// error Status for invalid input only.
+StatusOr<RunResult> Simulate(const Scenario& scenario,
+                             const std::string& planner, int64_t seed);
+
+// The same with a planner of the caller's (e.g. one with its own settings).
+// `on_cycle`, if set, is called after every cycle (progress).
+StatusOr<RunResult> Simulate(
+    const Scenario& scenario, LocalPlanner* planner, int64_t seed,
+    const std::function<void(const TraceSample&)>& on_cycle = nullptr);
+
+}  // namespace tebvs
+
+#endif  // TEBVS_SIM_SIMULATOR_H_

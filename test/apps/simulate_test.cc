@@ -1,0 +1,162 @@
+// `tebvs simulate` and `tebvs solve --svg` end to end.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "apps/demo_scenario.h"
+#include "core/json_io.h"
+#include "core/scenario.h"
+#include "test/apps/program_run.h"
+
+namespace {
+
+using tebvs_test::Exists;
+using tebvs_test::Slurp;
+using tebvs_test::Tebvs;
+
+std::string FreshDir(const std::string& name) {
+  const std::string d = ::testing::TempDir() + "/tebvs_sim_" + name;
+  std::filesystem::remove_all(d);
+  return d;
+}
+
+TEST(Simulate, WritesReportsTracesAndPlots) {
+  const std::string d = FreshDir("writes");
+  const auto r = Tebvs("simulate test/data/scenarios/short.json --out_dir " +
+                       d + " --seeds=2");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* f :
+       {"report.json", "report.md", "paths.svg", "velocities.svg",
+        "trace_teb_seed3.csv", "trace_teb_seed4.csv", "trace_dwa_seed3.csv",
+        "trace_dwa_seed4.csv"}) {
+    EXPECT_TRUE(Exists(d + "/" + f)) << f;
+  }
+  const nlohmann::json j = nlohmann::json::parse(Slurp(d + "/report.json"));
+  EXPECT_EQ(j["scenario"], "short");
+  EXPECT_EQ(j["seeds"], nlohmann::json::array({3, 4}));
+  for (const char* p : {"teb", "dwa"}) {
+    const auto& s = j["planners"][p]["summary"];
+    EXPECT_EQ(s["runs"], 2) << p;
+    EXPECT_EQ(s["success_rate"], 1.0) << p;
+    EXPECT_EQ(s["collisions"], 0) << p;
+    EXPECT_LE(s["mean_end_position_error"].get<double>(), 0.1) << p;
+    EXPECT_GT(s["variation"]["domega_linear"]["count"].get<int>(), 10) << p;
+  }
+  EXPECT_FALSE(j["planners"].contains("teb_vs"));
+  // stdout is report.md; stderr has the progress lines.
+  EXPECT_EQ(r.out, Slurp(d + "/report.md"));
+  EXPECT_NE(r.err.find("simulate: 4/4 "), std::string::npos) << r.err;
+  // One CSV row per cycle plus the header and the final state.
+  const std::string csv = Slurp(d + "/trace_teb_seed3.csv");
+  const int rows = static_cast<int>(std::count(csv.begin(), csv.end(), '\n'));
+  EXPECT_EQ(rows, j["planners"]["teb"]["runs"][0]["cycles"].get<int>() + 2);
+}
+
+TEST(Simulate, SameRunsOnTwoThreads) {
+  const std::string a = FreshDir("one"), b = FreshDir("two");
+  const std::string args =
+      "simulate test/data/scenarios/short.json --planners=dwa,teb_vs "
+      "--seeds=2 --max_time=5 --out_dir ";
+  ASSERT_EQ(Tebvs(args + a).exit_code, 0);
+  ASSERT_EQ(Tebvs(args + b + " --threads=2").exit_code, 0);
+  const nlohmann::json ja = nlohmann::json::parse(Slurp(a + "/report.json"));
+  const nlohmann::json jb = nlohmann::json::parse(Slurp(b + "/report.json"));
+  for (const char* p : {"dwa", "teb_vs"}) {
+    for (int k = 0; k < 2; ++k) {
+      const auto& ra = ja["planners"][p]["runs"][k];
+      const auto& rb = jb["planners"][p]["runs"][k];
+      for (const char* m : {"seed", "outcome", "time", "end_position_error",
+                            "path_length", "variation"}) {
+        EXPECT_EQ(ra[m], rb[m]) << p << " " << k << " " << m;
+      }
+    }
+  }
+  // --max_time reached the simulation options.
+  EXPECT_LE(ja["planners"]["dwa"]["runs"][0]["time"].get<double>(), 5.0);
+}
+
+TEST(Simulate, EmbeddedScenarioIsTheExampleFile) {
+  EXPECT_EQ(
+      std::string(tebvs::app::kDemoScenario),
+      Slurp(std::string(TEBVS_SOURCE_DIR) + "/examples/paper_experiment.json"));
+  const tebvs::Scenario sc =
+      tebvs::ParseScenario(tebvs::app::kDemoScenario).value();
+  EXPECT_EQ(sc.name, "paper_experiment");
+  EXPECT_EQ(sc.planners.size(), 3u);
+  EXPECT_DOUBLE_EQ(sc.problem.config.simulation.v_std, 0.01);
+  EXPECT_DOUBLE_EQ(sc.problem.config.simulation.actuator_time_constant, 0.1);
+}
+
+struct BadCase {
+  const char* name;
+  const char* args;     // after "simulate"
+  const char* message;  // the whole stderr line
+};
+
+class SimulateBad : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(SimulateBad, ExitCode2AndNothingWritten) {
+  const std::string d = FreshDir(GetParam().name);
+  const auto r =
+      Tebvs(std::string("simulate ") + GetParam().args + " --out_dir " + d);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(r.err, std::string("tebvs: ") + GetParam().message + "\n");
+  EXPECT_FALSE(std::filesystem::exists(d));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, SimulateBad,
+    ::testing::Values(
+        BadCase{"planner", "test/data/bad_scenarios/unknown_planner.json",
+                "test/data/bad_scenarios/unknown_planner.json: /planners/1: "
+                "expected \"dwa\", \"teb\" or \"teb_vs\", got string \"mpc\""},
+        BadCase{"noise", "test/data/bad_scenarios/negative_noise.json",
+                "test/data/bad_scenarios/negative_noise.json: "
+                "/simulation/noise/v_std: must be >= 0, got -0.1"},
+        BadCase{"problem", "test/data/bad_scenarios/bad_robot.json",
+                "test/data/bad_scenarios/bad_robot.json: /problem/robot/"
+                "max_vel_x: must be > 0, got -1"},
+        BadCase{"key", "test/data/bad_scenarios/unknown_key.json",
+                "test/data/bad_scenarios/unknown_key.json: /simulation/"
+                "control_rate: unknown key (expected one of: control_period, "
+                "max_time, xy_goal_tolerance, yaw_goal_tolerance, lookahead, "
+                "actuator_time_constant, phase_radius, stop_on_collision, "
+                "seed, noise)"},
+        BadCase{"seed", "test/data/bad_scenarios/fractional_seed.json",
+                "test/data/bad_scenarios/fractional_seed.json: "
+                "/simulation/seed: expected a whole number >= 0, got 1.5"},
+        BadCase{"path", "test/data/bad_scenarios/global_path_one_point.json",
+                "test/data/bad_scenarios/global_path_one_point.json: "
+                "/global_path: expected at least 2 points, got 1"},
+        BadCase{"flag_planner",
+                "test/data/scenarios/short.json --planners=teb,mpc",
+                "--planners: expected dwa, teb or teb_vs, got 'mpc'"},
+        BadCase{"flag_seeds", "test/data/scenarios/short.json --seeds=0",
+                "--seeds: expected 1 to 100000, got 0"},
+        BadCase{"flag_param", "test/data/scenarios/short.json --v_std=-1",
+                "--v_std: must be >= 0, got -1"},
+        BadCase{"missing", "test/data/scenarios/nonexistent.json",
+                "test/data/scenarios/nonexistent.json: cannot open file"}),
+    [](const ::testing::TestParamInfo<BadCase>& i) { return i.param.name; });
+
+TEST(Simulate, NeedsAnOutputFolder) {
+  const auto r = Tebvs("simulate test/data/scenarios/short.json");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "tebvs: simulate needs --out_dir DIR\n");
+}
+
+TEST(Solve, SvgDrawsTheSolution) {
+  const std::string svg = ::testing::TempDir() + "/tebvs_solve.svg";
+  std::filesystem::remove(svg);
+  const auto r =
+      Tebvs("solve examples/obstacles.json --out /dev/null --svg " + svg);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string s = Slurp(svg);
+  EXPECT_EQ(s.rfind("<svg", 0), 0u);
+  EXPECT_NE(s.find("x [m]"), std::string::npos);
+  EXPECT_NE(s.find(">trajectory (poses)<"), std::string::npos);
+  EXPECT_NE(s.find("</svg>"), std::string::npos);
+}
+
+}  // namespace

@@ -1,0 +1,173 @@
+#include "sim/report.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "core/json_io.h"
+#include "sim/svg.h"
+
+namespace tebvs {
+namespace {
+
+// A run with given outcome, time and omega commands (v 0.3 throughout).
+RunResult MakeRun(const std::string& planner, int64_t seed, Outcome outcome,
+                  double time, std::vector<double> omegas) {
+  RunResult r;
+  r.planner = planner;
+  r.seed = seed;
+  r.metrics.outcome = outcome;
+  r.metrics.reached = outcome == Outcome::kReached;
+  r.metrics.time = time;
+  r.metrics.end_position_error = seed * 0.1;
+  r.metrics.min_clearance = 1.0 / seed;
+  for (size_t i = 0; i < omegas.size(); ++i) {
+    TraceSample s;
+    s.t = 0.1 * i;
+    s.pose = Pose2(0.1 * i, 0, 0);
+    s.command = {0.3, 0.0, omegas[i], 0.0};
+    s.phase = PhaseOf(s.command, 0.5);
+    s.planning_ms = 1.0 + i;
+    r.trace.push_back(s);
+  }
+  return r;
+}
+
+std::vector<RunResult> Fixture() {
+  return {MakeRun("teb", 1, Outcome::kReached, 10.0, {0.0, 0.1, 0.3}),
+          MakeRun("teb", 2, Outcome::kTimeout, 60.0, {0.0, 0.2}),
+          MakeRun("dwa", 1, Outcome::kCollision, 5.0, {1.0, 0.0})};
+}
+
+TEST(SummarizeTest, RatesMeansAndPooledVariation) {
+  const std::vector<RunResult> runs = Fixture();
+  const PlannerSummary s = Summarize(runs, "teb");
+  EXPECT_EQ(s.runs, 2);
+  EXPECT_DOUBLE_EQ(s.success_rate, 0.5);
+  EXPECT_DOUBLE_EQ(s.timeout_rate, 0.5);
+  EXPECT_DOUBLE_EQ(s.collision_rate, 0.0);
+  ASSERT_TRUE(s.mean_time_to_goal.has_value());
+  EXPECT_DOUBLE_EQ(*s.mean_time_to_goal, 10.0);  // reached runs only
+  EXPECT_NEAR(s.mean_end_position_error, 0.15, 1e-12);
+  EXPECT_DOUBLE_EQ(*s.min_clearance, 0.5);
+  // Planning times pooled: 1, 2, 3, 1, 2.
+  EXPECT_DOUBLE_EQ(s.plan_ms_mean, 1.8);
+  EXPECT_DOUBLE_EQ(s.plan_ms_p50, 2.0);
+  EXPECT_DOUBLE_EQ(s.plan_ms_max, 3.0);
+  // |domega| in the linear phase (v 0.3, omega <= 0.3 is linear at 0.5 m):
+  // 0.1, 0.2 and 0.2, pooled over both runs.
+  const VariationStats& w = s.variation[3];
+  EXPECT_EQ(w.count, 3);
+  EXPECT_NEAR(w.mean, 0.5 / 3, 1e-12);
+  const double var =
+      (std::pow(0.1 - 0.5 / 3, 2) + 2 * std::pow(0.2 - 0.5 / 3, 2)) / 3;
+  EXPECT_NEAR(w.variance, var, 1e-12);
+  EXPECT_NEAR(w.stddev, std::sqrt(var), 1e-12);
+  const PlannerSummary d = Summarize(runs, "dwa");
+  EXPECT_DOUBLE_EQ(d.collision_rate, 1.0);
+  EXPECT_FALSE(d.mean_time_to_goal.has_value());
+  // DWA's pair (1.0 -> 0.0) ends in a linear command: one linear pair.
+  EXPECT_EQ(d.variation[3].count, 1);
+  EXPECT_DOUBLE_EQ(d.variation[3].mean, 1.0);
+}
+
+TEST(ReportTest, JsonHoldsSummariesAndRuns) {
+  Scenario sc;
+  sc.name = "fixture";
+  sc.difficulty["tortuosity"] = 1.5;
+  const std::vector<RunResult> runs = Fixture();
+  const nlohmann::json j =
+      nlohmann::json::parse(ReportJson(sc, {"teb", "dwa"}, runs));
+  EXPECT_EQ(j["scenario"], "fixture");
+  EXPECT_EQ(j["difficulty"]["tortuosity"], 1.5);
+  EXPECT_EQ(j["seeds"], nlohmann::json::array({1, 2}));
+  const auto& teb = j["planners"]["teb"];
+  EXPECT_EQ(teb["summary"]["runs"], 2);
+  EXPECT_EQ(teb["summary"]["success_rate"], 0.5);
+  EXPECT_EQ(teb["summary"]["mean_time_to_goal"], 10.0);
+  EXPECT_EQ(teb["runs"].size(), 2u);
+  EXPECT_EQ(teb["runs"][1]["outcome"], "timeout");
+  EXPECT_TRUE(teb["runs"][1]["time_to_goal"].is_null());
+  EXPECT_EQ(teb["summary"]["variation"]["domega_linear"]["count"], 3);
+  EXPECT_TRUE(j["planners"]["dwa"]["summary"]["mean_time_to_goal"].is_null());
+}
+
+TEST(ReportTest, MarkdownHasTheTables) {
+  Scenario sc;
+  sc.name = "fixture";
+  const std::string md = ReportMarkdown(sc, {"teb", "dwa"}, Fixture());
+  EXPECT_NE(md.find("# fixture"), std::string::npos);
+  EXPECT_NE(md.find("| teb | 0.50 | 0.00 | 0.50 | 10 |"), std::string::npos);
+  EXPECT_NE(md.find("| dwa | 0.00 | 1.00 | 0.00 | - |"), std::string::npos);
+  EXPECT_NE(md.find("| angular velocity, linear motion | teb | 3 | 0.16667 |"),
+            std::string::npos);
+}
+
+TEST(ReportTest, CsvTraceOneRowPerSample) {
+  RunResult r = MakeRun("teb", 1, Outcome::kReached, 1.0, {0.0, 0.5});
+  r.trace.back().has_command = false;
+  const std::string csv = TraceCsv(r);
+  std::istringstream in(csv);
+  std::string line;
+  std::vector<std::string> lines;
+  while (std::getline(in, line)) lines.push_back(line);
+  ASSERT_EQ(lines.size(), 3u);
+  EXPECT_EQ(lines[0],
+            "t,x,y,theta,v,vy,omega,v_cmd,vy_cmd,omega_cmd,planning_ms,phase,"
+            "clearance,plan_ok,plan_status,plan_poses,plan_iterations");
+  EXPECT_EQ(lines[1].rfind("0.000,0.000000,0.000000,0.000000,", 0), 0u);
+  EXPECT_NE(lines[1].find(",linear,0.000000,1,converged,0,0"),
+            std::string::npos);
+  EXPECT_NE(lines[2].find(",end,"), std::string::npos);
+}
+
+TEST(SvgTest, EqualAspectKeepsMetresSquare) {
+  SvgPlot::Options o;
+  o.width = 400;
+  o.height = 300;
+  o.equal_aspect = true;
+  o.x_label = "x [m]";
+  SvgPlot plot(o, 0, 10, 0, 1);  // wide data in a plot area of 180 x 216 px
+  plot.Polyline({{0, 0}, {1, 0}}, "red");
+  plot.Polyline({{0, 0}, {0, 1}}, "blue");
+  const std::string svg = SvgPlot::Document({&plot});
+  // Extract the two polylines' points.
+  auto points = [&](const std::string& color) {
+    const size_t at = svg.find("stroke=\"" + color + "\"");
+    const size_t p = svg.find("points=\"", at) + 8;
+    double x0, y0, x1, y1;
+    std::sscanf(svg.c_str() + p, "%lf,%lf %lf,%lf", &x0, &y0, &x1, &y1);
+    return std::hypot(x1 - x0, y1 - y0);
+  };
+  EXPECT_NEAR(points("red"), points("blue"), 0.02);
+  EXPECT_NE(svg.find("x [m]"), std::string::npos);
+}
+
+TEST(SvgTest, PathsAndSolutionPlotsHaveAxesAndLegends) {
+  const Scenario sc = LoadScenarioFile(std::string(TEBVS_SOURCE_DIR) +
+                                       "/examples/paper_experiment.json")
+                          .value();
+  const std::vector<RunResult> runs = Fixture();
+  const std::string paths = PathsSvg(sc, {"teb", "dwa"}, runs);
+  for (const char* s : {"<svg", "x [m]", "y [m]", ">teb<", ">dwa<",
+                        ">global path<", "<circle", "<polygon"}) {
+    EXPECT_NE(paths.find(s), std::string::npos) << s;
+  }
+  const std::string vel = VelocitySvg({"teb", "dwa"}, runs);
+  for (const char* s : {"t [s]", "v [m/s]", "omega [rad/s]", ">teb<"}) {
+    EXPECT_NE(vel.find(s), std::string::npos) << s;
+  }
+  Result result;
+  result.trajectory = {{0, 0, 0, 0, 0.2, 0, 0.1}, {1, 0.2, 0, 0.1, 0, 0, 0}};
+  const std::string sol = SolutionSvg(sc.problem, result);
+  for (const char* s : {"x [m]", ">trajectory (poses)<", ">footprint<",
+                        "v [m/s]", "Solution (teb, failed)"}) {
+    EXPECT_NE(sol.find(s), std::string::npos) << s;
+  }
+  EXPECT_EQ(XmlEscape("a<b & \"c\">"), "a&lt;b &amp; &quot;c&quot;&gt;");
+}
+
+}  // namespace
+}  // namespace tebvs

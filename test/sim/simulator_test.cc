@@ -1,0 +1,259 @@
+#include "sim/simulator.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/json_io.h"
+
+namespace tebvs {
+namespace {
+
+// A planner that sends one fixed command, whatever the input.
+class FixedPlanner final : public LocalPlanner {
+ public:
+  explicit FixedPlanner(VelocityCommand c) : c_(c) {}
+  const char* name() const override { return "fixed"; }
+  void Reset() override { inputs_.clear(); }
+  StatusOr<PlannerOutput> Compute(const PlannerInput& in) override {
+    inputs_.push_back(in);
+    PlannerOutput out;
+    out.command = c_;
+    return out;
+  }
+  std::vector<PlannerInput> inputs_;
+
+ private:
+  VelocityCommand c_;
+};
+
+Scenario Corridor() {
+  Scenario sc;
+  Problem& p = sc.problem;
+  p.start.pose = Pose2(0, 0, 0);
+  p.goal.pose = Pose2(4, 0, 0);
+  p.config.robot.footprint.type = FootprintSpec::Type::kCircle;
+  p.config.robot.footprint.radius = 0.2;
+  p.config.robot.acc_lim_x = 100.0;  // reaches the command within a substep
+  p.config.robot.acc_lim_theta = 100.0;
+  p.config.simulation.max_time = 20.0;
+  p.config.simulation.xy_goal_tolerance = 0.06;
+  return sc;
+}
+
+TEST(StatsTest, HandComputed) {
+  const VariationStats s = Stats({1.0, 2.0, 3.0, 4.0});
+  EXPECT_EQ(s.count, 4);
+  EXPECT_DOUBLE_EQ(s.mean, 2.5);
+  EXPECT_DOUBLE_EQ(s.variance, 1.25);  // population: / n
+  EXPECT_DOUBLE_EQ(s.stddev, std::sqrt(1.25));
+  EXPECT_EQ(Stats({}).count, 0);
+  EXPECT_DOUBLE_EQ(Quantile({5, 1, 4, 2, 3}, 0.5), 3.0);
+  EXPECT_DOUBLE_EQ(Quantile({5, 1, 4, 2, 3}, 0.95), 5.0);
+  EXPECT_DOUBLE_EQ(Quantile({5, 1, 4, 2, 3}, 0.0), 1.0);
+}
+
+TEST(PhaseTest, ByTurningRadius) {
+  EXPECT_EQ(PhaseOf({0.1, 0, 1.0, 0}, 0.5), MotionPhase::kRotation);
+  EXPECT_EQ(PhaseOf({0.0, 0, -0.2, 0}, 0.5), MotionPhase::kRotation);
+  EXPECT_EQ(PhaseOf({0.5, 0, 0.2, 0}, 0.5), MotionPhase::kLinear);
+  EXPECT_EQ(PhaseOf({0.0, 0, 0.0, 0}, 0.5), MotionPhase::kLinear);  // a stop
+  EXPECT_EQ(PhaseOf({0.5, 0, 1.0, 0}, 0.5), MotionPhase::kLinear);  // r = 0.5
+}
+
+TEST(CommandVariationTest, PairsGoToTheLaterCommandsPhase) {
+  std::vector<TraceSample> t(5);
+  const double v[] = {0.0, 0.0, 0.1, 0.5, 0.4};
+  const double w[] = {0.0, 0.5, 0.4, 0.1, 0.0};
+  for (int i = 0; i < 5; ++i) {
+    t[i].command = {v[i], 0.0, w[i], 0.0};
+    t[i].phase = PhaseOf(t[i].command, 0.5);
+  }
+  t[4].has_command = false;  // the final state adds nothing
+  const VariationSamples s = CommandVariation(t);
+  // Pairs (0,1) and (1,2) end in rotation commands, (2,3) in a linear one.
+  ASSERT_EQ(s[0].size(), 2u);
+  EXPECT_DOUBLE_EQ(s[0][0], 0.0);
+  EXPECT_DOUBLE_EQ(s[0][1], 0.1);
+  EXPECT_DOUBLE_EQ(s[1][0], 0.5);
+  EXPECT_NEAR(s[1][1], 0.1, 1e-15);
+  ASSERT_EQ(s[2].size(), 1u);
+  EXPECT_DOUBLE_EQ(s[2][0], 0.4);
+  EXPECT_NEAR(s[3][0], 0.3, 1e-15);
+}
+
+TEST(PathFollowerTest, LookaheadPointThenTheFinalGoal) {
+  GoalState goal;
+  goal.pose = Pose2(10, 0, 0.3);
+  PathFollower f({{0, 0}, {10, 0}}, goal, 3.0);
+  PlannerInput in;
+  f.Target(Pose2(1, 0.2, 0), &in);
+  EXPECT_FALSE(in.final_goal);
+  EXPECT_NEAR(in.goal.pose.x(), 4.0, 1e-12);
+  EXPECT_NEAR(in.goal.pose.y(), 0.0, 1e-12);
+  EXPECT_NEAR(in.goal.pose.theta(), 0.0, 1e-12);
+  ASSERT_EQ(in.path.size(), 2u);  // robot, lookahead point
+  EXPECT_NEAR(in.path[0].y, 0.2, 1e-12);
+  f.Target(Pose2(7.5, 0, 0), &in);
+  EXPECT_TRUE(in.final_goal);
+  EXPECT_DOUBLE_EQ(in.goal.pose.theta(), 0.3);
+  // Progress never goes back: a robot pushed back still aims past 7.5.
+  f.Target(Pose2(2, 0, 0), &in);
+  EXPECT_TRUE(in.final_goal);
+}
+
+TEST(PathFollowerTest, HeadingAndCornersOfAPolyline) {
+  GoalState goal;
+  goal.pose = Pose2(2, 2, kPi / 2);
+  PathFollower f({{0, 0}, {2, 0}, {2, 2}}, goal, 3.0);
+  PlannerInput in;
+  f.Target(Pose2(0, 0, 0), &in);
+  EXPECT_FALSE(in.final_goal);
+  EXPECT_NEAR(in.goal.pose.x(), 2.0, 1e-12);
+  EXPECT_NEAR(in.goal.pose.y(), 1.0, 1e-12);
+  EXPECT_NEAR(in.goal.pose.theta(), kPi / 2, 1e-12);
+  ASSERT_EQ(in.path.size(), 3u);  // robot, the corner, the point
+  EXPECT_DOUBLE_EQ(in.path[1].x, 2.0);
+  EXPECT_DOUBLE_EQ(in.path[1].y, 0.0);
+  // Without a path: the goal itself.
+  PathFollower none({}, goal, 3.0);
+  none.Target(Pose2(0, 0, 0), &in);
+  EXPECT_TRUE(in.final_goal);
+  EXPECT_TRUE(in.path.empty());
+}
+
+TEST(SimulateTest, ReachesTheGoalDrivingStraight) {
+  Scenario sc = Corridor();
+  FixedPlanner p({0.5, 0, 0, 0});
+  const RunResult r = Simulate(sc, &p, 1).value();
+  EXPECT_EQ(r.metrics.outcome, Outcome::kReached);
+  EXPECT_TRUE(r.metrics.reached);
+  // 4 m at 0.5 m/s, within 0.06 m: 7.9 s, the first cycle on the grid.
+  EXPECT_NEAR(r.metrics.time, 7.9, 1e-9);
+  EXPECT_NEAR(r.metrics.path_length, 3.95, 1e-6);
+  EXPECT_NEAR(r.metrics.end_position_error, 0.05, 1e-6);
+  EXPECT_FALSE(r.metrics.min_clearance.has_value());
+  EXPECT_EQ(r.metrics.cycles, 79);
+  EXPECT_EQ(r.trace.size(), 80u);
+  EXPECT_FALSE(r.trace.back().has_command);
+  // A constant command: no variation, all linear.
+  EXPECT_EQ(r.metrics.variation[2].count, 78);
+  EXPECT_EQ(r.metrics.variation[2].mean, 0.0);
+  EXPECT_EQ(r.metrics.variation[0].count, 0);
+  // The planner was given the true pose (no noise) and the goal.
+  EXPECT_DOUBLE_EQ(p.inputs_[10].state.pose.x(), r.trace[10].pose.x());
+  EXPECT_TRUE(p.inputs_[10].final_goal);
+}
+
+TEST(SimulateTest, DetectsACollisionWithTheFootprint) {
+  Scenario sc = Corridor();
+  Obstacle wall;
+  wall.type = Obstacle::Type::kSegment;
+  wall.start = {2.0, -1.0};
+  wall.end = {2.0, 1.0};
+  sc.problem.obstacles = {wall};
+  FixedPlanner p({0.5, 0, 0, 0});
+  const RunResult r = Simulate(sc, &p, 1).value();
+  EXPECT_EQ(r.metrics.outcome, Outcome::kCollision);
+  EXPECT_EQ(r.metrics.collisions, 1);
+  // The footprint (radius 0.2) passes x = 1.8 between t = 3.6 and 3.7.
+  EXPECT_NEAR(r.metrics.time, 3.7, 1e-9);
+  ASSERT_TRUE(r.metrics.min_clearance.has_value());
+  EXPECT_LT(*r.metrics.min_clearance, 0.0);
+  EXPECT_NEAR(r.trace.front().clearance, 1.8, 1e-9);
+
+  // Without stopping: it drives through and counts one entry.
+  sc.problem.config.simulation.stop_on_collision = false;
+  const RunResult through = Simulate(sc, &p, 1).value();
+  EXPECT_EQ(through.metrics.outcome, Outcome::kCollision);
+  EXPECT_FALSE(through.metrics.reached);
+  EXPECT_EQ(through.metrics.collisions, 1);
+  EXPECT_GT(through.trace.back().pose.x(), 3.9);
+}
+
+TEST(SimulateTest, TimesOut) {
+  Scenario sc = Corridor();
+  sc.problem.config.simulation.max_time = 2.0;
+  FixedPlanner p({0.0, 0, 0.3, 0});
+  const RunResult r = Simulate(sc, &p, 1).value();
+  EXPECT_EQ(r.metrics.outcome, Outcome::kTimeout);
+  EXPECT_NEAR(r.metrics.time, 2.0, 1e-9);
+  EXPECT_EQ(r.metrics.cycles, 20);
+  EXPECT_NEAR(r.metrics.end_position_error, 4.0, 1e-9);
+  EXPECT_NEAR(r.metrics.end_heading_error, 0.3 * 2.0, 1e-9);
+  EXPECT_EQ(r.metrics.variation[0].count, 19);  // all rotation
+}
+
+const char* kScenario = R"json({
+  "name": "short",
+  "problem": {
+    "start": {"x": 0, "y": 0, "theta": 3.141592653589793},
+    "goal": {"x": 2.5, "y": 0, "theta": 0},
+    "robot": {"kinematics": "diff_drive",
+              "footprint": {"type": "circle", "radius": 0.18},
+              "max_vel_x": 0.5, "max_vel_theta": 1.0,
+              "acc_lim_x": 0.5, "acc_lim_theta": 1.0},
+    "obstacles": [{"type": "circle", "center": [1.2, 1.2], "radius": 0.3}],
+    "obstacle_options": {"min_obstacle_dist": 0.3}
+  },
+  "global_path": [[0, 0], [2.5, 0]],
+  "simulation": {"max_time": 40, "xy_goal_tolerance": 0.1,
+                 "yaw_goal_tolerance": 0.1, "seed": 3,
+                 "noise": {"v_std": 0.01, "omega_std": 0.02, "pose_std": 0.005},
+                 "actuator_time_constant": 0.1}
+})json";
+
+class AllPlannersTest : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(AllPlannersTest, TurnAndDriveToTheGoal) {
+  const Scenario sc = ParseScenario(kScenario).value();
+  const RunResult r = Simulate(sc, GetParam(), sc.seed).value();
+  EXPECT_EQ(r.metrics.outcome, Outcome::kReached) << GetParam();
+  EXPECT_LE(r.metrics.end_position_error, 0.1);
+  EXPECT_LE(r.metrics.end_heading_error, 0.1);
+  EXPECT_EQ(r.metrics.collisions, 0);
+  EXPECT_GT(*r.metrics.min_clearance, 0.3);
+  EXPECT_EQ(r.metrics.failed_plans, 0);
+  // It turned (rotation phase) and drove (linear phase).
+  EXPECT_GT(r.metrics.variation[0].count, 3);
+  EXPECT_GT(r.metrics.variation[2].count, 10);
+  // Deterministic for a seed; another seed drives differently.
+  const RunResult again = Simulate(sc, GetParam(), sc.seed).value();
+  ASSERT_EQ(again.trace.size(), r.trace.size());
+  for (size_t i = 0; i < r.trace.size(); ++i) {
+    EXPECT_EQ(again.trace[i].pose.x(), r.trace[i].pose.x());
+    EXPECT_EQ(again.trace[i].command.omega, r.trace[i].command.omega);
+  }
+  const RunResult other = Simulate(sc, GetParam(), sc.seed + 1).value();
+  EXPECT_NE(other.trace[20].pose.y(), r.trace[20].pose.y());
+}
+
+INSTANTIATE_TEST_SUITE_P(Planners, AllPlannersTest,
+                         ::testing::Values("dwa", "teb", "teb_vs"));
+
+TEST(SimulateTest, UnknownPlannerIsAnError) {
+  const Scenario sc = ParseScenario(kScenario).value();
+  const StatusOr<RunResult> r = Simulate(sc, "mpc", 1);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.status().code(), StatusCode::kInvalidArgument);
+  EXPECT_EQ(r.status().message(),
+            "unknown planner 'mpc' (expected dwa, teb or teb_vs)");
+}
+
+TEST(SimulateTest, MovingObstaclesReachThePlannerWhereTheyAreNow) {
+  Scenario sc = ParseScenario(kScenario).value();
+  Obstacle o;
+  o.type = Obstacle::Type::kCircle;
+  o.position = {1.2, -3.0};
+  o.radius = 0.2;
+  o.dynamic = true;
+  o.velocity = {0.0, -0.1};  // moving away
+  sc.problem.obstacles.push_back(o);
+  const RunResult r = Simulate(sc, "teb", sc.seed).value();
+  EXPECT_EQ(r.metrics.outcome, Outcome::kReached);
+  // The simulator's clearance sees the obstacle at its predicted place.
+  EXPECT_GT(*r.metrics.min_clearance, 0.5);
+}
+
+}  // namespace
+}  // namespace tebvs

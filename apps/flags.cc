@@ -21,7 +21,8 @@ DEFINE_int32(random, 0,
              "sweep: this many seeded random samples of the --grid ranges");
 DEFINE_int64(seed, 1, "sweep: seed of --random");
 DEFINE_string(methods, "teb,teb_vs",
-              "sweep: methods to run, teb and/or teb_vs");
+              "sweep: methods to run, teb and/or teb_vs (scenarios: also dwa; "
+              "default dwa,teb,teb_vs)");
 DEFINE_int32(threads, 0,
              "sweep: worker threads, 0: all cores; simulate: runs in "
              "parallel (default 1, 0: all cores)");
@@ -40,7 +41,8 @@ DEFINE_string(planners, "",
               "simulate: planners to run, of dwa,teb,teb_vs (default: the "
               "scenario's list)");
 DEFINE_int32(seeds, 1,
-             "simulate: runs per planner, seeds seed .. seed + N - 1");
+             "simulate, sweep over scenarios: runs per planner, seeds seed .. "
+             "seed + N - 1");
 DEFINE_string(method, "",
               "Planning method: teb or teb_vs (overrides the problem file)");
 

@@ -225,7 +225,8 @@ std::vector<std::vector<double>> SweepPoints(const std::vector<SweepAxis>& axes,
 }
 
 std::string SweepJob::Key(const std::vector<SweepAxis>& axes) const {
-  std::string k = problem + "|" + MethodName(method) + "|";
+  std::string k = problem + "|" + method + "|";
+  if (seed >= 0) k += "seed=" + std::to_string(seed) + "|";
   for (size_t i = 0; i < axes.size(); ++i) {
     if (i) k += ";";
     k += std::string(axes[i].param->name) + "=" +
@@ -235,18 +236,24 @@ std::string SweepJob::Key(const std::vector<SweepAxis>& axes) const {
 }
 
 std::vector<SweepJob> MakeJobs(const std::vector<std::string>& problems,
-                               const std::vector<Method>& methods,
-                               const std::vector<std::vector<double>>& points) {
+                               const std::vector<std::string>& methods,
+                               const std::vector<std::vector<double>>& points,
+                               const std::vector<int64_t>& base_seeds,
+                               int seeds) {
   std::vector<SweepJob> jobs;
+  const bool scenarios = !base_seeds.empty();
   for (const auto& pt : points) {
-    for (const std::string& problem : problems) {
-      for (Method m : methods) {
-        SweepJob j;
-        j.index = static_cast<int>(jobs.size());
-        j.problem = problem;
-        j.method = m;
-        j.values = pt;
-        jobs.push_back(std::move(j));
+    for (size_t i = 0; i < problems.size(); ++i) {
+      for (const std::string& m : methods) {
+        for (int k = 0; k < (scenarios ? seeds : 1); ++k) {
+          SweepJob j;
+          j.index = static_cast<int>(jobs.size());
+          j.problem = problems[i];
+          j.method = m;
+          j.seed = scenarios ? base_seeds[i] + k : -1;
+          j.values = pt;
+          jobs.push_back(std::move(j));
+        }
       }
     }
   }
@@ -310,19 +317,61 @@ const std::vector<std::string>& MetricNames() {
   return names;
 }
 
-std::vector<std::string> RowColumns(const std::vector<SweepAxis>& axes) {
+const std::vector<std::string>& ScenarioMetricNames() {
+  static const std::vector<std::string> names = {"reached",
+                                                 "time_s",
+                                                 "end_position_error_m",
+                                                 "end_heading_error_rad",
+                                                 "path_length_m",
+                                                 "min_clearance_m",
+                                                 "collisions",
+                                                 "failed_plans",
+                                                 "cycles",
+                                                 "plan_ms_mean",
+                                                 "plan_ms_p95",
+                                                 "plan_ms_max",
+                                                 "domega_rotation_mean",
+                                                 "dv_rotation_mean",
+                                                 "domega_linear_mean",
+                                                 "domega_linear_std",
+                                                 "dv_linear_mean",
+                                                 "dv_linear_std"};
+  return names;
+}
+
+std::vector<std::string> RowColumns(const std::vector<SweepAxis>& axes,
+                                    bool scenario) {
   std::vector<std::string> c = {"job", "key", "problem", "method"};
+  if (scenario) c.push_back("seed");
   for (const SweepAxis& a : axes) c.push_back(a.param->name);
   c.push_back("status");
-  for (const std::string& m : MetricNames()) c.push_back(m);
+  for (const std::string& m : scenario ? ScenarioMetricNames() : MetricNames())
+    c.push_back(m);
   return c;
+}
+
+std::vector<std::string> ScenarioRowValues(const SweepJob& job,
+                                           const std::vector<SweepAxis>& axes,
+                                           const std::string& outcome,
+                                           const std::vector<double>& metrics) {
+  std::vector<std::string> v = {std::to_string(job.index), job.Key(axes),
+                                job.problem, job.method,
+                                std::to_string(job.seed)};
+  for (size_t i = 0; i < axes.size(); ++i)
+    v.push_back(ValueText(*axes[i].param, job.values[i]));
+  v.push_back(outcome);
+  for (size_t i = 0; i < ScenarioMetricNames().size(); ++i)
+    v.push_back(i < metrics.size()
+                    ? Num(metrics[i])
+                    : Num(std::numeric_limits<double>::quiet_NaN()));
+  return v;
 }
 
 std::vector<std::string> RowValues(const SweepJob& job,
                                    const std::vector<SweepAxis>& axes,
                                    const Result& r) {
   std::vector<std::string> v = {std::to_string(job.index), job.Key(axes),
-                                job.problem, MethodName(job.method)};
+                                job.problem, job.method};
   for (size_t i = 0; i < axes.size(); ++i)
     v.push_back(ValueText(*axes[i].param, job.values[i]));
   v.push_back(PlanStatusName(r.status));
@@ -468,8 +517,15 @@ StatusOr<std::vector<SummaryGroup>> Summarize(
     by_cols.push_back(c);
   }
   std::vector<std::pair<std::string, int>> metrics;
-  for (const std::string& m : MetricNames())
-    if (const int c = column(m); c >= 0) metrics.push_back({m, c});
+  for (const auto* names : {&MetricNames(), &ScenarioMetricNames()}) {
+    for (const std::string& m : *names) {
+      const int c = column(m);
+      const bool seen =
+          std::any_of(metrics.begin(), metrics.end(),
+                      [&](const auto& x) { return x.first == m; });
+      if (c >= 0 && !seen) metrics.push_back({m, c});
+    }
+  }
   std::map<std::pair<std::string, std::vector<std::string>>,
            std::map<std::string, std::vector<double>>>
       samples;
@@ -521,9 +577,15 @@ std::string SummaryTable(const std::vector<SummaryGroup>& groups,
                          const std::vector<std::string>& by,
                          const std::string& metric) {
   std::ostringstream o;
-  const std::vector<std::string> shown = {
-      metric,     "duration_s",         "solve_time_ms",
-      "feasible", "violation_velocity", "violation_acceleration"};
+  const bool scenario = !groups.empty() && groups[0].mean.count("reached");
+  const std::vector<std::string> shown =
+      scenario
+          ? std::vector<std::string>{metric,         "reached",
+                                     "time_s",       "end_position_error_m",
+                                     "plan_ms_mean", "domega_linear_mean"}
+          : std::vector<std::string>{
+                metric,     "duration_s",         "solve_time_ms",
+                "feasible", "violation_velocity", "violation_acceleration"};
   std::vector<std::string> cols;
   for (const std::string& m : shown)
     if (std::find(cols.begin(), cols.end(), m) == cols.end()) cols.push_back(m);

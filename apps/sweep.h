@@ -47,18 +47,25 @@ std::vector<std::vector<double>> SweepPoints(const std::vector<SweepAxis>& axes,
                                              int samples, uint64_t seed);
 
 struct SweepJob {
-  int index = 0;  // position in the whole (unsharded) job list
-  std::string problem;
-  Method method = Method::kTeb;
+  int index = 0;               // position in the whole (unsharded) job list
+  std::string problem;         // the input file: a problem or a scenario
+  std::string method;          // teb, teb_vs; scenarios also dwa
+  int64_t seed = -1;           // scenarios: the simulation seed; problems: -1
   std::vector<double> values;  // one per axis
-  // "problem|method|name=value;..." : what identifies a job in an output file.
+  // "problem|method|name=value;..." (problems) or
+  // "scenario|planner|seed=K|name=value;..." (scenarios): what identifies a
+  // job in an output file.
   std::string Key(const std::vector<SweepAxis>& axes) const;
 };
 
-// Jobs in a fixed order: points, then problems (as given), then methods.
+// Jobs in a fixed order: points, then problems (as given), then methods, then
+// seeds. `base_seeds` (scenarios only, one per problem): job seeds are
+// base_seeds[i] .. base_seeds[i] + seeds - 1; empty for problems.
 std::vector<SweepJob> MakeJobs(const std::vector<std::string>& problems,
-                               const std::vector<Method>& methods,
-                               const std::vector<std::vector<double>>& points);
+                               const std::vector<std::string>& methods,
+                               const std::vector<std::vector<double>>& points,
+                               const std::vector<int64_t>& base_seeds = {},
+                               int seeds = 1);
 
 // "--shard=i/n" with 0 <= i < n: the jobs whose index % n == i. Every job is in
 // exactly one of the n shards.
@@ -74,13 +81,22 @@ Status ApplyPoint(const std::vector<SweepAxis>& axes,
                   const std::vector<double>& values, PlannerConfig* config);
 
 // One output row: column names and values as text, in a fixed order: job, key,
-// problem, method, the swept parameters, then every metric.
-std::vector<std::string> RowColumns(const std::vector<SweepAxis>& axes);
+// problem, method, [seed,] the swept parameters, status, then every metric.
+// Scenario rows have the seed column, the run's outcome as status and the
+// closed-loop metrics (ScenarioMetricNames()).
+std::vector<std::string> RowColumns(const std::vector<SweepAxis>& axes,
+                                    bool scenario = false);
 std::vector<std::string> RowValues(const SweepJob& job,
                                    const std::vector<SweepAxis>& axes,
                                    const Result& result);
-// The metric columns of a row (numbers), as sweep-summary reads them.
+std::vector<std::string> ScenarioRowValues(const SweepJob& job,
+                                           const std::vector<SweepAxis>& axes,
+                                           const std::string& outcome,
+                                           const std::vector<double>& metrics);
+// The metric columns of a row (numbers), as sweep-summary reads them: of a
+// problem's plan, and of a scenario's closed-loop run.
 const std::vector<std::string>& MetricNames();
+const std::vector<std::string>& ScenarioMetricNames();
 
 // CSV (RFC 4180 quoting where needed) and JSON Lines, one row per line.
 std::string CsvLine(const std::vector<std::string>& fields);

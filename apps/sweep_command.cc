@@ -13,7 +13,9 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <mutex>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <set>
 #include <thread>
@@ -22,6 +24,8 @@
 #include "apps/flags.h"
 #include "apps/sweep.h"
 #include "core/json_io.h"
+#include "core/scenario.h"
+#include "sim/simulator.h"
 
 namespace tebvs::app {
 namespace {
@@ -48,25 +52,64 @@ StatusOr<std::vector<std::string>> ExpandInputs(
   return out;
 }
 
-StatusOr<std::vector<Method>> ParseMethods(const std::string& text) {
-  std::vector<Method> out;
+// Methods (problems: teb, teb_vs) or planners (scenarios: also dwa).
+StatusOr<std::vector<std::string>> ParseMethods(const std::string& text,
+                                                bool scenarios) {
+  std::vector<std::string> out;
   std::string cur;
   for (size_t i = 0; i <= text.size(); ++i) {
     if (i < text.size() && text[i] != ',') {
       cur += text[i];
       continue;
     }
-    if (cur == "teb") {
-      out.push_back(Method::kTeb);
-    } else if (cur == "teb_vs") {
-      out.push_back(Method::kTebVs);
+    if (cur == "teb" || cur == "teb_vs" || (scenarios && cur == "dwa")) {
+      if (std::find(out.begin(), out.end(), cur) != out.end())
+        return InvalidArgumentError("--methods: '" + cur + "' listed twice");
+      out.push_back(cur);
+    } else if (cur == "dwa") {
+      return InvalidArgumentError(
+          "--methods: dwa runs on scenarios (tebvs simulate files) only");
     } else {
       return InvalidArgumentError(
-          "--methods: expected teb and/or teb_vs, got '" + cur + "'");
+          std::string("--methods: expected ") +
+          (scenarios ? "dwa, teb and/or teb_vs" : "teb and/or teb_vs") +
+          ", got '" + cur + "'");
     }
     cur.clear();
   }
   return out;
+}
+
+// A scenario file has a "problem" object at its root; anything else is read
+// as a problem (and its errors reported as such).
+bool IsScenarioFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  return !j.is_discarded() && j.is_object() && j.contains("problem") &&
+         j["problem"].is_object();
+}
+
+// The closed-loop metrics of a run, in ScenarioMetricNames() order.
+std::vector<double> ScenarioMetrics(const RunMetrics& m) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  return {m.reached ? 1.0 : 0.0,
+          m.time,
+          m.end_position_error,
+          m.end_heading_error,
+          m.path_length,
+          m.min_clearance ? *m.min_clearance : nan,
+          static_cast<double>(m.collisions),
+          static_cast<double>(m.failed_plans),
+          static_cast<double>(m.cycles),
+          m.plan_ms_mean,
+          m.plan_ms_p95,
+          m.plan_ms_max,
+          m.variation[1].mean,
+          m.variation[0].mean,
+          m.variation[3].mean,
+          m.variation[3].stddev,
+          m.variation[2].mean,
+          m.variation[2].stddev};
 }
 
 std::string Duration(double s) {
@@ -126,7 +169,8 @@ int UsageError(const std::string& message) {
 
 int RunSweep(const std::vector<std::string>& inputs) {
   if (inputs.empty())
-    return UsageError("sweep needs PROBLEM.json files or globs");
+    return UsageError(
+        "sweep needs PROBLEM.json or SCENARIO.json files or globs");
   const std::string out_path = FlagString("out");
   if (out_path.empty())
     return UsageError("sweep needs --out FILE (.csv or .jsonl)");
@@ -141,32 +185,63 @@ int RunSweep(const std::vector<std::string>& inputs) {
     return UsageError("--random: name the parameters to sample in --grid");
   if (Status s = CheckSpaceSize(*axes, random); !s.ok())
     return UsageError(s.message());
-  StatusOr<std::vector<Method>> methods = ParseMethods(FlagString("methods"));
-  if (!methods.ok()) return UsageError(methods.status().message());
   StatusOr<Shard> shard = ParseShard(FlagString("shard"));
   if (!shard.ok()) return UsageError(shard.status().message());
   int threads = std::stoi(FlagString("threads"));
   if (threads <= 0) threads = std::max(1u, std::thread::hardware_concurrency());
+  const int seeds = std::stoi(FlagString("seeds"));
 
   StatusOr<std::vector<std::string>> files = ExpandInputs(inputs);
   if (!files.ok()) return UsageError(files.status().message());
-  // Load and check every problem with every point before any job runs.
+  // Problems or scenarios (tebvs simulate files), not both.
+  const bool scenarios = IsScenarioFile(files->front());
+  for (const std::string& f : *files) {
+    if (IsScenarioFile(f) != scenarios)
+      return UsageError(f + ": is a " + (scenarios ? "problem" : "scenario") +
+                        " and " + files->front() + " a " +
+                        (scenarios ? "scenario" : "problem") +
+                        ": sweep one kind at a time");
+  }
+  if (seeds < 1 || seeds > 100000)
+    return UsageError("--seeds: expected 1 to 100000, got " +
+                      std::to_string(seeds));
+  if (!scenarios && seeds != 1)
+    return UsageError("--seeds: problems have no seed (scenarios only)");
+  StatusOr<std::vector<std::string>> methods =
+      ParseMethods(!FlagWasSet("methods") && scenarios ? "dwa,teb,teb_vs"
+                                                       : FlagString("methods"),
+                   scenarios);
+  if (!methods.ok()) return UsageError(methods.status().message());
+  // Load and check every input with every point before any job runs.
   std::vector<Problem> problems;
+  std::vector<Scenario> scenario_list;
+  std::vector<int64_t> base_seeds;
   const std::vector<std::vector<double>> points =
       SweepPoints(*axes, random, std::stoull(FlagString("seed")));
   for (const std::string& f : *files) {
-    StatusOr<Problem> p = LoadProblemFile(f);
-    if (!p.ok()) return UsageError(p.status().message());
+    PlannerConfig config;
+    if (scenarios) {
+      StatusOr<Scenario> sc = LoadScenarioFile(f);
+      if (!sc.ok()) return UsageError(sc.status().message());
+      config = sc->problem.config;
+      base_seeds.push_back(sc->seed);
+      scenario_list.push_back(std::move(sc).value());
+    } else {
+      StatusOr<Problem> p = LoadProblemFile(f);
+      if (!p.ok()) return UsageError(p.status().message());
+      config = p->config;
+      problems.push_back(std::move(p).value());
+    }
     for (const auto& pt : points) {
-      PlannerConfig c = p->config;
+      PlannerConfig c = config;
       if (Status s = ApplyPoint(*axes, pt, &c); !s.ok())
         return UsageError(f + ": " + s.message());
     }
-    problems.push_back(std::move(p).value());
   }
-  std::vector<SweepJob> all = MakeJobs(*files, *methods, points);
+  std::vector<SweepJob> all =
+      MakeJobs(*files, *methods, points, base_seeds, seeds);
   std::vector<SweepJob> jobs = SelectShard(all, *shard);
-  const std::vector<std::string> columns = RowColumns(*axes);
+  const std::vector<std::string> columns = RowColumns(*axes, scenarios);
 
   // Resume: keep the complete rows of an existing file, skip their jobs.
   std::set<std::string> done;
@@ -215,17 +290,29 @@ int RunSweep(const std::vector<std::string>& inputs) {
   auto worker = [&] {
     for (size_t k = next++; k < todo.size(); k = next++) {
       const SweepJob& job = todo[k];
-      Problem p = problems[problem_of[job.problem]];
-      p.method = job.method;
       std::vector<std::string> row;
-      if (Status s = ApplyPoint(*axes, job.values, &p.config); !s.ok()) {
-        row = RowValues(job, *axes, Result());
-        row[4 + axes->size()] = "error";
+      if (scenarios) {
+        // Each run with its own planners and robot: nothing is shared.
+        Scenario sc = scenario_list[problem_of[job.problem]];
+        StatusOr<RunResult> r =
+            ApplyPoint(*axes, job.values, &sc.problem.config).ok()
+                ? Simulate(sc, job.method, job.seed)
+                : StatusOr<RunResult>(InvalidArgumentError("point"));
+        row = ScenarioRowValues(
+            job, *axes, r.ok() ? OutcomeName(r->metrics.outcome) : "error",
+            r.ok() ? ScenarioMetrics(r->metrics) : std::vector<double>());
       } else {
-        // Each job in its own planner: nothing is shared between jobs.
-        StatusOr<Result> r = MakePlanner().Plan(p);
-        row = RowValues(job, *axes, r.ok() ? *r : Result());
-        if (!r.ok()) row[4 + axes->size()] = "error";
+        Problem p = problems[problem_of[job.problem]];
+        p.method = job.method == "teb_vs" ? Method::kTebVs : Method::kTeb;
+        if (Status s = ApplyPoint(*axes, job.values, &p.config); !s.ok()) {
+          row = RowValues(job, *axes, Result());
+          row[4 + axes->size()] = "error";
+        } else {
+          // Each job in its own planner: nothing is shared between jobs.
+          StatusOr<Result> r = MakePlanner().Plan(p);
+          row = RowValues(job, *axes, r.ok() ? *r : Result());
+          if (!r.ok()) row[4 + axes->size()] = "error";
+        }
       }
       std::lock_guard<std::mutex> lock(mu);
       rows[k] = std::move(row);
@@ -292,9 +379,16 @@ int RunSweepSummary(const std::vector<std::string>& inputs) {
       merged.rows.push_back(std::move(row));
     }
   }
-  const std::string metric = FlagString("metric");
-  if (std::find(MetricNames().begin(), MetricNames().end(), metric) ==
-      MetricNames().end())
+  // Scenario rows (closed-loop runs) default to the time of the run.
+  const bool scenario_rows =
+      std::find(merged.columns.begin(), merged.columns.end(), "reached") !=
+      merged.columns.end();
+  const std::string metric = FlagWasSet("metric") || !scenario_rows
+                                 ? FlagString("metric")
+                                 : std::string("time_s");
+  const std::vector<std::string>& known =
+      scenario_rows ? ScenarioMetricNames() : MetricNames();
+  if (std::find(known.begin(), known.end(), metric) == known.end())
     return UsageError("--metric: unknown metric '" + metric + "'");
   StatusOr<std::vector<SummaryGroup>> groups = Summarize(merged, by);
   if (!groups.ok()) return UsageError(groups.status().message());

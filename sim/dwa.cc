@@ -120,6 +120,17 @@ StatusOr<PlannerOutput> DwaPlanner::Compute(const PlannerInput& in) {
   if (path.empty()) path = {pose.position(), goal};
   const bool use_front =
       !(in.final_goal && goal_dist <= dwa.forward_point_distance);
+  // dwa_local_planner scores the front point against the goal moved
+  // forward_point_distance further along the path's last direction.
+  Vec2 front_goal = goal;
+  {
+    const Vec2 a = path.size() >= 2 ? path[path.size() - 2] : pose.position();
+    const double len = std::hypot(goal.x - a.x, goal.y - a.y);
+    const double th = len > 1e-9 ? std::atan2(goal.y - a.y, goal.x - a.x)
+                                 : in.goal.pose.theta();
+    front_goal = {goal.x + dwa.forward_point_distance * std::cos(th),
+                  goal.y + dwa.forward_point_distance * std::sin(th)};
+  }
   const double check_time = dwa.sim_time + dwa.stop_time_buffer;
 
   // The obstacles any rollout can reach, found once through the broad phase,
@@ -208,7 +219,7 @@ StatusOr<PlannerOutput> DwaPlanner::Compute(const PlannerInput& in) {
                 e.y + dwa.forward_point_distance * std::sin(end.theta())};
             s.cost += 0.5 * dwa.path_distance_bias * PathDistance(f, path) +
                       0.5 * dwa.goal_distance_bias *
-                          std::hypot(f.x - goal.x, f.y - goal.y);
+                          std::hypot(f.x - front_goal.x, f.y - front_goal.y);
           }
         }
         samples_.push_back(s);

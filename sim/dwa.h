@@ -13,7 +13,8 @@
 // + occdist_scale max over the rollout of 252 exp(-cost_scaling_factor d)
 // where `end` is the rollout's last point, `front` the point
 // forward_point_distance ahead of it, d_path the distance to the global path
-// ahead, d_goal to the local goal and d the footprint's clearance (the
+// ahead, d_goal to the local goal (for `front`: the goal moved on by
+// forward_point_distance along the path) and d the footprint's clearance (the
 // costmap's inflation decay applied to the exact clearance). The lowest cost
 // wins (ties: the faster sample). Near the final goal the `front` terms are
 // dropped, and within xy_goal_tolerance the robot stops and turns in place to

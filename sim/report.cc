@@ -381,7 +381,8 @@ std::string PathsSvg(const Scenario& sc,
     }
     plot.Legend(planners[k], color);
   }
-  plot.Legend("start (black), goal (green)", "black");
+  plot.Legend("start", "black");
+  plot.Legend("goal", "#2ca02c");
   return SvgPlot::Document({&plot});
 }
 

@@ -55,7 +55,7 @@ class SvgPlot {
   double Py(double y) const;
   Options options_;
   double x0_, x1_, y0_, y1_;
-  double left_ = 70, right_ = 150, top_ = 34, bottom_ = 50;
+  double left_ = 70, right_ = 170, top_ = 34, bottom_ = 50;
   std::string body_;
   struct Entry {
     std::string label, color, dash;

@@ -110,9 +110,8 @@ TEST(SweepGrid, SpacesBeyondAMillionPointsAreRefused) {
 }
 
 TEST(SweepShards, PartitionTheJobListExactly) {
-  const auto jobs =
-      MakeJobs({"a.json", "b.json", "c.json"}, {Method::kTeb, Method::kTebVs},
-               {{1.0}, {2.0}, {3.0}, {4.0}, {5.0}});
+  const auto jobs = MakeJobs({"a.json", "b.json", "c.json"}, {"teb", "teb_vs"},
+                             {{1.0}, {2.0}, {3.0}, {4.0}, {5.0}});
   ASSERT_EQ(jobs.size(), 30u);
   for (int n : {1, 2, 3, 7, 30, 31}) {
     std::vector<int> seen(jobs.size(), 0);
@@ -259,6 +258,84 @@ TEST(SweepCommand, SameRowsForOneAndTwoThreadsAndResumeSkipsDoneJobs) {
   EXPECT_EQ(jobs.size(), 16u);
 }
 
+TEST(SweepShards, ScenarioJobsRunEverySeed) {
+  const std::vector<SweepJob> jobs = MakeJobs(
+      {"a.json", "b.json"}, {"dwa", "teb"}, {{1.0}, {2.0}}, {5, 10}, 3);
+  ASSERT_EQ(jobs.size(), 24u);  // 2 points x 2 scenarios x 2 planners x 3
+  EXPECT_EQ(jobs[0].seed, 5);
+  EXPECT_EQ(jobs[2].seed, 7);
+  EXPECT_EQ(jobs[3].method, "teb");
+  EXPECT_EQ(jobs[6].problem, "b.json");
+  EXPECT_EQ(jobs[6].seed, 10);
+  EXPECT_EQ(jobs[12].values, std::vector<double>{2.0});
+  std::vector<SweepAxis> axes(1);
+  axes[0].param = FindParameter("v_std");
+  EXPECT_EQ(jobs[7].Key(axes), "b.json|dwa|seed=11|v_std=1");
+  // Problems keep the key they always had (resume of old files).
+  EXPECT_EQ(MakeJobs({"a.json"}, {"teb"}, {{1.0}})[0].Key(axes),
+            "a.json|teb|v_std=1");
+  EXPECT_EQ(MakeJobs({"a.json"}, {"teb"}, {{1.0}})[0].seed, -1);
+}
+
+// Closed-loop runs over scenarios: the same rows (but the planning times) on
+// one and two threads, a seed column, the outcome as status, the summary.
+TEST(SweepCommand, ScenarioSweepsRunTheSimulation) {
+  const std::string one = ::testing::TempDir() + "/sweep_sc1.csv";
+  const std::string two = ::testing::TempDir() + "/sweep_sc2.csv";
+  std::remove(one.c_str());
+  std::remove(two.c_str());
+  const std::string args =
+      "sweep test/data/scenarios/short.json --grid=max_vel_x=0.3,0.5 "
+      "--seeds=2 --max_time=20 --out ";
+  ProgramRun r = Tebvs(args + one + " --threads=1");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = Tebvs(args + two + " --threads=2");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  StatusOr<RowTable> a = ReadRows(one), b = ReadRows(two);
+  ASSERT_TRUE(a.ok() && b.ok());
+  ASSERT_EQ(a->rows.size(), 12u);  // 2 points x 3 planners x 2 seeds
+  const auto& cols = a->columns;
+  auto col = [&](const std::string& n) {
+    return std::find(cols.begin(), cols.end(), n) - cols.begin();
+  };
+  EXPECT_EQ(cols[4], "seed");
+  EXPECT_EQ(cols[5], "max_vel_x");
+  EXPECT_EQ(cols[6], "status");
+  const auto stable_end = col("plan_ms_mean");
+  for (size_t i = 0; i < a->rows.size(); ++i) {
+    for (long c = 0; c < stable_end; ++c)
+      EXPECT_EQ(a->rows[i][c], b->rows[i][c]) << i << " " << cols[c];
+    for (size_t c = col("domega_rotation_mean"); c < cols.size(); ++c)
+      EXPECT_EQ(a->rows[i][c], b->rows[i][c]) << i << " " << cols[c];
+    EXPECT_EQ(a->rows[i][6], "reached") << i;
+  }
+  EXPECT_EQ(a->rows[0][3], "dwa");
+  EXPECT_EQ(a->rows[0][4], "3");
+  EXPECT_EQ(a->rows[1][4], "4");
+  EXPECT_EQ(a->rows[2][3], "teb");
+  // The same run as tebvs simulate: teb, seed 3, max_vel_x 0.5.
+  const std::string d = ::testing::TempDir() + "/sweep_sc_sim";
+  r = Tebvs(
+      "simulate test/data/scenarios/short.json --planners=teb "
+      "--max_vel_x=0.5 --max_time=20 --out_dir " +
+      d);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string report = Slurp(d + "/report.json");
+  const std::string time = a->rows[8][col("time_s")];
+  EXPECT_EQ(a->rows[8][3], "teb");
+  EXPECT_EQ(a->rows[8][5], "0.5");
+  EXPECT_NE(report.find("\"time\": " + time), std::string::npos)
+      << time << "\n"
+      << report.substr(0, 600);
+
+  r = Tebvs("sweep-summary " + one + " --by=max_vel_x");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("| method | max_vel_x | rows | time_s mean (sd) |"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("| dwa | 0.3 | 2 |"), std::string::npos) << r.out;
+}
+
 // Bad spaces and bad problems fail with exit code 2 before any job runs: no
 // output file appears.
 TEST(SweepCommand, InvalidSweepsStopBeforeAnyJob) {
@@ -277,7 +354,24 @@ TEST(SweepCommand, InvalidSweepsStopBeforeAnyJob) {
            out,
        ""},
       {"sweep examples/straight.json --methods=dwa --out " + out,
-       "tebvs: --methods: expected teb and/or teb_vs, got 'dwa'\n"},
+       "tebvs: --methods: dwa runs on scenarios (tebvs simulate files) "
+       "only\n"},
+      {"sweep examples/straight.json --methods=mpc --out " + out,
+       "tebvs: --methods: expected teb and/or teb_vs, got 'mpc'\n"},
+      {"sweep examples/straight.json --seeds=2 --out " + out,
+       "tebvs: --seeds: problems have no seed (scenarios only)\n"},
+      {"sweep test/data/scenarios/short.json examples/straight.json --out " +
+           out,
+       "tebvs: examples/straight.json: is a problem and "
+       "test/data/scenarios/short.json a scenario: sweep one kind at a "
+       "time\n"},
+      {"sweep test/data/scenarios/short.json --methods=teb,mpc --out " + out,
+       "tebvs: --methods: expected dwa, teb and/or teb_vs, got 'mpc'\n"},
+      {"sweep test/data/scenarios/short.json --grid=v_std=-1 --out " + out,
+       "tebvs: --grid: v_std: must be >= 0, got -1\n"},
+      {"sweep test/data/bad_scenarios/negative_noise.json --out " + out,
+       "tebvs: test/data/bad_scenarios/negative_noise.json: "
+       "/simulation/noise/v_std: must be >= 0, got -0.1\n"},
       {"sweep examples/straight.json",
        "tebvs: sweep needs --out FILE (.csv or .jsonl)\n"},
   };

@@ -1,0 +1,123 @@
+#!/usr/bin/env python3
+"""Runs BARN worlds in closed loop with DWA, classic TEB and TEB-VS and prints the table.
+
+usage: python3 bench/barn.py [--build BUILD_DIR] [--out OUT_DIR] [--jobs N] [--seeds N]
+                             [--planners dwa,teb,teb_vs] [WORLD.json | K ...]
+
+Without worlds: all of ../shared/datasets/barn/. A world is a scenario file or a BARN index K.
+Each world runs `tebvs simulate` into OUT_DIR/barn_K/ (report.json, report.md, traces, plots)
+and gets OUT_DIR/barn_K.csv, one row per planner; OUT_DIR/summary.csv holds every row. Prints
+one row per planner: success, collision and timeout rate, mean time to goal over the successful
+runs, mean and p95 planning time per cycle (pooled over every cycle of every world), and BARN's
+score (success * t_opt / clip(t, 2 t_opt, 8 t_opt), t_opt = path length / 2 m/s, as in
+the-barn-challenge at bf5a226). Worlds run in parallel (--jobs, default 2), each planner in its
+own process, so planning times are measured on a loaded machine: compare them within one run.
+"""
+import argparse
+import csv
+import glob
+import json
+import math
+import os
+import subprocess
+import sys
+from concurrent.futures import ThreadPoolExecutor
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+BARN = os.path.normpath(os.path.join(HERE, "..", "..", "shared", "datasets", "barn"))
+FIELDS = ["world", "planner", "runs", "success_rate", "collision_rate", "timeout_rate",
+          "mean_time_to_goal", "mean_end_position_error", "mean_path_length", "min_clearance",
+          "plan_ms_mean", "plan_ms_p95", "plan_ms_max", "cycles", "failed_plans", "score"]
+
+
+def path_length(points):
+    return sum(math.dist(a, b) for a, b in zip(points, points[1:]))
+
+
+def run_world(args, path):
+    name = os.path.splitext(os.path.basename(path))[0]
+    out_dir = os.path.join(args.out, name)
+    cmd = [os.path.join(args.build, "tebvs"), "simulate", path, "--out_dir", out_dir,
+           f"--seeds={args.seeds}", f"--planners={args.planners}"] + args.extra
+    p = subprocess.run(cmd, capture_output=True, text=True)
+    if p.returncode != 0:
+        sys.exit(f"barn.py: {' '.join(cmd)} failed ({p.returncode}): {p.stderr.strip()}")
+    report = json.load(open(os.path.join(out_dir, "report.json")))
+    scenario = json.load(open(path))
+    t_opt = path_length(scenario.get("global_path", [])) / 2.0
+    rows = []
+    for planner, entry in report["planners"].items():
+        s = entry["summary"]
+        scores = []
+        for r in entry["runs"]:
+            if r["outcome"] == "reached" and t_opt > 0:
+                scores.append(t_opt / min(max(r["time"], 2 * t_opt), 8 * t_opt))
+            else:
+                scores.append(0.0)
+        rows.append({
+            "world": name, "planner": planner, "runs": s["runs"],
+            "success_rate": s["success_rate"], "collision_rate": s["collision_rate"],
+            "timeout_rate": s["timeout_rate"], "mean_time_to_goal": s["mean_time_to_goal"],
+            "mean_end_position_error": s["mean_end_position_error"],
+            "mean_path_length": s["mean_path_length"], "min_clearance": s["min_clearance"],
+            "plan_ms_mean": s["planning_ms"]["mean"], "plan_ms_p95": s["planning_ms"]["p95"],
+            "plan_ms_max": s["planning_ms"]["max"], "cycles": s["cycles"],
+            "failed_plans": s["failed_plans"], "score": sum(scores) / len(scores)})
+    with open(os.path.join(args.out, name + ".csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, FIELDS)
+        w.writeheader()
+        w.writerows(rows)
+    print(f"barn.py: {name}: " + ", ".join(
+        f"{r['planner']} {'ok' if r['success_rate'] == 1 else 'FAIL'}" for r in rows),
+        file=sys.stderr, flush=True)
+    return rows
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("worlds", nargs="*")
+    ap.add_argument("--build", default="build")
+    ap.add_argument("--out", default="build/barn")
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--seeds", type=int, default=1)
+    ap.add_argument("--planners", default="dwa,teb,teb_vs")
+    ap.add_argument("--extra", action="append", default=[],
+                    help="a further tebvs flag, e.g. --extra=--max_solve_time=0.005")
+    args = ap.parse_args()
+    worlds = []
+    for w in args.worlds or sorted(glob.glob(os.path.join(BARN, "barn_*.json")),
+                                   key=lambda p: int(p.rsplit("_", 1)[1].split(".")[0])):
+        worlds.append(os.path.join(BARN, f"barn_{w}.json") if w.isdigit() else w)
+    os.makedirs(args.out, exist_ok=True)
+    with ThreadPoolExecutor(args.jobs) as pool:
+        per_world = list(pool.map(lambda p: run_world(args, p), worlds))
+    rows = [r for rs in per_world for r in rs]
+    with open(os.path.join(args.out, "summary.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, FIELDS)
+        w.writeheader()
+        w.writerows(rows)
+
+    print(f"{len(worlds)} BARN worlds x {args.seeds} seed(s), one run of bench/barn.py\n")
+    print("| planner | success | collision | timeout | mean time to goal [s] | "
+          "planning per cycle mean / p95 [ms] | score |")
+    print("| --- | --- | --- | --- | --- | --- | --- |")
+    for planner in args.planners.split(","):
+        mine = [r for r in rows if r["planner"] == planner]
+        if not mine:
+            continue
+        n = sum(r["runs"] for r in mine)
+        rate = lambda k: sum(r[k] * r["runs"] for r in mine) / n
+        reached = [(r["mean_time_to_goal"], r["success_rate"] * r["runs"]) for r in mine
+                   if r["mean_time_to_goal"] is not None]
+        t = sum(a * b for a, b in reached) / max(1e-9, sum(b for _, b in reached))
+        cycles = sum(r["cycles"] for r in mine)
+        plan_mean = sum(r["plan_ms_mean"] * r["cycles"] for r in mine) / max(1, cycles)
+        plan_p95 = sorted(r["plan_ms_p95"] for r in mine)[len(mine) // 2]
+        print(f"| {planner} | {rate('success_rate'):.2f} | {rate('collision_rate'):.2f} | "
+              f"{rate('timeout_rate'):.2f} | {t:.2f} | {plan_mean:.2f} / {plan_p95:.2f} | "
+              f"{rate('score'):.4f} |")
+    print("\np95: the median over worlds of each world's p95.")
+
+
+if __name__ == "__main__":
+    main()

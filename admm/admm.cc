@@ -164,7 +164,9 @@ RoundOutcome AdmmCoordinator::SolveRound(TebProblem* problem, const Band& band,
   for (int it = 0; it < budget && iterations_ < options_.max_iterations; ++it) {
     const double spent =
         std::chrono::duration<double>(Clock::now() - t0).count();
-    if (time_left > 0 && spent >= time_left) {
+    // The plan's first ADMM iteration always runs (minimum progress, as the
+    // planner's first round and the solver's first iteration).
+    if (time_left > 0 && spent >= time_left && iterations_ > 0) {
       out.time_limit = true;
       break;
     }

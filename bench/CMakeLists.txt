@@ -14,3 +14,5 @@ endfunction()
 
 tebvs_add_bench(teb_bench teb_bench.cc)
 tebvs_add_bench(collision_bench collision_bench.cc)
+# The 10^4-cycle closed-loop run (memory and planning time over time): docs/benchmarks.md.
+tebvs_add_bench(long_run long_run.cc)

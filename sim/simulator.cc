@@ -270,4 +270,81 @@ StatusOr<RunResult> Simulate(
   return run;
 }
 
+StatusOr<LoopStats> SimulateLoop(
+    const Scenario& scenario, LocalPlanner* planner, int64_t seed, int cycles,
+    const std::function<void(int, const TraceSample&)>& on_cycle) {
+  const Problem& world = scenario.problem;
+  const SimulationOptions& sim = world.config.simulation;
+  std::shared_ptr<const CollisionScene> scene;
+  if (!world.obstacles.empty() || world.map) {
+    StatusOr<std::shared_ptr<const CollisionScene>> built =
+        CollisionScene::Build(world);
+    if (!built.ok()) return built.status();
+    scene = std::move(built).value();
+  }
+  const Footprint footprint = Footprint::From(world.config.robot.footprint);
+  SimRobot robot(world.config.robot, sim, static_cast<uint64_t>(seed));
+  robot.Reset(world.start);
+  planner->Reset();
+  // Leg k drives to ends[k % 2] along paths[k % 2].
+  GoalState back;
+  back.pose = Pose2(world.start.pose.x(), world.start.pose.y(),
+                    NormalizeAngle(world.start.pose.theta() + kPi));
+  const GoalState ends[2] = {world.goal, back};
+  std::vector<Vec2> paths[2] = {scenario.global_path, scenario.global_path};
+  std::reverse(paths[1].begin(), paths[1].end());
+  auto follower =
+      std::make_unique<PathFollower>(paths[0], ends[0], sim.lookahead);
+  LoopStats stats;
+  bool in_collision = false;
+  for (int cycle = 0; cycle < cycles; ++cycle) {
+    const double t = cycle * sim.control_period;
+    const RobotState& state = robot.state();
+    TraceSample s;
+    s.t = t;
+    s.pose = state.pose;
+    s.v = state.v;
+    s.vy = state.vy;
+    s.omega = state.omega;
+    s.clearance = scene ? scene->Clearance(footprint, state.pose, t).distance
+                        : std::numeric_limits<double>::infinity();
+    const bool colliding = s.clearance < 0.0;
+    if (colliding && !in_collision) ++stats.collisions;
+    in_collision = colliding;
+    const Pose2& g = ends[stats.legs % 2].pose;
+    if (std::hypot(g.x() - s.pose.x(), g.y() - s.pose.y()) <=
+            sim.xy_goal_tolerance &&
+        std::abs(NormalizeAngle(g.theta() - s.pose.theta())) <=
+            sim.yaw_goal_tolerance) {
+      ++stats.legs;
+      follower = std::make_unique<PathFollower>(
+          paths[stats.legs % 2], ends[stats.legs % 2], sim.lookahead);
+    }
+    PlannerInput in;
+    in.time = t;
+    in.state.pose = robot.MeasuredPose();
+    in.state.v = state.v;
+    in.state.vy = state.vy;
+    in.state.omega = state.omega;
+    follower->Target(in.state.pose, &in);
+    const auto t0 = std::chrono::steady_clock::now();
+    StatusOr<PlannerOutput> out = planner->Compute(in);
+    s.planning_ms = std::chrono::duration<double, std::milli>(
+                        std::chrono::steady_clock::now() - t0)
+                        .count();
+    if (!out.ok()) return out.status();
+    s.command = out->command;
+    s.plan_ok = out->ok;
+    s.plan_status = out->status;
+    s.plan_poses = static_cast<int>(out->plan.size());
+    s.plan_iterations = out->iterations;
+    s.phase = PhaseOf(s.command, sim.phase_radius);
+    if (!out->ok) ++stats.failed_plans;
+    if (on_cycle) on_cycle(cycle, s);
+    robot.Step(s.command);
+    ++stats.cycles;
+  }
+  return stats;
+}
+
 }  // namespace tebvs

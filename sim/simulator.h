@@ -118,6 +118,21 @@ StatusOr<RunResult> Simulate(
     const Scenario& scenario, LocalPlanner* planner, int64_t seed,
     const std::function<void(const TraceSample&)>& on_cycle = nullptr);
 
+// A long run: drives back and forth between the scenario's start and goal
+// (the global path reversed on every return, the goal heading turned round)
+// for `cycles` control cycles, never stopping at a collision, keeping no trace
+// (memory stays what the planner needs). `on_cycle` gets the cycle index and
+// its sample. For the long-run test and bench/long_run.
+struct LoopStats {
+  int cycles = 0;
+  int legs = 0;  // goals reached
+  int collisions = 0;
+  int failed_plans = 0;
+};
+StatusOr<LoopStats> SimulateLoop(
+    const Scenario& scenario, LocalPlanner* planner, int64_t seed, int cycles,
+    const std::function<void(int, const TraceSample&)>& on_cycle = nullptr);
+
 }  // namespace tebvs
 
 #endif  // TEBVS_SIM_SIMULATOR_H_

@@ -159,7 +159,8 @@ BandedLmSummary BandedLevenbergMarquardt::Solve(const BandedLmOptions& o) {
   while (sum.successful_steps < o.max_iterations) {
     if (trials >= o.max_trials_per_iteration)
       break;  // no acceptable step: as g2o, give up
-    if (o.max_time_seconds > 0 &&
+    // The first iteration always runs: a plan under any budget makes progress.
+    if (o.max_time_seconds > 0 && sum.iterations > 0 &&
         std::chrono::duration<double>(Clock::now() - start).count() >=
             o.max_time_seconds) {
       sum.time_limit = true;

@@ -220,7 +220,10 @@ StatusOr<Result> Planner::Plan(const Problem& p) {
   bool failed = false;
   ceres::TerminationType last = ceres::NO_CONVERGENCE;
   for (int round = 0; round < cfg.optimization.no_outer_iterations; ++round) {
-    if (budget > 0 && elapsed() >= budget) {
+    // The first round always runs, with at least one solver iteration: under a
+    // budget below the cost of one iteration the robot still gets an optimized
+    // command (docs/design.md, "Time budget").
+    if (round > 0 && budget > 0 && elapsed() >= budget) {
       time_up = true;
       break;
     }

@@ -219,7 +219,13 @@ StatusOr<Result> Planner::Plan(const Problem& p) {
   bool time_up = false;
   bool failed = false;
   ceres::TerminationType last = ceres::NO_CONVERGENCE;
+  // A cold TEB-VS plan with obstacles associated to the band starts with one
+  // classic round (penalties only) and splits from that band: ADMM from the
+  // initial band let examples/obstacles.json cross a segment obstacle and
+  // threw a pose into the field of BARN world 195 (docs/design.md).
+  bool classic_first = false;
   for (int round = 0; round < cfg.optimization.no_outer_iterations; ++round) {
+    if (classic_first && round == 1) teb.reset();
     // The first round always runs, with at least one solver iteration: under a
     // budget below the cost of one iteration the robot still gets an optimized
     // command (docs/design.md, "Time budget").
@@ -250,18 +256,23 @@ StatusOr<Result> Planner::Plan(const Problem& p) {
         teb.reset();
       }
     }
+    if (round == 0 && split && !warm) {
+      for (const std::vector<int>& a : association)
+        classic_first = classic_first || !a.empty();
+    }
+    const bool split_round = split && !(classic_first && round == 0);
     bool rebuilt = false;
     if (!teb) {
       teb = std::make_unique<TebProblem>(&band, p, via, dt_mode,
                                          scene ? &obstacle_terms : nullptr,
-                                         split ? &families : nullptr);
+                                         split_round ? &families : nullptr);
       ++result.stats.problem_builds;
       rebuilt = true;
     }
     *teb->obstacle_weight_scale() = weight_multiplier;
     if (budget > 0)
       options.max_solver_time_in_seconds = std::max(budget - elapsed(), 1e-6);
-    if (split) {
+    if (split_round) {
       BandedLmOptions lm;
       lm.max_iterations = cfg.optimization.no_inner_iterations;
       lm.initial_trust_region_radius =

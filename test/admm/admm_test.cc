@@ -346,6 +346,28 @@ TEST(Threads, ClassicAndTebVsInTwoThreadsMatchSingleThreadedRuns) {
   EXPECT_FALSE(ref_vs[0].admm_history.empty());
 }
 
+// A cold plan with obstacles near the band runs its first round classic, then
+// splits. Splitting from the initial band let the band of
+// examples/obstacles.json cross the end of its segment obstacle (status
+// infeasible, 0.09 m deep).
+TEST(TebVs, ColdPlanWithObstaclesStaysClear) {
+  Problem p = Load("examples/obstacles.json");
+  p.method = Method::kTebVs;
+  const Result r = MakePlanner().Plan(p).value();
+  EXPECT_TRUE(r.feasible);
+  EXPECT_NE(r.status, PlanStatus::kInfeasible);
+  ASSERT_TRUE(r.min_clearance.has_value());
+  EXPECT_GT(*r.min_clearance, 0.15);  // min_obstacle_dist 0.2
+  EXPECT_LE(r.violations.clearance, 1e-2);
+  EXPECT_LE(r.violations.velocity, 1e-4);
+  EXPECT_LE(r.violations.acceleration, 1e-3);
+  EXPECT_LE(r.violations.kinematics, 1e-4);
+  // The classic round's problem, then the split one.
+  EXPECT_EQ(r.stats.outer_iterations,
+            p.config.optimization.no_outer_iterations);
+  EXPECT_GE(r.stats.problem_builds, 2);
+}
+
 TEST(TebVs, PlainPlannerRejectsItClearly) {
   Problem p = Load("examples/straight.json");
   p.method = Method::kTebVs;

@@ -231,6 +231,19 @@ TEST_P(AllPlannersTest, TurnAndDriveToTheGoal) {
 INSTANTIATE_TEST_SUITE_P(Planners, AllPlannersTest,
                          ::testing::Values("dwa", "teb", "teb_vs"));
 
+// BARN world 195: TEB-VS's first, cold plan used to diverge into the field,
+// fail the feasibility check and come back the same every cycle (1000 failed
+// plans, the robot never moved). It starts classic now.
+TEST(SimulateTest, TebVsLeavesTheStartOfBarnWorld195) {
+  const Scenario sc = LoadScenarioFile(std::string(TEBVS_SHARED_DIR) +
+                                       "/datasets/barn/barn_195.json")
+                          .value();
+  const RunResult r = Simulate(sc, "teb_vs", sc.seed).value();
+  EXPECT_EQ(r.metrics.outcome, Outcome::kReached);
+  EXPECT_EQ(r.metrics.collisions, 0);
+  EXPECT_LE(r.metrics.failed_plans, 5);
+}
+
 TEST(SimulateTest, UnknownPlannerIsAnError) {
   const Scenario sc = ParseScenario(kScenario).value();
   const StatusOr<RunResult> r = Simulate(sc, "mpc", 1);

@@ -44,11 +44,50 @@ TEST(Simulate, WritesReportsTracesAndPlots) {
     EXPECT_GT(s["variation"]["domega_linear"]["count"].get<int>(), 10) << p;
   }
   EXPECT_FALSE(j["planners"].contains("teb_vs"));
+  // Every field of the spec, in every run and in the summary.
+  for (const char* p : {"teb", "dwa"}) {
+    for (const auto& run : j["planners"][p]["runs"]) {
+      for (const char* f :
+           {"seed", "outcome", "reached", "time_to_goal", "end_position_error",
+            "end_heading_error", "path_length", "min_clearance", "collisions",
+            "failed_plans", "cycles"}) {
+        EXPECT_TRUE(run.contains(f)) << p << " " << f;
+      }
+      for (const char* q : {"mean", "p50", "p95", "max"})
+        EXPECT_TRUE(run["planning_ms"][q].is_number()) << q;
+      for (const char* v :
+           {"dv_rotation", "domega_rotation", "dv_linear", "domega_linear"}) {
+        for (const char* q : {"count", "mean", "std", "variance"})
+          EXPECT_TRUE(run["variation"][v][q].is_number()) << v << " " << q;
+      }
+      EXPECT_TRUE(run["time_to_goal"].is_number());
+      EXPECT_TRUE(run["min_clearance"].is_number());
+    }
+    for (const char* f :
+         {"runs", "success_rate", "collision_rate", "timeout_rate",
+          "mean_time_to_goal", "mean_end_position_error",
+          "mean_end_heading_error", "mean_path_length", "min_clearance",
+          "collisions", "planning_ms", "variation"}) {
+      EXPECT_TRUE(j["planners"][p]["summary"].contains(f)) << p << " " << f;
+    }
+  }
+  const std::string md = Slurp(d + "/report.md");
+  EXPECT_NE(md.find("| angular velocity, linear motion | teb |"),
+            std::string::npos);
+  for (const char* svg : {"paths.svg", "velocities.svg"}) {
+    const std::string text = Slurp(d + "/" + svg);
+    EXPECT_EQ(text.rfind("<svg", 0), 0u) << svg;
+    EXPECT_NE(text.find("</svg>"), std::string::npos) << svg;
+  }
   // stdout is report.md; stderr has the progress lines.
   EXPECT_EQ(r.out, Slurp(d + "/report.md"));
   EXPECT_NE(r.err.find("simulate: 4/4 "), std::string::npos) << r.err;
   // One CSV row per cycle plus the header and the final state.
   const std::string csv = Slurp(d + "/trace_teb_seed3.csv");
+  EXPECT_EQ(csv.rfind("t,x,y,theta,v,vy,omega,v_cmd,vy_cmd,omega_cmd,"
+                      "planning_ms,phase,",
+                      0),
+            0u);
   const int rows = static_cast<int>(std::count(csv.begin(), csv.end(), '\n'));
   EXPECT_EQ(rows, j["planners"]["teb"]["runs"][0]["cycles"].get<int>() + 2);
 }

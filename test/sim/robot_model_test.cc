@@ -85,6 +85,22 @@ TEST(SimRobotTest, OmniDrivesSideways) {
   EXPECT_EQ(diff.state().pose.y(), 0.0);
 }
 
+TEST(SimRobotTest, WithoutNoiseTheSeedDoesNotMatter) {
+  SimulationOptions sim;
+  sim.actuator_time_constant = 0.2;
+  auto run = [&](uint64_t seed) {
+    SimRobot robot(FastRobot(), sim, seed);
+    robot.Reset({Pose2(0, 0, 0), 0.0, 0.0, 0.0});
+    for (int i = 0; i < 30; ++i) robot.Step({0.4, 0.0, 0.3 - 0.02 * i, 0.0});
+    return std::make_pair(robot.state(), robot.MeasuredPose());
+  };
+  const auto a = run(1), b = run(99);
+  EXPECT_EQ(a.first.pose.x(), b.first.pose.x());
+  EXPECT_EQ(a.first.pose.y(), b.first.pose.y());
+  EXPECT_EQ(a.first.omega, b.first.omega);
+  EXPECT_EQ(a.second.x(), a.first.pose.x());  // no pose noise either
+}
+
 TEST(SimRobotTest, NoiseIsSeededAndHasItsStd) {
   SimulationOptions sim;
   sim.v_std = 0.1;

@@ -244,6 +244,40 @@ TEST(SimulateTest, TebVsLeavesTheStartOfBarnWorld195) {
   EXPECT_LE(r.metrics.failed_plans, 5);
 }
 
+// DWA drives at a wall that closes the corridor, the goal behind it: it stops
+// in front and never touches it (the run times out).
+TEST(SimulateTest, DwaStopsBeforeAWall) {
+  Scenario sc = Corridor();
+  sc.problem.config.robot.acc_lim_x = 0.5;
+  sc.problem.config.robot.acc_lim_theta = 1.0;
+  sc.problem.config.simulation.max_time = 15.0;
+  Obstacle wall;
+  wall.type = Obstacle::Type::kPolygon;
+  wall.vertices = {{2.0, -5.0}, {2.2, -5.0}, {2.2, 5.0}, {2.0, 5.0}};
+  sc.problem.obstacles = {wall};
+  const RunResult r = Simulate(sc, "dwa", 1).value();
+  EXPECT_EQ(r.metrics.outcome, Outcome::kTimeout);
+  EXPECT_EQ(r.metrics.collisions, 0);
+  ASSERT_TRUE(r.metrics.min_clearance.has_value());
+  EXPECT_GT(*r.metrics.min_clearance, 0.0);
+  EXPECT_LT(*r.metrics.min_clearance, 0.5);  // it did drive up to the wall
+  EXPECT_NEAR(r.trace.back().v, 0.0, 1e-9);  // and stands there
+}
+
+// Every planner reaches the goal of the paper's experiment without a
+// collision (seed 1, with its noise and actuator lag).
+TEST_P(AllPlannersTest, PaperExperimentReached) {
+  const Scenario sc = LoadScenarioFile(std::string(TEBVS_SOURCE_DIR) +
+                                       "/examples/paper_experiment.json")
+                          .value();
+  const RunResult r = Simulate(sc, GetParam(), sc.seed).value();
+  EXPECT_EQ(r.metrics.outcome, Outcome::kReached) << GetParam();
+  EXPECT_EQ(r.metrics.collisions, 0);
+  EXPECT_LE(r.metrics.end_position_error, 0.1);
+  EXPECT_LE(r.metrics.end_heading_error, 0.1);
+  EXPECT_EQ(r.metrics.failed_plans, 0);
+}
+
 TEST(SimulateTest, UnknownPlannerIsAnError) {
   const Scenario sc = ParseScenario(kScenario).value();
   const StatusOr<RunResult> r = Simulate(sc, "mpc", 1);

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <deque>
+#include <iostream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -62,6 +63,11 @@ FlagStorage& Storage() {
 }
 
 }  // namespace
+
+int Usage(const std::string& message) {
+  std::cerr << "tebvs: " << message << "\n";
+  return kExitUsage;
+}
 
 void RegisterParameterFlags() {
   static const bool registered = [] {

@@ -13,6 +13,14 @@
 
 namespace tebvs::app {
 
+// Exit codes of every command (../shared/spec/problem-format.md).
+constexpr int kExitOk = 0;
+constexpr int kExitFailure = 1;
+constexpr int kExitUsage = 2;
+
+// Prints "tebvs: MESSAGE" on stderr; returns kExitUsage.
+int Usage(const std::string& message);
+
 // Registers the registry flags with gflags (once per process).
 void RegisterParameterFlags();
 

@@ -21,15 +21,6 @@
 namespace tebvs::app {
 namespace {
 
-constexpr int kExitOk = 0;
-constexpr int kExitFailure = 1;
-constexpr int kExitUsage = 2;
-
-int Usage(const std::string& message) {
-  std::cerr << "tebvs: " << message << "\n";
-  return kExitUsage;
-}
-
 std::vector<std::string> SplitComma(const std::string& s) {
   std::vector<std::string> out;
   std::stringstream in(s);
@@ -126,7 +117,7 @@ int RunSimulate(const std::vector<std::string>& inputs) {
         std::snprintf(buf, sizeof buf,
                       ": %s at %.1f s, end error %.3f m, %.2f ms/cycle",
                       OutcomeName(m.outcome), m.time, m.end_position_error,
-                      m.plan_ms_mean);
+                      m.plan_ms.mean);
         line += buf;
       }
       if (tty) {

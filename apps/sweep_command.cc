@@ -101,9 +101,9 @@ std::vector<double> ScenarioMetrics(const RunMetrics& m) {
           static_cast<double>(m.collisions),
           static_cast<double>(m.failed_plans),
           static_cast<double>(m.cycles),
-          m.plan_ms_mean,
-          m.plan_ms_p95,
-          m.plan_ms_max,
+          m.plan_ms.mean,
+          m.plan_ms.p95,
+          m.plan_ms.max,
           m.variation[1].mean,
           m.variation[0].mean,
           m.variation[3].mean,
@@ -160,58 +160,50 @@ class Progress {
   double last_ = -1e9;
 };
 
-int UsageError(const std::string& message) {
-  std::cerr << "tebvs: " << message << "\n";
-  return 2;
-}
-
 }  // namespace
 
 int RunSweep(const std::vector<std::string>& inputs) {
   if (inputs.empty())
-    return UsageError(
-        "sweep needs PROBLEM.json or SCENARIO.json files or globs");
+    return Usage("sweep needs PROBLEM.json or SCENARIO.json files or globs");
   const std::string out_path = FlagString("out");
-  if (out_path.empty())
-    return UsageError("sweep needs --out FILE (.csv or .jsonl)");
+  if (out_path.empty()) return Usage("sweep needs --out FILE (.csv or .jsonl)");
   const bool jsonl =
       out_path.size() >= 6 && out_path.substr(out_path.size() - 6) == ".jsonl";
   const int random = std::stoi(FlagString("random"));
-  if (random < 0) return UsageError("--random: expected a count >= 0");
+  if (random < 0) return Usage("--random: expected a count >= 0");
   StatusOr<std::vector<SweepAxis>> axes =
       ParseGrid(FlagString("grid"), random > 0);
-  if (!axes.ok()) return UsageError(axes.status().message());
+  if (!axes.ok()) return Usage(axes.status().message());
   if (random > 0 && axes->empty())
-    return UsageError("--random: name the parameters to sample in --grid");
+    return Usage("--random: name the parameters to sample in --grid");
   if (Status s = CheckSpaceSize(*axes, random); !s.ok())
-    return UsageError(s.message());
+    return Usage(s.message());
   StatusOr<Shard> shard = ParseShard(FlagString("shard"));
-  if (!shard.ok()) return UsageError(shard.status().message());
+  if (!shard.ok()) return Usage(shard.status().message());
   int threads = std::stoi(FlagString("threads"));
   if (threads <= 0) threads = std::max(1u, std::thread::hardware_concurrency());
   const int seeds = std::stoi(FlagString("seeds"));
 
   StatusOr<std::vector<std::string>> files = ExpandInputs(inputs);
-  if (!files.ok()) return UsageError(files.status().message());
+  if (!files.ok()) return Usage(files.status().message());
   // Problems or scenarios (tebvs simulate files), not both.
   const bool scenarios = IsScenarioFile(files->front());
   for (const std::string& f : *files) {
     if (IsScenarioFile(f) != scenarios)
-      return UsageError(f + ": is a " + (scenarios ? "problem" : "scenario") +
-                        " and " + files->front() + " a " +
-                        (scenarios ? "scenario" : "problem") +
-                        ": sweep one kind at a time");
+      return Usage(f + ": is a " + (scenarios ? "problem" : "scenario") +
+                   " and " + files->front() + " a " +
+                   (scenarios ? "scenario" : "problem") +
+                   ": sweep one kind at a time");
   }
   if (seeds < 1 || seeds > 100000)
-    return UsageError("--seeds: expected 1 to 100000, got " +
-                      std::to_string(seeds));
+    return Usage("--seeds: expected 1 to 100000, got " + std::to_string(seeds));
   if (!scenarios && seeds != 1)
-    return UsageError("--seeds: problems have no seed (scenarios only)");
+    return Usage("--seeds: problems have no seed (scenarios only)");
   StatusOr<std::vector<std::string>> methods =
       ParseMethods(!FlagWasSet("methods") && scenarios ? "dwa,teb,teb_vs"
                                                        : FlagString("methods"),
                    scenarios);
-  if (!methods.ok()) return UsageError(methods.status().message());
+  if (!methods.ok()) return Usage(methods.status().message());
   // Load and check every input with every point before any job runs.
   std::vector<Problem> problems;
   std::vector<Scenario> scenario_list;
@@ -222,20 +214,20 @@ int RunSweep(const std::vector<std::string>& inputs) {
     PlannerConfig config;
     if (scenarios) {
       StatusOr<Scenario> sc = LoadScenarioFile(f);
-      if (!sc.ok()) return UsageError(sc.status().message());
+      if (!sc.ok()) return Usage(sc.status().message());
       config = sc->problem.config;
       base_seeds.push_back(sc->seed);
       scenario_list.push_back(std::move(sc).value());
     } else {
       StatusOr<Problem> p = LoadProblemFile(f);
-      if (!p.ok()) return UsageError(p.status().message());
+      if (!p.ok()) return Usage(p.status().message());
       config = p->config;
       problems.push_back(std::move(p).value());
     }
     for (const auto& pt : points) {
       PlannerConfig c = config;
       if (Status s = ApplyPoint(*axes, pt, &c); !s.ok())
-        return UsageError(f + ": " + s.message());
+        return Usage(f + ": " + s.message());
     }
   }
   std::vector<SweepJob> all =
@@ -249,11 +241,11 @@ int RunSweep(const std::vector<std::string>& inputs) {
   if (std::filesystem::exists(out_path) &&
       std::filesystem::file_size(out_path) > 0) {
     StatusOr<RowTable> old = ReadRows(out_path);
-    if (!old.ok()) return UsageError(old.status().message());
+    if (!old.ok()) return Usage(old.status().message());
     if (!old->columns.empty() && old->columns != columns)
-      return UsageError(out_path +
-                        ": its columns are not this sweep's (another grid?); "
-                        "use another --out");
+      return Usage(out_path +
+                   ": its columns are not this sweep's (another grid?); "
+                   "use another --out");
     const auto key_col =
         std::find(columns.begin(), columns.end(), "key") - columns.begin();
     for (const auto& row : old->rows) done.insert(row[key_col]);
@@ -346,10 +338,9 @@ int RunSweep(const std::vector<std::string>& inputs) {
 
 int RunSweepSummary(const std::vector<std::string>& inputs) {
   if (inputs.empty())
-    return UsageError("sweep-summary needs the sweep output files");
+    return Usage("sweep-summary needs the sweep output files");
   const std::string by_text = FlagString("by");
-  if (by_text.empty())
-    return UsageError("sweep-summary needs --by=PARAM[,PARAM]");
+  if (by_text.empty()) return Usage("sweep-summary needs --by=PARAM[,PARAM]");
   std::vector<std::string> by;
   std::string cur;
   for (size_t i = 0; i <= by_text.size(); ++i) {
@@ -365,10 +356,10 @@ int RunSweepSummary(const std::vector<std::string>& inputs) {
   std::set<std::string> keys;
   for (const std::string& f : inputs) {
     StatusOr<RowTable> t = ReadRows(f);
-    if (!t.ok()) return UsageError(t.status().message());
+    if (!t.ok()) return Usage(t.status().message());
     if (merged.columns.empty()) merged.columns = t->columns;
     if (t->columns != merged.columns)
-      return UsageError(f + ": other columns than " + inputs[0]);
+      return Usage(f + ": other columns than " + inputs[0]);
     const auto key_col =
         std::find(t->columns.begin(), t->columns.end(), "key") -
         t->columns.begin();
@@ -389,9 +380,9 @@ int RunSweepSummary(const std::vector<std::string>& inputs) {
   const std::vector<std::string>& known =
       scenario_rows ? ScenarioMetricNames() : MetricNames();
   if (std::find(known.begin(), known.end(), metric) == known.end())
-    return UsageError("--metric: unknown metric '" + metric + "'");
+    return Usage("--metric: unknown metric '" + metric + "'");
   StatusOr<std::vector<SummaryGroup>> groups = Summarize(merged, by);
-  if (!groups.ok()) return UsageError(groups.status().message());
+  if (!groups.ok()) return Usage(groups.status().message());
   std::cout << SummaryTable(*groups, by, metric);
   const std::string svg = FlagString("svg");
   if (!svg.empty()) {

@@ -20,15 +20,6 @@
 namespace tebvs::app {
 namespace {
 
-constexpr int kExitOk = 0;
-constexpr int kExitFailure = 1;
-constexpr int kExitUsage = 2;
-
-int Usage(const std::string& message) {
-  std::cerr << "tebvs: " << message << "\n";
-  return kExitUsage;
-}
-
 int Solve(const ParsedArgs& args) {
   if (args.positional.size() > 2)
     return Usage("solve takes at most one PROBLEM.json");

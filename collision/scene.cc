@@ -72,6 +72,13 @@ bool CollectCandidates(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b,
 
 }  // namespace
 
+StatusOr<std::shared_ptr<const CollisionScene>> CollisionScene::BuildIfAny(
+    const Problem& problem) {
+  if (problem.obstacles.empty() && !problem.map)
+    return std::shared_ptr<const CollisionScene>();
+  return Build(problem);
+}
+
 StatusOr<std::shared_ptr<const CollisionScene>> CollisionScene::Build(
     const Problem& p) {
   std::shared_ptr<CollisionScene> scene(new CollisionScene());

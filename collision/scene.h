@@ -42,6 +42,9 @@ class CollisionScene {
   // decides about -1 cells.
   static StatusOr<std::shared_ptr<const CollisionScene>> Build(
       const Problem& problem);
+  // Build() when the problem has obstacles or a map; null otherwise.
+  static StatusOr<std::shared_ptr<const CollisionScene>> BuildIfAny(
+      const Problem& problem);
   ~CollisionScene();
 
   int size() const { return static_cast<int>(obstacles_.size()); }

@@ -503,10 +503,11 @@ std::string StripNlohmannPrefix(const std::string& what) {
              : what;
 }
 
-}  // namespace
-
-StatusOr<Problem> ParseProblem(const std::string& text,
-                               const std::string& base_dir) {
+// Parses `text` as JSON and reads it with `read` (which throws JsonError
+// for a bad field); `what` names the document in other errors.
+template <typename T, typename Read>
+StatusOr<T> ParseDocument(const std::string& text, const char* what,
+                          Read read) {
   json root;
   try {
     root = json::parse(text);
@@ -514,16 +515,25 @@ StatusOr<Problem> ParseProblem(const std::string& text,
     return InvalidArgumentError("invalid JSON: " +
                                 StripNlohmannPrefix(e.what()));
   }
-  Problem problem;
   try {
-    problem = ReadProblem(root, base_dir);
+    return read(root);
   } catch (const JsonError& e) {
     return InvalidArgumentError(e.path + ": " + e.what);
   } catch (const json::exception& e) {
-    return InvalidArgumentError("invalid problem: " +
+    return InvalidArgumentError(std::string("invalid ") + what + ": " +
                                 StripNlohmannPrefix(e.what()));
   }
-  Status s = ValidateConfig(problem.config);
+}
+
+}  // namespace
+
+StatusOr<Problem> ParseProblem(const std::string& text,
+                               const std::string& base_dir) {
+  StatusOr<Problem> problem = ParseDocument<Problem>(
+      text, "problem",
+      [&](const json& root) { return ReadProblem(root, base_dir); });
+  if (!problem.ok()) return problem;
+  Status s = ValidateConfig(problem->config);
   if (!s.ok()) return s;
   return problem;
 }
@@ -535,24 +545,14 @@ const std::vector<std::string>& KnownPlanners() {
 
 StatusOr<Scenario> ParseScenario(const std::string& text,
                                  const std::string& base_dir) {
-  json root;
-  try {
-    root = json::parse(text);
-  } catch (const json::exception& e) {
-    return InvalidArgumentError("invalid JSON: " +
-                                StripNlohmannPrefix(e.what()));
-  }
-  Scenario scenario;
-  try {
-    scenario = ReadScenario(root, base_dir);
-  } catch (const JsonError& e) {
-    return InvalidArgumentError(e.path + ": " + e.what);
-  } catch (const json::exception& e) {
-    return InvalidArgumentError("invalid scenario: " +
-                                StripNlohmannPrefix(e.what()));
-  }
-  Status s = ValidateConfig(scenario.problem.config);
+  StatusOr<Scenario> scenario = ParseDocument<Scenario>(
+      text, "scenario",
+      [&](const json& root) { return ReadScenario(root, base_dir); });
+  if (!scenario.ok()) return scenario;
+  Status s = ValidateConfig(scenario->problem.config);
   if (!s.ok()) {
+    // The simulation section sits at the scenario's root, the rest in its
+    // problem.
     const std::string& m = s.message();
     return Status(s.code(),
                   m.rfind("/simulation", 0) == 0 ? m : "/problem" + m);
@@ -560,7 +560,12 @@ StatusOr<Scenario> ParseScenario(const std::string& text,
   return scenario;
 }
 
-StatusOr<Scenario> LoadScenarioFile(const std::string& path) {
+namespace {
+
+// Reads `path` and parses it with `parse(text, its folder)`; every message
+// gets the file name in front.
+template <typename T, typename Parse>
+StatusOr<T> LoadFile(const std::string& path, Parse parse) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return NotFoundError(path + ": cannot open file");
   std::stringstream buffer;
@@ -569,25 +574,21 @@ StatusOr<Scenario> LoadScenarioFile(const std::string& path) {
   const size_t slash = path.find_last_of('/');
   const std::string dir =
       slash == std::string::npos ? "." : path.substr(0, slash);
-  StatusOr<Scenario> sc = ParseScenario(buffer.str(), dir);
-  if (!sc.ok())
-    return Status(sc.status().code(), path + ": " + sc.status().message());
-  return sc;
+  StatusOr<T> parsed = parse(buffer.str(), dir);
+  if (!parsed.ok())
+    return Status(parsed.status().code(),
+                  path + ": " + parsed.status().message());
+  return parsed;
+}
+
+}  // namespace
+
+StatusOr<Scenario> LoadScenarioFile(const std::string& path) {
+  return LoadFile<Scenario>(path, ParseScenario);
 }
 
 StatusOr<Problem> LoadProblemFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return NotFoundError(path + ": cannot open file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  if (in.bad()) return NotFoundError(path + ": cannot read file");
-  const size_t slash = path.find_last_of('/');
-  const std::string dir =
-      slash == std::string::npos ? "." : path.substr(0, slash);
-  StatusOr<Problem> p = ParseProblem(buffer.str(), dir);
-  if (!p.ok())
-    return Status(p.status().code(), path + ": " + p.status().message());
-  return p;
+  return LoadFile<Problem>(path, ParseProblem);
 }
 
 std::string ResultToJson(const Result& r, int indent) {

@@ -74,15 +74,11 @@ StatusOr<std::unique_ptr<LocalPlanner>> MakeLocalPlanner(
         world, name == "teb" ? Method::kTeb : Method::kTebVs));
   }
   if (name == "dwa") {
-    std::shared_ptr<const CollisionScene> scene;
-    if (!world.obstacles.empty() || world.map) {
-      StatusOr<std::shared_ptr<const CollisionScene>> built =
-          CollisionScene::Build(world);
-      if (!built.ok()) return built.status();
-      scene = std::move(built).value();
-    }
+    StatusOr<std::shared_ptr<const CollisionScene>> scene =
+        CollisionScene::BuildIfAny(world);
+    if (!scene.ok()) return scene.status();
     return std::unique_ptr<LocalPlanner>(
-        std::make_unique<DwaPlanner>(world.config, std::move(scene)));
+        std::make_unique<DwaPlanner>(world.config, std::move(scene).value()));
   }
   return InvalidArgumentError("unknown planner '" + name +
                               "' (expected dwa, teb or teb_vs)");

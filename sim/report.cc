@@ -35,6 +35,10 @@ ojson VariationJson(const std::array<VariationStats, 4>& v) {
   return j;
 }
 
+ojson TimesJson(const TimeStats& t) {
+  return {{"mean", t.mean}, {"p50", t.p50}, {"p95", t.p95}, {"max", t.max}};
+}
+
 ojson MetricsJson(const RunResult& r) {
   const RunMetrics& m = r.metrics;
   return {{"seed", r.seed},
@@ -49,11 +53,7 @@ ojson MetricsJson(const RunResult& r) {
           {"collisions", m.collisions},
           {"cycles", m.cycles},
           {"failed_plans", m.failed_plans},
-          {"planning_ms",
-           {{"mean", m.plan_ms_mean},
-            {"p50", m.plan_ms_p50},
-            {"p95", m.plan_ms_p95},
-            {"max", m.plan_ms_max}}},
+          {"planning_ms", TimesJson(m.plan_ms)},
           {"variation", VariationJson(m.variation)}};
 }
 
@@ -71,10 +71,9 @@ std::string G(const std::optional<double>& v) {
 // The obstacles and map cells of a problem, drawn at time 0; fills the data
 // bounds.
 void DrawWorld(const Problem& problem, SvgPlot* plot) {
-  if (problem.obstacles.empty() && !problem.map) return;
   StatusOr<std::shared_ptr<const CollisionScene>> scene =
-      CollisionScene::Build(problem);
-  if (!scene.ok()) return;
+      CollisionScene::BuildIfAny(problem);
+  if (!scene.ok() || !*scene) return;
   for (int i = 0; i < (*scene)->size(); ++i) {
     const SceneObstacle& o = (*scene)->obstacle(i);
     const std::string fill = o.source < 0 ? "#444444" : "#888888";
@@ -200,14 +199,7 @@ PlannerSummary Summarize(const std::vector<RunResult>& runs,
   s.mean_end_position_error /= s.runs;
   s.mean_end_heading_error /= s.runs;
   s.mean_path_length /= s.runs;
-  if (!plan_ms.empty()) {
-    double sum = 0.0;
-    for (double x : plan_ms) sum += x;
-    s.plan_ms_mean = sum / plan_ms.size();
-    s.plan_ms_p50 = Quantile(plan_ms, 0.5);
-    s.plan_ms_p95 = Quantile(plan_ms, 0.95);
-    s.plan_ms_max = *std::max_element(plan_ms.begin(), plan_ms.end());
-  }
+  s.plan_ms = TimesOf(plan_ms);
   for (int k = 0; k < 4; ++k) s.variation[k] = Stats(pooled[k]);
   return s;
 }
@@ -247,11 +239,7 @@ std::string ReportJson(const Scenario& sc,
                     {"collisions", s.collisions},
                     {"cycles", s.cycles},
                     {"failed_plans", s.failed_plans},
-                    {"planning_ms",
-                     {{"mean", s.plan_ms_mean},
-                      {"p50", s.plan_ms_p50},
-                      {"p95", s.plan_ms_p95},
-                      {"max", s.plan_ms_max}}},
+                    {"planning_ms", TimesJson(s.plan_ms)},
                     {"variation", VariationJson(s.variation)}};
     ojson rs = ojson::array();
     for (const RunResult& r : runs) {
@@ -290,9 +278,9 @@ std::string ReportMarkdown(const Scenario& sc,
       << Fmt("%.4f", s.mean_end_position_error) << " | "
       << Fmt("%.4f", s.mean_end_heading_error) << " | "
       << Fmt("%.2f", s.mean_path_length) << " | " << G(s.min_clearance) << " | "
-      << s.failed_plans << " | " << Fmt("%.2f", s.plan_ms_mean) << " / "
-      << Fmt("%.2f", s.plan_ms_p50) << " / " << Fmt("%.2f", s.plan_ms_p95)
-      << " / " << Fmt("%.2f", s.plan_ms_max) << " |\n";
+      << s.failed_plans << " | " << Fmt("%.2f", s.plan_ms.mean) << " / "
+      << Fmt("%.2f", s.plan_ms.p50) << " / " << Fmt("%.2f", s.plan_ms.p95)
+      << " / " << Fmt("%.2f", s.plan_ms.max) << " |\n";
   }
   o << "\nVelocity variation between consecutive commands (the paper's "
        "Table I; rotation phase: commanded turning radius below "

@@ -31,8 +31,7 @@ struct PlannerSummary {
   int collisions = 0;
   int failed_plans = 0;
   int cycles = 0;
-  double plan_ms_mean = 0.0, plan_ms_p50 = 0.0, plan_ms_p95 = 0.0,
-         plan_ms_max = 0.0;
+  TimeStats plan_ms;                        // planning time per cycle
   std::array<VariationStats, 4> variation;  // as CommandVariation
 };
 

@@ -72,6 +72,18 @@ double Quantile(std::vector<double> values, double p) {
   return values[rank - 1];
 }
 
+TimeStats TimesOf(const std::vector<double>& values) {
+  TimeStats t;
+  if (values.empty()) return t;
+  double sum = 0.0;
+  for (double x : values) sum += x;
+  t.mean = sum / values.size();
+  t.p50 = Quantile(values, 0.5);
+  t.p95 = Quantile(values, 0.95);
+  t.max = *std::max_element(values.begin(), values.end());
+  return t;
+}
+
 PathFollower::PathFollower(std::vector<Vec2> path, const GoalState& goal,
                            double lookahead)
     : path_(std::move(path)), goal_(goal), lookahead_(lookahead) {
@@ -145,6 +157,80 @@ void PathFollower::Target(const Pose2& p, PlannerInput* in) {
   in->final_goal = false;
 }
 
+namespace {
+
+// The robot's true state at time t and its exact clearance.
+TraceSample Observe(const RobotState& state, double t,
+                    const CollisionScene* scene, const Footprint& footprint) {
+  TraceSample s;
+  s.t = t;
+  s.pose = state.pose;
+  s.v = state.v;
+  s.vy = state.vy;
+  s.omega = state.omega;
+  s.clearance = scene ? scene->Clearance(footprint, state.pose, t).distance
+                      : std::numeric_limits<double>::infinity();
+  return s;
+}
+
+// What a run needs besides the planner: the scene the true pose is checked
+// against, the footprint, and the robot at the start; the planner is reset.
+struct Rig {
+  std::shared_ptr<const CollisionScene> scene;
+  Footprint footprint;
+  SimRobot robot;
+};
+StatusOr<std::unique_ptr<Rig>> MakeRig(const Problem& world, int64_t seed,
+                                       LocalPlanner* planner) {
+  StatusOr<std::shared_ptr<const CollisionScene>> scene =
+      CollisionScene::BuildIfAny(world);
+  if (!scene.ok()) return scene.status();
+  auto rig = std::make_unique<Rig>(Rig{
+      std::move(scene).value(), Footprint::From(world.config.robot.footprint),
+      SimRobot(world.config.robot, world.config.simulation,
+               static_cast<uint64_t>(seed))});
+  rig->robot.Reset(world.start);
+  planner->Reset();
+  return rig;
+}
+
+// Within the goal tolerances of `goal`.
+bool AtGoal(const Pose2& p, const Pose2& goal, const SimulationOptions& sim) {
+  return std::hypot(goal.x() - p.x(), goal.y() - p.y()) <=
+             sim.xy_goal_tolerance &&
+         std::abs(NormalizeAngle(goal.theta() - p.theta())) <=
+             sim.yaw_goal_tolerance;
+}
+
+// One planning cycle: the measured state and the local goal to the planner,
+// its command and diagnostics into `s`.
+Status Plan(LocalPlanner* planner, SimRobot* robot, PathFollower* follower,
+            double phase_radius, TraceSample* s) {
+  const RobotState& state = robot->state();
+  PlannerInput in;
+  in.time = s->t;
+  in.state.pose = robot->MeasuredPose();
+  in.state.v = state.v;
+  in.state.vy = state.vy;
+  in.state.omega = state.omega;
+  follower->Target(in.state.pose, &in);
+  const auto t0 = std::chrono::steady_clock::now();
+  StatusOr<PlannerOutput> out = planner->Compute(in);
+  s->planning_ms = std::chrono::duration<double, std::milli>(
+                       std::chrono::steady_clock::now() - t0)
+                       .count();
+  if (!out.ok()) return out.status();
+  s->command = out->command;
+  s->plan_ok = out->ok;
+  s->plan_status = out->status;
+  s->plan_poses = static_cast<int>(out->plan.size());
+  s->plan_iterations = out->iterations;
+  s->phase = PhaseOf(s->command, phase_radius);
+  return Status();
+}
+
+}  // namespace
+
 StatusOr<RunResult> Simulate(const Scenario& scenario,
                              const std::string& planner, int64_t seed) {
   StatusOr<std::unique_ptr<LocalPlanner>> made =
@@ -158,17 +244,11 @@ StatusOr<RunResult> Simulate(
     const std::function<void(const TraceSample&)>& on_cycle) {
   const Problem& world = scenario.problem;
   const SimulationOptions& sim = world.config.simulation;
-  std::shared_ptr<const CollisionScene> scene;
-  if (!world.obstacles.empty() || world.map) {
-    StatusOr<std::shared_ptr<const CollisionScene>> built =
-        CollisionScene::Build(world);
-    if (!built.ok()) return built.status();
-    scene = std::move(built).value();
-  }
-  const Footprint footprint = Footprint::From(world.config.robot.footprint);
-  SimRobot robot(world.config.robot, sim, static_cast<uint64_t>(seed));
-  robot.Reset(world.start);
-  planner->Reset();
+  StatusOr<std::unique_ptr<Rig>> rig = MakeRig(world, seed, planner);
+  if (!rig.ok()) return rig.status();
+  const std::shared_ptr<const CollisionScene>& scene = (*rig)->scene;
+  const Footprint& footprint = (*rig)->footprint;
+  SimRobot& robot = (*rig)->robot;
   PathFollower follower(scenario.global_path, world.goal, sim.lookahead);
 
   RunResult run;
@@ -181,20 +261,9 @@ StatusOr<RunResult> Simulate(
   bool in_collision = false;
   std::vector<double> plan_ms;
   double min_clearance = std::numeric_limits<double>::infinity();
-  auto clearance_at = [&](const Pose2& p, double t) {
-    return scene ? scene->Clearance(footprint, p, t).distance
-                 : std::numeric_limits<double>::infinity();
-  };
   for (int cycle = 0;; ++cycle) {
     const double t = cycle * sim.control_period;
-    const RobotState& state = robot.state();
-    TraceSample s;
-    s.t = t;
-    s.pose = state.pose;
-    s.v = state.v;
-    s.vy = state.vy;
-    s.omega = state.omega;
-    s.clearance = clearance_at(state.pose, t);
+    TraceSample s = Observe(robot.state(), t, scene.get(), footprint);
     min_clearance = std::min(min_clearance, s.clearance);
     if (cycle > 0) {
       m.path_length += std::hypot(s.pose.x() - run.trace.back().pose.x(),
@@ -203,13 +272,10 @@ StatusOr<RunResult> Simulate(
     const bool colliding = s.clearance < 0.0;
     if (colliding && !in_collision) ++m.collisions;
     in_collision = colliding;
-    const double dist =
-        std::hypot(goal.x() - s.pose.x(), goal.y() - s.pose.y());
-    const double yaw = std::abs(NormalizeAngle(goal.theta() - s.pose.theta()));
     m.time = t;
     if (colliding && sim.stop_on_collision) {
       m.outcome = Outcome::kCollision;
-    } else if (dist <= sim.xy_goal_tolerance && yaw <= sim.yaw_goal_tolerance) {
+    } else if (AtGoal(s.pose, goal, sim)) {
       m.outcome = Outcome::kReached;
       m.reached = m.collisions == 0;
       if (!m.reached) m.outcome = Outcome::kCollision;
@@ -217,26 +283,10 @@ StatusOr<RunResult> Simulate(
       m.outcome = m.collisions > 0 ? Outcome::kCollision : Outcome::kTimeout;
     } else {
       // Plan and execute.
-      PlannerInput in;
-      in.time = t;
-      in.state.pose = robot.MeasuredPose();
-      in.state.v = state.v;
-      in.state.vy = state.vy;
-      in.state.omega = state.omega;
-      follower.Target(in.state.pose, &in);
-      const auto t0 = std::chrono::steady_clock::now();
-      StatusOr<PlannerOutput> out = planner->Compute(in);
-      s.planning_ms = std::chrono::duration<double, std::milli>(
-                          std::chrono::steady_clock::now() - t0)
-                          .count();
-      if (!out.ok()) return out.status();
-      s.command = out->command;
-      s.plan_ok = out->ok;
-      s.plan_status = out->status;
-      s.plan_poses = static_cast<int>(out->plan.size());
-      s.plan_iterations = out->iterations;
-      if (!out->ok) ++m.failed_plans;
-      s.phase = PhaseOf(s.command, sim.phase_radius);
+      if (Status st = Plan(planner, &robot, &follower, sim.phase_radius, &s);
+          !st.ok())
+        return st;
+      if (!s.plan_ok) ++m.failed_plans;
       plan_ms.push_back(s.planning_ms);
       run.trace.push_back(s);
       if (on_cycle) on_cycle(run.trace.back());
@@ -257,14 +307,7 @@ StatusOr<RunResult> Simulate(
   m.end_position_error = std::hypot(goal.x() - end.x(), goal.y() - end.y());
   m.end_heading_error = std::abs(NormalizeAngle(goal.theta() - end.theta()));
   if (scene) m.min_clearance = min_clearance;
-  if (!plan_ms.empty()) {
-    double sum = 0.0;
-    for (double x : plan_ms) sum += x;
-    m.plan_ms_mean = sum / plan_ms.size();
-    m.plan_ms_p50 = Quantile(plan_ms, 0.5);
-    m.plan_ms_p95 = Quantile(plan_ms, 0.95);
-    m.plan_ms_max = *std::max_element(plan_ms.begin(), plan_ms.end());
-  }
+  m.plan_ms = TimesOf(plan_ms);
   const VariationSamples var = CommandVariation(run.trace);
   for (int k = 0; k < 4; ++k) m.variation[k] = Stats(var[k]);
   return run;
@@ -275,17 +318,11 @@ StatusOr<LoopStats> SimulateLoop(
     const std::function<void(int, const TraceSample&)>& on_cycle) {
   const Problem& world = scenario.problem;
   const SimulationOptions& sim = world.config.simulation;
-  std::shared_ptr<const CollisionScene> scene;
-  if (!world.obstacles.empty() || world.map) {
-    StatusOr<std::shared_ptr<const CollisionScene>> built =
-        CollisionScene::Build(world);
-    if (!built.ok()) return built.status();
-    scene = std::move(built).value();
-  }
-  const Footprint footprint = Footprint::From(world.config.robot.footprint);
-  SimRobot robot(world.config.robot, sim, static_cast<uint64_t>(seed));
-  robot.Reset(world.start);
-  planner->Reset();
+  StatusOr<std::unique_ptr<Rig>> rig = MakeRig(world, seed, planner);
+  if (!rig.ok()) return rig.status();
+  const std::shared_ptr<const CollisionScene>& scene = (*rig)->scene;
+  const Footprint& footprint = (*rig)->footprint;
+  SimRobot& robot = (*rig)->robot;
   // Leg k drives to ends[k % 2] along paths[k % 2].
   GoalState back;
   back.pose = Pose2(world.start.pose.x(), world.start.pose.y(),
@@ -299,47 +336,19 @@ StatusOr<LoopStats> SimulateLoop(
   bool in_collision = false;
   for (int cycle = 0; cycle < cycles; ++cycle) {
     const double t = cycle * sim.control_period;
-    const RobotState& state = robot.state();
-    TraceSample s;
-    s.t = t;
-    s.pose = state.pose;
-    s.v = state.v;
-    s.vy = state.vy;
-    s.omega = state.omega;
-    s.clearance = scene ? scene->Clearance(footprint, state.pose, t).distance
-                        : std::numeric_limits<double>::infinity();
+    TraceSample s = Observe(robot.state(), t, scene.get(), footprint);
     const bool colliding = s.clearance < 0.0;
     if (colliding && !in_collision) ++stats.collisions;
     in_collision = colliding;
-    const Pose2& g = ends[stats.legs % 2].pose;
-    if (std::hypot(g.x() - s.pose.x(), g.y() - s.pose.y()) <=
-            sim.xy_goal_tolerance &&
-        std::abs(NormalizeAngle(g.theta() - s.pose.theta())) <=
-            sim.yaw_goal_tolerance) {
+    if (AtGoal(s.pose, ends[stats.legs % 2].pose, sim)) {
       ++stats.legs;
       follower = std::make_unique<PathFollower>(
           paths[stats.legs % 2], ends[stats.legs % 2], sim.lookahead);
     }
-    PlannerInput in;
-    in.time = t;
-    in.state.pose = robot.MeasuredPose();
-    in.state.v = state.v;
-    in.state.vy = state.vy;
-    in.state.omega = state.omega;
-    follower->Target(in.state.pose, &in);
-    const auto t0 = std::chrono::steady_clock::now();
-    StatusOr<PlannerOutput> out = planner->Compute(in);
-    s.planning_ms = std::chrono::duration<double, std::milli>(
-                        std::chrono::steady_clock::now() - t0)
-                        .count();
-    if (!out.ok()) return out.status();
-    s.command = out->command;
-    s.plan_ok = out->ok;
-    s.plan_status = out->status;
-    s.plan_poses = static_cast<int>(out->plan.size());
-    s.plan_iterations = out->iterations;
-    s.phase = PhaseOf(s.command, sim.phase_radius);
-    if (!out->ok) ++stats.failed_plans;
+    if (Status st = Plan(planner, &robot, follower.get(), sim.phase_radius, &s);
+        !st.ok())
+      return st;
+    if (!s.plan_ok) ++stats.failed_plans;
     if (on_cycle) on_cycle(cycle, s);
     robot.Step(s.command);
     ++stats.cycles;

@@ -78,6 +78,13 @@ VariationStats Stats(const std::vector<double>& values);
 using VariationSamples = std::array<std::vector<double>, 4>;
 VariationSamples CommandVariation(const std::vector<TraceSample>& trace);
 
+// Mean, median, 95th percentile (nearest rank) and maximum of a sample of
+// times; all 0 for none.
+struct TimeStats {
+  double mean = 0.0, p50 = 0.0, p95 = 0.0, max = 0.0;
+};
+TimeStats TimesOf(const std::vector<double>& values);
+
 enum class Outcome { kReached, kCollision, kTimeout };
 const char* OutcomeName(Outcome o);
 
@@ -92,8 +99,7 @@ struct RunMetrics {
   int collisions = 0;                   // entries into collision
   int cycles = 0;
   int failed_plans = 0;  // cycles without a usable plan (the robot stopped)
-  double plan_ms_mean = 0.0, plan_ms_p50 = 0.0, plan_ms_p95 = 0.0,
-         plan_ms_max = 0.0;
+  TimeStats plan_ms;     // planning time per cycle
   std::array<VariationStats, 4> variation;  // as CommandVariation
 };
 

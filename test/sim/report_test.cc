@@ -53,9 +53,9 @@ TEST(SummarizeTest, RatesMeansAndPooledVariation) {
   EXPECT_NEAR(s.mean_end_position_error, 0.15, 1e-12);
   EXPECT_DOUBLE_EQ(*s.min_clearance, 0.5);
   // Planning times pooled: 1, 2, 3, 1, 2.
-  EXPECT_DOUBLE_EQ(s.plan_ms_mean, 1.8);
-  EXPECT_DOUBLE_EQ(s.plan_ms_p50, 2.0);
-  EXPECT_DOUBLE_EQ(s.plan_ms_max, 3.0);
+  EXPECT_DOUBLE_EQ(s.plan_ms.mean, 1.8);
+  EXPECT_DOUBLE_EQ(s.plan_ms.p50, 2.0);
+  EXPECT_DOUBLE_EQ(s.plan_ms.max, 3.0);
   // |domega| in the linear phase (v 0.3, omega <= 0.3 is linear at 0.5 m):
   // 0.1, 0.2 and 0.2, pooled over both runs.
   const VariationStats& w = s.variation[3];

@@ -139,6 +139,12 @@ struct AdmmOptions {
   // of multipliers); the updates after the x-step are the same. Measured in the
   // README (Status).
   bool joint_slack = false;
+  // A plan that starts a fresh band solves its first round classic (every
+  // family a penalty) and splits from the band it leaves. From the initial
+  // band, hard constraints let examples/obstacles.json cross its segment
+  // obstacle and car_like_turn stall 0.22 m inside its turning radius
+  // (docs/design.md).
+  bool classic_start = true;
   std::string preset;  // "" or "paper" (split velocity only)
   std::vector<std::string>
       split;  // families to split; empty with no preset: all

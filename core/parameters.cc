@@ -152,6 +152,8 @@ std::vector<ParamInfo> MakeTable() {
       TEBVS_BOOL(
           admm, admm.joint_slack, "joint_slack",
           "Minimize the slacks with x in the x-step (method of multipliers)"),
+      TEBVS_BOOL(admm, admm.classic_start, "classic_start",
+                 "A fresh band's first round is solved classic, then split"),
       TEBVS_BOOL(admm, admm.rho_growth, "rho_growth",
                  "Double rho while the primal residual falls too slowly"),
       TEBVS_DOUBLE(admm, admm.max_rho_factor, "max_rho_factor", 1.0, kInf,

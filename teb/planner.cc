@@ -219,10 +219,11 @@ StatusOr<Result> Planner::Plan(const Problem& p) {
   bool time_up = false;
   bool failed = false;
   ceres::TerminationType last = ceres::NO_CONVERGENCE;
-  // A cold TEB-VS plan with obstacles associated to the band starts with one
-  // classic round (penalties only) and splits from that band: ADMM from the
-  // initial band let examples/obstacles.json cross a segment obstacle and
-  // threw a pose into the field of BARN world 195 (docs/design.md).
+  // admm.classic_start: a cold TEB-VS plan solves its first round with
+  // penalties only and splits from that band. ADMM from the initial band let
+  // examples/obstacles.json cross a segment obstacle, stalled car_like_turn
+  // inside its turning radius and threw a pose into the field of BARN world
+  // 195 (docs/design.md).
   bool classic_first = false;
   for (int round = 0; round < cfg.optimization.no_outer_iterations; ++round) {
     if (classic_first && round == 1) teb.reset();
@@ -256,10 +257,7 @@ StatusOr<Result> Planner::Plan(const Problem& p) {
         teb.reset();
       }
     }
-    if (round == 0 && split && !warm) {
-      for (const std::vector<int>& a : association)
-        classic_first = classic_first || !a.empty();
-    }
+    if (round == 0) classic_first = split && !warm && cfg.admm.classic_start;
     const bool split_round = split && !(classic_first && round == 0);
     bool rebuilt = false;
     if (!teb) {

@@ -227,6 +227,9 @@ TEST(TebVs, AugmentedLagrangianDoesNotIncreaseUnderThePapersCondition) {
   p.config.admm.rho = 1000.0;
   p.config.admm.x_step_iterations = 5;
   p.config.admm.max_iterations = 20;
+  // ADMM from the initial band, every round split: what the lemma is about.
+  // (From the classic round's band L rose in 4 of the last iterations.)
+  p.config.admm.classic_start = false;
   StatusOr<Result> r = MakePlanner().Plan(p);
   ASSERT_TRUE(r.ok());
   const auto& h = r->admm_history;

@@ -26,12 +26,17 @@ cmake --build build-fuzz --target fuzz_problem_json fuzz_ros_map fuzz_sweep_grid
 corpus=build-fuzz/corpus
 rm -rf "$corpus"
 mkdir -p "$corpus/problem_json" "$corpus/ros_map" "$corpus/sweep_grid" build-fuzz/artifacts
-cp examples/*.json test/data/bad/*.json "$corpus/problem_json/"
+cp examples/*.json test/data/bad/*.json test/data/scenarios/*.json \
+  test/data/bad_scenarios/*.json "$corpus/problem_json/"
 cp ../shared/bench/*.json "$corpus/problem_json/" 2>/dev/null || true
-# BARN scenarios: their "problem" section is a problem file (a few, to keep the corpus small).
+# BARN scenarios, whole (scenario seeds) and their "problem" section (problem seeds); a few, to
+# keep the corpus small.
 for f in $(ls ../shared/datasets/barn/barn_*.json 2>/dev/null | head -20); do
   python3 -c 'import json,sys; print(json.dumps(json.load(open(sys.argv[1]))["problem"]))' "$f" \
     > "$corpus/problem_json/$(basename "$f")" || true
+done
+for f in $(ls ../shared/datasets/barn/barn_*.json 2>/dev/null | head -3); do
+  cp "$f" "$corpus/problem_json/scenario_$(basename "$f")"
 done
 # Map seeds: YAML, NUL, PGM. The real maps' YAML with a small crop of their image, and the
 # example room.

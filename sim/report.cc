@@ -68,14 +68,44 @@ std::string G(const std::optional<double>& v) {
   return v ? Fmt("%.4g", *v) : "-";
 }
 
-// The obstacles and map cells of a problem, drawn at time 0; fills the data
-// bounds.
-void DrawWorld(const Problem& problem, SvgPlot* plot) {
+// Bounds of everything drawn: obstacles (static at t = 0), map, points.
+struct Bounds {
+  double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, y0 = x0,
+         y1 = -x0;
+  void Add(double x, double y) {
+    x0 = std::min(x0, x), x1 = std::max(x1, x);
+    y0 = std::min(y0, y), y1 = std::max(y1, y);
+  }
+  void Add(const Vec2& p) { Add(p.x, p.y); }
+  void Pad(double m) { x0 -= m, x1 += m, y0 -= m, y1 += m; }
+};
+
+// The problem's obstacles and occupied map cells (a map_server map loaded),
+// as the collision scene holds them; null without any.
+std::shared_ptr<const CollisionScene> WorldOf(const Problem& problem) {
   StatusOr<std::shared_ptr<const CollisionScene>> scene =
       CollisionScene::BuildIfAny(problem);
-  if (!scene.ok() || !*scene) return;
-  for (int i = 0; i < (*scene)->size(); ++i) {
-    const SceneObstacle& o = (*scene)->obstacle(i);
+  return scene.ok() ? *scene : nullptr;
+}
+
+// The bounds of the scene's shapes at time 0, the start and the goal.
+void AddWorldBounds(const Problem& p, const CollisionScene* scene, Bounds* b) {
+  for (int i = 0; scene && i < scene->size(); ++i) {
+    const ConvexShape& s = scene->obstacle(i).shape;
+    for (const Vec2& v : s.vertices) {
+      b->Add(v.x - s.radius, v.y - s.radius);
+      b->Add(v.x + s.radius, v.y + s.radius);
+    }
+  }
+  b->Add(p.start.pose.position());
+  b->Add(p.goal.pose.position());
+}
+
+// The scene's obstacles (map cell runs darker), drawn at time 0; moving ones
+// with their velocity as a dashed arrow (1 s long).
+void DrawWorld(const CollisionScene* scene, SvgPlot* plot) {
+  for (int i = 0; scene && i < scene->size(); ++i) {
+    const SceneObstacle& o = scene->obstacle(i);
     const std::string fill = o.source < 0 ? "#444444" : "#888888";
     const ConvexShape& s = o.shape;
     if (s.vertices.size() == 1) {
@@ -95,45 +125,6 @@ void DrawWorld(const Problem& problem, SvgPlot* plot) {
                      2, "4,2");
     }
   }
-}
-
-// Bounds of everything drawn: obstacles (static at t = 0), map, points.
-struct Bounds {
-  double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, y0 = x0,
-         y1 = -x0;
-  void Add(double x, double y) {
-    x0 = std::min(x0, x), x1 = std::max(x1, x);
-    y0 = std::min(y0, y), y1 = std::max(y1, y);
-  }
-  void Add(const Vec2& p) { Add(p.x, p.y); }
-  void Pad(double m) { x0 -= m, x1 += m, y0 -= m, y1 += m; }
-};
-
-void AddWorldBounds(const Problem& p, Bounds* b) {
-  for (const Obstacle& o : p.obstacles) {
-    switch (o.type) {
-      case Obstacle::Type::kPoint:
-        b->Add(o.position);
-        break;
-      case Obstacle::Type::kCircle:
-        b->Add(o.position.x - o.radius, o.position.y - o.radius);
-        b->Add(o.position.x + o.radius, o.position.y + o.radius);
-        break;
-      case Obstacle::Type::kSegment:
-        b->Add(o.start), b->Add(o.end);
-        break;
-      case Obstacle::Type::kPolygon:
-        for (const Vec2& v : o.vertices) b->Add(v);
-        break;
-    }
-  }
-  if (p.map && p.map->yaml_path.empty() && p.map->width > 0) {
-    b->Add(p.map->origin);
-    b->Add(p.map->origin.x + p.map->width * p.map->resolution,
-           p.map->origin.y + p.map->height * p.map->resolution);
-  }
-  b->Add(p.start.pose.position());
-  b->Add(p.goal.pose.position());
 }
 
 void DrawFootprint(const Footprint& fp, const Pose2& pose,
@@ -330,8 +321,9 @@ std::string TraceCsv(const RunResult& run) {
 std::string PathsSvg(const Scenario& sc,
                      const std::vector<std::string>& planners,
                      const std::vector<RunResult>& runs) {
+  const std::shared_ptr<const CollisionScene> world = WorldOf(sc.problem);
   Bounds b;
-  AddWorldBounds(sc.problem, &b);
+  AddWorldBounds(sc.problem, world.get(), &b);
   for (const Vec2& p : sc.global_path) b.Add(p);
   for (const RunResult& r : runs) {
     for (const TraceSample& s : r.trace) b.Add(s.pose.position());
@@ -345,7 +337,7 @@ std::string PathsSvg(const Scenario& sc,
   opt.x_label = "x [m]";
   opt.y_label = "y [m]";
   SvgPlot plot(opt, b.x0, b.x1, b.y0, b.y1);
-  DrawWorld(sc.problem, &plot);
+  DrawWorld(world.get(), &plot);
   if (!sc.global_path.empty()) {
     plot.Polyline(sc.global_path, "#999999", 1.5, "6,4");
     plot.Legend("global path", "#999999", "6,4");
@@ -415,8 +407,9 @@ std::string VelocitySvg(const std::vector<std::string>& planners,
 }
 
 std::string SolutionSvg(const Problem& problem, const Result& result) {
+  const std::shared_ptr<const CollisionScene> world = WorldOf(problem);
   Bounds b;
-  AddWorldBounds(problem, &b);
+  AddWorldBounds(problem, world.get(), &b);
   for (const TrajectoryPoint& p : result.trajectory) b.Add(p.x, p.y);
   for (const Vec2& p : problem.via_points) b.Add(p);
   b.Pad(0.5);
@@ -429,7 +422,7 @@ std::string SolutionSvg(const Problem& problem, const Result& result) {
   opt.x_label = "x [m]";
   opt.y_label = "y [m]";
   SvgPlot plot(opt, b.x0, b.x1, b.y0, b.y1);
-  DrawWorld(problem, &plot);
+  DrawWorld(world.get(), &plot);
   if (!problem.initial_path.empty()) {
     plot.Polyline(problem.initial_path, "#999999", 1.5, "6,4");
     plot.Legend("initial path", "#999999", "6,4");

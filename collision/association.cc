@@ -62,9 +62,11 @@ BandClearance CheckBand(const CollisionScene& scene, const Footprint& fp,
   BandClearance out;
   if (scene.empty() || band.empty()) return out;
   const std::vector<double> t = band.TimeStamps();
-  auto visit = [&](const Pose2& pose, double time, bool checked) {
+  auto visit = [&](const Pose2& pose, double time, bool checked, bool is_pose) {
     const double d = scene.Clearance(fp, pose, time).distance;
     out.min_clearance = std::min(out.min_clearance, d);
+    if (is_pose)
+      out.min_clearance_at_poses = std::min(out.min_clearance_at_poses, d);
     if (d < 0) {
       out.collides = true;
       if (checked) out.first_poses_collide = true;
@@ -72,7 +74,7 @@ BandClearance CheckBand(const CollisionScene& scene, const Footprint& fp,
   };
   for (int i = 0; i < band.num_poses(); ++i) {
     const bool checked = i < check_poses;
-    visit(band.pose(i), t[i], checked);
+    visit(band.pose(i), t[i], checked, true);
     if (i + 1 == band.num_poses()) break;
     const Pose2& a = band.pose(i);
     const Pose2& b = band.pose(i + 1);
@@ -84,7 +86,7 @@ BandClearance CheckBand(const CollisionScene& scene, const Footprint& fp,
       const double f = static_cast<double>(k) / samples;
       visit(Pose2(a.x() + f * (b.x() - a.x()), a.y() + f * (b.y() - a.y()),
                   a.theta() + f * turn),
-            t[i] + f * band.dt(i), checked && i + 1 < check_poses);
+            t[i] + f * band.dt(i), checked && i + 1 < check_poses, false);
     }
   }
   return out;

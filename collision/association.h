@@ -29,6 +29,8 @@ std::vector<std::vector<int>> AssociateObstacles(
 // teb_local_planner's feasibility check.
 struct BandClearance {
   double min_clearance = std::numeric_limits<double>::infinity();
+  // The same over the poses only (where the obstacle terms act).
+  double min_clearance_at_poses = std::numeric_limits<double>::infinity();
   bool collides = false;  // anywhere along the band
   bool first_poses_collide = false;
 };

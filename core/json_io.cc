@@ -623,6 +623,7 @@ std::string ResultToJson(const Result& r, int indent) {
                      {"angular_acceleration", v.angular_acceleration},
                      {"kinematics", v.kinematics},
                      {"clearance", v.clearance},
+                     {"clearance_at_poses", v.clearance_at_poses},
                      {"turning_radius", v.turning_radius}};
   const PlanStats& s = r.stats;
   ojson cost = ojson::object();

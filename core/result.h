@@ -45,8 +45,9 @@ struct Violations {
   double acceleration = 0.0;          // m/s^2 (omni: ax and ay)
   double angular_acceleration = 0.0;  // rad/s^2
   double kinematics = 0.0;            // |non-holonomic residual| (0 for omni)
-  double clearance = 0.0;             // m below min_obstacle_dist
-  double turning_radius = 0.0;        // m below min_turning_radius (car-like)
+  double clearance = 0.0;  // m below min_obstacle_dist, poses and between
+  double clearance_at_poses = 0.0;  // the same at the poses only
+  double turning_radius = 0.0;      // m below min_turning_radius (car-like)
 };
 
 struct PlanStats {

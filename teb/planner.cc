@@ -352,6 +352,8 @@ StatusOr<Result> Planner::Plan(const Problem& p) {
     if (std::isfinite(c.min_clearance)) result.min_clearance = c.min_clearance;
     result.violations.clearance =
         std::max(0.0, cfg.obstacles.min_obstacle_dist - c.min_clearance);
+    result.violations.clearance_at_poses = std::max(
+        0.0, cfg.obstacles.min_obstacle_dist - c.min_clearance_at_poses);
     result.feasible = !c.collides;
     if (!result.feasible && result.status != PlanStatus::kFailed) {
       result.status = PlanStatus::kInfeasible;

@@ -361,6 +361,9 @@ TEST(TebVs, ColdPlanWithObstaclesStaysClear) {
   EXPECT_NE(r.status, PlanStatus::kInfeasible);
   ASSERT_TRUE(r.min_clearance.has_value());
   EXPECT_GT(*r.min_clearance, 0.15);  // min_obstacle_dist 0.2
+  // The split clearance holds at the poses, where its constraints act; the
+  // straight interpolation between two poses 0.3 m apart cuts 5 mm deeper.
+  EXPECT_LE(r.violations.clearance_at_poses, 1e-4);
   EXPECT_LE(r.violations.clearance, 1e-2);
   EXPECT_LE(r.violations.velocity, 1e-4);
   EXPECT_LE(r.violations.acceleration, 1e-3);

@@ -17,6 +17,9 @@ namespace {
 
 using ojson = nlohmann::ordered_json;
 
+// Not one of SvgPlot::Color()'s series colours.
+constexpr const char* kGoalColor = "#e377c2";
+
 constexpr const char* kVariationNames[4] = {"dv_rotation", "domega_rotation",
                                             "dv_linear", "domega_linear"};
 
@@ -344,9 +347,9 @@ std::string PathsSvg(const Scenario& sc,
   }
   const Footprint fp = Footprint::From(sc.problem.config.robot.footprint);
   DrawFootprint(fp, sc.problem.start.pose, "black", &plot);
-  DrawFootprint(fp, sc.problem.goal.pose, "#2ca02c", &plot);
+  DrawFootprint(fp, sc.problem.goal.pose, kGoalColor, &plot);
   plot.Arrow(sc.problem.start.pose, 0.5, "black");
-  plot.Arrow(sc.problem.goal.pose, 0.5, "#2ca02c");
+  plot.Arrow(sc.problem.goal.pose, 0.5, kGoalColor);
   for (size_t k = 0; k < planners.size(); ++k) {
     const std::string color = SvgPlot::Color(static_cast<int>(k));
     bool first = true;
@@ -362,7 +365,7 @@ std::string PathsSvg(const Scenario& sc,
     plot.Legend(planners[k], color);
   }
   plot.Legend("start", "black");
-  plot.Legend("goal", "#2ca02c");
+  plot.Legend("goal", kGoalColor);
   return SvgPlot::Document({&plot});
 }
 
@@ -443,8 +446,8 @@ std::string SolutionSvg(const Problem& problem, const Result& result) {
     plot.Arrow(Pose2(p.x, p.y, p.theta), 0.15, SvgPlot::Color(0));
   plot.Legend("trajectory (poses)", SvgPlot::Color(0));
   plot.Legend("footprint", "#aec7e8");
-  plot.Arrow(problem.goal.pose, 0.4, "#2ca02c");
-  plot.Legend("goal", "#2ca02c");
+  plot.Arrow(problem.goal.pose, 0.4, kGoalColor);
+  plot.Legend("goal", kGoalColor);
 
   double t1 = 1e-3, v0 = 0, v1 = 0, w0 = 0, w1 = 0;
   std::vector<Vec2> v, w;

@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "collision/scene.h"
+#include "core/geometry.h"
 
 namespace tebvs {
 namespace {
@@ -30,11 +31,9 @@ Pose2 Rollout(const Pose2& p, double v, double vy, double w, double t) {
 }
 
 double SegmentDistance(const Vec2& p, const Vec2& a, const Vec2& b) {
-  const double dx = b.x - a.x, dy = b.y - a.y;
-  const double l2 = dx * dx + dy * dy;
-  double s = l2 > 0 ? ((p.x - a.x) * dx + (p.y - a.y) * dy) / l2 : 0.0;
-  s = std::clamp(s, 0.0, 1.0);
-  return std::hypot(p.x - a.x - s * dx, p.y - a.y - s * dy);
+  using geometry_internal::P2;
+  return std::sqrt(geometry_internal::SegmentDistance2(
+      P2<double>{p.x, p.y}, P2<double>{a.x, a.y}, P2<double>{b.x, b.y}));
 }
 
 double PathDistance(const Vec2& p, const std::vector<Vec2>& path) {
@@ -47,7 +46,7 @@ double PathDistance(const Vec2& p, const std::vector<Vec2>& path) {
 
 // base_local_planner's VelocityIterator: n evenly spaced samples from lo to
 // hi inclusive, plus 0 where the window straddles it.
-std::vector<double> Linspace(double lo, double hi, int n) {
+std::vector<double> VelocitySamples(double lo, double hi, int n) {
   if (hi - lo < 1e-12) return {lo};
   n = std::max(2, n);
   std::vector<double> out;
@@ -114,7 +113,7 @@ StatusOr<PlannerOutput> DwaPlanner::Compute(const PlannerInput& in) {
         std::max(-robot.max_vel_y, in.state.vy - robot.acc_lim_y * dt);
     const double hi = std::max(
         lo, std::min(robot.max_vel_y, in.state.vy + robot.acc_lim_y * dt));
-    vys = Linspace(lo, hi, dwa.vy_samples);
+    vys = VelocitySamples(lo, hi, dwa.vy_samples);
   }
   std::vector<Vec2> path = in.path;
   if (path.empty()) path = {pose.position(), goal};
@@ -176,9 +175,9 @@ StatusOr<PlannerOutput> DwaPlanner::Compute(const PlannerInput& in) {
   };
 
   const Sample* best = nullptr;
-  for (double v : Linspace(v_lo, v_hi, dwa.vx_samples)) {
+  for (double v : VelocitySamples(v_lo, v_hi, dwa.vx_samples)) {
     for (double vy : vys) {
-      for (double w : Linspace(w_lo, w_hi, dwa.vth_samples)) {
+      for (double w : VelocitySamples(w_lo, w_hi, dwa.vth_samples)) {
         Sample s;
         s.v = v;
         s.vy = vy;

@@ -46,8 +46,9 @@ int RunSimulate(const std::vector<std::string>& inputs) {
   }
   Scenario scenario = std::move(loaded).value();
   if (Status s = ApplyParameterFlags(&scenario.problem.config); !s.ok()) {
-    return Usage(s.message().rfind("--", 0) == 0 ? s.message()
-                                                 : source + ": " + s.message());
+    return Usage(s.message().rfind("--", 0) == 0
+                     ? s.message()
+                     : source + ": " + ScenarioMessage(s.message()));
   }
   std::vector<std::string> planners = scenario.planners;
   if (FlagWasSet("planners")) {

@@ -227,7 +227,8 @@ int RunSweep(const std::vector<std::string>& inputs) {
     for (const auto& pt : points) {
       PlannerConfig c = config;
       if (Status s = ApplyPoint(*axes, pt, &c); !s.ok())
-        return Usage(f + ": " + s.message());
+        return Usage(f + ": " +
+                     (scenarios ? ScenarioMessage(s.message()) : s.message()));
     }
   }
   std::vector<SweepJob> all =

@@ -538,6 +538,13 @@ StatusOr<Problem> ParseProblem(const std::string& text,
   return problem;
 }
 
+std::string ScenarioMessage(const std::string& m) {
+  // The simulation section sits at the scenario's root, the rest in its
+  // problem.
+  if (m.empty() || m[0] != '/' || m.rfind("/simulation", 0) == 0) return m;
+  return "/problem" + m;
+}
+
 const std::vector<std::string>& KnownPlanners() {
   static const std::vector<std::string> kPlanners = {"dwa", "teb", "teb_vs"};
   return kPlanners;
@@ -550,13 +557,7 @@ StatusOr<Scenario> ParseScenario(const std::string& text,
       [&](const json& root) { return ReadScenario(root, base_dir); });
   if (!scenario.ok()) return scenario;
   Status s = ValidateConfig(scenario->problem.config);
-  if (!s.ok()) {
-    // The simulation section sits at the scenario's root, the rest in its
-    // problem.
-    const std::string& m = s.message();
-    return Status(s.code(),
-                  m.rfind("/simulation", 0) == 0 ? m : "/problem" + m);
-  }
+  if (!s.ok()) return Status(s.code(), ScenarioMessage(s.message()));
   return scenario;
 }
 

@@ -128,6 +128,22 @@ Status ValidateConfig(const PlannerConfig& c) {
            "< /robot/max_vel_x (" + FormatNumber(r.max_vel_x) + ")",
            c.optimization.penalty_epsilon);
   if (!s.ok()) return s;
+  // DWA scores at most 10^5 samples per cycle.
+  const DwaOptions& d = c.dwa;
+  const double samples = static_cast<double>(d.vx_samples) * d.vth_samples *
+                         (r.kinematics == Kinematics::kOmni ? d.vy_samples : 1);
+  s = Rule(samples <= 1e5, "/dwa/vth_samples",
+           "such that vx_samples x vth_samples (x vy_samples, omni) <= 10^5",
+           d.vth_samples);
+  if (!s.ok()) return s;
+  // A simulated run has at most 10^7 control cycles (the cycle counter is an
+  // int, and a run that long would not end anyway).
+  const SimulationOptions& sim = c.simulation;
+  s = Rule(sim.max_time <= 1e7 * sim.control_period, "/simulation/max_time",
+           "<= 10^7 control periods (" +
+               FormatNumber(1e7 * sim.control_period) + " s)",
+           sim.max_time);
+  if (!s.ok()) return s;
   if (r.kinematics == Kinematics::kCarLike) {
     s = Rule(r.min_turning_radius > 0, "/robot/min_turning_radius",
              "> 0 for kinematics car_like", r.min_turning_radius);

@@ -35,6 +35,11 @@ const std::vector<std::string>& KnownPlanners();
 // scenario's root ("/problem/robot/max_vel_x", "/simulation/noise/v_std").
 StatusOr<Scenario> ParseScenario(const std::string& text,
                                  const std::string& base_dir = ".");
+// A validation message about a scenario's configuration with its JSON path
+// from the scenario's root: "/robot/..." becomes "/problem/robot/...";
+// "/simulation/..." and messages without a path stay.
+std::string ScenarioMessage(const std::string& message);
+
 // Reads and parses a scenario file: "<file>: <json path>: <what>".
 StatusOr<Scenario> LoadScenarioFile(const std::string& path);
 

@@ -15,6 +15,9 @@ namespace {
 // 8e-5 of its maximum [m].
 constexpr double kObstacleCostRange = 1.5;
 
+// The most points a rollout is checked at, whatever sim_granularity says.
+constexpr double kMaxRolloutPoints = 10000;
+
 // Pose after driving (v, vy, omega) for time t from `p` (exact arc).
 Pose2 Rollout(const Pose2& p, double v, double vy, double w, double t) {
   const double th = p.theta();
@@ -187,12 +190,13 @@ StatusOr<PlannerOutput> DwaPlanner::Compute(const PlannerInput& in) {
           continue;  // tighter than the car can turn
         }
         const double speed = std::hypot(v, vy);
-        const int n = std::max(
-            {1,
-             static_cast<int>(
-                 std::ceil(speed * check_time / dwa.sim_granularity)),
-             static_cast<int>(std::ceil(std::abs(w) * check_time /
-                                        dwa.angular_sim_granularity))});
+        // At most kMaxRolloutPoints checked points (computed in double: a
+        // tiny granularity must not overflow an int).
+        const double points =
+            std::max({1.0, std::ceil(speed * check_time / dwa.sim_granularity),
+                      std::ceil(std::abs(w) * check_time /
+                                dwa.angular_sim_granularity)});
+        const int n = static_cast<int>(std::min(points, kMaxRolloutPoints));
         double occ = 0.0;
         s.valid = true;
         for (int i = 1; i <= n && !near.empty(); ++i) {

@@ -5,9 +5,10 @@
 // plus 0 where the window straddles it, as base_local_planner does; v >= 0 as
 // with dwa_local_planner's default min_vel_x 0), roll each sample out at
 // constant velocity for sim_time (points every sim_granularity metres or
-// angular_sim_granularity radians), drop rollouts whose footprint comes within
-// footprint_padding of an obstacle within sim_time + stop_time_buffer, and
-// score the rest as dwa_local_planner does, with distances in metres:
+// angular_sim_granularity radians, at most 10^4), drop rollouts whose footprint
+// comes within footprint_padding of an obstacle within sim_time +
+// stop_time_buffer, and score the rest as dwa_local_planner does, with
+// distances in metres:
 //   0.5 path_distance_bias (d_path(end) + d_path(front))
 // + 0.5 goal_distance_bias (d_goal(end) + d_goal(front))
 // + occdist_scale max over the rollout of 252 exp(-cost_scaling_factor d)

@@ -175,6 +175,15 @@ INSTANTIATE_TEST_SUITE_P(
                 "--seeds: expected 1 to 100000, got 0"},
         BadCase{"flag_param", "test/data/scenarios/short.json --v_std=-1",
                 "--v_std: must be >= 0, got -1"},
+        BadCase{"samples",
+                "test/data/scenarios/short.json --vx_samples=1000 "
+                "--vth_samples=1000",
+                "test/data/scenarios/short.json: /problem/dwa/vth_samples: "
+                "must be such that vx_samples x vth_samples (x vy_samples, "
+                "omni) <= 10^5, got 1000"},
+        BadCase{"endless", "test/data/scenarios/short.json --max_time=1e9",
+                "test/data/scenarios/short.json: /simulation/max_time: must "
+                "be <= 10^7 control periods (1000000 s), got 1000000000"},
         BadCase{"missing", "test/data/scenarios/nonexistent.json",
                 "test/data/scenarios/nonexistent.json: cannot open file"}),
     [](const ::testing::TestParamInfo<BadCase>& i) { return i.param.name; });

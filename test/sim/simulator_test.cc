@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <thread>
 
 #include "core/json_io.h"
 
@@ -276,6 +277,31 @@ TEST_P(AllPlannersTest, PaperExperimentReached) {
   EXPECT_LE(r.metrics.end_position_error, 0.1);
   EXPECT_LE(r.metrics.end_heading_error, 0.1);
   EXPECT_EQ(r.metrics.failed_plans, 0);
+}
+
+// Two simulations (TEB-VS and DWA, each with its own planner and robot) in
+// two threads, three times over: the same traces as single-threaded runs.
+// Run under ThreadSanitizer by scripts/sanitize.sh.
+TEST(Threads, TwoSimulationsInTwoThreadsMatchSingleThreadedRuns) {
+  const Scenario sc = ParseScenario(kScenario).value();
+  const RunResult vs = Simulate(sc, "teb_vs", sc.seed).value();
+  const RunResult dwa = Simulate(sc, "dwa", sc.seed + 1).value();
+  for (int round = 0; round < 3; ++round) {
+    StatusOr<RunResult> a = InternalError("not run"), b = a;
+    std::thread t1([&] { a = Simulate(sc, "teb_vs", sc.seed); });
+    std::thread t2([&] { b = Simulate(sc, "dwa", sc.seed + 1); });
+    t1.join();
+    t2.join();
+    ASSERT_TRUE(a.ok() && b.ok());
+    ASSERT_EQ(a->trace.size(), vs.trace.size());
+    ASSERT_EQ(b->trace.size(), dwa.trace.size());
+    for (size_t i = 0; i < vs.trace.size(); ++i) {
+      EXPECT_EQ(a->trace[i].pose.x(), vs.trace[i].pose.x());
+      EXPECT_EQ(a->trace[i].command.omega, vs.trace[i].command.omega);
+    }
+    for (size_t i = 0; i < dwa.trace.size(); ++i)
+      EXPECT_EQ(b->trace[i].pose.y(), dwa.trace[i].pose.y());
+  }
 }
 
 TEST(SimulateTest, UnknownPlannerIsAnError) {

@@ -374,6 +374,36 @@ TEST(TebVs, ColdPlanWithObstaclesStaysClear) {
   EXPECT_GE(r.stats.problem_builds, 2);
 }
 
+// The two examples whose split families end above 1e-4 at the default 20
+// ADMM iterations (car_like_turn's kinematics 1.4e-3, obstacles'
+// acceleration 3.9e-4) meet every limit with 40: the shortfall is the
+// iteration budget, not the method.
+class TebVsFortyIterationsTest : public ::testing::TestWithParam<const char*> {
+};
+
+TEST_P(TebVsFortyIterationsTest, EverySplitFamilyWithin1e4) {
+  Problem p = Load(std::string("examples/") + GetParam());
+  p.method = Method::kTebVs;
+  p.config.admm.max_iterations = 40;
+  const Result r = MakePlanner().Plan(p).value();
+  const Violations& v = r.violations;
+  EXPECT_LE(v.velocity, 1e-4);
+  EXPECT_LE(v.angular_velocity, 1e-4);
+  EXPECT_LE(v.acceleration, 1e-4);
+  EXPECT_LE(v.angular_acceleration, 1e-4);
+  EXPECT_LE(v.turning_radius, 1e-4);
+  EXPECT_LE(v.kinematics, 1e-4);
+  EXPECT_LE(v.clearance_at_poses, 1e-4);  // the clearance case with obstacles
+  EXPECT_TRUE(r.feasible);
+  EXPECT_EQ(r.trajectory.front().x, p.start.pose.x());
+  EXPECT_EQ(r.trajectory.back().x, p.goal.pose.x());
+  EXPECT_EQ(r.trajectory.back().theta, p.goal.pose.theta());
+}
+
+INSTANTIATE_TEST_SUITE_P(Examples, TebVsFortyIterationsTest,
+                         ::testing::Values("car_like_turn.json",
+                                           "obstacles.json"));
+
 TEST(TebVs, PlainPlannerRejectsItClearly) {
   Problem p = Load("examples/straight.json");
   p.method = Method::kTebVs;

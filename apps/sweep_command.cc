@@ -258,9 +258,9 @@ int RunSweep(const std::vector<std::string>& inputs) {
         text.rfind('\n') == std::string::npos ? 0 : text.rfind('\n') + 1;
     if (keep != text.size()) std::filesystem::resize_file(out_path, keep);
   }
-  std::vector<SweepJob> todo;
+  std::vector<SweepJob> pending;
   for (const SweepJob& j : jobs)
-    if (!done.count(j.Key(*axes))) todo.push_back(j);
+    if (!done.count(j.Key(*axes))) pending.push_back(j);
   std::ofstream out(out_path, std::ios::binary | std::ios::app);
   if (!out) {
     std::cerr << "tebvs: " << out_path << ": cannot write the file\n";
@@ -271,18 +271,18 @@ int RunSweep(const std::vector<std::string>& inputs) {
       stderr,
       "tebvs sweep: %zu jobs in all, %zu in this shard, %zu already in "
       "%s, %zu to run on %d threads\n",
-      all.size(), jobs.size(), jobs.size() - todo.size(), out_path.c_str(),
-      todo.size(), threads);
+      all.size(), jobs.size(), jobs.size() - pending.size(), out_path.c_str(),
+      pending.size(), threads);
 
   std::map<std::string, size_t> problem_of;
   for (size_t i = 0; i < files->size(); ++i) problem_of[(*files)[i]] = i;
-  std::vector<std::optional<std::vector<std::string>>> rows(todo.size());
+  std::vector<std::optional<std::vector<std::string>>> rows(pending.size());
   std::mutex mu;
   std::condition_variable cv;
   std::atomic<size_t> next{0};
   auto worker = [&] {
-    for (size_t k = next++; k < todo.size(); k = next++) {
-      const SweepJob& job = todo[k];
+    for (size_t k = next++; k < pending.size(); k = next++) {
+      const SweepJob& job = pending[k];
       std::vector<std::string> row;
       if (scenarios) {
         // Each run with its own planners and robot: nothing is shared.
@@ -314,8 +314,8 @@ int RunSweep(const std::vector<std::string>& inputs) {
   };
   std::vector<std::thread> pool;
   for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
-  Progress progress(static_cast<int>(todo.size()));
-  for (size_t k = 0; k < todo.size(); ++k) {
+  Progress progress(static_cast<int>(pending.size()));
+  for (size_t k = 0; k < pending.size(); ++k) {
     std::vector<std::string> row;
     {
       std::unique_lock<std::mutex> lock(mu);
@@ -329,7 +329,7 @@ int RunSweep(const std::vector<std::string>& inputs) {
     progress.Update(static_cast<int>(k + 1), false);
   }
   for (std::thread& t : pool) t.join();
-  progress.Update(static_cast<int>(todo.size()), true);
+  progress.Update(static_cast<int>(pending.size()), true);
   if (!out) {
     std::cerr << "tebvs: " << out_path << ": write failed\n";
     return 1;

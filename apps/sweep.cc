@@ -11,6 +11,8 @@
 #include <set>
 #include <sstream>
 
+#include "sim/svg.h"
+
 namespace tebvs::app {
 namespace {
 
@@ -628,7 +630,7 @@ std::string SummaryTable(const std::vector<SummaryGroup>& groups,
 std::string SummarySvg(const RowTable& table, const std::string& by,
                        const std::string& metric) {
   StatusOr<std::vector<SummaryGroup>> groups = Summarize(table, {by});
-  std::map<std::string, std::vector<std::pair<double, double>>> lines;
+  std::map<std::string, std::vector<Vec2>> lines;
   double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, y0 = x0,
          y1 = -x0;
   if (groups.ok()) {
@@ -641,69 +643,25 @@ std::string SummarySvg(const RowTable& table, const std::string& by,
       y0 = std::min(y0, m->second), y1 = std::max(y1, m->second);
     }
   }
-  if (!(x0 <= x1)) x0 = 0, x1 = 1, y0 = 0, y1 = 1;
-  if (x1 - x0 < 1e-12) x0 -= 0.5, x1 += 0.5;
-  if (y1 - y0 < 1e-12) y0 -= 0.5, y1 += 0.5;
-  const double W = 640, H = 400, L = 80, R = 160, T = 30, B = 60;
-  auto px = [&](double x) { return L + (x - x0) / (x1 - x0) * (W - L - R); };
-  auto py = [&](double y) {
-    return H - B - (y - y0) / (y1 - y0) * (H - T - B);
-  };
-  std::ostringstream o;
-  char buf[256];
-  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W
-    << "\" height=\"" << H
-    << "\" font-family=\"sans-serif\" font-size=\"12\">\n"
-    << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  std::snprintf(
-      buf, sizeof buf,
-      "<line x1=\"%g\" y1=\"%g\" x2=\"%g\" y2=\"%g\" stroke=\"black\"/>\n"
-      "<line x1=\"%g\" y1=\"%g\" x2=\"%g\" y2=\"%g\" stroke=\"black\"/>\n",
-      L, H - B, W - R, H - B, L, T, L, H - B);
-  o << buf;
-  for (int k = 0; k <= 4; ++k) {
-    const double x = x0 + k * (x1 - x0) / 4, y = y0 + k * (y1 - y0) / 4;
-    std::snprintf(buf, sizeof buf,
-                  "<text x=\"%g\" y=\"%g\" text-anchor=\"middle\">%.3g</text>\n"
-                  "<text x=\"%g\" y=\"%g\" text-anchor=\"end\">%.3g</text>\n",
-                  px(x), H - B + 18, x, L - 6, py(y) + 4, y);
-    o << buf;
-  }
-  std::snprintf(buf, sizeof buf,
-                "<text x=\"%g\" y=\"%g\" text-anchor=\"middle\">",
-                (L + W - R) / 2, H - 15);
-  o << buf << by << "</text>\n";
-  std::snprintf(buf, sizeof buf,
-                "<text x=\"15\" y=\"%g\" transform=\"rotate(-90 15 %g)\" "
-                "text-anchor=\"middle\">",
-                (T + H - B) / 2, (T + H - B) / 2);
-  o << buf << "mean " << metric << "</text>\n";
-  const char* colors[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd",
-                          "#ff7f0e"};
+  SvgPlot::Options o;
+  o.width = 640;
+  o.height = 400;
+  o.x_label = by;
+  o.y_label = "mean " + metric;
+  // A margin of a tenth of the range around the points (SvgPlot widens an
+  // empty or degenerate range itself).
+  const double mx = 0.1 * (x1 - x0), my = 0.1 * (y1 - y0);
+  SvgPlot plot(o, x0 - mx, x1 + mx, y0 - my, y1 + my);
   int k = 0;
   for (auto& [method, pts] : lines) {
-    std::sort(pts.begin(), pts.end());
-    const char* c = colors[k % 5];
-    o << "<polyline fill=\"none\" stroke=\"" << c
-      << "\" stroke-width=\"2\" points=\"";
-    for (const auto& [x, y] : pts) o << px(x) << "," << py(y) << " ";
-    o << "\"/>\n";
-    for (const auto& [x, y] : pts) {
-      std::snprintf(buf, sizeof buf,
-                    "<circle cx=\"%g\" cy=\"%g\" r=\"3\" fill=\"%s\"/>\n",
-                    px(x), py(y), c);
-      o << buf;
-    }
-    std::snprintf(buf, sizeof buf,
-                  "<line x1=\"%g\" y1=\"%g\" x2=\"%g\" y2=\"%g\" stroke=\"%s\" "
-                  "stroke-width=\"2\"/><text x=\"%g\" y=\"%g\">",
-                  W - R + 15, T + 10 + 18.0 * k, W - R + 40, T + 10 + 18.0 * k,
-                  c, W - R + 46, T + 14 + 18.0 * k);
-    o << buf << method << "</text>\n";
-    ++k;
+    std::sort(pts.begin(), pts.end(),
+              [](const Vec2& a, const Vec2& b) { return a.x < b.x; });
+    const char* c = SvgPlot::Color(k++);
+    plot.Polyline(pts, c, 2);
+    for (const Vec2& p : pts) plot.Dot(p, 3, c);
+    plot.Legend(method, c);
   }
-  o << "</svg>\n";
-  return o.str();
+  return SvgPlot::Document({&plot});
 }
 
 }  // namespace tebvs::app

@@ -9,6 +9,7 @@
 
 #include "collision/scene.h"
 #include "core/footprint.h"
+#include "core/geometry.h"
 
 namespace tebvs {
 
@@ -116,19 +117,15 @@ void PathFollower::Target(const Pose2& p, PlannerInput* in) {
   for (size_t i = 0; i + 1 < path_.size(); ++i) {
     if (s_[i + 1] < progress_) continue;
     if (s_[i] > window) break;
-    const Vec2 a = path_[i], b = path_[i + 1];
-    const double len = s_[i + 1] - s_[i];
-    double u =
-        len > 0
-            ? ((here.x - a.x) * (b.x - a.x) + (here.y - a.y) * (b.y - a.y)) /
-                  (len * len)
-            : 0.0;
-    u = std::clamp(u, 0.0, 1.0);
-    const double d = std::hypot(a.x + u * (b.x - a.x) - here.x,
-                                a.y + u * (b.y - a.y) - here.y);
+    using geometry_internal::P2;
+    const P2<double> a{path_[i].x, path_[i].y};
+    P2<double> q;
+    const double d = std::sqrt(geometry_internal::SegmentDistance2(
+        P2<double>{here.x, here.y}, a,
+        P2<double>{path_[i + 1].x, path_[i + 1].y}, &q));
     if (d < best_d) {
       best_d = d;
-      best_s = s_[i] + u * len;
+      best_s = s_[i] + std::hypot(q.x - a.x, q.y - a.y);
     }
   }
   progress_ = std::max(progress_, best_s);

@@ -141,11 +141,6 @@ void SvgPlot::Arrow(const Pose2& p, double length, const std::string& color) {
   Dot(a, 2.5, color);
 }
 
-void SvgPlot::Text(const Vec2& p, const std::string& text) {
-  body_ += "<text x=\"" + Num(Px(p.x) + 4) + "\" y=\"" + Num(Py(p.y) - 4) +
-           "\">" + XmlEscape(text) + "</text>\n";
-}
-
 void SvgPlot::Legend(const std::string& label, const std::string& color,
                      const std::string& dash) {
   legend_.push_back({label, color, dash});

@@ -36,7 +36,6 @@ class SvgPlot {
   // A dot of `r_px` pixels, and a pose arrow `length` data units long.
   void Dot(const Vec2& p, double r_px, const std::string& fill);
   void Arrow(const Pose2& p, double length, const std::string& color);
-  void Text(const Vec2& p, const std::string& text);
   void Legend(const std::string& label, const std::string& color,
               const std::string& dash = "");
 

@@ -78,6 +78,10 @@ struct ObstacleOptions {
       0.6;  // same for moving obstacles [m]
   bool include_dynamic_obstacles =
       true;  // predict moving obstacles along the band
+  // Rounds added after the last one while the band's time stamps have drifted
+  // more than dt_hysteresis from those the moving obstacles were predicted at
+  // (tebvs; docs/design.md, "Moving obstacles").
+  int dynamic_obstacle_extra_rounds = 4;
   double obstacle_association_force_inclusion_factor = 1.5;
   double obstacle_association_cutoff_factor = 5.0;
   bool unknown_is_occupied = false;  // map cells with value -1

@@ -93,6 +93,10 @@ std::vector<ParamInfo> MakeTable() {
       TEBVS_BOOL(obstacles, obstacles.include_dynamic_obstacles,
                  "include_dynamic_obstacles",
                  "Predict moving obstacles along the band"),
+      TEBVS_INT(obstacles, obstacles.dynamic_obstacle_extra_rounds,
+                "dynamic_obstacle_extra_rounds", 0, 1000,
+                "Rounds added while the band's time stamps drift more than "
+                "dt_hysteresis from the moving obstacles' prediction"),
       TEBVS_NONNEG(obstacles, obstacle_association_force_inclusion_factor,
                    "Obstacles within factor * min_obstacle_dist always count"),
       TEBVS_NONNEG(obstacles, obstacle_association_cutoff_factor,

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <optional>
 
 #include "ceres/solver.h"
@@ -71,6 +72,19 @@ bool BandFinite(const Band& band) {
     if (!std::isfinite(dt) || dt <= 0) return false;
   }
   return true;
+}
+
+// Largest difference between the band's time stamps and those the moving
+// obstacles were predicted at (infinite when the band was resized since).
+double StampDrift(const std::vector<double>& now,
+                  const std::vector<double>& predicted) {
+  if (now.size() != predicted.size())
+    return std::numeric_limits<double>::infinity();
+  double drift = 0;
+  for (size_t k = 0; k < now.size(); ++k) {
+    drift = std::max(drift, std::abs(now[k] - predicted[k]));
+  }
+  return drift;
 }
 
 Status ValidateProblem(const Problem& p) {
@@ -224,9 +238,22 @@ StatusOr<Result> Planner::Plan(const Problem& p) {
   // examples/obstacles.json cross a segment obstacle, stalled car_like_turn
   // inside its turning radius and threw a pose into the field of BARN world
   // 195 (docs/design.md).
-  bool classic_first = false;
-  for (int round = 0; round < cfg.optimization.no_outer_iterations; ++round) {
-    if (classic_first && round == 1) teb.reset();
+  // With moving obstacles the classic phase lasts until the band's time
+  // stamps settle (below), so that the split rounds start from a band that
+  // already waits for or passes a crossing obstacle.
+  bool classic_phase = false;
+  // Moving obstacles are predicted at the time stamps of the band at the start
+  // of a round; when the last round of a cold plan has moved the stamps by more
+  // than dt_hysteresis (a band that learned to wait for a crossing obstacle),
+  // the prediction is stale and up to dynamic_obstacle_extra_rounds more
+  // rounds run with it refreshed. A warm plan leaves that to the next cycle:
+  // in closed loop the extra rounds every cycle made TEB swerve in front of a
+  // crossing obstacle (docs/design.md, "Moving obstacles").
+  int rounds = cfg.optimization.no_outer_iterations;
+  int extra_rounds_left = moving_obstacles && !warm
+                              ? cfg.obstacles.dynamic_obstacle_extra_rounds
+                              : 0;
+  for (int round = 0; round < rounds; ++round) {
     // The first round always runs, with at least one solver iteration: under a
     // budget below the cost of one iteration the robot still gets an optimized
     // command (docs/design.md, "Time budget").
@@ -257,8 +284,8 @@ StatusOr<Result> Planner::Plan(const Problem& p) {
         teb.reset();
       }
     }
-    if (round == 0) classic_first = split && !warm && cfg.admm.classic_start;
-    const bool split_round = split && !(classic_first && round == 0);
+    if (round == 0) classic_phase = split && !warm && cfg.admm.classic_start;
+    const bool split_round = split && !classic_phase;
     bool rebuilt = false;
     if (!teb) {
       teb = std::make_unique<TebProblem>(&band, p, via, dt_mode,
@@ -277,8 +304,7 @@ StatusOr<Result> Planner::Plan(const Problem& p) {
           impl_->settings.initial_trust_region_radius;
       lm.min_lm_diagonal = impl_->settings.min_lm_diagonal;
       const RoundOutcome out = split_solver->SolveRound(
-          teb.get(), band, rebuilt,
-          round + 1 == cfg.optimization.no_outer_iterations, lm,
+          teb.get(), band, rebuilt, round + 1 == rounds, lm,
           budget > 0 ? options.max_solver_time_in_seconds : 0.0, &result);
       result.stats.ceres_iterations += out.lm_iterations;
       last = out.failed
@@ -320,6 +346,18 @@ StatusOr<Result> Planner::Plan(const Problem& p) {
     if (budget > 0 && elapsed() >= budget) {
       time_up = true;
       break;
+    }
+    const bool stamps_drifted =
+        moving_obstacles &&
+        StampDrift(band.TimeStamps(), obstacle_terms.stamps) > tr.dt_hysteresis;
+    if (classic_phase && !(stamps_drifted && extra_rounds_left > 0)) {
+      // The split rounds start from this band (at least one of them).
+      classic_phase = false;
+      teb.reset();
+      if (round + 1 == rounds) ++rounds;
+    } else if (round + 1 == rounds && stamps_drifted && extra_rounds_left > 0) {
+      ++rounds;
+      --extra_rounds_left;
     }
     weight_multiplier *= cfg.optimization.weight_adapt_factor;
   }

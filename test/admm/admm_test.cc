@@ -374,6 +374,32 @@ TEST(TebVs, ColdPlanWithObstaclesStaysClear) {
   EXPECT_GE(r.stats.problem_builds, 2);
 }
 
+// The crossing obstacle of examples/crossing_obstacle.json: a cold TEB-VS
+// plan stays classic while the band's time stamps settle (the band learns to
+// wait), then splits; the result is collision-free at every sample and meets
+// every split limit. Splitting while the stamps still moved pushed the band in
+// front of the obstacle (0.42 m deep, ADMM diverging at rho 1e4).
+TEST(TebVs, CrossingMovingObstacleIsWaitedFor) {
+  Problem p = Load("examples/crossing_obstacle.json");
+  p.method = Method::kTebVs;
+  const Result r = MakePlanner().Plan(p).value();
+  EXPECT_TRUE(r.feasible);
+  EXPECT_NE(r.status, PlanStatus::kInfeasible);
+  ASSERT_TRUE(r.min_clearance.has_value());
+  EXPECT_GT(*r.min_clearance, 0.15);  // min_obstacle_dist 0.2
+  EXPECT_LE(r.violations.velocity, 1e-4);
+  EXPECT_LE(r.violations.acceleration, 1e-4);
+  EXPECT_LE(r.violations.kinematics, 1e-4);
+  for (const TrajectoryPoint& q : r.trajectory) {
+    // Not at the crossing while the obstacle's centre is within 0.7 m of the
+    // line (its radius, the robot's and min_obstacle_dist).
+    const double obstacle_y = -2.5 + 0.45 * q.t;
+    if (std::abs(obstacle_y) < 0.7) {
+      EXPECT_GT(std::abs(q.x - 2.5), 0.5) << q.t;
+    }
+  }
+}
+
 // The two examples whose split families end above 1e-4 at the default 20
 // ADMM iterations (car_like_turn's kinematics 1.4e-3, obstacles'
 // acceleration 3.9e-4) meet every limit with 40: the shortfall is the

@@ -279,6 +279,27 @@ TEST_P(AllPlannersTest, PaperExperimentReached) {
   EXPECT_EQ(r.metrics.failed_plans, 0);
 }
 
+// examples/crossing_scenario.json: a circle crosses the robot's line just
+// when the robot gets there. TEB and TEB-VS predict it along the band and wait
+// or slow down for it: both reach the goal without a collision (seed 1, noise
+// and lag on). DWA, as dwa_local_planner, sees it only where it is now
+// (docs/simulation.md).
+TEST(SimulateTest, CrossingMovingObstacleNoCollision) {
+  const Scenario sc = LoadScenarioFile(std::string(TEBVS_SOURCE_DIR) +
+                                       "/examples/crossing_scenario.json")
+                          .value();
+  for (const char* planner : {"teb", "teb_vs"}) {
+    const RunResult r = Simulate(sc, planner, sc.seed).value();
+    EXPECT_EQ(r.metrics.outcome, Outcome::kReached) << planner;
+    EXPECT_EQ(r.metrics.collisions, 0) << planner;
+    ASSERT_TRUE(r.metrics.min_clearance.has_value());
+    EXPECT_GT(*r.metrics.min_clearance, 0.0) << planner;
+    // Slower than driving straight through (10.5 s): it let the obstacle
+    // pass.
+    EXPECT_GT(r.metrics.time, 11.0) << planner;
+  }
+}
+
 // Two simulations (TEB-VS and DWA, each with its own planner and robot) in
 // two threads, three times over: the same traces as single-threaded runs.
 // Run under ThreadSanitizer by scripts/sanitize.sh.

@@ -119,6 +119,38 @@ TEST(Obstacles, MovingObstacleIsAvoidedWhereItWillBe) {
   EXPECT_TRUE(deviation > 0.1 || !f->feasible);
 }
 
+// examples/crossing_obstacle.json: a circle (radius 0.3) crosses the line at
+// x = 2.5 going up at 0.45 m/s, its centre on the line at t = 5.6 s, just when
+// a robot driving straight through at 0.5 m/s would be there. The band must
+// wait for it (or pass behind it): collision-free at every sample between the
+// poses at their times, and at x = 2.5 only after the obstacle's centre has
+// crossed.
+TEST(Obstacles, CrossingMovingObstacleIsWaitedFor) {
+  const Problem p =
+      Load(std::string(TEBVS_SOURCE_DIR) + "/examples/crossing_obstacle.json");
+  StatusOr<Result> r = Planner().Plan(p);
+  ASSERT_TRUE(r.ok());
+  ExpectClearOf(*r, p);
+  double crossing = -1;
+  for (size_t i = 0; i + 1 < r->trajectory.size(); ++i) {
+    const TrajectoryPoint& a = r->trajectory[i];
+    const TrajectoryPoint& b = r->trajectory[i + 1];
+    if (a.x <= 2.5 && b.x > 2.5) crossing = a.t;
+  }
+  EXPECT_GT(crossing, 2.5 / 0.45);
+  // It waited rather than detoured.
+  for (const auto& q : r->trajectory) EXPECT_LT(std::abs(q.y), 0.1);
+  // The prediction refreshed after the last round is what made the band
+  // collision-free: without the extra rounds the band waits, then jumps past
+  // the obstacle in one long segment while the obstacle is there.
+  Problem stale = p;
+  stale.config.obstacles.dynamic_obstacle_extra_rounds = 0;
+  StatusOr<Result> s = Planner().Plan(stale);
+  ASSERT_TRUE(s.ok());
+  EXPECT_FALSE(s->feasible);
+  EXPECT_GT(r->stats.outer_iterations, s->stats.outer_iterations);
+}
+
 TEST(Obstacles, PolygonRobotInACorridor) {
   const Problem p = Load(std::string(TEBVS_SOURCE_DIR) +
                          "/examples/corridor_polygon_robot.json");

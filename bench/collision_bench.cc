@@ -2,7 +2,8 @@
 // 10, 100 and 1000 random point obstacles kept 0.6 m off the straight line,
 // reference_B and reference_C, a BARN world with its global path, an MRPB map
 // (map_server YAML, straight band across the office); one exact signed-distance
-// query per footprint type; building a map scene.
+// query per footprint type; building a map scene; a BARN world without its
+// global path (the detour search, teb/detour.h) and the search alone.
 #include <benchmark/benchmark.h>
 
 #include <random>
@@ -10,6 +11,7 @@
 #include "bench/bench_problems.h"
 #include "collision/scene.h"
 #include "core/json_io.h"
+#include "teb/detour.h"
 #include "teb/planner.h"
 
 namespace tebvs {
@@ -73,6 +75,33 @@ void BM_ReferenceC(benchmark::State& state) {
 }
 void BM_Barn0(benchmark::State& state) { Plan(state, Barn(0)); }
 void BM_MrpbOffice(benchmark::State& state) { Plan(state, Mrpb()); }
+void BM_Barn0_NoGlobalPath(benchmark::State& state) {
+  Problem p = Barn(0);
+  p.initial_path.clear();
+  Plan(state, p);
+}
+
+// The detour search alone on BARN world 0 (its straight line crosses the
+// field) at a resolution of range(0) mm.
+void BM_DetourSearch_Barn0(benchmark::State& state) {
+  const Problem p = Barn(0);
+  StatusOr<std::shared_ptr<const CollisionScene>> scene =
+      CollisionScene::Build(p);
+  if (!scene.ok()) return state.SkipWithError("no scene");
+  const Footprint fp = Footprint::From(p.config.robot.footprint);
+  DetourOptions o;
+  o.resolution = 1e-3 * static_cast<double>(state.range(0));
+  o.blocked = InscribedRadius(fp);
+  o.wanted = fp.bounding_radius + p.config.obstacles.min_obstacle_dist;
+  DetourResult r;
+  for (auto _ : state) {
+    r = SearchDetour(**scene, p.start.pose.position(), p.goal.pose.position(),
+                     o);
+    benchmark::DoNotOptimize(r.path.data());
+  }
+  state.counters["waypoints"] = static_cast<double>(r.path.size());
+  state.counters["cells"] = r.cells_evaluated;
+}
 
 // A control loop's case: the planner (and its scene) is kept, the problem
 // planned again.
@@ -122,6 +151,11 @@ BENCHMARK(BM_ReferenceB)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ReferenceC)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Barn0)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MrpbOffice)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Barn0_NoGlobalPath)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DetourSearch_Barn0)
+    ->Arg(50)
+    ->Arg(100)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MrpbOffice_Replan)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SceneBuild_MrpbOffice)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DistanceQuery)->DenseRange(0, 4)->Unit(benchmark::kNanosecond);

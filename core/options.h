@@ -69,6 +69,12 @@ struct TrajectoryOptions {
   int control_look_ahead_poses = 1;  // pose the command is extracted towards
   int feasibility_check_no_poses =
       5;  // poses checked for collisions after the solve
+  // A fresh band without initial_path or via-points whose straight line is
+  // blocked by a static obstacle starts along a grid A* path around it
+  // (tebvs; teb/detour.h).
+  bool detour_search = true;
+  double detour_resolution = 0.05;  // grid cell of that search [m]
+  double detour_margin = 2.0;       // its window: the line's box plus this [m]
 };
 
 struct ObstacleOptions {

@@ -83,6 +83,15 @@ std::vector<ParamInfo> MakeTable() {
       TEBVS_INT(trajectory, trajectory.feasibility_check_no_poses,
                 "feasibility_check_no_poses", 0, 10000,
                 "Poses checked for collision after each plan"),
+      TEBVS_BOOL(trajectory, trajectory.detour_search, "detour_search",
+                 "Start a fresh band whose straight line is blocked along a "
+                 "grid A* path around the obstacles"),
+      TEBVS_DOUBLE(trajectory, trajectory.detour_resolution,
+                   "detour_resolution", 1e-3, 10.0, false,
+                   "Grid cell of the detour search [m]"),
+      TEBVS_DOUBLE(trajectory, trajectory.detour_margin, "detour_margin", 0.0,
+                   1000.0, false,
+                   "Window of the detour search: the line's box plus this [m]"),
 
       TEBVS_NONNEG(obstacles, min_obstacle_dist,
                    "Desired clearance to obstacles [m]"),

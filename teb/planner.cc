@@ -21,6 +21,7 @@
 #include "collision/scene.h"
 #include "core/trajectory.h"
 #include "teb/command.h"
+#include "teb/detour.h"
 #include "teb/round_solver.h"
 #include "teb/teb_problem.h"
 
@@ -155,20 +156,6 @@ StatusOr<Result> Planner::Plan(const Problem& p) {
            std::abs(NormalizeAngle(p.goal.pose.theta() - old_goal.theta())) <
                tr.force_reinit_new_goal_angular;
   }
-  if (warm) {
-    band.UpdateStart(p.start.pose, tr.min_samples,
-                     cfg.robot.max_vel_x / cfg.robot.max_vel_theta);
-    band.SetGoal(p.goal.pose);
-  } else if (p.initial_path.size() >= 2) {
-    band.InitAlongPath(p.start.pose, p.initial_path, p.goal.pose,
-                       BandInitOptions::From(cfg));
-  } else if (!p.via_points.empty()) {
-    band.InitAlongPath(p.start.pose, ViaPointPath(p), p.goal.pose,
-                       BandInitOptions::From(cfg));
-  } else {
-    band.InitStraight(p.start.pose, p.goal.pose, BandInitOptions::From(cfg));
-  }
-
   Result result;
   result.method = p.method;
   // The collision scene (broad phase, map cells) and the footprint.
@@ -192,6 +179,34 @@ StatusOr<Result> Planner::Plan(const Problem& p) {
   }
   const std::shared_ptr<const CollisionScene> scene = im.scene;
   const Footprint footprint = Footprint::From(cfg.robot.footprint);
+  if (warm) {
+    band.UpdateStart(p.start.pose, tr.min_samples,
+                     cfg.robot.max_vel_x / cfg.robot.max_vel_theta);
+    band.SetGoal(p.goal.pose);
+  } else {
+    // Start ... goal through the initial path's inner points or the
+    // via-points; each leg a static obstacle blocks goes round it
+    // (trajectory.detour_search, teb/detour.h).
+    std::vector<Vec2> path = {p.start.pose.position()};
+    if (p.initial_path.size() >= 2) {
+      path.insert(path.end(), p.initial_path.begin() + 1,
+                  p.initial_path.end() - 1);
+    } else if (!p.via_points.empty()) {
+      const std::vector<Vec2> vias = ViaPointPath(p);
+      path.insert(path.end(), vias.begin() + 1, vias.end() - 1);
+    }
+    path.push_back(p.goal.pose.position());
+    if (scene && tr.detour_search) {
+      DetourOptions d;
+      d.resolution = tr.detour_resolution;
+      d.margin = tr.detour_margin;
+      d.blocked = InscribedRadius(footprint);
+      d.wanted = footprint.bounding_radius + cfg.obstacles.min_obstacle_dist;
+      path = RouteAround(*scene, path, d);
+    }
+    band.InitAlongPath(p.start.pose, path, p.goal.pose,
+                       BandInitOptions::From(cfg));
+  }
   std::vector<std::vector<int>> association;
   ObstacleTerms obstacle_terms;
   obstacle_terms.scene = scene.get();

@@ -400,6 +400,26 @@ TEST(TebVs, CrossingMovingObstacleIsWaitedFor) {
   }
 }
 
+// A circle on the straight line and no initial_path: TEB-VS's cold band starts
+// along the detour search's path too, passes the circle and meets its limits.
+TEST(TebVs, ObstacleOnTheLinePassedWithoutInitialPath) {
+  StatusOr<Problem> parsed = ParseProblem(
+      R"({"start": {"x": 0, "y": 0, "theta": 0}, "goal": {"x": 4, "y": 0, "theta": 0},
+          "robot": {"footprint": {"type": "circle", "radius": 0.2}, "max_vel_x": 0.5,
+                    "max_vel_theta": 1.0, "acc_lim_x": 0.5, "acc_lim_theta": 1.0},
+          "obstacles": [{"type": "circle", "center": [2.0, 0.0], "radius": 0.3}],
+          "obstacle_options": {"min_obstacle_dist": 0.2, "inflation_dist": 0.35},
+          "method": "teb_vs"})");
+  ASSERT_TRUE(parsed.ok()) << parsed.status().message();
+  const Result r = MakePlanner().Plan(*parsed).value();
+  EXPECT_TRUE(r.feasible);
+  ASSERT_TRUE(r.min_clearance.has_value());
+  EXPECT_GT(*r.min_clearance, 0.15);
+  EXPECT_LE(r.violations.clearance_at_poses, 1e-4);
+  EXPECT_LE(r.violations.velocity, 1e-4);
+  EXPECT_LE(r.violations.acceleration, 1e-4);
+}
+
 // The two examples whose split families end above 1e-4 at the default 20
 // ADMM iterations (car_like_turn's kinematics 1.4e-3, obstacles'
 // acceleration 3.9e-4) meet every limit with 40: the shortfall is the

@@ -300,6 +300,26 @@ TEST(SimulateTest, CrossingMovingObstacleNoCollision) {
   }
 }
 
+// examples/blocked_path_scenario.json: the global path runs through a circle.
+// A cold band starts along the detour search's path round it (teb/detour.h);
+// with the search off the band stayed in front of the circle, every plan
+// infeasible, until the run timed out.
+TEST(SimulateTest, GlobalPathThroughAnObstacle) {
+  Scenario sc = LoadScenarioFile(std::string(TEBVS_SOURCE_DIR) +
+                                 "/examples/blocked_path_scenario.json")
+                    .value();
+  for (const char* planner : {"teb", "teb_vs"}) {
+    const RunResult r = Simulate(sc, planner, sc.seed).value();
+    EXPECT_EQ(r.metrics.outcome, Outcome::kReached) << planner;
+    EXPECT_EQ(r.metrics.collisions, 0) << planner;
+  }
+  sc.problem.config.trajectory.detour_search = false;
+  sc.problem.config.simulation.max_time = 20.0;
+  const RunResult stuck = Simulate(sc, "teb", sc.seed).value();
+  EXPECT_EQ(stuck.metrics.outcome, Outcome::kTimeout);
+  EXPECT_LT(stuck.metrics.path_length, 1.0);
+}
+
 // Two simulations (TEB-VS and DWA, each with its own planner and robot) in
 // two threads, three times over: the same traces as single-threaded runs.
 // Run under ThreadSanitizer by scripts/sanitize.sh.

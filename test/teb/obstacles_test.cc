@@ -151,6 +151,59 @@ TEST(Obstacles, CrossingMovingObstacleIsWaitedFor) {
   EXPECT_GT(r->stats.outer_iterations, s->stats.outer_iterations);
 }
 
+// The same obstacle types lying on the straight line, and no initial_path:
+// the band starts along the detour search's path (teb/detour.h) and passes
+// them. Without the search it stayed stuck in front (infeasible, for every
+// type; tested with detour_search off).
+class OnTheLineTest : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(OnTheLineTest, PassedWithoutInitialPath) {
+  const Problem p = OneObstacle(GetParam());
+  StatusOr<Result> r = Planner().Plan(p);
+  ASSERT_TRUE(r.ok());
+  ExpectClearOf(*r, p);
+  Problem straight = p;
+  straight.config.trajectory.detour_search = false;
+  StatusOr<Result> s = Planner().Plan(straight);
+  ASSERT_TRUE(s.ok());
+  EXPECT_FALSE(s->feasible);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    EachType, OnTheLineTest,
+    ::testing::Values(
+        R"({"type": "point", "position": [2.0, 0.0]})",
+        R"({"type": "circle", "center": [2.0, 0.1], "radius": 0.3})",
+        R"({"type": "segment", "start": [2.0, -0.5], "end": [2.0, 0.5]})",
+        R"({"type": "polygon", "vertices": [[1.8, -0.3], [2.2, -0.3], [2.2, 0.3], [1.8, 0.3]]})"));
+
+// From a room of the MRPB office map to the room above it, through two doors
+// and the corridor, with no initial_path: the detour search's first window
+// holds no way round, the three times wider one does.
+TEST(Obstacles, RoomToRoomOnTheMrpbOfficeMap) {
+  const std::string maps = std::string(TEBVS_SHARED_DIR) + "/datasets/maps";
+  std::ifstream in(maps + "/mrpb_office01add/map.yaml");
+  if (!in) GTEST_SKIP() << "no MRPB map";
+  StatusOr<Problem> p = ParseProblem(
+      R"({"start": {"x": -4.0, "y": -5.0, "theta": 0.0},
+          "goal": {"x": -3.5, "y": 2.5, "theta": 0.0},
+          "robot": {"footprint": {"type": "circle", "radius": 0.2}, "max_vel_x": 0.5,
+                    "max_vel_theta": 1.0, "acc_lim_x": 0.5, "acc_lim_theta": 1.0},
+          "map": {"yaml": "mrpb_office01add/map.yaml"},
+          "obstacle_options": {"min_obstacle_dist": 0.2, "inflation_dist": 0.3}})",
+      maps);
+  ASSERT_TRUE(p.ok()) << p.status().message();
+  StatusOr<Result> r = Planner().Plan(*p);
+  ASSERT_TRUE(r.ok());
+  // Collision-free; the doors leave the 0.4 m robot about 0.1 m a side, less
+  // than min_obstacle_dist.
+  EXPECT_TRUE(r->feasible) << r->message;
+  ASSERT_TRUE(r->min_clearance.has_value());
+  EXPECT_GT(*r->min_clearance, 0.05);
+  EXPECT_NEAR(*r->min_clearance, RecomputedClearance(*r, *p), 2e-3);
+  EXPECT_GT(r->duration, 15.0);  // the way round, not the 7.5 m line
+}
+
 TEST(Obstacles, PolygonRobotInACorridor) {
   const Problem p = Load(std::string(TEBVS_SOURCE_DIR) +
                          "/examples/corridor_polygon_robot.json");
@@ -260,6 +313,33 @@ TEST(Obstacles, BarnWorldsWithTheirGlobalPath) {
     problem["method"] = "teb";
     StatusOr<Problem> p = ParseProblem(problem.dump());
     ASSERT_TRUE(p.ok()) << path << ": " << p.status().message();
+    StatusOr<Result> r = Planner().Plan(*p);
+    ASSERT_TRUE(r.ok()) << path;
+    SCOPED_TRACE(path);
+    ExpectClearOf(*r, *p);
+    ++solved;
+  }
+  EXPECT_EQ(solved, 10);
+}
+
+// The same ten worlds without their global path: the detour search finds the
+// way through the field (without it 25 of all 100 worlds come back feasible,
+// with it 100; docs/design.md).
+TEST(Obstacles, BarnWorldsWithoutAGlobalPath) {
+  int solved = 0;
+  for (int k = 0; k <= 27; k += 3) {
+    const std::string path = std::string(TEBVS_SHARED_DIR) +
+                             "/datasets/barn/barn_" + std::to_string(k) +
+                             ".json";
+    std::ifstream in(path);
+    if (!in) GTEST_SKIP() << "no " << path;
+    std::stringstream s;
+    s << in.rdbuf();
+    nlohmann::json problem = nlohmann::json::parse(s.str())["problem"];
+    problem["method"] = "teb";
+    StatusOr<Problem> p = ParseProblem(problem.dump());
+    ASSERT_TRUE(p.ok()) << path << ": " << p.status().message();
+    ASSERT_TRUE(p->initial_path.empty());
     StatusOr<Result> r = Planner().Plan(*p);
     ASSERT_TRUE(r.ok()) << path;
     SCOPED_TRACE(path);

@@ -1,0 +1,301 @@
+#include "teb/detour.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
+#include <utility>
+
+#include "collision/scene.h"
+#include "core/geometry.h"
+
+namespace tebvs {
+
+double InscribedRadius(const Footprint& footprint) {
+  // The depth of the robot frame's origin inside each part; the union holds
+  // the largest of those discs.
+  const ConvexShape origin{{Vec2{0.0, 0.0}}, 0.0};
+  const double at_origin[3] = {0.0, 0.0, 0.0};
+  double r = 0.0;
+  for (const ConvexShape& part : footprint.parts) {
+    r = std::max(r, -SignedDistance(at_origin, origin, part));
+  }
+  return r;
+}
+
+namespace {
+
+using geometry_internal::P2;
+using geometry_internal::SegmentDistance2;
+
+// Signed distance from a point to a convex shape (its core swept by its
+// radius), without allocating: the grid below needs tens of thousands.
+double PointDistance(double x, double y, const ConvexShape& s) {
+  const std::vector<Vec2>& v = s.vertices;
+  const P2<double> p{x, y};
+  if (v.size() == 1) return std::hypot(x - v[0].x, y - v[0].y) - s.radius;
+  double best = std::numeric_limits<double>::infinity();
+  bool inside = v.size() >= 3;
+  for (size_t i = 0; i < v.size(); ++i) {
+    const Vec2& a = v[i];
+    const Vec2& b = v[(i + 1) % v.size()];
+    if (v.size() == 2 && i == 1) break;
+    best = std::min(
+        best, SegmentDistance2(p, P2<double>{a.x, a.y}, P2<double>{b.x, b.y}));
+    // Counter-clockwise: inside is left of every edge.
+    if ((b.x - a.x) * (y - a.y) - (b.y - a.y) * (x - a.x) < 0) inside = false;
+  }
+  const double d = std::sqrt(best);
+  return (inside ? -d : d) - s.radius;
+}
+
+struct Near {
+  const ConvexShape* shape;
+  double x0, y0, x1, y1;  // its bounding box, radius included
+};
+
+// Smallest exact signed distance between the segment a-b and the shapes whose
+// boxes come within `reach` of it (`reach` if none does).
+double SegmentClearance(const std::vector<Near>& shapes, const Vec2& a,
+                        const Vec2& b, double reach) {
+  const ConvexShape segment{{a, b}, 0.0};
+  const double identity[3] = {0.0, 0.0, 0.0};
+  const double sx0 = std::min(a.x, b.x) - reach,
+               sx1 = std::max(a.x, b.x) + reach;
+  const double sy0 = std::min(a.y, b.y) - reach,
+               sy1 = std::max(a.y, b.y) + reach;
+  double best = reach;
+  for (const Near& s : shapes) {
+    if (s.x1 < sx0 || s.x0 > sx1 || s.y1 < sy0 || s.y0 > sy1) continue;
+    best = std::min(best, SignedDistance(identity, segment, *s.shape));
+  }
+  return best;
+}
+
+// The static obstacles that can come within `reach` of the box [x0, x1] x
+// [y0, y1].
+std::vector<Near> StaticNear(const CollisionScene& scene, double x0, double y0,
+                             double x1, double y1, double reach) {
+  std::vector<int> idx;
+  scene.Query(0.5 * (x0 + x1), 0.5 * (y0 + y1),
+              0.5 * std::max(x1 - x0, y1 - y0) + reach, 0.0, &idx);
+  std::vector<Near> out;
+  for (int i : idx) {
+    const SceneObstacle& o = scene.obstacle(i);
+    if (o.dynamic) continue;
+    Near n{&o.shape, std::numeric_limits<double>::infinity(),
+           std::numeric_limits<double>::infinity(),
+           -std::numeric_limits<double>::infinity(),
+           -std::numeric_limits<double>::infinity()};
+    for (const Vec2& v : o.shape.vertices) {
+      n.x0 = std::min(n.x0, v.x - o.shape.radius);
+      n.y0 = std::min(n.y0, v.y - o.shape.radius);
+      n.x1 = std::max(n.x1, v.x + o.shape.radius);
+      n.y1 = std::max(n.y1, v.y + o.shape.radius);
+    }
+    out.push_back(n);
+  }
+  return out;
+}
+
+// The search in one window: the line's bounding box plus `margin`.
+bool SearchWindow(const CollisionScene& scene, const Vec2& start,
+                  const Vec2& goal, const DetourOptions& o, double blocked,
+                  double wanted, double margin, DetourResult* out) {
+  // The window and its grid of clearances (capped at `wanted`), rasterized
+  // obstacle by obstacle over the cells within `wanted` of it.
+  double res = o.resolution;
+  const double x0 = std::min(start.x, goal.x) - margin;
+  const double y0 = std::min(start.y, goal.y) - margin;
+  const double w = std::abs(goal.x - start.x) + 2 * margin;
+  const double h = std::abs(goal.y - start.y) + 2 * margin;
+  while ((w / res + 1) * (h / res + 1) > o.max_cells) res *= 1.5;
+  const int nx = static_cast<int>(std::ceil(w / res)) + 1;
+  const int ny = static_cast<int>(std::ceil(h / res)) + 1;
+  const int n = nx * ny;
+  std::vector<float> d(n, static_cast<float>(wanted));
+  const std::vector<Near> near = StaticNear(scene, x0, y0, x0 + (nx - 1) * res,
+                                            y0 + (ny - 1) * res, wanted);
+  for (const Near& nb : near) {
+    const ConvexShape* s = nb.shape;
+    const double bx0 = nb.x0 + s->radius, by0 = nb.y0 + s->radius;
+    const double bx1 = nb.x1 - s->radius, by1 = nb.y1 - s->radius;
+    const double reach = s->radius + wanted;
+    const int i0 =
+        std::max(0, static_cast<int>(std::floor((bx0 - reach - x0) / res)));
+    const int j0 =
+        std::max(0, static_cast<int>(std::floor((by0 - reach - y0) / res)));
+    const int i1 =
+        std::min(nx - 1, static_cast<int>(std::ceil((bx1 + reach - x0) / res)));
+    const int j1 =
+        std::min(ny - 1, static_cast<int>(std::ceil((by1 + reach - y0) / res)));
+    for (int j = j0; j <= j1; ++j) {
+      for (int i = i0; i <= i1; ++i) {
+        float& c = d[j * nx + i];
+        c = std::min(c, static_cast<float>(
+                            PointDistance(x0 + i * res, y0 + j * res, *s)));
+      }
+    }
+    out->cells_evaluated += (i1 - i0 + 1) * (j1 - j0 + 1);
+  }
+  // Thin obstacles (segments, a point robot) must block at least two cells
+  // across, or a diagonal step could jump them.
+  const double block = std::max(blocked, res);
+  auto cell_of = [&](const Vec2& p) {
+    const int i =
+        std::clamp(static_cast<int>(std::lround((p.x - x0) / res)), 0, nx - 1);
+    const int j =
+        std::clamp(static_cast<int>(std::lround((p.y - y0) / res)), 0, ny - 1);
+    return j * nx + i;
+  };
+  auto centre = [&](int c) {
+    return Vec2{x0 + (c % nx) * res, y0 + (c / nx) * res};
+  };
+  const int s = cell_of(start), g = cell_of(goal);
+  if (d[s] < block || d[g] < block) return false;
+
+  // A*, 8-connected.
+  const Vec2 gc = centre(g);
+  auto heuristic = [&](int c) {
+    const Vec2 p = centre(c);
+    return std::hypot(p.x - gc.x, p.y - gc.y);
+  };
+  std::vector<double> cost(n, std::numeric_limits<double>::infinity());
+  std::vector<int> parent(n, -1);
+  std::vector<char> closed(n, 0);
+  using Entry = std::pair<double, int>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
+  cost[s] = 0;
+  open.push({heuristic(s), s});
+  const int di[8] = {1, -1, 0, 0, 1, 1, -1, -1};
+  const int dj[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+  bool found = false;
+  while (!open.empty()) {
+    const int c = open.top().second;
+    open.pop();
+    if (closed[c]) continue;
+    closed[c] = 1;
+    if (c == g) {
+      found = true;
+      break;
+    }
+    const int ci = c % nx, cj = c / nx;
+    for (int k = 0; k < 8; ++k) {
+      const int i = ci + di[k], j = cj + dj[k];
+      if (i < 0 || j < 0 || i >= nx || j >= ny) continue;
+      const int m = j * nx + i;
+      if (closed[m] || d[m] < block) continue;
+      const double step = (k < 4 ? 1.0 : std::sqrt(2.0)) * res;
+      const double penalty =
+          d[m] < wanted ? 1.0 + (wanted - d[m]) / (wanted - blocked) : 1.0;
+      const double next = cost[c] + step * penalty;
+      if (next < cost[m]) {
+        cost[m] = next;
+        parent[m] = c;
+        open.push({next + heuristic(m), m});
+      }
+    }
+  }
+  if (!found) return false;
+
+  // The grid path, start and goal exact, then shortened: from each kept point
+  // the farthest point reachable by a straight segment that stays as clear as
+  // the grid path between them (or `wanted`), checked exactly.
+  std::vector<Vec2> raw;
+  std::vector<double> raw_d;
+  for (int c = g; c != -1; c = parent[c]) {
+    raw.push_back(centre(c));
+    raw_d.push_back(d[c]);
+  }
+  std::reverse(raw.begin(), raw.end());
+  std::reverse(raw_d.begin(), raw_d.end());
+  raw.front() = start;
+  raw.back() = goal;
+  auto reachable = [&](size_t a, size_t b) {
+    double floor = wanted;
+    for (size_t k = a + 1; k < b; ++k) floor = std::min(floor, raw_d[k]);
+    floor = std::max(floor, block);
+    return SegmentClearance(near, raw[a], raw[b], floor) >= floor - 0.5 * res;
+  };
+  out->path.push_back(start);
+  size_t i = 0;
+  const size_t last = raw.size() - 1;
+  while (i < last) {
+    // Doubling, then bisection between the last reachable and the first
+    // unreachable point (reachability along a path is nearly monotone).
+    size_t good = i + 1, bad = last + 1;
+    for (size_t step = 2; good < last; step *= 2) {
+      const size_t j = std::min(i + step, last);
+      if (!reachable(i, j)) {
+        bad = j;
+        break;
+      }
+      good = j;
+    }
+    while (bad <= last && bad - good > 1) {
+      const size_t mid = good + (bad - good) / 2;
+      if (reachable(i, mid)) {
+        good = mid;
+      } else {
+        bad = mid;
+      }
+    }
+    out->path.push_back(raw[good]);
+    i = good;
+  }
+  return true;
+}
+
+}  // namespace
+
+DetourResult SearchDetour(const CollisionScene& scene, const Vec2& start,
+                          const Vec2& goal, const DetourOptions& o) {
+  DetourResult out;
+  const double blocked = o.blocked;
+  const double wanted = std::max(o.wanted, blocked + 1e-6);
+  // Moving obstacles are left to the band's prediction.
+  const std::vector<Near> on_line = StaticNear(
+      scene, std::min(start.x, goal.x), std::min(start.y, goal.y),
+      std::max(start.x, goal.x), std::max(start.y, goal.y), blocked + 1e-3);
+  // (A point robot touching an obstacle is blocked too.)
+  out.blocked = SegmentClearance(on_line, start, goal, blocked) <
+                std::max(blocked, 1e-9);
+  if (!out.blocked) return out;
+  // From or to a pose in collision there is nothing to search (the band
+  // leaves along the signed distance's gradient).
+  for (const Near& n : on_line) {
+    if (PointDistance(start.x, start.y, *n.shape) < blocked ||
+        PointDistance(goal.x, goal.y, *n.shape) < blocked) {
+      return out;
+    }
+  }
+  // A window of margin + a quarter of the line's length around it, then one
+  // three times as wide (a goal in the next room of a map).
+  const double margin =
+      o.margin + 0.25 * std::hypot(goal.x - start.x, goal.y - start.y);
+  for (double m : {margin, 3.0 * margin}) {
+    out.path.clear();
+    if (SearchWindow(scene, start, goal, o, blocked, wanted, m, &out)) break;
+    out.path.clear();
+  }
+  return out;
+}
+
+std::vector<Vec2> RouteAround(const CollisionScene& scene,
+                              const std::vector<Vec2>& path,
+                              const DetourOptions& options) {
+  std::vector<Vec2> out;
+  if (path.empty()) return out;
+  out.push_back(path.front());
+  for (size_t i = 0; i + 1 < path.size(); ++i) {
+    const DetourResult d = SearchDetour(scene, path[i], path[i + 1], options);
+    if (d.path.size() >= 3) {
+      out.insert(out.end(), d.path.begin() + 1, d.path.end());
+    } else {
+      out.push_back(path[i + 1]);
+    }
+  }
+  return out;
+}
+
+}  // namespace tebvs

@@ -1,0 +1,59 @@
+// The path a cold band starts along when the straight line to the goal (or a
+// leg of its initial_path or via-points) is blocked: a grid A* around the
+// static obstacles (the job of the global planner that feeds teb_local_planner,
+// which otherwise explores homotopy classes). Without it a band initialized
+// through an obstacle stays stuck in front of it: per-pose clearance terms push
+// the poses along the line, not around (docs/design.md, "Detour search").
+#ifndef TEBVS_TEB_DETOUR_H_
+#define TEBVS_TEB_DETOUR_H_
+
+#include <vector>
+
+#include "core/footprint.h"
+#include "core/se2.h"
+
+namespace tebvs {
+
+class CollisionScene;
+
+struct DetourOptions {
+  double resolution = 0.05;  // grid cell [m]
+  double margin = 2.0;       // the window: the line's bounding box plus this
+  // A point closer than `blocked` to a static obstacle cannot be on the path
+  // (the footprint's inscribed radius); closer than `wanted` costs extra (its
+  // bounding radius plus min_obstacle_dist).
+  double blocked = 0.0;
+  double wanted = 0.0;
+  int max_cells = 250000;  // the resolution is coarsened to stay below this
+};
+
+// Radius of the largest origin-centred disc inside the footprint (0 for a
+// point or a line).
+double InscribedRadius(const Footprint& footprint);
+
+struct DetourResult {
+  bool blocked = false;    // the straight line comes closer than `blocked`
+  std::vector<Vec2> path;  // start ... goal; empty when not blocked or no path
+  int cells_evaluated = 0;
+};
+
+// Is the straight line from `start` to `goal` blocked by a static obstacle of
+// `scene`, and if so the shortest path around within the window (A* over the
+// 8-connected grid, cost = length times 1 + 4 (wanted - d) / wanted below
+// `wanted`), shortened by line-of-sight (a shortcut never comes closer to an
+// obstacle than the grid path it replaces). If the window holds no path, a
+// window three times as wide is tried. No path when the start or the goal
+// itself is blocked or neither window holds one.
+DetourResult SearchDetour(const CollisionScene& scene, const Vec2& start,
+                          const Vec2& goal, const DetourOptions& options);
+
+// `path` (start ... goal: an initial_path or the via-points) with every leg
+// that a static obstacle blocks replaced by SearchDetour's path around it
+// (kept as it is where SearchDetour finds none).
+std::vector<Vec2> RouteAround(const CollisionScene& scene,
+                              const std::vector<Vec2>& path,
+                              const DetourOptions& options);
+
+}  // namespace tebvs
+
+#endif  // TEBVS_TEB_DETOUR_H_

@@ -55,7 +55,7 @@ struct Near {
 };
 
 // Smallest exact signed distance between the segment a-b and the shapes whose
-// boxes come within `reach` of it (`reach` if none does).
+// boxes come within `reach` of it (infinite if none does).
 double SegmentClearance(const std::vector<Near>& shapes, const Vec2& a,
                         const Vec2& b, double reach) {
   const ConvexShape segment{{a, b}, 0.0};
@@ -64,7 +64,7 @@ double SegmentClearance(const std::vector<Near>& shapes, const Vec2& a,
                sx1 = std::max(a.x, b.x) + reach;
   const double sy0 = std::min(a.y, b.y) - reach,
                sy1 = std::max(a.y, b.y) + reach;
-  double best = reach;
+  double best = std::numeric_limits<double>::infinity();
   for (const Near& s : shapes) {
     if (s.x1 < sx0 || s.x0 > sx1 || s.y1 < sy0 || s.y0 > sy1) continue;
     best = std::min(best, SignedDistance(identity, segment, *s.shape));

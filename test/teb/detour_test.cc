@@ -85,6 +85,20 @@ TEST(SearchDetour, ClearLineIsNotSearched) {
   EXPECT_EQ(r.cells_evaluated, 0);
 }
 
+// A point robot (inscribed radius 0) passing 0.1 m from a point: clear, and
+// the band's own terms keep it off (reference_B's slalom).
+TEST(SearchDetour, PointRobotBesideAPointIsNotBlocked) {
+  const Problem p = WithObstacles(R"({"type": "point", "position": [2, 0.1]})");
+  auto scene = CollisionScene::Build(p).value();
+  const DetourResult r =
+      SearchDetour(*scene, {0, 0}, {4, 0}, Options(0.0, 0.2));
+  EXPECT_FALSE(r.blocked);
+  EXPECT_TRUE(r.path.empty());
+  // Through it, it is.
+  EXPECT_TRUE(
+      SearchDetour(*scene, {0, 0.1}, {4, 0.1}, Options(0.0, 0.2)).blocked);
+}
+
 class BlockedLineTest : public ::testing::TestWithParam<const char*> {};
 
 // Each obstacle type on the line: a path around it from start to goal that

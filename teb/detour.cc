@@ -33,7 +33,10 @@ using geometry_internal::SegmentDistance2;
 double PointDistance(double x, double y, const ConvexShape& s) {
   const std::vector<Vec2>& v = s.vertices;
   const P2<double> p{x, y};
-  if (v.size() == 1) return std::hypot(x - v[0].x, y - v[0].y) - s.radius;
+  if (v.size() == 1) {
+    const double dx = x - v[0].x, dy = y - v[0].y;
+    return std::sqrt(dx * dx + dy * dy) - s.radius;
+  }
   double best = std::numeric_limits<double>::infinity();
   bool inside = v.size() >= 3;
   for (size_t i = 0; i < v.size(); ++i) {
@@ -158,7 +161,8 @@ bool SearchWindow(const CollisionScene& scene, const Vec2& start,
   const Vec2 gc = centre(g);
   auto heuristic = [&](int c) {
     const Vec2 p = centre(c);
-    return std::hypot(p.x - gc.x, p.y - gc.y);
+    const double dx = p.x - gc.x, dy = p.y - gc.y;
+    return std::sqrt(dx * dx + dy * dy);
   };
   std::vector<double> cost(n, std::numeric_limits<double>::infinity());
   std::vector<int> parent(n, -1);

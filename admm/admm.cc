@@ -158,10 +158,18 @@ RoundOutcome AdmmCoordinator::SolveRound(TebProblem* problem, const Band& band,
   // autoResize runs between them, did not keep the band of
   // examples/obstacles.json off its obstacles either: docs/design.md,
   // Known failures.)
-  const int budget =
-      last_round ? std::max(1, options_.max_iterations - iterations_) : 1;
+  // The last round also continues past max_iterations, up to
+  // max_extra_iterations more, while the primal residual is above its
+  // tolerance.
+  auto more = [&](int it) {
+    if (!last_round) return it < 1 && iterations_ < options_.max_iterations;
+    return iterations_ < options_.max_iterations ||
+           (last_primal_ > options_.primal_tolerance &&
+            iterations_ <
+                options_.max_iterations + options_.max_extra_iterations);
+  };
   std::vector<double> g;
-  for (int it = 0; it < budget && iterations_ < options_.max_iterations; ++it) {
+  for (int it = 0; more(it); ++it) {
     const double spent =
         std::chrono::duration<double>(Clock::now() - t0).count();
     // The plan's first ADMM iteration always runs (minimum progress, as the

@@ -122,9 +122,15 @@ struct AdmmOptions {
   double rho = 10.0;  // penalty parameter of split inequalities
   // Penalty parameter of split equalities. 2000 starts the kinematics equality
   // where classic TEB's penalty (weight_kinematics_nh 1000, r = sqrt(2 w) c)
-  // is; at gamma 10 it started 200x weaker and ended 100x worse.
-  double gamma = 2000.0;
+  // is (at gamma 10 it started 200x weaker and ended 100x worse); 4000 met the
+  // tolerances in fewer iterations (car_like_turn 35 -> 28, obstacles 29 -> 25,
+  // none more) with the same closed-loop results (docs/design.md).
+  double gamma = 4000.0;
   int max_iterations = 20;  // 30 met the limits no better (README, Status)
+  // Iterations added after max_iterations while the primal residual is above
+  // primal_tolerance: the limits are met to the user's tolerance where 20
+  // iterations do not (car_like_turn, obstacles), without 40 everywhere.
+  int max_extra_iterations = 20;
   double primal_tolerance = 1e-4;
   double dual_tolerance = 1e-4;
   // Residual balancing. Off by default: on the paper's manoeuvre it lowered rho

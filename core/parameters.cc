@@ -158,6 +158,10 @@ std::vector<ParamInfo> MakeTable() {
       TEBVS_POS(admm, gamma, "ADMM penalty parameter of split equalities"),
       TEBVS_INT(admm, admm.max_iterations, "max_iterations", 1, 100000,
                 "ADMM iteration limit"),
+      TEBVS_INT(admm, admm.max_extra_iterations, "max_extra_iterations", 0,
+                100000,
+                "ADMM iterations added after max_iterations while the primal "
+                "residual is above primal_tolerance"),
       TEBVS_POS(admm, primal_tolerance, "ADMM primal residual tolerance"),
       TEBVS_POS(admm, dual_tolerance, "ADMM dual residual tolerance"),
       TEBVS_BOOL(admm, admm.adaptive_rho, "adaptive_rho",

@@ -258,7 +258,10 @@ TEST(TebVs, ComplementarySlacknessAtTheEnd) {
   TebProblem t(&band, p, {}, DtLowerBound::kManifold, nullptr, &families);
   const double rho = 1000.0;
   t.rho() = rho;
-  t.gamma() = p.config.admm.gamma;
+  // Fixed rho and gamma (no growth): at gamma 4000 (the default) the
+  // kinematics equality ends at 1.4e-4 after 100 iterations, at 2000 below
+  // 1e-4, where the multipliers have settled.
+  t.gamma() = 2000.0;
   const auto& comps = t.split_components();
   std::vector<double> g;
   double f = 0;
@@ -420,17 +423,16 @@ TEST(TebVs, ObstacleOnTheLinePassedWithoutInitialPath) {
   EXPECT_LE(r.violations.acceleration, 1e-4);
 }
 
-// The two examples whose split families end above 1e-4 at the default 20
-// ADMM iterations (car_like_turn's kinematics 1.4e-3, obstacles'
-// acceleration 3.9e-4) meet every limit with 40: the shortfall is the
-// iteration budget, not the method.
-class TebVsFortyIterationsTest : public ::testing::TestWithParam<const char*> {
+// The two examples whose split families end above 1e-4 after max_iterations
+// (20; car_like_turn's kinematics 1.4e-3, obstacles' acceleration 3.9e-4 with
+// gamma 2000) meet every limit with the default max_extra_iterations: the
+// last round goes on while the primal residual is above its tolerance.
+class TebVsExtraIterationsTest : public ::testing::TestWithParam<const char*> {
 };
 
-TEST_P(TebVsFortyIterationsTest, EverySplitFamilyWithin1e4) {
+TEST_P(TebVsExtraIterationsTest, EverySplitFamilyWithin1e4) {
   Problem p = Load(std::string("examples/") + GetParam());
   p.method = Method::kTebVs;
-  p.config.admm.max_iterations = 40;
   const Result r = MakePlanner().Plan(p).value();
   const Violations& v = r.violations;
   EXPECT_LE(v.velocity, 1e-4);
@@ -444,11 +446,64 @@ TEST_P(TebVsFortyIterationsTest, EverySplitFamilyWithin1e4) {
   EXPECT_EQ(r.trajectory.front().x, p.start.pose.x());
   EXPECT_EQ(r.trajectory.back().x, p.goal.pose.x());
   EXPECT_EQ(r.trajectory.back().theta, p.goal.pose.theta());
+  // It took more than max_iterations, stopped once the primal residual was
+  // met, and within the extra budget.
+  const int n = static_cast<int>(r.admm_history.size());
+  EXPECT_GT(n, p.config.admm.max_iterations);
+  EXPECT_LT(n,
+            p.config.admm.max_iterations + p.config.admm.max_extra_iterations);
+  EXPECT_LE(r.admm_history.back().primal_residual,
+            p.config.admm.primal_tolerance);
+  EXPECT_GT(r.admm_history[n - 2].primal_residual,
+            p.config.admm.primal_tolerance);
+  EXPECT_EQ(r.status, PlanStatus::kIterationLimit);  // dual not met
 }
 
-INSTANTIATE_TEST_SUITE_P(Examples, TebVsFortyIterationsTest,
+INSTANTIATE_TEST_SUITE_P(Examples, TebVsExtraIterationsTest,
                          ::testing::Values("car_like_turn.json",
                                            "obstacles.json"));
+
+// The stopping rules: max_iterations without extra iterations; converged at
+// the first iteration where both residuals are below their tolerances;
+// time_limit under a budget.
+TEST(TebVs, StoppingRules) {
+  Problem p = Load("examples/car_like_turn.json");
+  p.method = Method::kTebVs;
+  p.config.admm.max_extra_iterations = 0;
+  Result r = MakePlanner().Plan(p).value();
+  EXPECT_EQ(r.status, PlanStatus::kIterationLimit);
+  EXPECT_EQ(static_cast<int>(r.admm_history.size()),
+            p.config.admm.max_iterations);
+  EXPECT_GT(r.admm_history.back().primal_residual, 1e-4);
+
+  p = Load("examples/paper_case.json");
+  p.method = Method::kTebVs;
+  p.config.admm.dual_tolerance = 2.0;  // the dual residual ends near 0.3
+  r = MakePlanner().Plan(p).value();
+  EXPECT_EQ(r.status, PlanStatus::kConverged);
+  ASSERT_FALSE(r.admm_history.empty());
+  const AdmmIteration& last = r.admm_history.back();
+  EXPECT_LE(last.primal_residual, p.config.admm.primal_tolerance);
+  EXPECT_LE(last.dual_residual, p.config.admm.dual_tolerance);
+  EXPECT_LT(static_cast<int>(r.admm_history.size()),
+            p.config.admm.max_iterations);
+  // The last round stopped at the first iteration that met both (the rounds
+  // before run one iteration each and do not test for convergence).
+  const int rounds_before = r.stats.outer_iterations - 1;
+  for (size_t i = rounds_before; i + 1 < r.admm_history.size(); ++i) {
+    const AdmmIteration& h = r.admm_history[i];
+    EXPECT_FALSE(h.primal_residual <= p.config.admm.primal_tolerance &&
+                 h.dual_residual <= p.config.admm.dual_tolerance)
+        << i;
+  }
+
+  p.config.admm.dual_tolerance = 1e-4;
+  p.config.optimization.max_solve_time = 1e-3;
+  r = MakePlanner().Plan(p).value();
+  EXPECT_EQ(r.status, PlanStatus::kTimeLimit);
+  EXPECT_LT(static_cast<int>(r.admm_history.size()),
+            p.config.admm.max_iterations);
+}
 
 TEST(TebVs, PlainPlannerRejectsItClearly) {
   Problem p = Load("examples/straight.json");

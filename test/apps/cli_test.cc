@@ -206,7 +206,8 @@ TEST(Cli, BadFlagsAreUsageErrors) {
 
 TEST(Cli, TebVsRunsTheAdmmCoordinator) {
   const ProgramRun r =
-      Tebvs("solve examples/straight.json --method=teb_vs --max_iterations=5");
+      Tebvs("solve examples/straight.json --method=teb_vs --max_iterations=5 "
+            "--max_extra_iterations=0");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["method"], "teb_vs");
@@ -253,7 +254,7 @@ TEST(Cli, ParamsListsEveryParameterAsTextAndJson) {
         saw_vel ||
         line.rfind("max_vel_x\tdouble\t0.4\t> 0\t/robot/max_vel_x\t", 0) == 0;
     saw_gamma = saw_gamma ||
-                line.rfind("gamma\tdouble\t2000\t> 0\t/admm/gamma\t", 0) == 0;
+                line.rfind("gamma\tdouble\t4000\t> 0\t/admm/gamma\t", 0) == 0;
   }
   EXPECT_TRUE(saw_vel);
   EXPECT_TRUE(saw_gamma);

@@ -262,8 +262,8 @@ DetourResult SearchDetour(const CollisionScene& scene, const Vec2& start,
       scene, std::min(start.x, goal.x), std::min(start.y, goal.y),
       std::max(start.x, goal.x), std::max(start.y, goal.y), blocked + 1e-3);
   // (A point robot touching an obstacle is blocked too.)
-  out.blocked = SegmentClearance(on_line, start, goal, blocked) <
-                std::max(blocked, 1e-9);
+  out.blocked =
+      SegmentClearance(on_line, start, goal, blocked) < std::max(blocked, 1e-9);
   if (!out.blocked) return out;
   // From or to a pose in collision there is nothing to search (the band
   // leaves along the signed distance's gradient).

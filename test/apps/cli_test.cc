@@ -205,9 +205,9 @@ TEST(Cli, BadFlagsAreUsageErrors) {
 }
 
 TEST(Cli, TebVsRunsTheAdmmCoordinator) {
-  const ProgramRun r =
-      Tebvs("solve examples/straight.json --method=teb_vs --max_iterations=5 "
-            "--max_extra_iterations=0");
+  const ProgramRun r = Tebvs(
+      "solve examples/straight.json --method=teb_vs --max_iterations=5 "
+      "--max_extra_iterations=0");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["method"], "teb_vs");

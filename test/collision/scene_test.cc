@@ -72,11 +72,14 @@ TEST(CollisionScene, ClearanceIsTheExactMinimumOverAllObstacles) {
           brute, fp.SignedDistanceTo(q.data(), (*scene)->obstacle(i).shape));
     }
     EXPECT_DOUBLE_EQ((*scene)->Clearance(fp, q, 0.0).distance, brute);
-    const ClearanceQuery w = (*scene)->Clearance(fp, q, 0.0, /*with_witness=*/true);
+    const ClearanceQuery w =
+        (*scene)->Clearance(fp, q, 0.0, /*with_witness=*/true);
     EXPECT_NEAR(w.witness.distance, brute, 1e-12);
-    EXPECT_NEAR((w.witness.on_robot.x - w.witness.on_obstacle.x) * w.witness.normal.x +
-                    (w.witness.on_robot.y - w.witness.on_obstacle.y) * w.witness.normal.y,
-                brute, 1e-9);
+    EXPECT_NEAR(
+        (w.witness.on_robot.x - w.witness.on_obstacle.x) * w.witness.normal.x +
+            (w.witness.on_robot.y - w.witness.on_obstacle.y) *
+                w.witness.normal.y,
+        brute, 1e-9);
   }
 }
 

@@ -352,6 +352,22 @@ TEST(Threads, ClassicAndTebVsInTwoThreadsMatchSingleThreadedRuns) {
   EXPECT_FALSE(ref_vs[0].admm_history.empty());
 }
 
+// A TEB-VS plan among obstacles: collision-free and 0.15 m clear (their
+// min_obstacle_dist is 0.2), the split clearance within `at_poses` of it at
+// the poses, and the acceleration within `limits`, velocity and kinematics
+// within 1e-4.
+void ExpectClearWithinLimits(const Result& r, double limits,
+                             double at_poses = 1e-4) {
+  EXPECT_TRUE(r.feasible) << r.message;
+  EXPECT_NE(r.status, PlanStatus::kInfeasible);
+  ASSERT_TRUE(r.min_clearance.has_value());
+  EXPECT_GT(*r.min_clearance, 0.15);
+  EXPECT_LE(r.violations.clearance_at_poses, at_poses);
+  EXPECT_LE(r.violations.velocity, 1e-4);
+  EXPECT_LE(r.violations.acceleration, limits);
+  EXPECT_LE(r.violations.kinematics, 1e-4);
+}
+
 // A cold plan with obstacles near the band runs its first round classic, then
 // splits. Splitting from the initial band let the band of
 // examples/obstacles.json cross the end of its segment obstacle (status
@@ -360,17 +376,11 @@ TEST(TebVs, ColdPlanWithObstaclesStaysClear) {
   Problem p = Load("examples/obstacles.json");
   p.method = Method::kTebVs;
   const Result r = MakePlanner().Plan(p).value();
-  EXPECT_TRUE(r.feasible);
-  EXPECT_NE(r.status, PlanStatus::kInfeasible);
-  ASSERT_TRUE(r.min_clearance.has_value());
-  EXPECT_GT(*r.min_clearance, 0.15);  // min_obstacle_dist 0.2
+  ExpectClearWithinLimits(r, 1e-3);
   // The split clearance holds at the poses, where its constraints act; the
-  // straight interpolation between two poses 0.3 m apart cuts 5 mm deeper.
-  EXPECT_LE(r.violations.clearance_at_poses, 1e-4);
+  // straight interpolation between two poses 0.3 m apart cuts up to 8 mm
+  // deeper.
   EXPECT_LE(r.violations.clearance, 1e-2);
-  EXPECT_LE(r.violations.velocity, 1e-4);
-  EXPECT_LE(r.violations.acceleration, 1e-3);
-  EXPECT_LE(r.violations.kinematics, 1e-4);
   // The classic round's problem, then the split one.
   EXPECT_EQ(r.stats.outer_iterations,
             p.config.optimization.no_outer_iterations);
@@ -386,13 +396,10 @@ TEST(TebVs, CrossingMovingObstacleIsWaitedFor) {
   Problem p = Load("examples/crossing_obstacle.json");
   p.method = Method::kTebVs;
   const Result r = MakePlanner().Plan(p).value();
-  EXPECT_TRUE(r.feasible);
-  EXPECT_NE(r.status, PlanStatus::kInfeasible);
-  ASSERT_TRUE(r.min_clearance.has_value());
-  EXPECT_GT(*r.min_clearance, 0.15);  // min_obstacle_dist 0.2
-  EXPECT_LE(r.violations.velocity, 1e-4);
-  EXPECT_LE(r.violations.acceleration, 1e-4);
-  EXPECT_LE(r.violations.kinematics, 1e-4);
+  // The split clearance holds at the time stamps the obstacle was predicted
+  // at; the last round moves them a little (within dt_hysteresis), so at the
+  // returned stamps the poses come up to 0.03 m inside min_obstacle_dist.
+  ExpectClearWithinLimits(r, 1e-4, 0.05);
   for (const TrajectoryPoint& q : r.trajectory) {
     // Not at the crossing while the obstacle's centre is within 0.7 m of the
     // line (its radius, the robot's and min_obstacle_dist).
@@ -414,13 +421,7 @@ TEST(TebVs, ObstacleOnTheLinePassedWithoutInitialPath) {
           "obstacle_options": {"min_obstacle_dist": 0.2, "inflation_dist": 0.35},
           "method": "teb_vs"})");
   ASSERT_TRUE(parsed.ok()) << parsed.status().message();
-  const Result r = MakePlanner().Plan(*parsed).value();
-  EXPECT_TRUE(r.feasible);
-  ASSERT_TRUE(r.min_clearance.has_value());
-  EXPECT_GT(*r.min_clearance, 0.15);
-  EXPECT_LE(r.violations.clearance_at_poses, 1e-4);
-  EXPECT_LE(r.violations.velocity, 1e-4);
-  EXPECT_LE(r.violations.acceleration, 1e-4);
+  ExpectClearWithinLimits(MakePlanner().Plan(*parsed).value(), 1e-4);
 }
 
 // The two examples whose split families end above 1e-4 after max_iterations

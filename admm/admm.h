@@ -8,14 +8,16 @@
 //   eta   <- eta + rho (p(x) + v)        (>= 0 by construction)
 //   zeta  <- zeta + gamma c(x)
 // Stops when the primal residual max(|p + v|, |c|) <= primal_tolerance and the
-// dual residual rho |v_new - v_old| <= dual_tolerance, at max_iterations, or at
-// the time budget. Residual balancing (adaptive_rho): rho and gamma double when
-// the primal residual exceeds 10 x the dual one and halve in the opposite case,
-// within [rho0 / 100, rho0 * 10^4]; the multipliers are stored unscaled, so
-// nothing needs rescaling. State is carried over when the problem is rebuilt
-// (band resized, obstacles re-associated) and from one plan to the next: each
-// split component takes the state of the component of the same term, index and
-// obstacle whose anchor pose was nearest (poses within 0.5 m).
+// dual residual rho |v_new - v_old| <= dual_tolerance, at max_iterations (the
+// last round goes on up to max_extra_iterations more while the primal residual
+// is above primal_tolerance), or at the time budget. Residual balancing
+// (adaptive_rho): rho and gamma double when the primal residual exceeds 10 x
+// the dual one and halve in the opposite case, within [rho0 / 100, rho0 *
+// 10^4]; the multipliers are stored unscaled, so nothing needs rescaling. State
+// is carried over when the problem is rebuilt (band resized, obstacles
+// re-associated) and from one plan to the next: each split component takes the
+// state of the component of the same term, index and obstacle whose anchor pose
+// was nearest (poses within 0.5 m).
 #ifndef TEBVS_ADMM_ADMM_H_
 #define TEBVS_ADMM_ADMM_H_
 

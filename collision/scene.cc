@@ -86,7 +86,9 @@ StatusOr<std::shared_ptr<const CollisionScene>> CollisionScene::Build(
     const Obstacle& o = p.obstacles[i];
     SceneObstacle s;
     s.shape = FromObstacle(o);
-    s.dynamic = o.dynamic && p.config.obstacles.include_dynamic_obstacles;
+    // A zero velocity is a static obstacle (in the broad phase, not predicted).
+    s.dynamic = o.dynamic && p.config.obstacles.include_dynamic_obstacles &&
+                (o.velocity.x != 0.0 || o.velocity.y != 0.0);
     s.velocity = o.velocity;
     s.source = static_cast<int>(i);
     scene->obstacles_.push_back(std::move(s));

@@ -69,12 +69,13 @@ struct TrajectoryOptions {
   int control_look_ahead_poses = 1;  // pose the command is extracted towards
   int feasibility_check_no_poses =
       5;  // poses checked for collisions after the solve
-  // A fresh band without initial_path or via-points whose straight line is
-  // blocked by a static obstacle starts along a grid A* path around it
-  // (tebvs; teb/detour.h).
+  // A fresh band whose straight line, or a leg of its initial_path or
+  // via-points, is blocked by a static obstacle starts along a grid A* path
+  // around it (tebvs; teb/detour.h).
   bool detour_search = true;
   double detour_resolution = 0.05;  // grid cell of that search [m]
-  double detour_margin = 2.0;       // its window: the line's box plus this [m]
+  // Its window: the leg's box plus this plus a quarter of the leg [m].
+  double detour_margin = 2.0;
 };
 
 struct ObstacleOptions {
@@ -156,7 +157,9 @@ struct AdmmOptions {
   // README (Status).
   bool joint_slack = false;
   // A plan that starts a fresh band solves its first round classic (every
-  // family a penalty) and splits from the band it leaves. From the initial
+  // family a penalty; with moving obstacles, every round until its time stamps
+  // settle) and splits from the band it leaves, in at least one round. From
+  // the initial
   // band, hard constraints let examples/obstacles.json cross its segment
   // obstacle and car_like_turn stall 0.22 m inside its turning radius
   // (docs/design.md).

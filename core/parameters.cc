@@ -89,9 +89,11 @@ std::vector<ParamInfo> MakeTable() {
       TEBVS_DOUBLE(trajectory, trajectory.detour_resolution,
                    "detour_resolution", 1e-3, 10.0, false,
                    "Grid cell of the detour search [m]"),
-      TEBVS_DOUBLE(trajectory, trajectory.detour_margin, "detour_margin", 0.0,
-                   1000.0, false,
-                   "Window of the detour search: the line's box plus this [m]"),
+      TEBVS_DOUBLE(
+          trajectory, trajectory.detour_margin, "detour_margin", 0.0, 1000.0,
+          false,
+          "Window of the detour search: the leg's box plus this plus a "
+          "quarter of the leg [m]"),
 
       TEBVS_NONNEG(obstacles, min_obstacle_dist,
                    "Desired clearance to obstacles [m]"),
@@ -170,7 +172,8 @@ std::vector<ParamInfo> MakeTable() {
           admm, admm.joint_slack, "joint_slack",
           "Minimize the slacks with x in the x-step (method of multipliers)"),
       TEBVS_BOOL(admm, admm.classic_start, "classic_start",
-                 "A fresh band's first round is solved classic, then split"),
+                 "A fresh band's first round (with moving obstacles: rounds "
+                 "until its stamps settle) is solved classic, then split"),
       TEBVS_BOOL(admm, admm.rho_growth, "rho_growth",
                  "Double rho while the primal residual falls too slowly"),
       TEBVS_DOUBLE(admm, admm.max_rho_factor, "max_rho_factor", 1.0, kInf,

@@ -105,33 +105,57 @@ std::vector<Near> StaticNear(const CollisionScene& scene, double x0, double y0,
 bool SearchWindow(const CollisionScene& scene, const Vec2& start,
                   const Vec2& goal, const DetourOptions& o, double blocked,
                   double wanted, double margin, DetourResult* out) {
-  // The window and its grid of clearances (capped at `wanted`), rasterized
-  // obstacle by obstacle over the cells within `wanted` of it.
-  double res = o.resolution;
+  // The window and its grid of clearances, rasterized obstacle by obstacle
+  // over the cells within reach of it and capped there. The cell is coarsened
+  // until the grid holds at most max_cells cells and the rasterization at most
+  // max_work cell updates.
   const double x0 = std::min(start.x, goal.x) - margin;
   const double y0 = std::min(start.y, goal.y) - margin;
   const double w = std::abs(goal.x - start.x) + 2 * margin;
   const double h = std::abs(goal.y - start.y) + 2 * margin;
-  while ((w / res + 1) * (h / res + 1) > o.max_cells) res *= 1.5;
+  if (!std::isfinite(w) || !std::isfinite(h) || !std::isfinite(x0) ||
+      !std::isfinite(y0)) {
+    return false;
+  }
+  double res = o.resolution, block = 0, cap = 0;
+  std::vector<Near> near;
+  for (;;) {
+    if ((w / res + 1) * (h / res + 1) > o.max_cells) {
+      res *= 1.5;
+      continue;
+    }
+    // Thin obstacles (segments, a point robot) must block at least one cell
+    // on either side, or a diagonal step could jump them; the grid holds
+    // clearances up to one cell beyond that, so that some cells stay free
+    // however coarse the cell.
+    block = std::max(blocked, res);
+    cap = std::max(wanted, block + res);
+    near = StaticNear(scene, x0, y0, x0 + w, y0 + h, cap);
+    double work = 0;
+    for (const Near& nb : near) {
+      work += std::min(w / res, (nb.x1 - nb.x0 + 2 * cap) / res + 2) *
+              std::min(h / res, (nb.y1 - nb.y0 + 2 * cap) / res + 2);
+    }
+    if (work <= o.max_work) break;
+    res *= 1.5;
+  }
   const int nx = static_cast<int>(std::ceil(w / res)) + 1;
   const int ny = static_cast<int>(std::ceil(h / res)) + 1;
   const int n = nx * ny;
-  std::vector<float> d(n, static_cast<float>(wanted));
-  const std::vector<Near> near = StaticNear(scene, x0, y0, x0 + (nx - 1) * res,
-                                            y0 + (ny - 1) * res, wanted);
+  std::vector<float> d(n, static_cast<float>(cap));
+  // Cell index of a coordinate, clamped in double before the conversion.
+  auto index = [&](double v, int size) {
+    return static_cast<int>(std::clamp(v, 0.0, static_cast<double>(size - 1)));
+  };
   for (const Near& nb : near) {
     const ConvexShape* s = nb.shape;
     const double bx0 = nb.x0 + s->radius, by0 = nb.y0 + s->radius;
     const double bx1 = nb.x1 - s->radius, by1 = nb.y1 - s->radius;
-    const double reach = s->radius + wanted;
-    const int i0 =
-        std::max(0, static_cast<int>(std::floor((bx0 - reach - x0) / res)));
-    const int j0 =
-        std::max(0, static_cast<int>(std::floor((by0 - reach - y0) / res)));
-    const int i1 =
-        std::min(nx - 1, static_cast<int>(std::ceil((bx1 + reach - x0) / res)));
-    const int j1 =
-        std::min(ny - 1, static_cast<int>(std::ceil((by1 + reach - y0) / res)));
+    const double reach = s->radius + cap;
+    const int i0 = index(std::floor((bx0 - reach - x0) / res), nx);
+    const int j0 = index(std::floor((by0 - reach - y0) / res), ny);
+    const int i1 = index(std::ceil((bx1 + reach - x0) / res), nx);
+    const int j1 = index(std::ceil((by1 + reach - y0) / res), ny);
     for (int j = j0; j <= j1; ++j) {
       for (int i = i0; i <= i1; ++i) {
         float& c = d[j * nx + i];
@@ -139,11 +163,9 @@ bool SearchWindow(const CollisionScene& scene, const Vec2& start,
                             PointDistance(x0 + i * res, y0 + j * res, *s)));
       }
     }
-    out->cells_evaluated += (i1 - i0 + 1) * (j1 - j0 + 1);
+    out->cells_evaluated +=
+        static_cast<int64_t>(i1 - i0 + 1) * static_cast<int64_t>(j1 - j0 + 1);
   }
-  // Thin obstacles (segments, a point robot) must block at least two cells
-  // across, or a diagonal step could jump them.
-  const double block = std::max(blocked, res);
   auto cell_of = [&](const Vec2& p) {
     const int i =
         std::clamp(static_cast<int>(std::lround((p.x - x0) / res)), 0, nx - 1);
@@ -154,8 +176,9 @@ bool SearchWindow(const CollisionScene& scene, const Vec2& start,
   auto centre = [&](int c) {
     return Vec2{x0 + (c % nx) * res, y0 + (c / nx) * res};
   };
+  // The start and the goal were checked exactly (SearchDetour); their cells
+  // pass however close a coarse cell's centre is to an obstacle.
   const int s = cell_of(start), g = cell_of(goal);
-  if (d[s] < block || d[g] < block) return false;
 
   // A*, 8-connected.
   const Vec2 gc = centre(g);
@@ -188,7 +211,7 @@ bool SearchWindow(const CollisionScene& scene, const Vec2& start,
       const int i = ci + di[k], j = cj + dj[k];
       if (i < 0 || j < 0 || i >= nx || j >= ny) continue;
       const int m = j * nx + i;
-      if (closed[m] || d[m] < block) continue;
+      if (closed[m] || (d[m] < block && m != g)) continue;
       const double step = (k < 4 ? 1.0 : std::sqrt(2.0)) * res;
       const double penalty =
           d[m] < wanted ? 1.0 + (wanted - d[m]) / (wanted - blocked) : 1.0;
@@ -219,7 +242,10 @@ bool SearchWindow(const CollisionScene& scene, const Vec2& start,
     double floor = wanted;
     for (size_t k = a + 1; k < b; ++k) floor = std::min(floor, raw_d[k]);
     floor = std::max(floor, block);
-    return SegmentClearance(near, raw[a], raw[b], floor) >= floor - 0.5 * res;
+    // Half a cell of slack (the grid path is checked at cell centres), never
+    // into the robot's inscribed radius.
+    return SegmentClearance(near, raw[a], raw[b], floor) >=
+           std::max(floor - 0.5 * res, std::max(blocked, 1e-9));
   };
   out->path.push_back(start);
   size_t i = 0;

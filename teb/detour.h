@@ -7,6 +7,7 @@
 #ifndef TEBVS_TEB_DETOUR_H_
 #define TEBVS_TEB_DETOUR_H_
 
+#include <cstdint>
 #include <vector>
 
 #include "core/footprint.h"
@@ -24,7 +25,10 @@ struct DetourOptions {
   // bounding radius plus min_obstacle_dist).
   double blocked = 0.0;
   double wanted = 0.0;
-  int max_cells = 250000;  // the resolution is coarsened to stay below this
+  // The resolution is coarsened to keep the grid within max_cells cells and
+  // its rasterization within max_work cell updates (a few milliseconds).
+  int max_cells = 250000;
+  double max_work = 1e6;
 };
 
 // Radius of the largest origin-centred disc inside the footprint (0 for a
@@ -34,16 +38,19 @@ double InscribedRadius(const Footprint& footprint);
 struct DetourResult {
   bool blocked = false;    // the straight line comes closer than `blocked`
   std::vector<Vec2> path;  // start ... goal; empty when not blocked or no path
-  int cells_evaluated = 0;
+  int64_t cells_evaluated = 0;  // rasterized cell updates
 };
 
 // Is the straight line from `start` to `goal` blocked by a static obstacle of
-// `scene`, and if so the shortest path around within the window (A* over the
-// 8-connected grid, cost = length times 1 + 4 (wanted - d) / wanted below
-// `wanted`), shortened by line-of-sight (a shortcut never comes closer to an
-// obstacle than the grid path it replaces). If the window holds no path, a
-// window three times as wide is tried. No path when the start or the goal
-// itself is blocked or neither window holds one.
+// `scene` (closer than `blocked`), and if so the shortest path around within
+// the window: A* over the 8-connected grid, cells closer than `blocked` (at
+// least one cell) impassable, a step costing its length times
+// 1 + (wanted - d) / (wanted - blocked) below `wanted`; then shortened by line
+// of sight (a shortcut, checked exactly, stays as clear as the grid path it
+// replaces up to half a cell, and never closer than `blocked`). If the window
+// holds no path, a window three times as wide is tried. No path when the start
+// or the goal itself is blocked or neither window holds one. The work is
+// bounded by max_cells and max_work, not by a time budget.
 DetourResult SearchDetour(const CollisionScene& scene, const Vec2& start,
                           const Vec2& goal, const DetourOptions& options);
 

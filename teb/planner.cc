@@ -76,14 +76,21 @@ bool BandFinite(const Band& band) {
 }
 
 // Largest difference between the band's time stamps and those the moving
-// obstacles were predicted at (infinite when the band was resized since).
+// obstacles were predicted at, over the poses a moving obstacle is associated
+// with (infinite when the band was resized since).
 double StampDrift(const std::vector<double>& now,
-                  const std::vector<double>& predicted) {
-  if (now.size() != predicted.size())
+                  const std::vector<double>& predicted,
+                  const std::vector<std::vector<int>>& association,
+                  const CollisionScene& scene) {
+  if (now.size() != predicted.size() || now.size() != association.size())
     return std::numeric_limits<double>::infinity();
   double drift = 0;
   for (size_t k = 0; k < now.size(); ++k) {
-    drift = std::max(drift, std::abs(now[k] - predicted[k]));
+    for (int i : association[k]) {
+      if (!scene.obstacle(i).dynamic) continue;
+      drift = std::max(drift, std::abs(now[k] - predicted[k]));
+      break;
+    }
   }
   return drift;
 }
@@ -363,14 +370,18 @@ StatusOr<Result> Planner::Plan(const Problem& p) {
       break;
     }
     const bool stamps_drifted =
-        moving_obstacles &&
-        StampDrift(band.TimeStamps(), obstacle_terms.stamps) > tr.dt_hysteresis;
+        moving_obstacles && StampDrift(band.TimeStamps(), obstacle_terms.stamps,
+                                       association, *scene) > tr.dt_hysteresis;
     if (classic_phase && !(stamps_drifted && extra_rounds_left > 0)) {
       // The split rounds start from this band (at least one of them).
       classic_phase = false;
       teb.reset();
       if (round + 1 == rounds) ++rounds;
-    } else if (round + 1 == rounds && stamps_drifted && extra_rounds_left > 0) {
+    } else if (round + 1 == rounds && stamps_drifted && extra_rounds_left > 0 &&
+               !split_round) {
+      // Not after a split round: its last round has spent the ADMM iterations,
+      // so a further round would only resize the band and leave it
+      // unoptimized.
       ++rounds;
       --extra_rounds_left;
     }

@@ -410,6 +410,25 @@ TEST(TebVs, CrossingMovingObstacleIsWaitedFor) {
   }
 }
 
+// Rounds are never added after a split round: its ADMM iterations are spent,
+// and a further round resized the band and returned it unoptimized (a faster
+// crossing obstacle, or more extra rounds allowed, ended 0.19-0.20 m/s^2 over
+// the acceleration limit).
+TEST(TebVs, NoRoundAfterTheSplitRound) {
+  for (int extra : {4, 10}) {
+    for (double speed : {0.45, 0.6}) {
+      Problem p = Load("examples/crossing_obstacle.json");
+      p.method = Method::kTebVs;
+      p.obstacles[0].velocity.y = speed;
+      p.config.obstacles.dynamic_obstacle_extra_rounds = extra;
+      const Result r = MakePlanner().Plan(p).value();
+      EXPECT_TRUE(r.feasible) << extra << " " << speed;
+      EXPECT_LE(r.violations.acceleration, 1e-4) << extra << " " << speed;
+      EXPECT_LE(r.violations.velocity, 1e-4) << extra << " " << speed;
+    }
+  }
+}
+
 // A circle on the straight line and no initial_path: TEB-VS's cold band starts
 // along the detour search's path too, passes the circle and meets its limits.
 TEST(TebVs, ObstacleOnTheLinePassedWithoutInitialPath) {
@@ -488,20 +507,26 @@ TEST(TebVs, StoppingRules) {
   EXPECT_LE(last.dual_residual, p.config.admm.dual_tolerance);
   EXPECT_LT(static_cast<int>(r.admm_history.size()),
             p.config.admm.max_iterations);
-  // The last round stopped at the first iteration that met both (the rounds
-  // before run one iteration each and do not test for convergence).
-  const int rounds_before = r.stats.outer_iterations - 1;
-  for (size_t i = rounds_before; i + 1 < r.admm_history.size(); ++i) {
+  // The last round stopped at the first of its iterations that met both. It
+  // starts after the classic first round (no ADMM iterations) and one
+  // iteration per split round before it.
+  const size_t last_round_start = r.stats.outer_iterations - 2;
+  ASSERT_LT(last_round_start, r.admm_history.size());
+  for (size_t i = last_round_start; i + 1 < r.admm_history.size(); ++i) {
     const AdmmIteration& h = r.admm_history[i];
     EXPECT_FALSE(h.primal_residual <= p.config.admm.primal_tolerance &&
                  h.dual_residual <= p.config.admm.dual_tolerance)
         << i;
   }
 
+  // Splitting from the first round, so that the budget runs out inside the
+  // ADMM iteration (its first iteration always runs).
   p.config.admm.dual_tolerance = 1e-4;
+  p.config.admm.classic_start = false;
   p.config.optimization.max_solve_time = 1e-3;
   r = MakePlanner().Plan(p).value();
   EXPECT_EQ(r.status, PlanStatus::kTimeLimit);
+  EXPECT_GE(r.admm_history.size(), 1u);
   EXPECT_LT(static_cast<int>(r.admm_history.size()),
             p.config.admm.max_iterations);
 }

@@ -145,6 +145,29 @@ TEST(SearchDetour, PointRobotDoesNotStepThroughASegment) {
   EXPECT_GT(max_y, 1.0);  // around an end of the segment
 }
 
+// A cell coarser than the wanted clearance (a point robot wanting none, or a
+// coarse detour_resolution): the grid keeps clearances one cell beyond the
+// impassable band, so there is still a way round. (Capped at `wanted`, every
+// cell had counted as blocked and no path came back.)
+TEST(SearchDetour, CellCoarserThanTheWantedClearance) {
+  const Problem p = WithObstacles(
+      R"({"type": "polygon", "vertices": [[1.8, -0.3], [2.2, -0.3], [2.2, 0.3], [1.8, 0.3]]})");
+  auto scene = CollisionScene::Build(p).value();
+  for (double res : {0.05, 0.3}) {
+    DetourOptions o = Options(0.0, 0.0);
+    o.resolution = res;
+    const DetourResult r = SearchDetour(*scene, {0, 0}, {4, 0}, o);
+    EXPECT_TRUE(r.blocked);
+    ASSERT_GE(r.path.size(), 3u) << res;
+    EXPECT_GT(PathClearance(r.path, *scene), 0.0) << res;
+  }
+  DetourOptions o = Options(0.2, 0.4);
+  o.resolution = 0.5;
+  const DetourResult r = SearchDetour(*scene, {0, 0}, {4, 0}, o);
+  ASSERT_GE(r.path.size(), 3u);
+  EXPECT_GE(PathClearance(r.path, *scene), 0.2);  // shortcuts checked exactly
+}
+
 TEST(SearchDetour, NoPathThroughAWallAcrossTheWindow) {
   const Problem p = WithObstacles(
       R"({"type": "polygon", "vertices": [[1.9, -50], [2.1, -50], [2.1, 50], [1.9, 50]]})");

@@ -204,6 +204,27 @@ TEST(Obstacles, RoomToRoomOnTheMrpbOfficeMap) {
   EXPECT_GT(r->duration, 15.0);  // the way round, not the 7.5 m line
 }
 
+// Extra rounds are for stamps that drifted where a moving obstacle is
+// associated with the band: one 50 m away, or one with a zero velocity (a
+// static obstacle), adds none, though the band's later stamps move by more
+// than dt_hysteresis.
+TEST(Obstacles, FarOrStillMovingObstacleAddsNoRounds) {
+  for (const char* velocity : {"[0.3, 0.0]", "[0.0, 0.0]"}) {
+    const Problem p = OneObstacle(
+        std::string(
+            R"({"type": "circle", "center": [2.0, 50.0], "radius": 0.3, "velocity": )") +
+        velocity + "}");
+    StatusOr<Result> r = Planner().Plan(p);
+    ASSERT_TRUE(r.ok());
+    EXPECT_EQ(r->stats.outer_iterations,
+              p.config.optimization.no_outer_iterations)
+        << velocity;
+  }
+  const Problem still = OneObstacle(
+      R"({"type": "circle", "center": [2.0, 50.0], "radius": 0.3, "velocity": [0.0, 0.0]})");
+  EXPECT_FALSE(CollisionScene::Build(still).value()->obstacle(0).dynamic);
+}
+
 TEST(Obstacles, PolygonRobotInACorridor) {
   const Problem p = Load(std::string(TEBVS_SOURCE_DIR) +
                          "/examples/corridor_polygon_robot.json");
@@ -317,14 +338,14 @@ TEST(Obstacles, BarnWorldsWithTheirGlobalPath) {
     ASSERT_TRUE(r.ok()) << path;
     SCOPED_TRACE(path);
     ExpectClearOf(*r, *p);
-    ++solved;
+    solved += r->feasible ? 1 : 0;
   }
   EXPECT_EQ(solved, 10);
 }
 
 // The same ten worlds without their global path: the detour search finds the
-// way through the field (without it 25 of all 100 worlds come back feasible,
-// with it 100; docs/design.md).
+// way through the field (over all 100 worlds, classic TEB comes back feasible
+// in 16 without it and 99 with it; docs/design.md).
 TEST(Obstacles, BarnWorldsWithoutAGlobalPath) {
   int solved = 0;
   for (int k = 0; k <= 27; k += 3) {
@@ -344,7 +365,7 @@ TEST(Obstacles, BarnWorldsWithoutAGlobalPath) {
     ASSERT_TRUE(r.ok()) << path;
     SCOPED_TRACE(path);
     ExpectClearOf(*r, *p);
-    ++solved;
+    solved += r->feasible ? 1 : 0;
   }
   EXPECT_EQ(solved, 10);
 }

@@ -27,22 +27,6 @@ CollisionScene::~CollisionScene() = default;
 
 namespace {
 
-void Bounds(const ConvexShape& s, double* x0, double* y0, double* x1,
-            double* y1) {
-  *x0 = *y0 = std::numeric_limits<double>::infinity();
-  *x1 = *y1 = -std::numeric_limits<double>::infinity();
-  for (const Vec2& v : s.vertices) {
-    *x0 = std::min(*x0, v.x);
-    *y0 = std::min(*y0, v.y);
-    *x1 = std::max(*x1, v.x);
-    *y1 = std::max(*y1, v.y);
-  }
-  *x0 -= s.radius;
-  *y0 -= s.radius;
-  *x1 += s.radius;
-  *y1 += s.radius;
-}
-
 ConvexShape FromObstacle(const Obstacle& o) {
   switch (o.type) {
     case Obstacle::Type::kPoint:
@@ -123,7 +107,7 @@ StatusOr<std::shared_ptr<const CollisionScene>> CollisionScene::Build(
   }
   for (size_t k = 0; k < f.index.size(); ++k) {
     double x0, y0, x1, y1;
-    Bounds(scene->obstacles_[f.index[k]].shape, &x0, &y0, &x1, &y1);
+    ShapeBounds(scene->obstacles_[f.index[k]].shape, &x0, &y0, &x1, &y1);
     gx0 = std::min(gx0, x0);
     gy0 = std::min(gy0, y0);
     gx1 = std::max(gx1, x1);
@@ -179,7 +163,7 @@ void CollisionScene::Query(double x, double y, double radius, double t,
   for (int i : dynamic_) {
     double x0, y0, x1, y1;
     ConvexShape moved;
-    Bounds(ShapeAt(i, t, &moved), &x0, &y0, &x1, &y1);
+    ShapeBounds(ShapeAt(i, t, &moved), &x0, &y0, &x1, &y1);
     if (x0 <= x + radius && x1 >= x - radius && y0 <= y + radius &&
         y1 >= y - radius) {
       out->push_back(i);

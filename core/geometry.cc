@@ -100,4 +100,20 @@ double BoundingRadius(const ConvexShape& shape) {
   return r + shape.radius;
 }
 
+void ShapeBounds(const ConvexShape& s, double* x0, double* y0, double* x1,
+                 double* y1) {
+  *x0 = *y0 = std::numeric_limits<double>::infinity();
+  *x1 = *y1 = -std::numeric_limits<double>::infinity();
+  for (const Vec2& v : s.vertices) {
+    *x0 = std::min(*x0, v.x);
+    *y0 = std::min(*y0, v.y);
+    *x1 = std::max(*x1, v.x);
+    *y1 = std::max(*y1, v.y);
+  }
+  *x0 -= s.radius;
+  *y0 -= s.radius;
+  *x1 += s.radius;
+  *y1 += s.radius;
+}
+
 }  // namespace tebvs

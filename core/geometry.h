@@ -36,6 +36,10 @@ Status MakeConvexPolygon(std::vector<Vec2> vertices, const std::string& path,
 // Radius of the smallest origin-centred circle containing the shape.
 double BoundingRadius(const ConvexShape& shape);
 
+// Axis-aligned bounding box of the shape, its radius included.
+void ShapeBounds(const ConvexShape& s, double* x0, double* y0, double* x1,
+                 double* y1);
+
 namespace geometry_internal {
 
 template <typename T>

@@ -86,16 +86,8 @@ std::vector<Near> StaticNear(const CollisionScene& scene, double x0, double y0,
   for (int i : idx) {
     const SceneObstacle& o = scene.obstacle(i);
     if (o.dynamic) continue;
-    Near n{&o.shape, std::numeric_limits<double>::infinity(),
-           std::numeric_limits<double>::infinity(),
-           -std::numeric_limits<double>::infinity(),
-           -std::numeric_limits<double>::infinity()};
-    for (const Vec2& v : o.shape.vertices) {
-      n.x0 = std::min(n.x0, v.x - o.shape.radius);
-      n.y0 = std::min(n.y0, v.y - o.shape.radius);
-      n.x1 = std::max(n.x1, v.x + o.shape.radius);
-      n.y1 = std::max(n.y1, v.y + o.shape.radius);
-    }
+    Near n{&o.shape, 0, 0, 0, 0};
+    ShapeBounds(o.shape, &n.x0, &n.y0, &n.x1, &n.y1);
     out.push_back(n);
   }
   return out;

@@ -194,15 +194,13 @@ StatusOr<Result> Planner::Plan(const Problem& p) {
     // Start ... goal through the initial path's inner points or the
     // via-points; each leg a static obstacle blocks goes round it
     // (trajectory.detour_search, teb/detour.h).
-    std::vector<Vec2> path = {p.start.pose.position()};
+    std::vector<Vec2> path = ViaPointPath(p);  // start, via-points, goal
     if (p.initial_path.size() >= 2) {
+      path = {p.start.pose.position()};
       path.insert(path.end(), p.initial_path.begin() + 1,
                   p.initial_path.end() - 1);
-    } else if (!p.via_points.empty()) {
-      const std::vector<Vec2> vias = ViaPointPath(p);
-      path.insert(path.end(), vias.begin() + 1, vias.end() - 1);
+      path.push_back(p.goal.pose.position());
     }
-    path.push_back(p.goal.pose.position());
     if (scene && tr.detour_search) {
       DetourOptions d;
       d.resolution = tr.detour_resolution;

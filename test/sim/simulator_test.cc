@@ -284,14 +284,27 @@ TEST_P(AllPlannersTest, PaperExperimentReached) {
 // or slow down for it: both reach the goal without a collision (seed 1, noise
 // and lag on). DWA, as dwa_local_planner, sees it only where it is now
 // (docs/simulation.md).
-TEST(SimulateTest, CrossingMovingObstacleNoCollision) {
-  const Scenario sc = LoadScenarioFile(std::string(TEBVS_SOURCE_DIR) +
-                                       "/examples/crossing_scenario.json")
-                          .value();
+// TEB's and TEB-VS's runs of an example scenario (its seed), each checked
+// to have reached the goal without a collision.
+std::vector<RunResult> ReachedByTebAndTebVs(const Scenario& sc) {
+  std::vector<RunResult> runs;
   for (const char* planner : {"teb", "teb_vs"}) {
-    const RunResult r = Simulate(sc, planner, sc.seed).value();
-    EXPECT_EQ(r.metrics.outcome, Outcome::kReached) << planner;
-    EXPECT_EQ(r.metrics.collisions, 0) << planner;
+    runs.push_back(Simulate(sc, planner, sc.seed).value());
+    EXPECT_EQ(runs.back().metrics.outcome, Outcome::kReached) << planner;
+    EXPECT_EQ(runs.back().metrics.collisions, 0) << planner;
+  }
+  return runs;
+}
+
+Scenario Example(const std::string& name) {
+  return LoadScenarioFile(std::string(TEBVS_SOURCE_DIR) + "/examples/" + name)
+      .value();
+}
+
+TEST(SimulateTest, CrossingMovingObstacleNoCollision) {
+  for (const RunResult& r :
+       ReachedByTebAndTebVs(Example("crossing_scenario.json"))) {
+    const std::string& planner = r.planner;
     ASSERT_TRUE(r.metrics.min_clearance.has_value());
     EXPECT_GT(*r.metrics.min_clearance, 0.0) << planner;
     // Slower than driving straight through (10.5 s): it let the obstacle
@@ -305,14 +318,8 @@ TEST(SimulateTest, CrossingMovingObstacleNoCollision) {
 // with the search off the band stayed in front of the circle, every plan
 // infeasible, until the run timed out.
 TEST(SimulateTest, GlobalPathThroughAnObstacle) {
-  Scenario sc = LoadScenarioFile(std::string(TEBVS_SOURCE_DIR) +
-                                 "/examples/blocked_path_scenario.json")
-                    .value();
-  for (const char* planner : {"teb", "teb_vs"}) {
-    const RunResult r = Simulate(sc, planner, sc.seed).value();
-    EXPECT_EQ(r.metrics.outcome, Outcome::kReached) << planner;
-    EXPECT_EQ(r.metrics.collisions, 0) << planner;
-  }
+  Scenario sc = Example("blocked_path_scenario.json");
+  ReachedByTebAndTebVs(sc);
   sc.problem.config.trajectory.detour_search = false;
   sc.problem.config.simulation.max_time = 20.0;
   const RunResult stuck = Simulate(sc, "teb", sc.seed).value();

@@ -194,12 +194,14 @@ StatusOr<Result> Planner::Plan(const Problem& p) {
     // Start ... goal through the initial path's inner points or the
     // via-points; each leg a static obstacle blocks goes round it
     // (trajectory.detour_search, teb/detour.h).
-    std::vector<Vec2> path = ViaPointPath(p);  // start, via-points, goal
+    std::vector<Vec2> path;
     if (p.initial_path.size() >= 2) {
       path = {p.start.pose.position()};
       path.insert(path.end(), p.initial_path.begin() + 1,
                   p.initial_path.end() - 1);
       path.push_back(p.goal.pose.position());
+    } else {
+      path = ViaPointPath(p);  // start, the via-points (if any), goal
     }
     if (scene && tr.detour_search) {
       DetourOptions d;

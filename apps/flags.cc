@@ -3,14 +3,18 @@
 
 #include <gflags/gflags.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <deque>
 #include <iostream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <thread>
 
+#include "core/file_io.h"
 #include "core/parameters.h"
 
 DEFINE_string(out, "", "Write the result JSON to this file instead of stdout");
@@ -65,8 +69,23 @@ FlagStorage& Storage() {
 }  // namespace
 
 int Usage(const std::string& message) {
-  std::cerr << "tebvs: " << message << "\n";
+  std::cerr << "tebvs: " << ClipForMessage(message, 2000) << "\n";
   return kExitUsage;
+}
+
+StatusOr<int> ThreadCount(size_t jobs, int unset) {
+  const int flag =
+      FlagWasSet("threads") ? std::stoi(FlagString("threads")) : unset;
+  if (flag < 0)
+    return InvalidArgumentError(
+        "--threads: expected a whole number >= 0 (0: every core), got " +
+        std::to_string(flag));
+  const int cores =
+      std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const int wanted = flag == 0 ? cores : flag;
+  return std::max(1, std::min({wanted, cores,
+                               static_cast<int>(std::min<size_t>(
+                                   jobs, std::numeric_limits<int>::max()))}));
 }
 
 void RegisterParameterFlags() {
@@ -156,7 +175,7 @@ StatusOr<ParsedArgs> ParseArgs(int argc, char** argv) {
                                   (info.type == "bool"
                                        ? std::string("true or false")
                                        : "a value of type " + info.type) +
-                                  ", got '" + value + "'");
+                                  ", got '" + ClipForMessage(value) + "'");
     }
   }
   return out;

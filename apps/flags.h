@@ -18,8 +18,15 @@ constexpr int kExitOk = 0;
 constexpr int kExitFailure = 1;
 constexpr int kExitUsage = 2;
 
-// Prints "tebvs: MESSAGE" on stderr; returns kExitUsage.
+// Prints "tebvs: MESSAGE" on stderr (clipped to 2000 characters); returns
+// kExitUsage.
 int Usage(const std::string& message);
+
+// The worker threads of a command with `jobs` jobs: --threads (0: every core;
+// `unset` when the flag is not given), at most the job count and the machine's
+// cores (std::thread::hardware_concurrency). A negative count is an error, the
+// same in every command.
+StatusOr<int> ThreadCount(size_t jobs, int unset);
 
 // Registers the registry flags with gflags (once per process).
 void RegisterParameterFlags();

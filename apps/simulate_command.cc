@@ -13,6 +13,8 @@
 
 #include "apps/demo_scenario.h"
 #include "apps/flags.h"
+#include "collision/occupancy_map.h"
+#include "core/file_io.h"
 #include "core/json_io.h"
 #include "core/scenario.h"
 #include "sim/report.h"
@@ -45,6 +47,9 @@ int RunSimulate(const std::vector<std::string>& inputs) {
     return Usage(demo ? source + ": " + m : m);
   }
   Scenario scenario = std::move(loaded).value();
+  // The map file is read here, not inside the runs.
+  if (Status s = LoadMapFiles(&scenario.problem); !s.ok())
+    return Usage(source + ": /problem/map/yaml: " + s.message());
   if (Status s = ApplyParameterFlags(&scenario.problem.config); !s.ok()) {
     return Usage(s.message().rfind("--", 0) == 0
                      ? s.message()
@@ -59,7 +64,7 @@ int RunSimulate(const std::vector<std::string>& inputs) {
       const auto& known = KnownPlanners();
       if (std::find(known.begin(), known.end(), planners[i]) == known.end())
         return Usage("--planners: expected dwa, teb or teb_vs, got '" +
-                     planners[i] + "'");
+                     ClipForMessage(planners[i]) + "'");
       if (std::find(planners.begin(), planners.begin() + i, planners[i]) !=
           planners.begin() + i)
         return Usage("--planners: '" + planners[i] + "' listed twice");
@@ -68,24 +73,21 @@ int RunSimulate(const std::vector<std::string>& inputs) {
   const int seeds = std::stoi(FlagString("seeds"));
   if (seeds < 1 || seeds > 100000)
     return Usage("--seeds: expected 1 to 100000, got " + std::to_string(seeds));
-  int threads = FlagWasSet("threads") ? std::stoi(FlagString("threads")) : 1;
-  if (threads < 0) return Usage("--threads: expected >= 0");
-  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+  const StatusOr<int> threads =
+      ThreadCount(planners.size() * static_cast<size_t>(seeds), 1);
+  if (!threads.ok()) return Usage(threads.status().message());
   const std::string out_dir = FlagString("out_dir");
   if (out_dir.empty()) return Usage("simulate needs --out_dir DIR");
+  std::error_code ec;
+  const bool dir_existed = std::filesystem::exists(out_dir, ec);
+  if (dir_existed && !std::filesystem::is_directory(out_dir, ec))
+    return Usage("--out_dir: " + out_dir + ": exists and is not a directory");
 
   // Check the planners on the first cycle's input before anything is written.
   for (const std::string& p : planners) {
     StatusOr<std::unique_ptr<LocalPlanner>> made =
         MakeLocalPlanner(p, scenario.problem);
     if (!made.ok()) return Usage(source + ": " + made.status().message());
-  }
-  std::error_code ec;
-  std::filesystem::create_directories(out_dir, ec);
-  if (ec) {
-    std::cerr << "tebvs: " << out_dir
-              << ": cannot create directory: " << ec.message() << "\n";
-    return kExitFailure;
   }
 
   // Jobs: planner-major, seeds in order; results land in their slot, so the
@@ -130,8 +132,7 @@ int RunSimulate(const std::vector<std::string>& inputs) {
     }
   };
   std::vector<std::thread> pool;
-  for (int t = 1; t < std::min<int>(threads, jobs.size()); ++t)
-    pool.emplace_back(worker);
+  for (int t = 1; t < *threads; ++t) pool.emplace_back(worker);
   worker();
   for (std::thread& t : pool) t.join();
 
@@ -158,12 +159,27 @@ int RunSimulate(const std::vector<std::string>& inputs) {
         {"trace_" + r.planner + "_seed" + std::to_string(r.seed) + ".csv",
          TraceCsv(r)});
   }
-  for (const auto& [name, contents] : files) {
-    if (Status s = WriteFileAtomically((dir / name).string(), contents);
-        !s.ok()) {
-      std::cerr << "tebvs: " << s.message() << "\n";
-      return kExitFailure;
+  // Every file or none: the folder is made now (and removed again if this
+  // command made it and a file cannot be written).
+  std::filesystem::create_directories(out_dir, ec);
+  if (ec) {
+    std::cerr << "tebvs: " << out_dir
+              << ": cannot create directory: " << ec.message() << "\n";
+    return kExitFailure;
+  }
+  Status written = Status::Ok();
+  {
+    OutputSet set;
+    for (const auto& [name, contents] : files) {
+      written = set.Add((dir / name).string(), contents);
+      if (!written.ok()) break;
     }
+    if (written.ok()) written = set.Commit();
+  }
+  if (!written.ok()) {
+    if (!dir_existed) std::filesystem::remove(out_dir, ec);  // empty: rmdir
+    std::cerr << "tebvs: " << written.message() << "\n";
+    return kExitFailure;
   }
   std::cout << files[1].second;
   std::cout.flush();

@@ -11,6 +11,8 @@
 #include <set>
 #include <sstream>
 
+#include "core/file_io.h"
+#include "core/strict_json.h"
 #include "sim/svg.h"
 
 namespace tebvs::app {
@@ -98,7 +100,8 @@ StatusOr<std::vector<SweepAxis>> ParseGrid(const std::string& text,
       if (eq == std::string::npos) {
         if (p->type == ParamType::kBool) {
           axis.lo = 0, axis.hi = 1;
-        } else if (!std::isfinite(p->min) || !std::isfinite(p->max)) {
+        } else if (!std::isfinite(p->min) || !std::isfinite(p->max) ||
+                   p->max >= kParameterMagnitudeLimit) {
           return InvalidArgumentError(
               where + ": its declared range (" + p->RangeText() +
               ") is unbounded; give one as " + name + "=lo:hi");
@@ -452,14 +455,18 @@ std::string JsonLine(const std::vector<std::string>& columns,
 }
 
 StatusOr<RowTable> ReadRows(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return NotFoundError(path + ": cannot read the file");
-  std::stringstream buf;
-  buf << in.rdbuf();
-  const std::string text = buf.str();
-  RowTable t;
+  StatusOr<std::string> text = ReadFileLimited(path, kMaxRowsFileBytes);
+  if (!text.ok()) return text.status();
   const bool jsonl =
       path.size() >= 6 && path.substr(path.size() - 6) == ".jsonl";
+  StatusOr<RowTable> t = ParseRows(*text, jsonl);
+  if (!t.ok())
+    return Status(t.status().code(), path + ": " + t.status().message());
+  return t;
+}
+
+StatusOr<RowTable> ParseRows(const std::string& text, bool jsonl) {
+  RowTable t;
   size_t start = 0;
   int line_no = 0;
   while (start < text.size()) {
@@ -470,11 +477,12 @@ StatusOr<RowTable> ReadRows(const std::string& path) {
     ++line_no;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty()) continue;
-    const std::string where = path + ": line " + std::to_string(line_no) + ": ";
+    const std::string where = "line " + std::to_string(line_no) + ": ";
     if (jsonl) {
-      nlohmann::ordered_json j =
-          nlohmann::ordered_json::parse(line, nullptr, false);
-      if (j.is_discarded() || !j.is_object())
+      nlohmann::ordered_json j;
+      if (Status s = ParseStrictJson(line, &j); !s.ok())
+        return InvalidArgumentError(where + s.message());
+      if (!j.is_object())
         return InvalidArgumentError(where + "expected a JSON object");
       std::vector<std::string> cols, vals;
       for (auto it = j.begin(); it != j.end(); ++it) {

@@ -112,6 +112,9 @@ struct RowTable {
 // Reads a sweep output file; complete lines only (a line cut off by an
 // interrupted run is dropped). Messages: "<file>: line N: ...".
 StatusOr<RowTable> ReadRows(const std::string& path);
+// The same from the file's text (`jsonl`: JSON Lines, else CSV); messages
+// start "line N: ".
+StatusOr<RowTable> ParseRows(const std::string& text, bool jsonl);
 
 // sweep-summary: rows grouped by method and the values of `by`; per group the
 // count, mean and standard deviation of each metric.

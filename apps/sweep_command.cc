@@ -2,14 +2,19 @@
 // output, resume, progress) over apps/sweep.h.
 #include "apps/sweep_command.h"
 
+#include <fcntl.h>
 #include <glob.h>
+#include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
+#include <cerrno>
 #include <chrono>
 #include <condition_variable>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -23,8 +28,11 @@
 #include "admm/admm.h"
 #include "apps/flags.h"
 #include "apps/sweep.h"
+#include "collision/occupancy_map.h"
+#include "core/file_io.h"
 #include "core/json_io.h"
 #include "core/scenario.h"
+#include "core/strict_json.h"
 #include "sim/simulator.h"
 
 namespace tebvs::app {
@@ -83,11 +91,53 @@ StatusOr<std::vector<std::string>> ParseMethods(const std::string& text,
 // A scenario file has a "problem" object at its root; anything else is read
 // as a problem (and its errors reported as such).
 bool IsScenarioFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
-  return !j.is_discarded() && j.is_object() && j.contains("problem") &&
-         j["problem"].is_object();
+  StatusOr<std::string> text = ReadFileLimited(path, kMaxJsonFileBytes);
+  nlohmann::json j;
+  return text.ok() && ParseStrictJson(*text, &j).ok() && j.is_object() &&
+         j.contains("problem") && j["problem"].is_object();
 }
+
+// Appends `text` to the open file `fd`.
+bool Append(int fd, const std::string& text) {
+  size_t done = 0;
+  while (done < text.size()) {
+    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    done += static_cast<size_t>(n);
+  }
+  return true;
+}
+
+// The sweep's output, open for appending and locked (flock) so that a second
+// sweep on it stops instead of running every job again; closed (and unlocked)
+// with the object.
+class LockedOutput {
+ public:
+  ~LockedOutput() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  // InvalidArgument when another process holds the lock.
+  Status Open(const std::string& path) {
+    fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+    if (fd_ < 0)
+      return InternalError(
+          path + ": cannot open for writing: " + std::strerror(errno));
+    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+      if (errno == EWOULDBLOCK)
+        return InvalidArgumentError(
+            path +
+            ": in use by another tebvs sweep (locked); wait for it or "
+            "use another --out");
+      return InternalError(path + ": cannot lock: " + std::strerror(errno));
+    }
+    return Status::Ok();
+  }
+  int fd() const { return fd_; }
+
+ private:
+  int fd_ = -1;
+};
 
 // The closed-loop metrics of a run, in ScenarioMetricNames() order.
 std::vector<double> ScenarioMetrics(const RunMetrics& m) {
@@ -180,12 +230,14 @@ int RunSweep(const std::vector<std::string>& inputs) {
     return Usage(s.message());
   StatusOr<Shard> shard = ParseShard(FlagString("shard"));
   if (!shard.ok()) return Usage(shard.status().message());
-  int threads = std::stoi(FlagString("threads"));
-  if (threads <= 0) threads = std::max(1u, std::thread::hardware_concurrency());
+  if (Status s = ThreadCount(1, 0).status(); !s.ok()) return Usage(s.message());
   const int seeds = std::stoi(FlagString("seeds"));
 
   StatusOr<std::vector<std::string>> files = ExpandInputs(inputs);
   if (!files.ok()) return Usage(files.status().message());
+  // A regular file (it is appended to and read back on resume), not an input.
+  if (Status s = CheckOutputPath(out_path, *files, true).status(); !s.ok())
+    return Usage("--out: " + s.message());
   // Problems or scenarios (tebvs simulate files), not both.
   const bool scenarios = IsScenarioFile(files->front());
   for (const std::string& f : *files) {
@@ -215,12 +267,16 @@ int RunSweep(const std::vector<std::string>& inputs) {
     if (scenarios) {
       StatusOr<Scenario> sc = LoadScenarioFile(f);
       if (!sc.ok()) return Usage(sc.status().message());
+      if (Status s = LoadMapFiles(&sc->problem); !s.ok())
+        return Usage(f + ": /problem/map/yaml: " + s.message());
       config = sc->problem.config;
       base_seeds.push_back(sc->seed);
       scenario_list.push_back(std::move(sc).value());
     } else {
       StatusOr<Problem> p = LoadProblemFile(f);
       if (!p.ok()) return Usage(p.status().message());
+      if (Status s = LoadMapFiles(&*p); !s.ok())
+        return Usage(f + ": /map/yaml: " + s.message());
       config = p->config;
       problems.push_back(std::move(p).value());
     }
@@ -236,11 +292,18 @@ int RunSweep(const std::vector<std::string>& inputs) {
   std::vector<SweepJob> jobs = SelectShard(all, *shard);
   const std::vector<std::string> columns = RowColumns(*axes, scenarios);
 
-  // Resume: keep the complete rows of an existing file, skip their jobs.
+  // Resume: keep the complete rows of an existing file, skip their jobs. The
+  // file is locked first: a second sweep on it exits here.
+  LockedOutput out;
+  if (Status s = out.Open(out_path); !s.ok()) {
+    if (s.code() == StatusCode::kInvalidArgument) return Usage(s.message());
+    std::cerr << "tebvs: " << s.message() << "\n";
+    return kExitFailure;
+  }
   std::set<std::string> done;
   bool write_header = !jsonl;
-  if (std::filesystem::exists(out_path) &&
-      std::filesystem::file_size(out_path) > 0) {
+  struct stat st;
+  if (::fstat(out.fd(), &st) == 0 && st.st_size > 0) {
     StatusOr<RowTable> old = ReadRows(out_path);
     if (!old.ok()) return Usage(old.status().message());
     if (!old->columns.empty() && old->columns != columns)
@@ -252,21 +315,22 @@ int RunSweep(const std::vector<std::string>& inputs) {
     for (const auto& row : old->rows) done.insert(row[key_col]);
     write_header = !jsonl && old->columns.empty();
     // Drop a last line cut off by an interrupted run.
-    std::ifstream in(out_path, std::ios::binary);
-    std::string text((std::istreambuf_iterator<char>(in)), {});
+    StatusOr<std::string> text = ReadFileLimited(out_path, kMaxRowsFileBytes);
+    if (!text.ok()) return Usage(text.status().message());
     const size_t keep =
-        text.rfind('\n') == std::string::npos ? 0 : text.rfind('\n') + 1;
-    if (keep != text.size()) std::filesystem::resize_file(out_path, keep);
+        text->rfind('\n') == std::string::npos ? 0 : text->rfind('\n') + 1;
+    if (keep != text->size() &&
+        ::ftruncate(out.fd(), static_cast<off_t>(keep)) != 0) {
+      std::cerr << "tebvs: " << out_path << ": cannot drop its cut-off line\n";
+      return kExitFailure;
+    }
   }
   std::vector<SweepJob> pending;
   for (const SweepJob& j : jobs)
     if (!done.count(j.Key(*axes))) pending.push_back(j);
-  std::ofstream out(out_path, std::ios::binary | std::ios::app);
-  if (!out) {
-    std::cerr << "tebvs: " << out_path << ": cannot write the file\n";
-    return 1;
-  }
-  if (write_header) out << CsvLine(columns) << "\n" << std::flush;
+  const int threads = *ThreadCount(pending.size(), 0);
+  bool write_ok = true;
+  if (write_header) write_ok = Append(out.fd(), CsvLine(columns) + "\n");
   std::fprintf(
       stderr,
       "tebvs sweep: %zu jobs in all, %zu in this shard, %zu already in "
@@ -324,17 +388,19 @@ int RunSweep(const std::vector<std::string>& inputs) {
       rows[k].reset();
     }
     // Rows go out in job order whatever the thread count.
-    out << (jsonl ? JsonLine(columns, row) : CsvLine(row)) << "\n"
-        << std::flush;
+    write_ok = write_ok &&
+               Append(out.fd(),
+                      (jsonl ? JsonLine(columns, row) : CsvLine(row)) + "\n");
     progress.Update(static_cast<int>(k + 1), false);
   }
   for (std::thread& t : pool) t.join();
   progress.Update(static_cast<int>(pending.size()), true);
-  if (!out) {
-    std::cerr << "tebvs: " << out_path << ": write failed\n";
-    return 1;
+  if (!write_ok) {
+    std::cerr << "tebvs: " << out_path
+              << ": write failed: " << std::strerror(errno) << "\n";
+    return kExitFailure;
   }
-  return 0;
+  return kExitOk;
 }
 
 int RunSweepSummary(const std::vector<std::string>& inputs) {
@@ -351,6 +417,11 @@ int RunSweepSummary(const std::vector<std::string>& inputs) {
     } else {
       cur += by_text[i];
     }
+  }
+  const std::string svg = FlagString("svg");
+  if (!svg.empty()) {
+    if (Status s = CheckOutputPath(svg, inputs).status(); !s.ok())
+      return Usage("--svg: " + s.message());
   }
   // Shards merge: rows of every file, duplicates (the same key) once.
   RowTable merged;
@@ -385,7 +456,6 @@ int RunSweepSummary(const std::vector<std::string>& inputs) {
   StatusOr<std::vector<SummaryGroup>> groups = Summarize(merged, by);
   if (!groups.ok()) return Usage(groups.status().message());
   std::cout << SummaryTable(*groups, by, metric);
-  const std::string svg = FlagString("svg");
   if (!svg.empty()) {
     if (Status s = WriteFileAtomically(svg, SummarySvg(merged, by[0], metric));
         !s.ok()) {

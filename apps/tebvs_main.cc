@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <iostream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "admm/admm.h"
@@ -14,6 +15,8 @@
 #include "apps/flags.h"
 #include "apps/simulate_command.h"
 #include "apps/sweep_command.h"
+#include "collision/occupancy_map.h"
+#include "core/file_io.h"
 #include "core/json_io.h"
 #include "sim/report.h"
 
@@ -32,6 +35,9 @@ int Solve(const ParsedArgs& args) {
     return Usage(demo ? source + ": " + m : m);
   }
   Problem problem = std::move(loaded).value();
+  // The map file is read here, not inside the plan.
+  if (Status s = LoadMapFiles(&problem); !s.ok())
+    return Usage(source + ": /map/yaml: " + s.message());
   if (FlagWasSet("method")) {
     const std::string m = FlagString("method");
     if (m == "teb") {
@@ -39,7 +45,8 @@ int Solve(const ParsedArgs& args) {
     } else if (m == "teb_vs") {
       problem.method = Method::kTebVs;
     } else {
-      return Usage("--method: expected teb or teb_vs, got '" + m + "'");
+      return Usage("--method: expected teb or teb_vs, got '" +
+                   ClipForMessage(m) + "'");
     }
   }
   if (Status s = ApplyParameterFlags(&problem.config); !s.ok()) {
@@ -48,6 +55,19 @@ int Solve(const ParsedArgs& args) {
     return Usage(s.message().rfind("--", 0) == 0 ? s.message()
                                                  : source + ": " + s.message());
   }
+  // The outputs are checked before any work: not a directory, not the input.
+  const std::string out = FlagString("out");
+  const std::string svg = FlagString("svg");
+  const std::vector<std::string> inputs =
+      demo ? std::vector<std::string>() : std::vector<std::string>{source};
+  for (const auto& [flag, path] :
+       {std::pair{"--out: ", out}, std::pair{"--svg: ", svg}}) {
+    if (path.empty()) continue;
+    if (StatusOr<OutputKind> k = CheckOutputPath(path, inputs); !k.ok())
+      return Usage(flag + k.status().message());
+  }
+  if (!out.empty() && out == svg)
+    return Usage("--out and --svg name the same file");
   Planner planner = MakePlanner();
   StatusOr<Result> result = planner.Plan(problem);
   if (!result.ok()) {
@@ -60,23 +80,22 @@ int Solve(const ParsedArgs& args) {
     return kExitFailure;
   }
   const std::string json = ResultToJson(*result);
-  const std::string out = FlagString("out");
+  // Both files or neither.
+  OutputSet files;
+  Status written = Status::Ok();
+  if (!out.empty()) written = files.Add(out, json);
+  if (written.ok() && !svg.empty())
+    written = files.Add(svg, SolutionSvg(problem, *result));
+  if (written.ok()) written = files.Commit();
+  if (!written.ok()) {
+    std::cerr << "tebvs: " << written.message() << "\n";
+    return kExitFailure;
+  }
   if (out.empty()) {
     std::cout << json;
     std::cout.flush();
     if (!std::cout) {
       std::cerr << "tebvs: cannot write to stdout\n";
-      return kExitFailure;
-    }
-  } else if (Status s = WriteFileAtomically(out, json); !s.ok()) {
-    std::cerr << "tebvs: " << s.message() << "\n";
-    return kExitFailure;
-  }
-  const std::string svg = FlagString("svg");
-  if (!svg.empty()) {
-    if (Status s = WriteFileAtomically(svg, SolutionSvg(problem, *result));
-        !s.ok()) {
-      std::cerr << "tebvs: " << s.message() << "\n";
       return kExitFailure;
     }
   }

@@ -2,6 +2,7 @@
 #include "collision/association.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 namespace tebvs {
@@ -58,9 +59,18 @@ std::vector<std::vector<int>> AssociateObstacles(const CollisionScene& scene,
 
 BandClearance CheckBand(const CollisionScene& scene, const Footprint& fp,
                         const Band& band, int check_poses, double step,
-                        double angle_step) {
+                        double angle_step, double max_seconds) {
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point t0 = Clock::now();
   BandClearance out;
   if (scene.empty() || band.empty()) return out;
+  int visits = 0;
+  auto out_of_time = [&] {
+    // The clock every 64 queries: reading it costs about as much as one.
+    if (max_seconds <= 0 || (++visits & 63) != 0) return false;
+    return std::chrono::duration<double>(Clock::now() - t0).count() >=
+           max_seconds;
+  };
   const std::vector<double> t = band.TimeStamps();
   auto visit = [&](const Pose2& pose, double time, bool checked, bool is_pose) {
     const double d = scene.Clearance(fp, pose, time).distance;
@@ -81,8 +91,13 @@ BandClearance CheckBand(const CollisionScene& scene, const Footprint& fp,
     const double dist = std::hypot(b.x() - a.x(), b.y() - a.y());
     const double turn = NormalizeAngle(b.theta() - a.theta());
     const int samples = static_cast<int>(
-        std::ceil(std::max(dist / step, std::abs(turn) / angle_step)));
-    for (int k = 1; k < samples; ++k) {
+        std::min(std::ceil(std::max(dist / step, std::abs(turn) / angle_step)),
+                 static_cast<double>(kMaxSegmentSamples)));
+    for (int k = 1; k < samples && out.complete; ++k) {
+      if (out_of_time()) {
+        out.complete = false;
+        break;
+      }
       const double f = static_cast<double>(k) / samples;
       visit(Pose2(a.x() + f * (b.x() - a.x()), a.y() + f * (b.y() - a.y()),
                   a.theta() + f * turn),

@@ -5,8 +5,9 @@
 
 #include <cctype>
 #include <cmath>
-#include <fstream>
-#include <sstream>
+
+#include "core/file_io.h"
+#include "core/validate.h"
 
 namespace tebvs {
 
@@ -27,102 +28,117 @@ OccupancyGrid GridFromSpec(const MapSpec& spec) {
 
 namespace {
 
-// Reads a PGM header token, skipping whitespace and # comments.
-bool Token(std::istream& in, std::string* out) {
+// Reads a PGM token at `*pos`, skipping whitespace and # comments.
+bool Token(const std::string& in, size_t* pos, std::string* out) {
   out->clear();
-  int ch;
-  while ((ch = in.get()) != EOF) {
-    if (ch == '#') {
-      while ((ch = in.get()) != EOF && ch != '\n') {
-      }
+  size_t& i = *pos;
+  while (i < in.size()) {
+    if (in[i] == '#') {
+      while (i < in.size() && in[i] != '\n') ++i;
       continue;
     }
-    if (!std::isspace(ch)) break;
+    if (!std::isspace(static_cast<unsigned char>(in[i]))) break;
+    ++i;
   }
-  if (ch == EOF) return false;
-  out->push_back(static_cast<char>(ch));
-  while ((ch = in.peek()) != EOF && !std::isspace(ch) && ch != '#') {
-    out->push_back(static_cast<char>(in.get()));
+  if (i >= in.size()) return false;
+  while (i < in.size() && !std::isspace(static_cast<unsigned char>(in[i])) &&
+         in[i] != '#') {
+    out->push_back(in[i++]);
+    if (out->size() > 32) return true;  // no number is this long: rejected
   }
   return true;
 }
 
-Status ReadPgm(const std::string& path, int* width, int* height,
-               std::vector<int>* pixels) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return NotFoundError(path + ": cannot open image");
-  std::string magic, w, h, maxval;
-  if (!Token(in, &magic) || (magic != "P5" && magic != "P2")) {
-    return InvalidArgumentError(path + ": expected a PGM image (P5 or P2)");
+// A whole token of decimal digits and its value, or -1.
+long Number(const std::string& t) {
+  if (t.empty() || t.size() > 9) return -1;
+  long v = 0;
+  for (char c : t) {
+    if (c < '0' || c > '9') return -1;
+    v = v * 10 + (c - '0');
   }
-  if (!Token(in, &w) || !Token(in, &h) || !Token(in, &maxval)) {
-    return InvalidArgumentError(path + ": truncated PGM header");
-  }
-  // Whole tokens only: "640x" is not a width.
-  auto number = [](const std::string& t) {
-    char* end = nullptr;
-    const long v = std::strtol(t.c_str(), &end, 10);
-    return end == t.c_str() + t.size() ? v : -1;
-  };
-  const long iw = number(w), ih = number(h), imax = number(maxval);
-  if (iw <= 0 || ih <= 0 || iw > 100000 || ih > 100000 || imax <= 0 ||
-      imax > 65535) {
-    return InvalidArgumentError(path + ": bad PGM size or maxval");
-  }
-  *width = static_cast<int>(iw);
-  *height = static_cast<int>(ih);
-  const size_t n = static_cast<size_t>(iw) * static_cast<size_t>(ih);
-  if (magic == "P5") in.get();  // the single whitespace after maxval
-  // The pixels must be in the file before anything is allocated for them: a
-  // header that claims 64777 x 77777 pixels in a 142-byte file otherwise asks
-  // for 20 GB (found by test/fuzz/fuzz_ros_map).
-  const std::streampos here = in.tellg();
-  in.seekg(0, std::ios::end);
-  const std::streamoff left = in.tellg() - here;
-  in.seekg(here);
-  const int bytes = imax < 256 ? 1 : 2;
-  // P2: at least one character per pixel.
-  const size_t needed = magic == "P5" ? n * bytes : n;
-  if (here < 0 || left < 0 || static_cast<size_t>(left) < needed) {
-    return InvalidArgumentError(path + ": image data shorter than " +
-                                std::to_string(iw) + " x " +
-                                std::to_string(ih));
-  }
-  pixels->assign(n, 0);
-  char* end = nullptr;
-  if (magic == "P5") {
-    std::vector<unsigned char> raw(n * bytes);
-    in.read(reinterpret_cast<char*>(raw.data()),
-            static_cast<std::streamsize>(raw.size()));
-    if (static_cast<size_t>(in.gcount()) != raw.size()) {
-      return InvalidArgumentError(path + ": image data shorter than " +
-                                  std::to_string(iw) + " x " +
-                                  std::to_string(ih));
-    }
-    for (size_t i = 0; i < n; ++i) {
-      const int v = bytes == 1 ? raw[i] : (raw[2 * i] << 8) | raw[2 * i + 1];
-      (*pixels)[i] = static_cast<int>(std::lround(255.0 * v / imax));
-    }
-  } else {
-    for (size_t i = 0; i < n; ++i) {
-      std::string t;
-      if (!Token(in, &t))
-        return InvalidArgumentError(path + ": image data too short");
-      (*pixels)[i] = static_cast<int>(
-          std::lround(255.0 * std::strtol(t.c_str(), &end, 10) / imax));
-    }
-  }
-  return Status::Ok();
+  return v;
 }
 
 }  // namespace
 
+Status ParsePgm(const std::string& bytes, const std::string& name, int* width,
+                int* height, std::vector<int>* pixels) {
+  size_t pos = 0;
+  std::string magic, w, h, maxval;
+  if (!Token(bytes, &pos, &magic) || (magic != "P5" && magic != "P2")) {
+    return InvalidArgumentError(name + ": expected a PGM image (P5 or P2)");
+  }
+  if (!Token(bytes, &pos, &w) || !Token(bytes, &pos, &h) ||
+      !Token(bytes, &pos, &maxval)) {
+    return InvalidArgumentError(name + ": truncated PGM header");
+  }
+  const long iw = Number(w), ih = Number(h), imax = Number(maxval);
+  if (iw <= 0 || ih <= 0 || iw > 100000 || ih > 100000 || imax <= 0 ||
+      imax > 65535) {
+    return InvalidArgumentError(name + ": bad PGM size or maxval");
+  }
+  const size_t n = static_cast<size_t>(iw) * static_cast<size_t>(ih);
+  if (n > ProblemLimits::kMaxMapCells) {
+    return InvalidArgumentError(name + ": " + w + " x " + h +
+                                " pixels, more than the " +
+                                std::to_string(ProblemLimits::kMaxMapCells) +
+                                " map cells allowed (docs/formats.md, Limits)");
+  }
+  *width = static_cast<int>(iw);
+  *height = static_cast<int>(ih);
+  if (magic == "P5") ++pos;  // the single whitespace after maxval
+  // The pixels must be in the file before anything is allocated for them: a
+  // header that claims 64777 x 77777 pixels in a 142-byte file otherwise asks
+  // for 20 GB (found by test/fuzz/fuzz_ros_map).
+  const size_t left = pos <= bytes.size() ? bytes.size() - pos : 0;
+  const int nbytes = imax < 256 ? 1 : 2;
+  // P2: at least one character per pixel.
+  const size_t needed = magic == "P5" ? n * nbytes : n;
+  const std::string size_text = std::to_string(iw) + " x " + std::to_string(ih);
+  if (left < needed) {
+    return InvalidArgumentError(name + ": image data shorter than " +
+                                size_text);
+  }
+  pixels->assign(n, 0);
+  if (magic == "P5") {
+    const auto* raw =
+        reinterpret_cast<const unsigned char*>(bytes.data() + pos);
+    for (size_t i = 0; i < n; ++i) {
+      const int v = nbytes == 1 ? raw[i] : (raw[2 * i] << 8) | raw[2 * i + 1];
+      if (v > imax) {
+        return InvalidArgumentError(name + ": pixel " + std::to_string(i) +
+                                    " is " + std::to_string(v) +
+                                    ", above maxval " + maxval);
+      }
+      (*pixels)[i] = static_cast<int>(std::lround(255.0 * v / imax));
+    }
+    return Status::Ok();
+  }
+  std::string t;
+  for (size_t i = 0; i < n; ++i) {
+    if (!Token(bytes, &pos, &t))
+      return InvalidArgumentError(name + ": image data shorter than " +
+                                  size_text);
+    const long v = Number(t);
+    if (v < 0 || v > imax) {
+      return InvalidArgumentError(
+          name + ": pixel " + std::to_string(i) + ": expected a whole number " +
+          "0.." + maxval + ", got '" + ClipForMessage(t, 32) + "'");
+    }
+    (*pixels)[i] = static_cast<int>(std::lround(255.0 * v / imax));
+  }
+  return Status::Ok();
+}
+
+namespace {}  // namespace
+
 StatusOr<OccupancyGrid> LoadRosMap(const std::string& yaml_path) {
+  StatusOr<std::string> text = ReadFileLimited(yaml_path, kMaxJsonFileBytes);
+  if (!text.ok()) return text.status();
   YAML::Node y;
   try {
-    y = YAML::LoadFile(yaml_path);
-  } catch (const YAML::BadFile&) {
-    return NotFoundError(yaml_path + ": cannot open map file");
+    y = YAML::Load(*text);
   } catch (const YAML::Exception& e) {
     return InvalidArgumentError(yaml_path + ": invalid YAML: " + e.what());
   }
@@ -171,9 +187,11 @@ StatusOr<OccupancyGrid> LoadRosMap(const std::string& yaml_path) {
       slash == std::string::npos ? "." : yaml_path.substr(0, slash);
   const std::string image_path =
       image.empty() || image[0] == '/' ? image : dir + "/" + image;
+  StatusOr<std::string> bytes = ReadFileLimited(image_path, kMaxImageFileBytes);
+  if (!bytes.ok()) return bytes.status();
   int w = 0, h = 0;
   std::vector<int> pixels;
-  Status s = ReadPgm(image_path, &w, &h, &pixels);
+  Status s = ParsePgm(*bytes, image_path, &w, &h, &pixels);
   if (!s.ok()) return s;
   OccupancyGrid g;
   g.resolution = resolution;
@@ -190,7 +208,16 @@ StatusOr<OccupancyGrid> LoadRosMap(const std::string& yaml_path) {
           occ > occupied ? 100 : (occ < free_t ? 0 : -1);
     }
   }
+  if (Status v = ValidateMapGrid(g, yaml_path); !v.ok()) return v;
   return g;
+}
+
+Status LoadMapFiles(Problem* problem) {
+  if (!problem->map || problem->map->yaml_path.empty()) return Status::Ok();
+  StatusOr<OccupancyGrid> grid = LoadRosMap(problem->map->yaml_path);
+  if (!grid.ok()) return grid.status();
+  problem->map = static_cast<const MapSpec&>(*grid);
+  return Status::Ok();
 }
 
 std::vector<ConvexShape> OccupiedBoxes(const OccupancyGrid& g,

@@ -32,6 +32,18 @@ struct OccupancyGrid : MapSpec {
 // Errors name the file and the key.
 StatusOr<OccupancyGrid> LoadRosMap(const std::string& yaml_path);
 
+// Reads a map_server map named by `problem->map->yaml_path` into the grid and
+// clears the path, so that planning it reads no file. Loaders call this
+// (tebvs's commands do); a Problem built in code may call it or leave the
+// path for Planner::Plan to read.
+Status LoadMapFiles(Problem* problem);
+
+// A binary (P5) or ASCII (P2) PGM image: its size and its pixels scaled to
+// 0..255, top row first. Every pixel must be a whole number 0..maxval; at
+// most ProblemLimits::kMaxMapCells pixels. `name` names it in messages.
+Status ParsePgm(const std::string& bytes, const std::string& name, int* width,
+                int* height, std::vector<int>* pixels);
+
 OccupancyGrid GridFromSpec(const MapSpec& spec);
 
 // Cells with value >= 65 (map_server's default occupied threshold), and -1 if

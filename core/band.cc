@@ -12,6 +12,27 @@ constexpr double kRotateThreshold =
 double Dist(const Pose2& a, const Pose2& b) {
   return std::hypot(b.x() - a.x(), b.y() - a.y());
 }
+
+// Poses a rotation in place by `delta` adds (AppendRotation), as a double so
+// that a tiny dt_ref cannot overflow it.
+double RotationSteps(double delta, const BandInitOptions& o) {
+  if (std::abs(delta) <= kRotateThreshold) return 0.0;
+  return std::max(1.0,
+                  std::ceil(std::abs(delta) / (o.max_vel_theta * o.dt_ref)));
+}
+
+// The options with dt_ref grown until `count(options)` poses fit max_samples
+// (or no larger dt_ref helps: rotations and the line take one pose each).
+template <typename Count>
+BandInitOptions FitMaxSamples(const BandInitOptions& o, Count count) {
+  BandInitOptions fit = o;
+  const double limit = std::max(2, o.max_samples);
+  double n = count(fit);
+  if (n <= limit) return fit;
+  fit.dt_ref *= n / limit;
+  for (int k = 0; k < 64 && (n = count(fit)) > limit; ++k) fit.dt_ref *= 2.0;
+  return fit;
+}
 }  // namespace
 
 BandInitOptions BandInitOptions::From(const PlannerConfig& c) {
@@ -21,6 +42,7 @@ BandInitOptions BandInitOptions::From(const PlannerConfig& c) {
   o.dt_ref = c.trajectory.dt_ref;
   o.dt_min = c.trajectory.dt_min;
   o.min_samples = c.trajectory.min_samples;
+  o.max_samples = c.trajectory.max_samples;
   o.allow_backwards = c.trajectory.allow_init_with_backwards_motion;
   o.rotate_in_place = c.robot.kinematics == Kinematics::kDiffDrive;
   o.interpolate_heading = c.robot.kinematics == Kinematics::kOmni;
@@ -53,9 +75,8 @@ void Band::AppendRotation(double target_theta, const BandInitOptions& o) {
   const Pose2 from = poses_.back();
   const double delta = NormalizeAngle(target_theta - from.theta());
   if (std::abs(delta) <= kRotateThreshold) return;
-  const int steps =
-      std::max(1, static_cast<int>(std::ceil(std::abs(delta) /
-                                             (o.max_vel_theta * o.dt_ref))));
+  const int steps = static_cast<int>(
+      std::min(RotationSteps(delta, o), static_cast<double>(o.max_samples)));
   for (int k = 1; k <= steps; ++k) {
     AddPose(Pose2(from.x(), from.y(),
                   NormalizeAngle(from.theta() + delta * k / steps)),
@@ -76,7 +97,25 @@ void Band::EnsureMinSamples(int min_samples) {
 }
 
 void Band::InitStraight(const Pose2& start, const Pose2& goal,
-                        const BandInitOptions& o) {
+                        const BandInitOptions& options) {
+  const BandInitOptions o =
+      FitMaxSamples(options, [&](const BandInitOptions& f) {
+        const double dx = goal.x() - start.x(), dy = goal.y() - start.y();
+        const double dist = std::hypot(dx, dy);
+        double n = 1.0;
+        if (dist > 1e-9) {
+          const double heading = std::atan2(dy, dx);
+          n += std::max(1.0, std::ceil(dist / (f.max_vel_x * f.dt_ref)));
+          if (f.rotate_in_place) {
+            // Backwards initialization turns by less: count the larger turn.
+            n += RotationSteps(NormalizeAngle(heading - start.theta()), f) +
+                 RotationSteps(NormalizeAngle(goal.theta() - heading), f);
+          }
+        } else {
+          n += RotationSteps(NormalizeAngle(goal.theta() - start.theta()), f);
+        }
+        return n;
+      });
   poses_.clear();
   dts_.clear();
   poses_.push_back(start);
@@ -92,7 +131,9 @@ void Band::InitStraight(const Pose2& start, const Pose2& goal,
     }
     if (o.rotate_in_place) AppendRotation(heading, o);
     const Pose2 from = poses_.back();
-    const int n = std::max(1, static_cast<int>(std::ceil(dist / step)));
+    const int n =
+        static_cast<int>(std::min(std::max(1.0, std::ceil(dist / step)),
+                                  static_cast<double>(o.max_samples)));
     for (int k = 1; k <= n; ++k) {
       const double f = static_cast<double>(k) / n;
       double theta = heading;
@@ -122,15 +163,30 @@ void Band::InitStraight(const Pose2& start, const Pose2& goal,
 }
 
 void Band::InitAlongPath(const Pose2& start, const std::vector<Vec2>& path,
-                         const Pose2& goal, const BandInitOptions& o) {
+                         const Pose2& goal, const BandInitOptions& options) {
   if (path.size() < 3) {
-    InitStraight(start, goal, o);
+    InitStraight(start, goal, options);
     return;
   }
+  // Rotations in place at the start and the goal take at most a quarter of
+  // max_samples; the path's inner points share the rest (every stride-th).
+  const double turns = options.rotate_in_place ? 2.0 : 0.0;
+  BandInitOptions o = options;
+  o.max_samples = std::max(2, options.max_samples / 4);
+  o = FitMaxSamples(o, [&](const BandInitOptions& f) {
+    return turns * RotationSteps(kPi, f);
+  });
+  o.max_samples = options.max_samples;
+  const double rotation_poses = turns * RotationSteps(kPi, o);
+  const double room =
+      std::max(1.0, options.max_samples - 2.0 - turns - rotation_poses);
+  const size_t inner = path.size() - 2;
+  const size_t stride = static_cast<size_t>(
+      std::max(1.0, std::ceil(static_cast<double>(inner) / room)));
   poses_.clear();
   dts_.clear();
   poses_.push_back(start);
-  for (size_t i = 1; i + 1 < path.size(); ++i) {
+  for (size_t i = 1; i + 1 < path.size(); i += stride) {
     const Vec2 p = path[i];
     const Vec2 q = path[i + 1];
     double heading = std::atan2(q.y - p.y, q.x - p.x);

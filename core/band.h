@@ -18,6 +18,9 @@ struct BandInitOptions {
   double dt_ref = 0.3;
   double dt_min = 0.01;
   int min_samples = 3;
+  // A first band has at most this many poses (at least start, goal and one
+  // pose per rotation in place): a finer spacing than dt_ref gives.
+  int max_samples = 500;
   bool allow_backwards = false;
   // Diff-drive: insert rotation in place at the start (and before the goal)
   // when the heading differs from the direction of travel. Car-like robots
@@ -45,13 +48,14 @@ class Band {
   // Straight line from start to goal: rotation in place towards the goal
   // (diff-drive), poses spaced max_vel_x * dt_ref along the line with the
   // line's heading, rotation in place to the goal heading. Each dt is max(|d| /
-  // max_vel_x, |dtheta| / max_vel_theta, dt_min).
+  // max_vel_x, |dtheta| / max_vel_theta, dt_min). When that gives more than
+  // max_samples poses, the spacing grows until it does not.
   void InitStraight(const Pose2& start, const Pose2& goal,
                     const BandInitOptions& options);
 
   // Along a path (e.g. a global plan): the path's first and last points stand
   // for the start and the goal; the points between become poses headed along
-  // the path.
+  // the path (every k-th of them when there are more than max_samples).
   void InitAlongPath(const Pose2& start, const std::vector<Vec2>& path,
                      const Pose2& goal, const BandInitOptions& options);
 

@@ -10,9 +10,12 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "core/file_io.h"
 #include "core/geometry.h"
 #include "core/parameters.h"
 #include "core/scenario.h"
+#include "core/strict_json.h"
+#include "core/validate.h"
 
 namespace tebvs {
 namespace {
@@ -31,7 +34,7 @@ struct JsonError {
 std::string Describe(const json& v) {
   switch (v.type()) {
     case json::value_t::string:
-      return "string " + v.dump();
+      return "string " + ClipForMessage(v.dump());
     case json::value_t::boolean:
       return v.get<bool>() ? "true" : "false";
     case json::value_t::null:
@@ -509,12 +512,7 @@ template <typename T, typename Read>
 StatusOr<T> ParseDocument(const std::string& text, const char* what,
                           Read read) {
   json root;
-  try {
-    root = json::parse(text);
-  } catch (const json::exception& e) {
-    return InvalidArgumentError("invalid JSON: " +
-                                StripNlohmannPrefix(e.what()));
-  }
+  if (Status s = ParseStrictJson(text, &root); !s.ok()) return s;
   try {
     return read(root);
   } catch (const JsonError& e) {
@@ -533,7 +531,7 @@ StatusOr<Problem> ParseProblem(const std::string& text,
       text, "problem",
       [&](const json& root) { return ReadProblem(root, base_dir); });
   if (!problem.ok()) return problem;
-  Status s = ValidateConfig(problem->config);
+  Status s = ValidateProblem(*problem);
   if (!s.ok()) return s;
   return problem;
 }
@@ -556,8 +554,10 @@ StatusOr<Scenario> ParseScenario(const std::string& text,
       text, "scenario",
       [&](const json& root) { return ReadScenario(root, base_dir); });
   if (!scenario.ok()) return scenario;
-  Status s = ValidateConfig(scenario->problem.config);
+  Status s = ValidateProblem(scenario->problem);
   if (!s.ok()) return Status(s.code(), ScenarioMessage(s.message()));
+  s = ValidatePath(scenario->global_path, "/global_path");
+  if (!s.ok()) return s;
   return scenario;
 }
 
@@ -567,15 +567,12 @@ namespace {
 // gets the file name in front.
 template <typename T, typename Parse>
 StatusOr<T> LoadFile(const std::string& path, Parse parse) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return NotFoundError(path + ": cannot open file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  if (in.bad()) return NotFoundError(path + ": cannot read file");
+  StatusOr<std::string> text = ReadFileLimited(path, kMaxJsonFileBytes);
+  if (!text.ok()) return text.status();
   const size_t slash = path.find_last_of('/');
   const std::string dir =
       slash == std::string::npos ? "." : path.substr(0, slash);
-  StatusOr<T> parsed = parse(buffer.str(), dir);
+  StatusOr<T> parsed = parse(*text, dir);
   if (!parsed.ok())
     return Status(parsed.status().code(),
                   path + ": " + parsed.status().message());
@@ -649,28 +646,6 @@ std::string ResultToJson(const Result& r, int indent) {
   j["admm_history"] = std::move(hist);
   if (!r.warnings.empty()) j["warnings"] = r.warnings;
   return j.dump(indent) + "\n";
-}
-
-Status WriteFileAtomically(const std::string& path,
-                           const std::string& contents) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) return NotFoundError(path + ": cannot open for writing");
-    out << contents;
-    out.flush();
-    if (!out) {
-      out.close();
-      std::remove(tmp.c_str());
-      return InternalError(path + ": write failed");
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    return InternalError(path +
-                         ": cannot rename the temporary file into place");
-  }
-  return Status::Ok();
 }
 
 const char* PlanStatusName(PlanStatus s) {

@@ -7,6 +7,7 @@
 
 #include <string>
 
+#include "core/file_io.h"
 #include "core/problem.h"
 #include "core/result.h"
 #include "core/status.h"
@@ -25,11 +26,6 @@ StatusOr<Problem> LoadProblemFile(const std::string& path);
 // The result as JSON text (pretty-printed with `indent` spaces; -1 for one
 // line).
 std::string ResultToJson(const Result& result, int indent = 1);
-
-// Writes `contents` to `path` atomically: a temporary file beside it, then
-// rename, so that a failure never leaves a half-written file.
-Status WriteFileAtomically(const std::string& path,
-                           const std::string& contents);
 
 }  // namespace tebvs
 

@@ -7,6 +7,7 @@
 
 #include "core/geometry.h"
 #include "core/parameters.h"
+#include "core/validate.h"
 
 namespace tebvs {
 
@@ -59,43 +60,63 @@ Status Rule(bool ok, const std::string& path, const std::string& rule,
 
 bool Finite(Vec2 p) { return std::isfinite(p.x) && std::isfinite(p.y); }
 
+constexpr double kMaxFootprintExtent = ProblemLimits::kMaxFootprintExtent;
+constexpr size_t kMaxFootprintVertices = ProblemLimits::kMaxFootprintVertices;
+
+Status Extent(Vec2 p, double radius, const std::string& path) {
+  if (Finite(p) && std::hypot(p.x, p.y) + radius <= kMaxFootprintExtent)
+    return Status::Ok();
+  return InvalidArgumentError(path + ": the footprint must lie within " +
+                              FormatNumber(kMaxFootprintExtent) +
+                              " m of the robot's origin (docs/formats.md, "
+                              "Limits)");
+}
+
 Status ValidateFootprint(const FootprintSpec& f) {
   const std::string base = "/robot/footprint/";
   switch (f.type) {
     case FootprintSpec::Type::kPoint:
       return Status::Ok();
-    case FootprintSpec::Type::kCircle:
-      return Rule(f.radius > 0, base + "radius", "> 0", f.radius);
+    case FootprintSpec::Type::kCircle: {
+      Status s = Rule(f.radius > 0, base + "radius", "> 0", f.radius);
+      if (!s.ok()) return s;
+      return Extent({0, 0}, f.radius, base + "radius");
+    }
     case FootprintSpec::Type::kTwoCircles: {
       Status s = Rule(f.front_radius > 0, base + "front_radius", "> 0",
                       f.front_radius);
       if (!s.ok()) return s;
-      return Rule(f.rear_radius > 0, base + "rear_radius", "> 0",
-                  f.rear_radius);
+      s = Rule(f.rear_radius > 0, base + "rear_radius", "> 0", f.rear_radius);
+      if (!s.ok()) return s;
+      s = Extent({f.front_offset, 0}, f.front_radius, base + "front_offset");
+      if (!s.ok()) return s;
+      return Extent({f.rear_offset, 0}, f.rear_radius, base + "rear_offset");
     }
-    case FootprintSpec::Type::kLine:
+    case FootprintSpec::Type::kLine: {
+      Status s = Extent(f.line_start, 0, base + "start");
+      if (!s.ok()) return s;
+      s = Extent(f.line_end, 0, base + "end");
+      if (!s.ok()) return s;
       if (f.line_start.x == f.line_end.x && f.line_start.y == f.line_end.y) {
         return InvalidArgumentError(base + "end: must differ from start");
       }
       return Status::Ok();
+    }
     case FootprintSpec::Type::kPolygon: {
-      if (f.vertices.size() < 3) {
+      if (f.vertices.size() > kMaxFootprintVertices) {
         return InvalidArgumentError(
-            base + "vertices: expected at least 3 vertices, got " +
+            base + "vertices: at most " +
+            std::to_string(kMaxFootprintVertices) +
+            " vertices (docs/formats.md, Limits), got " +
             std::to_string(f.vertices.size()));
       }
-      double area2 = 0.0;
       for (size_t i = 0; i < f.vertices.size(); ++i) {
-        const Vec2 a = f.vertices[i];
-        const Vec2 b = f.vertices[(i + 1) % f.vertices.size()];
-        if (!Finite(a))
-          return InvalidArgumentError(base + "vertices: must be finite");
-        area2 += a.x * b.y - b.x * a.y;
+        Status s =
+            Extent(f.vertices[i], 0, base + "vertices/" + std::to_string(i));
+        if (!s.ok()) return s;
       }
-      if (std::abs(area2) < 1e-12) {
-        return InvalidArgumentError(base + "vertices: polygon has zero area");
-      }
-      return Status::Ok();
+      ConvexShape shape;
+      return MakeConvexPolygon(f.vertices, base + "vertices", &shape);
     }
   }
   return Status::Ok();

@@ -8,7 +8,7 @@
 namespace tebvs {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kBig = kParameterMagnitudeLimit;
 
 #define TEBVS_DOUBLE(SECTION, MEMBER, NAME, MIN, MAX, MIN_EXCL, DOC)    \
   ParamInfo {                                                           \
@@ -27,10 +27,12 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
         [](PlannerConfig& c) -> bool* { return &c.MEMBER; }               \
   }
 // Positive (> 0) and non-negative (>= 0) doubles are most of the table.
+// Positive and non-negative options are bounded too: no meaningful setting is
+// above 1e9 in any unit, and a larger one only overflows later arithmetic.
 #define TEBVS_POS(SECTION, FIELD, DOC) \
-  TEBVS_DOUBLE(SECTION, SECTION.FIELD, #FIELD, 0.0, kInf, true, DOC)
+  TEBVS_DOUBLE(SECTION, SECTION.FIELD, #FIELD, 0.0, kBig, true, DOC)
 #define TEBVS_NONNEG(SECTION, FIELD, DOC) \
-  TEBVS_DOUBLE(SECTION, SECTION.FIELD, #FIELD, 0.0, kInf, false, DOC)
+  TEBVS_DOUBLE(SECTION, SECTION.FIELD, #FIELD, 0.0, kBig, false, DOC)
 #define TEBVS_WEIGHT(FIELD, DOC) TEBVS_NONNEG(optimization, FIELD, DOC)
 
 std::vector<ParamInfo> MakeTable() {
@@ -151,7 +153,7 @@ std::vector<ParamInfo> MakeTable() {
                    "Weight of the moving-obstacle inflation buffer"),
       TEBVS_WEIGHT(weight_viapoint, "Weight of the via-point attraction"),
       TEBVS_DOUBLE(optimization, optimization.weight_adapt_factor,
-                   "weight_adapt_factor", 1.0, kInf, false,
+                   "weight_adapt_factor", 1.0, kBig, false,
                    "Obstacle weights are multiplied by this each outer round"),
       TEBVS_NONNEG(optimization, max_solve_time,
                    "Time budget of one plan; 0 means unlimited [s]"),
@@ -176,7 +178,7 @@ std::vector<ParamInfo> MakeTable() {
                  "until its stamps settle) is solved classic, then split"),
       TEBVS_BOOL(admm, admm.rho_growth, "rho_growth",
                  "Double rho while the primal residual falls too slowly"),
-      TEBVS_DOUBLE(admm, admm.max_rho_factor, "max_rho_factor", 1.0, kInf,
+      TEBVS_DOUBLE(admm, admm.max_rho_factor, "max_rho_factor", 1.0, kBig,
                    false, "rho_growth stops at this multiple of rho"),
       TEBVS_INT(admm, admm.x_step_iterations, "x_step_iterations", 0, 1000,
                 "Solver iterations per ADMM x-step; 0: no_inner_iterations"),
@@ -218,12 +220,12 @@ std::vector<ParamInfo> MakeTable() {
                 "Simulation: ... and this heading error [rad]"),
       TEBVS_POS(simulation, lookahead,
                 "Simulation: local goal this far along global_path [m]"),
-      TEBVS_DOUBLE(noise, simulation.v_std, "v_std", 0.0, kInf, false,
+      TEBVS_DOUBLE(noise, simulation.v_std, "v_std", 0.0, 10.0, false,
                    "Simulation: noise std of the executed velocity [m/s]"),
-      TEBVS_DOUBLE(noise, simulation.omega_std, "omega_std", 0.0, kInf, false,
+      TEBVS_DOUBLE(noise, simulation.omega_std, "omega_std", 0.0, 10.0, false,
                    "Simulation: noise std of the executed angular velocity "
                    "[rad/s]"),
-      TEBVS_DOUBLE(noise, simulation.pose_std, "pose_std", 0.0, kInf, false,
+      TEBVS_DOUBLE(noise, simulation.pose_std, "pose_std", 0.0, 10.0, false,
                    "Simulation: noise std of the pose the planner sees (x, "
                    "y [m] and heading [rad])"),
       TEBVS_NONNEG(simulation, actuator_time_constant,

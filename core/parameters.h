@@ -17,6 +17,10 @@ namespace tebvs {
 
 enum class ParamType { kDouble, kInt, kBool };
 
+// The upper bound of options that have no natural one (weights, times,
+// distances): a sanity limit, not a range to sample from.
+inline constexpr double kParameterMagnitudeLimit = 1e9;
+
 struct ParamInfo {
   const char* name;     // flat name, unique: also the gflags flag
   const char* section;  // JSON object it sits in: robot, trajectory, ...

@@ -63,6 +63,10 @@ BandedLevenbergMarquardt::BandedLevenbergMarquardt(
     max_residuals_ = std::max(max_residuals_, b.cost->num_residuals());
     max_jac = std::max(max_jac, b.cost->num_residuals() * cols);
   }
+  unread_.assign(n_, 0.0);
+  for (int i = 0; i < n_; ++i) {
+    if (value_of_[i] == nullptr) value_of_[i] = &unread_[i];
+  }
   h_.assign(static_cast<size_t>(n_) * (bandwidth_ + 1), 0.0);
   g_.assign(n_, 0.0);
   residuals_.resize(max_residuals_);

@@ -90,6 +90,9 @@ class BandedLevenbergMarquardt {
   int n_;
   std::vector<bool> is_dt_;
   std::vector<double*> value_of_;  // unknown -> its storage
+  // Storage for unknowns no residual block reads (e.g. a dT when every term on
+  // it has weight 0): they have no gradient and stay where they are.
+  std::vector<double> unread_;
   const DtLowerBoundManifold* dt_manifold_;
   int bandwidth_ = 0;
   int max_residuals_ = 0;

@@ -20,6 +20,7 @@
 #include "collision/association.h"
 #include "collision/scene.h"
 #include "core/trajectory.h"
+#include "core/validate.h"
 #include "teb/command.h"
 #include "teb/detour.h"
 #include "teb/round_solver.h"
@@ -93,20 +94,6 @@ double StampDrift(const std::vector<double>& now,
     }
   }
   return drift;
-}
-
-Status ValidateProblem(const Problem& p) {
-  Status s = ValidateConfig(p.config);
-  if (!s.ok()) return s;
-  if (!Finite(p.start.pose))
-    return InvalidArgumentError("/start: must be finite");
-  if (!Finite(p.goal.pose))
-    return InvalidArgumentError("/goal: must be finite");
-  if (!std::isfinite(p.start.v) || !std::isfinite(p.start.omega) ||
-      !std::isfinite(p.goal.v)) {
-    return InvalidArgumentError("/start: velocities must be finite");
-  }
-  return Status::Ok();
 }
 
 // Without an initial path, a band with via-points starts along start ->
@@ -407,12 +394,34 @@ StatusOr<Result> Planner::Plan(const Problem& p) {
   result.violations = ComputeViolations(band, p);
   result.command = ExtractCommand(band, cfg);
   result.stats.poses = band.num_poses();
+  if (band.num_poses() >= tr.max_samples && band.num_intervals() > 0) {
+    // A goal beyond max_samples poses at dt_ref: the intervals are longer than
+    // the terms were tuned for, and the soft limits give way (a goal 1e5 m
+    // away: 16 m/s over max_vel_x).
+    const double mean_dt = band.Duration() / band.num_intervals();
+    if (mean_dt > 2.0 * (tr.dt_ref + tr.dt_hysteresis)) {
+      result.warnings.push_back(
+          "the band has max_samples (" + std::to_string(tr.max_samples) +
+          ") poses and its intervals average " + FormatNumber(mean_dt) +
+          " s against dt_ref " + FormatNumber(tr.dt_ref) +
+          " s: the goal is too far for this resolution, limits may be far "
+          "exceeded (plan to a nearer local goal or raise max_samples)");
+    }
+  }
   if (scene && !scene->empty()) {
     // Exact clearance over all poses and samples between them;
     // teb_local_planner's feasibility check over the first
     // feasibility_check_no_poses poses.
+    // Inside max_solve_time: what is left of it, at least a tenth of it.
+    const double check_time =
+        budget > 0 ? std::max(0.1 * budget, budget - elapsed()) : 0.0;
     const BandClearance c =
-        CheckBand(*scene, footprint, band, tr.feasibility_check_no_poses);
+        CheckBand(*scene, footprint, band, tr.feasibility_check_no_poses, 0.05,
+                  0.1, check_time);
+    if (!c.complete)
+      result.warnings.push_back(
+          "max_solve_time reached in the clearance check: the samples between "
+          "some poses were not checked");
     if (std::isfinite(c.min_clearance)) result.min_clearance = c.min_clearance;
     result.violations.clearance =
         std::max(0.0, cfg.obstacles.min_obstacle_dist - c.min_clearance);

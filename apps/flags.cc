@@ -73,6 +73,13 @@ int Usage(const std::string& message) {
   return kExitUsage;
 }
 
+int OutputError(const std::string& flag, const Status& status) {
+  if (status.code() == StatusCode::kInvalidArgument)
+    return Usage(flag + ": " + status.message());
+  std::cerr << "tebvs: " << flag << ": " << status.message() << "\n";
+  return kExitFailure;
+}
+
 StatusOr<int> ThreadCount(size_t jobs, int unset) {
   const int flag =
       FlagWasSet("threads") ? std::stoi(FlagString("threads")) : unset;
@@ -246,8 +253,9 @@ std::string ParamsText(bool json) {
         // Unbounded ends are null.
         j["min"] = std::isfinite(p.min) ? nlohmann::ordered_json(p.min)
                                         : nlohmann::ordered_json();
-        j["max"] = std::isfinite(p.max) ? nlohmann::ordered_json(p.max)
-                                        : nlohmann::ordered_json();
+        j["max"] = std::isfinite(p.max) && p.max < kParameterMagnitudeLimit
+                       ? nlohmann::ordered_json(p.max)
+                       : nlohmann::ordered_json();
         j["min_exclusive"] = p.min_exclusive;
       }
       j["range"] = p.RangeText();

@@ -22,6 +22,11 @@ constexpr int kExitUsage = 2;
 // kExitUsage.
 int Usage(const std::string& message);
 
+// Prints "tebvs: FLAG: message" for an output path that failed its check:
+// kExitUsage for a path that is wrong as given (a directory, an input),
+// kExitFailure for one that cannot be written (a missing folder).
+int OutputError(const std::string& flag, const Status& status);
+
 // The worker threads of a command with `jobs` jobs: --threads (0: every core;
 // `unset` when the flag is not given), at most the job count and the machine's
 // cores (std::thread::hardware_concurrency). A negative count is an error, the

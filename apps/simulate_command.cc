@@ -49,7 +49,7 @@ int RunSimulate(const std::vector<std::string>& inputs) {
   Scenario scenario = std::move(loaded).value();
   // The map file is read here, not inside the runs.
   if (Status s = LoadMapFiles(&scenario.problem); !s.ok())
-    return Usage(source + ": /problem/map/yaml: " + s.message());
+    return Usage(source + ": " + s.message());
   if (Status s = ApplyParameterFlags(&scenario.problem.config); !s.ok()) {
     return Usage(s.message().rfind("--", 0) == 0
                      ? s.message()

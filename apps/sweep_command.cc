@@ -237,7 +237,7 @@ int RunSweep(const std::vector<std::string>& inputs) {
   if (!files.ok()) return Usage(files.status().message());
   // A regular file (it is appended to and read back on resume), not an input.
   if (Status s = CheckOutputPath(out_path, *files, true).status(); !s.ok())
-    return Usage("--out: " + s.message());
+    return OutputError("--out", s);
   // Problems or scenarios (tebvs simulate files), not both.
   const bool scenarios = IsScenarioFile(files->front());
   for (const std::string& f : *files) {
@@ -268,7 +268,7 @@ int RunSweep(const std::vector<std::string>& inputs) {
       StatusOr<Scenario> sc = LoadScenarioFile(f);
       if (!sc.ok()) return Usage(sc.status().message());
       if (Status s = LoadMapFiles(&sc->problem); !s.ok())
-        return Usage(f + ": /problem/map/yaml: " + s.message());
+        return Usage(f + ": " + s.message());
       config = sc->problem.config;
       base_seeds.push_back(sc->seed);
       scenario_list.push_back(std::move(sc).value());
@@ -276,7 +276,7 @@ int RunSweep(const std::vector<std::string>& inputs) {
       StatusOr<Problem> p = LoadProblemFile(f);
       if (!p.ok()) return Usage(p.status().message());
       if (Status s = LoadMapFiles(&*p); !s.ok())
-        return Usage(f + ": /map/yaml: " + s.message());
+        return Usage(f + ": " + s.message());
       config = p->config;
       problems.push_back(std::move(p).value());
     }
@@ -421,7 +421,7 @@ int RunSweepSummary(const std::vector<std::string>& inputs) {
   const std::string svg = FlagString("svg");
   if (!svg.empty()) {
     if (Status s = CheckOutputPath(svg, inputs).status(); !s.ok())
-      return Usage("--svg: " + s.message());
+      return OutputError("--svg", s);
   }
   // Shards merge: rows of every file, duplicates (the same key) once.
   RowTable merged;

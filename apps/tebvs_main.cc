@@ -37,7 +37,7 @@ int Solve(const ParsedArgs& args) {
   Problem problem = std::move(loaded).value();
   // The map file is read here, not inside the plan.
   if (Status s = LoadMapFiles(&problem); !s.ok())
-    return Usage(source + ": /map/yaml: " + s.message());
+    return Usage(source + ": " + s.message());
   if (FlagWasSet("method")) {
     const std::string m = FlagString("method");
     if (m == "teb") {
@@ -61,10 +61,10 @@ int Solve(const ParsedArgs& args) {
   const std::vector<std::string> inputs =
       demo ? std::vector<std::string>() : std::vector<std::string>{source};
   for (const auto& [flag, path] :
-       {std::pair{"--out: ", out}, std::pair{"--svg: ", svg}}) {
+       {std::pair{"--out", out}, std::pair{"--svg", svg}}) {
     if (path.empty()) continue;
     if (StatusOr<OutputKind> k = CheckOutputPath(path, inputs); !k.ok())
-      return Usage(flag + k.status().message());
+      return OutputError(flag, k.status());
   }
   if (!out.empty() && out == svg)
     return Usage("--out and --svg name the same file");

@@ -134,7 +134,8 @@ Status ParsePgm(const std::string& bytes, const std::string& name, int* width,
 namespace {}  // namespace
 
 StatusOr<OccupancyGrid> LoadRosMap(const std::string& yaml_path) {
-  StatusOr<std::string> text = ReadFileLimited(yaml_path, kMaxJsonFileBytes);
+  StatusOr<std::string> text =
+      ReadFileLimited(yaml_path, kMaxJsonFileBytes, "map file");
   if (!text.ok()) return text.status();
   YAML::Node y;
   try {
@@ -187,7 +188,8 @@ StatusOr<OccupancyGrid> LoadRosMap(const std::string& yaml_path) {
       slash == std::string::npos ? "." : yaml_path.substr(0, slash);
   const std::string image_path =
       image.empty() || image[0] == '/' ? image : dir + "/" + image;
-  StatusOr<std::string> bytes = ReadFileLimited(image_path, kMaxImageFileBytes);
+  StatusOr<std::string> bytes =
+      ReadFileLimited(image_path, kMaxImageFileBytes, "image");
   if (!bytes.ok()) return bytes.status();
   int w = 0, h = 0;
   std::vector<int> pixels;

@@ -29,8 +29,11 @@ BandInitOptions FitMaxSamples(const BandInitOptions& o, Count count) {
   const double limit = std::max(2, o.max_samples);
   double n = count(fit);
   if (n <= limit) return fit;
+  // The count only falls as dt_ref grows; ceil() rounding can leave it a few
+  // poses over, so grow in small steps from the proportional guess.
   fit.dt_ref *= n / limit;
-  for (int k = 0; k < 64 && (n = count(fit)) > limit; ++k) fit.dt_ref *= 2.0;
+  for (int k = 0; k < 400 && (n = count(fit)) > limit; ++k)
+    fit.dt_ref *= std::max(1.02, n / limit);
   return fit;
 }
 }  // namespace

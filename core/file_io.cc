@@ -59,7 +59,8 @@ StatusOr<Resolved> Resolve(const std::string& path) {
     struct stat dir;
     const std::string folder = FolderOf(path);
     if (::stat(folder.c_str(), &dir) != 0 || !S_ISDIR(dir.st_mode))
-      return InvalidArgumentError(path + ": no folder " + folder);
+      return NotFoundError(path + ": cannot open for writing (no folder " +
+                           folder + ")");
     return r;
   }
   if (S_ISLNK(st.st_mode)) {
@@ -88,10 +89,10 @@ StatusOr<Resolved> Resolve(const std::string& path) {
 
 }  // namespace
 
-StatusOr<std::string> ReadFileLimited(const std::string& path,
-                                      size_t max_bytes) {
+StatusOr<std::string> ReadFileLimited(const std::string& path, size_t max_bytes,
+                                      const char* what) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NOCTTY);
-  if (fd < 0) return NotFoundError(path + ": cannot open file: " + Errno());
+  if (fd < 0) return NotFoundError(path + ": cannot open " + what);
   struct stat st;
   if (::fstat(fd, &st) == 0 && S_ISDIR(st.st_mode)) {
     ::close(fd);

@@ -19,10 +19,11 @@ inline constexpr size_t kMaxImageFileBytes = size_t{128} << 20;  // PGM images
 inline constexpr size_t kMaxRowsFileBytes = size_t{256} << 20;   // sweep rows
 
 // The whole file at `path`, at most `max_bytes` of it. NotFound when it cannot
-// be opened; InvalidArgument for a directory or a longer file ("larger than
-// the 64 MiB limit"). Devices and pipes are read too (capped the same way).
-StatusOr<std::string> ReadFileLimited(const std::string& path,
-                                      size_t max_bytes);
+// be opened ("<path>: cannot open <what>"); InvalidArgument for a directory or
+// a longer file ("larger than the 64 MiB limit"). Devices and pipes are read
+// too (capped the same way).
+StatusOr<std::string> ReadFileLimited(const std::string& path, size_t max_bytes,
+                                      const char* what = "file");
 
 // What an output path is, followed through symbolic links.
 enum class OutputKind {
@@ -32,9 +33,10 @@ enum class OutputKind {
 };
 
 // Checks `path` as an output before any work is done. InvalidArgument for a
-// directory, a block device, a socket, a dangling symbolic link, a missing
-// folder, or the same file as one of `inputs` (device and inode); with
-// `regular_only`, also for a device or a FIFO.
+// directory, a block device, a socket, a dangling symbolic link, or the same
+// file as one of `inputs` (device and inode); with `regular_only`, also for a
+// device or a FIFO. NotFound for a missing folder (the file cannot be
+// written: exit 1 in the commands).
 StatusOr<OutputKind> CheckOutputPath(const std::string& path,
                                      const std::vector<std::string>& inputs,
                                      bool regular_only = false);

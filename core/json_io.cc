@@ -119,9 +119,16 @@ Vec2 Point(const json& v, const std::string& path) {
 }
 
 std::vector<Vec2> Points(const json& v, const std::string& path,
-                         size_t min_count, const char* what) {
+                         size_t min_count, const char* what,
+                         size_t max_count = ProblemLimits::kMaxPathPoints,
+                         const char* max_what = "points") {
   if (!v.is_array())
     Fail(path, "expected an array of [x, y], got " + Describe(v));
+  // Counted before anything is read (ValidateProblem checks the same).
+  if (v.size() > max_count)
+    Fail(path, "at most " + std::to_string(max_count) + " " + max_what +
+                   " (docs/formats.md, Limits), got " +
+                   std::to_string(v.size()));
   if (v.size() < min_count) {
     Fail(path, "expected at least " + std::to_string(min_count) + " " + what +
                    ", got " + std::to_string(v.size()));
@@ -217,7 +224,8 @@ FootprintSpec ReadFootprint(const json& v, const std::string& path) {
     CheckKeys(v, path, {"type", "vertices"});
     f.type = FootprintSpec::Type::kPolygon;
     f.vertices =
-        Points(Require(v, "vertices", path), path + "/vertices", 3, "vertices");
+        Points(Require(v, "vertices", path), path + "/vertices", 3, "vertices",
+               ProblemLimits::kMaxFootprintVertices, "vertices");
     CheckConvex(f.vertices, path + "/vertices");
   } else {
     Fail(path + "/type",
@@ -273,7 +281,8 @@ Obstacle ReadObstacle(const json& v, const std::string& path) {
     CheckKeys(v, path, {"type", "vertices", "velocity"});
     o.type = Obstacle::Type::kPolygon;
     o.vertices =
-        Points(Require(v, "vertices", path), path + "/vertices", 3, "vertices");
+        Points(Require(v, "vertices", path), path + "/vertices", 3, "vertices",
+               ProblemLimits::kMaxPolygonVertices, "vertices per polygon");
     CheckConvex(o.vertices, path + "/vertices");
   } else {
     Fail(path + "/type",
@@ -397,12 +406,18 @@ Problem ReadProblem(const json& root, const std::string& base_dir) {
     p.initial_path = Points(*it, "/initial_path", 2, "points");
   }
   if (auto it = root.find("via_points"); it != root.end()) {
-    p.via_points = Points(*it, "/via_points", 0, "points");
+    p.via_points =
+        Points(*it, "/via_points", 0, "points", ProblemLimits::kMaxViaPoints);
   }
   if (auto it = root.find("obstacles"); it != root.end()) {
     if (!it->is_array())
       Fail("/obstacles",
            "expected an array of obstacles, got " + Describe(*it));
+    if (it->size() > ProblemLimits::kMaxObstacles)
+      Fail("/obstacles", "at most " +
+                             std::to_string(ProblemLimits::kMaxObstacles) +
+                             " obstacles (docs/formats.md, Limits), got " +
+                             std::to_string(it->size()));
     for (size_t i = 0; i < it->size(); ++i) {
       p.obstacles.push_back(
           ReadObstacle((*it)[i], "/obstacles/" + std::to_string(i)));

@@ -262,7 +262,10 @@ std::string ParamInfo::RangeText() const {
   std::string lo, hi;
   if (std::isfinite(min))
     lo = (min_exclusive ? "> " : ">= ") + FormatNumber(min);
-  if (std::isfinite(max)) hi = "<= " + FormatNumber(max);
+  // The sanity bound of options without a natural one is not shown as a
+  // range (docs/formats.md, "Limits", names it).
+  if (std::isfinite(max) && max < kParameterMagnitudeLimit)
+    hi = "<= " + FormatNumber(max);
   if (lo.empty() && hi.empty()) return "any number";
   if (lo.empty()) return hi;
   if (hi.empty()) return lo;
@@ -312,6 +315,13 @@ Status CheckValue(const ParamInfo& param, double value,
   if (!std::isfinite(value) || below || value > param.max ||
       (param.type == ParamType::kInt && value != std::floor(value))) {
     const char* what = param.type == ParamType::kInt ? "an integer " : "";
+    if (std::isfinite(value) && !below && value > param.max &&
+        param.max >= kParameterMagnitudeLimit)
+      return InvalidArgumentError(
+          where + ": must be at most " + FormatNumber(param.max) +
+          " (the bound of options without a natural one, docs/formats.md), "
+          "got " +
+          FormatNumber(value));
     return InvalidArgumentError(where + ": must be " + what +
                                 param.RangeText() + ", got " +
                                 FormatNumber(value));

@@ -41,57 +41,89 @@ inline std::string PathOf(const std::vector<Frame>& stack) {
   return path.empty() ? "/" : path;
 }
 
+// nlohmann's DOM builder with the checks added. (Its callback parser would do
+// the same but is quadratic on arrays of objects: 60 s for 10^6 obstacles.)
+template <typename Json>
+class StrictSax : public nlohmann::detail::json_sax_dom_parser<Json> {
+  using Base = nlohmann::detail::json_sax_dom_parser<Json>;
+
+ public:
+  explicit StrictSax(Json* out) : Base(*out, true) {}
+  bool null() { return Element() && Base::null(); }
+  bool boolean(bool v) { return Element() && Base::boolean(v); }
+  bool number_integer(typename Json::number_integer_t v) {
+    return Element() && Base::number_integer(v);
+  }
+  bool number_unsigned(typename Json::number_unsigned_t v) {
+    return Element() && Base::number_unsigned(v);
+  }
+  bool number_float(typename Json::number_float_t v,
+                    const typename Json::string_t& s) {
+    return Element() && Base::number_float(v, s);
+  }
+  bool string(typename Json::string_t& v) {
+    return Element() && Base::string(v);
+  }
+  bool binary(typename Json::binary_t& v) {
+    return Element() && Base::binary(v);
+  }
+  bool start_object(std::size_t n) {
+    return Open(true) && Base::start_object(n);
+  }
+  bool key(typename Json::string_t& k) {
+    Frame& f = stack_.back();
+    f.key = k;
+    if (!f.keys.insert(k).second)
+      throw Reject{PathOf(stack_) + ": key \"" + ClipForMessage(k, 40) +
+                   "\" appears twice in one object"};
+    return Base::key(k);
+  }
+  bool end_object() {
+    stack_.pop_back();
+    return Base::end_object();
+  }
+  bool start_array(std::size_t n) {
+    return Open(false) && Base::start_array(n);
+  }
+  bool end_array() {
+    stack_.pop_back();
+    return Base::end_array();
+  }
+
+ private:
+  // An element of an array starts: count it.
+  bool Element() {
+    if (!stack_.empty() && !stack_.back().object) ++stack_.back().index;
+    return true;
+  }
+  bool Open(bool object) {
+    Element();
+    if (static_cast<int>(stack_.size()) >= kMaxJsonDepth)
+      throw Reject{PathOf(stack_) + ": nested deeper than " +
+                   std::to_string(kMaxJsonDepth) + " levels"};
+    stack_.push_back(Frame{object, {}, {}, -1});
+    return true;
+  }
+  std::vector<Frame> stack_;
+};
+
 }  // namespace strict_json_internal
 
 // Parses `text` into `out` (nlohmann::json or ordered_json). Messages:
-// "invalid JSON: ...", "/a/b: key \"k\" appears twice", "/a/b: nested deeper
-// than 64 levels".
+// "invalid JSON: ...", "/a/b: key \"k\" appears twice in one object",
+// "/a/b: nested deeper than 64 levels".
 template <typename Json>
 Status ParseStrictJson(const std::string& text, Json* out) {
-  using strict_json_internal::Frame;
-  using strict_json_internal::PathOf;
-  using strict_json_internal::Reject;
   const size_t nul = text.find('\0');
   if (nul != std::string::npos)
     return InvalidArgumentError("invalid JSON: a NUL byte at offset " +
                                 std::to_string(nul));
-  std::vector<Frame> stack;
-  // An element of an array starts: count it.
-  auto element = [&stack] {
-    if (!stack.empty() && !stack.back().object) ++stack.back().index;
-  };
-  using Event = typename Json::parse_event_t;
-  typename Json::parser_callback_t cb = [&](int, Event event, Json& parsed) {
-    switch (event) {
-      case Event::object_start:
-      case Event::array_start:
-        element();
-        if (static_cast<int>(stack.size()) >= kMaxJsonDepth)
-          throw Reject{PathOf(stack) + ": nested deeper than " +
-                       std::to_string(kMaxJsonDepth) + " levels"};
-        stack.push_back(Frame{event == Event::object_start, {}, {}, -1});
-        break;
-      case Event::key: {
-        Frame& f = stack.back();
-        f.key = parsed.template get<std::string>();
-        if (!f.keys.insert(f.key).second)
-          throw Reject{PathOf(stack) + ": key \"" + ClipForMessage(f.key, 40) +
-                       "\" appears twice in one object"};
-        break;
-      }
-      case Event::object_end:
-      case Event::array_end:
-        if (!stack.empty()) stack.pop_back();
-        break;
-      case Event::value:
-        element();
-        break;
-    }
-    return true;
-  };
   try {
-    *out = Json::parse(text, cb);
-  } catch (const Reject& r) {
+    Json parsed;
+    strict_json_internal::StrictSax<Json> sax(&parsed);
+    Json::sax_parse(text, &sax);
+    *out = std::move(parsed);
+  } catch (const strict_json_internal::Reject& r) {
     return InvalidArgumentError(r.message);
   } catch (const typename Json::exception& e) {
     const std::string what = e.what();

@@ -63,3 +63,13 @@ find_package(Python3 COMPONENTS Interpreter REQUIRED)
 add_test(NAME parameters_doc_up_to_date
   COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/gen_parameters_doc.py
           $<TARGET_FILE:tebvs_app> --check)
+
+# Hardening regression cases (test/hardening/run.sh): hostile and extreme inputs, special
+# outputs (devices, FIFOs, symbolic links, inputs), a full disk, concurrent writers.
+# Release only: its time limits are set for an optimized build (the library code it reaches runs
+# under ASan + UBSan in the fuzzers and the unit tests).
+if(NOT TEBVS_SANITIZE)
+add_test(NAME hardening_cases
+  COMMAND bash ${PROJECT_SOURCE_DIR}/test/hardening/run.sh $<TARGET_FILE:tebvs_app> ${PROJECT_SOURCE_DIR})
+set_tests_properties(hardening_cases PROPERTIES TIMEOUT 900)
+endif()

@@ -58,8 +58,8 @@ const BadFile kBadFiles[] = {
     {"map_pgm_fuzz_header.json",
      "test/data/bad/maps/fuzz_header.pgm: bad PGM size or maxval"},
     {"map_pgm_huge_claim.json",
-     "test/data/bad/maps/huge_claim.pgm: image data shorter than 60000 x "
-     "60000"},
+     "test/data/bad/maps/huge_claim.pgm: 60000 x 60000 pixels, more than the "
+     "16777216 map cells allowed (docs/formats.md, Limits)"},
     {"max_samples_absurd.json",
      "/trajectory/max_samples: must be an integer >= 2 and <= 10000, got "
      "100000000"},

@@ -152,7 +152,7 @@ INSTANTIATE_TEST_SUITE_P(
                 "expected \"dwa\", \"teb\" or \"teb_vs\", got string \"mpc\""},
         BadCase{"noise", "test/data/bad_scenarios/negative_noise.json",
                 "test/data/bad_scenarios/negative_noise.json: "
-                "/simulation/noise/v_std: must be >= 0, got -0.1"},
+                "/simulation/noise/v_std: must be >= 0 and <= 10, got -0.1"},
         BadCase{"problem", "test/data/bad_scenarios/bad_robot.json",
                 "test/data/bad_scenarios/bad_robot.json: /problem/robot/"
                 "max_vel_x: must be > 0, got -1"},
@@ -174,7 +174,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"flag_seeds", "test/data/scenarios/short.json --seeds=0",
                 "--seeds: expected 1 to 100000, got 0"},
         BadCase{"flag_param", "test/data/scenarios/short.json --v_std=-1",
-                "--v_std: must be >= 0, got -1"},
+                "--v_std: must be >= 0 and <= 10, got -1"},
         BadCase{"samples",
                 "test/data/scenarios/short.json --vx_samples=1000 "
                 "--vth_samples=1000",

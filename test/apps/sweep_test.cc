@@ -368,10 +368,10 @@ TEST(SweepCommand, InvalidSweepsStopBeforeAnyJob) {
       {"sweep test/data/scenarios/short.json --methods=teb,mpc --out " + out,
        "tebvs: --methods: expected dwa, teb and/or teb_vs, got 'mpc'\n"},
       {"sweep test/data/scenarios/short.json --grid=v_std=-1 --out " + out,
-       "tebvs: --grid: v_std: must be >= 0, got -1\n"},
+       "tebvs: --grid: v_std: must be >= 0 and <= 10, got -1\n"},
       {"sweep test/data/bad_scenarios/negative_noise.json --out " + out,
        "tebvs: test/data/bad_scenarios/negative_noise.json: "
-       "/simulation/noise/v_std: must be >= 0, got -0.1\n"},
+       "/simulation/noise/v_std: must be >= 0 and <= 10, got -0.1\n"},
       {"sweep examples/straight.json",
        "tebvs: sweep needs --out FILE (.csv or .jsonl)\n"},
   };

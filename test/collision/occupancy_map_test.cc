@@ -115,6 +115,9 @@ TEST(LoadRosMap, BadFilesAreClearErrors) {
   EXPECT_EQ(g->data, (std::vector<int8_t>{100, 0}));
   EXPECT_EQ(msg("/nonexistent/map.yaml"),
             "/nonexistent/map.yaml: cannot open map file");
+  // A map.yaml that names a folder (it aborted the program).
+  EXPECT_NE(msg(::testing::TempDir()).find("is a directory"),
+            std::string::npos);
   std::string y =
       Write("tebvs_nores.yaml", "image: tebvs_ok.pgm\norigin: [0, 0, 0]\n");
   EXPECT_EQ(msg(y), y + ": missing key 'resolution'");
@@ -138,6 +141,31 @@ TEST(LoadRosMap, BadFilesAreClearErrors) {
             "image: tebvs_txt.pgm\nresolution: 0.1\norigin: [0, 0, 0]\n");
   EXPECT_EQ(msg(y), ::testing::TempDir() +
                         "/tebvs_txt.pgm: expected a PGM image (P5 or P2)");
+}
+
+// ASCII pixels are whole numbers 0..maxval; binary ones at most maxval.
+TEST(ParsePgm, RejectsBadPixelsAndCountsPixels) {
+  int w = 0, h = 0;
+  std::vector<int> px;
+  ASSERT_TRUE(
+      ParsePgm("P2\n# comment\n3 1\n10\n0 5 10\n", "m", &w, &h, &px).ok());
+  EXPECT_EQ(w, 3);
+  EXPECT_EQ(h, 1);
+  EXPECT_EQ(px, (std::vector<int>{0, 128, 255}));
+  for (const char* bad : {"P2\n2 1\n255\n0 x\n", "P2\n2 1\n255\n0 -4\n",
+                          "P2\n2 1\n255\n0 256\n", "P2\n2 1\n255\n0 12ab\n"}) {
+    Status s = ParsePgm(bad, "m", &w, &h, &px);
+    ASSERT_FALSE(s.ok()) << bad;
+    EXPECT_NE(s.message().find("m: pixel 1: expected a whole number 0..255"),
+              std::string::npos)
+        << s.message();
+  }
+  Status above = ParsePgm(std::string("P5\n2 1\n100\n") + char(5) + char(200),
+                          "m", &w, &h, &px);
+  EXPECT_EQ(above.message(), "m: pixel 1 is 200, above maxval 100");
+  Status huge = ParsePgm("P5\n5000 5000\n255\n", "m", &w, &h, &px);
+  EXPECT_NE(huge.message().find("more than the 16777216 map cells"),
+            std::string::npos);
 }
 
 }  // namespace

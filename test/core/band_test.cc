@@ -157,5 +157,33 @@ TEST(Band, EstimateDeltaT) {
       EstimateDeltaT(Pose2(0, 0, 0), Pose2(0, 0, 0), 0.5, 1.0, 0.01), 0.01);
 }
 
+TEST(Band, FirstBandWithinMaxSamples) {
+  BandInitOptions o = Opts();
+  o.max_samples = 50;
+  Band straight;
+  straight.InitStraight(Pose2(0, 0, 0), Pose2(30, 0, 0), o);  // 201 at dt_ref
+  EXPECT_LE(straight.num_poses(), 50);
+  EXPECT_GE(straight.num_poses(), 40);
+  EXPECT_EQ(straight.poses().back().x(), 30.0);
+  // Rotations in place count too; a tiny dt_ref cannot overflow the count.
+  o.dt_ref = 1e-9;
+  Band turning;
+  turning.InitStraight(Pose2(0, 0, M_PI), Pose2(3, 0, M_PI / 2), o);
+  EXPECT_LE(turning.num_poses(), 50);
+  // A path of more points than max_samples: every k-th point.
+  std::vector<Vec2> path;
+  for (int k = 0; k <= 1000; ++k) path.push_back({0.01 * k, 0});
+  Band along;
+  o.dt_ref = 0.3;
+  along.InitAlongPath(Pose2(0, 0, 0), path, Pose2(10, 0, 0), o);
+  EXPECT_LE(along.num_poses(), 50);
+  EXPECT_GE(along.num_poses(), 25);
+  // Within max_samples nothing changes: one pose per path point.
+  o.max_samples = 2000;
+  Band all;
+  all.InitAlongPath(Pose2(0, 0, 0), path, Pose2(10, 0, 0), o);
+  EXPECT_EQ(all.num_poses(), 1001);
+}
+
 }  // namespace
 }  // namespace tebvs

@@ -57,6 +57,50 @@ std::vector<Result> PlanBoth(Problem p) {
   return out;
 }
 
+// Hardening (issue 14): each weight >= 0 is legal, all five at 0 leave some
+// dT unread by any term; the banded solver used to dereference a null there.
+TEST(Degenerate, EveryWeightOnTheIntervalsZero) {
+  Problem p = Base();
+  OptimizationOptions& o = p.config.optimization;
+  o.weight_max_vel_x = o.weight_max_vel_theta = o.weight_acc_lim_x =
+      o.weight_acc_lim_theta = o.weight_optimaltime = 0.0;
+  EXPECT_EQ(PlanBoth(p).size(), 2u);
+}
+
+// The first band honours max_samples whatever dt_ref asks for (it gave 8001
+// poses against 100, and a bad_alloc at dt_ref 1e-6).
+TEST(Degenerate, FirstBandWithinMaxSamples) {
+  for (double dt_ref : {1e-2, 1e-3, 1e-6}) {
+    for (int max_samples : {100, 500}) {
+      Problem p = Base();
+      p.config.trajectory.dt_ref = dt_ref;
+      p.config.trajectory.dt_hysteresis = dt_ref / 10;
+      p.config.trajectory.dt_min = dt_ref / 10;
+      p.config.trajectory.max_samples = max_samples;
+      p.start.pose = Pose2(0, 0, M_PI);  // a rotation in place first
+      for (const Result& r : PlanBoth(p)) {
+        EXPECT_LE(r.stats.poses, max_samples) << dt_ref;
+        EXPECT_GE(r.stats.poses, 3);
+      }
+    }
+  }
+}
+
+// A goal far beyond max_samples poses at dt_ref plans, and says so.
+TEST(Degenerate, FarGoalWarnsThatTheBandIsTooCoarse) {
+  Problem p = Base();
+  p.goal.pose = Pose2(1e5, 0, 0);
+  for (const Result& r : PlanBoth(p)) {
+    EXPECT_EQ(r.stats.poses, p.config.trajectory.max_samples);
+    bool warned = false;
+    for (const std::string& w : r.warnings)
+      warned = warned || w.find("the goal is too far") != std::string::npos;
+    EXPECT_TRUE(warned);
+  }
+  // A near goal does not warn.
+  for (const Result& r : PlanBoth(Base())) EXPECT_TRUE(r.warnings.empty());
+}
+
 TEST(Degenerate, StartEqualsGoal) {
   Problem p = Base();
   p.goal.pose = p.start.pose;

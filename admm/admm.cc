@@ -41,18 +41,25 @@ void AdmmCoordinator::BeginPlan(const Problem& p, bool warm) {
   iterations_ = 0;
   radius_ = 0.0;
   last_primal_ = std::numeric_limits<double>::infinity();
+  bool moving = false;
+  for (const Obstacle& o : p.obstacles) {
+    moving = moving || (o.dynamic && (o.velocity.x != 0 || o.velocity.y != 0) &&
+                        p.config.obstacles.include_dynamic_obstacles);
+  }
+  const bool carried = warm && rho0_ == options_.rho && !saved_.empty();
+  fixed_rho_ = carried && !moving && !options_.warm_rho_growth;
   if (!warm || rho0_ != options_.rho) {
     saved_.clear();
-  } else {
-    // Every plan starts at the initial penalties again and carries the
-    // *scaled* multipliers eta / rho: the residual shift eta / rho the next
-    // x-step sees is the one the last plan ended with. In closed loop
-    // (docs/simulation.md) carrying the grown rho ratcheted it to
-    // max_rho_factor within a few cycles, and carrying eta unscaled into rho0
-    // multiplied that shift by up to 1000: the band of BARN world 0 grew from
-    // 19 to 500 poses in two cycles.
+  } else if (!fixed_rho_) {
+    // The ramp restarts at the initial penalties and carries the *scaled*
+    // multipliers eta / rho: the residual shift eta / rho the next x-step sees
+    // is the one the last plan ended with. Carrying the grown rho ratcheted it
+    // to max_rho_factor within a few cycles, and carrying eta unscaled into
+    // the restarted ramp multiplied that shift by up to 1000.
     for (Saved& sv : saved_) sv.multiplier *= options_.rho / rho_;
   }
+  // fixed_rho_: eta and zeta are the previous plan's prices, carried as they
+  // are into a plan that keeps rho and gamma at their initial values.
   rho0_ = rho_ = options_.rho;
   gamma_ = options_.gamma;
 }
@@ -179,8 +186,10 @@ RoundOutcome AdmmCoordinator::SolveRound(TebProblem* problem, const Band& band,
       break;
     }
     BandedLmOptions x_step = lm;
-    if (options_.x_step_iterations > 0)
-      x_step.max_iterations = options_.x_step_iterations;
+    const int inner = fixed_rho_ && options_.warm_x_step_iterations > 0
+                          ? options_.warm_x_step_iterations
+                          : options_.x_step_iterations;
+    if (inner > 0) x_step.max_iterations = inner;
     // Continue with the trust region the previous x-step ended with: restarting
     // from the initial radius spends every short x-step on damped steps.
     if (radius_ > 0) x_step.initial_trust_region_radius = radius_;
@@ -225,8 +234,8 @@ RoundOutcome AdmmCoordinator::SolveRound(TebProblem* problem, const Band& band,
       out.converged = true;
       break;
     }
-    if (options_.rho_growth && primal > options_.primal_tolerance &&
-        primal > 0.25 * last_primal_) {
+    if (options_.rho_growth && !fixed_rho_ &&
+        primal > options_.primal_tolerance && primal > 0.25 * last_primal_) {
       // The method of multipliers' rule: the primal residual did not fall to a
       // quarter.
       const double next = std::min(rho_ * 2.0, rho0_ * options_.max_rho_factor);
@@ -234,7 +243,7 @@ RoundOutcome AdmmCoordinator::SolveRound(TebProblem* problem, const Band& band,
       rho_ = next;
       problem->rho() = rho_;
       problem->gamma() = gamma_;
-    } else if (options_.adaptive_rho) {
+    } else if (options_.adaptive_rho && !fixed_rho_) {
       double factor = 1.0;
       if (primal > 10.0 * dual) factor = 2.0;
       if (dual > 10.0 * primal) factor = 0.5;

@@ -36,6 +36,9 @@ class AdmmCoordinator : public RoundSolver {
   double rho0_ = 10.0, rho_ = 10.0, gamma_ = 10.0;
   double radius_ = 0.0;  // trust region carried from x-step to x-step; 0: none
   int iterations_ = 0;   // this plan
+  // A warm plan of a static scene without warm_rho_growth: rho fixed,
+  // multipliers carried unscaled (AdmmOptions::warm_rho_growth).
+  bool fixed_rho_ = false;
   double last_primal_ = 0.0;  // previous iteration's primal residual
   std::vector<Saved> saved_;
 };

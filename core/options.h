@@ -151,6 +151,18 @@ struct AdmmOptions {
   // x-step to x-step, met the limits to 2e-5 at 1.1-2.0x classic TEB's time;
   // five met them no better at 4-5x (README, Status).
   int x_step_iterations = 1;
+  // Warm-started plans of a scene without moving obstacles (the closed-loop
+  // case): without warm_rho_growth they keep rho and gamma at their initial
+  // values and carry the multipliers eta, zeta unscaled (the prices of the
+  // previous plan) with the slacks, instead of restarting the rho ramp every
+  // cycle; their x-steps take warm_x_step_iterations Levenberg-Marquardt
+  // iterations (0: x_step_iterations). Measured in closed loop
+  // (docs/design.md, "In closed loop"): paper experiment 22.5 -> 16.4 s to the
+  // goal, BARN 17.2 -> 10.6 s. With moving obstacles every prediction moves the
+  // constraints, the carried prices are stale, and the ramp stays (fixed rho
+  // left 82 of 1200 plans of crossing_scenario infeasible, against 4).
+  bool warm_rho_growth = false;
+  int warm_x_step_iterations = 2;
   // x-step with each slack held fixed (the paper's alternating ADMM) or
   // minimized jointly with x (r = sqrt(rho) max(0, g + eta / rho), the method
   // of multipliers); the updates after the x-step are the same. Measured in the

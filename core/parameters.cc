@@ -182,6 +182,13 @@ std::vector<ParamInfo> MakeTable() {
                    false, "rho_growth stops at this multiple of rho"),
       TEBVS_INT(admm, admm.x_step_iterations, "x_step_iterations", 0, 1000,
                 "Solver iterations per ADMM x-step; 0: no_inner_iterations"),
+      TEBVS_BOOL(admm, admm.warm_rho_growth, "warm_rho_growth",
+                 "Warm plans without moving obstacles restart rho and grow it "
+                 "too (off: rho fixed, prices carried)"),
+      TEBVS_INT(admm, admm.warm_x_step_iterations, "warm_x_step_iterations", 0,
+                1000,
+                "Solver iterations per x-step of a warm plan without moving "
+                "obstacles; 0: x_step_iterations"),
 
       TEBVS_POS(dwa, sim_time, "DWA: rollout horizon of each sample [s]"),
       TEBVS_POS(dwa, sim_granularity,

@@ -152,23 +152,73 @@ TEST(TebVs, PaperPresetSplitsOnlyTheVelocityLimits) {
 // A receding-horizon step: the multipliers of the previous plan seed the next
 // one, which starts much closer to feasibility than a cold plan of the same
 // problem.
+// A warm plan starts from the previous plan's multipliers: its first primal
+// residual is far below a cold plan's. With warm_rho_growth it restarts the rho
+// ramp (scaled multipliers) and meets the limits to 1e-4; by default it keeps
+// rho at its initial value with the multipliers unscaled and two LM iterations
+// per x-step, and ends within a few 1e-3 (classic TEB: 3e-2 over).
 TEST(TebVs, WarmStartCarriesTheMultipliers) {
-  Problem p = Load("examples/straight.json");
+  for (bool growth : {true, false}) {
+    Problem p = Load("examples/straight.json");
+    p.method = Method::kTebVs;
+    p.config.admm.warm_rho_growth = growth;
+    Planner planner = MakePlanner();
+    StatusOr<Result> first = planner.Plan(p);
+    ASSERT_TRUE(first.ok());
+    const TrajectoryPoint& q = first->trajectory[2];
+    p.start.pose = Pose2(q.x, q.y, q.theta);
+    p.start.v = q.v;
+    p.start.omega = q.omega;
+    StatusOr<Result> warm = planner.Plan(p);
+    StatusOr<Result> cold = MakePlanner().Plan(p);
+    ASSERT_TRUE(warm.ok() && cold.ok());
+    EXPECT_LT(warm->admm_history.front().primal_residual,
+              0.1 * cold->admm_history.front().primal_residual);
+    const double rho = p.config.admm.rho;
+    // LM trials (accepted and rejected) per x-step: one accepted step each
+    // with warm_rho_growth, two without.
+    double trials = 0;
+    for (const AdmmIteration& h : warm->admm_history)
+      trials += h.ceres_iterations;
+    trials /= static_cast<double>(warm->admm_history.size());
+    if (growth) {
+      EXPECT_LT(trials, 1.5);
+    } else {
+      EXPECT_GT(trials, 1.8);
+    }
+    if (growth) {
+      EXPECT_LE(warm->violations.velocity, 1e-4);
+      EXPECT_LE(warm->violations.acceleration, 1e-4);
+      EXPECT_GT(warm->admm_history.back().rho, rho);
+    } else {
+      EXPECT_LE(warm->violations.velocity, 5e-3);
+      EXPECT_LE(warm->violations.acceleration, 5e-3);
+      for (const AdmmIteration& h : warm->admm_history)
+        EXPECT_EQ(h.rho, rho);  // fixed
+      // The cold plan (fresh planner) still ramps rho.
+      EXPECT_GT(cold->admm_history.back().rho, rho);
+      p.method = Method::kTeb;
+      Planner classic;
+      ASSERT_TRUE(classic.Plan(p).ok());
+      StatusOr<Result> classic_warm = classic.Plan(p);
+      ASSERT_TRUE(classic_warm.ok());
+      EXPECT_LT(warm->violations.velocity,
+                0.2 * classic_warm->violations.velocity);
+    }
+  }
+}
+
+// With a moving obstacle the carried prices are stale (every prediction moves
+// the constraints): warm plans keep restarting the rho ramp.
+TEST(TebVs, WarmPlansWithMovingObstaclesKeepTheRamp) {
+  Problem p = Load("examples/crossing_obstacle.json");
   p.method = Method::kTebVs;
   Planner planner = MakePlanner();
-  StatusOr<Result> first = planner.Plan(p);
-  ASSERT_TRUE(first.ok());
-  const TrajectoryPoint& q = first->trajectory[2];
-  p.start.pose = Pose2(q.x, q.y, q.theta);
-  p.start.v = q.v;
-  p.start.omega = q.omega;
+  ASSERT_TRUE(planner.Plan(p).ok());
   StatusOr<Result> warm = planner.Plan(p);
-  StatusOr<Result> cold = MakePlanner().Plan(p);
-  ASSERT_TRUE(warm.ok() && cold.ok());
-  EXPECT_LT(warm->admm_history.front().primal_residual,
-            0.1 * cold->admm_history.front().primal_residual);
-  EXPECT_LE(warm->violations.velocity, 1e-4);
-  EXPECT_LE(warm->violations.acceleration, 1e-4);
+  ASSERT_TRUE(warm.ok());
+  ASSERT_FALSE(warm->admm_history.empty());
+  EXPECT_GT(warm->admm_history.back().rho, p.config.admm.rho);
 }
 
 // Three ADMM iterations on one problem re-solved after each multiplier update,

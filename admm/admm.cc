@@ -50,16 +50,17 @@ void AdmmCoordinator::BeginPlan(const Problem& p, bool warm) {
   fixed_rho_ = carried && !moving && !options_.warm_rho_growth;
   if (!warm || rho0_ != options_.rho) {
     saved_.clear();
-  } else if (!fixed_rho_) {
-    // The ramp restarts at the initial penalties and carries the *scaled*
+  } else {
+    // Every warm plan starts at the initial penalties and carries the *scaled*
     // multipliers eta / rho: the residual shift eta / rho the next x-step sees
     // is the one the last plan ended with. Carrying the grown rho ratcheted it
     // to max_rho_factor within a few cycles, and carrying eta unscaled into
-    // the restarted ramp multiplied that shift by up to 1000.
+    // the initial rho multiplied that shift by up to 1000 (after a ramped
+    // cold plan, a fixed-rho warm plan then jumped: 4 infeasible plans and a
+    // 2.4 MB larger band in test/sim/long_run_test.cc). After a fixed-rho plan
+    // rho_ is the initial rho and the multipliers pass unchanged.
     for (Saved& sv : saved_) sv.multiplier *= options_.rho / rho_;
   }
-  // fixed_rho_: eta and zeta are the previous plan's prices, carried as they
-  // are into a plan that keeps rho and gamma at their initial values.
   rho0_ = rho_ = options_.rho;
   gamma_ = options_.gamma;
 }
@@ -170,8 +171,11 @@ RoundOutcome AdmmCoordinator::SolveRound(TebProblem* problem, const Band& band,
   // tolerance.
   auto more = [&](int it) {
     if (!last_round) return it < 1 && iterations_ < options_.max_iterations;
+    // The extra iterations serve the rho ramp; a fixed-rho warm plan stops
+    // at max_iterations (more of them did not bring its primal residual under
+    // the tolerance and doubled its time: docs/design.md, "In closed loop").
     return iterations_ < options_.max_iterations ||
-           (last_primal_ > options_.primal_tolerance &&
+           (!fixed_rho_ && last_primal_ > options_.primal_tolerance &&
             iterations_ <
                 options_.max_iterations + options_.max_extra_iterations);
   };

@@ -61,9 +61,9 @@ TEST_P(LongRunTest, MemoryStaysFlatAndTheWorkPerCycleDoesNotDrift) {
   // Back and forth: every block of 1000 cycles holds several legs.
   EXPECT_GE(stats.legs, 30);
   EXPECT_EQ(stats.collisions, 0);
-  // TEB-VS's warm plans hold the split clearance to a few 1e-3 (rho fixed,
-  // AdmmOptions::warm_rho_growth): one infeasible plan in 10^4 cycles was
-  // measured, with no collision.
+  // TEB-VS's fixed-rho warm plans (AdmmOptions::warm_rho_growth) hold the
+  // split clearance less tightly than the per-plan rho ramp did: 2 of the 10^4
+  // plans came back infeasible (0 with the ramp), with no collision.
   EXPECT_LE(stats.failed_plans, 2);
   const double late_poses = (poses[8] + poses[9]) / 2;
   const double late_it = (iterations[8] + iterations[9]) / 2;

@@ -482,8 +482,11 @@ StatusOr<RowTable> ParseRows(const std::string& text, bool jsonl) {
       nlohmann::ordered_json j;
       if (Status s = ParseStrictJson(line, &j); !s.ok())
         return InvalidArgumentError(where + s.message());
-      if (!j.is_object())
-        return InvalidArgumentError(where + "expected a JSON object");
+      // An empty object has no columns to compare the next lines with (it made
+      // rows of no values that the readers indexed: found by fuzz_sweep_rows).
+      if (!j.is_object() || j.empty())
+        return InvalidArgumentError(
+            where + "expected a JSON object of the row's columns");
       std::vector<std::string> cols, vals;
       for (auto it = j.begin(); it != j.end(); ++it) {
         cols.push_back(it.key());

@@ -388,3 +388,31 @@ TEST(SweepCommand, InvalidSweepsStopBeforeAnyJob) {
 
 }  // namespace
 }  // namespace tebvs::app
+
+namespace tebvs::app {
+namespace {
+
+// Found by test/fuzz/fuzz_sweep_rows: a JSON Lines row `{}` gave rows without
+// columns, which sweep-summary and a resumed sweep indexed (SIGSEGV).
+TEST(ParseRows, EveryRowHasOneValuePerColumn) {
+  for (const char* text :
+       {"{}\n", "{}\n{\"method\":\"teb\",\"dt_ref\":\"0.2\"}\n",
+        "{\"method\":\"teb\"}\n{}\n"}) {
+    StatusOr<RowTable> t = ParseRows(text, true);
+    ASSERT_FALSE(t.ok()) << text;
+    EXPECT_NE(t.status().message().find("expected a JSON object of the row's"),
+              std::string::npos);
+  }
+  StatusOr<RowTable> ok = ParseRows(
+      "{\"method\":\"teb\",\"k\":\"1\"}\n{\"method\":\"teb_vs\",\"k\":\"2\"}\n",
+      true);
+  ASSERT_TRUE(ok.ok());
+  ASSERT_EQ(ok->rows.size(), 2u);
+  for (const auto& row : ok->rows) EXPECT_EQ(row.size(), ok->columns.size());
+  StatusOr<RowTable> dup =
+      ParseRows("{\"method\":\"teb\",\"method\":\"x\"}\n", true);
+  EXPECT_FALSE(dup.ok());
+}
+
+}  // namespace
+}  // namespace tebvs::app

@@ -43,8 +43,10 @@ void AdmmCoordinator::BeginPlan(const Problem& p, bool warm) {
   last_primal_ = std::numeric_limits<double>::infinity();
   bool moving = false;
   for (const Obstacle& o : p.obstacles) {
-    moving = moving || (o.dynamic && (o.velocity.x != 0 || o.velocity.y != 0) &&
-                        p.config.obstacles.include_dynamic_obstacles);
+    // Moving whether the planner predicts it or not (without
+    // include_dynamic_obstacles it is static within a plan, yet it moves from
+    // one plan to the next all the same).
+    moving = moving || (o.dynamic && (o.velocity.x != 0 || o.velocity.y != 0));
   }
   const bool carried = warm && rho0_ == options_.rho && !saved_.empty();
   fixed_rho_ = carried && !moving && !options_.warm_rho_growth;

@@ -48,7 +48,9 @@ int RunSimulate(const std::vector<std::string>& inputs) {
   }
   Scenario scenario = std::move(loaded).value();
   // The map file is read here, not inside the runs.
-  if (Status s = LoadMapFiles(&scenario.problem); !s.ok())
+  std::vector<std::string> read_files;
+  if (!demo) read_files.push_back(source);
+  if (Status s = LoadMapFiles(&scenario.problem, &read_files); !s.ok())
     return Usage(source + ": " + s.message());
   if (Status s = ApplyParameterFlags(&scenario.problem.config); !s.ok()) {
     return Usage(s.message().rfind("--", 0) == 0
@@ -82,6 +84,23 @@ int RunSimulate(const std::vector<std::string>& inputs) {
   const bool dir_existed = std::filesystem::exists(out_dir, ec);
   if (dir_existed && !std::filesystem::is_directory(out_dir, ec))
     return Usage("--out_dir: " + out_dir + ": exists and is not a directory");
+
+  // The files it will write, checked before any run (not a directory, not an
+  // input).
+  std::vector<std::string> names = {"report.json", "report.md", "paths.svg",
+                                    "velocities.svg"};
+  for (const std::string& p : planners) {
+    for (int k = 0; k < seeds; ++k)
+      names.push_back("trace_" + p + "_seed" +
+                      std::to_string(scenario.seed + k) + ".csv");
+  }
+  if (dir_existed) {
+    for (const std::string& name : names) {
+      const std::string path = (std::filesystem::path(out_dir) / name).string();
+      if (Status s = CheckOutputPath(path, read_files).status(); !s.ok())
+        return OutputError("--out_dir", s);
+    }
+  }
 
   // Check the planners on the first cycle's input before anything is written.
   for (const std::string& p : planners) {

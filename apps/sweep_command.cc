@@ -258,6 +258,7 @@ int RunSweep(const std::vector<std::string>& inputs) {
   if (!methods.ok()) return Usage(methods.status().message());
   // Load and check every input with every point before any job runs.
   std::vector<Problem> problems;
+  std::vector<std::string> read_files = *files;  // inputs, maps included
   std::vector<Scenario> scenario_list;
   std::vector<int64_t> base_seeds;
   const std::vector<std::vector<double>> points =
@@ -267,7 +268,7 @@ int RunSweep(const std::vector<std::string>& inputs) {
     if (scenarios) {
       StatusOr<Scenario> sc = LoadScenarioFile(f);
       if (!sc.ok()) return Usage(sc.status().message());
-      if (Status s = LoadMapFiles(&sc->problem); !s.ok())
+      if (Status s = LoadMapFiles(&sc->problem, &read_files); !s.ok())
         return Usage(f + ": " + s.message());
       config = sc->problem.config;
       base_seeds.push_back(sc->seed);
@@ -275,7 +276,7 @@ int RunSweep(const std::vector<std::string>& inputs) {
     } else {
       StatusOr<Problem> p = LoadProblemFile(f);
       if (!p.ok()) return Usage(p.status().message());
-      if (Status s = LoadMapFiles(&*p); !s.ok())
+      if (Status s = LoadMapFiles(&*p, &read_files); !s.ok())
         return Usage(f + ": " + s.message());
       config = p->config;
       problems.push_back(std::move(p).value());
@@ -287,6 +288,9 @@ int RunSweep(const std::vector<std::string>& inputs) {
                      (scenarios ? ScenarioMessage(s.message()) : s.message()));
     }
   }
+  // The map files read are inputs too.
+  if (Status s = CheckOutputPath(out_path, read_files, true).status(); !s.ok())
+    return OutputError("--out", s);
   std::vector<SweepJob> all =
       MakeJobs(*files, *methods, points, base_seeds, seeds);
   std::vector<SweepJob> jobs = SelectShard(all, *shard);
@@ -330,7 +334,9 @@ int RunSweep(const std::vector<std::string>& inputs) {
     if (!done.count(j.Key(*axes))) pending.push_back(j);
   const int threads = *ThreadCount(pending.size(), 0);
   bool write_ok = true;
+  int write_errno = 0;
   if (write_header) write_ok = Append(out.fd(), CsvLine(columns) + "\n");
+  if (!write_ok) write_errno = errno;
   std::fprintf(
       stderr,
       "tebvs sweep: %zu jobs in all, %zu in this shard, %zu already in "
@@ -391,15 +397,22 @@ int RunSweep(const std::vector<std::string>& inputs) {
     write_ok = write_ok &&
                Append(out.fd(),
                       (jsonl ? JsonLine(columns, row) : CsvLine(row)) + "\n");
+    if (!write_ok) {
+      // A full disk: stop handing out jobs (the ones running finish) rather
+      // than run the rest of the sweep for nothing.
+      write_errno = errno;
+      next = pending.size();
+      break;
+    }
     progress.Update(static_cast<int>(k + 1), false);
   }
   for (std::thread& t : pool) t.join();
-  progress.Update(static_cast<int>(pending.size()), true);
   if (!write_ok) {
     std::cerr << "tebvs: " << out_path
-              << ": write failed: " << std::strerror(errno) << "\n";
+              << ": write failed: " << std::strerror(write_errno) << "\n";
     return kExitFailure;
   }
+  progress.Update(static_cast<int>(pending.size()), true);
   return kExitOk;
 }
 
@@ -452,7 +465,7 @@ int RunSweepSummary(const std::vector<std::string>& inputs) {
   const std::vector<std::string>& known =
       scenario_rows ? ScenarioMetricNames() : MetricNames();
   if (std::find(known.begin(), known.end(), metric) == known.end())
-    return Usage("--metric: unknown metric '" + metric + "'");
+    return Usage("--metric: unknown metric '" + ClipForMessage(metric) + "'");
   StatusOr<std::vector<SummaryGroup>> groups = Summarize(merged, by);
   if (!groups.ok()) return Usage(groups.status().message());
   std::cout << SummaryTable(*groups, by, metric);

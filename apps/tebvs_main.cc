@@ -4,6 +4,7 @@
 // `tebvs params`. Exit codes (../shared/spec/problem-format.md): 0 a result was
 // written, 2 invalid input or usage (one line on stderr naming the file, the
 // JSON path and what was expected), 1 other.
+#include <csignal>
 #include <cstdio>
 #include <iostream>
 #include <string>
@@ -36,7 +37,9 @@ int Solve(const ParsedArgs& args) {
   }
   Problem problem = std::move(loaded).value();
   // The map file is read here, not inside the plan.
-  if (Status s = LoadMapFiles(&problem); !s.ok())
+  std::vector<std::string> inputs;
+  if (!demo) inputs.push_back(source);
+  if (Status s = LoadMapFiles(&problem, &inputs); !s.ok())
     return Usage(source + ": " + s.message());
   if (FlagWasSet("method")) {
     const std::string m = FlagString("method");
@@ -58,15 +61,13 @@ int Solve(const ParsedArgs& args) {
   // The outputs are checked before any work: not a directory, not the input.
   const std::string out = FlagString("out");
   const std::string svg = FlagString("svg");
-  const std::vector<std::string> inputs =
-      demo ? std::vector<std::string>() : std::vector<std::string>{source};
   for (const auto& [flag, path] :
        {std::pair{"--out", out}, std::pair{"--svg", svg}}) {
     if (path.empty()) continue;
     if (StatusOr<OutputKind> k = CheckOutputPath(path, inputs); !k.ok())
       return OutputError(flag, k.status());
   }
-  if (!out.empty() && out == svg)
+  if (!out.empty() && !svg.empty() && SameOutputFile(out, svg))
     return Usage("--out and --svg name the same file");
   Planner planner = MakePlanner();
   StatusOr<Result> result = planner.Plan(problem);
@@ -113,6 +114,9 @@ int Solve(const ParsedArgs& args) {
 }
 
 int Main(int argc, char** argv) {
+  // A reader that goes away (`tebvs solve | head`, a FIFO) is a write error
+  // (exit 1), not a signal.
+  std::signal(SIGPIPE, SIG_IGN);
   RegisterParameterFlags();
   StatusOr<ParsedArgs> args = ParseArgs(argc, argv);
   if (!args.ok()) return Usage(args.status().message());

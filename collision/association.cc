@@ -65,6 +65,7 @@ BandClearance CheckBand(const CollisionScene& scene, const Footprint& fp,
   BandClearance out;
   if (scene.empty() || band.empty()) return out;
   int visits = 0;
+  bool timed_out = false;
   auto out_of_time = [&] {
     // The clock every 64 queries: reading it costs about as much as one.
     if (max_seconds <= 0 || (++visits & 63) != 0) return false;
@@ -90,12 +91,19 @@ BandClearance CheckBand(const CollisionScene& scene, const Footprint& fp,
     const Pose2& b = band.pose(i + 1);
     const double dist = std::hypot(b.x() - a.x(), b.y() - a.y());
     const double turn = NormalizeAngle(b.theta() - a.theta());
-    const int samples = static_cast<int>(
-        std::min(std::ceil(std::max(dist / step, std::abs(turn) / angle_step)),
-                 static_cast<double>(kMaxSegmentSamples)));
-    for (int k = 1; k < samples && out.complete; ++k) {
-      if (out_of_time()) {
+    // teb_local_planner's feasibility region (the first check_poses poses) is
+    // sampled whole; beyond it at most kMaxSegmentSamples per segment and
+    // within max_seconds, and what was skipped is reported (`complete`).
+    const bool region = i + 1 < check_poses;
+    const double wanted =
+        std::ceil(std::max(dist / step, std::abs(turn) / angle_step));
+    const double cap = region ? kMaxRegionSegmentSamples : kMaxSegmentSamples;
+    if (wanted > cap) (region ? out.region_complete : out.complete) = false;
+    const int samples = static_cast<int>(std::min(wanted, cap));
+    for (int k = 1; k < samples && (region || !timed_out); ++k) {
+      if (!region && out_of_time()) {
         out.complete = false;
+        timed_out = true;
         break;
       }
       const double f = static_cast<double>(k) / samples;

@@ -24,21 +24,25 @@ std::vector<std::vector<int>> AssociateObstacles(
     const ObstacleOptions& options);
 
 // The smallest clearance over the band's poses and samples between them (at
-// most `step` m and `angle_step` rad apart, and at most kMaxSegmentSamples per
-// segment: a longer segment is sampled more coarsely), and whether the first
+// most `step` m and `angle_step` rad apart), and whether the first
 // `check_poses` poses (with the samples between them) are collision-free, as
-// teb_local_planner's feasibility check. With `max_seconds` > 0, sampling
-// between poses stops once that much time has passed (`complete` false); the
-// poses themselves are always checked.
+// teb_local_planner's feasibility check. That region is sampled whole, up to
+// kMaxRegionSegmentSamples per segment (`region_complete` false beyond: a
+// segment over 5 km); the rest of the band at most kMaxSegmentSamples per
+// segment (coarser beyond 50 m) and, with `max_seconds` > 0, until that much
+// time has passed (`complete` false when either cut samples). The poses
+// themselves are always checked.
 struct BandClearance {
   double min_clearance = std::numeric_limits<double>::infinity();
   // The same over the poses only (where the obstacle terms act).
   double min_clearance_at_poses = std::numeric_limits<double>::infinity();
   bool collides = false;  // anywhere along the band
   bool first_poses_collide = false;
-  bool complete = true;  // every sample checked (false: out of time)
+  bool complete = true;         // beyond the region: every sample checked
+  bool region_complete = true;  // the first check_poses poses: every sample
 };
-inline constexpr int kMaxSegmentSamples = 1000;
+inline constexpr double kMaxSegmentSamples = 1000;
+inline constexpr double kMaxRegionSegmentSamples = 100000;
 BandClearance CheckBand(const CollisionScene& scene, const Footprint& footprint,
                         const Band& band, int check_poses, double step = 0.05,
                         double angle_step = 0.1, double max_seconds = 0.0);

@@ -133,7 +133,8 @@ Status ParsePgm(const std::string& bytes, const std::string& name, int* width,
 
 namespace {}  // namespace
 
-StatusOr<OccupancyGrid> LoadRosMap(const std::string& yaml_path) {
+StatusOr<OccupancyGrid> LoadRosMap(const std::string& yaml_path,
+                                   std::string* image_path_out) {
   StatusOr<std::string> text =
       ReadFileLimited(yaml_path, kMaxJsonFileBytes, "map file");
   if (!text.ok()) return text.status();
@@ -188,6 +189,7 @@ StatusOr<OccupancyGrid> LoadRosMap(const std::string& yaml_path) {
       slash == std::string::npos ? "." : yaml_path.substr(0, slash);
   const std::string image_path =
       image.empty() || image[0] == '/' ? image : dir + "/" + image;
+  if (image_path_out != nullptr) *image_path_out = image_path;
   StatusOr<std::string> bytes =
       ReadFileLimited(image_path, kMaxImageFileBytes, "image");
   if (!bytes.ok()) return bytes.status();
@@ -214,9 +216,12 @@ StatusOr<OccupancyGrid> LoadRosMap(const std::string& yaml_path) {
   return g;
 }
 
-Status LoadMapFiles(Problem* problem) {
+Status LoadMapFiles(Problem* problem, std::vector<std::string>* read) {
   if (!problem->map || problem->map->yaml_path.empty()) return Status::Ok();
-  StatusOr<OccupancyGrid> grid = LoadRosMap(problem->map->yaml_path);
+  std::string image;
+  if (read != nullptr) read->push_back(problem->map->yaml_path);
+  StatusOr<OccupancyGrid> grid = LoadRosMap(problem->map->yaml_path, &image);
+  if (read != nullptr && !image.empty()) read->push_back(image);
   if (!grid.ok()) return grid.status();
   problem->map = static_cast<const MapSpec&>(*grid);
   return Status::Ok();

@@ -30,13 +30,17 @@ struct OccupancyGrid : MapSpec {
 // highest y. Pixel p gives occupancy (255 - p) / 255 (p / 255 with negate):
 // above occupied_thresh occupied, below free_thresh free, otherwise unknown.
 // Errors name the file and the key.
-StatusOr<OccupancyGrid> LoadRosMap(const std::string& yaml_path);
+// `image_path`, if given, receives the image file it read.
+StatusOr<OccupancyGrid> LoadRosMap(const std::string& yaml_path,
+                                   std::string* image_path = nullptr);
 
 // Reads a map_server map named by `problem->map->yaml_path` into the grid and
 // clears the path, so that planning it reads no file. Loaders call this
 // (tebvs's commands do); a Problem built in code may call it or leave the
 // path for Planner::Plan to read.
-Status LoadMapFiles(Problem* problem);
+// `read`, if given, gets the files read appended (the YAML and its image: the
+// commands refuse them as outputs).
+Status LoadMapFiles(Problem* problem, std::vector<std::string>* read = nullptr);
 
 // A binary (P5) or ASCII (P2) PGM image: its size and its pixels scaled to
 // 0..255, top row first. Every pixel must be a whole number 0..maxval; at

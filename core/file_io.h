@@ -43,8 +43,9 @@ StatusOr<OutputKind> CheckOutputPath(const std::string& path,
 
 // Several outputs that land together or not at all. Add() writes each regular
 // output to a unique temporary file beside its target (mkstemp, fsync);
-// Commit() renames them all into place (a symbolic link is kept and its
-// target replaced), then writes the devices and FIFOs through. Whatever was
+// Commit() writes the devices and FIFOs through (the program's own stdout
+// redirected to a file is appended to), then renames the regular outputs
+// into place (a symbolic link is kept and its target replaced). Whatever was
 // not committed is removed by the destructor, so a failure leaves the targets
 // as they were.
 class OutputSet {
@@ -61,6 +62,10 @@ class OutputSet {
   struct Entry;
   std::vector<std::unique_ptr<Entry>> entries_;
 };
+
+// Whether two output paths name one file (device and inode, or the same real
+// folder and name for files not there yet).
+bool SameOutputFile(const std::string& a, const std::string& b);
 
 // One output: OutputSet with a single Add and Commit.
 Status WriteFileAtomically(const std::string& path,

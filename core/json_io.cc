@@ -69,7 +69,7 @@ void CheckKeys(const json& obj, const std::string& path,
     bool known = false;
     for (const char* a : allowed) known = known || it.key() == a;
     if (!known)
-      Fail(path + "/" + it.key(),
+      Fail(path + "/" + ClipForMessage(it.key(), 40),
            "unknown key (expected one of: " + Join(allowed) + ")");
   }
 }
@@ -160,7 +160,7 @@ void ReadSection(const json& obj, const char* section, const std::string& path,
                  PlannerConfig* config) {
   Object(obj, path);
   for (auto it = obj.begin(); it != obj.end(); ++it) {
-    const std::string key_path = path + "/" + it.key();
+    const std::string key_path = path + "/" + ClipForMessage(it.key(), 40);
     bool handled = false;
     for (const char* e : extra) handled = handled || it.key() == e;
     if (handled) continue;

@@ -35,10 +35,10 @@ struct Frame {
 inline std::string PathOf(const std::vector<Frame>& stack) {
   std::string path;
   for (const Frame& f : stack) {
-    if (f.object && !f.key.empty()) path += "/" + f.key;
+    if (f.object && !f.key.empty()) path += "/" + ClipForMessage(f.key, 40);
     if (!f.object && f.index >= 0) path += "/" + std::to_string(f.index);
   }
-  return path.empty() ? "/" : path;
+  return path.empty() ? "/" : ClipForMessage(path, 200);
 }
 
 // nlohmann's DOM builder with the checks added. (Its callback parser would do

@@ -36,8 +36,11 @@ Status Speed(double v, const std::string& path) {
 Status Pose(const Pose2& p, const std::string& path) {
   if (Status s = Coordinate(p.x(), path + "/x"); !s.ok()) return s;
   if (Status s = Coordinate(p.y(), path + "/y"); !s.ok()) return s;
-  if (!std::isfinite(p.theta()))
-    return InvalidArgumentError(path + "/theta: must be finite, got " +
+  // Beyond about 1e15 rad NormalizeAngle cannot recover a heading.
+  if (!std::isfinite(p.theta()) || std::abs(p.theta()) > 1e6)
+    return InvalidArgumentError(path +
+                                "/theta: must be finite and within "
+                                "+-1e6 rad, got " +
                                 Num(p.theta()));
   return Status::Ok();
 }

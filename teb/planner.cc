@@ -420,20 +420,27 @@ StatusOr<Result> Planner::Plan(const Problem& p) {
                   0.1, check_time);
     if (!c.complete)
       result.warnings.push_back(
-          "max_solve_time reached in the clearance check: the samples between "
-          "some poses were not checked");
+          "the clearance beyond the first feasibility_check_no_poses poses "
+          "was checked only in part (max_solve_time reached, or segments "
+          "longer than 50 m sampled coarsely)");
     if (std::isfinite(c.min_clearance)) result.min_clearance = c.min_clearance;
     result.violations.clearance =
         std::max(0.0, cfg.obstacles.min_obstacle_dist - c.min_clearance);
     result.violations.clearance_at_poses = std::max(
         0.0, cfg.obstacles.min_obstacle_dist - c.min_clearance_at_poses);
-    result.feasible = !c.collides;
+    // A feasibility region that could not be sampled whole (segments over
+    // 5 km) is not known to be free.
+    result.feasible = !c.collides && c.region_complete;
     if (!result.feasible && result.status != PlanStatus::kFailed) {
       result.status = PlanStatus::kInfeasible;
       result.message =
-          c.first_poses_collide
-              ? "the first poses of the band collide (feasibility check)"
-              : "the band collides with an obstacle";
+          !c.region_complete
+              ? "the first poses of the band are too far apart to check "
+                "(segments over 5 km)"
+              : (c.first_poses_collide
+                     ? "the first poses of the band collide (feasibility "
+                       "check)"
+                     : "the band collides with an obstacle");
     }
   }
   result.stats.solve_time_ms = 1e3 * elapsed();

@@ -149,6 +149,29 @@ TEST_F(FileIo, ASetLandsWholeOrNotAtAll) {
   EXPECT_EQ(Entries(), 2u);
 }
 
+TEST_F(FileIo, OneFileUnderTwoNamesIsOneOutput) {
+  EXPECT_TRUE(SameOutputFile(P("new.json"), dir_ + "/./new.json"));
+  EXPECT_FALSE(SameOutputFile(P("new.json"), P("other.json")));
+  Put(P("a"), "a");
+  ASSERT_EQ(::link(P("a").c_str(), P("hard").c_str()), 0);
+  EXPECT_TRUE(SameOutputFile(P("a"), P("hard")));
+  OutputSet set;
+  ASSERT_TRUE(set.Add(P("a"), "1").ok());
+  EXPECT_FALSE(set.Add(P("hard"), "2").ok());
+}
+
+// A device that fails (a full one) fails before any regular file is renamed.
+TEST_F(FileIo, DevicesAreWrittenBeforeAnyRename) {
+  if (::mknod(P("full").c_str(), S_IFCHR | 0666, makedev(1, 7)) != 0)
+    GTEST_SKIP() << "mknod needs root";
+  Put(P("o.json"), "old");
+  OutputSet set;
+  ASSERT_TRUE(set.Add(P("o.json"), "new").ok());
+  ASSERT_TRUE(set.Add(P("full"), "x").ok());
+  EXPECT_FALSE(set.Commit().ok());
+  EXPECT_EQ(Slurp(P("o.json")), "old");
+}
+
 TEST(ClipForMessage, KeepsShortTextAndCutsLongText) {
   EXPECT_EQ(ClipForMessage("teb"), "teb");
   const std::string clipped = ClipForMessage(std::string(50000000, 'x'));

@@ -171,12 +171,15 @@ RoundOutcome AdmmCoordinator::SolveRound(TebProblem* problem, const Band& band,
   // The last round also continues past max_iterations, up to
   // max_extra_iterations more, while the primal residual is above its
   // tolerance.
+  const int max_iterations = fixed_rho_ && options_.warm_max_iterations > 0
+                                 ? options_.warm_max_iterations
+                                 : options_.max_iterations;
   auto more = [&](int it) {
-    if (!last_round) return it < 1 && iterations_ < options_.max_iterations;
+    if (!last_round) return it < 1 && iterations_ < max_iterations;
     // The extra iterations serve the rho ramp; a fixed-rho warm plan stops
     // at max_iterations (more of them did not bring its primal residual under
     // the tolerance and doubled its time: docs/design.md, "In closed loop").
-    return iterations_ < options_.max_iterations ||
+    return iterations_ < max_iterations ||
            (!fixed_rho_ && last_primal_ > options_.primal_tolerance &&
             iterations_ <
                 options_.max_iterations + options_.max_extra_iterations);

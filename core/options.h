@@ -155,14 +155,16 @@ struct AdmmOptions {
   // case): without warm_rho_growth they keep rho and gamma at their initial
   // values and carry the multipliers eta, zeta (scaled to the initial rho
   // after a ramped plan, unchanged after a fixed-rho one) with the slacks,
-  // instead of restarting the rho ramp every cycle; they run max_iterations (no
-  // extra ones) of warm_x_step_iterations Levenberg-Marquardt iterations each
-  // (0: x_step_iterations). Measured in closed loop (docs/design.md, "In closed
-  // loop"): paper experiment 22.5 -> 16.4 s to the goal (TEB 16.9), BARN 17.2
-  // -> 11.0 s (TEB 11.6). With moving obstacles every prediction moves the
+  // instead of restarting the rho ramp every cycle; they run
+  // warm_max_iterations ADMM iterations (0: max_iterations; no extra ones) of
+  // warm_x_step_iterations Levenberg-Marquardt iterations each (0:
+  // x_step_iterations). Measured in closed loop (docs/design.md, "In closed
+  // loop"): paper experiment 22.5 -> 16.6 s to the goal (TEB 16.9), BARN 17.2
+  // -> 11.5 s (TEB 11.6). With moving obstacles every prediction moves the
   // constraints, the carried prices are stale, and the ramp stays (fixed rho
   // left 82 of 1200 plans of crossing_scenario infeasible, against 4).
   bool warm_rho_growth = false;
+  int warm_max_iterations = 12;
   int warm_x_step_iterations = 3;
   // x-step with each slack held fixed (the paper's alternating ADMM) or
   // minimized jointly with x (r = sqrt(rho) max(0, g + eta / rho), the method

@@ -185,6 +185,9 @@ std::vector<ParamInfo> MakeTable() {
       TEBVS_BOOL(admm, admm.warm_rho_growth, "warm_rho_growth",
                  "Warm plans without moving obstacles restart rho and grow it "
                  "too (off: rho fixed, prices carried)"),
+      TEBVS_INT(admm, admm.warm_max_iterations, "warm_max_iterations", 0, 1000,
+                "ADMM iterations of a warm plan without moving obstacles; 0: "
+                "max_iterations"),
       TEBVS_INT(admm, admm.warm_x_step_iterations, "warm_x_step_iterations", 0,
                 1000,
                 "Solver iterations per x-step of a warm plan without moving "

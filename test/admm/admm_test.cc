@@ -155,8 +155,8 @@ TEST(TebVs, PaperPresetSplitsOnlyTheVelocityLimits) {
 // A warm plan starts from the previous plan's multipliers: its first primal
 // residual is far below a cold plan's. With warm_rho_growth it restarts the rho
 // ramp (scaled multipliers) and meets the limits to 1e-4; by default it keeps
-// rho at its initial value with the multipliers unscaled and two LM iterations
-// per x-step, and ends within a few 1e-3 (classic TEB: 3e-2 over).
+// rho at its initial value with the multipliers carried, 12 iterations of three
+// LM iterations each, and ends within 1e-2 (classic TEB: 3e-2 over).
 TEST(TebVs, WarmStartCarriesTheMultipliers) {
   for (bool growth : {true, false}) {
     Problem p = Load("examples/straight.json");
@@ -176,7 +176,7 @@ TEST(TebVs, WarmStartCarriesTheMultipliers) {
               0.1 * cold->admm_history.front().primal_residual);
     const double rho = p.config.admm.rho;
     // LM trials (accepted and rejected) per x-step: one accepted step each
-    // with warm_rho_growth, two without.
+    // with warm_rho_growth, three without.
     double trials = 0;
     for (const AdmmIteration& h : warm->admm_history)
       trials += h.ceres_iterations;
@@ -184,15 +184,17 @@ TEST(TebVs, WarmStartCarriesTheMultipliers) {
     if (growth) {
       EXPECT_LT(trials, 1.5);
     } else {
-      EXPECT_GT(trials, 1.8);
+      EXPECT_GT(trials, 2.5);
     }
     if (growth) {
       EXPECT_LE(warm->violations.velocity, 1e-4);
       EXPECT_LE(warm->violations.acceleration, 1e-4);
       EXPECT_GT(warm->admm_history.back().rho, rho);
     } else {
-      EXPECT_LE(warm->violations.velocity, 5e-3);
-      EXPECT_LE(warm->violations.acceleration, 5e-3);
+      EXPECT_LE(warm->violations.velocity, 1e-2);
+      EXPECT_LE(warm->violations.acceleration, 1e-2);
+      EXPECT_EQ(static_cast<int>(warm->admm_history.size()),
+                p.config.admm.warm_max_iterations);
       for (const AdmmIteration& h : warm->admm_history)
         EXPECT_EQ(h.rho, rho);  // fixed
       // The cold plan (fresh planner) still ramps rho.
@@ -203,7 +205,7 @@ TEST(TebVs, WarmStartCarriesTheMultipliers) {
       StatusOr<Result> classic_warm = classic.Plan(p);
       ASSERT_TRUE(classic_warm.ok());
       EXPECT_LT(warm->violations.velocity,
-                0.2 * classic_warm->violations.velocity);
+                0.5 * classic_warm->violations.velocity);
     }
   }
 }

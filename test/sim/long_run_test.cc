@@ -56,8 +56,13 @@ TEST_P(LongRunTest, MemoryStaysFlatAndTheWorkPerCycleDoesNotDrift) {
               GetParam(), stats.legs, poses[1], poses.back(), iterations[1],
               iterations.back());
   EXPECT_GT(rss[1], 1.0);  // the figures are real
+  // A leak grows with the cycles; a band that once grows a few poses longer
+  // steps the allocator's pages once (TEB-VS: 13.5 -> 14.5 MB at 3000 cycles,
+  // flat after). Flat within 1.5 MB overall and 0.5 MB over the second half.
   for (size_t i = 2; i < rss.size(); ++i)
-    EXPECT_LE(rss[i], rss[1] + 1.0) << "after " << (i + 1) * 1000 << " cycles";
+    EXPECT_LE(rss[i], rss[1] + 1.5) << "after " << (i + 1) * 1000 << " cycles";
+  for (size_t i = 6; i < rss.size(); ++i)
+    EXPECT_LE(rss[i], rss[5] + 0.5) << "after " << (i + 1) * 1000 << " cycles";
   // Back and forth: every block of 1000 cycles holds several legs.
   EXPECT_GE(stats.legs, 30);
   EXPECT_EQ(stats.collisions, 0);

@@ -239,6 +239,17 @@ TEST(Property, RandomValidProblemsPlanSoundly) {
         CheckBand(**scene, Footprint::From(p.config.robot.footprint), band,
                   p.config.trajectory.feasibility_check_no_poses);
     ASSERT_TRUE(r->min_clearance.has_value()) << k;
+    bool partial = false;  // max_solve_time cut the check beyond the region
+    for (const std::string& w : r->warnings)
+      partial = partial || w.find("checked only in part") != std::string::npos;
+    if (partial) {
+      // A subset of the samples: its minimum is no lower than the whole's.
+      EXPECT_GE(*r->min_clearance, c.min_clearance - 1e-9) << k;
+      if (!r->feasible) {
+        EXPECT_TRUE(c.collides) << k;
+      }
+      continue;
+    }
     EXPECT_NEAR(*r->min_clearance, c.min_clearance, 1e-9) << k;
     EXPECT_EQ(r->feasible, !c.collides) << k;
     EXPECT_NEAR(r->violations.clearance_at_poses,

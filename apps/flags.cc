@@ -36,6 +36,9 @@ DEFINE_string(by, "", "sweep-summary: group rows by these parameters");
 DEFINE_string(metric, "solve_time_ms",
               "sweep-summary: the metric that picks the best setting and is "
               "plotted");
+DEFINE_string(admm_svg, "",
+              "solve: draw the ADMM history (residuals, tolerances, rho) "
+              "here");
 DEFINE_string(svg, "",
               "solve: draw the solution here; sweep-summary: write the plot "
               "of --metric here");
@@ -277,12 +280,15 @@ std::string HelpText(const std::string& command) {
   std::ostringstream o;
   o << "Usage:\n"
     << "  tebvs solve [PROBLEM.json] [--out FILE] [--svg PLOT.svg] "
-       "[--method=teb|teb_vs] [--PARAM=VALUE ...]\n"
+       "[--admm_svg PLOT.svg]\n"
+    << "        [--method=teb|teb_vs] [--PARAM=VALUE ...]\n"
     << "      Plans for PROBLEM.json (without it: the embedded demo problem, "
        "the paper's\n"
     << "      rotate-then-drive case) and prints the result JSON, or writes it "
        "to FILE;\n"
-    << "      --svg draws the solution over the obstacles and map.\n"
+    << "      --svg draws the solution over the obstacles and map, "
+       "--admm_svg TEB-VS's ADMM\n"
+    << "      history (residuals, tolerances, rho).\n"
     << "  tebvs simulate [SCENARIO.json] --out_dir DIR "
        "[--planners=dwa,teb,teb_vs] [--seeds=N]\n"
     << "        [--threads=N] [--PARAM=VALUE ...]\n"
@@ -316,6 +322,8 @@ std::string HelpText(const std::string& command) {
     << "  --method (string) default from the file: teb or teb_vs\n"
     << "  --svg (string) default \"\": solve: draw the solution here; "
        "sweep-summary: the plot\n"
+    << "  --admm_svg (string) default \"\": solve: draw the ADMM history "
+       "here\n"
     << "  --out_dir (string): simulate: the output folder\n"
     << "  --planners (string) default from the scenario: simulate: of "
        "dwa,teb,teb_vs\n"

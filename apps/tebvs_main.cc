@@ -61,14 +61,23 @@ int Solve(const ParsedArgs& args) {
   // The outputs are checked before any work: not a directory, not the input.
   const std::string out = FlagString("out");
   const std::string svg = FlagString("svg");
+  const std::string admm_svg = FlagString("admm_svg");
   for (const auto& [flag, path] :
-       {std::pair{"--out", out}, std::pair{"--svg", svg}}) {
+       {std::pair{"--out", out}, std::pair{"--svg", svg},
+        std::pair{"--admm_svg", admm_svg}}) {
     if (path.empty()) continue;
     if (StatusOr<OutputKind> k = CheckOutputPath(path, inputs); !k.ok())
       return OutputError(flag, k.status());
   }
-  if (!out.empty() && !svg.empty() && SameOutputFile(out, svg))
-    return Usage("--out and --svg name the same file");
+  const std::vector<std::string> outputs = {out, svg, admm_svg};
+  for (size_t a = 0; a < outputs.size(); ++a) {
+    for (size_t b = a + 1; b < outputs.size(); ++b) {
+      if (!outputs[a].empty() && !outputs[b].empty() &&
+          SameOutputFile(outputs[a], outputs[b]))
+        return Usage("--out, --svg and --admm_svg name the same file: " +
+                     outputs[b]);
+    }
+  }
   Planner planner = MakePlanner();
   StatusOr<Result> result = planner.Plan(problem);
   if (!result.ok()) {
@@ -87,6 +96,8 @@ int Solve(const ParsedArgs& args) {
   if (!out.empty()) written = files.Add(out, json);
   if (written.ok() && !svg.empty())
     written = files.Add(svg, SolutionSvg(problem, *result));
+  if (written.ok() && !admm_svg.empty())
+    written = files.Add(admm_svg, AdmmHistorySvg(*result, problem.config.admm));
   if (written.ok()) written = files.Commit();
   if (!written.ok()) {
     std::cerr << "tebvs: " << written.message() << "\n";

@@ -474,4 +474,56 @@ std::string SolutionSvg(const Problem& problem, const Result& result) {
   return SvgPlot::Document({&plot, &pv});
 }
 
+std::string AdmmHistorySvg(const Result& result, const AdmmOptions& admm) {
+  const std::vector<AdmmIteration>& h = result.admm_history;
+  auto lg = [](double v) { return std::log10(std::max(v, 1e-12)); };
+  double lo = std::min(lg(admm.primal_tolerance), lg(admm.dual_tolerance));
+  double hi = std::max(lg(admm.primal_tolerance), lg(admm.dual_tolerance));
+  double rho_lo = lg(admm.rho), rho_hi = lg(admm.rho);
+  std::vector<Vec2> primal, dual, rho;
+  for (const AdmmIteration& it : h) {
+    primal.push_back(
+        {static_cast<double>(it.iteration), lg(it.primal_residual)});
+    dual.push_back({static_cast<double>(it.iteration), lg(it.dual_residual)});
+    rho.push_back({static_cast<double>(it.iteration), lg(it.rho)});
+    lo = std::min({lo, primal.back().y, dual.back().y});
+    hi = std::max({hi, primal.back().y, dual.back().y});
+    rho_lo = std::min(rho_lo, rho.back().y);
+    rho_hi = std::max(rho_hi, rho.back().y);
+  }
+  const double n = std::max<double>(1.0, static_cast<double>(h.size()));
+  SvgPlot::Options opt;
+  opt.height = 360;
+  opt.title = "ADMM residuals (" + std::string(PlanStatusName(result.status)) +
+              ", " + std::to_string(h.size()) + " iterations)";
+  if (h.empty())
+    opt.title = "No ADMM iterations (classic TEB or a classic round only)";
+  opt.x_label = "ADMM iteration";
+  opt.y_label = "log10 residual";
+  SvgPlot res(opt, 0.0, n, lo - 0.5, hi + 0.5);
+  res.Polyline(
+      {{0.0, lg(admm.primal_tolerance)}, {n, lg(admm.primal_tolerance)}},
+      SvgPlot::Color(0), 1.0, "6,4");
+  res.Legend("primal tolerance", SvgPlot::Color(0), "6,4");
+  res.Polyline({{0.0, lg(admm.dual_tolerance)}, {n, lg(admm.dual_tolerance)}},
+               SvgPlot::Color(1), 1.0, "2,3");
+  res.Legend("dual tolerance", SvgPlot::Color(1), "2,3");
+  if (!h.empty()) {
+    res.Polyline(primal, SvgPlot::Color(0));
+    res.Legend("primal residual", SvgPlot::Color(0));
+    res.Polyline(dual, SvgPlot::Color(1));
+    res.Legend("dual residual", SvgPlot::Color(1));
+  }
+  SvgPlot::Options ropt = opt;
+  ropt.height = 240;
+  ropt.title = "Penalty";
+  ropt.y_label = "log10 rho";
+  SvgPlot pen(ropt, 0.0, n, rho_lo - 0.5, rho_hi + 0.5);
+  if (!h.empty()) {
+    pen.Polyline(rho, SvgPlot::Color(2));
+    pen.Legend("rho", SvgPlot::Color(2));
+  }
+  return SvgPlot::Document({&res, &pen});
+}
+
 }  // namespace tebvs

@@ -63,6 +63,10 @@ std::string VelocitySvg(const std::vector<std::string>& planners,
 // One planned trajectory over its problem's obstacles and map, with the
 // footprint along it, and its v and omega over time.
 std::string SolutionSvg(const Problem& problem, const Result& result);
+// A TEB-VS plan's ADMM history: log10 of the primal and dual residuals per
+// iteration with their tolerances (dashed), and log10 rho below. A plan
+// without ADMM iterations (classic TEB) gives the axes and a note.
+std::string AdmmHistorySvg(const Result& result, const AdmmOptions& admm);
 
 }  // namespace tebvs
 

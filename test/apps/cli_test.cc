@@ -216,6 +216,27 @@ TEST(Cli, TebVsRunsTheAdmmCoordinator) {
   EXPECT_EQ(j["admm_history"][0]["iteration"], 1);
 }
 
+// tebvs solve --admm_svg: the ADMM history of a TEB-VS plan, checked with
+// the other outputs (one file under two names is refused before planning).
+TEST(Cli, AdmmSvgDrawsTheHistory) {
+  const std::string svg = ::testing::TempDir() + "/tebvs_cli_admm.svg";
+  std::remove(svg.c_str());
+  ProgramRun r = Tebvs(
+      "solve examples/paper_case.json --method=teb_vs "
+      "--admm_svg " +
+      svg + " --out " + svg + ".json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string text = Slurp(svg);
+  EXPECT_NE(text.find(">primal residual<"), std::string::npos);
+  EXPECT_NE(text.find(">rho<"), std::string::npos);
+  r = Tebvs("solve examples/paper_case.json --admm_svg " + svg + " --out " +
+            svg);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("name the same file"), std::string::npos);
+  std::remove(svg.c_str());
+  std::remove((svg + ".json").c_str());
+}
+
 TEST(Cli, UnwritableOutputIsExitCode1) {
   const ProgramRun r =
       Tebvs("solve examples/straight.json --out /nonexistent/dir/out.json");

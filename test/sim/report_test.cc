@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -167,6 +168,39 @@ TEST(SvgTest, PathsAndSolutionPlotsHaveAxesAndLegends) {
     EXPECT_NE(sol.find(s), std::string::npos) << s;
   }
   EXPECT_EQ(XmlEscape("a<b & \"c\">"), "a&lt;b &amp; &quot;c&quot;&gt;");
+}
+
+// The ADMM history plot: residuals and rho per iteration, the tolerances
+// dashed, every series in the legend.
+TEST(Report, AdmmHistorySvgDrawsResidualsToleranceAndRho) {
+  Result r;
+  r.method = Method::kTebVs;
+  r.status = PlanStatus::kIterationLimit;
+  r.admm_history = {{1, 0, 0, 1e-1, 1e-2, 10, 1},
+                    {2, 0, 0, 1e-3, 1e-3, 20, 1},
+                    {3, 0, 0, 1e-5, 1e-4, 40, 1}};
+  AdmmOptions admm;
+  const std::string svg = AdmmHistorySvg(r, admm);
+  for (const char* s :
+       {">primal residual<", ">dual residual<", ">primal tolerance<",
+        ">dual tolerance<", ">rho<", "log10 residual", "log10 rho",
+        "ADMM iteration", "3 iterations"}) {
+    EXPECT_NE(svg.find(s), std::string::npos) << s;
+  }
+  // Two tolerance lines of 2 points, primal, dual and rho of 3 points each.
+  int lines = 0, three = 0;
+  for (size_t at = svg.find("<polyline"); at != std::string::npos;
+       at = svg.find("<polyline", at + 1)) {
+    ++lines;
+    const size_t q = svg.find("points=\"", at) + 8;
+    const std::string pts = svg.substr(q, svg.find('"', q) - q);
+    three += std::count(pts.begin(), pts.end(), ',') == 3;
+  }
+  EXPECT_EQ(lines, 5);
+  EXPECT_EQ(three, 3);
+  const std::string none = AdmmHistorySvg(Result(), admm);
+  EXPECT_NE(none.find("No ADMM iterations"), std::string::npos);
+  EXPECT_EQ(none.find(">primal residual<"), std::string::npos);
 }
 
 }  // namespace

@@ -235,9 +235,6 @@ int RunSweep(const std::vector<std::string>& inputs) {
 
   StatusOr<std::vector<std::string>> files = ExpandInputs(inputs);
   if (!files.ok()) return Usage(files.status().message());
-  // A regular file (it is appended to and read back on resume), not an input.
-  if (Status s = CheckOutputPath(out_path, *files, true).status(); !s.ok())
-    return OutputError("--out", s);
   // Problems or scenarios (tebvs simulate files), not both.
   const bool scenarios = IsScenarioFile(files->front());
   for (const std::string& f : *files) {
@@ -288,7 +285,8 @@ int RunSweep(const std::vector<std::string>& inputs) {
                      (scenarios ? ScenarioMessage(s.message()) : s.message()));
     }
   }
-  // The map files read are inputs too.
+  // A regular file (it is appended to and read back on resume), not an input
+  // (the map files read included); checked before any job runs.
   if (Status s = CheckOutputPath(out_path, read_files, true).status(); !s.ok())
     return OutputError("--out", s);
   std::vector<SweepJob> all =

@@ -5,10 +5,8 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <initializer_list>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "core/file_io.h"
 #include "core/geometry.h"
@@ -512,15 +510,6 @@ Scenario ReadScenario(const json& root, const std::string& base_dir) {
   return sc;
 }
 
-std::string StripNlohmannPrefix(const std::string& what) {
-  // "[json.exception.parse_error.101] parse error at line 1, ..." -> "parse
-  // error at line 1, ..."
-  const size_t close = what.find("] ");
-  return (!what.empty() && what[0] == '[' && close != std::string::npos)
-             ? what.substr(close + 2)
-             : what;
-}
-
 // Parses `text` as JSON and reads it with `read` (which throws JsonError
 // for a bad field); `what` names the document in other errors.
 template <typename T, typename Read>
@@ -534,7 +523,7 @@ StatusOr<T> ParseDocument(const std::string& text, const char* what,
     return InvalidArgumentError(e.path + ": " + e.what);
   } catch (const json::exception& e) {
     return InvalidArgumentError(std::string("invalid ") + what + ": " +
-                                StripNlohmannPrefix(e.what()));
+                                StripJsonExceptionPrefix(e.what()));
   }
 }
 

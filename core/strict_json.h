@@ -109,6 +109,15 @@ class StrictSax : public nlohmann::detail::json_sax_dom_parser<Json> {
 
 }  // namespace strict_json_internal
 
+// "[json.exception.parse_error.101] parse error at ..." -> "parse error at
+// ...": nlohmann's messages without their exception tag.
+inline std::string StripJsonExceptionPrefix(const std::string& what) {
+  const size_t close = what.find("] ");
+  return !what.empty() && what[0] == '[' && close != std::string::npos
+             ? what.substr(close + 2)
+             : what;
+}
+
 // Parses `text` into `out` (nlohmann::json or ordered_json). Messages:
 // "invalid JSON: ...", "/a/b: key \"k\" appears twice in one object",
 // "/a/b: nested deeper than 64 levels".
@@ -126,13 +135,10 @@ Status ParseStrictJson(const std::string& text, Json* out) {
   } catch (const strict_json_internal::Reject& r) {
     return InvalidArgumentError(r.message);
   } catch (const typename Json::exception& e) {
-    const std::string what = e.what();
-    // "[json.exception.parse_error.101] parse error at ..." -> "parse error
-    // at ...".
-    const size_t close = what.find("] ");
-    return InvalidArgumentError("invalid JSON: " + (close != std::string::npos
-                                                        ? what.substr(close + 2)
-                                                        : what));
+    // nlohmann quotes what it read last: clipped (a 100 kB token otherwise).
+    return InvalidArgumentError(
+        "invalid JSON: " +
+        ClipForMessage(StripJsonExceptionPrefix(e.what()), 200));
   }
   return Status::Ok();
 }

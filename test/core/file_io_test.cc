@@ -197,6 +197,17 @@ TEST(StrictJson, RejectsNulDuplicateKeysAndDeepNesting) {
   std::string ok64 = std::string(64, '[') + std::string(64, ']');
   EXPECT_TRUE(ParseStrictJson(ok64, &j).ok());
   EXPECT_FALSE(ParseStrictJson("{\"a\": 1} x", &j).ok());
+  // nlohmann quotes the token it read: a 100 kB one is clipped, and so is a
+  // 100 kB duplicate key.
+  Status bad = ParseStrictJson("\"" + std::string(100000, 'x') + "\x01\"", &j);
+  ASSERT_FALSE(bad.ok());
+  EXPECT_LT(bad.message().size(), 400u);
+  const std::string key(100000, 'k');
+  Status dup_long =
+      ParseStrictJson("{\"" + key + "\": 1, \"" + key + "\": 2}", &j);
+  ASSERT_FALSE(dup_long.ok());
+  EXPECT_LT(dup_long.message().size(), 400u);
+  EXPECT_NE(dup_long.message().find("appears twice"), std::string::npos);
   nlohmann::ordered_json o;
   EXPECT_FALSE(ParseStrictJson(R"({"k": 1, "k": 1})", &o).ok());
 }

@@ -7,6 +7,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/options.h"
@@ -48,7 +49,13 @@ struct Violations {
   double clearance = 0.0;  // m below min_obstacle_dist, poses and between
   double clearance_at_poses = 0.0;  // the same at the poses only
   double turning_radius = 0.0;      // m below min_turning_radius (car-like)
+  // Families added to the table in core/families.h as TEBVS_EXTRA, by name.
+  std::map<std::string, double> extra;
 };
+// Every figure of `v` by name, in the order of the result JSON: the fields
+// above, then `extra`.
+std::vector<std::pair<std::string, double>> NamedViolations(
+    const Violations& v);
 
 struct PlanStats {
   int poses = 0;

@@ -1,6 +1,6 @@
 // Quantities derived from a band: per-segment velocities, the trajectory with
-// time stamps, and the limit violations of the returned band (method.md section
-// 1 formulas, core/se2.h).
+// time stamps (method.md section 1 formulas, core/se2.h). The limit violations
+// come from the term table's functors: teb/violations.h.
 #ifndef TEBVS_CORE_TRAJECTORY_H_
 #define TEBVS_CORE_TRAJECTORY_H_
 
@@ -26,12 +26,6 @@ std::vector<SegmentVelocity> SegmentVelocities(const Band& band,
 // velocity.
 std::vector<TrajectoryPoint> MakeTrajectory(const Band& band,
                                             const Problem& problem);
-
-// The largest excess over every limit of the robot (velocity, acceleration
-// including the start acceleration from the measured start velocity and the
-// goal acceleration towards the goal velocity, kinematics, turning radius).
-// Clearance is filled in by collision/.
-Violations ComputeViolations(const Band& band, const Problem& problem);
 
 // max_vel_trans as used: 0 means max_vel_x.
 double EffectiveMaxVelTrans(const RobotOptions& robot);

@@ -25,6 +25,7 @@
 #include "teb/detour.h"
 #include "teb/round_solver.h"
 #include "teb/teb_problem.h"
+#include "teb/violations.h"
 
 namespace tebvs {
 

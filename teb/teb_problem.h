@@ -16,6 +16,7 @@
 #include "ceres/problem.h"
 #include "collision/scene.h"
 #include "core/band.h"
+#include "core/families.h"
 #include "core/footprint.h"
 #include "core/problem.h"
 #include "costs/penalty_spec.h"
@@ -44,22 +45,6 @@ struct ObstacleTerms {
   std::vector<double> stamps;
 };
 
-// Constraint families, as named in admm.split.
-enum class Family : int8_t {
-  kVelocity,
-  kAngularVelocity,
-  kAcceleration,
-  kAngularAcceleration,
-  kClearance,
-  kDynamicClearance,
-  kTurningRadius,
-  kForwardDrive,
-  kKinematics,
-  kCount
-};
-constexpr int kNumFamilies = static_cast<int>(Family::kCount);
-const char* FamilyName(Family f);
-
 // Which families take the split (augmented-Lagrangian) form: admm.split by
 // name; the preset "paper" splits the velocity limits (linear and angular: the
 // paper's velocity edge); neither given: all families.
@@ -67,6 +52,14 @@ std::array<bool, kNumFamilies> SplitFamilies(const AdmmOptions& admm);
 
 // One split constraint component and its state, for the ADMM coordinator
 // (admm/).
+// The state pointers a split residual block reads (TebProblem::BindSplit).
+struct SplitBinding {
+  double* slack = nullptr;  // null: the slack is minimized with x
+  double* multiplier = nullptr;
+  const double* rho = nullptr;  // rho, or gamma for an equality
+  const bool* value_mode = nullptr;
+};
+
 struct SplitComponent {
   Family family;
   bool equality;       // uses gamma and no slack
@@ -114,15 +107,14 @@ class TebProblem {
   BandedLevenbergMarquardt MakeBandedSolver() const;
 
  private:
+  friend class TermBuilder;  // the term table adds the blocks (teb/terms.h)
   void Add(const char* term, ceres::CostFunction* cost,
            std::vector<double*> blocks);
-  // Marks the components of the next residual block whose family is split and
-  // gives them state storage. `family[i] < 0`: never split (e.g. the inflation
-  // buffer).
-  template <int N>
-  PenaltySpec<N> Bind(PenaltySpec<N> spec, const char* term, bool equality,
-                      const std::array<int, N>& family, int anchor_pose,
-                      int obstacle = -1);
+  // Gives the `n` components of the next residual block marked in `split`
+  // state storage and records them; `family[i]` is component i's family.
+  SplitBinding BindSplit(int n, const bool* split, const char* term,
+                         bool equality, const int* family, int anchor_pose,
+                         int obstacle);
   int OffsetOf(const double* block) const;
 
   std::unique_ptr<DtLowerBoundManifold> dt_manifold_;  // outlives problem_
@@ -130,7 +122,6 @@ class TebProblem {
   std::unique_ptr<ceres::Problem> problem_;
   std::vector<std::pair<const char*, ceres::ResidualBlockId>> blocks_;
   std::vector<BandResidualBlock> band_blocks_;
-  const std::array<bool, kNumFamilies>* split_families_ = nullptr;
   std::vector<std::unique_ptr<double[]>>
       split_storage_;  // per block: N slacks, N multipliers
   std::vector<SplitComponent> split_;

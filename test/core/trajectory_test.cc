@@ -13,35 +13,6 @@ Band HandBand() {
   return b;
 }
 
-TEST(ComputeViolations, LargestExcessPerLimit) {
-  Problem p;
-  p.config.robot.max_vel_x = 0.5;
-  p.config.robot.max_vel_theta = 0.3;
-  p.config.robot.acc_lim_x = 0.5;
-  p.config.robot.acc_lim_theta = 0.5;
-  const Violations v = ComputeViolations(HandBand(), p);
-  EXPECT_NEAR(v.velocity, 0.1, 1e-12);          // 0.6 - 0.5
-  EXPECT_NEAR(v.angular_velocity, 0.2, 1e-12);  // 0.5 - 0.3
-  // Start: 0 -> 0.6 in 1 s = 0.6; middle: 2 (0.2 - 0.6) / 2 = -0.4; goal: -0.2
-  // / 1.
-  EXPECT_NEAR(v.acceleration, 0.1, 1e-12);
-  // omega: 0 -> 0 -> 0.5 -> 0: middle 0.5, goal -0.5: within 0.5.
-  EXPECT_NEAR(v.angular_acceleration, 0.0, 1e-12);
-  // Segment 2 turns 0.5 rad over 0.2 m straight ahead: not an arc.
-  double a[3] = {0.6, 0, 0}, b[3] = {0.8, 0, 0.5};
-  EXPECT_NEAR(v.kinematics, std::abs(NonholonomicResidual(a, b)), 1e-15);
-  EXPECT_GT(v.kinematics, 0.0);
-  EXPECT_EQ(v.turning_radius, 0.0);  // diff-drive
-}
-
-TEST(ComputeViolations, CarLikeTurningRadius) {
-  Problem p;
-  p.config.robot.kinematics = Kinematics::kCarLike;
-  p.config.robot.min_turning_radius = 1.0;
-  EXPECT_NEAR(ComputeViolations(HandBand(), p).turning_radius, 1.0 - 0.2 / 0.5,
-              1e-12);
-}
-
 TEST(MakeTrajectory, TimeStampsAndSegmentVelocities) {
   Problem p;
   p.goal.v = 0.1;

@@ -17,6 +17,7 @@
 #include "core/footprint.h"
 #include "core/trajectory.h"
 #include "core/validate.h"
+#include "teb/violations.h"
 
 namespace tebvs {
 namespace {

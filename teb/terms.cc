@@ -1,0 +1,368 @@
+// The term table: one Visit function per term, in assembly order.
+#include "teb/terms.h"
+
+#include <utility>
+
+#include "core/trajectory.h"
+#include "costs/acceleration.h"
+#include "costs/forward_drive.h"
+#include "costs/kinematics.h"
+#include "costs/obstacle.h"
+#include "costs/omni_acceleration.h"
+#include "costs/omni_velocity.h"
+#include "costs/shortest_path.h"
+#include "costs/time_optimal.h"
+#include "costs/turning_radius.h"
+#include "costs/velocity.h"
+#include "costs/via_point.h"
+#include "teb/teb_problem.h"
+#include "teb/violations.h"
+
+namespace tebvs {
+
+TermBuilder::TermBuilder(TebProblem* teb, Band* band, const Problem& problem,
+                         const ObstacleTerms* obstacles,
+                         const std::array<bool, kNumFamilies>* split,
+                         const std::vector<int>* via_attachment)
+    : teb_(teb),
+      band_(band),
+      problem_(problem),
+      obstacles_(obstacles),
+      split_(split),
+      via_(via_attachment) {}
+
+// The band is only read: Constraint() evaluates the functors on its values.
+TermBuilder::TermBuilder(const Band& band, const Problem& problem,
+                         Violations* out)
+    : band_(const_cast<Band*>(&band)), problem_(problem), out_(out) {}
+
+bool TermBuilder::On(bool weighted,
+                     std::initializer_list<Family> families) const {
+  if (!assembling()) return true;
+  if (weighted) return true;
+  for (Family f : families) {
+    if (Splits(f)) return true;
+  }
+  return false;
+}
+
+double* TermBuilder::obstacle_weight_scale() {
+  return teb_->obstacle_weight_scale();
+}
+
+void TermBuilder::AddBlock(const char* term, ceres::CostFunction* cost,
+                           std::vector<double*> blocks) {
+  teb_->Add(term, cost, std::move(blocks));
+}
+
+template <int N>
+PenaltySpec<N> TermBuilder::BindSplit(const PenaltySpec<N>& spec,
+                                      const char* term, bool equality,
+                                      const std::array<int, N>& family,
+                                      int anchor, int obstacle) {
+  PenaltySpec<N> out = spec;
+  if (split_ == nullptr) return out;
+  bool any = false;
+  for (int i = 0; i < N; ++i) {
+    out.split[i] = family[i] >= 0 && (*split_)[family[i]];
+    any = any || out.split[i];
+  }
+  if (!any) return out;
+  const SplitBinding bind = teb_->BindSplit(N, out.split.data(), term, equality,
+                                            family.data(), anchor, obstacle);
+  out.slack = bind.slack;
+  out.multiplier = bind.multiplier;
+  out.rho = bind.rho;
+  out.value_mode = bind.value_mode;
+  return out;
+}
+
+namespace {
+
+constexpr int kV = static_cast<int>(Family::kVelocity);
+constexpr int kW = static_cast<int>(Family::kAngularVelocity);
+constexpr int kA = static_cast<int>(Family::kAcceleration);
+constexpr int kAA = static_cast<int>(Family::kAngularAcceleration);
+constexpr int kC = static_cast<int>(Family::kClearance);
+constexpr int kDC = static_cast<int>(Family::kDynamicClearance);
+constexpr int kTR = static_cast<int>(Family::kTurningRadius);
+constexpr int kFD = static_cast<int>(Family::kForwardDrive);
+constexpr int kK = static_cast<int>(Family::kKinematics);
+
+bool Omni(const TermBuilder& b) {
+  return b.robot().kinematics == Kinematics::kOmni;
+}
+
+// Velocity limits of every segment (teb_local_planner: EdgeVelocity,
+// EdgeVelocityHolonomic). teb_local_planner applies no epsilon to the lateral
+// limit (vy is often near zero).
+void VisitVelocity(TermBuilder& b) {
+  const RobotOptions& r = b.robot();
+  const OptimizationOptions& o = b.weights();
+  const bool omni = Omni(b);
+  if (!b.On(o.weight_max_vel_x > 0 || o.weight_max_vel_theta > 0 ||
+                (omni && o.weight_max_vel_y > 0),
+            {Family::kVelocity, Family::kAngularVelocity}))
+    return;
+  const double eps = b.eps();
+  const double wx = o.weight_max_vel_x, wy = o.weight_max_vel_y,
+               wt = o.weight_max_vel_theta;
+  for (int i = 0; i < b.num_intervals(); ++i) {
+    if (omni) {
+      const OmniVelocityConstraint c{r.max_vel_x, r.max_vel_x_backwards,
+                                     r.max_vel_y, r.max_vel_theta,
+                                     EffectiveMaxVelTrans(r)};
+      b.Constraint(
+          "velocity", c,
+          [&](const PenaltySpec<7>& s) {
+            return CreateOmniVelocityPenalty(c, s);
+          },
+          MakeSpec<7>({wx, wx, wy, wy, wt, wt, wx},
+                      {eps, eps, 0, 0, eps, eps, eps}),
+          {kV, kV, kV, kV, kW, kW, kV}, i, -1, b.pose(i), b.pose(i + 1),
+          b.dt(i));
+    } else {
+      const VelocityConstraint c{r.max_vel_x, r.max_vel_x_backwards,
+                                 r.max_vel_theta};
+      b.Constraint(
+          "velocity", c,
+          [&](const PenaltySpec<4>& s) { return CreateVelocityPenalty(c, s); },
+          MakeSpec<4>({wx, wx, wt, wt}, {eps, eps, eps, eps}), {kV, kV, kW, kW},
+          i, -1, b.pose(i), b.pose(i + 1), b.dt(i));
+    }
+  }
+}
+
+// Acceleration of an omni robot: from the measured start velocity, between
+// segments, to the goal velocity.
+void VisitOmniAcceleration(TermBuilder& b, const PenaltySpec<6>& spec) {
+  const RobotOptions& r = b.robot();
+  const Problem& p = b.problem();
+  const int n = b.num_intervals();
+  const OmniAccelerationLimits lim{r.acc_lim_x, r.acc_lim_y, r.acc_lim_theta};
+  const std::array<int, 6> fam = {kA, kA, kA, kA, kAA, kAA};
+  const OmniAccelerationStartConstraint start{lim, p.start.v, p.start.vy,
+                                              p.start.omega};
+  b.Constraint(
+      {"acceleration", "acceleration_start"}, start,
+      [&](const PenaltySpec<6>& s) {
+        return CreateOmniAccelerationStartPenalty(start, s);
+      },
+      spec, fam, 0, -1, b.pose(0), b.pose(1), b.dt(0));
+  const OmniAccelerationConstraint mid{lim};
+  for (int i = 0; i + 1 < n; ++i) {
+    b.Constraint(
+        "acceleration", mid,
+        [&](const PenaltySpec<6>& s) {
+          return CreateOmniAccelerationPenalty(mid, s);
+        },
+        spec, fam, i, -1, b.pose(i), b.pose(i + 1), b.pose(i + 2), b.dt(i),
+        b.dt(i + 1));
+  }
+  const OmniAccelerationGoalConstraint goal{lim, p.goal.v};
+  b.Constraint(
+      {"acceleration", "acceleration_goal"}, goal,
+      [&](const PenaltySpec<6>& s) {
+        return CreateOmniAccelerationGoalPenalty(goal, s);
+      },
+      spec, fam, n - 1, -1, b.pose(n - 1), b.pose(n), b.dt(n - 1));
+}
+
+// Acceleration of a diff-drive or car-like robot (teb_local_planner:
+// EdgeAcceleration, EdgeAccelerationStart, EdgeAccelerationGoal).
+void VisitDiffAcceleration(TermBuilder& b, const PenaltySpec<4>& spec) {
+  const RobotOptions& r = b.robot();
+  const Problem& p = b.problem();
+  const int n = b.num_intervals();
+  const std::array<int, 4> fam = {kA, kA, kAA, kAA};
+  const AccelerationStartConstraint start{r.acc_lim_x, r.acc_lim_theta,
+                                          p.start.v, p.start.omega};
+  b.Constraint(
+      {"acceleration", "acceleration_start"}, start,
+      [&](const PenaltySpec<4>& s) {
+        return CreateAccelerationStartPenalty(start, s);
+      },
+      spec, fam, 0, -1, b.pose(0), b.pose(1), b.dt(0));
+  const AccelerationConstraint mid{r.acc_lim_x, r.acc_lim_theta};
+  for (int i = 0; i + 1 < n; ++i) {
+    b.Constraint(
+        "acceleration", mid,
+        [&](const PenaltySpec<4>& s) {
+          return CreateAccelerationPenalty(mid, s);
+        },
+        spec, fam, i, -1, b.pose(i), b.pose(i + 1), b.pose(i + 2), b.dt(i),
+        b.dt(i + 1));
+  }
+  const AccelerationGoalConstraint goal{r.acc_lim_x, r.acc_lim_theta, p.goal.v};
+  b.Constraint(
+      {"acceleration", "acceleration_goal"}, goal,
+      [&](const PenaltySpec<4>& s) {
+        return CreateAccelerationGoalPenalty(goal, s);
+      },
+      spec, fam, n - 1, -1, b.pose(n - 1), b.pose(n), b.dt(n - 1));
+}
+
+void VisitAcceleration(TermBuilder& b) {
+  const OptimizationOptions& o = b.weights();
+  const bool omni = Omni(b);
+  if (b.num_intervals() < 1 ||
+      !b.On(o.weight_acc_lim_x > 0 || o.weight_acc_lim_theta > 0 ||
+                (omni && o.weight_acc_lim_y > 0),
+            {Family::kAcceleration, Family::kAngularAcceleration}))
+    return;
+  const double eps = b.eps();
+  const double wx = o.weight_acc_lim_x, wy = o.weight_acc_lim_y,
+               wt = o.weight_acc_lim_theta;
+  if (omni) {
+    VisitOmniAcceleration(b, MakeSpec<6>({wx, wx, wy, wy, wt, wt},
+                                         {eps, eps, eps, eps, eps, eps}));
+  } else {
+    VisitDiffAcceleration(b,
+                          MakeSpec<4>({wx, wx, wt, wt}, {eps, eps, eps, eps}));
+  }
+}
+
+// The non-holonomic equality (diff-drive, car-like).
+void VisitKinematics(TermBuilder& b) {
+  const OptimizationOptions& o = b.weights();
+  if (Omni(b) || !b.On(o.weight_kinematics_nh > 0, {Family::kKinematics}))
+    return;
+  const KinematicsConstraint c;
+  for (int i = 0; i < b.num_intervals(); ++i) {
+    b.Constraint(
+        "kinematics", c,
+        [](const PenaltySpec<1>& s) { return CreateKinematicsPenalty(s); },
+        MakeSpec<1>({o.weight_kinematics_nh}, {0.0}), {kK}, i, -1, b.pose(i),
+        b.pose(i + 1));
+  }
+}
+
+// Forward drive (diff-drive; teb_local_planner's car-like edge has none: a
+// car may reverse).
+void VisitForwardDrive(TermBuilder& b) {
+  const OptimizationOptions& o = b.weights();
+  if (b.robot().kinematics != Kinematics::kDiffDrive ||
+      !b.On(o.weight_kinematics_forward_drive > 0, {Family::kForwardDrive}))
+    return;
+  const ForwardDriveConstraint c;
+  for (int i = 0; i < b.num_intervals(); ++i) {
+    b.Constraint(
+        "forward_drive", c,
+        [](const PenaltySpec<1>& s) { return CreateForwardDrivePenalty(s); },
+        MakeSpec<1>({o.weight_kinematics_forward_drive}, {0.0}), {kFD}, i, -1,
+        b.pose(i), b.pose(i + 1));
+  }
+}
+
+// Turning radius (car-like).
+void VisitTurningRadius(TermBuilder& b) {
+  const OptimizationOptions& o = b.weights();
+  if (b.robot().kinematics != Kinematics::kCarLike ||
+      !b.On(o.weight_kinematics_turning_radius > 0, {Family::kTurningRadius}))
+    return;
+  const TurningRadiusConstraint c{b.robot().min_turning_radius};
+  for (int i = 0; i < b.num_intervals(); ++i) {
+    b.Constraint(
+        "turning_radius", c,
+        [&](const PenaltySpec<1>& s) {
+          return CreateTurningRadiusPenalty(c, s);
+        },
+        MakeSpec<1>({o.weight_kinematics_turning_radius}, {0.0}), {kTR}, i, -1,
+        b.pose(i), b.pose(i + 1));
+  }
+}
+
+void VisitTimeOptimal(TermBuilder& b) {
+  const double w = b.weights().weight_optimaltime;
+  for (int i = 0; w > 0 && i < b.num_intervals(); ++i) {
+    b.Objective("time_optimal", [&] { return TimeOptimalCost::Create(w); },
+                {b.dt(i)});
+  }
+}
+
+void VisitShortestPath(TermBuilder& b) {
+  const double w = b.weights().weight_shortest_path;
+  for (int i = 0; w > 0 && i < b.num_intervals(); ++i) {
+    b.Objective("shortest_path", [&] { return ShortestPathCost::Create(w); },
+                {b.pose(i), b.pose(i + 1)});
+  }
+}
+
+// Obstacles: clearance with inflation, static or moving (predicted at the
+// pose's time stamp). Only the clearance component grows with
+// weight_adapt_factor, as in teb_local_planner. Assembly only: the reported
+// clearance comes from the exact check of the whole band (CheckBand), which
+// also samples between poses.
+void VisitObstacles(TermBuilder& b) {
+  const ObstacleTerms* obs = b.obstacles();
+  if (!b.assembling() || obs == nullptr || obs->scene == nullptr) return;
+  const OptimizationOptions& o = b.weights();
+  const ObstacleOptions& oo = b.problem().config.obstacles;
+  for (int i = 1; i < b.num_intervals(); ++i) {
+    for (int k : (*obs->association)[i]) {
+      const bool moving = obs->scene->obstacle(k).dynamic;
+      const double w0 = moving ? o.weight_dynamic_obstacle : o.weight_obstacle;
+      const double w1 =
+          moving ? o.weight_dynamic_obstacle_inflation : o.weight_inflation;
+      const Family family =
+          moving ? Family::kDynamicClearance : Family::kClearance;
+      if (!b.On(w0 > 0 || w1 > 0, {family})) continue;
+      const ObstacleConstraint c{
+          *obs->footprint, obs->scene->ShapeAt(k, obs->stamps[i]),
+          oo.min_obstacle_dist,
+          moving ? oo.dynamic_obstacle_inflation_dist : oo.inflation_dist};
+      PenaltySpec<2> spec =
+          MakeSpec<2>({w0, w1}, {b.eps(), 0.0}, b.obstacle_weight_scale());
+      spec.unscaled = {false, true};
+      const char* term = moving ? "dynamic_obstacle" : "obstacle";
+      b.Constraint(
+          term, c,
+          [&](const PenaltySpec<2>& s) { return CreateObstaclePenalty(c, s); },
+          spec, {moving ? kDC : kC, -1}, i, k, b.pose(i));
+    }
+  }
+}
+
+void VisitViaPoints(TermBuilder& b) {
+  const double w = b.weights().weight_viapoint;
+  const std::vector<Vec2>& vias = b.problem().via_points;
+  if (!b.assembling()) return;
+  const std::vector<int>& at = b.via_attachment();
+  for (size_t k = 0; w > 0 && k < vias.size(); ++k) {
+    if (k < at.size() && at[k] > 0) {
+      b.Objective("via_points",
+                  [&] { return ViaPointCost::Create(vias[k], w); },
+                  {b.pose(at[k])});
+    }
+  }
+}
+
+}  // namespace
+
+const std::vector<TermRow>& TermTable() {
+  static const std::vector<TermRow> table = {
+      {"velocity", VisitVelocity},
+      {"acceleration", VisitAcceleration},
+      {"kinematics", VisitKinematics},
+      {"forward_drive", VisitForwardDrive},
+      {"turning_radius", VisitTurningRadius},
+      {"time_optimal", VisitTimeOptimal},
+      {"shortest_path", VisitShortestPath},
+      {"obstacle", VisitObstacles},
+      {"via_points", VisitViaPoints},
+  };
+  return table;
+}
+
+void VisitTerms(TermBuilder& b) {
+  for (const TermRow& row : TermTable()) row.visit(b);
+}
+
+Violations ComputeViolations(const Band& band, const Problem& problem) {
+  Violations out;
+  TermBuilder b(band, problem, &out);
+  VisitTerms(b);
+  return out;
+}
+
+}  // namespace tebvs

@@ -152,14 +152,17 @@ void AdmmCoordinator::Save(const TebProblem& problem, const Band& band) {
   }
 }
 
-RoundOutcome AdmmCoordinator::SolveRound(TebProblem* problem, const Band& band,
-                                         bool rebuilt, bool last_round,
-                                         const BandedLmOptions& lm,
-                                         double time_left, Result* result) {
+RoundSummary AdmmCoordinator::SolveRound(const Round& round, Result* result) {
   using Clock = std::chrono::steady_clock;
   const Clock::time_point t0 = Clock::now();
-  RoundOutcome out;
-  if (rebuilt) Attach(problem, band);
+  TebProblem* const problem = round.problem;
+  const Band& band = *round.band;
+  const bool last_round = round.last;
+  const BandedLmOptions& lm = round.lm;
+  const double time_left = round.time_left;
+  RoundSummary out;
+  out.termination = RoundTermination::kIterationLimit;
+  if (round.rebuilt) Attach(problem, band);
   problem->rho() = rho_;
   problem->gamma() = gamma_;
   const auto& comps = problem->split_components();
@@ -191,7 +194,7 @@ RoundOutcome AdmmCoordinator::SolveRound(TebProblem* problem, const Band& band,
     // The plan's first ADMM iteration always runs (minimum progress, as the
     // planner's first round and the solver's first iteration).
     if (time_left > 0 && spent >= time_left && iterations_ > 0) {
-      out.time_limit = true;
+      out.termination = RoundTermination::kTimeLimit;
       break;
     }
     BandedLmOptions x_step = lm;
@@ -204,12 +207,17 @@ RoundOutcome AdmmCoordinator::SolveRound(TebProblem* problem, const Band& band,
     if (radius_ > 0) x_step.initial_trust_region_radius = radius_;
     if (time_left > 0)
       x_step.max_time_seconds = std::max(time_left - spent, 1e-6);
-    const BandedLmSummary s = problem->MakeBandedSolver().Solve(x_step);
-    out.lm_iterations += s.iterations;
+    BandedLmSummary s = problem->MakeBandedSolver().Solve(x_step);
+    out.trials += s.iterations;
+    for (SolverIteration& step : s.history) {
+      step.round = round.index;
+      result->solver_history.push_back(step);
+    }
     radius_ =
         std::max(s.final_trust_region_radius, lm.initial_trust_region_radius);
     if (s.termination == BandedLmSummary::Termination::kFailure) {
-      out.failed = true;
+      out.termination = RoundTermination::kFailed;
+      out.message = "the band could not be evaluated";
       break;
     }
     double objective = 0;
@@ -240,7 +248,7 @@ RoundOutcome AdmmCoordinator::SolveRound(TebProblem* problem, const Band& band,
     result->stats.admm_iterations = iterations_;
     if (primal <= options_.primal_tolerance &&
         dual <= options_.dual_tolerance) {
-      out.converged = true;
+      out.termination = RoundTermination::kConverged;
       break;
     }
     if (options_.rho_growth && !fixed_rho_ &&

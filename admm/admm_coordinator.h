@@ -16,9 +16,7 @@ class AdmmCoordinator : public RoundSolver {
   std::array<bool, kNumFamilies> SplitFamiliesFor(
       const Problem& problem) const override;
   void BeginPlan(const Problem& problem, bool warm) override;
-  RoundOutcome SolveRound(TebProblem* problem, const Band& band, bool rebuilt,
-                          bool last_round, const BandedLmOptions& lm,
-                          double time_left, Result* result) override;
+  RoundSummary SolveRound(const Round& round, Result* result) override;
 
  private:
   struct Saved {

@@ -78,14 +78,11 @@ StatusOr<std::shared_ptr<const CollisionScene>> CollisionScene::Build(
     scene->obstacles_.push_back(std::move(s));
   }
   if (p.map) {
-    OccupancyGrid grid;
-    if (!p.map->yaml_path.empty()) {
-      StatusOr<OccupancyGrid> loaded = LoadRosMap(p.map->yaml_path);
-      if (!loaded.ok()) return loaded.status();
-      grid = std::move(loaded).value();
-    } else {
-      grid = GridFromSpec(*p.map);
-    }
+    // A map named by its YAML file is read by LoadMapFiles() beforehand (a
+    // scene is built from data only).
+    if (!p.map->yaml_path.empty())
+      return InvalidArgumentError("/map/yaml: the map file is not loaded");
+    const OccupancyGrid grid = GridFromSpec(*p.map);
     for (ConvexShape& box :
          OccupiedBoxes(grid, p.config.obstacles.unknown_is_occupied)) {
       scene->obstacles_.push_back({std::move(box), false, {}, -1});

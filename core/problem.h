@@ -74,6 +74,12 @@ struct Problem {
   std::optional<MapSpec> map;
   Method method = Method::kTeb;
   PlannerConfig config;
+  // The planner keeps its collision scene while the obstacles and the map stay
+  // the same. 0 (default): it compares them with the last plan's, field by
+  // field and cell by cell. Nonzero: a version the caller stamps on them; the
+  // same value as the last plan's means unchanged (no comparison), a new value
+  // rebuilds the scene. Not part of the problem file.
+  uint64_t scene_version = 0;
 };
 
 }  // namespace tebvs

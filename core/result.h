@@ -78,6 +78,18 @@ struct AdmmIteration {
   int ceres_iterations = 0;
 };
 
+// One step of a Levenberg-Marquardt solve (classic rounds and TEB-VS's
+// x-steps), after Ceres's IterationSummary.
+struct SolverIteration {
+  int round = 0;      // the plan's outer round (0-based)
+  int iteration = 0;  // the trial within that round's solve (1-based)
+  double cost = 0.0;  // after the step if it was accepted, else before it
+  double cost_change = 0.0;          // decrease of the cost (0 if rejected)
+  double step_norm = 0.0;            // |step| in the band's unknowns
+  double trust_region_radius = 0.0;  // the radius the step was taken with
+  bool step_is_successful = false;   // accepted
+};
+
 struct Result {
   PlanStatus status = PlanStatus::kFailed;
   std::string message;  // why, in words
@@ -90,6 +102,9 @@ struct Result {
   Violations violations;
   PlanStats stats;
   std::vector<AdmmIteration> admm_history;
+  // Every LM step of the banded solver (classic TEB, TEB-VS's x-steps; not
+  // ceres::Solve's), in order.
+  std::vector<SolverIteration> solver_history;
   std::vector<std::string> warnings;
 };
 

@@ -192,8 +192,13 @@ BandedLmSummary BandedLevenbergMarquardt::Solve(const BandedLmOptions& o) {
       rhs[j] = -g_[j];
     }
     ++sum.iterations;
+    SolverIteration record;
+    record.iteration = sum.iterations;
+    record.cost = cost;
+    record.trust_region_radius = radius;
     step = rhs;
     if (!SolveBandedCholesky(n_, bandwidth_, &band, &step)) {
+      sum.history.push_back(record);
       radius /= nu;
       nu *= 2.0;
       ++trials;
@@ -213,7 +218,9 @@ BandedLmSummary BandedLevenbergMarquardt::Solve(const BandedLmOptions& o) {
       }
       dhd += step[i] * hd;
     }
+    record.step_norm = std::sqrt(step_norm);
     if (std::sqrt(step_norm) <= 1e-8 * (std::sqrt(x_norm) + 1e-8)) {
+      sum.history.push_back(record);
       sum.termination = BandedLmSummary::Termination::kConvergence;
       break;
     }
@@ -238,6 +245,10 @@ BandedLmSummary BandedLevenbergMarquardt::Solve(const BandedLmOptions& o) {
       x.swap(x_new);
       cost = new_cost;
       sum.final_cost = cost;
+      record.cost = cost;
+      record.cost_change = change;
+      record.step_is_successful = true;
+      sum.history.push_back(record);
       radius = std::min(
           1e16,
           radius / std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * rho - 1.0, 3)));
@@ -248,6 +259,7 @@ BandedLmSummary BandedLevenbergMarquardt::Solve(const BandedLmOptions& o) {
         break;
       }
     } else {
+      sum.history.push_back(record);
       Scatter(x);
       ++trials;
       radius /= nu;

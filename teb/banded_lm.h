@@ -19,6 +19,8 @@
 #include <array>
 #include <vector>
 
+#include "core/result.h"
+
 namespace ceres {
 class CostFunction;
 }
@@ -63,6 +65,7 @@ struct BandedLmSummary {
   double final_cost = 0.0;
   bool time_limit = false;
   double final_trust_region_radius = 0.0;  // to continue where this solve ended
+  std::vector<SolverIteration> history;    // one row per trial (round 0)
 };
 
 class BandedLevenbergMarquardt {

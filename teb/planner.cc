@@ -13,17 +13,19 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <optional>
 
-#include "ceres/solver.h"
 #include "collision/association.h"
 #include "collision/scene.h"
+#include "core/file_io.h"
 #include "core/trajectory.h"
 #include "core/validate.h"
 #include "teb/command.h"
 #include "teb/detour.h"
 #include "teb/round_solver.h"
+#include "teb/round_solvers.h"
 #include "teb/teb_problem.h"
 #include "teb/violations.h"
 
@@ -32,13 +34,18 @@ namespace tebvs {
 struct Planner::Impl {
   SolverSettings settings;
   std::shared_ptr<RoundSolver> split_solver;  // TEB-VS (admm/), may be null
+  BandedLmRoundSolver banded;
+  std::unique_ptr<CeresRoundSolver> ceres;
   Band band;
   // The scene and what it was built from.
   std::shared_ptr<const CollisionScene> scene;
   std::vector<Obstacle> scene_obstacles;
   std::optional<MapSpec> scene_map;
+  uint64_t scene_version = 0;
   bool scene_dynamic = true;
   bool scene_unknown_occupied = false;
+
+  Status UpdateScene(const Problem& p);
 };
 
 Planner::Planner() : Planner(SolverSettings()) {}
@@ -49,6 +56,16 @@ Planner::Planner(SolverSettings settings,
 }
 Planner::Planner(SolverSettings settings) : impl_(std::make_unique<Impl>()) {
   impl_->settings = settings;
+  ceres::Solver::Options options;
+  options.linear_solver_type = settings.dense_linear_solver
+                                   ? ceres::DENSE_QR
+                                   : ceres::SPARSE_NORMAL_CHOLESKY;
+  options.logging_type = ceres::SILENT;
+  options.minimizer_progress_to_stdout = false;
+  options.num_threads = 1;
+  options.initial_trust_region_radius = settings.initial_trust_region_radius;
+  options.min_lm_diagonal = settings.min_lm_diagonal;
+  impl_->ceres = std::make_unique<CeresRoundSolver>(options);
 }
 Planner::~Planner() = default;
 Planner::Planner(Planner&&) noexcept = default;
@@ -122,136 +139,154 @@ std::vector<Vec2> ViaPointPath(const Problem& p) {
 
 }  // namespace
 
-StatusOr<Result> Planner::Plan(const Problem& p) {
-  using Clock = std::chrono::steady_clock;
-  const Clock::time_point t0 = Clock::now();
-  auto elapsed = [&] {
-    return std::chrono::duration<double>(Clock::now() - t0).count();
-  };
-  Status status = ValidateProblem(p);
-  if (!status.ok()) return status;
-  const bool split = p.method == Method::kTebVs;
-  RoundSolver* const split_solver = impl_->split_solver.get();
-  if (split && split_solver == nullptr) {
+Status Planner::Impl::UpdateScene(const Problem& p) {
+  const ObstacleOptions& oo = p.config.obstacles;
+  const bool same_options = scene_dynamic == oo.include_dynamic_obstacles &&
+                            scene_unknown_occupied == oo.unknown_is_occupied;
+  // A version the caller stamped says "unchanged" without comparing every
+  // obstacle and map cell; without one (0) the data are compared.
+  const bool same_data = p.scene_version != 0
+                             ? p.scene_version == scene_version
+                             : scene_version == 0 &&
+                                   scene_obstacles == p.obstacles &&
+                                   scene_map == p.map;
+  if (scene && same_options && same_data) return Status::Ok();
+  scene.reset();
+  if (p.obstacles.empty() && !p.map) return Status::Ok();
+  StatusOr<std::shared_ptr<const CollisionScene>> built =
+      CollisionScene::Build(p);
+  if (!built.ok()) return built.status();
+  scene = std::move(built).value();
+  // With a version, the data need not be kept for comparison.
+  scene_obstacles =
+      p.scene_version != 0 ? std::vector<Obstacle>() : p.obstacles;
+  scene_map = p.scene_version != 0 ? std::nullopt : p.map;
+  scene_version = p.scene_version;
+  scene_dynamic = oo.include_dynamic_obstacles;
+  scene_unknown_occupied = oo.unknown_is_occupied;
+  return Status::Ok();
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// What a plan needs before its rounds: a valid problem, a solver for its
+// method, and data only (a map named by its file is loaded beforehand).
+Status CheckRequest(const Problem& p, const RoundSolver* split_solver) {
+  if (Status s = ValidateProblem(p); !s.ok()) return s;
+  if (p.method == Method::kTebVs && split_solver == nullptr) {
     return InvalidArgumentError(
         "/method: \"teb_vs\" needs a planner from tebvs::MakePlanner() "
         "(admm/)");
   }
-  const PlannerConfig& cfg = p.config;
-  const TrajectoryOptions& tr = cfg.trajectory;
-  Band& band = impl_->band;
+  if (p.map && !p.map->yaml_path.empty()) {
+    return InvalidArgumentError(
+        "/map/yaml: the map file \"" + ClipForMessage(p.map->yaml_path) +
+        "\" is not loaded: read it with LoadMapFiles() "
+        "(collision/occupancy_map.h) before Plan(); a plan reads no files");
+  }
+  return Status::Ok();
+}
 
-  // Warm start or (re)initialize.
-  bool warm = false;
-  if (band.num_poses() >= 2) {
-    const Pose2& old_goal = band.poses().back();
-    warm = std::hypot(p.goal.pose.x() - old_goal.x(),
-                      p.goal.pose.y() - old_goal.y()) <
-               tr.force_reinit_new_goal_dist &&
-           std::abs(NormalizeAngle(p.goal.pose.theta() - old_goal.theta())) <
-               tr.force_reinit_new_goal_angular;
-  }
-  Result result;
-  result.method = p.method;
-  // The collision scene (broad phase, map cells) and the footprint.
-  Impl& im = *impl_;
-  const bool same_scene =
-      im.scene && im.scene_obstacles == p.obstacles && im.scene_map == p.map &&
-      im.scene_dynamic == cfg.obstacles.include_dynamic_obstacles &&
-      im.scene_unknown_occupied == cfg.obstacles.unknown_is_occupied;
-  if (!same_scene) {
-    im.scene.reset();
-    if (!p.obstacles.empty() || p.map) {
-      StatusOr<std::shared_ptr<const CollisionScene>> built =
-          CollisionScene::Build(p);
-      if (!built.ok()) return built.status();
-      im.scene = std::move(built).value();
-      im.scene_obstacles = p.obstacles;
-      im.scene_map = p.map;
-      im.scene_dynamic = cfg.obstacles.include_dynamic_obstacles;
-      im.scene_unknown_occupied = cfg.obstacles.unknown_is_occupied;
-    }
-  }
-  const std::shared_ptr<const CollisionScene> scene = im.scene;
-  const Footprint footprint = Footprint::From(cfg.robot.footprint);
-  if (warm) {
-    band.UpdateStart(p.start.pose, tr.min_samples,
-                     cfg.robot.max_vel_x / cfg.robot.max_vel_theta);
-    band.SetGoal(p.goal.pose);
+// Whether the previous band can be warm-started: the goal moved less than
+// force_reinit_new_goal_dist and turned less than
+// force_reinit_new_goal_angular.
+bool CanWarmStart(const Band& band, const Problem& p) {
+  if (band.num_poses() < 2) return false;
+  const TrajectoryOptions& tr = p.config.trajectory;
+  const Pose2& old_goal = band.poses().back();
+  return std::hypot(p.goal.pose.x() - old_goal.x(),
+                    p.goal.pose.y() - old_goal.y()) <
+             tr.force_reinit_new_goal_dist &&
+         std::abs(NormalizeAngle(p.goal.pose.theta() - old_goal.theta())) <
+             tr.force_reinit_new_goal_angular;
+}
+
+// A cold band: start ... goal through the initial path's inner points or the
+// via-points; each leg a static obstacle blocks goes round it
+// (trajectory.detour_search, teb/detour.h).
+void InitializeBand(const Problem& p, const CollisionScene* scene,
+                    const Footprint& footprint, Band* band) {
+  std::vector<Vec2> path;
+  if (p.initial_path.size() >= 2) {
+    path = {p.start.pose.position()};
+    path.insert(path.end(), p.initial_path.begin() + 1,
+                p.initial_path.end() - 1);
+    path.push_back(p.goal.pose.position());
   } else {
-    // Start ... goal through the initial path's inner points or the
-    // via-points; each leg a static obstacle blocks goes round it
-    // (trajectory.detour_search, teb/detour.h).
-    std::vector<Vec2> path;
-    if (p.initial_path.size() >= 2) {
-      path = {p.start.pose.position()};
-      path.insert(path.end(), p.initial_path.begin() + 1,
-                  p.initial_path.end() - 1);
-      path.push_back(p.goal.pose.position());
-    } else {
-      path = ViaPointPath(p);  // start, the via-points (if any), goal
-    }
-    if (scene && tr.detour_search) {
-      DetourOptions d;
-      d.resolution = tr.detour_resolution;
-      d.margin = tr.detour_margin;
-      d.blocked = InscribedRadius(footprint);
-      d.wanted = footprint.bounding_radius + cfg.obstacles.min_obstacle_dist;
-      path = RouteAround(*scene, path, d);
-    }
-    band.InitAlongPath(p.start.pose, path, p.goal.pose,
-                       BandInitOptions::From(cfg));
+    path = ViaPointPath(p);  // start, the via-points (if any), goal
   }
-  std::vector<std::vector<int>> association;
-  ObstacleTerms obstacle_terms;
-  obstacle_terms.scene = scene.get();
-  obstacle_terms.footprint = &footprint;
-  obstacle_terms.association = &association;
-  bool moving_obstacles = false;
-  for (int k = 0; scene && k < scene->size(); ++k) {
-    moving_obstacles = moving_obstacles || scene->obstacle(k).dynamic;
+  const TrajectoryOptions& tr = p.config.trajectory;
+  if (scene != nullptr && tr.detour_search) {
+    DetourOptions d;
+    d.resolution = tr.detour_resolution;
+    d.margin = tr.detour_margin;
+    d.blocked = InscribedRadius(footprint);
+    d.wanted = footprint.bounding_radius + p.config.obstacles.min_obstacle_dist;
+    path = RouteAround(*scene, path, d);
   }
+  band->InitAlongPath(p.start.pose, path, p.goal.pose,
+                      BandInitOptions::From(p.config));
+}
 
-  ceres::Solver::Options options;
-  options.linear_solver_type = impl_->settings.dense_linear_solver
-                                   ? ceres::DENSE_QR
-                                   : ceres::SPARSE_NORMAL_CHOLESKY;
-  options.logging_type = ceres::SILENT;
-  options.minimizer_progress_to_stdout = false;
-  options.num_threads = 1;
-  options.max_num_iterations = cfg.optimization.no_inner_iterations;
-  options.initial_trust_region_radius =
-      impl_->settings.initial_trust_region_radius;
-  options.min_lm_diagonal = impl_->settings.min_lm_diagonal;
-  // TEB-VS always runs on the banded solver (its x-step re-solves the same
-  // residual blocks).
-  const bool use_banded = split || (impl_->settings.banded_solver &&
-                                    impl_->settings.dt_bound_with_manifold);
-  std::array<bool, kNumFamilies> families{};
-  if (split) {
-    families = split_solver->SplitFamiliesFor(p);
-    split_solver->BeginPlan(p, warm);
-  }
-  const DtLowerBound dt_mode = impl_->settings.dt_bound_with_manifold || split
-                                   ? DtLowerBound::kManifold
-                                   : DtLowerBound::kParameterBound;
+// The rounds of one plan: no_outer_iterations of {resize if needed, rebuild
+// the problem only if the band, the via-point attachment or the association
+// changed, solve with the round solver}, obstacle weights multiplied by
+// weight_adapt_factor after each, inside the time budget.
+class RoundLoop {
+ public:
+  struct Outcome {
+    RoundTermination last = RoundTermination::kIterationLimit;
+    bool failed = false;
+    bool time_up = false;
+  };
 
-  const double budget = cfg.optimization.max_solve_time;
-  std::unique_ptr<TebProblem> teb;
-  std::vector<int> via;
-  double weight_multiplier = 1.0;
-  bool time_up = false;
-  bool failed = false;
-  ceres::TerminationType last = ceres::NO_CONVERGENCE;
+  RoundLoop(const Problem& p, bool warm, const SolverSettings& settings,
+            RoundSolver* classic, RoundSolver* split,
+            const CollisionScene* scene, const Footprint& footprint, Band* band,
+            Clock::time_point t0, Result* result);
+  Outcome Run();
+
+ private:
+  double Elapsed() const {
+    return std::chrono::duration<double>(Clock::now() - t0_).count();
+  }
+  void Prepare(int round);
+  RoundSummary Solve(int round);
+  void AfterRound(int round);
+
+  const Problem& p_;
+  const bool warm_;
+  const SolverSettings& settings_;
+  RoundSolver* const classic_;
+  RoundSolver* const split_solver_;
+  const bool split_;
+  const CollisionScene* const scene_;
+  const Footprint& footprint_;
+  Band* const band_;
+  const Clock::time_point t0_;
+  Result* const result_;
+  const double budget_;
+  std::array<bool, kNumFamilies> families_{};
+  DtLowerBound dt_mode_;
+  std::vector<std::vector<int>> association_;
+  ObstacleTerms obstacle_terms_;
+  bool moving_obstacles_ = false;
+  std::unique_ptr<TebProblem> teb_;
+  bool rebuilt_ = false;
+  std::vector<int> via_;
+  double weight_multiplier_ = 1.0;
   // admm.classic_start: a cold TEB-VS plan solves its first round with
   // penalties only and splits from that band. ADMM from the initial band let
   // examples/obstacles.json cross a segment obstacle, stalled car_like_turn
   // inside its turning radius and threw a pose into the field of BARN world
-  // 195 (docs/design.md).
-  // With moving obstacles the classic phase lasts until the band's time
-  // stamps settle (below), so that the split rounds start from a band that
-  // already waits for or passes a crossing obstacle.
-  bool classic_phase = false;
+  // 195 (docs/design.md). With moving obstacles the classic phase lasts until
+  // the band's time stamps settle (AfterRound), so that the split rounds start
+  // from a band that already waits for or passes a crossing obstacle.
+  bool classic_phase_ = false;
+  bool split_round_ = false;
+  int rounds_;
   // Moving obstacles are predicted at the time stamps of the band at the start
   // of a round; when the last round of a cold plan has moved the stamps by more
   // than dt_hysteresis (a band that learned to wait for a crossing obstacle),
@@ -259,190 +294,270 @@ StatusOr<Result> Planner::Plan(const Problem& p) {
   // rounds run with it refreshed. A warm plan leaves that to the next cycle:
   // in closed loop the extra rounds every cycle made TEB swerve in front of a
   // crossing obstacle (docs/design.md, "Moving obstacles").
-  int rounds = cfg.optimization.no_outer_iterations;
-  int extra_rounds_left = moving_obstacles && !warm
-                              ? cfg.obstacles.dynamic_obstacle_extra_rounds
-                              : 0;
-  for (int round = 0; round < rounds; ++round) {
+  int extra_rounds_left_ = 0;
+};
+
+RoundLoop::RoundLoop(const Problem& p, bool warm,
+                     const SolverSettings& settings, RoundSolver* classic,
+                     RoundSolver* split, const CollisionScene* scene,
+                     const Footprint& footprint, Band* band,
+                     Clock::time_point t0, Result* result)
+    : p_(p),
+      warm_(warm),
+      settings_(settings),
+      classic_(classic),
+      split_solver_(split),
+      split_(p.method == Method::kTebVs),
+      scene_(scene),
+      footprint_(footprint),
+      band_(band),
+      t0_(t0),
+      result_(result),
+      budget_(p.config.optimization.max_solve_time),
+      rounds_(p.config.optimization.no_outer_iterations) {
+  obstacle_terms_.scene = scene;
+  obstacle_terms_.footprint = &footprint;
+  obstacle_terms_.association = &association_;
+  for (int k = 0; scene != nullptr && k < scene->size(); ++k) {
+    moving_obstacles_ = moving_obstacles_ || scene->obstacle(k).dynamic;
+  }
+  if (split_) {
+    families_ = split_solver_->SplitFamiliesFor(p);
+    split_solver_->BeginPlan(p, warm);
+  }
+  // TEB-VS always runs on the banded solver and the dt manifold (its x-step
+  // re-solves the same residual blocks).
+  dt_mode_ = settings.dt_bound_with_manifold || split_
+                 ? DtLowerBound::kManifold
+                 : DtLowerBound::kParameterBound;
+  extra_rounds_left_ = moving_obstacles_ && !warm
+                           ? p.config.obstacles.dynamic_obstacle_extra_rounds
+                           : 0;
+  classic_phase_ = split_ && !warm && p.config.admm.classic_start;
+}
+
+RoundLoop::Outcome RoundLoop::Run() {
+  Outcome out;
+  for (int round = 0; round < rounds_; ++round) {
     // The first round always runs, with at least one solver iteration: under a
     // budget below the cost of one iteration the robot still gets an optimized
     // command (docs/design.md, "Time budget").
-    if (round > 0 && budget > 0 && elapsed() >= budget) {
-      time_up = true;
+    if (round > 0 && budget_ > 0 && Elapsed() >= budget_) {
+      out.time_up = true;
       break;
     }
-    if (tr.teb_autosize && band.NeedsResize(tr.dt_ref, tr.dt_hysteresis,
+    Prepare(round);
+    const RoundSummary summary = Solve(round);
+    result_->stats.ceres_iterations += summary.trials;
+    if (!summary.message.empty()) result_->message = summary.message;
+    out.last = summary.termination;
+    ++result_->stats.outer_iterations;
+    if (out.last == RoundTermination::kFailed || !BandFinite(*band_)) {
+      out.failed = true;
+      break;
+    }
+    if (out.last == RoundTermination::kTimeLimit ||
+        (budget_ > 0 && Elapsed() >= budget_)) {
+      out.time_up = true;
+      break;
+    }
+    AfterRound(round);
+  }
+  if (teb_ && !out.failed) result_->stats.cost = teb_->CostPerTerm();
+  return out;
+}
+
+// Resize, attach the via-points, associate the obstacles, and rebuild the
+// problem when any of them changed it (or at the switch to split rounds).
+void RoundLoop::Prepare(int round) {
+  const TrajectoryOptions& tr = p_.config.trajectory;
+  if (tr.teb_autosize && band_->NeedsResize(tr.dt_ref, tr.dt_hysteresis,
                                             tr.min_samples, tr.max_samples)) {
-      teb.reset();  // it points into the band's storage
-      band.AutoResize(tr.dt_ref, tr.dt_hysteresis, tr.min_samples,
+    teb_.reset();  // it points into the band's storage
+    band_->AutoResize(tr.dt_ref, tr.dt_hysteresis, tr.min_samples,
                       tr.max_samples);
-    }
-    std::vector<int> new_via =
-        AttachViaPoints(band, p.via_points, tr.via_points_ordered);
-    if (new_via != via) {
-      via = std::move(new_via);
-      teb.reset();
-    }
-    if (scene) {
-      // Re-associate each round; moving obstacles move with the band's time
-      // stamps.
-      std::vector<std::vector<int>> assoc =
-          AssociateObstacles(*scene, footprint, band, cfg.obstacles);
-      if (assoc != association || moving_obstacles) {
-        association = std::move(assoc);
-        obstacle_terms.stamps = band.TimeStamps();
-        teb.reset();
-      }
-    }
-    if (round == 0) classic_phase = split && !warm && cfg.admm.classic_start;
-    const bool split_round = split && !classic_phase;
-    bool rebuilt = false;
-    if (!teb) {
-      teb = std::make_unique<TebProblem>(&band, p, via, dt_mode,
-                                         scene ? &obstacle_terms : nullptr,
-                                         split_round ? &families : nullptr);
-      ++result.stats.problem_builds;
-      rebuilt = true;
-    }
-    *teb->obstacle_weight_scale() = weight_multiplier;
-    if (budget > 0)
-      options.max_solver_time_in_seconds = std::max(budget - elapsed(), 1e-6);
-    if (split_round) {
-      BandedLmOptions lm;
-      lm.max_iterations = cfg.optimization.no_inner_iterations;
-      lm.initial_trust_region_radius =
-          impl_->settings.initial_trust_region_radius;
-      lm.min_lm_diagonal = impl_->settings.min_lm_diagonal;
-      const RoundOutcome out = split_solver->SolveRound(
-          teb.get(), band, rebuilt, round + 1 == rounds, lm,
-          budget > 0 ? options.max_solver_time_in_seconds : 0.0, &result);
-      result.stats.ceres_iterations += out.lm_iterations;
-      last = out.failed
-                 ? ceres::FAILURE
-                 : (out.converged ? ceres::CONVERGENCE : ceres::NO_CONVERGENCE);
-      if (out.failed) result.message = "the band could not be evaluated";
-      if (out.time_limit) time_up = true;
-    } else if (use_banded) {
-      BandedLmOptions lm;
-      lm.max_iterations = cfg.optimization.no_inner_iterations;
-      lm.initial_trust_region_radius =
-          impl_->settings.initial_trust_region_radius;
-      lm.min_lm_diagonal = impl_->settings.min_lm_diagonal;
-      lm.max_time_seconds =
-          budget > 0 ? options.max_solver_time_in_seconds : 0.0;
-      const BandedLmSummary summary = teb->MakeBandedSolver().Solve(lm);
-      result.stats.ceres_iterations += summary.iterations;
-      last =
-          summary.termination == BandedLmSummary::Termination::kConvergence
-              ? ceres::CONVERGENCE
-              : (summary.termination == BandedLmSummary::Termination::kFailure
-                     ? ceres::FAILURE
-                     : ceres::NO_CONVERGENCE);
-      if (last == ceres::FAILURE)
-        result.message = "the band could not be evaluated";
-    } else {
-      ceres::Solver::Summary summary;
-      ceres::Solve(options, &teb->problem(), &summary);
-      result.stats.ceres_iterations +=
-          summary.num_successful_steps + summary.num_unsuccessful_steps;
-      last = summary.termination_type;
-      if (last == ceres::FAILURE) result.message = "Ceres: " + summary.message;
-    }
-    ++result.stats.outer_iterations;
-    if (last == ceres::FAILURE || !BandFinite(band)) {
-      failed = true;
-      break;
-    }
-    if (budget > 0 && elapsed() >= budget) {
-      time_up = true;
-      break;
-    }
-    const bool stamps_drifted =
-        moving_obstacles && StampDrift(band.TimeStamps(), obstacle_terms.stamps,
-                                       association, *scene) > tr.dt_hysteresis;
-    if (classic_phase && !(stamps_drifted && extra_rounds_left > 0)) {
-      // The split rounds start from this band (at least one of them).
-      classic_phase = false;
-      teb.reset();
-      if (round + 1 == rounds) ++rounds;
-    } else if (round + 1 == rounds && stamps_drifted && extra_rounds_left > 0 &&
-               !split_round) {
-      // Not after a split round: its last round has spent the ADMM iterations,
-      // so a further round would only resize the band and leave it
-      // unoptimized.
-      ++rounds;
-      --extra_rounds_left;
-    }
-    weight_multiplier *= cfg.optimization.weight_adapt_factor;
   }
+  std::vector<int> via =
+      AttachViaPoints(*band_, p_.via_points, tr.via_points_ordered);
+  if (via != via_) {
+    via_ = std::move(via);
+    teb_.reset();
+  }
+  if (scene_ != nullptr) {
+    // Re-associate each round; moving obstacles move with the band's time
+    // stamps.
+    std::vector<std::vector<int>> assoc =
+        AssociateObstacles(*scene_, footprint_, *band_, p_.config.obstacles);
+    if (assoc != association_ || moving_obstacles_) {
+      association_ = std::move(assoc);
+      obstacle_terms_.stamps = band_->TimeStamps();
+      teb_.reset();
+    }
+  }
+  split_round_ = split_ && !classic_phase_;
+  rebuilt_ = false;
+  if (!teb_) {
+    teb_ = std::make_unique<TebProblem>(band_, p_, via_, dt_mode_,
+                                        scene_ ? &obstacle_terms_ : nullptr,
+                                        split_round_ ? &families_ : nullptr);
+    ++result_->stats.problem_builds;
+    rebuilt_ = true;
+  }
+  *teb_->obstacle_weight_scale() = weight_multiplier_;
+  (void)round;
+}
 
-  if (failed || !BandFinite(band)) {
-    result.status = PlanStatus::kFailed;
-    if (result.message.empty()) result.message = "the band became non-finite";
-  } else if (time_up) {
-    result.status = PlanStatus::kTimeLimit;
-    result.message = "max_solve_time reached";
-  } else if (last == ceres::CONVERGENCE) {
-    result.status = PlanStatus::kConverged;
+RoundSummary RoundLoop::Solve(int round) {
+  Round r;
+  r.problem = teb_.get();
+  r.band = band_;
+  r.index = round;
+  r.rebuilt = rebuilt_;
+  r.last = round + 1 == rounds_;
+  r.lm.max_iterations = p_.config.optimization.no_inner_iterations;
+  r.lm.initial_trust_region_radius = settings_.initial_trust_region_radius;
+  r.lm.min_lm_diagonal = settings_.min_lm_diagonal;
+  r.time_left = budget_ > 0 ? std::max(budget_ - Elapsed(), 1e-6) : 0.0;
+  return (split_round_ ? split_solver_ : classic_)->SolveRound(r, result_);
+}
+
+// The switch from the classic phase to split rounds, and the extra rounds
+// that refresh a stale prediction of moving obstacles.
+void RoundLoop::AfterRound(int round) {
+  const bool stamps_drifted =
+      moving_obstacles_ &&
+      StampDrift(band_->TimeStamps(), obstacle_terms_.stamps, association_,
+                 *scene_) > p_.config.trajectory.dt_hysteresis;
+  if (classic_phase_ && !(stamps_drifted && extra_rounds_left_ > 0)) {
+    // The split rounds start from this band (at least one of them).
+    classic_phase_ = false;
+    teb_.reset();
+    if (round + 1 == rounds_) ++rounds_;
+  } else if (round + 1 == rounds_ && stamps_drifted && extra_rounds_left_ > 0 &&
+             !split_round_) {
+    // Not after a split round: its last round has spent the ADMM iterations,
+    // so a further round would only resize the band and leave it unoptimized.
+    ++rounds_;
+    --extra_rounds_left_;
+  }
+  weight_multiplier_ *= p_.config.optimization.weight_adapt_factor;
+}
+
+// The plan's status from how its rounds ended.
+void SetStatus(const RoundLoop::Outcome& out, const Band& band,
+               Result* result) {
+  if (out.failed || !BandFinite(band)) {
+    result->status = PlanStatus::kFailed;
+    if (result->message.empty()) result->message = "the band became non-finite";
+  } else if (out.time_up) {
+    result->status = PlanStatus::kTimeLimit;
+    result->message = "max_solve_time reached";
+  } else if (out.last == RoundTermination::kConverged) {
+    result->status = PlanStatus::kConverged;
   } else {
-    result.status = PlanStatus::kIterationLimit;
+    result->status = PlanStatus::kIterationLimit;
   }
-  if (teb && !failed) result.stats.cost = teb->CostPerTerm();
-  teb.reset();
+}
 
+// A goal beyond max_samples poses at dt_ref: the intervals are longer than
+// the terms were tuned for, and the soft limits give way (a goal 1e5 m away:
+// 16 m/s over max_vel_x).
+void WarnIfBandTooCoarse(const Band& band, const TrajectoryOptions& tr,
+                         Result* result) {
+  if (band.num_poses() < tr.max_samples || band.num_intervals() == 0) return;
+  const double mean_dt = band.Duration() / band.num_intervals();
+  if (mean_dt <= 2.0 * (tr.dt_ref + tr.dt_hysteresis)) return;
+  result->warnings.push_back(
+      "the band has max_samples (" + std::to_string(tr.max_samples) +
+      ") poses and its intervals average " + FormatNumber(mean_dt) +
+      " s against dt_ref " + FormatNumber(tr.dt_ref) +
+      " s: the goal is too far for this resolution, limits may be far "
+      "exceeded (plan to a nearer local goal or raise max_samples)");
+}
+
+// Exact clearance over all poses and samples between them, and
+// teb_local_planner's feasibility check over the first
+// feasibility_check_no_poses poses, within `check_time` (0: unlimited).
+void CheckClearance(const CollisionScene& scene, const Footprint& footprint,
+                    const Band& band, const PlannerConfig& cfg,
+                    double check_time, Result* result) {
+  const BandClearance c = CheckBand(scene, footprint, band,
+                                    cfg.trajectory.feasibility_check_no_poses,
+                                    0.05, 0.1, check_time);
+  if (!c.complete)
+    result->warnings.push_back(
+        "the clearance beyond the first feasibility_check_no_poses poses "
+        "was checked only in part (max_solve_time reached, or segments "
+        "longer than 50 m sampled coarsely)");
+  if (std::isfinite(c.min_clearance)) result->min_clearance = c.min_clearance;
+  const double min_dist = cfg.obstacles.min_obstacle_dist;
+  result->violations.clearance = std::max(0.0, min_dist - c.min_clearance);
+  result->violations.clearance_at_poses =
+      std::max(0.0, min_dist - c.min_clearance_at_poses);
+  // A feasibility region that could not be sampled whole (segments over 5 km)
+  // is not known to be free.
+  result->feasible = !c.collides && c.region_complete;
+  if (result->feasible || result->status == PlanStatus::kFailed) return;
+  result->status = PlanStatus::kInfeasible;
+  result->message =
+      !c.region_complete
+          ? "the first poses of the band are too far apart to check "
+            "(segments over 5 km)"
+          : (c.first_poses_collide
+                 ? "the first poses of the band collide (feasibility check)"
+                 : "the band collides with an obstacle");
+}
+
+}  // namespace
+
+// The pipeline: check, scene, band, rounds, result.
+StatusOr<Result> Planner::Plan(const Problem& p) {
+  const Clock::time_point t0 = Clock::now();
+  auto elapsed = [&] {
+    return std::chrono::duration<double>(Clock::now() - t0).count();
+  };
+  Impl& im = *impl_;
+  if (Status s = CheckRequest(p, im.split_solver.get()); !s.ok()) return s;
+  const PlannerConfig& cfg = p.config;
+  const bool warm = CanWarmStart(im.band, p);
+  if (Status s = im.UpdateScene(p); !s.ok()) return s;
+  const std::shared_ptr<const CollisionScene> scene = im.scene;
+  const Footprint footprint = Footprint::From(cfg.robot.footprint);
+  if (warm) {
+    im.band.UpdateStart(p.start.pose, cfg.trajectory.min_samples,
+                        cfg.robot.max_vel_x / cfg.robot.max_vel_theta);
+    im.band.SetGoal(p.goal.pose);
+  } else {
+    InitializeBand(p, scene.get(), footprint, &im.band);
+  }
+
+  Result result;
+  result.method = p.method;
+  // Classic rounds (and TEB-VS's classic phase) on the banded solver unless
+  // the settings ask for ceres::Solve; TEB-VS always runs on the banded one.
+  const bool use_banded =
+      p.method == Method::kTebVs ||
+      (im.settings.banded_solver && im.settings.dt_bound_with_manifold);
+  RoundSolver* classic =
+      use_banded ? static_cast<RoundSolver*>(&im.banded) : im.ceres.get();
+  RoundLoop loop(p, warm, im.settings, classic, im.split_solver.get(),
+                 scene.get(), footprint, &im.band, t0, &result);
+  const RoundLoop::Outcome outcome = loop.Run();
+  SetStatus(outcome, im.band, &result);
+
+  const Band& band = im.band;
   result.trajectory = MakeTrajectory(band, p);
   result.duration = band.Duration();
   result.violations = ComputeViolations(band, p);
   result.command = ExtractCommand(band, cfg);
   result.stats.poses = band.num_poses();
-  if (band.num_poses() >= tr.max_samples && band.num_intervals() > 0) {
-    // A goal beyond max_samples poses at dt_ref: the intervals are longer than
-    // the terms were tuned for, and the soft limits give way (a goal 1e5 m
-    // away: 16 m/s over max_vel_x).
-    const double mean_dt = band.Duration() / band.num_intervals();
-    if (mean_dt > 2.0 * (tr.dt_ref + tr.dt_hysteresis)) {
-      result.warnings.push_back(
-          "the band has max_samples (" + std::to_string(tr.max_samples) +
-          ") poses and its intervals average " + FormatNumber(mean_dt) +
-          " s against dt_ref " + FormatNumber(tr.dt_ref) +
-          " s: the goal is too far for this resolution, limits may be far "
-          "exceeded (plan to a nearer local goal or raise max_samples)");
-    }
-  }
+  WarnIfBandTooCoarse(band, cfg.trajectory, &result);
   if (scene && !scene->empty()) {
-    // Exact clearance over all poses and samples between them;
-    // teb_local_planner's feasibility check over the first
-    // feasibility_check_no_poses poses.
     // Inside max_solve_time: what is left of it, at least a tenth of it.
+    const double budget = cfg.optimization.max_solve_time;
     const double check_time =
         budget > 0 ? std::max(0.1 * budget, budget - elapsed()) : 0.0;
-    const BandClearance c =
-        CheckBand(*scene, footprint, band, tr.feasibility_check_no_poses, 0.05,
-                  0.1, check_time);
-    if (!c.complete)
-      result.warnings.push_back(
-          "the clearance beyond the first feasibility_check_no_poses poses "
-          "was checked only in part (max_solve_time reached, or segments "
-          "longer than 50 m sampled coarsely)");
-    if (std::isfinite(c.min_clearance)) result.min_clearance = c.min_clearance;
-    result.violations.clearance =
-        std::max(0.0, cfg.obstacles.min_obstacle_dist - c.min_clearance);
-    result.violations.clearance_at_poses = std::max(
-        0.0, cfg.obstacles.min_obstacle_dist - c.min_clearance_at_poses);
-    // A feasibility region that could not be sampled whole (segments over
-    // 5 km) is not known to be free.
-    result.feasible = !c.collides && c.region_complete;
-    if (!result.feasible && result.status != PlanStatus::kFailed) {
-      result.status = PlanStatus::kInfeasible;
-      result.message =
-          !c.region_complete
-              ? "the first poses of the band are too far apart to check "
-                "(segments over 5 km)"
-              : (c.first_poses_collide
-                     ? "the first poses of the band collide (feasibility "
-                       "check)"
-                     : "the band collides with an obstacle");
-    }
+    CheckClearance(*scene, footprint, band, cfg, check_time, &result);
   }
   result.stats.solve_time_ms = 1e3 * elapsed();
   if (result.status == PlanStatus::kFailed) Reset();  // start afresh next time

@@ -1,14 +1,17 @@
-// The seam between the planner loop (teb/) and a method that solves each round
-// differently: TEB-VS's ADMM coordinator (admm/) implements it. The planner
-// builds the problem (with the split families bound), then hands each round to
-// the solver.
+// The round solvers (internal to the library): banded Levenberg-Marquardt and
+// ceres::Solve for classic TEB (teb/round_solvers.h), TEB-VS's ADMM coordinator
+// (admm/). One interface, one termination enum, one per-iteration record
+// (core/result.h, SolverIteration; modelled on Ceres's IterationSummary).
+// Planner::Plan builds the problem of each round (with the split families the
+// solver asks for bound), hands it to the solver and reads only the summary.
 #ifndef TEBVS_TEB_ROUND_SOLVER_H_
 #define TEBVS_TEB_ROUND_SOLVER_H_
 
 #include <array>
-#include <vector>
+#include <string>
 
 #include "core/band.h"
+#include "core/families.h"
 #include "core/problem.h"
 #include "core/result.h"
 #include "teb/banded_lm.h"
@@ -16,28 +19,41 @@
 
 namespace tebvs {
 
-struct RoundOutcome {
-  int lm_iterations = 0;  // trials, as stats.ceres_iterations counts them
-  bool converged = false;
-  bool time_limit = false;
-  bool failed = false;
+enum class RoundTermination {
+  kConverged,       // the solver's stopping test passed
+  kIterationLimit,  // its iterations ran out
+  kTimeLimit,       // the plan's max_solve_time ran out
+  kFailed           // the band could not be evaluated
+};
+
+struct RoundSummary {
+  RoundTermination termination = RoundTermination::kIterationLimit;
+  int trials = 0;       // LM steps tried, as stats.ceres_iterations counts them
+  std::string message;  // why it failed
+};
+
+// One round's problem and limits.
+struct Round {
+  TebProblem* problem = nullptr;  // built on `band`
+  const Band* band = nullptr;
+  int index = 0;           // 0-based round of this plan
+  bool rebuilt = false;    // the problem is new this round
+  bool last = false;       // no resize follows: iterate to convergence
+  BandedLmOptions lm;      // the inner iteration's settings
+  double time_left = 0.0;  // <= 0: unlimited
 };
 
 class RoundSolver {
  public:
   virtual ~RoundSolver() = default;
-  // Families whose constraints take the split form (given to TebProblem).
+  // Families whose constraints take the split form (none: classic TEB).
   virtual std::array<bool, kNumFamilies> SplitFamiliesFor(
       const Problem& problem) const = 0;
   // Called at the start of a plan; `warm` when the band was warm-started.
   virtual void BeginPlan(const Problem& problem, bool warm) = 0;
-  // Solves one round on `problem` (built on `band`; `rebuilt` when it is new
-  // this round). `last_round`: no resize follows, iterate to convergence.
-  // `time_left` <= 0: unlimited.
-  virtual RoundOutcome SolveRound(TebProblem* problem, const Band& band,
-                                  bool rebuilt, bool last_round,
-                                  const BandedLmOptions& lm, double time_left,
-                                  Result* result) = 0;
+  // Solves one round; may append to result->admm_history and
+  // result->solver_history.
+  virtual RoundSummary SolveRound(const Round& round, Result* result) = 0;
 };
 
 }  // namespace tebvs

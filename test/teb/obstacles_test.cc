@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "collision/occupancy_map.h"
 #include "collision/scene.h"
 #include "core/json_io.h"
 #include "teb/planner.h"
@@ -16,10 +17,14 @@
 namespace tebvs {
 namespace {
 
+// A problem file with its map file read (a plan reads no files).
 Problem Load(const std::string& path) {
   StatusOr<Problem> p = LoadProblemFile(path);
   EXPECT_TRUE(p.ok()) << p.status().message();
-  return p.ok() ? *p : Problem();
+  if (!p.ok()) return Problem();
+  const Status maps = LoadMapFiles(&*p);
+  EXPECT_TRUE(maps.ok()) << maps.message();
+  return *p;
 }
 
 // Smallest exact clearance of the returned poses (and 20 samples between each
@@ -193,6 +198,7 @@ TEST(Obstacles, RoomToRoomOnTheMrpbOfficeMap) {
           "obstacle_options": {"min_obstacle_dist": 0.2, "inflation_dist": 0.3}})",
       maps);
   ASSERT_TRUE(p.ok()) << p.status().message();
+  ASSERT_TRUE(LoadMapFiles(&*p).ok());
   StatusOr<Result> r = Planner().Plan(*p);
   ASSERT_TRUE(r.ok());
   // Collision-free; the doors leave the 0.4 m robot about 0.1 m a side, less
@@ -257,6 +263,54 @@ TEST(Obstacles, PlannerKeepsItsSceneWhileObstaclesAndMapStayTheSame) {
   ASSERT_TRUE(planner.Plan(p).ok());
   EXPECT_NE(planner.scene(), first);
   EXPECT_EQ(planner.scene()->size(), first->size() + 1);
+}
+
+// A plan reads no files: a map still named by its YAML file is refused with
+// the way to load it, before anything is planned.
+TEST(Obstacles, PlanRefusesAMapThatIsNotLoaded) {
+  StatusOr<Problem> p = LoadProblemFile(std::string(TEBVS_SOURCE_DIR) +
+                                        "/examples/map_room.json");
+  ASSERT_TRUE(p.ok());
+  ASSERT_FALSE(p->map->yaml_path.empty());
+  Planner planner;
+  StatusOr<Result> r = planner.Plan(*p);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.status().code(), StatusCode::kInvalidArgument);
+  EXPECT_NE(r.status().message().find("/map/yaml: the map file"),
+            std::string::npos);
+  EXPECT_NE(r.status().message().find("LoadMapFiles()"), std::string::npos);
+  EXPECT_EQ(planner.band().num_poses(), 0);
+  ASSERT_TRUE(LoadMapFiles(&*p).ok());
+  EXPECT_TRUE(p->map->yaml_path.empty());
+  EXPECT_TRUE(planner.Plan(*p).ok());
+}
+
+// With a scene version the caller stamps, the scene is kept while the version
+// stays (no comparison: even a changed obstacle list is the caller's promise)
+// and rebuilt when it changes; version 0 compares the data again.
+TEST(Obstacles, SceneVersionTheCallerControls) {
+  Problem p = Load(std::string(TEBVS_SOURCE_DIR) + "/examples/map_room.json");
+  p.scene_version = 7;
+  Planner planner;
+  ASSERT_TRUE(planner.Plan(p).ok());
+  const auto first = planner.scene();
+  ASSERT_NE(first, nullptr);
+  Obstacle o;
+  o.position = {4.0, 1.0};
+  p.obstacles.push_back(o);
+  ASSERT_TRUE(planner.Plan(p).ok());
+  EXPECT_EQ(planner.scene(), first);  // same version: kept as promised
+  p.scene_version = 8;
+  ASSERT_TRUE(planner.Plan(p).ok());
+  const auto second = planner.scene();
+  EXPECT_NE(second, first);
+  EXPECT_EQ(second->size(), first->size() + 1);
+  p.scene_version = 0;  // compared again: rebuilt once, then kept
+  ASSERT_TRUE(planner.Plan(p).ok());
+  const auto third = planner.scene();
+  EXPECT_NE(third, second);
+  ASSERT_TRUE(planner.Plan(p).ok());
+  EXPECT_EQ(planner.scene(), third);
 }
 
 TEST(Obstacles, GridMapFromJson) {

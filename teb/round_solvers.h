@@ -1,0 +1,43 @@
+// Classic TEB's round solvers (internal): the banded Levenberg-Marquardt
+// (teb/banded_lm.h) and ceres::Solve on the same residual blocks.
+#ifndef TEBVS_TEB_ROUND_SOLVERS_H_
+#define TEBVS_TEB_ROUND_SOLVERS_H_
+
+#include "ceres/solver.h"
+#include "teb/round_solver.h"
+
+namespace tebvs {
+
+// A solver without split families (classic TEB's rounds).
+class ClassicRoundSolver : public RoundSolver {
+ public:
+  std::array<bool, kNumFamilies> SplitFamiliesFor(
+      const Problem&) const override {
+    return {};
+  }
+  void BeginPlan(const Problem&, bool) override {}
+};
+
+class BandedLmRoundSolver : public ClassicRoundSolver {
+ public:
+  RoundSummary SolveRound(const Round& round, Result* result) override;
+};
+
+// ceres::Solve with `options` (max_num_iterations and the time limit are set
+// per round from Round::lm and Round::time_left).
+class CeresRoundSolver : public ClassicRoundSolver {
+ public:
+  explicit CeresRoundSolver(const ceres::Solver::Options& options)
+      : options_(options) {}
+  RoundSummary SolveRound(const Round& round, Result* result) override;
+
+ private:
+  ceres::Solver::Options options_;
+};
+
+// The summary of a banded LM solve as a round's (time_limit -> kTimeLimit).
+RoundSummary FromBandedLm(const BandedLmSummary& s);
+
+}  // namespace tebvs
+
+#endif  // TEBVS_TEB_ROUND_SOLVERS_H_

@@ -15,9 +15,8 @@
 #include "apps/flags.h"
 #include "collision/occupancy_map.h"
 #include "core/file_io.h"
-#include "core/json_io.h"
-#include "core/scenario.h"
 #include "sim/report.h"
+#include "sim/scenario_json.h"
 #include "sim/simulator.h"
 
 namespace tebvs::app {

@@ -30,9 +30,9 @@
 #include "apps/sweep.h"
 #include "collision/occupancy_map.h"
 #include "core/file_io.h"
-#include "core/json_io.h"
-#include "core/scenario.h"
+#include "core/problem_json.h"
 #include "core/strict_json.h"
+#include "sim/scenario_json.h"
 #include "sim/simulator.h"
 
 namespace tebvs::app {

@@ -18,7 +18,8 @@
 #include "apps/sweep_command.h"
 #include "collision/occupancy_map.h"
 #include "core/file_io.h"
-#include "core/json_io.h"
+#include "core/problem_json.h"
+#include "core/result_json.h"
 #include "sim/report.h"
 
 namespace tebvs::app {

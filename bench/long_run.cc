@@ -13,9 +13,9 @@
 #include <vector>
 
 #include "core/json_io.h"
-#include "core/scenario.h"
 #include "sim/local_planner.h"
 #include "sim/memory.h"
+#include "sim/scenario_json.h"
 #include "sim/simulator.h"
 
 namespace {

@@ -12,7 +12,7 @@
 
 #include "core/problem.h"
 #include "core/result.h"
-#include "core/scenario.h"
+#include "sim/scenario.h"
 #include "sim/simulator.h"
 
 namespace tebvs {

@@ -15,11 +15,11 @@
 #include <vector>
 
 #include "core/result.h"
-#include "core/scenario.h"
 #include "core/se2.h"
 #include "core/status.h"
 #include "sim/local_planner.h"
 #include "sim/robot_model.h"
+#include "sim/scenario.h"
 
 namespace tebvs {
 

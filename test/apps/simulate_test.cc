@@ -5,8 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/demo_scenario.h"
-#include "core/json_io.h"
-#include "core/scenario.h"
+#include "sim/scenario_json.h"
 #include "test/apps/program_run.h"
 
 namespace {

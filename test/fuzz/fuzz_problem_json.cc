@@ -8,7 +8,7 @@
 #include <string>
 
 #include "core/json_io.h"
-#include "core/scenario.h"
+#include "sim/scenario_json.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

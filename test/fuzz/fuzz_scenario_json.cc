@@ -12,7 +12,7 @@
 #include <cstdint>
 #include <string>
 
-#include "core/scenario.h"
+#include "sim/scenario_json.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

@@ -4,9 +4,9 @@
 
 #include <cstdio>
 
-#include "core/json_io.h"
 #include "sim/local_planner.h"
 #include "sim/memory.h"
+#include "sim/scenario_json.h"
 #include "sim/simulator.h"
 
 namespace tebvs {

@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "core/json_io.h"
+#include "sim/scenario_json.h"
 #include "sim/svg.h"
 
 namespace tebvs {

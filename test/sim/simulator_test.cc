@@ -5,7 +5,7 @@
 #include <cmath>
 #include <thread>
 
-#include "core/json_io.h"
+#include "sim/scenario_json.h"
 
 namespace tebvs {
 namespace {

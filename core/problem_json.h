@@ -1,0 +1,25 @@
+// Reading problems in the format of ../shared/spec/problem-format.md. Every
+// error names the JSON path of the offending field and what was expected, e.g.
+// "/obstacles/3/radius: must be > 0, got -1"; unknown keys are errors.
+#ifndef TEBVS_CORE_PROBLEM_JSON_H_
+#define TEBVS_CORE_PROBLEM_JSON_H_
+
+#include <string>
+
+#include "core/problem.h"
+#include "core/status.h"
+
+namespace tebvs {
+
+// Parses a problem from JSON text. `base_dir` resolves relative paths
+// (map.yaml). Messages: "<json path>: <what was expected>".
+StatusOr<Problem> ParseProblem(const std::string& text,
+                               const std::string& base_dir = ".");
+
+// Reads and parses a problem file. Messages: "<file>: <json path>: <what was
+// expected>".
+StatusOr<Problem> LoadProblemFile(const std::string& path);
+
+}  // namespace tebvs
+
+#endif  // TEBVS_CORE_PROBLEM_JSON_H_

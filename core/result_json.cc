@@ -1,0 +1,67 @@
+// The result writer (see core/result_json.h).
+#include "core/result_json.h"
+
+#include <nlohmann/json.hpp>
+
+namespace tebvs {
+
+std::string ResultToJson(const Result& r, int indent) {
+  using ojson = nlohmann::ordered_json;
+  ojson j;
+  j["status"] = PlanStatusName(r.status);
+  if (!r.message.empty()) j["message"] = r.message;
+  j["method"] = MethodName(r.method);
+  j["feasible"] = r.feasible;
+  ojson traj = ojson::array();
+  for (const TrajectoryPoint& p : r.trajectory) {
+    traj.push_back({{"t", p.t},
+                    {"x", p.x},
+                    {"y", p.y},
+                    {"theta", p.theta},
+                    {"v", p.v},
+                    {"vy", p.vy},
+                    {"omega", p.omega}});
+  }
+  j["trajectory"] = std::move(traj);
+  j["command"] = {{"v", r.command.v},
+                  {"vy", r.command.vy},
+                  {"omega", r.command.omega},
+                  {"steering_angle", r.command.steering_angle}};
+  j["duration"] = r.duration;
+  j["min_clearance"] =
+      r.min_clearance ? ojson(*r.min_clearance) : ojson(nullptr);
+  const Violations& v = r.violations;
+  j["violations"] = {{"velocity", v.velocity},
+                     {"angular_velocity", v.angular_velocity},
+                     {"acceleration", v.acceleration},
+                     {"angular_acceleration", v.angular_acceleration},
+                     {"kinematics", v.kinematics},
+                     {"clearance", v.clearance},
+                     {"clearance_at_poses", v.clearance_at_poses},
+                     {"turning_radius", v.turning_radius}};
+  const PlanStats& s = r.stats;
+  ojson cost = ojson::object();
+  for (const auto& [family, value] : s.cost) cost[family] = value;
+  j["stats"] = {{"poses", s.poses},
+                {"solve_time_ms", s.solve_time_ms},
+                {"outer_iterations", s.outer_iterations},
+                {"ceres_iterations", s.ceres_iterations},
+                {"admm_iterations", s.admm_iterations},
+                {"problem_builds", s.problem_builds},
+                {"cost", std::move(cost)}};
+  ojson hist = ojson::array();
+  for (const AdmmIteration& h : r.admm_history) {
+    hist.push_back({{"iteration", h.iteration},
+                    {"augmented_lagrangian", h.augmented_lagrangian},
+                    {"objective", h.objective},
+                    {"primal_residual", h.primal_residual},
+                    {"dual_residual", h.dual_residual},
+                    {"rho", h.rho},
+                    {"ceres_iterations", h.ceres_iterations}});
+  }
+  j["admm_history"] = std::move(hist);
+  if (!r.warnings.empty()) j["warnings"] = r.warnings;
+  return j.dump(indent) + "\n";
+}
+
+}  // namespace tebvs

@@ -32,6 +32,29 @@ std::vector<std::string> SplitComma(const std::string& s) {
   return out;
 }
 
+// The reports written beside the traces, each with its writer; report.md is
+// also printed.
+struct ReportFile {
+  const char* name;
+  std::string (*write)(const Scenario& scenario,
+                       const std::vector<std::string>& planners,
+                       const std::vector<RunResult>& runs);
+};
+const ReportFile kReportFiles[] = {
+    {"report.json", ReportJson},
+    {"report.md", ReportMarkdown},
+    {"paths.svg", PathsSvg},
+    {"velocities.svg",
+     [](const Scenario&, const std::vector<std::string>& planners,
+        const std::vector<RunResult>& runs) {
+       return VelocitySvg(planners, runs);
+     }}};
+constexpr const char* kPrintedReport = "report.md";
+
+std::string TraceFileName(const std::string& planner, int64_t seed) {
+  return "trace_" + planner + "_seed" + std::to_string(seed) + ".csv";
+}
+
 }  // namespace
 
 int RunSimulate(const std::vector<std::string>& inputs) {
@@ -86,12 +109,11 @@ int RunSimulate(const std::vector<std::string>& inputs) {
 
   // The files it will write, checked before any run (not a directory, not an
   // input).
-  std::vector<std::string> names = {"report.json", "report.md", "paths.svg",
-                                    "velocities.svg"};
+  std::vector<std::string> names;
+  for (const ReportFile& f : kReportFiles) names.push_back(f.name);
   for (const std::string& p : planners) {
     for (int k = 0; k < seeds; ++k)
-      names.push_back("trace_" + p + "_seed" +
-                      std::to_string(scenario.seed + k) + ".csv");
+      names.push_back(TraceFileName(p, scenario.seed + k));
   }
   if (dir_existed) {
     for (const std::string& name : names) {
@@ -167,16 +189,14 @@ int RunSimulate(const std::vector<std::string>& inputs) {
     runs.push_back(std::move(results[i]).value());
   }
   const std::filesystem::path dir(out_dir);
-  std::vector<std::pair<std::string, std::string>> files = {
-      {"report.json", ReportJson(scenario, planners, runs)},
-      {"report.md", ReportMarkdown(scenario, planners, runs)},
-      {"paths.svg", PathsSvg(scenario, planners, runs)},
-      {"velocities.svg", VelocitySvg(planners, runs)}};
-  for (const RunResult& r : runs) {
-    files.push_back(
-        {"trace_" + r.planner + "_seed" + std::to_string(r.seed) + ".csv",
-         TraceCsv(r)});
+  std::vector<std::pair<std::string, std::string>> files;
+  std::string printed;
+  for (const ReportFile& f : kReportFiles) {
+    files.push_back({f.name, f.write(scenario, planners, runs)});
+    if (files.back().first == kPrintedReport) printed = files.back().second;
   }
+  for (const RunResult& r : runs)
+    files.push_back({TraceFileName(r.planner, r.seed), TraceCsv(r)});
   // Every file or none: the folder is made now (and removed again if this
   // command made it and a file cannot be written).
   std::filesystem::create_directories(out_dir, ec);
@@ -199,7 +219,7 @@ int RunSimulate(const std::vector<std::string>& inputs) {
     std::cerr << "tebvs: " << written.message() << "\n";
     return kExitFailure;
   }
-  std::cout << files[1].second;
+  std::cout << printed;
   std::cout.flush();
   std::cerr << "simulate: wrote " << files.size() << " files to " << out_dir
             << "\n";

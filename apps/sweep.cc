@@ -73,6 +73,131 @@ std::string Num(double v) {
   return FormatNumber(v);
 }
 
+// The columns every row starts with, before the swept parameters.
+struct JobColumn {
+  const char* name;
+  bool scenario_only;
+  std::string (*value)(const SweepJob& job, const std::vector<SweepAxis>& axes);
+};
+const JobColumn kJobColumns[] = {
+    {"job", false,
+     [](const SweepJob& j, const std::vector<SweepAxis>&) {
+       return std::to_string(j.index);
+     }},
+    {"key", false,
+     [](const SweepJob& j, const std::vector<SweepAxis>& axes) {
+       return j.Key(axes);
+     }},
+    {"problem", false,
+     [](const SweepJob& j, const std::vector<SweepAxis>&) {
+       return j.problem;
+     }},
+    {"method", false,
+     [](const SweepJob& j, const std::vector<SweepAxis>&) { return j.method; }},
+    {"seed", true, [](const SweepJob& j, const std::vector<SweepAxis>&) {
+       return std::to_string(j.seed);
+     }}};
+
+// A metric column: its name and its value (NaN: an empty field).
+template <typename Metrics>
+struct MetricColumn {
+  const char* name;
+  double (*value)(const Metrics& m);
+};
+
+constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+
+// The metrics of a problem's plan.
+const MetricColumn<Result> kPlanMetrics[] = {
+    {"feasible", [](const Result& r) { return r.feasible ? 1.0 : 0.0; }},
+    {"duration_s", [](const Result& r) { return r.duration; }},
+    {"poses",
+     [](const Result& r) { return static_cast<double>(r.stats.poses); }},
+    {"solve_time_ms", [](const Result& r) { return r.stats.solve_time_ms; }},
+    {"ceres_iterations",
+     [](const Result& r) {
+       return static_cast<double>(r.stats.ceres_iterations);
+     }},
+    {"admm_iterations",
+     [](const Result& r) {
+       return static_cast<double>(r.stats.admm_iterations);
+     }},
+    {"min_clearance_m",
+     [](const Result& r) { return r.min_clearance.value_or(kNan); }},
+    {"violation_velocity",
+     [](const Result& r) { return r.violations.velocity; }},
+    {"violation_angular_velocity",
+     [](const Result& r) { return r.violations.angular_velocity; }},
+    {"violation_acceleration",
+     [](const Result& r) { return r.violations.acceleration; }},
+    {"violation_angular_acceleration",
+     [](const Result& r) { return r.violations.angular_acceleration; }},
+    {"violation_kinematics",
+     [](const Result& r) { return r.violations.kinematics; }},
+    {"violation_clearance",
+     [](const Result& r) { return r.violations.clearance; }},
+    {"violation_turning_radius",
+     [](const Result& r) { return r.violations.turning_radius; }}};
+
+// The metrics of a scenario's closed-loop run.
+const MetricColumn<RunMetrics> kRunMetrics[] = {
+    {"reached", [](const RunMetrics& m) { return m.reached ? 1.0 : 0.0; }},
+    {"time_s", [](const RunMetrics& m) { return m.time; }},
+    {"end_position_error_m",
+     [](const RunMetrics& m) { return m.end_position_error; }},
+    {"end_heading_error_rad",
+     [](const RunMetrics& m) { return m.end_heading_error; }},
+    {"path_length_m", [](const RunMetrics& m) { return m.path_length; }},
+    {"min_clearance_m",
+     [](const RunMetrics& m) { return m.min_clearance.value_or(kNan); }},
+    {"collisions",
+     [](const RunMetrics& m) { return static_cast<double>(m.collisions); }},
+    {"failed_plans",
+     [](const RunMetrics& m) { return static_cast<double>(m.failed_plans); }},
+    {"cycles",
+     [](const RunMetrics& m) { return static_cast<double>(m.cycles); }},
+    {"plan_ms_mean", [](const RunMetrics& m) { return m.plan_ms.mean; }},
+    {"plan_ms_p95", [](const RunMetrics& m) { return m.plan_ms.p95; }},
+    {"plan_ms_max", [](const RunMetrics& m) { return m.plan_ms.max; }},
+    {"domega_rotation_mean",
+     [](const RunMetrics& m) { return m.variation[kDomegaRotation].mean; }},
+    {"dv_rotation_mean",
+     [](const RunMetrics& m) { return m.variation[kDvRotation].mean; }},
+    {"domega_linear_mean",
+     [](const RunMetrics& m) { return m.variation[kDomegaLinear].mean; }},
+    {"domega_linear_std",
+     [](const RunMetrics& m) { return m.variation[kDomegaLinear].stddev; }},
+    {"dv_linear_mean",
+     [](const RunMetrics& m) { return m.variation[kDvLinear].mean; }},
+    {"dv_linear_std",
+     [](const RunMetrics& m) { return m.variation[kDvLinear].stddev; }}};
+
+template <typename Metrics, size_t N>
+std::vector<std::string> NamesOf(const MetricColumn<Metrics> (&columns)[N]) {
+  std::vector<std::string> names;
+  for (const MetricColumn<Metrics>& c : columns) names.push_back(c.name);
+  return names;
+}
+
+// A row in RowColumns() order: the job's columns, its point, `status`, then
+// each metric of `m` (empty fields for none).
+template <typename Metrics, size_t N>
+std::vector<std::string> Row(const SweepJob& job,
+                             const std::vector<SweepAxis>& axes, bool scenario,
+                             const std::string& status,
+                             const MetricColumn<Metrics> (&metrics)[N],
+                             const Metrics* m) {
+  std::vector<std::string> v;
+  for (const JobColumn& j : kJobColumns)
+    if (scenario || !j.scenario_only) v.push_back(j.value(job, axes));
+  for (size_t i = 0; i < axes.size(); ++i)
+    v.push_back(ValueText(*axes[i].param, job.values[i]));
+  v.push_back(status);
+  for (const MetricColumn<Metrics>& c : metrics)
+    v.push_back(m ? Num(c.value(*m)) : std::string());
+  return v;
+}
+
 }  // namespace
 
 StatusOr<std::vector<SweepAxis>> ParseGrid(const std::string& text,
@@ -303,50 +428,20 @@ Status ApplyPoint(const std::vector<SweepAxis>& axes,
 }
 
 const std::vector<std::string>& MetricNames() {
-  static const std::vector<std::string> names = {
-      "feasible",
-      "duration_s",
-      "poses",
-      "solve_time_ms",
-      "ceres_iterations",
-      "admm_iterations",
-      "min_clearance_m",
-      "violation_velocity",
-      "violation_angular_velocity",
-      "violation_acceleration",
-      "violation_angular_acceleration",
-      "violation_kinematics",
-      "violation_clearance",
-      "violation_turning_radius"};
+  static const std::vector<std::string> names = NamesOf(kPlanMetrics);
   return names;
 }
 
 const std::vector<std::string>& ScenarioMetricNames() {
-  static const std::vector<std::string> names = {"reached",
-                                                 "time_s",
-                                                 "end_position_error_m",
-                                                 "end_heading_error_rad",
-                                                 "path_length_m",
-                                                 "min_clearance_m",
-                                                 "collisions",
-                                                 "failed_plans",
-                                                 "cycles",
-                                                 "plan_ms_mean",
-                                                 "plan_ms_p95",
-                                                 "plan_ms_max",
-                                                 "domega_rotation_mean",
-                                                 "dv_rotation_mean",
-                                                 "domega_linear_mean",
-                                                 "domega_linear_std",
-                                                 "dv_linear_mean",
-                                                 "dv_linear_std"};
+  static const std::vector<std::string> names = NamesOf(kRunMetrics);
   return names;
 }
 
 std::vector<std::string> RowColumns(const std::vector<SweepAxis>& axes,
                                     bool scenario) {
-  std::vector<std::string> c = {"job", "key", "problem", "method"};
-  if (scenario) c.push_back("seed");
+  std::vector<std::string> c;
+  for (const JobColumn& j : kJobColumns)
+    if (scenario || !j.scenario_only) c.push_back(j.name);
   for (const SweepAxis& a : axes) c.push_back(a.param->name);
   c.push_back("status");
   for (const std::string& m : scenario ? ScenarioMetricNames() : MetricNames())
@@ -354,43 +449,25 @@ std::vector<std::string> RowColumns(const std::vector<SweepAxis>& axes,
   return c;
 }
 
-std::vector<std::string> ScenarioRowValues(const SweepJob& job,
-                                           const std::vector<SweepAxis>& axes,
-                                           const std::string& outcome,
-                                           const std::vector<double>& metrics) {
-  std::vector<std::string> v = {std::to_string(job.index), job.Key(axes),
-                                job.problem, job.method,
-                                std::to_string(job.seed)};
-  for (size_t i = 0; i < axes.size(); ++i)
-    v.push_back(ValueText(*axes[i].param, job.values[i]));
-  v.push_back(outcome);
-  for (size_t i = 0; i < ScenarioMetricNames().size(); ++i)
-    v.push_back(i < metrics.size()
-                    ? Num(metrics[i])
-                    : Num(std::numeric_limits<double>::quiet_NaN()));
-  return v;
-}
-
 std::vector<std::string> RowValues(const SweepJob& job,
                                    const std::vector<SweepAxis>& axes,
                                    const Result& r) {
-  std::vector<std::string> v = {std::to_string(job.index), job.Key(axes),
-                                job.problem, job.method};
-  for (size_t i = 0; i < axes.size(); ++i)
-    v.push_back(ValueText(*axes[i].param, job.values[i]));
-  v.push_back(PlanStatusName(r.status));
-  const Violations& x = r.violations;
-  for (double m :
-       {r.feasible ? 1.0 : 0.0, r.duration, static_cast<double>(r.stats.poses),
-        r.stats.solve_time_ms, static_cast<double>(r.stats.ceres_iterations),
-        static_cast<double>(r.stats.admm_iterations),
-        r.min_clearance ? *r.min_clearance
-                        : std::numeric_limits<double>::quiet_NaN(),
-        x.velocity, x.angular_velocity, x.acceleration, x.angular_acceleration,
-        x.kinematics, x.clearance, x.turning_radius}) {
-    v.push_back(Num(m));
-  }
-  return v;
+  return Row(job, axes, false, PlanStatusName(r.status), kPlanMetrics, &r);
+}
+
+std::vector<std::string> ScenarioRowValues(const SweepJob& job,
+                                           const std::vector<SweepAxis>& axes,
+                                           const RunMetrics& m) {
+  return Row(job, axes, true, OutcomeName(m.outcome), kRunMetrics, &m);
+}
+
+std::vector<std::string> ErrorRowValues(const SweepJob& job,
+                                        const std::vector<SweepAxis>& axes,
+                                        bool scenario) {
+  if (scenario)
+    return Row<RunMetrics>(job, axes, true, "error", kRunMetrics, nullptr);
+  const Result none;
+  return Row(job, axes, false, "error", kPlanMetrics, &none);
 }
 
 std::string CsvLine(const std::vector<std::string>& fields) {

@@ -14,6 +14,7 @@
 #include "core/problem.h"
 #include "core/result.h"
 #include "core/status.h"
+#include "sim/simulator.h"
 
 namespace tebvs::app {
 
@@ -83,7 +84,8 @@ Status ApplyPoint(const std::vector<SweepAxis>& axes,
 // One output row: column names and values as text, in a fixed order: job, key,
 // problem, method, [seed,] the swept parameters, status, then every metric.
 // Scenario rows have the seed column, the run's outcome as status and the
-// closed-loop metrics (ScenarioMetricNames()).
+// closed-loop metrics (ScenarioMetricNames()). Names and values come from one
+// table per kind of column (apps/sweep.cc).
 std::vector<std::string> RowColumns(const std::vector<SweepAxis>& axes,
                                     bool scenario = false);
 std::vector<std::string> RowValues(const SweepJob& job,
@@ -91,8 +93,12 @@ std::vector<std::string> RowValues(const SweepJob& job,
                                    const Result& result);
 std::vector<std::string> ScenarioRowValues(const SweepJob& job,
                                            const std::vector<SweepAxis>& axes,
-                                           const std::string& outcome,
-                                           const std::vector<double>& metrics);
+                                           const RunMetrics& metrics);
+// The row of a job whose point or plan (or run) failed: status "error"; a
+// problem's metrics are those of an empty Result, a scenario's are empty.
+std::vector<std::string> ErrorRowValues(const SweepJob& job,
+                                        const std::vector<SweepAxis>& axes,
+                                        bool scenario);
 // The metric columns of a row (numbers), as sweep-summary reads them: of a
 // problem's plan, and of a scenario's closed-loop run.
 const std::vector<std::string>& MetricNames();

@@ -18,7 +18,6 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <limits>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -138,29 +137,6 @@ class LockedOutput {
  private:
   int fd_ = -1;
 };
-
-// The closed-loop metrics of a run, in ScenarioMetricNames() order.
-std::vector<double> ScenarioMetrics(const RunMetrics& m) {
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  return {m.reached ? 1.0 : 0.0,
-          m.time,
-          m.end_position_error,
-          m.end_heading_error,
-          m.path_length,
-          m.min_clearance ? *m.min_clearance : nan,
-          static_cast<double>(m.collisions),
-          static_cast<double>(m.failed_plans),
-          static_cast<double>(m.cycles),
-          m.plan_ms.mean,
-          m.plan_ms.p95,
-          m.plan_ms.max,
-          m.variation[1].mean,
-          m.variation[0].mean,
-          m.variation[3].mean,
-          m.variation[3].stddev,
-          m.variation[2].mean,
-          m.variation[2].stddev};
-}
 
 std::string Duration(double s) {
   char buf[32];
@@ -359,21 +335,18 @@ int RunSweep(const std::vector<std::string>& inputs) {
             ApplyPoint(*axes, job.values, &sc.problem.config).ok()
                 ? Simulate(sc, job.method, job.seed)
                 : StatusOr<RunResult>(InvalidArgumentError("point"));
-        row = ScenarioRowValues(
-            job, *axes, r.ok() ? OutcomeName(r->metrics.outcome) : "error",
-            r.ok() ? ScenarioMetrics(r->metrics) : std::vector<double>());
+        row = r.ok() ? ScenarioRowValues(job, *axes, r->metrics)
+                     : ErrorRowValues(job, *axes, true);
       } else {
         Problem p = problems[problem_of[job.problem]];
         p.method = job.method == "teb_vs" ? Method::kTebVs : Method::kTeb;
-        if (Status s = ApplyPoint(*axes, job.values, &p.config); !s.ok()) {
-          row = RowValues(job, *axes, Result());
-          row[4 + axes->size()] = "error";
-        } else {
-          // Each job in its own planner: nothing is shared between jobs.
-          StatusOr<Result> r = MakePlanner().Plan(p);
-          row = RowValues(job, *axes, r.ok() ? *r : Result());
-          if (!r.ok()) row[4 + axes->size()] = "error";
-        }
+        // Each job in its own planner: nothing is shared between jobs.
+        StatusOr<Result> r =
+            ApplyPoint(*axes, job.values, &p.config).ok()
+                ? MakePlanner().Plan(p)
+                : StatusOr<Result>(InvalidArgumentError("point"));
+        row = r.ok() ? RowValues(job, *axes, *r)
+                     : ErrorRowValues(job, *axes, false);
       }
       std::lock_guard<std::mutex> lock(mu);
       rows[k] = std::move(row);

@@ -20,20 +20,18 @@ using ojson = nlohmann::ordered_json;
 // Not one of SvgPlot::Color()'s series colours.
 constexpr const char* kGoalColor = "#e377c2";
 
-constexpr const char* kVariationNames[4] = {"dv_rotation", "domega_rotation",
-                                            "dv_linear", "domega_linear"};
-
 ojson Optional(const std::optional<double>& v) {
   return v ? ojson(*v) : ojson(nullptr);
 }
 
-ojson VariationJson(const std::array<VariationStats, 4>& v) {
+ojson VariationJson(
+    const std::array<VariationStats, kVariationSeriesCount>& v) {
   ojson j = ojson::object();
-  for (int k = 0; k < 4; ++k) {
-    j[kVariationNames[k]] = {{"count", v[k].count},
-                             {"mean", v[k].mean},
-                             {"std", v[k].stddev},
-                             {"variance", v[k].variance}};
+  for (int k = 0; k < kVariationSeriesCount; ++k) {
+    j[VariationSeriesName(VariationSeries(k))] = {{"count", v[k].count},
+                                                  {"mean", v[k].mean},
+                                                  {"std", v[k].stddev},
+                                                  {"variance", v[k].variance}};
   }
   return j;
 }
@@ -149,6 +147,134 @@ void DrawFootprint(const Footprint& fp, const Pose2& pose,
   }
 }
 
+// A Markdown table's header line and its separator.
+template <typename Column, size_t N>
+std::string MarkdownHeader(const Column (&columns)[N]) {
+  std::string head = "|", rule = "|";
+  for (const Column& c : columns) {
+    head += std::string(" ") + c.header + " |";
+    rule += " --- |";
+  }
+  return head + "\n" + rule + "\n";
+}
+
+std::string MarkdownRow(const std::vector<std::string>& cells) {
+  std::string row = "|";
+  for (const std::string& c : cells) row += " " + c + " |";
+  return row + "\n";
+}
+
+// report.md's summary table: one row per planner.
+struct SummaryColumn {
+  const char* header;
+  std::string (*value)(const PlannerSummary& s);
+};
+const SummaryColumn kSummaryColumns[] = {
+    {"planner", [](const PlannerSummary& s) { return s.planner; }},
+    {"success",
+     [](const PlannerSummary& s) { return Fmt("%.2f", s.success_rate); }},
+    {"collision",
+     [](const PlannerSummary& s) { return Fmt("%.2f", s.collision_rate); }},
+    {"timeout",
+     [](const PlannerSummary& s) { return Fmt("%.2f", s.timeout_rate); }},
+    {"time to goal [s]",
+     [](const PlannerSummary& s) { return G(s.mean_time_to_goal); }},
+    {"end error [m]",
+     [](const PlannerSummary& s) {
+       return Fmt("%.4f", s.mean_end_position_error);
+     }},
+    {"end heading error [rad]",
+     [](const PlannerSummary& s) {
+       return Fmt("%.4f", s.mean_end_heading_error);
+     }},
+    {"path [m]",
+     [](const PlannerSummary& s) { return Fmt("%.2f", s.mean_path_length); }},
+    {"min clearance [m]",
+     [](const PlannerSummary& s) { return G(s.min_clearance); }},
+    {"failed plans",
+     [](const PlannerSummary& s) { return std::to_string(s.failed_plans); }},
+    {"plan mean / p50 / p95 / max [ms]", [](const PlannerSummary& s) {
+       return Fmt("%.2f", s.plan_ms.mean) + " / " + Fmt("%.2f", s.plan_ms.p50) +
+              " / " + Fmt("%.2f", s.plan_ms.p95) + " / " +
+              Fmt("%.2f", s.plan_ms.max);
+     }}};
+
+// The paper's Table I: its rows in its order, each a variation series.
+struct VariationRow {
+  const char* label;
+  VariationSeries series;
+};
+const VariationRow kTableIRows[] = {
+    {"angular velocity, rotation", kDomegaRotation},
+    {"linear velocity, rotation", kDvRotation},
+    {"angular velocity, linear motion", kDomegaLinear},
+    {"linear velocity, linear motion", kDvLinear}};
+
+// report.md's Table I: one row per series and planner.
+struct VariationColumn {
+  const char* header;
+  std::string (*value)(const VariationRow& row, const PlannerSummary& s);
+};
+const VariationColumn kVariationColumns[] = {
+    {"variation", [](const VariationRow& r,
+                     const PlannerSummary&) { return std::string(r.label); }},
+    {"planner",
+     [](const VariationRow&, const PlannerSummary& s) { return s.planner; }},
+    {"pairs",
+     [](const VariationRow& r, const PlannerSummary& s) {
+       return std::to_string(s.variation[r.series].count);
+     }},
+    {"mean",
+     [](const VariationRow& r, const PlannerSummary& s) {
+       return Fmt("%.5g", s.variation[r.series].mean);
+     }},
+    {"standard deviation",
+     [](const VariationRow& r, const PlannerSummary& s) {
+       return Fmt("%.5g", s.variation[r.series].stddev);
+     }},
+    {"variance", [](const VariationRow& r, const PlannerSummary& s) {
+       return Fmt("%.5g", s.variation[r.series].variance);
+     }}};
+
+// trace_*.csv: one row per sample.
+struct TraceColumn {
+  const char* name;
+  std::string (*value)(const TraceSample& s);
+};
+const TraceColumn kTraceColumns[] = {
+    {"t", [](const TraceSample& s) { return Fmt("%.3f", s.t); }},
+    {"x", [](const TraceSample& s) { return Fmt("%.6f", s.pose.x()); }},
+    {"y", [](const TraceSample& s) { return Fmt("%.6f", s.pose.y()); }},
+    {"theta", [](const TraceSample& s) { return Fmt("%.6f", s.pose.theta()); }},
+    {"v", [](const TraceSample& s) { return Fmt("%.6f", s.v); }},
+    {"vy", [](const TraceSample& s) { return Fmt("%.6f", s.vy); }},
+    {"omega", [](const TraceSample& s) { return Fmt("%.6f", s.omega); }},
+    {"v_cmd", [](const TraceSample& s) { return Fmt("%.6f", s.command.v); }},
+    {"vy_cmd", [](const TraceSample& s) { return Fmt("%.6f", s.command.vy); }},
+    {"omega_cmd",
+     [](const TraceSample& s) { return Fmt("%.6f", s.command.omega); }},
+    {"planning_ms",
+     [](const TraceSample& s) { return Fmt("%.4f", s.planning_ms); }},
+    {"phase",
+     [](const TraceSample& s) {
+       return std::string(s.has_command ? MotionPhaseName(s.phase) : "end");
+     }},
+    {"clearance",
+     [](const TraceSample& s) {
+       return std::isfinite(s.clearance) ? Fmt("%.6f", s.clearance)
+                                         : std::string();
+     }},
+    {"plan_ok",
+     [](const TraceSample& s) { return std::string(s.plan_ok ? "1" : "0"); }},
+    {"plan_status",
+     [](const TraceSample& s) {
+       return std::string(s.has_command ? PlanStatusName(s.plan_status) : "");
+     }},
+    {"plan_poses",
+     [](const TraceSample& s) { return std::to_string(s.plan_poses); }},
+    {"plan_iterations",
+     [](const TraceSample& s) { return std::to_string(s.plan_iterations); }}};
+
 }  // namespace
 
 PlannerSummary Summarize(const std::vector<RunResult>& runs,
@@ -182,7 +308,7 @@ PlannerSummary Summarize(const std::vector<RunResult>& runs,
       if (t.has_command) plan_ms.push_back(t.planning_ms);
     }
     const VariationSamples v = CommandVariation(r.trace);
-    for (int k = 0; k < 4; ++k)
+    for (int k = 0; k < kVariationSeriesCount; ++k)
       pooled[k].insert(pooled[k].end(), v[k].begin(), v[k].end());
   }
   if (s.runs == 0) return s;
@@ -194,7 +320,8 @@ PlannerSummary Summarize(const std::vector<RunResult>& runs,
   s.mean_end_heading_error /= s.runs;
   s.mean_path_length /= s.runs;
   s.plan_ms = TimesOf(plan_ms);
-  for (int k = 0; k < 4; ++k) s.variation[k] = Stats(pooled[k]);
+  for (int k = 0; k < kVariationSeriesCount; ++k)
+    s.variation[k] = Stats(pooled[k]);
   return s;
 }
 
@@ -261,64 +388,38 @@ std::string ReportMarkdown(const Scenario& sc,
     if (r.planner == planners.front() && shown++ < 30) o << " " << r.seed;
   }
   o << (shown > 30 ? " ..." : "") << ").\n\n";
-  o << "| planner | success | collision | timeout | time to goal [s] | "
-       "end error [m] | end heading error [rad] | path [m] | min clearance "
-       "[m] | failed plans | plan mean / p50 / p95 / max [ms] |\n"
-       "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  o << MarkdownHeader(kSummaryColumns);
   for (const PlannerSummary& s : sums) {
-    o << "| " << s.planner << " | " << Fmt("%.2f", s.success_rate) << " | "
-      << Fmt("%.2f", s.collision_rate) << " | " << Fmt("%.2f", s.timeout_rate)
-      << " | " << G(s.mean_time_to_goal) << " | "
-      << Fmt("%.4f", s.mean_end_position_error) << " | "
-      << Fmt("%.4f", s.mean_end_heading_error) << " | "
-      << Fmt("%.2f", s.mean_path_length) << " | " << G(s.min_clearance) << " | "
-      << s.failed_plans << " | " << Fmt("%.2f", s.plan_ms.mean) << " / "
-      << Fmt("%.2f", s.plan_ms.p50) << " / " << Fmt("%.2f", s.plan_ms.p95)
-      << " / " << Fmt("%.2f", s.plan_ms.max) << " |\n";
+    std::vector<std::string> cells;
+    for (const SummaryColumn& c : kSummaryColumns) cells.push_back(c.value(s));
+    o << MarkdownRow(cells);
   }
   o << "\nVelocity variation between consecutive commands (the paper's "
        "Table I; rotation phase: commanded turning radius below "
     << Fmt("%g", sc.problem.config.simulation.phase_radius)
     << " m; pooled over all runs):\n\n"
-       "| variation | planner | pairs | mean | standard deviation | "
-       "variance |\n| --- | --- | --- | --- | --- | --- |\n";
-  const char* rows[4] = {
-      "angular velocity, rotation", "linear velocity, rotation",
-      "angular velocity, linear motion", "linear velocity, linear motion"};
-  const int index[4] = {1, 0, 3, 2};  // the paper's row order
-  for (int r = 0; r < 4; ++r) {
+    << MarkdownHeader(kVariationColumns);
+  for (const VariationRow& row : kTableIRows) {
     for (const PlannerSummary& s : sums) {
-      const VariationStats& v = s.variation[index[r]];
-      o << "| " << rows[r] << " | " << s.planner << " | " << v.count << " | "
-        << Fmt("%.5g", v.mean) << " | " << Fmt("%.5g", v.stddev) << " | "
-        << Fmt("%.5g", v.variance) << " |\n";
+      std::vector<std::string> cells;
+      for (const VariationColumn& c : kVariationColumns)
+        cells.push_back(c.value(row, s));
+      o << MarkdownRow(cells);
     }
   }
   return o.str();
 }
 
 std::string TraceCsv(const RunResult& run) {
-  std::ostringstream o;
-  o << "t,x,y,theta,v,vy,omega,v_cmd,vy_cmd,omega_cmd,planning_ms,phase,"
-       "clearance,plan_ok,plan_status,plan_poses,plan_iterations\n";
-  char buf[512];
+  std::string o, sep;
+  for (const TraceColumn& c : kTraceColumns) o += sep + c.name, sep = ",";
+  o += "\n";
   for (const TraceSample& s : run.trace) {
-    std::snprintf(buf, sizeof buf,
-                  "%.3f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.4f,%s,",
-                  s.t, s.pose.x(), s.pose.y(), s.pose.theta(), s.v, s.vy,
-                  s.omega, s.command.v, s.command.vy, s.command.omega,
-                  s.planning_ms,
-                  s.has_command ? MotionPhaseName(s.phase) : "end");
-    o << buf;
-    if (std::isfinite(s.clearance)) {
-      std::snprintf(buf, sizeof buf, "%.6f", s.clearance);
-      o << buf;
-    }
-    o << "," << (s.plan_ok ? 1 : 0) << ","
-      << (s.has_command ? PlanStatusName(s.plan_status) : "") << ","
-      << s.plan_poses << "," << s.plan_iterations << "\n";
+    sep.clear();
+    for (const TraceColumn& c : kTraceColumns) o += sep + c.value(s), sep = ",";
+    o += "\n";
   }
-  return o.str();
+  return o;
 }
 
 std::string PathsSvg(const Scenario& sc,

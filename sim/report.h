@@ -31,8 +31,8 @@ struct PlannerSummary {
   int collisions = 0;
   int failed_plans = 0;
   int cycles = 0;
-  TimeStats plan_ms;                        // planning time per cycle
-  std::array<VariationStats, 4> variation;  // as CommandVariation
+  TimeStats plan_ms;  // planning time per cycle
+  std::array<VariationStats, kVariationSeriesCount> variation;  // by series
 };
 
 // Summarizes the runs of `planner` among `runs`.

@@ -29,6 +29,22 @@ const char* OutcomeName(Outcome o) {
   return "timeout";
 }
 
+const char* VariationSeriesName(VariationSeries s) {
+  switch (s) {
+    case kDvRotation:
+      return "dv_rotation";
+    case kDomegaRotation:
+      return "domega_rotation";
+    case kDvLinear:
+      return "dv_linear";
+    case kDomegaLinear:
+      return "domega_linear";
+    case kVariationSeriesCount:
+      break;
+  }
+  return "?";
+}
+
 MotionPhase PhaseOf(const VelocityCommand& c, double phase_radius) {
   const double v = std::hypot(c.v, c.vy);
   return v < phase_radius * std::abs(c.omega) ? MotionPhase::kRotation
@@ -56,10 +72,11 @@ VariationSamples CommandVariation(const std::vector<TraceSample>& trace) {
     if (!trace[i].has_command) continue;
     const VelocityCommand& a = trace[i - 1].command;
     const VelocityCommand& b = trace[i].command;
-    const int base = trace[i].phase == MotionPhase::kRotation ? 0 : 2;
-    out[base].push_back(
+    const bool rotation = trace[i].phase == MotionPhase::kRotation;
+    out[rotation ? kDvRotation : kDvLinear].push_back(
         std::abs(std::hypot(b.v, b.vy) - std::hypot(a.v, a.vy)));
-    out[base + 1].push_back(std::abs(b.omega - a.omega));
+    out[rotation ? kDomegaRotation : kDomegaLinear].push_back(
+        std::abs(b.omega - a.omega));
   }
   return out;
 }
@@ -306,7 +323,8 @@ StatusOr<RunResult> Simulate(
   if (scene) m.min_clearance = min_clearance;
   m.plan_ms = TimesOf(plan_ms);
   const VariationSamples var = CommandVariation(run.trace);
-  for (int k = 0; k < 4; ++k) m.variation[k] = Stats(var[k]);
+  for (int k = 0; k < kVariationSeriesCount; ++k)
+    m.variation[k] = Stats(var[k]);
   return run;
 }
 

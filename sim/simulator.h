@@ -72,10 +72,20 @@ struct VariationStats {
 };
 VariationStats Stats(const std::vector<double>& values);
 
-// |dv| and |domega| between consecutive commands, each pair in the phase of
-// its later command: [0] |dv| rotation, [1] |domega| rotation, [2] |dv|
-// linear, [3] |domega| linear.
-using VariationSamples = std::array<std::vector<double>, 4>;
+// The series of command variation: |dv| and |domega| between consecutive
+// commands, each pair in the motion phase of its later command. They index
+// VariationSamples and the `variation` arrays of the metrics.
+enum VariationSeries : int {
+  kDvRotation,
+  kDomegaRotation,
+  kDvLinear,
+  kDomegaLinear,
+  kVariationSeriesCount
+};
+// "dv_rotation", "domega_rotation", "dv_linear", "domega_linear".
+const char* VariationSeriesName(VariationSeries s);
+
+using VariationSamples = std::array<std::vector<double>, kVariationSeriesCount>;
 VariationSamples CommandVariation(const std::vector<TraceSample>& trace);
 
 // Mean, median, 95th percentile (nearest rank) and maximum of a sample of
@@ -100,7 +110,7 @@ struct RunMetrics {
   int cycles = 0;
   int failed_plans = 0;  // cycles without a usable plan (the robot stopped)
   TimeStats plan_ms;     // planning time per cycle
-  std::array<VariationStats, 4> variation;  // as CommandVariation
+  std::array<VariationStats, kVariationSeriesCount> variation;  // by series
 };
 
 // The p-quantile (0..1, nearest rank) of `values`; 0 for none.

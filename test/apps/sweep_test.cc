@@ -5,9 +5,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -134,6 +136,63 @@ TEST(SweepRows, CsvQuotingRoundTrips) {
   ASSERT_TRUE(back.ok());
   EXPECT_EQ(*back, f);
   EXPECT_EQ(CsvLine(f), "plain,\"a,b\",\"say \"\"hi\"\"\",");
+}
+
+// Each {column name, value} of `expected` stands in `row` under that name.
+void ExpectColumns(const std::vector<std::string>& columns,
+                   const std::vector<std::string>& row,
+                   const std::map<std::string, std::string>& expected) {
+  ASSERT_EQ(row.size(), columns.size());
+  for (const auto& [name, value] : expected) {
+    const auto it = std::find(columns.begin(), columns.end(), name);
+    ASSERT_NE(it, columns.end()) << name;
+    EXPECT_EQ(row[it - columns.begin()], value) << name;
+  }
+}
+
+TEST(SweepRows, ValuesStandInTheColumnsOfTheirNames) {
+  StatusOr<std::vector<SweepAxis>> axes =
+      ParseGrid("max_vel_x=0.4;dt_ref=0.3", false);
+  ASSERT_TRUE(axes.ok());
+  SweepJob job;
+  job.index = 7;
+  job.problem = "p.json";
+  job.method = "teb";
+  job.values = {0.4, 0.3};
+  Result r;
+  r.status = PlanStatus::kConverged;
+  r.duration = 2.5;
+  r.min_clearance = 0.3;
+  r.violations.velocity = 0.01;
+  const std::vector<std::string> cols = RowColumns(*axes);
+  ExpectColumns(cols, RowValues(job, *axes, r),
+                {{"job", "7"},
+                 {"dt_ref", "0.3"},
+                 {"status", "converged"},
+                 {"duration_s", "2.5"},
+                 {"min_clearance_m", "0.3"},
+                 {"violation_velocity", "0.01"}});
+  ExpectColumns(cols, ErrorRowValues(job, *axes, false),
+                {{"max_vel_x", "0.4"}, {"status", "error"}});
+
+  job.seed = 3;
+  RunMetrics m;
+  m.outcome = Outcome::kReached;
+  m.reached = true;
+  m.time = 4;
+  m.variation[kDomegaRotation].mean = 0.2;
+  m.variation[kDvLinear].stddev = 0.05;
+  const std::vector<std::string> sc_cols = RowColumns(*axes, true);
+  ExpectColumns(sc_cols, ScenarioRowValues(job, *axes, m),
+                {{"seed", "3"},
+                 {"status", "reached"},
+                 {"time_s", "4"},
+                 {"domega_rotation_mean", "0.2"},
+                 {"dv_rotation_mean", "0"},
+                 {"dv_linear_std", "0.05"},
+                 {"min_clearance_m", ""}});
+  ExpectColumns(sc_cols, ErrorRowValues(job, *axes, true),
+                {{"status", "error"}, {"time_s", ""}});
 }
 
 std::string Write(const std::string& name, const std::string& text) {

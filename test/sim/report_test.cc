@@ -59,7 +59,7 @@ TEST(SummarizeTest, RatesMeansAndPooledVariation) {
   EXPECT_DOUBLE_EQ(s.plan_ms.max, 3.0);
   // |domega| in the linear phase (v 0.3, omega <= 0.3 is linear at 0.5 m):
   // 0.1, 0.2 and 0.2, pooled over both runs.
-  const VariationStats& w = s.variation[3];
+  const VariationStats& w = s.variation[kDomegaLinear];
   EXPECT_EQ(w.count, 3);
   EXPECT_NEAR(w.mean, 0.5 / 3, 1e-12);
   const double var =
@@ -70,8 +70,8 @@ TEST(SummarizeTest, RatesMeansAndPooledVariation) {
   EXPECT_DOUBLE_EQ(d.collision_rate, 1.0);
   EXPECT_FALSE(d.mean_time_to_goal.has_value());
   // DWA's pair (1.0 -> 0.0) ends in a linear command: one linear pair.
-  EXPECT_EQ(d.variation[3].count, 1);
-  EXPECT_DOUBLE_EQ(d.variation[3].mean, 1.0);
+  EXPECT_EQ(d.variation[kDomegaLinear].count, 1);
+  EXPECT_DOUBLE_EQ(d.variation[kDomegaLinear].mean, 1.0);
 }
 
 TEST(ReportTest, JsonHoldsSummariesAndRuns) {

@@ -73,14 +73,14 @@ TEST(CommandVariationTest, PairsGoToTheLaterCommandsPhase) {
   t[4].has_command = false;  // the final state adds nothing
   const VariationSamples s = CommandVariation(t);
   // Pairs (0,1) and (1,2) end in rotation commands, (2,3) in a linear one.
-  ASSERT_EQ(s[0].size(), 2u);
-  EXPECT_DOUBLE_EQ(s[0][0], 0.0);
-  EXPECT_DOUBLE_EQ(s[0][1], 0.1);
-  EXPECT_DOUBLE_EQ(s[1][0], 0.5);
-  EXPECT_NEAR(s[1][1], 0.1, 1e-15);
-  ASSERT_EQ(s[2].size(), 1u);
-  EXPECT_DOUBLE_EQ(s[2][0], 0.4);
-  EXPECT_NEAR(s[3][0], 0.3, 1e-15);
+  ASSERT_EQ(s[kDvRotation].size(), 2u);
+  EXPECT_DOUBLE_EQ(s[kDvRotation][0], 0.0);
+  EXPECT_DOUBLE_EQ(s[kDvRotation][1], 0.1);
+  EXPECT_DOUBLE_EQ(s[kDomegaRotation][0], 0.5);
+  EXPECT_NEAR(s[kDomegaRotation][1], 0.1, 1e-15);
+  ASSERT_EQ(s[kDvLinear].size(), 1u);
+  EXPECT_DOUBLE_EQ(s[kDvLinear][0], 0.4);
+  EXPECT_NEAR(s[kDomegaLinear][0], 0.3, 1e-15);
 }
 
 TEST(PathFollowerTest, LookaheadPointThenTheFinalGoal) {
@@ -138,9 +138,9 @@ TEST(SimulateTest, ReachesTheGoalDrivingStraight) {
   EXPECT_EQ(r.trace.size(), 80u);
   EXPECT_FALSE(r.trace.back().has_command);
   // A constant command: no variation, all linear.
-  EXPECT_EQ(r.metrics.variation[2].count, 78);
-  EXPECT_EQ(r.metrics.variation[2].mean, 0.0);
-  EXPECT_EQ(r.metrics.variation[0].count, 0);
+  EXPECT_EQ(r.metrics.variation[kDvLinear].count, 78);
+  EXPECT_EQ(r.metrics.variation[kDvLinear].mean, 0.0);
+  EXPECT_EQ(r.metrics.variation[kDvRotation].count, 0);
   // The planner was given the true pose (no noise) and the goal.
   EXPECT_DOUBLE_EQ(p.inputs_[10].state.pose.x(), r.trace[10].pose.x());
   EXPECT_TRUE(p.inputs_[10].final_goal);
@@ -182,7 +182,7 @@ TEST(SimulateTest, TimesOut) {
   EXPECT_EQ(r.metrics.cycles, 20);
   EXPECT_NEAR(r.metrics.end_position_error, 4.0, 1e-9);
   EXPECT_NEAR(r.metrics.end_heading_error, 0.3 * 2.0, 1e-9);
-  EXPECT_EQ(r.metrics.variation[0].count, 19);  // all rotation
+  EXPECT_EQ(r.metrics.variation[kDvRotation].count, 19);  // all rotation
 }
 
 const char* kScenario = R"json({
@@ -216,8 +216,8 @@ TEST_P(AllPlannersTest, TurnAndDriveToTheGoal) {
   EXPECT_GT(*r.metrics.min_clearance, 0.3);
   EXPECT_EQ(r.metrics.failed_plans, 0);
   // It turned (rotation phase) and drove (linear phase).
-  EXPECT_GT(r.metrics.variation[0].count, 3);
-  EXPECT_GT(r.metrics.variation[2].count, 10);
+  EXPECT_GT(r.metrics.variation[kDvRotation].count, 3);
+  EXPECT_GT(r.metrics.variation[kDvLinear].count, 10);
   // Deterministic for a seed; another seed drives differently.
   const RunResult again = Simulate(sc, GetParam(), sc.seed).value();
   ASSERT_EQ(again.trace.size(), r.trace.size());

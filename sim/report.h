@@ -12,7 +12,7 @@
 
 #include "core/problem.h"
 #include "core/result.h"
-#include "core/scenario.h"
+#include "sim/scenario.h"
 #include "sim/simulator.h"
 
 namespace tebvs {
@@ -31,8 +31,8 @@ struct PlannerSummary {
   int collisions = 0;
   int failed_plans = 0;
   int cycles = 0;
-  TimeStats plan_ms;                        // planning time per cycle
-  std::array<VariationStats, 4> variation;  // as CommandVariation
+  TimeStats plan_ms;  // planning time per cycle
+  std::array<VariationStats, kVariationSeriesCount> variation;  // by series
 };
 
 // Summarizes the runs of `planner` among `runs`.

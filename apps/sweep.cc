@@ -4,12 +4,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <functional>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <set>
 #include <sstream>
 
+#include "core/families.h"
 #include "core/file_io.h"
 #include "core/strict_json.h"
 #include "sim/svg.h"
@@ -101,46 +103,55 @@ const JobColumn kJobColumns[] = {
 // A metric column: its name and its value (NaN: an empty field).
 template <typename Metrics>
 struct MetricColumn {
-  const char* name;
-  double (*value)(const Metrics& m);
+  std::string name;
+  std::function<double(const Metrics& m)> value;
 };
 
 constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 
-// The metrics of a problem's plan.
-const MetricColumn<Result> kPlanMetrics[] = {
-    {"feasible", [](const Result& r) { return r.feasible ? 1.0 : 0.0; }},
-    {"duration_s", [](const Result& r) { return r.duration; }},
-    {"poses",
-     [](const Result& r) { return static_cast<double>(r.stats.poses); }},
-    {"solve_time_ms", [](const Result& r) { return r.stats.solve_time_ms; }},
-    {"ceres_iterations",
-     [](const Result& r) {
-       return static_cast<double>(r.stats.ceres_iterations);
-     }},
-    {"admm_iterations",
-     [](const Result& r) {
-       return static_cast<double>(r.stats.admm_iterations);
-     }},
-    {"min_clearance_m",
-     [](const Result& r) { return r.min_clearance.value_or(kNan); }},
-    {"violation_velocity",
-     [](const Result& r) { return r.violations.velocity; }},
-    {"violation_angular_velocity",
-     [](const Result& r) { return r.violations.angular_velocity; }},
-    {"violation_acceleration",
-     [](const Result& r) { return r.violations.acceleration; }},
-    {"violation_angular_acceleration",
-     [](const Result& r) { return r.violations.angular_acceleration; }},
-    {"violation_kinematics",
-     [](const Result& r) { return r.violations.kinematics; }},
-    {"violation_clearance",
-     [](const Result& r) { return r.violations.clearance; }},
-    {"violation_turning_radius",
-     [](const Result& r) { return r.violations.turning_radius; }}};
+// The metrics of a problem's plan: its figures, then one column per reported
+// violation (core/families.h: a family added there gets its column here).
+std::vector<MetricColumn<Result>> MakePlanMetrics() {
+  std::vector<MetricColumn<Result>> columns = {
+      {"feasible", [](const Result& r) { return r.feasible ? 1.0 : 0.0; }},
+      {"duration_s", [](const Result& r) { return r.duration; }},
+      {"poses",
+       [](const Result& r) { return static_cast<double>(r.stats.poses); }},
+      {"solve_time_ms", [](const Result& r) { return r.stats.solve_time_ms; }},
+      {"ceres_iterations",
+       [](const Result& r) {
+         return static_cast<double>(r.stats.ceres_iterations);
+       }},
+      {"admm_iterations",
+       [](const Result& r) {
+         return static_cast<double>(r.stats.admm_iterations);
+       }},
+      {"min_clearance_m",
+       [](const Result& r) { return r.min_clearance.value_or(kNan); }}};
+  std::vector<std::string> names;
+  for (const auto& [name, value] : NamedViolations(Violations())) {
+    // The sweep's clearance column is the band's, between poses included.
+    if (name != "clearance_at_poses") names.push_back(name);
+  }
+  for (const std::string& name : ExtraViolationNames()) names.push_back(name);
+  for (const std::string& name : names) {
+    columns.push_back({"violation_" + name, [name](const Result& r) {
+                         for (const auto& [n, v] :
+                              NamedViolations(r.violations))
+                           if (n == name) return v;
+                         return 0.0;
+                       }});
+  }
+  return columns;
+}
+
+const std::vector<MetricColumn<Result>>& PlanMetrics() {
+  static const std::vector<MetricColumn<Result>> columns = MakePlanMetrics();
+  return columns;
+}
 
 // The metrics of a scenario's closed-loop run.
-const MetricColumn<RunMetrics> kRunMetrics[] = {
+const std::vector<MetricColumn<RunMetrics>> kRunMetrics = {
     {"reached", [](const RunMetrics& m) { return m.reached ? 1.0 : 0.0; }},
     {"time_s", [](const RunMetrics& m) { return m.time; }},
     {"end_position_error_m",
@@ -172,8 +183,9 @@ const MetricColumn<RunMetrics> kRunMetrics[] = {
     {"dv_linear_std",
      [](const RunMetrics& m) { return m.variation[kDvLinear].stddev; }}};
 
-template <typename Metrics, size_t N>
-std::vector<std::string> NamesOf(const MetricColumn<Metrics> (&columns)[N]) {
+template <typename Metrics>
+std::vector<std::string> NamesOf(
+    const std::vector<MetricColumn<Metrics>>& columns) {
   std::vector<std::string> names;
   for (const MetricColumn<Metrics>& c : columns) names.push_back(c.name);
   return names;
@@ -181,11 +193,11 @@ std::vector<std::string> NamesOf(const MetricColumn<Metrics> (&columns)[N]) {
 
 // A row in RowColumns() order: the job's columns, its point, `status`, then
 // each metric of `m` (empty fields for none).
-template <typename Metrics, size_t N>
+template <typename Metrics>
 std::vector<std::string> Row(const SweepJob& job,
                              const std::vector<SweepAxis>& axes, bool scenario,
                              const std::string& status,
-                             const MetricColumn<Metrics> (&metrics)[N],
+                             const std::vector<MetricColumn<Metrics>>& metrics,
                              const Metrics* m) {
   std::vector<std::string> v;
   for (const JobColumn& j : kJobColumns)
@@ -428,7 +440,7 @@ Status ApplyPoint(const std::vector<SweepAxis>& axes,
 }
 
 const std::vector<std::string>& MetricNames() {
-  static const std::vector<std::string> names = NamesOf(kPlanMetrics);
+  static const std::vector<std::string> names = NamesOf(PlanMetrics());
   return names;
 }
 
@@ -452,7 +464,7 @@ std::vector<std::string> RowColumns(const std::vector<SweepAxis>& axes,
 std::vector<std::string> RowValues(const SweepJob& job,
                                    const std::vector<SweepAxis>& axes,
                                    const Result& r) {
-  return Row(job, axes, false, PlanStatusName(r.status), kPlanMetrics, &r);
+  return Row(job, axes, false, PlanStatusName(r.status), PlanMetrics(), &r);
 }
 
 std::vector<std::string> ScenarioRowValues(const SweepJob& job,
@@ -467,7 +479,7 @@ std::vector<std::string> ErrorRowValues(const SweepJob& job,
   if (scenario)
     return Row<RunMetrics>(job, axes, true, "error", kRunMetrics, nullptr);
   const Result none;
-  return Row(job, axes, false, "error", kPlanMetrics, &none);
+  return Row(job, axes, false, "error", PlanMetrics(), &none);
 }
 
 std::string CsvLine(const std::vector<std::string>& fields) {

@@ -3,6 +3,7 @@
 // where they become a Status carrying the JSON path.
 #include "core/problem_json.h"
 
+#include "core/families.h"
 #include "core/geometry.h"
 #include "core/json_fields.h"
 #include "core/validate.h"
@@ -216,23 +217,12 @@ void ReadAdmm(const json& v, const std::string& path, PlannerConfig* config) {
     if (!it->is_array())
       Fail(path + "/split",
            "expected an array of family names, got " + Describe(*it));
-    static constexpr const char* kFamilies[] = {
-        "velocity",       "angular_velocity",
-        "acceleration",   "angular_acceleration",
-        "clearance",      "dynamic_clearance",
-        "turning_radius", "forward_drive",
-        "kinematics"};
     for (size_t i = 0; i < it->size(); ++i) {
       const std::string p = path + "/split/" + std::to_string(i);
       const std::string name = String((*it)[i], p);
-      bool known = false;
-      for (const char* f : kFamilies) known = known || name == f;
-      if (!known) {
-        std::string all;
-        for (const char* f : kFamilies)
-          all += (all.empty() ? "" : ", ") + std::string(f);
-        Fail(p, "expected a constraint family (" + all + "), got " +
-                    Describe((*it)[i]));
+      if (!FamilyFromName(name)) {
+        Fail(p, "expected a constraint family (" + FamilyNameList() +
+                    "), got " + Describe((*it)[i]));
       }
       config->admm.split.push_back(name);
     }

@@ -30,15 +30,10 @@ std::string ResultToJson(const Result& r, int indent) {
   j["duration"] = r.duration;
   j["min_clearance"] =
       r.min_clearance ? ojson(*r.min_clearance) : ojson(nullptr);
-  const Violations& v = r.violations;
-  j["violations"] = {{"velocity", v.velocity},
-                     {"angular_velocity", v.angular_velocity},
-                     {"acceleration", v.acceleration},
-                     {"angular_acceleration", v.angular_acceleration},
-                     {"kinematics", v.kinematics},
-                     {"clearance", v.clearance},
-                     {"clearance_at_poses", v.clearance_at_poses},
-                     {"turning_radius", v.turning_radius}};
+  ojson violations = ojson::object();
+  for (const auto& [name, value] : NamedViolations(r.violations))
+    violations[name] = value;
+  j["violations"] = std::move(violations);
   const PlanStats& s = r.stats;
   ojson cost = ojson::object();
   for (const auto& [family, value] : s.cost) cost[family] = value;

@@ -51,6 +51,12 @@ DEFINE_string(planners, "",
 DEFINE_int32(seeds, 1,
              "simulate, sweep over scenarios: runs per planner, seeds seed .. "
              "seed + N - 1");
+DEFINE_string(dump_problems, "",
+              "simulate: write the exact problem of TEB and TEB-VS cycles "
+              "here as problem JSON (replay one with tebvs solve)");
+DEFINE_string(dump_cycles, "",
+              "simulate: with --dump_problems, the cycles to write: "
+              "0-based indices (e.g. 0,41) or 'failed'; default: all");
 DEFINE_string(method, "",
               "Planning method: teb or teb_vs (overrides the problem file)");
 
@@ -328,7 +334,12 @@ std::string HelpText(const std::string& command) {
     << "  --planners (string) default from the scenario: simulate: of "
        "dwa,teb,teb_vs\n"
     << "  --seeds (int) default 1: simulate: runs per planner, seeds seed .. "
-       "seed + N - 1\n\n"
+       "seed + N - 1\n"
+    << "  --dump_problems (string) default \"\": simulate: write each TEB / "
+       "TEB-VS cycle's\n      problem here as "
+       "<planner>_seed<S>_cycle<K>.json (tebvs solve replays it)\n"
+    << "  --dump_cycles (string) default all: simulate: with --dump_problems, "
+       "the cycles\n      to write: 0-based indices (0,41) or 'failed'\n\n"
     << "Parameters (each overrides the field of the same name in the problem "
        "or scenario\nfile; [dwa] and [simulation] are read by tebvs "
        "simulate):\n";

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <mutex>
@@ -15,6 +16,7 @@
 #include "apps/flags.h"
 #include "collision/occupancy_map.h"
 #include "core/file_io.h"
+#include "core/problem_json.h"
 #include "sim/report.h"
 #include "sim/scenario_json.h"
 #include "sim/simulator.h"
@@ -53,6 +55,66 @@ constexpr const char* kPrintedReport = "report.md";
 
 std::string TraceFileName(const std::string& planner, int64_t seed) {
   return "trace_" + planner + "_seed" + std::to_string(seed) + ".csv";
+}
+
+// Which cycles --dump_cycles names: all (empty), those without a usable plan
+// ("failed"), or a list of 0-based indices.
+struct DumpCycles {
+  bool all = true;
+  bool failed = false;
+  std::vector<int> cycles;
+  bool Wants(int cycle, bool plan_ok) const {
+    if (all) return true;
+    if (failed) return !plan_ok;
+    return std::find(cycles.begin(), cycles.end(), cycle) != cycles.end();
+  }
+};
+
+StatusOr<DumpCycles> ParseDumpCycles(const std::string& text) {
+  DumpCycles d;
+  if (text.empty()) return d;
+  d.all = false;
+  if (text == "failed") {
+    d.failed = true;
+    return d;
+  }
+  for (const std::string& item : SplitComma(text)) {
+    char* end = nullptr;
+    const long v = std::strtol(item.c_str(), &end, 10);
+    if (end == item.c_str() || *end != '\0' || v < 0 || v > 100000000)
+      return InvalidArgumentError(
+          "--dump_cycles: expected 'failed' or cycle indices >= 0 separated "
+          "by commas, got '" +
+          ClipForMessage(item) + "'");
+    d.cycles.push_back(static_cast<int>(v));
+  }
+  return d;
+}
+
+std::string DumpFileName(const std::string& planner, int64_t seed, int cycle) {
+  return planner + "_seed" + std::to_string(seed) + "_cycle" +
+         std::to_string(cycle) + ".json";
+}
+
+// One run; with a dump folder, the problems of the chosen cycles as {file
+// name, JSON} (DWA plans no problem).
+StatusOr<RunResult> RunOne(
+    const Scenario& scenario, const std::string& planner, int64_t seed,
+    const DumpCycles* dump,
+    std::vector<std::pair<std::string, std::string>>* dumped) {
+  if (dump == nullptr) return Simulate(scenario, planner, seed);
+  StatusOr<std::unique_ptr<LocalPlanner>> made =
+      MakeLocalPlanner(planner, scenario.problem);
+  if (!made.ok()) return made.status();
+  LocalPlanner* lp = made->get();
+  int cycle = 0;
+  return Simulate(scenario, lp, seed, [&](const TraceSample& s) {
+    const Problem* p = lp->last_problem();
+    if (p != nullptr && dump->Wants(cycle, s.plan_ok))
+      dumped->push_back(
+          {DumpFileName(planner, seed, cycle), ProblemToJson(*p) + "\n"});
+    ++cycle;
+  });
 }
 
 }  // namespace
@@ -99,10 +161,20 @@ int RunSimulate(const std::vector<std::string>& inputs) {
     return Usage("--seeds: expected 1 to 100000, got " + std::to_string(seeds));
   const StatusOr<int> threads =
       ThreadCount(planners.size() * static_cast<size_t>(seeds), 1);
+  std::error_code ec;
   if (!threads.ok()) return Usage(threads.status().message());
   const std::string out_dir = FlagString("out_dir");
   if (out_dir.empty()) return Usage("simulate needs --out_dir DIR");
-  std::error_code ec;
+  const std::string dump_dir = FlagString("dump_problems");
+  const StatusOr<DumpCycles> dump_cycles =
+      ParseDumpCycles(FlagString("dump_cycles"));
+  if (!dump_cycles.ok()) return Usage(dump_cycles.status().message());
+  if (FlagWasSet("dump_cycles") && dump_dir.empty())
+    return Usage("--dump_cycles needs --dump_problems DIR");
+  if (!dump_dir.empty() && std::filesystem::exists(dump_dir, ec) &&
+      !std::filesystem::is_directory(dump_dir, ec))
+    return Usage("--dump_problems: " + dump_dir +
+                 ": exists and is not a directory");
   const bool dir_existed = std::filesystem::exists(out_dir, ec);
   if (dir_existed && !std::filesystem::is_directory(out_dir, ec))
     return Usage("--out_dir: " + out_dir + ": exists and is not a directory");
@@ -142,13 +214,17 @@ int RunSimulate(const std::vector<std::string>& inputs) {
   }
   std::vector<StatusOr<RunResult>> results(
       jobs.size(), StatusOr<RunResult>(InternalError("not run")));
+  std::vector<std::vector<std::pair<std::string, std::string>>> dumped(
+      jobs.size());
+  const DumpCycles* dump = dump_dir.empty() ? nullptr : &*dump_cycles;
   std::atomic<size_t> next{0};
   std::mutex progress_mutex;
   size_t done = 0;
   const bool tty = isatty(fileno(stderr));
   auto worker = [&] {
     for (size_t i = next++; i < jobs.size(); i = next++) {
-      results[i] = Simulate(scenario, jobs[i].planner, jobs[i].seed);
+      results[i] =
+          RunOne(scenario, jobs[i].planner, jobs[i].seed, dump, &dumped[i]);
       std::lock_guard<std::mutex> lock(progress_mutex);
       ++done;
       std::string line = "simulate: " + std::to_string(done) + "/" +
@@ -197,6 +273,19 @@ int RunSimulate(const std::vector<std::string>& inputs) {
   }
   for (const RunResult& r : runs)
     files.push_back({TraceFileName(r.planner, r.seed), TraceCsv(r)});
+  // The dumped problems go to their own folder, with the rest or not at all.
+  std::vector<std::pair<std::string, std::string>> dump_files;
+  for (auto& run_dumps : dumped) {
+    for (auto& [name, json] : run_dumps)
+      dump_files.push_back(
+          {(std::filesystem::path(dump_dir) / name).string(), std::move(json)});
+  }
+  if (!dump_dir.empty()) std::filesystem::create_directories(dump_dir, ec);
+  if (ec) {
+    std::cerr << "tebvs: " << dump_dir
+              << ": cannot create directory: " << ec.message() << "\n";
+    return kExitFailure;
+  }
   // Every file or none: the folder is made now (and removed again if this
   // command made it and a file cannot be written).
   std::filesystem::create_directories(out_dir, ec);
@@ -212,6 +301,10 @@ int RunSimulate(const std::vector<std::string>& inputs) {
       written = set.Add((dir / name).string(), contents);
       if (!written.ok()) break;
     }
+    for (const auto& [path, contents] : dump_files) {
+      if (!written.ok()) break;
+      written = set.Add(path, contents);
+    }
     if (written.ok()) written = set.Commit();
   }
   if (!written.ok()) {
@@ -223,6 +316,9 @@ int RunSimulate(const std::vector<std::string>& inputs) {
   std::cout.flush();
   std::cerr << "simulate: wrote " << files.size() << " files to " << out_dir
             << "\n";
+  if (!dump_dir.empty())
+    std::cerr << "simulate: wrote " << dump_files.size() << " problems to "
+              << dump_dir << "\n";
   return kExitOk;
 }
 

@@ -20,6 +20,14 @@ StatusOr<Problem> ParseProblem(const std::string& text,
 // expected>".
 StatusOr<Problem> LoadProblemFile(const std::string& path);
 
+// The problem as problem-file JSON (pretty-printed with `indent` spaces; -1
+// for one line): every option written out, numbers to the last bit, so that
+// ParseProblem(ProblemToJson(p)) gives back `p` and plans the same result
+// (replaying a cycle of a live loop or a simulation with `tebvs solve`). A map
+// still named by its YAML file is written as that name; scene_version is not
+// part of the format.
+std::string ProblemToJson(const Problem& problem, int indent = 1);
+
 }  // namespace tebvs
 
 #endif  // TEBVS_CORE_PROBLEM_JSON_H_

@@ -26,6 +26,7 @@ class TebLocalPlanner final : public LocalPlanner {
     return problem_.method == Method::kTebVs ? "teb_vs" : "teb";
   }
   void Reset() override { planner_.Reset(); }
+  const Problem* last_problem() const override { return &problem_; }
 
   StatusOr<PlannerOutput> Compute(const PlannerInput& in) override {
     problem_.start = in.state;

@@ -44,6 +44,10 @@ class LocalPlanner {
   virtual StatusOr<PlannerOutput> Compute(const PlannerInput& input) = 0;
   // Forgets any state carried between cycles.
   virtual void Reset() = 0;
+  // The exact problem the last Compute() planned (TEB and TEB-VS; null for
+  // DWA), for replay: ProblemToJson (core/problem_json.h), `tebvs simulate
+  // --dump_problems`.
+  virtual const Problem* last_problem() const { return nullptr; }
 };
 
 // "dwa", "teb" or "teb_vs" over `world` (robot, obstacles at time 0, map,

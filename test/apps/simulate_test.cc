@@ -207,3 +207,56 @@ TEST(Solve, SvgDrawsTheSolution) {
 }
 
 }  // namespace
+
+namespace {
+
+// --dump_problems writes the exact problem of each TEB cycle; tebvs solve
+// replays one; --dump_cycles picks cycles.
+TEST(Simulate, DumpsProblemsForReplay) {
+  const std::string d = FreshDir("dump"), dumps = d + "_problems";
+  std::filesystem::remove_all(dumps);
+  auto r = Tebvs(
+      "simulate test/data/scenarios/short.json --planners=dwa,teb "
+      "--out_dir " +
+      d + " --dump_problems=" + dumps + " --dump_cycles=0,3");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::vector<std::string> names;
+  for (const auto& e : std::filesystem::directory_iterator(dumps))
+    names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  ASSERT_EQ(names, (std::vector<std::string>{"teb_seed3_cycle0.json",
+                                             "teb_seed3_cycle3.json"}));
+  // Cycle 0 starts where the scenario starts.
+  const nlohmann::json p0 =
+      nlohmann::json::parse(Slurp(dumps + "/teb_seed3_cycle0.json"));
+  EXPECT_EQ(p0["method"], "teb");
+  const auto s = Tebvs("solve " + dumps + "/teb_seed3_cycle3.json");
+  ASSERT_EQ(s.exit_code, 0) << s.err;
+  EXPECT_TRUE(nlohmann::json::parse(s.out).contains("trajectory"));
+  // All cycles by default: one file per TEB cycle of the run.
+  std::filesystem::remove_all(dumps);
+  r = Tebvs(
+      "simulate test/data/scenarios/short.json --planners=teb --out_dir " + d +
+      " --dump_problems=" + dumps);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json report =
+      nlohmann::json::parse(Slurp(d + "/report.json"));
+  const int cycles = report["planners"]["teb"]["runs"][0]["cycles"].get<int>();
+  int files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dumps)) {
+    (void)e;
+    ++files;
+  }
+  EXPECT_EQ(files, cycles);
+  std::filesystem::remove_all(dumps);
+  EXPECT_EQ(Tebvs("simulate test/data/scenarios/short.json --out_dir " + d +
+                  " --dump_cycles=x --dump_problems=" + dumps)
+                .exit_code,
+            2);
+  EXPECT_EQ(Tebvs("simulate test/data/scenarios/short.json --out_dir " + d +
+                  " --dump_cycles=0")
+                .exit_code,
+            2);
+}
+
+}  // namespace

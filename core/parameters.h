@@ -1,7 +1,8 @@
-// The registry of tunable parameters: each numeric or boolean option is
-// declared here once (name, section, type, range, doc, where it lives in
-// PlannerConfig). The JSON loader, ValidateConfig(), the gflags flags of the
-// program and its --help read this one table.
+// The registry of tunable parameters: one row per numeric or boolean option
+// (name, section, type, range, doc, where it lives in PlannerConfig), made
+// from its declaration in core/option_table.h. The JSON loader,
+// ValidateConfig(), the gflags flags of the program and its --help read this
+// one table.
 #ifndef TEBVS_CORE_PARAMETERS_H_
 #define TEBVS_CORE_PARAMETERS_H_
 
@@ -17,9 +18,8 @@ namespace tebvs {
 
 enum class ParamType { kDouble, kInt, kBool };
 
-// The upper bound of options that have no natural one (weights, times,
-// distances): a sanity limit, not a range to sample from.
-inline constexpr double kParameterMagnitudeLimit = 1e9;
+// kParameterMagnitudeLimit (core/option_table.h) bounds the options that have
+// no natural upper bound.
 
 struct ParamInfo {
   const char* name;     // flat name, unique: also the gflags flag

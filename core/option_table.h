@@ -1,0 +1,324 @@
+// The options, each declared once: one row per option gives its struct field
+// and default (core/options.h), and its registry row: name, JSON section,
+// type, range and doc, from which the JSON reader, ValidateConfig(), the
+// program's flags, `tebvs params` and docs/parameters.md are made
+// (core/parameters.h). Why X-macro lists and not a generator or a constexpr
+// table: docs/design.md, "Options declared once".
+//
+//   X(member, section, type, name, default, min, max, min_exclusive, doc)
+//
+// `member` is the PlannerConfig struct the field lives in, `section` the
+// registry section (its JSON object; the noise options sit in "noise" inside
+// the simulation). Ranges: [min, max], min excluded when min_exclusive; for
+// bools [0, 1]. kParameterMagnitudeLimit bounds options without a natural
+// upper bound. Why a default is what it is: the comments beside the rows.
+#ifndef TEBVS_CORE_OPTION_TABLE_H_
+#define TEBVS_CORE_OPTION_TABLE_H_
+
+namespace tebvs {
+// The upper bound of options that have no natural one (weights, times,
+// distances): a sanity limit, not a range to sample from.
+inline constexpr double kParameterMagnitudeLimit = 1e9;
+}  // namespace tebvs
+
+#define TEBVS_ROBOT_OPTIONS(X)                                                 \
+  X(robot, robot, double, max_vel_x, 0.4, 0.0, kParameterMagnitudeLimit, true, \
+    "Maximum forward velocity [m/s]")                                          \
+  X(robot, robot, double, max_vel_x_backwards, 0.2, 0.0,                       \
+    kParameterMagnitudeLimit, false,                                           \
+    "Maximum backward velocity, a magnitude [m/s]")                            \
+  X(robot, robot, double, max_vel_y, 0.0, 0.0, kParameterMagnitudeLimit,       \
+    false, "Maximum lateral velocity, omni robots [m/s]")                      \
+  X(robot, robot, double, max_vel_trans, 0.0, 0.0, kParameterMagnitudeLimit,   \
+    false,                                                                     \
+    "Maximum translational speed, omni robots; 0 means max_vel_x [m/s]")       \
+  X(robot, robot, double, max_vel_theta, 0.3, 0.0, kParameterMagnitudeLimit,   \
+    true, "Maximum angular velocity [rad/s]")                                  \
+  X(robot, robot, double, acc_lim_x, 0.5, 0.0, kParameterMagnitudeLimit, true, \
+    "Maximum linear acceleration [m/s^2]")                                     \
+  X(robot, robot, double, acc_lim_y, 0.5, 0.0, kParameterMagnitudeLimit, true, \
+    "Maximum lateral acceleration, omni robots [m/s^2]")                       \
+  X(robot, robot, double, acc_lim_theta, 0.5, 0.0, kParameterMagnitudeLimit,   \
+    true, "Maximum angular acceleration [rad/s^2]")                            \
+  X(robot, robot, double, min_turning_radius, 0.0, 0.0,                        \
+    kParameterMagnitudeLimit, false,                                           \
+    "Minimum turning radius, car-like robots [m]")                             \
+  X(robot, robot, double, wheelbase, 1.0, 0.0, kParameterMagnitudeLimit, true, \
+    "Distance between axles, car-like robots (steering command) [m]")
+
+#define TEBVS_TRAJECTORY_OPTIONS(X)                                            \
+  X(trajectory, trajectory, bool, teb_autosize, true, 0, 1, false,             \
+    "Resize the band between outer rounds")                                    \
+  X(trajectory, trajectory, double, dt_ref, 0.3, 0.0,                          \
+    kParameterMagnitudeLimit, true, "Desired time resolution of the band [s]") \
+  X(trajectory, trajectory, double, dt_hysteresis, 0.1, 0.0,                   \
+    kParameterMagnitudeLimit, true,                                            \
+    "Hysteresis of the resize, must be < dt_ref [s]")                          \
+  X(trajectory, trajectory, int, min_samples, 3, 2, 10000, false,              \
+    "Fewest poses in the band")                                                \
+  X(trajectory, trajectory, int, max_samples, 500, 2, 10000, false,            \
+    "Most poses in the band")                                                  \
+  X(trajectory, trajectory, double, dt_min, 0.01, 0.0,                         \
+    kParameterMagnitudeLimit, true, "Lower bound of every time interval [s]")  \
+  X(trajectory, trajectory, bool, allow_init_with_backwards_motion, false, 0,  \
+    1, false,                                                                  \
+    "Initialize driving backwards when the goal is behind the start")          \
+  X(trajectory, trajectory, bool, via_points_ordered, false, 0, 1, false,      \
+    "Attach via-points to poses in their given order")                         \
+  X(trajectory, trajectory, double, force_reinit_new_goal_dist, 1.0, 0.0,      \
+    kParameterMagnitudeLimit, false,                                           \
+    "Re-initialize the band if the goal moved farther than this [m]")          \
+  X(trajectory, trajectory, double, force_reinit_new_goal_angular, 0.5 * kPi,  \
+    0.0, kParameterMagnitudeLimit, false,                                      \
+    "Re-initialize the band if the goal turned more than this [rad]")          \
+  X(trajectory, trajectory, int, control_look_ahead_poses, 1, 1, 10000, false, \
+    "Pose index the velocity command is extracted towards")                    \
+  X(trajectory, trajectory, int, feasibility_check_no_poses, 5, 0, 10000,      \
+    false, "Poses checked for collision after each plan")                      \
+  /* A fresh band whose straight line, or a leg of its initial_path or via- */ \
+  /* points, is blocked by a static obstacle starts along a grid A* path */    \
+  /* around it (tebvs; teb/detour.h). */                                       \
+  X(trajectory, trajectory, bool, detour_search, true, 0, 1, false,            \
+    "Start a fresh band whose straight line is blocked along a grid A* path "  \
+    "around the obstacles")                                                    \
+  X(trajectory, trajectory, double, detour_resolution, 0.05, 1e-3, 10.0,       \
+    false, "Grid cell of the detour search [m]")                               \
+  /* Its window: the leg's box plus this plus a quarter of the leg [m]. */     \
+  X(trajectory, trajectory, double, detour_margin, 2.0, 0.0, 1000.0, false,    \
+    "Window of the detour search: the leg's box plus this plus a quarter of "  \
+    "the leg [m]")
+
+#define TEBVS_OBSTACLE_OPTIONS(X)                                              \
+  X(obstacles, obstacles, double, min_obstacle_dist, 0.5, 0.0,                 \
+    kParameterMagnitudeLimit, false, "Desired clearance to obstacles [m]")     \
+  X(obstacles, obstacles, double, inflation_dist, 0.6, 0.0,                    \
+    kParameterMagnitudeLimit, false,                                           \
+    "Buffer zone around obstacles with a small penalty [m]")                   \
+  X(obstacles, obstacles, double, dynamic_obstacle_inflation_dist, 0.6, 0.0,   \
+    kParameterMagnitudeLimit, false,                                           \
+    "Buffer zone around moving obstacles [m]")                                 \
+  X(obstacles, obstacles, bool, include_dynamic_obstacles, true, 0, 1, false,  \
+    "Predict moving obstacles along the band")                                 \
+  /* Rounds added after the last one while the band's time stamps have */      \
+  /* drifted more than dt_hysteresis from those the moving obstacles were */   \
+  /* predicted at (tebvs; docs/design.md, "Moving obstacles"). */              \
+  X(obstacles, obstacles, int, dynamic_obstacle_extra_rounds, 4, 0, 1000,      \
+    false,                                                                     \
+    "Rounds added while the band's time stamps drift more than dt_hysteresis " \
+    "from the moving obstacles' prediction")                                   \
+  X(obstacles, obstacles, double, obstacle_association_force_inclusion_factor, \
+    1.5, 0.0, kParameterMagnitudeLimit, false,                                 \
+    "Obstacles within factor * min_obstacle_dist always count")                \
+  X(obstacles, obstacles, double, obstacle_association_cutoff_factor, 5.0,     \
+    0.0, kParameterMagnitudeLimit, false,                                      \
+    "Obstacles beyond factor * min_obstacle_dist are ignored")                 \
+  X(obstacles, obstacles, bool, unknown_is_occupied, false, 0, 1, false,       \
+    "Treat unknown map cells (-1) as occupied")
+
+#define TEBVS_OPTIMIZATION_OPTIONS(X)                                          \
+  X(optimization, optimization, int, no_inner_iterations, 5, 1, 1000, false,   \
+    "Solver iterations per outer round")                                       \
+  X(optimization, optimization, int, no_outer_iterations, 4, 1, 1000, false,   \
+    "Rounds of {resize, solve}")                                               \
+  X(optimization, optimization, double, penalty_epsilon, 0.05, 0.0,            \
+    kParameterMagnitudeLimit, false,                                           \
+    "Safety margin pulling each bound inside, must be < max_vel_x")            \
+  X(optimization, optimization, double, weight_max_vel_x, 2.0, 0.0,            \
+    kParameterMagnitudeLimit, false, "Weight of the linear velocity limit")    \
+  X(optimization, optimization, double, weight_max_vel_y, 2.0, 0.0,            \
+    kParameterMagnitudeLimit, false,                                           \
+    "Weight of the lateral velocity limit (omni)")                             \
+  X(optimization, optimization, double, weight_max_vel_theta, 1.0, 0.0,        \
+    kParameterMagnitudeLimit, false, "Weight of the angular velocity limit")   \
+  X(optimization, optimization, double, weight_acc_lim_x, 1.0, 0.0,            \
+    kParameterMagnitudeLimit, false,                                           \
+    "Weight of the linear acceleration limit")                                 \
+  X(optimization, optimization, double, weight_acc_lim_y, 1.0, 0.0,            \
+    kParameterMagnitudeLimit, false,                                           \
+    "Weight of the lateral acceleration limit (omni)")                         \
+  X(optimization, optimization, double, weight_acc_lim_theta, 1.0, 0.0,        \
+    kParameterMagnitudeLimit, false,                                           \
+    "Weight of the angular acceleration limit")                                \
+  X(optimization, optimization, double, weight_kinematics_nh, 1000.0, 0.0,     \
+    kParameterMagnitudeLimit, false, "Weight of the non-holonomic kinematics") \
+  X(optimization, optimization, double, weight_kinematics_forward_drive, 1.0,  \
+    0.0, kParameterMagnitudeLimit, false, "Weight against backwards motion")   \
+  X(optimization, optimization, double, weight_kinematics_turning_radius, 1.0, \
+    0.0, kParameterMagnitudeLimit, false,                                      \
+    "Weight of the minimum turning radius (car-like)")                         \
+  X(optimization, optimization, double, weight_optimaltime, 1.0, 0.0,          \
+    kParameterMagnitudeLimit, false,                                           \
+    "Weight of time optimality (sum of dt^2)")                                 \
+  X(optimization, optimization, double, weight_shortest_path, 0.0, 0.0,        \
+    kParameterMagnitudeLimit, false, "Weight of the path length")              \
+  X(optimization, optimization, double, weight_obstacle, 50.0, 0.0,            \
+    kParameterMagnitudeLimit, false, "Weight of the obstacle clearance")       \
+  X(optimization, optimization, double, weight_inflation, 0.1, 0.0,            \
+    kParameterMagnitudeLimit, false, "Weight of the inflation buffer")         \
+  X(optimization, optimization, double, weight_dynamic_obstacle, 50.0, 0.0,    \
+    kParameterMagnitudeLimit, false, "Weight of moving-obstacle clearance")    \
+  X(optimization, optimization, double, weight_dynamic_obstacle_inflation,     \
+    0.1, 0.0, kParameterMagnitudeLimit, false,                                 \
+    "Weight of the moving-obstacle inflation buffer")                          \
+  X(optimization, optimization, double, weight_viapoint, 1.0, 0.0,             \
+    kParameterMagnitudeLimit, false, "Weight of the via-point attraction")     \
+  X(optimization, optimization, double, weight_adapt_factor, 2.0, 1.0,         \
+    kParameterMagnitudeLimit, false,                                           \
+    "Obstacle weights are multiplied by this each outer round")                \
+  X(optimization, optimization, double, max_solve_time, 0.0, 0.0,              \
+    kParameterMagnitudeLimit, false,                                           \
+    "Time budget of one plan; 0 means unlimited [s]")
+
+#define TEBVS_ADMM_OPTIONS(X)                                                  \
+  X(admm, admm, double, rho, 10.0, 0.0, kParameterMagnitudeLimit, true,        \
+    "ADMM penalty parameter of split inequalities")                            \
+  /* Penalty parameter of split equalities. 2000 starts the kinematics */      \
+  /* equality where classic TEB's penalty (weight_kinematics_nh 1000, r = */   \
+  /* sqrt(2 w) c) is (at gamma 10 it started 200x weaker and ended 100x */     \
+  /* worse); 4000 met the tolerances in fewer iterations (car_like_turn 35 */  \
+  /* -> 28, obstacles 29 -> 25, none more) with the same closed-loop */        \
+  /* results (docs/design.md). */                                              \
+  X(admm, admm, double, gamma, 4000.0, 0.0, kParameterMagnitudeLimit, true,    \
+    "ADMM penalty parameter of split equalities")                              \
+  X(admm, admm, int, max_iterations, 20, 1, 100000, false,                     \
+    "ADMM iteration limit")                                                    \
+  /* Iterations added after max_iterations while the primal residual is */     \
+  /* above primal_tolerance: the limits are met to the user's tolerance */     \
+  /* where 20 iterations do not (car_like_turn, obstacles), without 40 */      \
+  /* everywhere. */                                                            \
+  X(admm, admm, int, max_extra_iterations, 20, 0, 100000, false,               \
+    "ADMM iterations added after max_iterations while the primal residual is " \
+    "above primal_tolerance")                                                  \
+  X(admm, admm, double, primal_tolerance, 1e-4, 0.0, kParameterMagnitudeLimit, \
+    true, "ADMM primal residual tolerance")                                    \
+  X(admm, admm, double, dual_tolerance, 1e-4, 0.0, kParameterMagnitudeLimit,   \
+    true, "ADMM dual residual tolerance")                                      \
+  /* Residual balancing. Off by default: on the paper's manoeuvre it */        \
+  /* lowered rho from 10 to 2.5 (the dual residual is dominated by slacks */   \
+  /* that track inactive constraints) and left a velocity excess of 6.2e-3 */  \
+  /* m/s after 100 iterations against 3.9e-3 with rho fixed. */                \
+  X(admm, admm, bool, adaptive_rho, false, 0, 1, false,                        \
+    "Balance rho between primal and dual residuals")                           \
+  /* x-step with each slack held fixed (the paper's alternating ADMM) or */    \
+  /* minimized jointly with x (r = sqrt(rho) max(0, g + eta / rho), the */     \
+  /* method of multipliers); the updates after the x-step are the same. */     \
+  /* Measured in the README (Status). */                                       \
+  X(admm, admm, bool, joint_slack, false, 0, 1, false,                         \
+    "Minimize the slacks with x in the x-step (method of multipliers)")        \
+  /* A plan that starts a fresh band solves its first round classic (every */  \
+  /* family a penalty; with moving obstacles, every round until its time */    \
+  /* stamps settle) and splits from the band it leaves, in at least one */     \
+  /* round. From the initial band, hard constraints let */                     \
+  /* examples/obstacles.json cross its segment obstacle and car_like_turn */   \
+  /* stall 0.22 m inside its turning radius (docs/design.md). */               \
+  X(admm, admm, bool, classic_start, true, 0, 1, false,                        \
+    "A fresh band's first round (with moving obstacles: rounds until its "     \
+    "stamps settle) is solved classic, then split")                            \
+  /* The method of multipliers' penalty growth: rho (and gamma) double */      \
+  /* after an iteration whose primal residual is above primal_tolerance and */ \
+  /* did not fall to a quarter of the previous one, up to max_rho_factor */    \
+  /* times the initial rho. Measured in the README (Status). */                \
+  X(admm, admm, bool, rho_growth, true, 0, 1, false,                           \
+    "Double rho while the primal residual falls too slowly")                   \
+  X(admm, admm, double, max_rho_factor, 1e3, 1.0, kParameterMagnitudeLimit,    \
+    false, "rho_growth stops at this multiple of rho")                         \
+  /* Levenberg-Marquardt iterations of one x-step; 0: no_inner_iterations. */  \
+  /* One iteration per x-step (an inexact ADMM), with the trust region */      \
+  /* carried from x-step to x-step, met the limits to 2e-5 at 1.1-2.0x */      \
+  /* classic TEB's time; five met them no better at 4-5x (README, Status). */  \
+  X(admm, admm, int, x_step_iterations, 1, 0, 1000, false,                     \
+    "Solver iterations per ADMM x-step; 0: no_inner_iterations")               \
+  /* Warm-started plans of a scene without moving obstacles (the closed- */    \
+  /* loop case): without warm_rho_growth they keep rho and gamma at their */   \
+  /* initial values and carry the multipliers eta, zeta (scaled to the */      \
+  /* initial rho after a ramped plan, unchanged after a fixed-rho one) with */ \
+  /* the slacks, instead of restarting the rho ramp every cycle; they run */   \
+  /* warm_max_iterations ADMM iterations (0: max_iterations; no extra ones) */ \
+  /* of warm_x_step_iterations Levenberg-Marquardt iterations each (0: */      \
+  /* x_step_iterations). Measured in closed loop (docs/design.md, "In */       \
+  /* closed loop"): paper experiment 22.5 -> 16.6 s to the goal (TEB 16.9), */ \
+  /* BARN 17.2 -> 11.5 s (TEB 11.6). With moving obstacles every prediction */ \
+  /* moves the constraints, the carried prices are stale, and the ramp */      \
+  /* stays (fixed rho left 82 of 1200 plans of crossing_scenario */            \
+  /* infeasible, against 4). */                                                \
+  X(admm, admm, bool, warm_rho_growth, false, 0, 1, false,                     \
+    "Warm plans without moving obstacles restart rho and grow it too (off: "   \
+    "rho fixed, prices carried)")                                              \
+  X(admm, admm, int, warm_max_iterations, 12, 0, 1000, false,                  \
+    "ADMM iterations of a warm plan without moving obstacles; 0: "             \
+    "max_iterations")                                                          \
+  X(admm, admm, int, warm_x_step_iterations, 3, 0, 1000, false,                \
+    "Solver iterations per x-step of a warm plan without moving obstacles; "   \
+    "0: x_step_iterations")
+
+#define TEBVS_DWA_OPTIONS(X)                                                   \
+  X(dwa, dwa, double, sim_time, 1.7, 0.0, kParameterMagnitudeLimit, true,      \
+    "DWA: rollout horizon of each sample [s]")                                 \
+  X(dwa, dwa, double, sim_granularity, 0.025, 0.0, kParameterMagnitudeLimit,   \
+    true, "DWA: distance between checked rollout points [m]")                  \
+  X(dwa, dwa, int, vx_samples, 3, 1, 1000, false,                              \
+    "DWA: samples of the linear velocity")                                     \
+  X(dwa, dwa, int, vy_samples, 10, 1, 1000, false,                             \
+    "DWA: samples of the lateral velocity (omni)")                             \
+  X(dwa, dwa, int, vth_samples, 20, 1, 1000, false,                            \
+    "DWA: samples of the angular velocity")                                    \
+  X(dwa, dwa, double, path_distance_bias, 32.0, 0.0, kParameterMagnitudeLimit, \
+    false, "DWA: weight of the distance to the global path")                   \
+  X(dwa, dwa, double, goal_distance_bias, 24.0, 0.0, kParameterMagnitudeLimit, \
+    false, "DWA: weight of the distance to the local goal")                    \
+  X(dwa, dwa, double, occdist_scale, 0.01, 0.0, kParameterMagnitudeLimit,      \
+    false, "DWA: weight of the obstacle cost (0 to 252)")                      \
+  X(dwa, dwa, double, forward_point_distance, 0.325, 0.0,                      \
+    kParameterMagnitudeLimit, false,                                           \
+    "DWA: point ahead of the rollout end scored for alignment [m]")            \
+  X(dwa, dwa, double, angular_sim_granularity, 0.1, 0.0,                       \
+    kParameterMagnitudeLimit, true,                                            \
+    "DWA: heading change between checked rollout points [rad]")                \
+  X(dwa, dwa, double, stop_time_buffer, 0.2, 0.0, kParameterMagnitudeLimit,    \
+    false, "DWA: a rollout must stay free this much longer [s]")               \
+  X(dwa, dwa, double, cost_scaling_factor, 10.0, 0.0,                          \
+    kParameterMagnitudeLimit, false,                                           \
+    "DWA: obstacle cost 252 exp(-factor * clearance) [1/m]")                   \
+  /* A rollout is rejected where the footprint comes closer than this to an */ \
+  /* obstacle (costmap_2d's footprint_padding): the rollout is at constant */  \
+  /* velocity, the robot ramps up to it. */                                    \
+  X(dwa, dwa, double, footprint_padding, 0.01, 0.0, kParameterMagnitudeLimit,  \
+    false, "DWA: rollouts closer than this to an obstacle collide [m]")
+
+#define TEBVS_SIMULATION_OPTIONS(X)                                            \
+  X(simulation, simulation, double, control_period, 0.1, 0.0,                  \
+    kParameterMagnitudeLimit, true, "Simulation: one planning cycle [s]")      \
+  X(simulation, simulation, double, max_time, 120.0, 0.0,                      \
+    kParameterMagnitudeLimit, true,                                            \
+    "Simulation: a run times out after this [s]")                              \
+  X(simulation, simulation, double, xy_goal_tolerance, 0.1, 0.0,               \
+    kParameterMagnitudeLimit, true,                                            \
+    "Simulation: goal reached within this distance [m]")                       \
+  X(simulation, simulation, double, yaw_goal_tolerance, 0.1, 0.0,              \
+    kParameterMagnitudeLimit, true,                                            \
+    "Simulation: ... and this heading error [rad]")                            \
+  X(simulation, simulation, double, lookahead, 3.0, 0.0,                       \
+    kParameterMagnitudeLimit, true,                                            \
+    "Simulation: local goal this far along global_path [m]")                   \
+  X(simulation, noise, double, v_std, 0.0, 0.0, 10.0, false,                   \
+    "Simulation: noise std of the executed velocity [m/s]")                    \
+  X(simulation, noise, double, omega_std, 0.0, 0.0, 10.0, false,               \
+    "Simulation: noise std of the executed angular velocity [rad/s]")          \
+  X(simulation, noise, double, pose_std, 0.0, 0.0, 10.0, false,                \
+    "Simulation: noise std of the pose the planner sees (x, y [m] and "        \
+    "heading [rad])")                                                          \
+  X(simulation, simulation, double, actuator_time_constant, 0.0, 0.0,          \
+    kParameterMagnitudeLimit, false,                                           \
+    "Simulation: first-order lag of the executed velocity [s]")                \
+  /* A command is in the rotation phase when its turning radius |v / omega| */ \
+  /* is below this (the robot turns more than it drives), else in the */       \
+  /* linear phase: the paper's Table I is computed per phase */                \
+  /* (docs/simulation.md). */                                                  \
+  X(simulation, simulation, double, phase_radius, 0.5, 0.0,                    \
+    kParameterMagnitudeLimit, true,                                            \
+    "Simulation: commands turning tighter than this radius are the rotation "  \
+    "phase [m]")                                                               \
+  X(simulation, simulation, bool, stop_on_collision, true, 0, 1, false,        \
+    "Simulation: end a run at its first collision")
+
+#endif  // TEBVS_CORE_OPTION_TABLE_H_

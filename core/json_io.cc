@@ -614,7 +614,15 @@ std::string ResultToJson(const Result& r, int indent) {
   j["command"] = {{"v", r.command.v},
                   {"vy", r.command.vy},
                   {"omega", r.command.omega},
-                  {"steering_angle", r.command.steering_angle}};
+                  {"steering_angle", r.command.steering_angle},
+                  {"safe", r.command.safe}};
+  if (!r.command.safe) {
+    j["command"]["reason"] = r.command.reason;
+    j["band_command"] = {{"v", r.band_command.v},
+                         {"vy", r.band_command.vy},
+                         {"omega", r.band_command.omega},
+                         {"steering_angle", r.band_command.steering_angle}};
+  }
   j["duration"] = r.duration;
   j["min_clearance"] =
       r.min_clearance ? ojson(*r.min_clearance) : ojson(nullptr);

@@ -30,11 +30,26 @@ struct TrajectoryPoint {
   double omega = 0.0;
 };
 
+// Result::command says whether it may be sent: `safe` is false when the plan
+// failed or is infeasible, and then the velocities are 0 and `reason` says
+// why. Stop the robot and Reset() the planner, as teb_local_planner does (a
+// failed plan has reset it already). Result::band_command keeps the band's
+// own command either way.
 struct VelocityCommand {
+  VelocityCommand() = default;
+  // A command that may be sent: {v, vy, omega[, steering_angle]}.
+  VelocityCommand(double v_in, double vy_in, double omega_in,
+                  double steering_angle_in = 0.0)
+      : v(v_in),
+        vy(vy_in),
+        omega(omega_in),
+        steering_angle(steering_angle_in) {}
   double v = 0.0;
   double vy = 0.0;
   double omega = 0.0;
   double steering_angle = 0.0;  // car-like robots: atan(wheelbase * omega / v)
+  bool safe = true;             // may be sent to the robot
+  std::string reason;           // why not, when !safe
 };
 
 // The largest amount by which the band exceeds each limit (0 if none), in the
@@ -77,7 +92,8 @@ struct Result {
   Method method = Method::kTeb;
   bool feasible = true;
   std::vector<TrajectoryPoint> trajectory;
-  VelocityCommand command;
+  VelocityCommand command;       // to send: zero and !safe unless usable
+  VelocityCommand band_command;  // the band's command, even when not safe
   double duration = 0.0;
   std::optional<double> min_clearance;  // none without obstacles
   Violations violations;

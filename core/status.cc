@@ -1,6 +1,9 @@
 // String form of Status.
 #include "core/status.h"
 
+#include <cstdio>
+#include <cstdlib>
+
 namespace tebvs {
 
 std::string Status::ToString() const {
@@ -22,6 +25,12 @@ std::string Status::ToString() const {
       break;
   }
   return std::string(name) + ": " + message_;
+}
+
+void DieOnBadStatusOrAccess(const Status& status) {
+  std::fprintf(stderr, "tebvs: StatusOr::value() on an error: %s\n",
+               status.ToString().c_str());
+  std::abort();
 }
 
 }  // namespace tebvs

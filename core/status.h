@@ -4,6 +4,7 @@
 #ifndef TEBVS_CORE_STATUS_H_
 #define TEBVS_CORE_STATUS_H_
 
+#include <cassert>
 #include <optional>
 #include <string>
 #include <utility>
@@ -49,7 +50,13 @@ inline Status InternalError(std::string message) {
   return Status(StatusCode::kInternal, std::move(message));
 }
 
-// A value or the Status saying why there is none.
+// Prints "tebvs: StatusOr::value() on an error: <status>" to stderr and aborts.
+[[noreturn]] void DieOnBadStatusOrAccess(const Status& status);
+
+// A value or the Status saying why there is none. value() is checked: on an
+// error it aborts with the status message (a bug in the caller, never a
+// result of bad input). operator* and operator-> are unchecked in release
+// builds (an assert in debug builds): call them only after ok().
 template <typename T>
 class [[nodiscard]] StatusOr {
  public:
@@ -60,15 +67,39 @@ class [[nodiscard]] StatusOr {
   }
   bool ok() const { return status_.ok(); }
   const Status& status() const { return status_; }
-  const T& value() const& { return *value_; }
-  T& value() & { return *value_; }
-  T&& value() && { return std::move(*value_); }
-  const T& operator*() const& { return *value_; }
-  T& operator*() & { return *value_; }
-  const T* operator->() const { return &*value_; }
-  T* operator->() { return &*value_; }
+  const T& value() const& {
+    CheckOk();
+    return *value_;
+  }
+  T& value() & {
+    CheckOk();
+    return *value_;
+  }
+  T&& value() && {
+    CheckOk();
+    return std::move(*value_);
+  }
+  const T& operator*() const& {
+    assert(ok());
+    return *value_;
+  }
+  T& operator*() & {
+    assert(ok());
+    return *value_;
+  }
+  const T* operator->() const {
+    assert(ok());
+    return &*value_;
+  }
+  T* operator->() {
+    assert(ok());
+    return &*value_;
+  }
 
  private:
+  void CheckOk() const {
+    if (!ok()) DieOnBadStatusOrAccess(status_);
+  }
   Status status_;
   std::optional<T> value_;
 };

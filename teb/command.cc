@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <utility>
 
 #include "core/trajectory.h"
 
@@ -57,6 +59,29 @@ VelocityCommand SaturateCommand(VelocityCommand cmd, const RobotOptions& r) {
     cmd.steering_angle = std::atan(r.wheelbase / radius);
   }
   return cmd;
+}
+
+void MakeCommandSafe(Result* result) {
+  result->band_command = result->command;
+  const VelocityCommand& c = result->command;
+  std::string reason;
+  if (result->status == PlanStatus::kFailed) {
+    reason = "the plan failed";
+  } else if (!result->feasible || result->status == PlanStatus::kInfeasible) {
+    reason = "the plan is infeasible";
+  } else if (!std::isfinite(c.v) || !std::isfinite(c.vy) ||
+             !std::isfinite(c.omega) || !std::isfinite(c.steering_angle)) {
+    reason = "the command is not finite";
+  }
+  if (reason.empty()) {
+    result->command.safe = true;
+    result->command.reason.clear();
+    return;
+  }
+  if (!result->message.empty()) reason += ": " + result->message;
+  result->command = VelocityCommand();
+  result->command.safe = false;
+  result->command.reason = std::move(reason);
 }
 
 }  // namespace tebvs

@@ -20,6 +20,12 @@ VelocityCommand ExtractCommand(const Band& band, const PlannerConfig& config);
 // min_turning_radius.
 VelocityCommand SaturateCommand(VelocityCommand cmd, const RobotOptions& robot);
 
+// Makes result->command safe to send (Planner::Plan calls it last): keeps the
+// band's command in result->band_command; unless the plan is usable (status
+// not failed, feasible, a finite command) sets result->command to zero
+// velocity with safe = false and the reason.
+void MakeCommandSafe(Result* result);
+
 }  // namespace tebvs
 
 #endif  // TEBVS_TEB_COMMAND_H_

@@ -445,6 +445,7 @@ StatusOr<Result> Planner::Plan(const Problem& p) {
   }
   result.stats.solve_time_ms = 1e3 * elapsed();
   if (result.status == PlanStatus::kFailed) Reset();  // start afresh next time
+  MakeCommandSafe(&result);
   return result;
 }
 

@@ -315,7 +315,12 @@ TEST(Obstacles, StartInsideAnObstacleIsInfeasibleButTriesToLeave) {
   EXPECT_GT(clearance(r->trajectory[2]),
             clearance(r->trajectory[0]));  // on its way out
   EXPECT_GT(clearance(r->trajectory.back()), 0.0);
-  EXPECT_GT(r->command.v, 0.0);  // a command comes back with the status
+  // The band's command comes back with the status; the command to send stops.
+  EXPECT_GT(r->band_command.v, 0.0);
+  EXPECT_FALSE(r->command.safe);
+  EXPECT_EQ(r->command.v, 0.0);
+  EXPECT_EQ(r->command.omega, 0.0);
+  EXPECT_NE(r->command.reason.find("infeasible"), std::string::npos);
 }
 
 TEST(Obstacles, BarnWorldsWithTheirGlobalPath) {

@@ -64,10 +64,23 @@ add_library(tebvs SHARED ${TEBVS_CORE_SOURCES} ${TEBVS_COSTS_SOURCES} ${TEBVS_CO
             ${TEBVS_TEB_SOURCES} ${TEBVS_ADMM_SOURCES} ${TEBVS_SIM_SOURCES})
 add_library(tebvs::tebvs ALIAS tebvs)
 target_compile_options(tebvs PRIVATE ${TEBVS_WARNINGS})
+# Public headers include each other as "tebvs/core/options.h", as installed
+# (${CMAKE_INSTALL_INCLUDEDIR}/tebvs/...). In the build tree include/tebvs is a
+# symbolic link to the source root, so the same names resolve there; the
+# library's own sources and the tests keep including "core/options.h" from the
+# source root (docs/design.md, "Installed package").
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/include)
+file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/include/tebvs SYMBOLIC)
 target_include_directories(tebvs PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/tebvs>)
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# Export namespace tebvs only (cmake/tebvs.map): Ceres, nlohmann_json, yaml-cpp
+# and the rest stay inside the library.
+target_link_options(tebvs PRIVATE
+  "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/cmake/tebvs.map")
+set_property(TARGET tebvs APPEND PROPERTY LINK_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/cmake/tebvs.map)
 # Public headers include only the standard library; Ceres, Eigen and nlohmann_json stay private.
 target_link_libraries(tebvs PRIVATE Ceres::ceres Eigen3::Eigen nlohmann_json::nlohmann_json fcl
                       yaml-cpp)
@@ -84,7 +97,9 @@ find_package(Threads REQUIRED)
 target_link_libraries(tebvs_cli PUBLIC tebvs gflags nlohmann_json::nlohmann_json
                       Threads::Threads)
 add_executable(tebvs_app apps/tebvs_main.cc)
-set_target_properties(tebvs_app PROPERTIES OUTPUT_NAME tebvs)
+# Installed, the program finds libtebvs.so.0 beside it with no environment set.
+set_target_properties(tebvs_app PROPERTIES OUTPUT_NAME tebvs
+  INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 target_compile_options(tebvs_app PRIVATE ${TEBVS_WARNINGS})
 target_link_libraries(tebvs_app PRIVATE tebvs_cli)
 
@@ -92,15 +107,26 @@ install(TARGETS tebvs tebvs_app EXPORT tebvsTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-foreach(layer core costs collision teb admm sim)
-  # Headers that include Ceres are internal: public headers use only the standard library.
-  install(DIRECTORY ${layer}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/tebvs/${layer}
-    FILES_MATCHING PATTERN "*.h"
-    PATTERN "constraint_forms.h" EXCLUDE PATTERN "teb_problem.h" EXCLUDE
-    PATTERN "dt_manifold.h" EXCLUDE PATTERN "teb_problem.h" EXCLUDE
-    PATTERN "round_solver.h" EXCLUDE PATTERN "admm_coordinator.h" EXCLUDE)
+# The public API, installed as ${CMAKE_INSTALL_INCLUDEDIR}/tebvs/<path>: tebvs.h
+# and what it includes, plus what a live loop needs (docs/api.md). They include
+# only the standard library and each other. Everything else (costs/ returning
+# ceres::CostFunction*, teb_problem.h, round_solver.h, banded_lm.h,
+# dt_manifold.h, admm_coordinator.h, constraint_forms.h, strict_json.h, ...)
+# is internal and not installed. test/public_headers_test.cmake checks the
+# list against the includes.
+set(TEBVS_PUBLIC_HEADERS
+  tebvs.h
+  core/band.h core/file_io.h core/footprint.h core/geometry.h core/json_io.h
+  core/options.h core/parameters.h core/problem.h core/result.h core/scenario.h
+  core/se2.h core/status.h core/trajectory.h core/validate.h
+  collision/association.h collision/occupancy_map.h collision/scene.h
+  teb/command.h teb/planner.h
+  admm/admm.h
+  sim/local_planner.h sim/report.h sim/robot_model.h sim/simulator.h sim/svg.h)
+foreach(header ${TEBVS_PUBLIC_HEADERS})
+  get_filename_component(dir ${header} DIRECTORY)
+  install(FILES ${header} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/tebvs/${dir})
 endforeach()
-install(FILES tebvs.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/tebvs)
 install(EXPORT tebvsTargets NAMESPACE tebvs:: FILE tebvsTargets.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/tebvs)
 include(CMakePackageConfigHelpers)

@@ -21,7 +21,7 @@
 #ifndef TEBVS_ADMM_ADMM_H_
 #define TEBVS_ADMM_ADMM_H_
 
-#include "teb/planner.h"
+#include "tebvs/teb/planner.h"
 
 namespace tebvs {
 

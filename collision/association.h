@@ -10,10 +10,10 @@
 
 #include <vector>
 
-#include "collision/scene.h"
-#include "core/band.h"
-#include "core/footprint.h"
-#include "core/options.h"
+#include "tebvs/collision/scene.h"
+#include "tebvs/core/band.h"
+#include "tebvs/core/footprint.h"
+#include "tebvs/core/options.h"
 
 namespace tebvs {
 

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "core/geometry.h"
-#include "core/problem.h"
-#include "core/status.h"
+#include "tebvs/core/geometry.h"
+#include "tebvs/core/problem.h"
+#include "tebvs/core/status.h"
 
 namespace tebvs {
 

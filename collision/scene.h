@@ -2,7 +2,7 @@
 // broad phase over the static ones, and exact clearance queries. FCL is used
 // for the broad phase only: its polytope distances are off by up to 0.4 m as
 // packaged (FCL issue #508,
-// ../shared/docs/dependency-notes.md), so every distance is computed exactly in
+// third_party_notes.md), so every distance is computed exactly in
 // 2D (core/geometry.h) and checked against independent computations in
 // test/collision/scene_test.cc. A scene is immutable after Build(): planners in
 // different threads may query one scene.
@@ -13,10 +13,10 @@
 #include <memory>
 #include <vector>
 
-#include "core/footprint.h"
-#include "core/geometry.h"
-#include "core/problem.h"
-#include "core/status.h"
+#include "tebvs/core/footprint.h"
+#include "tebvs/core/geometry.h"
+#include "tebvs/core/problem.h"
+#include "tebvs/core/status.h"
 
 namespace tebvs {
 

@@ -6,8 +6,8 @@
 
 #include <vector>
 
-#include "core/options.h"
-#include "core/se2.h"
+#include "tebvs/core/options.h"
+#include "tebvs/core/se2.h"
 
 namespace tebvs {
 

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "core/status.h"
+#include "tebvs/core/status.h"
 
 namespace tebvs {
 

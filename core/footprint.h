@@ -8,8 +8,8 @@
 
 #include <vector>
 
-#include "core/geometry.h"
-#include "core/options.h"
+#include "tebvs/core/geometry.h"
+#include "tebvs/core/options.h"
 
 namespace tebvs {
 

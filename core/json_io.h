@@ -1,5 +1,5 @@
 // Reading problems and writing results in the formats of
-// ../shared/spec/problem-format.md. Every error names the JSON path of the
+// docs/formats.md. Every error names the JSON path of the
 // offending field and what was expected, e.g.
 // "/obstacles/3/radius: must be > 0, got -1"; unknown keys are errors.
 #ifndef TEBVS_CORE_JSON_IO_H_
@@ -7,10 +7,10 @@
 
 #include <string>
 
-#include "core/file_io.h"
-#include "core/problem.h"
-#include "core/result.h"
-#include "core/status.h"
+#include "tebvs/core/file_io.h"
+#include "tebvs/core/problem.h"
+#include "tebvs/core/result.h"
+#include "tebvs/core/status.h"
 
 namespace tebvs {
 

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "core/se2.h"
-#include "core/status.h"
+#include "tebvs/core/se2.h"
+#include "tebvs/core/status.h"
 
 namespace tebvs {
 

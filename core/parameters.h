@@ -10,8 +10,8 @@
 #include <string_view>
 #include <vector>
 
-#include "core/options.h"
-#include "core/status.h"
+#include "tebvs/core/options.h"
+#include "tebvs/core/status.h"
 
 namespace tebvs {
 

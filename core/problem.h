@@ -1,5 +1,5 @@
 // A planning problem as read from a problem file
-// (../shared/spec/problem-format.md): start state, goal, optional initial path
+// (docs/formats.md): start state, goal, optional initial path
 // and via-points, obstacles and map as plain geometry, the method and the
 // options.
 #ifndef TEBVS_CORE_PROBLEM_H_
@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "core/options.h"
-#include "core/se2.h"
+#include "tebvs/core/options.h"
+#include "tebvs/core/se2.h"
 
 namespace tebvs {
 

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "core/options.h"
+#include "tebvs/core/options.h"
 
 namespace tebvs {
 

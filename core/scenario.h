@@ -1,5 +1,5 @@
 // A closed-loop scenario as read from a scenario file
-// (../shared/spec/problem-format.md, "Scenario"): a problem whose start is
+// (docs/formats.md, "Scenario"): a problem whose start is
 // where the robot starts and whose goal is the final goal, an optional global
 // path, the simulation options (in problem.config.simulation) and the planners
 // to compare.
@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "core/problem.h"
-#include "core/status.h"
+#include "tebvs/core/problem.h"
+#include "tebvs/core/status.h"
 
 namespace tebvs {
 

@@ -6,9 +6,9 @@
 
 #include <vector>
 
-#include "core/band.h"
-#include "core/problem.h"
-#include "core/result.h"
+#include "tebvs/core/band.h"
+#include "tebvs/core/problem.h"
+#include "tebvs/core/result.h"
 
 namespace tebvs {
 

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "core/problem.h"
-#include "core/status.h"
+#include "tebvs/core/problem.h"
+#include "tebvs/core/status.h"
 
 namespace tebvs {
 

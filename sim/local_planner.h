@@ -12,9 +12,9 @@
 #include <string>
 #include <vector>
 
-#include "core/problem.h"
-#include "core/result.h"
-#include "core/status.h"
+#include "tebvs/core/problem.h"
+#include "tebvs/core/result.h"
+#include "tebvs/core/status.h"
 
 namespace tebvs {
 

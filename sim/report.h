@@ -10,10 +10,10 @@
 #include <string>
 #include <vector>
 
-#include "core/problem.h"
-#include "core/result.h"
-#include "core/scenario.h"
-#include "sim/simulator.h"
+#include "tebvs/core/problem.h"
+#include "tebvs/core/result.h"
+#include "tebvs/core/scenario.h"
+#include "tebvs/sim/simulator.h"
 
 namespace tebvs {
 

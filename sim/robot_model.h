@@ -9,10 +9,10 @@
 #include <cstdint>
 #include <random>
 
-#include "core/options.h"
-#include "core/problem.h"
-#include "core/result.h"
-#include "core/se2.h"
+#include "tebvs/core/options.h"
+#include "tebvs/core/problem.h"
+#include "tebvs/core/result.h"
+#include "tebvs/core/se2.h"
 
 namespace tebvs {
 

@@ -3,7 +3,7 @@
 // goal on the global path, the simulated robot (sim/robot_model.h) executes
 // its command, and the true pose is checked for collisions with the real
 // footprint (collision/scene.h) and for the goal. Metrics follow
-// ../shared/spec/problem-format.md ("Scenario") and docs/simulation.md.
+// docs/formats.md ("Scenario") and docs/simulation.md.
 #ifndef TEBVS_SIM_SIMULATOR_H_
 #define TEBVS_SIM_SIMULATOR_H_
 
@@ -14,12 +14,12 @@
 #include <string>
 #include <vector>
 
-#include "core/result.h"
-#include "core/scenario.h"
-#include "core/se2.h"
-#include "core/status.h"
-#include "sim/local_planner.h"
-#include "sim/robot_model.h"
+#include "tebvs/core/result.h"
+#include "tebvs/core/scenario.h"
+#include "tebvs/core/se2.h"
+#include "tebvs/core/status.h"
+#include "tebvs/sim/local_planner.h"
+#include "tebvs/sim/robot_model.h"
 
 namespace tebvs {
 

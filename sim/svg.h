@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "core/se2.h"
+#include "tebvs/core/se2.h"
 
 namespace tebvs {
 

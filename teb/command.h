@@ -5,9 +5,9 @@
 #ifndef TEBVS_TEB_COMMAND_H_
 #define TEBVS_TEB_COMMAND_H_
 
-#include "core/band.h"
-#include "core/options.h"
-#include "core/result.h"
+#include "tebvs/core/band.h"
+#include "tebvs/core/options.h"
+#include "tebvs/core/result.h"
 
 namespace tebvs {
 

@@ -8,10 +8,10 @@
 
 #include <memory>
 
-#include "core/band.h"
-#include "core/problem.h"
-#include "core/result.h"
-#include "core/status.h"
+#include "tebvs/core/band.h"
+#include "tebvs/core/problem.h"
+#include "tebvs/core/result.h"
+#include "tebvs/core/status.h"
 
 namespace tebvs {
 

@@ -1,5 +1,6 @@
 # Test suites, one executable per layer; gtest_discover_tests makes each TEST a ctest test.
 find_package(GTest REQUIRED)
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
 include(GoogleTest)
 
 set(TEBVS_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH
@@ -58,8 +59,30 @@ add_test(NAME consumer_install
     -P ${PROJECT_SOURCE_DIR}/test/consumer_install.cmake)
 endif()
 
+# The package (test/package/): libtebvs.so exports namespace tebvs only; the installed
+# program runs with no environment set; test/consumer builds against the installed
+# package with its own core/options.h and nlohmann_json and runs (in a sanitizer build with
+# the same sanitizer, so that it can load the instrumented library). The tests that install
+# share the build tree's install_manifest.txt: one at a time.
+add_test(NAME exported_symbols
+  COMMAND ${CMAKE_COMMAND} -DLIBRARY=$<TARGET_FILE:tebvs>
+          -P ${PROJECT_SOURCE_DIR}/test/package/check_exports.cmake)
+add_test(NAME installed_program
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -P ${PROJECT_SOURCE_DIR}/test/package/installed_program.cmake)
+set(_consumer_flags "")
+if(TEBVS_SANITIZE)
+  set(_consumer_flags "-DCXX_FLAGS=-fsanitize=${TEBVS_SANITIZE} -fno-sanitize-recover=all")
+endif()
+add_test(NAME package_consumer
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          ${_consumer_flags} -P ${PROJECT_SOURCE_DIR}/test/package/consumer.cmake)
+set_tests_properties(installed_program package_consumer PROPERTIES RESOURCE_LOCK install_tree)
+if(NOT TEBVS_SANITIZE)
+  set_tests_properties(consumer_install PROPERTIES RESOURCE_LOCK install_tree)
+endif()
+
 # docs/parameters.md is generated from the registry; it must match the program.
-find_package(Python3 COMPONENTS Interpreter REQUIRED)
 add_test(NAME parameters_doc_up_to_date
   COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/gen_parameters_doc.py
           $<TARGET_FILE:tebvs_app> --check)

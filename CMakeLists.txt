@@ -127,6 +127,20 @@ foreach(header ${TEBVS_PUBLIC_HEADERS})
   get_filename_component(dir ${header} DIRECTORY)
   install(FILES ${header} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/tebvs/${dir})
 endforeach()
+# The API reference (docs/Doxyfile.in): `cmake --build build --target doc` with Debian's
+# doxygen; warnings are errors.
+find_program(TEBVS_DOXYGEN doxygen)
+if(TEBVS_DOXYGEN)
+  find_package(Python3 COMPONENTS Interpreter REQUIRED)
+  list(TRANSFORM TEBVS_PUBLIC_HEADERS PREPEND "${PROJECT_SOURCE_DIR}/" OUTPUT_VARIABLE _doc_inputs)
+  string(JOIN " " TEBVS_DOXYGEN_INPUT ${_doc_inputs})
+  configure_file(docs/Doxyfile.in ${PROJECT_BINARY_DIR}/Doxyfile @ONLY)
+  add_custom_target(doc
+    COMMAND ${CMAKE_COMMAND} -E env TEBVS_DOC_OUT=${PROJECT_BINARY_DIR}/doc
+            ${TEBVS_DOXYGEN} ${PROJECT_BINARY_DIR}/Doxyfile
+    COMMENT "API reference: ${PROJECT_BINARY_DIR}/doc/html/index.html" VERBATIM)
+endif()
+
 install(EXPORT tebvsTargets NAMESPACE tebvs:: FILE tebvsTargets.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/tebvs)
 include(CMakePackageConfigHelpers)

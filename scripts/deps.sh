@@ -3,7 +3,7 @@
 set -euo pipefail
 packages=(build-essential cmake ninja-build python3 libceres-dev libeigen3-dev libgoogle-glog-dev
           libgflags-dev libfcl-dev libccd-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev
-          libyaml-cpp-dev parallel)
+          libyaml-cpp-dev parallel doxygen)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -82,6 +82,25 @@ if(NOT TEBVS_SANITIZE)
   set_tests_properties(consumer_install PROPERTIES RESOURCE_LOCK install_tree)
 endif()
 
+# docs/api.md's code, one program: compiled against the public headers (as <tebvs/...>)
+# and run.
+add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/api_doc_examples.cc
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/extract_cpp_blocks.py
+          ${PROJECT_SOURCE_DIR}/docs/api.md ${PROJECT_BINARY_DIR}/api_doc_examples.cc
+  DEPENDS ${PROJECT_SOURCE_DIR}/docs/api.md ${PROJECT_SOURCE_DIR}/scripts/extract_cpp_blocks.py)
+add_executable(api_doc_examples ${PROJECT_BINARY_DIR}/api_doc_examples.cc)
+target_compile_options(api_doc_examples PRIVATE ${TEBVS_WARNINGS})
+target_link_libraries(api_doc_examples PRIVATE tebvs Threads::Threads)
+add_test(NAME api_doc_examples COMMAND api_doc_examples)
+
+# The API reference builds without a doxygen warning (when doxygen is installed:
+# scripts/deps.sh installs it).
+if(TEBVS_DOXYGEN)
+  add_test(NAME doxygen_public_headers
+    COMMAND ${CMAKE_COMMAND} -DDOXYGEN=${TEBVS_DOXYGEN} -DDOXYFILE=${PROJECT_BINARY_DIR}/Doxyfile
+            -P ${PROJECT_SOURCE_DIR}/test/package/doxygen.cmake)
+endif()
+
 # docs/parameters.md is generated from the registry; it must match the program.
 add_test(NAME parameters_doc_up_to_date
   COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/gen_parameters_doc.py

@@ -16,18 +16,23 @@ lines = ["# Parameters", "",
          "Each is a field of the named section of the problem file and a flag of the same name.",
          "Defaults are teb_local_planner's unless the name is tebvs's own (see docs/formats.md).",
          ""]
+# A section the registry lists twice (`simulation`, around `noise`) gets one table, in the order
+# of its first appearance.
+sections = {}
 section = None
 for line in help_text.splitlines():
     m = re.match(r"^  \[(\w+)\]$", line)
     if m:
         section = m.group(1)
-        lines += ["", f"## `{section}`", "", "| name | type | default | range | meaning |",
-                  "| --- | --- | --- | --- | --- |"]
+        sections.setdefault(section, [])
         continue
     m = re.match(r"^  --(\w+) \((\w+)\) default ([^,]+), (.+?): (.+)$", line)
     if m and section:
         name, typ, default, rng, meaning = m.groups()
-        lines.append(f"| `{name}` | {typ} | {default} | {rng} | {meaning} |")
+        sections[section].append(f"| `{name}` | {typ} | {default} | {rng} | {meaning} |")
+for section, rows in sections.items():
+    lines += ["", f"## `{section}`", "", "| name | type | default | range | meaning |",
+              "| --- | --- | --- | --- | --- |"] + rows
 text = "\n".join(lines) + "\n"
 if check:
     if not doc.exists() or doc.read_text() != text:

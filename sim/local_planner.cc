@@ -20,7 +20,6 @@ class TebLocalPlanner final : public LocalPlanner {
         problem_(world),
         world_obstacles_(world.obstacles) {
     problem_.method = method;
-    problem_.via_points.clear();
   }
   const char* name() const override {
     return problem_.method == Method::kTebVs ? "teb_vs" : "teb";
@@ -69,6 +68,12 @@ class TebLocalPlanner final : public LocalPlanner {
 
 StatusOr<std::unique_ptr<LocalPlanner>> MakeLocalPlanner(
     const std::string& name, const Problem& world) {
+  // Each cycle plans to a local goal along the global path; the problem's
+  // via-points would belong to no cycle in particular. Refused, not dropped.
+  if (!world.via_points.empty())
+    return InvalidArgumentError(
+        "/problem/via_points: not used in closed loop (each cycle plans to a "
+        "local goal along global_path): put the points on global_path");
   if (name == "teb" || name == "teb_vs") {
     return std::unique_ptr<LocalPlanner>(std::make_unique<TebLocalPlanner>(
         world, name == "teb" ? Method::kTeb : Method::kTebVs));

@@ -47,7 +47,9 @@ class LocalPlanner {
 };
 
 // "dwa", "teb" or "teb_vs" over `world` (robot, obstacles at time 0, map,
-// options; its start and goal are ignored).
+// options; its start and goal are ignored). A world with via-points is
+// refused (InvalidArgument naming /problem/via_points): closed loop follows
+// the global path.
 StatusOr<std::unique_ptr<LocalPlanner>> MakeLocalPlanner(
     const std::string& name, const Problem& world);
 

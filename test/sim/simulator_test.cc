@@ -42,6 +42,21 @@ Scenario Corridor() {
   return sc;
 }
 
+TEST(MakeLocalPlannerTest, ViaPointsAreRefusedNotDropped) {
+  Problem world = Corridor().problem;
+  world.via_points = {{2, 0.5}};
+  for (const char* name : {"dwa", "teb", "teb_vs"}) {
+    StatusOr<std::unique_ptr<LocalPlanner>> made =
+        MakeLocalPlanner(name, world);
+    ASSERT_FALSE(made.ok()) << name;
+    EXPECT_EQ(made.status().code(), StatusCode::kInvalidArgument);
+    EXPECT_EQ(made.status().message().rfind("/problem/via_points: ", 0), 0u)
+        << made.status().message();
+  }
+  world.via_points.clear();
+  EXPECT_TRUE(MakeLocalPlanner("teb", world).ok());
+}
+
 TEST(StatsTest, HandComputed) {
   const VariationStats s = Stats({1.0, 2.0, 3.0, 4.0});
   EXPECT_EQ(s.count, 4);

@@ -94,8 +94,8 @@ target_link_libraries(api_doc_examples PRIVATE tebvs Threads::Threads)
 add_test(NAME api_doc_examples COMMAND api_doc_examples)
 
 # The API reference builds without a doxygen warning (when doxygen is installed:
-# scripts/deps.sh installs it).
-if(TEBVS_DOXYGEN)
+# scripts/deps.sh installs it). Once per CI run: not in the sanitizer builds.
+if(TEBVS_DOXYGEN AND NOT TEBVS_SANITIZE)
   add_test(NAME doxygen_public_headers
     COMMAND ${CMAKE_COMMAND} -DDOXYGEN=${TEBVS_DOXYGEN} -DDOXYFILE=${PROJECT_BINARY_DIR}/Doxyfile
             -P ${PROJECT_SOURCE_DIR}/test/package/doxygen.cmake)

@@ -6,11 +6,11 @@
 #ifndef TEBVS_CORE_JSON_IO_H_
 #define TEBVS_CORE_JSON_IO_H_
 
-#include "core/file_io.h"
-#include "core/problem.h"
-#include "core/problem_json.h"
-#include "core/result.h"
-#include "core/result_json.h"
-#include "core/status.h"
+#include "tebvs/core/file_io.h"
+#include "tebvs/core/problem.h"
+#include "tebvs/core/problem_json.h"
+#include "tebvs/core/result.h"
+#include "tebvs/core/result_json.h"
+#include "tebvs/core/status.h"
 
 #endif  // TEBVS_CORE_JSON_IO_H_

@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "core/option_table.h"
-#include "core/se2.h"
-#include "core/status.h"
+#include "tebvs/core/option_table.h"
+#include "tebvs/core/se2.h"
+#include "tebvs/core/status.h"
 
 // A field of an option struct, from its row in core/option_table.h.
 #define TEBVS_OPTION_FIELD(member, section, type, name, default_value, min, \

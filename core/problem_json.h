@@ -6,8 +6,8 @@
 
 #include <string>
 
-#include "core/problem.h"
-#include "core/status.h"
+#include "tebvs/core/problem.h"
+#include "tebvs/core/status.h"
 
 namespace tebvs {
 

@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "core/result.h"
+#include "tebvs/core/result.h"
 
 namespace tebvs {
 

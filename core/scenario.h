@@ -5,7 +5,7 @@
 #ifndef TEBVS_CORE_SCENARIO_H_
 #define TEBVS_CORE_SCENARIO_H_
 
-#include "sim/scenario.h"
-#include "sim/scenario_json.h"
+#include "tebvs/sim/scenario.h"
+#include "tebvs/sim/scenario_json.h"
 
 #endif  // TEBVS_CORE_SCENARIO_H_

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "core/problem.h"
+#include "tebvs/core/problem.h"
 
 namespace tebvs {
 

@@ -6,8 +6,8 @@
 
 #include <string>
 
-#include "core/status.h"
-#include "sim/scenario.h"
+#include "tebvs/core/status.h"
+#include "tebvs/sim/scenario.h"
 
 namespace tebvs {
 

@@ -14,12 +14,12 @@
 #include <string>
 #include <vector>
 
-#include "core/result.h"
-#include "core/se2.h"
-#include "core/status.h"
-#include "sim/local_planner.h"
-#include "sim/robot_model.h"
-#include "sim/scenario.h"
+#include "tebvs/core/result.h"
+#include "tebvs/core/se2.h"
+#include "tebvs/core/status.h"
+#include "tebvs/sim/local_planner.h"
+#include "tebvs/sim/robot_model.h"
+#include "tebvs/sim/scenario.h"
 
 namespace tebvs {
 

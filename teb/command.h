@@ -5,9 +5,9 @@
 #ifndef TEBVS_TEB_COMMAND_H_
 #define TEBVS_TEB_COMMAND_H_
 
-#include "core/band.h"
-#include "core/options.h"
-#include "core/result.h"
+#include "tebvs/core/band.h"
+#include "tebvs/core/options.h"
+#include "tebvs/core/result.h"
 
 namespace tebvs {
 
@@ -19,6 +19,12 @@ VelocityCommand ExtractCommand(const Band& band, const PlannerConfig& config);
 // Car-like: the steering angle atan(wheelbase / R) with R = v / omega held >=
 // min_turning_radius.
 VelocityCommand SaturateCommand(VelocityCommand cmd, const RobotOptions& robot);
+
+// Makes result->command safe to send (Planner::Plan calls it last): keeps the
+// band's command in result->band_command; unless the plan is usable (status
+// not failed, feasible, a finite command) sets result->command to zero
+// velocity with safe = false and the reason.
+void MakeCommandSafe(Result* result);
 
 }  // namespace tebvs
 

@@ -5,9 +5,9 @@
 #ifndef TEBVS_TEB_VIOLATIONS_H_
 #define TEBVS_TEB_VIOLATIONS_H_
 
-#include "core/band.h"
-#include "core/problem.h"
-#include "core/result.h"
+#include "tebvs/core/band.h"
+#include "tebvs/core/problem.h"
+#include "tebvs/core/result.h"
 
 namespace tebvs {
 

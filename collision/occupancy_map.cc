@@ -60,81 +60,124 @@ long Number(const std::string& t) {
   return v;
 }
 
-}  // namespace
-
-Status ParsePgm(const std::string& bytes, const std::string& name, int* width,
-                int* height, std::vector<int>* pixels) {
-  size_t pos = 0;
+// A PGM header: its tokens as read and their values.
+struct PgmHeader {
   std::string magic, w, h, maxval;
-  if (!Token(bytes, &pos, &magic) || (magic != "P5" && magic != "P2")) {
+  long iw = 0, ih = 0, imax = 0;
+};
+
+// Reads and checks the header (magic, size, maxval, the map cell limit);
+// `*pos` ends after maxval.
+Status ReadPgmHeader(const std::string& bytes, const std::string& name,
+                     size_t* pos, PgmHeader* hd) {
+  if (!Token(bytes, pos, &hd->magic) ||
+      (hd->magic != "P5" && hd->magic != "P2")) {
     return InvalidArgumentError(name + ": expected a PGM image (P5 or P2)");
   }
-  if (!Token(bytes, &pos, &w) || !Token(bytes, &pos, &h) ||
-      !Token(bytes, &pos, &maxval)) {
+  if (!Token(bytes, pos, &hd->w) || !Token(bytes, pos, &hd->h) ||
+      !Token(bytes, pos, &hd->maxval)) {
     return InvalidArgumentError(name + ": truncated PGM header");
   }
-  const long iw = Number(w), ih = Number(h), imax = Number(maxval);
+  hd->iw = Number(hd->w);
+  hd->ih = Number(hd->h);
+  hd->imax = Number(hd->maxval);
+  const long iw = hd->iw, ih = hd->ih, imax = hd->imax;
   if (iw <= 0 || ih <= 0 || iw > 100000 || ih > 100000 || imax <= 0 ||
       imax > 65535) {
     return InvalidArgumentError(name + ": bad PGM size or maxval");
   }
   const size_t n = static_cast<size_t>(iw) * static_cast<size_t>(ih);
   if (n > ProblemLimits::kMaxMapCells) {
-    return InvalidArgumentError(name + ": " + w + " x " + h +
+    return InvalidArgumentError(name + ": " + hd->w + " x " + hd->h +
                                 " pixels, more than the " +
                                 std::to_string(ProblemLimits::kMaxMapCells) +
                                 " map cells allowed (docs/formats.md, Limits)");
   }
-  *width = static_cast<int>(iw);
-  *height = static_cast<int>(ih);
-  if (magic == "P5") ++pos;  // the single whitespace after maxval
-  // The pixels must be in the file before anything is allocated for them: a
-  // header that claims 64777 x 77777 pixels in a 142-byte file otherwise asks
-  // for 20 GB (found by test/fuzz/fuzz_ros_map).
-  const size_t left = pos <= bytes.size() ? bytes.size() - pos : 0;
-  const int nbytes = imax < 256 ? 1 : 2;
-  // P2: at least one character per pixel.
-  const size_t needed = magic == "P5" ? n * nbytes : n;
-  const std::string size_text = std::to_string(iw) + " x " + std::to_string(ih);
-  if (left < needed) {
-    return InvalidArgumentError(name + ": image data shorter than " +
-                                size_text);
-  }
-  pixels->assign(n, 0);
-  if (magic == "P5") {
-    const auto* raw =
-        reinterpret_cast<const unsigned char*>(bytes.data() + pos);
-    for (size_t i = 0; i < n; ++i) {
-      const int v = nbytes == 1 ? raw[i] : (raw[2 * i] << 8) | raw[2 * i + 1];
-      if (v > imax) {
-        return InvalidArgumentError(name + ": pixel " + std::to_string(i) +
-                                    " is " + std::to_string(v) +
-                                    ", above maxval " + maxval);
-      }
-      (*pixels)[i] = static_cast<int>(std::lround(255.0 * v / imax));
+  return Status::Ok();
+}
+
+// P5 pixels (1 or 2 bytes each, big-endian) at `pos`, scaled to 0..255.
+Status ReadBinaryPixels(const std::string& bytes, size_t pos,
+                        const std::string& name, const PgmHeader& hd,
+                        int nbytes, std::vector<int>* pixels) {
+  const size_t n = pixels->size();
+  const auto* raw = reinterpret_cast<const unsigned char*>(bytes.data() + pos);
+  for (size_t i = 0; i < n; ++i) {
+    const int v = nbytes == 1 ? raw[i] : (raw[2 * i] << 8) | raw[2 * i + 1];
+    if (v > hd.imax) {
+      return InvalidArgumentError(name + ": pixel " + std::to_string(i) +
+                                  " is " + std::to_string(v) +
+                                  ", above maxval " + hd.maxval);
     }
-    return Status::Ok();
+    (*pixels)[i] = static_cast<int>(std::lround(255.0 * v / hd.imax));
   }
+  return Status::Ok();
+}
+
+// P2 pixels (decimal tokens) from `pos`, scaled to 0..255.
+Status ReadPlainPixels(const std::string& bytes, size_t pos,
+                       const std::string& name, const PgmHeader& hd,
+                       const std::string& size_text, std::vector<int>* pixels) {
+  const size_t n = pixels->size();
   std::string t;
   for (size_t i = 0; i < n; ++i) {
     if (!Token(bytes, &pos, &t))
       return InvalidArgumentError(name + ": image data shorter than " +
                                   size_text);
     const long v = Number(t);
-    if (v < 0 || v > imax) {
+    if (v < 0 || v > hd.imax) {
       return InvalidArgumentError(
           name + ": pixel " + std::to_string(i) + ": expected a whole number " +
-          "0.." + maxval + ", got '" + ClipForMessage(t, 32) + "'");
+          "0.." + hd.maxval + ", got '" + ClipForMessage(t, 32) + "'");
     }
-    (*pixels)[i] = static_cast<int>(std::lround(255.0 * v / imax));
+    (*pixels)[i] = static_cast<int>(std::lround(255.0 * v / hd.imax));
   }
   return Status::Ok();
 }
 
-namespace {}  // namespace
+}  // namespace
 
-StatusOr<OccupancyGrid> LoadRosMap(const std::string& yaml_path,
-                                   std::string* image_path_out) {
+Status ParsePgm(const std::string& bytes, const std::string& name, int* width,
+                int* height, std::vector<int>* pixels) {
+  size_t pos = 0;
+  PgmHeader hd;
+  if (Status s = ReadPgmHeader(bytes, name, &pos, &hd); !s.ok()) return s;
+  const long iw = hd.iw, ih = hd.ih, imax = hd.imax;
+  const size_t n = static_cast<size_t>(iw) * static_cast<size_t>(ih);
+  *width = static_cast<int>(iw);
+  *height = static_cast<int>(ih);
+  if (hd.magic == "P5") ++pos;  // the single whitespace after maxval
+  // The pixels must be in the file before anything is allocated for them: a
+  // header that claims 64777 x 77777 pixels in a 142-byte file otherwise asks
+  // for 20 GB (found by test/fuzz/fuzz_ros_map).
+  const size_t left = pos <= bytes.size() ? bytes.size() - pos : 0;
+  const int nbytes = imax < 256 ? 1 : 2;
+  // P2: at least one character per pixel.
+  const size_t needed = hd.magic == "P5" ? n * nbytes : n;
+  const std::string size_text = std::to_string(iw) + " x " + std::to_string(ih);
+  if (left < needed) {
+    return InvalidArgumentError(name + ": image data shorter than " +
+                                size_text);
+  }
+  pixels->assign(n, 0);
+  if (hd.magic == "P5") {
+    return ReadBinaryPixels(bytes, pos, name, hd, nbytes, pixels);
+  }
+  return ReadPlainPixels(bytes, pos, name, hd, size_text, pixels);
+}
+
+namespace {
+
+// The map_server YAML's fields this loader reads, with their defaults.
+struct MapYaml {
+  std::string image;
+  double resolution = 0, occupied = 0.65, free_t = 0.196;
+  int negate = 0;
+  std::vector<double> origin;
+};
+
+// Reads the YAML file's keys (present and of the right type).
+Status ReadMapYaml(const std::string& yaml_path, MapYaml* m) {
   StatusOr<std::string> text =
       ReadFileLimited(yaml_path, kMaxJsonFileBytes, "map file");
   if (!text.ok()) return text.status();
@@ -147,21 +190,17 @@ StatusOr<OccupancyGrid> LoadRosMap(const std::string& yaml_path,
   if (!y.IsMap())
     return InvalidArgumentError(yaml_path +
                                 ": expected a map_server YAML mapping");
-  std::string image;
-  double resolution = 0, occupied = 0.65, free_t = 0.196;
-  int negate = 0;
-  std::vector<double> origin;
   try {
     for (const char* key : {"image", "resolution", "origin"}) {
       if (!y[key])
         return InvalidArgumentError(yaml_path + ": missing key '" + key + "'");
     }
-    image = y["image"].as<std::string>();
-    resolution = y["resolution"].as<double>();
-    origin = y["origin"].as<std::vector<double>>();
-    if (y["negate"]) negate = y["negate"].as<int>();
-    if (y["occupied_thresh"]) occupied = y["occupied_thresh"].as<double>();
-    if (y["free_thresh"]) free_t = y["free_thresh"].as<double>();
+    m->image = y["image"].as<std::string>();
+    m->resolution = y["resolution"].as<double>();
+    m->origin = y["origin"].as<std::vector<double>>();
+    if (y["negate"]) m->negate = y["negate"].as<int>();
+    if (y["occupied_thresh"]) m->occupied = y["occupied_thresh"].as<double>();
+    if (y["free_thresh"]) m->free_t = y["free_thresh"].as<double>();
     if (y["mode"] && y["mode"].as<std::string>() != "trinary") {
       return InvalidArgumentError(yaml_path +
                                   ": mode: only 'trinary' maps are supported");
@@ -169,21 +208,58 @@ StatusOr<OccupancyGrid> LoadRosMap(const std::string& yaml_path,
   } catch (const YAML::Exception& e) {
     return InvalidArgumentError(yaml_path + ": wrong type: " + e.what());
   }
-  if (!(resolution > 0) || !std::isfinite(resolution)) {
+  return Status::Ok();
+}
+
+// Checks the YAML's values: resolution, an unrotated origin, thresholds.
+Status CheckMapYaml(const std::string& yaml_path, const MapYaml& m) {
+  if (!(m.resolution > 0) || !std::isfinite(m.resolution)) {
     return InvalidArgumentError(yaml_path + ": resolution: must be > 0");
   }
-  if (origin.size() != 3 || !std::isfinite(origin[0]) ||
-      !std::isfinite(origin[1])) {
+  if (m.origin.size() != 3 || !std::isfinite(m.origin[0]) ||
+      !std::isfinite(m.origin[1])) {
     return InvalidArgumentError(yaml_path + ": origin: expected [x, y, yaw]");
   }
-  if (std::abs(origin[2]) > 1e-9) {
+  if (std::abs(m.origin[2]) > 1e-9) {
     return InvalidArgumentError(
         yaml_path + ": origin: a rotated map (yaw != 0) is not supported");
   }
-  if (!(free_t >= 0 && free_t < occupied && occupied <= 1)) {
+  if (!(m.free_t >= 0 && m.free_t < m.occupied && m.occupied <= 1)) {
     return InvalidArgumentError(
         yaml_path + ": expected 0 <= free_thresh < occupied_thresh <= 1");
   }
+  return Status::Ok();
+}
+
+// The grid of a w x h image (top row first) by the YAML's trinary thresholds.
+OccupancyGrid TrinaryGrid(const MapYaml& m, int w, int h,
+                          const std::vector<int>& pixels) {
+  OccupancyGrid g;
+  g.resolution = m.resolution;
+  g.origin = {m.origin[0], m.origin[1]};
+  g.width = w;
+  g.height = h;
+  g.data.resize(pixels.size());
+  for (int r = 0; r < h; ++r) {
+    for (int c = 0; c < w; ++c) {
+      const int p = pixels[static_cast<size_t>(h - 1 - r) * w +
+                           c];  // top image row = max y
+      const double occ = m.negate ? p / 255.0 : (255 - p) / 255.0;
+      g.data[static_cast<size_t>(r) * w + c] =
+          occ > m.occupied ? 100 : (occ < m.free_t ? 0 : -1);
+    }
+  }
+  return g;
+}
+
+}  // namespace
+
+StatusOr<OccupancyGrid> LoadRosMap(const std::string& yaml_path,
+                                   std::string* image_path_out) {
+  MapYaml m;
+  if (Status s = ReadMapYaml(yaml_path, &m); !s.ok()) return s;
+  if (Status s = CheckMapYaml(yaml_path, m); !s.ok()) return s;
+  const std::string& image = m.image;
   const size_t slash = yaml_path.find_last_of('/');
   const std::string dir =
       slash == std::string::npos ? "." : yaml_path.substr(0, slash);
@@ -197,21 +273,7 @@ StatusOr<OccupancyGrid> LoadRosMap(const std::string& yaml_path,
   std::vector<int> pixels;
   Status s = ParsePgm(*bytes, image_path, &w, &h, &pixels);
   if (!s.ok()) return s;
-  OccupancyGrid g;
-  g.resolution = resolution;
-  g.origin = {origin[0], origin[1]};
-  g.width = w;
-  g.height = h;
-  g.data.resize(pixels.size());
-  for (int r = 0; r < h; ++r) {
-    for (int c = 0; c < w; ++c) {
-      const int p = pixels[static_cast<size_t>(h - 1 - r) * w +
-                           c];  // top image row = max y
-      const double occ = negate ? p / 255.0 : (255 - p) / 255.0;
-      g.data[static_cast<size_t>(r) * w + c] =
-          occ > occupied ? 100 : (occ < free_t ? 0 : -1);
-    }
-  }
+  OccupancyGrid g = TrinaryGrid(m, w, h, pixels);
   if (Status v = ValidateMapGrid(g, yaml_path); !v.ok()) return v;
   return g;
 }

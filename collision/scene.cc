@@ -89,22 +89,28 @@ StatusOr<std::shared_ptr<const CollisionScene>> CollisionScene::Build(
       ++scene->num_map_boxes_;
     }
   }
-  // Broad phase over the static obstacles.
-  Fcl& f = *scene->fcl_;
-  f.index.reserve(scene->obstacles_.size());
+  scene->BuildBroadPhase();
+  return std::shared_ptr<const CollisionScene>(scene);
+}
+
+// The broad phase over the static obstacles (and the list of the dynamic
+// ones).
+void CollisionScene::BuildBroadPhase() {
+  Fcl& f = *fcl_;
+  f.index.reserve(obstacles_.size());
   std::vector<fcl::CollisionObjectd*> raw;
   double gx0 = std::numeric_limits<double>::infinity(), gy0 = gx0, gx1 = -gx0,
          gy1 = -gx0;
-  for (int i = 0; i < scene->size(); ++i) {
-    if (scene->obstacles_[i].dynamic) {
-      scene->dynamic_.push_back(i);
+  for (int i = 0; i < size(); ++i) {
+    if (obstacles_[i].dynamic) {
+      dynamic_.push_back(i);
       continue;
     }
     f.index.push_back(i);
   }
   for (size_t k = 0; k < f.index.size(); ++k) {
     double x0, y0, x1, y1;
-    ShapeBounds(scene->obstacles_[f.index[k]].shape, &x0, &y0, &x1, &y1);
+    ShapeBounds(obstacles_[f.index[k]].shape, &x0, &y0, &x1, &y1);
     gx0 = std::min(gx0, x0);
     gy0 = std::min(gy0, y0);
     gx1 = std::max(gx1, x1);
@@ -121,10 +127,9 @@ StatusOr<std::shared_ptr<const CollisionScene>> CollisionScene::Build(
   if (!raw.empty()) {
     f.manager.registerObjects(raw);
     f.manager.setup();
-    scene->centre_ = {0.5 * (gx0 + gx1), 0.5 * (gy0 + gy1)};
-    scene->extent_ = std::hypot(gx1 - gx0, gy1 - gy0);
+    centre_ = {0.5 * (gx0 + gx1), 0.5 * (gy0 + gy1)};
+    extent_ = std::hypot(gx1 - gx0, gy1 - gy0);
   }
-  return std::shared_ptr<const CollisionScene>(scene);
 }
 
 const ConvexShape& CollisionScene::ShapeAt(int i, double t,

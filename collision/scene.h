@@ -71,6 +71,8 @@ class CollisionScene {
 
  private:
   CollisionScene();
+  // Indexes the static obstacles in the broad phase, lists the dynamic ones.
+  void BuildBroadPhase();
   struct Fcl;
   std::vector<SceneObstacle> obstacles_;
   std::vector<int> dynamic_;

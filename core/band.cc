@@ -36,6 +36,26 @@ BandInitOptions FitMaxSamples(const BandInitOptions& o, Count count) {
     fit.dt_ref *= std::max(1.02, n / limit);
   return fit;
 }
+
+// Poses InitStraight adds with options `f` (before max_samples caps them).
+double StraightPoseCount(const Pose2& start, const Pose2& goal,
+                         const BandInitOptions& f) {
+  const double dx = goal.x() - start.x(), dy = goal.y() - start.y();
+  const double dist = std::hypot(dx, dy);
+  double n = 1.0;
+  if (dist > 1e-9) {
+    const double heading = std::atan2(dy, dx);
+    n += std::max(1.0, std::ceil(dist / (f.max_vel_x * f.dt_ref)));
+    if (f.rotate_in_place) {
+      // Backwards initialization turns by less: count the larger turn.
+      n += RotationSteps(NormalizeAngle(heading - start.theta()), f) +
+           RotationSteps(NormalizeAngle(goal.theta() - heading), f);
+    }
+  } else {
+    n += RotationSteps(NormalizeAngle(goal.theta() - start.theta()), f);
+  }
+  return n;
+}
 }  // namespace
 
 BandInitOptions BandInitOptions::From(const PlannerConfig& c) {
@@ -103,21 +123,7 @@ void Band::InitStraight(const Pose2& start, const Pose2& goal,
                         const BandInitOptions& options) {
   const BandInitOptions o =
       FitMaxSamples(options, [&](const BandInitOptions& f) {
-        const double dx = goal.x() - start.x(), dy = goal.y() - start.y();
-        const double dist = std::hypot(dx, dy);
-        double n = 1.0;
-        if (dist > 1e-9) {
-          const double heading = std::atan2(dy, dx);
-          n += std::max(1.0, std::ceil(dist / (f.max_vel_x * f.dt_ref)));
-          if (f.rotate_in_place) {
-            // Backwards initialization turns by less: count the larger turn.
-            n += RotationSteps(NormalizeAngle(heading - start.theta()), f) +
-                 RotationSteps(NormalizeAngle(goal.theta() - heading), f);
-          }
-        } else {
-          n += RotationSteps(NormalizeAngle(goal.theta() - start.theta()), f);
-        }
-        return n;
+        return StraightPoseCount(start, goal, f);
       });
   poses_.clear();
   dts_.clear();

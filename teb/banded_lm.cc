@@ -143,25 +143,35 @@ bool BandedLevenbergMarquardt::Linearize(double* cost) {
   return std::isfinite(*cost);
 }
 
+// The state of one Solve: the iterate, the trust region and the scratch.
+struct BandedLevenbergMarquardt::LmState {
+  double radius = 0.0;
+  double nu = 2.0;
+  double cost = 0.0;
+  bool need_linearize = false;
+  int trials = 0;  // rejected steps since the last accepted one
+  std::vector<double> x, x_new, step, band, rhs;
+};
+
+// The Gauss-Newton model along a step: g^T d, d^T H d, |d|^2 and |x|^2.
+struct BandedLevenbergMarquardt::StepModel {
+  double gd = 0.0, dhd = 0.0, step_norm = 0.0, x_norm = 0.0;
+};
+
 BandedLmSummary BandedLevenbergMarquardt::Solve(const BandedLmOptions& o) {
   using Clock = std::chrono::steady_clock;
   const Clock::time_point start = Clock::now();
   BandedLmSummary sum;
-  const int w1 = bandwidth_ + 1;
-  double radius = o.initial_trust_region_radius;
-  double nu = 2.0;
-  double cost = 0.0;
-  if (!Linearize(&cost)) {
+  LmState s;
+  s.radius = o.initial_trust_region_radius;
+  if (!Linearize(&s.cost)) {
     sum.termination = BandedLmSummary::Termination::kFailure;
     return sum;
   }
-  sum.initial_cost = sum.final_cost = cost;
-  std::vector<double> x, x_new, step, band, rhs, scale(n_);
-  Gather(&x);
-  bool need_linearize = false;
-  int trials = 0;  // rejected steps since the last accepted one
+  sum.initial_cost = sum.final_cost = s.cost;
+  Gather(&s.x);
   while (sum.successful_steps < o.max_iterations) {
-    if (trials >= o.max_trials_per_iteration)
+    if (s.trials >= o.max_trials_per_iteration)
       break;  // no acceptable step: as g2o, give up
     // The first iteration always runs: a plan under any budget makes progress.
     if (o.max_time_seconds > 0 && sum.iterations > 0 &&
@@ -170,109 +180,145 @@ BandedLmSummary BandedLevenbergMarquardt::Solve(const BandedLmOptions& o) {
       sum.time_limit = true;
       break;
     }
-    if (need_linearize && !Linearize(&cost)) {
-      sum.termination = BandedLmSummary::Termination::kFailure;
-      break;
+    if (!Trial(o, &s, &sum)) break;
+  }
+  Scatter(s.x);
+  sum.final_trust_region_radius = s.radius;
+  return sum;
+}
+
+bool BandedLevenbergMarquardt::Trial(const BandedLmOptions& o, LmState* s,
+                                     BandedLmSummary* sum) {
+  if (s->need_linearize && !Linearize(&s->cost)) {
+    sum->termination = BandedLmSummary::Termination::kFailure;
+    return false;
+  }
+  s->need_linearize = false;
+  if (MaxGradient() <= 1e-10) {
+    sum->termination = BandedLmSummary::Termination::kConvergence;
+    return false;
+  }
+  BuildDampedSystem(o.min_lm_diagonal, s);
+  ++sum->iterations;
+  SolverIteration record;
+  record.iteration = sum->iterations;
+  record.cost = s->cost;
+  record.trust_region_radius = s->radius;
+  s->step = s->rhs;
+  if (!SolveBandedCholesky(n_, bandwidth_, &s->band, &s->step)) {
+    sum->history.push_back(record);
+    s->radius /= s->nu;
+    s->nu *= 2.0;
+    ++s->trials;
+    return true;
+  }
+  const StepModel m = ModelStep(*s);
+  record.step_norm = std::sqrt(m.step_norm);
+  if (std::sqrt(m.step_norm) <= 1e-8 * (std::sqrt(m.x_norm) + 1e-8)) {
+    sum->history.push_back(record);
+    sum->termination = BandedLmSummary::Termination::kConvergence;
+    return false;
+  }
+  // Predicted decrease of the Gauss-Newton model: -(g^T d + 1/2 d^T H d).
+  const double predicted = -(m.gd + 0.5 * m.dhd);
+  ApplyStep(s);
+  return AcceptOrReject(o, predicted, &record, s, sum);
+}
+
+double BandedLevenbergMarquardt::MaxGradient() const {
+  double gmax = 0.0;
+  for (int i = 0; i < n_; ++i) gmax = std::max(gmax, std::abs(g_[i]));
+  return gmax;
+}
+
+void BandedLevenbergMarquardt::BuildDampedSystem(double min_lm_diagonal,
+                                                 LmState* s) const {
+  // Damped system in unscaled unknowns: (H + diag(damp)) step = -g.
+  const int w1 = bandwidth_ + 1;
+  s->band = h_;
+  s->rhs.resize(n_);
+  for (int j = 0; j < n_; ++j) {
+    const double hjj = h_[j * w1];
+    const double sj = 1.0 / (1.0 + std::sqrt(std::max(hjj, 0.0)));
+    const double scaled = std::clamp(hjj * sj * sj, min_lm_diagonal, 1e32);
+    s->band[j * w1] += scaled / (sj * sj) / s->radius;
+    s->rhs[j] = -g_[j];
+  }
+}
+
+BandedLevenbergMarquardt::StepModel BandedLevenbergMarquardt::ModelStep(
+    const LmState& s) const {
+  const int w1 = bandwidth_ + 1;
+  const std::vector<double>& step = s.step;
+  StepModel m;
+  for (int i = 0; i < n_; ++i) {
+    m.gd += g_[i] * step[i];
+    m.step_norm += step[i] * step[i];
+    m.x_norm += s.x[i] * s.x[i];
+    double hd = h_[i * w1] * step[i];
+    for (int j = std::max(0, i - bandwidth_); j < i; ++j)
+      hd += h_[i * w1 + (i - j)] * step[j];
+    for (int j = i + 1; j <= std::min(n_ - 1, i + bandwidth_); ++j) {
+      hd += h_[j * w1 + (j - i)] * step[j];
     }
-    need_linearize = false;
-    double gmax = 0.0;
-    for (int i = 0; i < n_; ++i) gmax = std::max(gmax, std::abs(g_[i]));
-    if (gmax <= 1e-10) {
-      sum.termination = BandedLmSummary::Termination::kConvergence;
-      break;
-    }
-    // Damped system in unscaled unknowns: (H + diag(damp)) step = -g.
-    band = h_;
-    rhs.resize(n_);
-    for (int j = 0; j < n_; ++j) {
-      const double hjj = h_[j * w1];
-      const double s = 1.0 / (1.0 + std::sqrt(std::max(hjj, 0.0)));
-      const double scaled = std::clamp(hjj * s * s, o.min_lm_diagonal, 1e32);
-      band[j * w1] += scaled / (s * s) / radius;
-      rhs[j] = -g_[j];
-    }
-    ++sum.iterations;
-    SolverIteration record;
-    record.iteration = sum.iterations;
-    record.cost = cost;
-    record.trust_region_radius = radius;
-    step = rhs;
-    if (!SolveBandedCholesky(n_, bandwidth_, &band, &step)) {
-      sum.history.push_back(record);
-      radius /= nu;
-      nu *= 2.0;
-      ++trials;
-      continue;
-    }
-    // Predicted decrease of the Gauss-Newton model: -(g^T d + 1/2 d^T H d).
-    double gd = 0.0, dhd = 0.0, step_norm = 0.0, x_norm = 0.0;
-    for (int i = 0; i < n_; ++i) {
-      gd += g_[i] * step[i];
-      step_norm += step[i] * step[i];
-      x_norm += x[i] * x[i];
-      double hd = h_[i * w1] * step[i];
-      for (int j = std::max(0, i - bandwidth_); j < i; ++j)
-        hd += h_[i * w1 + (i - j)] * step[j];
-      for (int j = i + 1; j <= std::min(n_ - 1, i + bandwidth_); ++j) {
-        hd += h_[j * w1 + (j - i)] * step[j];
-      }
-      dhd += step[i] * hd;
-    }
-    record.step_norm = std::sqrt(step_norm);
-    if (std::sqrt(step_norm) <= 1e-8 * (std::sqrt(x_norm) + 1e-8)) {
-      sum.history.push_back(record);
-      sum.termination = BandedLmSummary::Termination::kConvergence;
-      break;
-    }
-    const double predicted = -(gd + 0.5 * dhd);
-    x_new = x;
-    for (int i = 0; i < n_; ++i) {
-      if (is_dt_[i] && dt_manifold_ != nullptr) {
-        dt_manifold_->Plus(&x[i], &step[i], &x_new[i]);
-      } else {
-        x_new[i] = x[i] + step[i];
-      }
-    }
-    Scatter(x_new);
-    double new_cost = 0.0;
-    const bool ok = EvaluateCost(&new_cost);
-    const double rho =
-        ok && predicted > 0 ? (cost - new_cost) / predicted : -1.0;
-    if (ok && rho > 1e-3) {
-      ++sum.successful_steps;
-      trials = 0;
-      const double change = cost - new_cost;
-      x.swap(x_new);
-      cost = new_cost;
-      sum.final_cost = cost;
-      record.cost = cost;
-      record.cost_change = change;
-      record.step_is_successful = true;
-      sum.history.push_back(record);
-      radius = std::min(
-          1e16,
-          radius / std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * rho - 1.0, 3)));
-      nu = 2.0;
-      need_linearize = true;
-      if (change <= o.function_tolerance * (cost + change)) {
-        sum.termination = BandedLmSummary::Termination::kConvergence;
-        break;
-      }
+    m.dhd += step[i] * hd;
+  }
+  return m;
+}
+
+void BandedLevenbergMarquardt::ApplyStep(LmState* s) {
+  s->x_new = s->x;
+  for (int i = 0; i < n_; ++i) {
+    if (is_dt_[i] && dt_manifold_ != nullptr) {
+      dt_manifold_->Plus(&s->x[i], &s->step[i], &s->x_new[i]);
     } else {
-      sum.history.push_back(record);
-      Scatter(x);
-      ++trials;
-      radius /= nu;
-      nu *= 2.0;
-      if (radius < 1e-32) {
-        sum.termination = BandedLmSummary::Termination::kConvergence;
-        break;
-      }
+      s->x_new[i] = s->x[i] + s->step[i];
     }
   }
-  Scatter(x);
-  sum.final_trust_region_radius = radius;
-  return sum;
+  Scatter(s->x_new);
+}
+
+bool BandedLevenbergMarquardt::AcceptOrReject(const BandedLmOptions& o,
+                                              double predicted,
+                                              SolverIteration* record,
+                                              LmState* s,
+                                              BandedLmSummary* sum) {
+  double new_cost = 0.0;
+  const bool ok = EvaluateCost(&new_cost);
+  const double rho =
+      ok && predicted > 0 ? (s->cost - new_cost) / predicted : -1.0;
+  if (ok && rho > 1e-3) {
+    ++sum->successful_steps;
+    s->trials = 0;
+    const double change = s->cost - new_cost;
+    s->x.swap(s->x_new);
+    s->cost = new_cost;
+    sum->final_cost = s->cost;
+    record->cost = s->cost;
+    record->cost_change = change;
+    record->step_is_successful = true;
+    sum->history.push_back(*record);
+    s->radius = std::min(
+        1e16,
+        s->radius / std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * rho - 1.0, 3)));
+    s->nu = 2.0;
+    s->need_linearize = true;
+    if (change <= o.function_tolerance * (s->cost + change)) {
+      sum->termination = BandedLmSummary::Termination::kConvergence;
+      return false;
+    }
+    return true;
+  }
+  sum->history.push_back(*record);
+  Scatter(s->x);
+  ++s->trials;
+  s->radius /= s->nu;
+  s->nu *= 2.0;
+  if (s->radius < 1e-32) {
+    sum->termination = BandedLmSummary::Termination::kConvergence;
+    return false;
+  }
+  return true;
 }
 
 }  // namespace tebvs

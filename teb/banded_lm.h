@@ -88,6 +88,25 @@ class BandedLevenbergMarquardt {
   bool EvaluateCost(double* cost);
   void Gather(std::vector<double>* x) const;
   void Scatter(const std::vector<double>& x);
+  // The steps of Solve (teb/banded_lm.cc).
+  struct LmState;
+  struct StepModel;
+  // One trial: relinearize, test the gradient, solve the damped system, take
+  // the step and accept or reject it. False: stop.
+  bool Trial(const BandedLmOptions& options, LmState* state,
+             BandedLmSummary* summary);
+  // max |g_i|.
+  double MaxGradient() const;
+  // band = H + diag(damping at the state's radius), rhs = -g.
+  void BuildDampedSystem(double min_lm_diagonal, LmState* state) const;
+  // g^T d, d^T H d, |d|^2 and |x|^2 for the state's step d.
+  StepModel ModelStep(const LmState& state) const;
+  // x_new = x (+) step, scattered into the blocks' values.
+  void ApplyStep(LmState* state);
+  // The gain ratio test at x_new and the trust-region update. False: stop.
+  bool AcceptOrReject(const BandedLmOptions& options, double predicted,
+                      SolverIteration* record, LmState* state,
+                      BandedLmSummary* summary);
 
   std::vector<BandResidualBlock> blocks_;
   int n_;

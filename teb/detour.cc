@@ -93,24 +93,45 @@ std::vector<Near> StaticNear(const CollisionScene& scene, double x0, double y0,
   return out;
 }
 
-// The search in one window: the line's bounding box plus `margin`.
-bool SearchWindow(const CollisionScene& scene, const Vec2& start,
-                  const Vec2& goal, const DetourOptions& o, double blocked,
-                  double wanted, double margin, DetourResult* out) {
-  // The window and its grid of clearances, rasterized obstacle by obstacle
-  // over the cells within reach of it and capped there. The cell is coarsened
-  // until the grid holds at most max_cells cells and the rasterization at most
-  // max_work cell updates.
-  const double x0 = std::min(start.x, goal.x) - margin;
-  const double y0 = std::min(start.y, goal.y) - margin;
-  const double w = std::abs(goal.x - start.x) + 2 * margin;
-  const double h = std::abs(goal.y - start.y) + 2 * margin;
+// One window's grid: where it lies, its cell, the clearance thresholds at
+// that cell and the clearance of each cell (capped at `cap`).
+struct DetourGrid {
+  double x0 = 0, y0 = 0, w = 0, h = 0;
+  double res = 0, block = 0, cap = 0;
+  int nx = 0, ny = 0;
+  std::vector<Near> near;  // the static obstacles within `cap` of the window
+  std::vector<float> d;
+
+  // The cell nearest to a point, clamped to the grid.
+  int CellOf(const Vec2& p) const {
+    const int i =
+        std::clamp(static_cast<int>(std::lround((p.x - x0) / res)), 0, nx - 1);
+    const int j =
+        std::clamp(static_cast<int>(std::lround((p.y - y0) / res)), 0, ny - 1);
+    return j * nx + i;
+  }
+  // The centre of cell c.
+  Vec2 Centre(int c) const {
+    return Vec2{x0 + (c % nx) * res, y0 + (c / nx) * res};
+  }
+};
+
+// The window (the line's bounding box plus `margin`) and its cell, coarsened
+// until the grid holds at most max_cells cells and the rasterization at most
+// max_work cell updates. False if the window is not finite.
+bool PlaceWindow(const CollisionScene& scene, const Vec2& start,
+                 const Vec2& goal, const DetourOptions& o, double blocked,
+                 double wanted, double margin, DetourGrid* g) {
+  g->x0 = std::min(start.x, goal.x) - margin;
+  g->y0 = std::min(start.y, goal.y) - margin;
+  g->w = std::abs(goal.x - start.x) + 2 * margin;
+  g->h = std::abs(goal.y - start.y) + 2 * margin;
+  const double x0 = g->x0, y0 = g->y0, w = g->w, h = g->h;
   if (!std::isfinite(w) || !std::isfinite(h) || !std::isfinite(x0) ||
       !std::isfinite(y0)) {
     return false;
   }
-  double res = o.resolution, block = 0, cap = 0;
-  std::vector<Near> near;
+  double res = o.resolution;
   for (;;) {
     if ((w / res + 1) * (h / res + 1) > o.max_cells) {
       res *= 1.5;
@@ -120,26 +141,35 @@ bool SearchWindow(const CollisionScene& scene, const Vec2& start,
     // on either side, or a diagonal step could jump them; the grid holds
     // clearances up to one cell beyond that, so that some cells stay free
     // however coarse the cell.
-    block = std::max(blocked, res);
-    cap = std::max(wanted, block + res);
-    near = StaticNear(scene, x0, y0, x0 + w, y0 + h, cap);
+    g->block = std::max(blocked, res);
+    g->cap = std::max(wanted, g->block + res);
+    const double cap = g->cap;
+    g->near = StaticNear(scene, x0, y0, x0 + w, y0 + h, cap);
     double work = 0;
-    for (const Near& nb : near) {
+    for (const Near& nb : g->near) {
       work += std::min(w / res, (nb.x1 - nb.x0 + 2 * cap) / res + 2) *
               std::min(h / res, (nb.y1 - nb.y0 + 2 * cap) / res + 2);
     }
     if (work <= o.max_work) break;
     res *= 1.5;
   }
-  const int nx = static_cast<int>(std::ceil(w / res)) + 1;
-  const int ny = static_cast<int>(std::ceil(h / res)) + 1;
-  const int n = nx * ny;
-  std::vector<float> d(n, static_cast<float>(cap));
+  g->res = res;
+  g->nx = static_cast<int>(std::ceil(w / res)) + 1;
+  g->ny = static_cast<int>(std::ceil(h / res)) + 1;
+  return true;
+}
+
+// The grid of clearances, rasterized obstacle by obstacle over the cells
+// within reach of it and capped there.
+void Rasterize(DetourGrid* g, DetourResult* out) {
+  const double x0 = g->x0, y0 = g->y0, res = g->res, cap = g->cap;
+  const int nx = g->nx, ny = g->ny;
+  g->d.assign(nx * ny, static_cast<float>(cap));
   // Cell index of a coordinate, clamped in double before the conversion.
   auto index = [&](double v, int size) {
     return static_cast<int>(std::clamp(v, 0.0, static_cast<double>(size - 1)));
   };
-  for (const Near& nb : near) {
+  for (const Near& nb : g->near) {
     const ConvexShape* s = nb.shape;
     const double bx0 = nb.x0 + s->radius, by0 = nb.y0 + s->radius;
     const double bx1 = nb.x1 - s->radius, by1 = nb.y1 - s->radius;
@@ -150,7 +180,7 @@ bool SearchWindow(const CollisionScene& scene, const Vec2& start,
     const int j1 = index(std::ceil((by1 + reach - y0) / res), ny);
     for (int j = j0; j <= j1; ++j) {
       for (int i = i0; i <= i1; ++i) {
-        float& c = d[j * nx + i];
+        float& c = g->d[j * nx + i];
         c = std::min(c, static_cast<float>(
                             PointDistance(x0 + i * res, y0 + j * res, *s)));
       }
@@ -158,29 +188,23 @@ bool SearchWindow(const CollisionScene& scene, const Vec2& start,
     out->cells_evaluated +=
         static_cast<int64_t>(i1 - i0 + 1) * static_cast<int64_t>(j1 - j0 + 1);
   }
-  auto cell_of = [&](const Vec2& p) {
-    const int i =
-        std::clamp(static_cast<int>(std::lround((p.x - x0) / res)), 0, nx - 1);
-    const int j =
-        std::clamp(static_cast<int>(std::lround((p.y - y0) / res)), 0, ny - 1);
-    return j * nx + i;
-  };
-  auto centre = [&](int c) {
-    return Vec2{x0 + (c % nx) * res, y0 + (c / nx) * res};
-  };
-  // The start and the goal were checked exactly (SearchDetour); their cells
-  // pass however close a coarse cell's centre is to an obstacle.
-  const int s = cell_of(start), g = cell_of(goal);
+}
 
-  // A*, 8-connected.
-  const Vec2 gc = centre(g);
+// A*, 8-connected, from cell s to cell g over the cells clear of `block` (g
+// passes regardless), each step weighted up below `wanted`: the parent of each
+// reached cell, or false if g cannot be reached.
+bool AStar(const DetourGrid& grid, int s, int g, double blocked, double wanted,
+           std::vector<int>* parent) {
+  const int n = grid.nx * grid.ny, nx = grid.nx, ny = grid.ny;
+  const std::vector<float>& d = grid.d;
+  const Vec2 gc = grid.Centre(g);
   auto heuristic = [&](int c) {
-    const Vec2 p = centre(c);
+    const Vec2 p = grid.Centre(c);
     const double dx = p.x - gc.x, dy = p.y - gc.y;
     return std::sqrt(dx * dx + dy * dy);
   };
   std::vector<double> cost(n, std::numeric_limits<double>::infinity());
-  std::vector<int> parent(n, -1);
+  parent->assign(n, -1);
   std::vector<char> closed(n, 0);
   using Entry = std::pair<double, int>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
@@ -188,43 +212,43 @@ bool SearchWindow(const CollisionScene& scene, const Vec2& start,
   open.push({heuristic(s), s});
   const int di[8] = {1, -1, 0, 0, 1, 1, -1, -1};
   const int dj[8] = {0, 0, 1, -1, 1, -1, 1, -1};
-  bool found = false;
   while (!open.empty()) {
     const int c = open.top().second;
     open.pop();
     if (closed[c]) continue;
     closed[c] = 1;
-    if (c == g) {
-      found = true;
-      break;
-    }
+    if (c == g) return true;
     const int ci = c % nx, cj = c / nx;
     for (int k = 0; k < 8; ++k) {
       const int i = ci + di[k], j = cj + dj[k];
       if (i < 0 || j < 0 || i >= nx || j >= ny) continue;
       const int m = j * nx + i;
-      if (closed[m] || (d[m] < block && m != g)) continue;
-      const double step = (k < 4 ? 1.0 : std::sqrt(2.0)) * res;
+      if (closed[m] || (d[m] < grid.block && m != g)) continue;
+      const double step = (k < 4 ? 1.0 : std::sqrt(2.0)) * grid.res;
       const double penalty =
           d[m] < wanted ? 1.0 + (wanted - d[m]) / (wanted - blocked) : 1.0;
       const double next = cost[c] + step * penalty;
       if (next < cost[m]) {
         cost[m] = next;
-        parent[m] = c;
+        (*parent)[m] = c;
         open.push({next + heuristic(m), m});
       }
     }
   }
-  if (!found) return false;
+  return false;
+}
 
-  // The grid path, start and goal exact, then shortened: from each kept point
-  // the farthest point reachable by a straight segment that stays as clear as
-  // the grid path between them (or `wanted`), checked exactly.
+// The grid path ending at cell g, start and goal exact, then shortened: from
+// each kept point the farthest point reachable by a straight segment that
+// stays as clear as the grid path between them (or `wanted`), checked exactly.
+void ShortenPath(const DetourGrid& grid, const std::vector<int>& parent, int g,
+                 const Vec2& start, const Vec2& goal, double blocked,
+                 double wanted, DetourResult* out) {
   std::vector<Vec2> raw;
   std::vector<double> raw_d;
   for (int c = g; c != -1; c = parent[c]) {
-    raw.push_back(centre(c));
-    raw_d.push_back(d[c]);
+    raw.push_back(grid.Centre(c));
+    raw_d.push_back(grid.d[c]);
   }
   std::reverse(raw.begin(), raw.end());
   std::reverse(raw_d.begin(), raw_d.end());
@@ -233,11 +257,11 @@ bool SearchWindow(const CollisionScene& scene, const Vec2& start,
   auto reachable = [&](size_t a, size_t b) {
     double floor = wanted;
     for (size_t k = a + 1; k < b; ++k) floor = std::min(floor, raw_d[k]);
-    floor = std::max(floor, block);
+    floor = std::max(floor, grid.block);
     // Half a cell of slack (the grid path is checked at cell centres), never
     // into the robot's inscribed radius.
-    return SegmentClearance(near, raw[a], raw[b], floor) >=
-           std::max(floor - 0.5 * res, std::max(blocked, 1e-9));
+    return SegmentClearance(grid.near, raw[a], raw[b], floor) >=
+           std::max(floor - 0.5 * grid.res, std::max(blocked, 1e-9));
   };
   out->path.push_back(start);
   size_t i = 0;
@@ -265,6 +289,23 @@ bool SearchWindow(const CollisionScene& scene, const Vec2& start,
     out->path.push_back(raw[good]);
     i = good;
   }
+}
+
+// The search in one window: the line's bounding box plus `margin`.
+bool SearchWindow(const CollisionScene& scene, const Vec2& start,
+                  const Vec2& goal, const DetourOptions& o, double blocked,
+                  double wanted, double margin, DetourResult* out) {
+  DetourGrid grid;
+  if (!PlaceWindow(scene, start, goal, o, blocked, wanted, margin, &grid)) {
+    return false;
+  }
+  Rasterize(&grid, out);
+  // The start and the goal were checked exactly (SearchDetour); their cells
+  // pass however close a coarse cell's centre is to an obstacle.
+  const int s = grid.CellOf(start), g = grid.CellOf(goal);
+  std::vector<int> parent;
+  if (!AStar(grid, s, g, blocked, wanted, &parent)) return false;
+  ShortenPath(grid, parent, g, start, goal, blocked, wanted, out);
   return true;
 }
 

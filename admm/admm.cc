@@ -152,13 +152,126 @@ void AdmmCoordinator::Save(const TebProblem& problem, const Band& band) {
   }
 }
 
+namespace {
+
+// Whether a round runs ADMM iteration `it` (0-based within the round) after
+// `iterations` of the plan. Rounds that resize the band get one iteration; the
+// last one iterates to convergence. (Spreading the iterations over the rounds
+// instead, so that autoResize runs between them, did not keep the band of
+// examples/obstacles.json off its obstacles either: docs/design.md, Known
+// failures.) The last round also continues past max_iterations, up to
+// max_extra_iterations more, while the primal residual is above its
+// tolerance.
+bool MoreIterations(const AdmmOptions& options, bool last_round, bool fixed_rho,
+                    int it, int iterations, double last_primal) {
+  const int max_iterations = fixed_rho && options.warm_max_iterations > 0
+                                 ? options.warm_max_iterations
+                                 : options.max_iterations;
+  if (!last_round) return it < 1 && iterations < max_iterations;
+  // The extra iterations serve the rho ramp; a fixed-rho warm plan stops
+  // at max_iterations (more of them did not bring its primal residual under
+  // the tolerance and doubled its time: docs/design.md, "In closed loop").
+  return iterations < max_iterations ||
+         (!fixed_rho && last_primal > options.primal_tolerance &&
+          iterations < options.max_iterations + options.max_extra_iterations);
+}
+
+// The banded LM options of one x-step, `spent` seconds into a round that may
+// take `time_left` (0: unlimited), continuing from trust region `radius`.
+BandedLmOptions XStepOptions(const BandedLmOptions& lm,
+                             const AdmmOptions& options, bool fixed_rho,
+                             double radius, double time_left, double spent) {
+  BandedLmOptions x_step = lm;
+  const int inner = fixed_rho && options.warm_x_step_iterations > 0
+                        ? options.warm_x_step_iterations
+                        : options.x_step_iterations;
+  if (inner > 0) x_step.max_iterations = inner;
+  // Continue with the trust region the previous x-step ended with: restarting
+  // from the initial radius spends every short x-step on damped steps.
+  if (radius > 0) x_step.initial_trust_region_radius = radius;
+  if (time_left > 0)
+    x_step.max_time_seconds = std::max(time_left - spent, 1e-6);
+  return x_step;
+}
+
+// Appends an x-step's LM steps, marked with the round, to the plan's history.
+void AppendSteps(int round, std::vector<SolverIteration>* steps,
+                 std::vector<SolverIteration>* history) {
+  for (SolverIteration& step : *steps) {
+    step.round = round;
+    history->push_back(step);
+  }
+}
+
+// The augmented Lagrangian and the residuals after a multiplier update.
+struct DualUpdate {
+  double lagrangian, primal, dual;
+};
+
+// The v- and multiplier steps for constraint values `g` at the new x (whose
+// objective is `objective`), in place in the components.
+DualUpdate UpdateMultipliers(const std::vector<SplitComponent>& comps,
+                             const std::vector<double>& g, double objective,
+                             double gamma, double rho) {
+  double lagrangian = objective, primal = 0, dual = 0;
+  for (size_t k = 0; k < comps.size(); ++k) {
+    const SplitComponent& c = comps[k];
+    // L at the new iterate (x, v, eta, zeta after their updates), the
+    // quantity of the paper's Lemma 1.
+    if (c.equality) {
+      *c.multiplier += gamma * g[k];
+      lagrangian += *c.multiplier * g[k] + 0.5 * gamma * g[k] * g[k];
+      primal = std::max(primal, std::abs(g[k]));
+    } else {
+      const InequalityUpdate u =
+          UpdateInequality(g[k], *c.slack, *c.multiplier, rho);
+      const double r = g[k] + u.slack;
+      lagrangian += u.multiplier * r + 0.5 * rho * r * r;
+      *c.slack = u.slack;
+      *c.multiplier = u.multiplier;
+      primal = std::max(primal, u.primal);
+      dual = std::max(dual, u.dual);
+    }
+  }
+  return {lagrangian, primal, dual};
+}
+
+// The penalty update after an iteration with residuals `primal` and `dual`:
+// true if rho (and gamma with it) changed.
+bool UpdatePenalty(const AdmmOptions& options, bool fixed_rho, double primal,
+                   double dual, double last_primal, double rho0, double* rho,
+                   double* gamma) {
+  if (options.rho_growth && !fixed_rho && primal > options.primal_tolerance &&
+      primal > 0.25 * last_primal) {
+    // The method of multipliers' rule: the primal residual did not fall to a
+    // quarter.
+    const double next = std::min(*rho * 2.0, rho0 * options.max_rho_factor);
+    *gamma *= next / *rho;
+    *rho = next;
+    return true;
+  }
+  if (options.adaptive_rho && !fixed_rho) {
+    double factor = 1.0;
+    if (primal > 10.0 * dual) factor = 2.0;
+    if (dual > 10.0 * primal) factor = 0.5;
+    const double next = std::clamp(*rho * factor, rho0 * 1e-2, rho0 * 1e4);
+    *gamma *= next / *rho;
+    *rho = next;
+    return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+// One round: ADMM iterations (x-step by banded LM, then the v- and multiplier
+// steps and the penalty update) until the round's iteration budget, its time
+// or convergence.
 RoundSummary AdmmCoordinator::SolveRound(const Round& round, Result* result) {
   using Clock = std::chrono::steady_clock;
   const Clock::time_point t0 = Clock::now();
   TebProblem* const problem = round.problem;
   const Band& band = *round.band;
-  const bool last_round = round.last;
-  const BandedLmOptions& lm = round.lm;
   const double time_left = round.time_left;
   RoundSummary out;
   out.termination = RoundTermination::kIterationLimit;
@@ -166,29 +279,10 @@ RoundSummary AdmmCoordinator::SolveRound(const Round& round, Result* result) {
   problem->rho() = rho_;
   problem->gamma() = gamma_;
   const auto& comps = problem->split_components();
-  // Rounds that resize the band get one iteration; the last one iterates to
-  // convergence. (Spreading the iterations over the rounds instead, so that
-  // autoResize runs between them, did not keep the band of
-  // examples/obstacles.json off its obstacles either: docs/design.md,
-  // Known failures.)
-  // The last round also continues past max_iterations, up to
-  // max_extra_iterations more, while the primal residual is above its
-  // tolerance.
-  const int max_iterations = fixed_rho_ && options_.warm_max_iterations > 0
-                                 ? options_.warm_max_iterations
-                                 : options_.max_iterations;
-  auto more = [&](int it) {
-    if (!last_round) return it < 1 && iterations_ < max_iterations;
-    // The extra iterations serve the rho ramp; a fixed-rho warm plan stops
-    // at max_iterations (more of them did not bring its primal residual under
-    // the tolerance and doubled its time: docs/design.md, "In closed loop").
-    return iterations_ < max_iterations ||
-           (!fixed_rho_ && last_primal_ > options_.primal_tolerance &&
-            iterations_ <
-                options_.max_iterations + options_.max_extra_iterations);
-  };
   std::vector<double> g;
-  for (int it = 0; more(it); ++it) {
+  for (int it = 0; MoreIterations(options_, round.last, fixed_rho_, it,
+                                  iterations_, last_primal_);
+       ++it) {
     const double spent =
         std::chrono::duration<double>(Clock::now() - t0).count();
     // The plan's first ADMM iteration always runs (minimum progress, as the
@@ -197,24 +291,12 @@ RoundSummary AdmmCoordinator::SolveRound(const Round& round, Result* result) {
       out.termination = RoundTermination::kTimeLimit;
       break;
     }
-    BandedLmOptions x_step = lm;
-    const int inner = fixed_rho_ && options_.warm_x_step_iterations > 0
-                          ? options_.warm_x_step_iterations
-                          : options_.x_step_iterations;
-    if (inner > 0) x_step.max_iterations = inner;
-    // Continue with the trust region the previous x-step ended with: restarting
-    // from the initial radius spends every short x-step on damped steps.
-    if (radius_ > 0) x_step.initial_trust_region_radius = radius_;
-    if (time_left > 0)
-      x_step.max_time_seconds = std::max(time_left - spent, 1e-6);
-    BandedLmSummary s = problem->MakeBandedSolver().Solve(x_step);
+    BandedLmSummary s = problem->MakeBandedSolver().Solve(XStepOptions(
+        round.lm, options_, fixed_rho_, radius_, time_left, spent));
     out.trials += s.iterations;
-    for (SolverIteration& step : s.history) {
-      step.round = round.index;
-      result->solver_history.push_back(step);
-    }
-    radius_ =
-        std::max(s.final_trust_region_radius, lm.initial_trust_region_radius);
+    AppendSteps(round.index, &s.history, &result->solver_history);
+    radius_ = std::max(s.final_trust_region_radius,
+                       round.lm.initial_trust_region_radius);
     if (s.termination == BandedLmSummary::Termination::kFailure) {
       out.termination = RoundTermination::kFailed;
       out.message = "the band could not be evaluated";
@@ -222,55 +304,22 @@ RoundSummary AdmmCoordinator::SolveRound(const Round& round, Result* result) {
     }
     double objective = 0;
     problem->EvaluateSplit(&g, &objective);
-    double lagrangian = objective, primal = 0, dual = 0;
-    for (size_t k = 0; k < comps.size(); ++k) {
-      const SplitComponent& c = comps[k];
-      // L at the new iterate (x, v, eta, zeta after their updates), the
-      // quantity of the paper's Lemma 1.
-      if (c.equality) {
-        *c.multiplier += gamma_ * g[k];
-        lagrangian += *c.multiplier * g[k] + 0.5 * gamma_ * g[k] * g[k];
-        primal = std::max(primal, std::abs(g[k]));
-      } else {
-        const InequalityUpdate u =
-            UpdateInequality(g[k], *c.slack, *c.multiplier, rho_);
-        const double r = g[k] + u.slack;
-        lagrangian += u.multiplier * r + 0.5 * rho_ * r * r;
-        *c.slack = u.slack;
-        *c.multiplier = u.multiplier;
-        primal = std::max(primal, u.primal);
-        dual = std::max(dual, u.dual);
-      }
-    }
+    const DualUpdate d = UpdateMultipliers(comps, g, objective, gamma_, rho_);
     ++iterations_;
-    result->admm_history.push_back(
-        {iterations_, lagrangian, objective, primal, dual, rho_, s.iterations});
+    result->admm_history.push_back({iterations_, d.lagrangian, objective,
+                                    d.primal, d.dual, rho_, s.iterations});
     result->stats.admm_iterations = iterations_;
-    if (primal <= options_.primal_tolerance &&
-        dual <= options_.dual_tolerance) {
+    if (d.primal <= options_.primal_tolerance &&
+        d.dual <= options_.dual_tolerance) {
       out.termination = RoundTermination::kConverged;
       break;
     }
-    if (options_.rho_growth && !fixed_rho_ &&
-        primal > options_.primal_tolerance && primal > 0.25 * last_primal_) {
-      // The method of multipliers' rule: the primal residual did not fall to a
-      // quarter.
-      const double next = std::min(rho_ * 2.0, rho0_ * options_.max_rho_factor);
-      gamma_ *= next / rho_;
-      rho_ = next;
-      problem->rho() = rho_;
-      problem->gamma() = gamma_;
-    } else if (options_.adaptive_rho && !fixed_rho_) {
-      double factor = 1.0;
-      if (primal > 10.0 * dual) factor = 2.0;
-      if (dual > 10.0 * primal) factor = 0.5;
-      const double next = std::clamp(rho_ * factor, rho0_ * 1e-2, rho0_ * 1e4);
-      gamma_ *= next / rho_;
-      rho_ = next;
+    if (UpdatePenalty(options_, fixed_rho_, d.primal, d.dual, last_primal_,
+                      rho0_, &rho_, &gamma_)) {
       problem->rho() = rho_;
       problem->gamma() = gamma_;
     }
-    last_primal_ = primal;
+    last_primal_ = d.primal;
   }
   Save(*problem, band);
   return out;

@@ -119,7 +119,9 @@ Obstacle ReadObstacle(const json& v, const std::string& path) {
     CheckKeys(v, path, {"type", "center", "radius", "velocity"});
     o.type = Obstacle::Type::kCircle;
     o.position = Point(Require(v, "center", path), path + "/center");
-    o.radius = Positive(Require(v, "radius", path), path + "/radius");
+    // Range checked by ValidateProblem, in the words a problem built in code
+    // gets.
+    o.radius = Number(Require(v, "radius", path), path + "/radius");
   } else if (type == "segment") {
     CheckKeys(v, path, {"type", "start", "end", "velocity"});
     o.type = Obstacle::Type::kSegment;
@@ -172,7 +174,8 @@ MapSpec ReadMap(const json& v, const std::string& path,
   }
   CheckKeys(v, path,
             {"resolution", "origin", "width", "height", "data", "yaml"});
-  m.resolution = Positive(Require(v, "resolution", path), path + "/resolution");
+  m.resolution = Number(Require(v, "resolution", path),
+                        path + "/resolution");  // ValidateMapGrid's words
   m.origin = Point(Require(v, "origin", path), path + "/origin");
   m.width = Integer(Require(v, "width", path), path + "/width");
   m.height = Integer(Require(v, "height", path), path + "/height");

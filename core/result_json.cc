@@ -4,6 +4,26 @@
 #include <nlohmann/json.hpp>
 
 namespace tebvs {
+namespace {
+
+// The command, with whether it may be sent; an unsafe one also carries the
+// band's own command.
+void CommandJson(const Result& r, nlohmann::ordered_json* j) {
+  (*j)["command"] = {{"v", r.command.v},
+                     {"vy", r.command.vy},
+                     {"omega", r.command.omega},
+                     {"steering_angle", r.command.steering_angle},
+                     {"safe", r.command.safe}};
+  if (!r.command.safe) {
+    (*j)["command"]["reason"] = r.command.reason;
+    (*j)["band_command"] = {{"v", r.band_command.v},
+                            {"vy", r.band_command.vy},
+                            {"omega", r.band_command.omega},
+                            {"steering_angle", r.band_command.steering_angle}};
+  }
+}
+
+}  // namespace
 
 std::string ResultToJson(const Result& r, int indent) {
   using ojson = nlohmann::ordered_json;
@@ -23,18 +43,7 @@ std::string ResultToJson(const Result& r, int indent) {
                     {"omega", p.omega}});
   }
   j["trajectory"] = std::move(traj);
-  j["command"] = {{"v", r.command.v},
-                  {"vy", r.command.vy},
-                  {"omega", r.command.omega},
-                  {"steering_angle", r.command.steering_angle},
-                  {"safe", r.command.safe}};
-  if (!r.command.safe) {
-    j["command"]["reason"] = r.command.reason;
-    j["band_command"] = {{"v", r.band_command.v},
-                         {"vy", r.band_command.vy},
-                         {"omega", r.band_command.omega},
-                         {"steering_angle", r.band_command.steering_angle}};
-  }
+  CommandJson(r, &j);
   j["duration"] = r.duration;
   j["min_clearance"] =
       r.min_clearance ? ojson(*r.min_clearance) : ojson(nullptr);

@@ -76,7 +76,7 @@ const BadFile kBadFiles[] = {
     {"negative_weight.json",
      "/optimization/weight_kinematics_nh: must be >= 0, got -5"},
     {"obstacle_negative_radius.json",
-     "/obstacles/0/radius: must be > 0, got -0.5"},
+     "/obstacles/0/radius: must be > 0 and <= 1000000, got -0.5"},
     {"obstacle_polygon_two_vertices.json",
      "/obstacles/0/vertices: expected at least 3 vertices, got 2"},
     {"obstacle_segment_zero_length.json",

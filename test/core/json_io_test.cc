@@ -81,7 +81,7 @@ TEST(ParseProblem, ErrorsNameTheJsonPath) {
   EXPECT_EQ(
       msg(R"({"start": {"x": 0, "y": 0, "theta": 0}, "goal": {"x": 1, "y": 0, "theta": 0},
                     "robot": {}, "obstacles": [{"type": "circle", "center": [0, 0], "radius": -1}]})"),
-      "/obstacles/0/radius: must be > 0, got -1");
+      "/obstacles/0/radius: must be > 0 and <= 1000000, got -1");
   EXPECT_EQ(
       msg(R"({"start": {"x": 0, "y": 0, "theta": 0}, "goal": {"x": 1, "y": 0, "theta": 0},
                     "robot": {"max_vel_xx": 1}})")

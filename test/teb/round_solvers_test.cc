@@ -51,7 +51,9 @@ TEST(RoundSolvers, ClassicPlanCarriesEveryStep) {
   for (size_t k = 0; k < h.size(); ++k) {
     EXPECT_GE(h[k].round, 0);
     EXPECT_LT(h[k].round, r->stats.outer_iterations);
-    if (k > 0) EXPECT_GE(h[k].round, h[k - 1].round);
+    if (k > 0) {
+      EXPECT_GE(h[k].round, h[k - 1].round);
+    }
     EXPECT_GT(h[k].trust_region_radius, 0.0);
     if (h[k].step_is_successful) {
       ++accepted;

@@ -2,16 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include "test/hand_band.h"
+
 namespace tebvs {
 namespace {
 
-// A hand-made band: 0.6 m in 1 s (0.6 m/s), then 0.2 m in 1 s turning 0.5 rad.
-Band HandBand() {
-  Band b;
-  b.poses() = {Pose2(0, 0, 0), Pose2(0.6, 0, 0), Pose2(0.8, 0, 0.5)};
-  b.dts() = {1.0, 1.0};
-  return b;
-}
+using tebvs_test::HandBand;
 
 TEST(MakeTrajectory, TimeStampsAndSegmentVelocities) {
   Problem p;

@@ -3,15 +3,7 @@
 # then configures, builds and runs test/consumer against the package (its own
 # core/options.h and nlohmann/json.hpp on its include path).
 # cmake -DBUILD_DIR=... -DSOURCE_DIR=... [-DCXX_FLAGS=...] -P consumer.cmake
-execute_process(COMMAND mktemp -d OUTPUT_VARIABLE work OUTPUT_STRIP_TRAILING_WHITESPACE)
-function(run)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE out)
-  if(NOT rc EQUAL 0)
-    file(REMOVE_RECURSE ${work})
-    message(FATAL_ERROR "failed (${rc}): ${ARGN}\n${out}")
-  endif()
-  set(last_output "${out}" PARENT_SCOPE)
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/run_helpers.cmake)
 set(prefix ${work}/prefix)
 run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
 

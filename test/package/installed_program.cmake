@@ -2,15 +2,7 @@
 # with an empty environment (env -i): it must find libtebvs.so.0 through its
 # RUNPATH ($ORIGIN/../lib), print its help and solve an example.
 # cmake -DBUILD_DIR=... -DSOURCE_DIR=... -P installed_program.cmake
-execute_process(COMMAND mktemp -d OUTPUT_VARIABLE work OUTPUT_STRIP_TRAILING_WHITESPACE)
-function(run)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE out)
-  if(NOT rc EQUAL 0)
-    file(REMOVE_RECURSE ${work})
-    message(FATAL_ERROR "failed (${rc}): ${ARGN}\n${out}")
-  endif()
-  set(last_output "${out}" PARENT_SCOPE)
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/run_helpers.cmake)
 run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${work}/prefix)
 run(readelf -d ${work}/prefix/bin/tebvs)
 if(NOT last_output MATCHES "RUNPATH[^\n]*\\$ORIGIN/\\.\\./lib")

@@ -9,6 +9,7 @@
 #include <random>
 
 #include "bench/bench_problems.h"
+#include "collision/occupancy_map.h"
 #include "collision/scene.h"
 #include "core/json_io.h"
 #include "teb/detour.h"
@@ -42,7 +43,9 @@ Problem Mrpb() {
     "map": {"yaml": "mrpb_office01add/map.yaml"},
     "obstacle_options": {"min_obstacle_dist": 0.2, "inflation_dist": 0.3}})";
   StatusOr<Problem> p = ParseProblem(text, Shared("datasets/maps"));
-  return p.ok() ? *p : Problem();
+  // Read once, as a loader does: a plan reads no files.
+  if (!p.ok() || !LoadMapFiles(&*p).ok()) return Problem();
+  return *p;
 }
 
 void Plan(benchmark::State& state, const Problem& p) {

@@ -111,7 +111,7 @@ base = ms("BM_PlanPointObstacles/0")
 for n in (0, 10, 100, 1000):
     print(f"| {n} | {ms(f'BM_PlanPointObstacles/{n}'):.2f} | {ms(f'BM_PlanPointObstacles/{n}') / base:.2f} |")
 for name, what in (("BM_Barn0", "BARN world 0 (116 circles, global path)"),
-                   ("BM_MrpbOffice", "MRPB office01add map (YAML loaded and boxed every plan)"),
+                   ("BM_MrpbOffice", "MRPB office01add map (read once; boxed every plan by a fresh planner)"),
                    ("BM_SceneBuild_MrpbOffice", "building the MRPB office scene alone")):
     print(f"| {what} | {ms(name):.2f} | |")
 print("\nOne exact signed-distance query, footprint vs a box obstacle:")

@@ -282,6 +282,73 @@ std::string ParamsText(bool json) {
   return o.str();
 }
 
+namespace {
+
+// The program's own flags (not parameters), with the commands that read them.
+struct CommandFlag {
+  const char* flag;      // "--out (string) default \"\""
+  const char* text;      // what it does
+  const char* commands;  // space-separated commands that read it
+};
+constexpr CommandFlag kCommandFlags[] = {
+    {"--out (string) default \"\"",
+     "solve: write the result JSON to this file; sweep: the CSV or JSON "
+     "Lines file (required)",
+     "solve sweep"},
+    {"--method (string) default from the file", "teb or teb_vs", "solve"},
+    {"--svg (string) default \"\"",
+     "solve: draw the solution here; sweep-summary: the plot of --metric",
+     "solve sweep-summary"},
+    {"--admm_svg (string) default \"\"", "draw the ADMM history here", "solve"},
+    {"--out_dir (string)", "the output folder (required)", "simulate"},
+    {"--planners (string) default from the scenario", "of dwa,teb,teb_vs",
+     "simulate"},
+    {"--seeds (int) default 1", "runs per planner, seeds seed .. seed + N - 1",
+     "simulate sweep"},
+    {"--threads (int)",
+     "sweep: worker threads, 0: all cores; simulate: runs in parallel "
+     "(default 1)",
+     "simulate sweep"},
+    {"--dump_problems (string) default \"\"",
+     "write each TEB / TEB-VS cycle's problem here as "
+     "<planner>_seed<S>_cycle<K>.json (tebvs solve replays it)",
+     "simulate"},
+    {"--dump_cycles (string) default all",
+     "with --dump_problems, the cycles to write: 0-based indices (0,41) or "
+     "'failed'",
+     "simulate"},
+    {"--grid (string)",
+     "the space: name=v1,v2;name=start:step:end (with --random: name=lo:hi "
+     "or name)",
+     "sweep"},
+    {"--random (int) default 0", "this many seeded random points of --grid",
+     "sweep"},
+    {"--seed (int) default 1", "seed of --random", "sweep"},
+    {"--methods (string) default teb,teb_vs",
+     "methods to run (scenarios: also dwa)", "sweep"},
+    {"--shard (string) default \"\"", "run only part i of n (i/n)", "sweep"},
+    {"--by (string)", "group rows by these parameters (required)",
+     "sweep-summary"},
+    {"--metric (string) default solve_time_ms",
+     "the metric that picks the best setting and is plotted", "sweep-summary"},
+    {"--json (bool) default false", "print the parameters as JSON", "params"},
+};
+
+// The flags `command` reads (every flag without a command), one per line.
+std::string CommandFlagsText(const std::string& command) {
+  std::string out;
+  for (const CommandFlag& f : kCommandFlags) {
+    const std::string commands = std::string(" ") + f.commands + " ";
+    if (!command.empty() &&
+        commands.find(" " + command + " ") == std::string::npos)
+      continue;
+    out += std::string("  ") + f.flag + ": " + f.text + "\n";
+  }
+  return out;
+}
+
+}  // namespace
+
 std::string HelpText(const std::string& command) {
   std::ostringstream o;
   o << "Usage:\n"
@@ -324,22 +391,7 @@ std::string HelpText(const std::string& command) {
        "invalid input\n"
     << "or usage, 1 any other failure.\n\n"
     << "Flags of " << (command.empty() ? "tebvs" : "tebvs " + command) << ":\n"
-    << "  --out (string) default \"\": write the result JSON to this file\n"
-    << "  --method (string) default from the file: teb or teb_vs\n"
-    << "  --svg (string) default \"\": solve: draw the solution here; "
-       "sweep-summary: the plot\n"
-    << "  --admm_svg (string) default \"\": solve: draw the ADMM history "
-       "here\n"
-    << "  --out_dir (string): simulate: the output folder\n"
-    << "  --planners (string) default from the scenario: simulate: of "
-       "dwa,teb,teb_vs\n"
-    << "  --seeds (int) default 1: simulate: runs per planner, seeds seed .. "
-       "seed + N - 1\n"
-    << "  --dump_problems (string) default \"\": simulate: write each TEB / "
-       "TEB-VS cycle's\n      problem here as "
-       "<planner>_seed<S>_cycle<K>.json (tebvs solve replays it)\n"
-    << "  --dump_cycles (string) default all: simulate: with --dump_problems, "
-       "the cycles\n      to write: 0-based indices (0,41) or 'failed'\n\n"
+    << CommandFlagsText(command) << "\n"
     << "Parameters (each overrides the field of the same name in the problem "
        "or scenario\nfile; [dwa] and [simulation] are read by tebvs "
        "simulate):\n";

@@ -258,6 +258,23 @@ TEST(Cli, HelpListsEveryParameterWithItsDefault) {
   }
 }
 
+// Each command's --help lists the flags it reads, and only those.
+TEST(Cli, HelpListsTheCommandsOwnFlags) {
+  const ProgramRun summary = Tebvs("sweep-summary --help");
+  ASSERT_EQ(summary.exit_code, 0);
+  EXPECT_NE(summary.out.find("  --by (string)"), std::string::npos);
+  EXPECT_NE(summary.out.find("  --metric (string) default solve_time_ms"),
+            std::string::npos);
+  EXPECT_EQ(summary.out.find("  --method (string)"), std::string::npos);
+  const ProgramRun solve = Tebvs("solve --help");
+  EXPECT_NE(solve.out.find("  --method (string)"), std::string::npos);
+  EXPECT_EQ(solve.out.find("  --by (string)"), std::string::npos);
+  const ProgramRun all = Tebvs("--help");
+  for (const char* f : {"  --by (", "  --grid (", "  --dump_problems (",
+                        "  --json (", "  --admm_svg ("})
+    EXPECT_NE(all.out.find(f), std::string::npos) << f;
+}
+
 // `tebvs params`: every parameter once, with the defaults and ranges the help
 // shows; `--json` the same as an array scripts can read.
 TEST(Cli, ParamsListsEveryParameterAsTextAndJson) {

@@ -50,11 +50,6 @@ std::string PathOf(const std::string& message) {
 // How far the code form's error must agree with the JSON form's.
 enum class Agree {
   kMessage,  // the same message
-  // The same field path, other words: core/json_io.cc checks a circle's
-  // radius and the map resolution itself before ValidateProblem does ("must
-  // be > 0, got -1" against "must be > 0 and <= 1000000, got -1"; "must be >
-  // 0, got 0" against "must be in [0.0001, 100] m, got 0").
-  kPath,
   // JSON has no NaN; its nearest form, 1e999, is refused by the parser
   // ("number overflow"), before any field is looked at.
   kRefusedOnly,
@@ -86,8 +81,6 @@ void ExpectSameError(const std::string& name, const tebvs::Problem& p,
          name + ": expected the path " + expected_path);
   if (agree == Agree::kMessage)
     Expect(from_code == from_json, name + ": messages differ");
-  if (agree == Agree::kPath)
-    Expect(PathOf(from_code) == PathOf(from_json), name + ": paths differ");
 }
 
 void RejectedCases() {
@@ -113,7 +106,7 @@ void RejectedCases() {
   ExpectSameError("negative radius", p,
                   R"("obstacles": [)" + points +
                       R"({"type": "circle", "center": [1, 1], "radius": -1}])",
-                  Agree::kPath, "/obstacles/3/radius");
+                  Agree::kMessage, "/obstacles/3/radius");
 
   p = Base();
   tebvs::Obstacle segment;
@@ -169,7 +162,7 @@ void RejectedCases() {
       "map resolution 0", p,
       R"("map": {"resolution": 0, "origin": [0, 0], "width": 10, "height": 10, "data": [)" +
           cells + "]}",
-      Agree::kPath, "/map/resolution");
+      Agree::kMessage, "/map/resolution");
 }
 
 // The library's JSON errors come from its own nlohmann_json, not this

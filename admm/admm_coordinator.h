@@ -31,7 +31,8 @@ class AdmmCoordinator : public RoundSolver {
 
   AdmmOptions options_;
   double heading_scale_ = 1.0;  // m/rad when matching anchor poses
-  double rho0_ = 10.0, rho_ = 10.0, gamma_ = 10.0;
+  double rho0_ = AdmmOptions().rho, rho_ = AdmmOptions().rho,
+         gamma_ = AdmmOptions().gamma;
   double radius_ = 0.0;  // trust region carried from x-step to x-step; 0: none
   int iterations_ = 0;   // this plan
   // A warm plan of a static scene without warm_rho_growth: rho fixed,

@@ -69,7 +69,7 @@ StatusOr<std::vector<std::string>> ParseMethods(const std::string& text,
       cur += text[i];
       continue;
     }
-    if (cur == "teb" || cur == "teb_vs" || (scenarios && cur == "dwa")) {
+    if (MethodFromName(cur) || (scenarios && cur == "dwa")) {
       if (std::find(out.begin(), out.end(), cur) != out.end())
         return InvalidArgumentError("--methods: '" + cur + "' listed twice");
       out.push_back(cur);
@@ -339,7 +339,7 @@ int RunSweep(const std::vector<std::string>& inputs) {
                      : ErrorRowValues(job, *axes, true);
       } else {
         Problem p = problems[problem_of[job.problem]];
-        p.method = job.method == "teb_vs" ? Method::kTebVs : Method::kTeb;
+        p.method = MethodFromName(job.method).value_or(Method::kTeb);
         // Each job in its own planner: nothing is shared between jobs.
         StatusOr<Result> r =
             ApplyPoint(*axes, job.values, &p.config).ok()

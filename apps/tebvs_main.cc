@@ -44,14 +44,11 @@ int Solve(const ParsedArgs& args) {
     return Usage(source + ": " + s.message());
   if (FlagWasSet("method")) {
     const std::string m = FlagString("method");
-    if (m == "teb") {
-      problem.method = Method::kTeb;
-    } else if (m == "teb_vs") {
-      problem.method = Method::kTebVs;
-    } else {
+    const std::optional<Method> method = MethodFromName(m);
+    if (!method)
       return Usage("--method: expected teb or teb_vs, got '" +
                    ClipForMessage(m) + "'");
-    }
+    problem.method = *method;
   }
   if (Status s = ApplyParameterFlags(&problem.config); !s.ok()) {
     // Cross-field rules name the JSON path; say which file the other value came

@@ -39,6 +39,31 @@ const char* FootprintTypeName(FootprintSpec::Type t) {
   return "?";
 }
 
+namespace {
+// The value of `E` named `name`, trying every value up to `last`.
+template <typename E>
+std::optional<E> FromName(std::string_view name, E last,
+                          const char* (*to_name)(E)) {
+  for (int i = 0; i <= static_cast<int>(last); ++i) {
+    if (name == to_name(static_cast<E>(i))) return static_cast<E>(i);
+  }
+  return std::nullopt;
+}
+}  // namespace
+
+std::optional<Kinematics> KinematicsFromName(std::string_view name) {
+  return FromName(name, Kinematics::kOmni, KinematicsName);
+}
+
+std::optional<FootprintSpec::Type> FootprintTypeFromName(
+    std::string_view name) {
+  return FromName(name, FootprintSpec::Type::kPolygon, FootprintTypeName);
+}
+
+std::optional<Method> MethodFromName(std::string_view name) {
+  return FromName(name, Method::kTebVs, MethodName);
+}
+
 const char* MethodName(Method m) {
   return m == Method::kTeb ? "teb" : "teb_vs";
 }

@@ -6,7 +6,9 @@
 #ifndef TEBVS_CORE_OPTIONS_H_
 #define TEBVS_CORE_OPTIONS_H_
 
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "tebvs/core/option_table.h"
@@ -21,7 +23,8 @@
 namespace tebvs {
 
 enum class Kinematics { kDiffDrive, kCarLike, kOmni };
-const char* KinematicsName(Kinematics k);
+const char* KinematicsName(Kinematics k);  // "diff_drive", "car_like", "omni"
+std::optional<Kinematics> KinematicsFromName(std::string_view name);
 
 // The robot's outline in its own frame (plain geometry; collision/ turns it
 // into shapes).
@@ -37,7 +40,8 @@ struct FootprintSpec {
   Vec2 line_end;
   std::vector<Vec2> vertices;  // polygon, robot frame
 };
-const char* FootprintTypeName(FootprintSpec::Type t);
+const char* FootprintTypeName(FootprintSpec::Type t);  // "point", "circle", ...
+std::optional<FootprintSpec::Type> FootprintTypeFromName(std::string_view name);
 
 struct RobotOptions {
   Kinematics kinematics = Kinematics::kDiffDrive;
@@ -77,7 +81,8 @@ struct SimulationOptions {
 };
 
 enum class Method { kTeb, kTebVs };
-const char* MethodName(Method m);
+const char* MethodName(Method m);  // "teb", "teb_vs"
+std::optional<Method> MethodFromName(std::string_view name);
 
 // Everything that tunes a plan: one struct per section of the problem file.
 struct PlannerConfig {

@@ -89,18 +89,13 @@ FootprintSpec ReadFootprint(const json& v, const std::string& path) {
 void ReadRobot(const json& v, const std::string& path, PlannerConfig* config) {
   ReadSection(v, "robot", path, {"kinematics", "footprint"}, config);
   if (auto it = v.find("kinematics"); it != v.end()) {
-    const std::string k = String(*it, path + "/kinematics");
-    if (k == "diff_drive") {
-      config->robot.kinematics = Kinematics::kDiffDrive;
-    } else if (k == "car_like") {
-      config->robot.kinematics = Kinematics::kCarLike;
-    } else if (k == "omni") {
-      config->robot.kinematics = Kinematics::kOmni;
-    } else {
+    const std::optional<Kinematics> k =
+        KinematicsFromName(String(*it, path + "/kinematics"));
+    if (!k)
       Fail(path + "/kinematics",
            "expected one of \"diff_drive\", \"car_like\", \"omni\", got " +
                Describe(*it));
-    }
+    config->robot.kinematics = *k;
   }
   if (auto it = v.find("footprint"); it != v.end()) {
     config->robot.footprint = ReadFootprint(*it, path + "/footprint");
@@ -268,14 +263,10 @@ Problem ReadProblem(const json& root, const std::string& base_dir) {
   if (auto it = root.find("map"); it != root.end())
     p.map = ReadMap(*it, "/map", base_dir);
   if (auto it = root.find("method"); it != root.end()) {
-    const std::string m = String(*it, "/method");
-    if (m == "teb") {
-      p.method = Method::kTeb;
-    } else if (m == "teb_vs") {
-      p.method = Method::kTebVs;
-    } else {
+    const std::optional<Method> m = MethodFromName(String(*it, "/method"));
+    if (!m)
       Fail("/method", "expected \"teb\" or \"teb_vs\", got " + Describe(*it));
-    }
+    p.method = *m;
   }
   if (auto it = root.find("trajectory"); it != root.end()) {
     ReadSection(*it, "trajectory", "/trajectory", {}, &p.config);

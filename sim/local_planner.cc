@@ -21,9 +21,7 @@ class TebLocalPlanner final : public LocalPlanner {
         world_obstacles_(world.obstacles) {
     problem_.method = method;
   }
-  const char* name() const override {
-    return problem_.method == Method::kTebVs ? "teb_vs" : "teb";
-  }
+  const char* name() const override { return MethodName(problem_.method); }
   void Reset() override { planner_.Reset(); }
   const Problem* last_problem() const override { return &problem_; }
 
@@ -75,9 +73,9 @@ StatusOr<std::unique_ptr<LocalPlanner>> MakeLocalPlanner(
     return InvalidArgumentError(
         "/problem/via_points: not used in closed loop (each cycle plans to a "
         "local goal along global_path): put the points on global_path");
-  if (name == "teb" || name == "teb_vs") {
-    return std::unique_ptr<LocalPlanner>(std::make_unique<TebLocalPlanner>(
-        world, name == "teb" ? Method::kTeb : Method::kTebVs));
+  if (const std::optional<Method> method = MethodFromName(name)) {
+    return std::unique_ptr<LocalPlanner>(
+        std::make_unique<TebLocalPlanner>(world, *method));
   }
   if (name == "dwa") {
     StatusOr<std::shared_ptr<const CollisionScene>> scene =

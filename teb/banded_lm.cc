@@ -194,7 +194,7 @@ bool BandedLevenbergMarquardt::Trial(const BandedLmOptions& o, LmState* s,
     return false;
   }
   s->need_linearize = false;
-  if (MaxGradient() <= 1e-10) {
+  if (MaxGradient() <= o.gradient_tolerance) {
     sum->termination = BandedLmSummary::Termination::kConvergence;
     return false;
   }
@@ -214,7 +214,8 @@ bool BandedLevenbergMarquardt::Trial(const BandedLmOptions& o, LmState* s,
   }
   const StepModel m = ModelStep(*s);
   record.step_norm = std::sqrt(m.step_norm);
-  if (std::sqrt(m.step_norm) <= 1e-8 * (std::sqrt(m.x_norm) + 1e-8)) {
+  if (std::sqrt(m.step_norm) <=
+      o.parameter_tolerance * (std::sqrt(m.x_norm) + o.parameter_tolerance)) {
     sum->history.push_back(record);
     sum->termination = BandedLmSummary::Termination::kConvergence;
     return false;
@@ -287,7 +288,7 @@ bool BandedLevenbergMarquardt::AcceptOrReject(const BandedLmOptions& o,
   const bool ok = EvaluateCost(&new_cost);
   const double rho =
       ok && predicted > 0 ? (s->cost - new_cost) / predicted : -1.0;
-  if (ok && rho > 1e-3) {
+  if (ok && rho > o.min_relative_decrease) {
     ++sum->successful_steps;
     s->trials = 0;
     const double change = s->cost - new_cost;

@@ -53,6 +53,9 @@ struct BandedLmOptions {
   double max_time_seconds = 0.0;  // 0: unlimited
   double function_tolerance =
       1e-6;  // stop when a step lowers the cost by less (relative)
+  double gradient_tolerance = 1e-10;    // stop at max |J^T r| below this
+  double parameter_tolerance = 1e-8;    // stop at |step| <= this (|x| + this)
+  double min_relative_decrease = 1e-3;  // accept a step above this ratio
 };
 
 struct BandedLmSummary {

@@ -125,9 +125,9 @@ class TebProblem {
   std::vector<std::unique_ptr<double[]>>
       split_storage_;  // per block: N slacks, N multipliers
   std::vector<SplitComponent> split_;
-  std::vector<int> split_blocks_;  // residual blocks with a split component
-  double rho_ = 10.0;
-  double gamma_ = 10.0;
+  std::vector<int> split_blocks_;   // residual blocks with a split component
+  double rho_ = AdmmOptions().rho;  // set from the problem's admm options
+  double gamma_ = AdmmOptions().gamma;
   bool joint_slack_ = false;
   bool value_mode_ = false;  // read by the split residuals (EvaluateSplit)
   const double* first_pose_ =

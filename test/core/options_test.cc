@@ -86,3 +86,27 @@ TEST(ValidateConfig, CrossFieldRules) {
 
 }  // namespace
 }  // namespace tebvs
+
+namespace tebvs {
+namespace {
+
+// One ToString / FromString pair beside each enum: every value round-trips,
+// unknown names are refused.
+TEST(EnumNames, RoundTripAndRefuseUnknown) {
+  for (Kinematics k :
+       {Kinematics::kDiffDrive, Kinematics::kCarLike, Kinematics::kOmni})
+    EXPECT_EQ(KinematicsFromName(KinematicsName(k)), k);
+  for (Method m : {Method::kTeb, Method::kTebVs})
+    EXPECT_EQ(MethodFromName(MethodName(m)), m);
+  for (int t = 0; t <= static_cast<int>(FootprintSpec::Type::kPolygon); ++t) {
+    const auto type = static_cast<FootprintSpec::Type>(t);
+    EXPECT_EQ(FootprintTypeFromName(FootprintTypeName(type)), type);
+  }
+  EXPECT_EQ(std::string(MethodName(Method::kTebVs)), "teb_vs");
+  EXPECT_FALSE(MethodFromName("dwa").has_value());
+  EXPECT_FALSE(KinematicsFromName("tank").has_value());
+  EXPECT_FALSE(FootprintTypeFromName("").has_value());
+}
+
+}  // namespace
+}  // namespace tebvs

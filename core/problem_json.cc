@@ -42,6 +42,9 @@ Pose2 ReadPose(const json& obj, const std::string& path) {
                Number(Require(obj, "theta", path), path + "/theta"));
 }
 
+// The footprint's values; their rules (radii > 0, a line of two distinct
+// points, the extent) are ValidateFootprint's, the same for a footprint built
+// in code.
 FootprintSpec ReadFootprint(const json& v, const std::string& path) {
   Object(v, path);
   FootprintSpec f;
@@ -52,7 +55,7 @@ FootprintSpec ReadFootprint(const json& v, const std::string& path) {
   } else if (type == "circle") {
     CheckKeys(v, path, {"type", "radius"});
     f.type = FootprintSpec::Type::kCircle;
-    f.radius = Positive(Require(v, "radius", path), path + "/radius");
+    f.radius = Number(Require(v, "radius", path), path + "/radius");
   } else if (type == "two_circles") {
     CheckKeys(
         v, path,
@@ -61,19 +64,16 @@ FootprintSpec ReadFootprint(const json& v, const std::string& path) {
     f.front_offset =
         Number(Require(v, "front_offset", path), path + "/front_offset");
     f.front_radius =
-        Positive(Require(v, "front_radius", path), path + "/front_radius");
+        Number(Require(v, "front_radius", path), path + "/front_radius");
     f.rear_offset =
         Number(Require(v, "rear_offset", path), path + "/rear_offset");
     f.rear_radius =
-        Positive(Require(v, "rear_radius", path), path + "/rear_radius");
+        Number(Require(v, "rear_radius", path), path + "/rear_radius");
   } else if (type == "line") {
     CheckKeys(v, path, {"type", "start", "end"});
     f.type = FootprintSpec::Type::kLine;
     f.line_start = Point(Require(v, "start", path), path + "/start");
     f.line_end = Point(Require(v, "end", path), path + "/end");
-    if (f.line_start.x == f.line_end.x && f.line_start.y == f.line_end.y) {
-      Fail(path + "/end", "must differ from start");
-    }
   } else if (type == "polygon") {
     CheckKeys(v, path, {"type", "vertices"});
     f.type = FootprintSpec::Type::kPolygon;

@@ -325,6 +325,8 @@ RoundSummary AdmmCoordinator::SolveRound(const Round& round, Result* result) {
   return out;
 }
 
+Planner MakePlanner() { return Planner(std::make_shared<AdmmCoordinator>()); }
+
 Planner MakePlanner(SolverSettings settings) {
   return Planner(settings, std::make_shared<AdmmCoordinator>());
 }

@@ -36,7 +36,10 @@ InequalityUpdate UpdateInequality(double g, double slack, double multiplier,
 
 // A planner whose method teb_vs runs the ADMM coordinator (teb runs classic TEB
 // as always).
-Planner MakePlanner(SolverSettings settings = SolverSettings());
+// Its solver settings are each problem's config.solver ...
+Planner MakePlanner();
+// ... or fixed to `settings`.
+Planner MakePlanner(SolverSettings settings);
 
 }  // namespace tebvs
 

@@ -321,4 +321,37 @@ inline constexpr double kParameterMagnitudeLimit = 1e9;
   X(simulation, simulation, bool, stop_on_collision, true, 0, 1, false,        \
     "Simulation: end a run at its first collision")
 
+// Solver choices that are implementation details rather than TEB parameters
+// (SolverSettings; the problem file's "solver" section).
+#define TEBVS_SOLVER_OPTIONS(X)                                               \
+  /* Solve each round with BandedLevenbergMarquardt (teb/banded_lm.h: */      \
+  /* Ceres's LM iteration on the band's banded J^T J) instead of */           \
+  /* ceres::Solve on the same residual blocks. Measured on reference_A: */    \
+  /* README "Benchmarks". Requires dt_bound_with_manifold; TEB-VS always */   \
+  /* runs on it. */                                                           \
+  X(solver, solver, bool, banded_solver, true, 0, 1, false,                   \
+    "Solve classic rounds with the banded Levenberg-Marquardt (false: "       \
+    "ceres::Solve); needs dt_bound_with_manifold")                            \
+  /* A manifold that cannot cross dt_min (fewer Jacobian evaluations) or */   \
+  /* Ceres parameter bounds. */                                               \
+  X(solver, solver, bool, dt_bound_with_manifold, true, 0, 1, false,          \
+    "Keep dt >= dt_min with a manifold (false: Ceres parameter bounds)")      \
+  X(solver, solver, bool, dense_linear_solver, false, 0, 1, false,            \
+    "ceres::Solve with dense QR instead of sparse normal Cholesky")           \
+  /* Ceres's default (1e4) is close to Gauss-Newton: on a fresh band most */  \
+  /* steps are rejected and later rounds stall (reference_A: 4 of 5 steps */  \
+  /* rejected per round, acceleration excess 1.45 m/s^2). 1 to 10 converge */ \
+  /* within 4 x 5 iterations (0.06 m/s^2). */                                 \
+  X(solver, solver, double, initial_trust_region_radius, 1.0, 0.0,            \
+    kParameterMagnitudeLimit, true,                                           \
+    "Levenberg-Marquardt's first trust region radius in every round")         \
+  /* Ceres's default is 1e-6. Ceres damps with diag(J^T J), g2o with */       \
+  /* lambda * I; directions of almost no curvature (an omni robot's */        \
+  /* headings) then get almost no damping and steps 10^4 times the radius. */ \
+  /* 0.1 restores g2o-like behaviour: examples/omni.json acceleration */      \
+  /* excess 1.14 -> 0.05 m/s^2, other examples unchanged. */                  \
+  X(solver, solver, double, min_lm_diagonal, 0.1, 0.0,                        \
+    kParameterMagnitudeLimit, true,                                           \
+    "Floor of Levenberg-Marquardt's damping diagonal")
+
 #endif  // TEBVS_CORE_OPTION_TABLE_H_

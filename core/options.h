@@ -80,6 +80,13 @@ struct SimulationOptions {
   TEBVS_SIMULATION_OPTIONS(TEBVS_OPTION_FIELD)
 };
 
+// Solver choices that are implementation details rather than TEB parameters:
+// the problem file's "solver" section, or fixed for a planner by
+// Planner(SolverSettings) (teb/planner.h).
+struct SolverSettings {
+  TEBVS_SOLVER_OPTIONS(TEBVS_OPTION_FIELD)
+};
+
 enum class Method { kTeb, kTebVs };
 const char* MethodName(Method m);  // "teb", "teb_vs"
 std::optional<Method> MethodFromName(std::string_view name);
@@ -93,6 +100,7 @@ struct PlannerConfig {
   AdmmOptions admm;
   DwaOptions dwa;
   SimulationOptions simulation;  // read from scenarios only
+  SolverSettings solver;
 };
 
 // Ranges of every registered parameter, then the cross-field rules:

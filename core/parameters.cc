@@ -40,7 +40,8 @@ std::vector<ParamInfo> MakeTable() {
                       TEBVS_OPTIMIZATION_OPTIONS(TEBVS_OPTION_ROW)
                           TEBVS_ADMM_OPTIONS(TEBVS_OPTION_ROW)
                               TEBVS_DWA_OPTIONS(TEBVS_OPTION_ROW)
-                                  TEBVS_SIMULATION_OPTIONS(TEBVS_OPTION_ROW)};
+                                  TEBVS_SIMULATION_OPTIONS(TEBVS_OPTION_ROW)
+                                      TEBVS_SOLVER_OPTIONS(TEBVS_OPTION_ROW)};
 }
 
 #undef TEBVS_OPTION_ROW

@@ -234,7 +234,7 @@ Problem ReadProblem(const json& root, const std::string& base_dir) {
   CheckKeys(root, "",
             {"start", "goal", "initial_path", "via_points", "robot",
              "obstacles", "map", "method", "trajectory", "obstacle_options",
-             "optimization", "admm", "dwa"});
+             "optimization", "admm", "dwa", "solver"});
   Problem p;
   {
     const json& s = Object(Require(root, "start", ""), "/start");
@@ -281,6 +281,9 @@ Problem ReadProblem(const json& root, const std::string& base_dir) {
     ReadAdmm(*it, "/admm", &p.config);
   if (auto it = root.find("dwa"); it != root.end()) {
     ReadSection(*it, "dwa", "/dwa", {}, &p.config);
+  }
+  if (auto it = root.find("solver"); it != root.end()) {
+    ReadSection(*it, "solver", "/solver", {}, &p.config);
   }
   return p;
 }

@@ -32,10 +32,10 @@
 namespace tebvs {
 
 struct Planner::Impl {
-  SolverSettings settings;
+  // Fixed by the constructor, or (none) each problem's config.solver.
+  std::optional<SolverSettings> fixed_settings;
   std::shared_ptr<RoundSolver> split_solver;  // TEB-VS (admm/), may be null
   BandedLmRoundSolver banded;
-  std::unique_ptr<CeresRoundSolver> ceres;
   Band band;
   // The scene and what it was built from.
   std::shared_ptr<const CollisionScene> scene;
@@ -48,24 +48,17 @@ struct Planner::Impl {
   Status UpdateScene(const Problem& p);
 };
 
-Planner::Planner() : Planner(SolverSettings()) {}
+Planner::Planner() : impl_(std::make_unique<Impl>()) {}
+Planner::Planner(std::shared_ptr<RoundSolver> split_solver) : Planner() {
+  impl_->split_solver = std::move(split_solver);
+}
 Planner::Planner(SolverSettings settings,
                  std::shared_ptr<RoundSolver> split_solver)
     : Planner(settings) {
   impl_->split_solver = std::move(split_solver);
 }
-Planner::Planner(SolverSettings settings) : impl_(std::make_unique<Impl>()) {
-  impl_->settings = settings;
-  ceres::Solver::Options options;
-  options.linear_solver_type = settings.dense_linear_solver
-                                   ? ceres::DENSE_QR
-                                   : ceres::SPARSE_NORMAL_CHOLESKY;
-  options.logging_type = ceres::SILENT;
-  options.minimizer_progress_to_stdout = false;
-  options.num_threads = 1;
-  options.initial_trust_region_radius = settings.initial_trust_region_radius;
-  options.min_lm_diagonal = settings.min_lm_diagonal;
-  impl_->ceres = std::make_unique<CeresRoundSolver>(options);
+Planner::Planner(SolverSettings settings) : Planner() {
+  impl_->fixed_settings = settings;
 }
 Planner::~Planner() = default;
 Planner::Planner(Planner&&) noexcept = default;
@@ -170,6 +163,20 @@ Status Planner::Impl::UpdateScene(const Problem& p) {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// ceres::Solve's options for classic rounds under `settings`.
+ceres::Solver::Options CeresOptions(const SolverSettings& settings) {
+  ceres::Solver::Options options;
+  options.linear_solver_type = settings.dense_linear_solver
+                                   ? ceres::DENSE_QR
+                                   : ceres::SPARSE_NORMAL_CHOLESKY;
+  options.logging_type = ceres::SILENT;
+  options.minimizer_progress_to_stdout = false;
+  options.num_threads = 1;
+  options.initial_trust_region_radius = settings.initial_trust_region_radius;
+  options.min_lm_diagonal = settings.min_lm_diagonal;
+  return options;
+}
 
 // What a plan needs before its rounds: a valid problem, a solver for its
 // method, and data only (a map named by its file is loaded beforehand).
@@ -535,13 +542,17 @@ StatusOr<Result> Planner::Plan(const Problem& p) {
   result.method = p.method;
   // Classic rounds (and TEB-VS's classic phase) on the banded solver unless
   // the settings ask for ceres::Solve; TEB-VS always runs on the banded one.
+  const SolverSettings& settings =
+      im.fixed_settings ? *im.fixed_settings : cfg.solver;
   const bool use_banded =
       p.method == Method::kTebVs ||
-      (im.settings.banded_solver && im.settings.dt_bound_with_manifold);
+      (settings.banded_solver && settings.dt_bound_with_manifold);
+  std::optional<CeresRoundSolver> ceres_solver;
+  if (!use_banded) ceres_solver.emplace(CeresOptions(settings));
   RoundSolver* classic =
-      use_banded ? static_cast<RoundSolver*>(&im.banded) : im.ceres.get();
-  RoundLoop loop(p, warm, im.settings, classic, im.split_solver.get(),
-                 scene.get(), footprint, &im.band, t0, &result);
+      use_banded ? static_cast<RoundSolver*>(&im.banded) : &*ceres_solver;
+  RoundLoop loop(p, warm, settings, classic, im.split_solver.get(), scene.get(),
+                 footprint, &im.band, t0, &result);
   const RoundLoop::Outcome outcome = loop.Run();
   SetStatus(outcome, im.band, &result);
 

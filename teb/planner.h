@@ -18,39 +18,16 @@ namespace tebvs {
 class CollisionScene;
 class RoundSolver;
 
-// Solver choices that are implementation details rather than TEB parameters.
-struct SolverSettings {
-  // Solve each round with BandedLevenbergMarquardt (teb/banded_lm.h: Ceres's LM
-  // iteration on the band's banded J^T J) instead of ceres::Solve on the same
-  // residual blocks. Measured on reference_A: see README "Benchmarks". Requires
-  // dt_bound_with_manifold.
-  bool banded_solver = true;
-  // How dt >= dt_min is kept: a manifold that cannot cross it (default, fewer
-  // Jacobian evaluations) or Ceres parameter bounds.
-  bool dt_bound_with_manifold = true;
-  // Ceres linear solver: sparse normal Cholesky (default) or dense QR, for
-  // comparison.
-  bool dense_linear_solver = false;
-  // Levenberg-Marquardt's first trust region radius in every round. Ceres's
-  // default (1e4) is close to Gauss-Newton: on a fresh band most steps are
-  // rejected and later rounds stall (reference_A: 4 of 5 steps rejected per
-  // round, acceleration excess 1.45 m/s^2). 1 to 10 converge within 4 x 5
-  // iterations (0.06 m/s^2).
-  double initial_trust_region_radius = 1.0;
-  // Floor of LM's damping diagonal (Ceres default 1e-6). Ceres damps with
-  // diag(J^T J), g2o with lambda * I; directions of almost no curvature (an
-  // omni robot's headings) then get almost no damping and steps 10^4 times the
-  // radius. 0.1 restores g2o-like behaviour: examples/omni.json acceleration
-  // excess 1.14 -> 0.05 m/s^2, other examples unchanged.
-  double min_lm_diagonal = 0.1;
-};
-
 class Planner {
  public:
+  // Solves with each problem's config.solver (the "solver" section of a
+  // problem file, --banded_solver=... flags).
   Planner();
+  // Solves with `settings` whatever the problem's config.solver says.
   explicit Planner(SolverSettings settings);
   // With a solver for method teb_vs (admm/: tebvs::MakePlanner() installs the
   // ADMM coordinator). A planner without one rejects teb_vs.
+  explicit Planner(std::shared_ptr<RoundSolver> split_solver);
   Planner(SolverSettings settings, std::shared_ptr<RoundSolver> split_solver);
   ~Planner();
   Planner(Planner&&) noexcept;

@@ -94,3 +94,31 @@ TEST(RoundSolvers, CeresSolveCountsTrials) {
 
 }  // namespace
 }  // namespace tebvs
+
+namespace tebvs {
+namespace {
+
+// The solver settings come from the problem ("solver" section, flags) unless
+// the planner was given its own.
+TEST(RoundSolvers, SettingsFromTheProblemUnlessThePlannerFixesThem) {
+  StatusOr<Problem> p = ParseProblem(R"({
+      "start": {"x": 0, "y": 0, "theta": 0}, "goal": {"x": 2, "y": 0, "theta": 0},
+      "robot": {"max_vel_x": 0.5}, "solver": {"banded_solver": false}})");
+  ASSERT_TRUE(p.ok()) << p.status().message();
+  EXPECT_FALSE(p->config.solver.banded_solver);
+  StatusOr<Result> ceres = Planner().Plan(*p);  // ceres::Solve: no steps kept
+  ASSERT_TRUE(ceres.ok());
+  EXPECT_TRUE(ceres->solver_history.empty());
+  StatusOr<Result> fixed = Planner(SolverSettings()).Plan(*p);  // banded LM
+  ASSERT_TRUE(fixed.ok());
+  EXPECT_FALSE(fixed->solver_history.empty());
+  StatusOr<Problem> bad = ParseProblem(R"({
+      "start": {"x": 0, "y": 0, "theta": 0}, "goal": {"x": 2, "y": 0, "theta": 0},
+      "robot": {"max_vel_x": 0.5}, "solver": {"min_lm_diagonal": 0}})");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.status().message(),
+            "/solver/min_lm_diagonal: must be > 0, got 0");
+}
+
+}  // namespace
+}  // namespace tebvs

@@ -76,12 +76,6 @@ double OptionalNumber(const json& obj, const char* key, const std::string& path,
   return it == obj.end() ? dflt : Number(*it, path + "/" + key);
 }
 
-double Positive(const json& v, const std::string& path) {
-  const double d = Number(v, path);
-  if (!(d > 0)) Fail(path, "must be > 0, got " + FormatNumber(d));
-  return d;
-}
-
 int Integer(const json& v, const std::string& path) {
   const double d = Number(v, path);
   if (d != std::floor(d) || std::abs(d) > 2e9) {

@@ -46,8 +46,7 @@ const json& Require(const json& obj, const char* key, const std::string& path);
 double Number(const json& v, const std::string& path);  // finite
 double OptionalNumber(const json& obj, const char* key, const std::string& path,
                       double dflt);
-double Positive(const json& v, const std::string& path);  // > 0
-int Integer(const json& v, const std::string& path);      // whole, |v| <= 2e9
+int Integer(const json& v, const std::string& path);  // whole, |v| <= 2e9
 std::string String(const json& v, const std::string& path);
 Vec2 Point(const json& v, const std::string& path);  // [x, y]
 // An array of [x, y], from `min_count` (`what` names them) to `max_count`

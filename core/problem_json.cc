@@ -48,40 +48,43 @@ Pose2 ReadPose(const json& obj, const std::string& path) {
 FootprintSpec ReadFootprint(const json& v, const std::string& path) {
   Object(v, path);
   FootprintSpec f;
-  const std::string type = String(Require(v, "type", path), path + "/type");
-  if (type == "point") {
-    CheckKeys(v, path, {"type"});
-    f.type = FootprintSpec::Type::kPoint;
-  } else if (type == "circle") {
-    CheckKeys(v, path, {"type", "radius"});
-    f.type = FootprintSpec::Type::kCircle;
-    f.radius = Number(Require(v, "radius", path), path + "/radius");
-  } else if (type == "two_circles") {
-    CheckKeys(
-        v, path,
-        {"type", "front_offset", "front_radius", "rear_offset", "rear_radius"});
-    f.type = FootprintSpec::Type::kTwoCircles;
-    f.front_offset =
-        Number(Require(v, "front_offset", path), path + "/front_offset");
-    f.front_radius =
-        Number(Require(v, "front_radius", path), path + "/front_radius");
-    f.rear_offset =
-        Number(Require(v, "rear_offset", path), path + "/rear_offset");
-    f.rear_radius =
-        Number(Require(v, "rear_radius", path), path + "/rear_radius");
-  } else if (type == "line") {
-    CheckKeys(v, path, {"type", "start", "end"});
-    f.type = FootprintSpec::Type::kLine;
-    f.line_start = Point(Require(v, "start", path), path + "/start");
-    f.line_end = Point(Require(v, "end", path), path + "/end");
-  } else if (type == "polygon") {
-    CheckKeys(v, path, {"type", "vertices"});
-    f.type = FootprintSpec::Type::kPolygon;
-    f.vertices =
-        ReadVertices(v, path, ProblemLimits::kMaxFootprintVertices, "vertices");
-  } else {
+  const std::optional<FootprintSpec::Type> type =
+      FootprintTypeFromName(String(Require(v, "type", path), path + "/type"));
+  if (!type)
     FailType(v, path,
              "\"point\", \"circle\", \"two_circles\", \"line\", \"polygon\"");
+  f.type = *type;
+  switch (*type) {
+    case FootprintSpec::Type::kPoint:
+      CheckKeys(v, path, {"type"});
+      break;
+    case FootprintSpec::Type::kCircle:
+      CheckKeys(v, path, {"type", "radius"});
+      f.radius = Number(Require(v, "radius", path), path + "/radius");
+      break;
+    case FootprintSpec::Type::kTwoCircles:
+      CheckKeys(v, path,
+                {"type", "front_offset", "front_radius", "rear_offset",
+                 "rear_radius"});
+      f.front_offset =
+          Number(Require(v, "front_offset", path), path + "/front_offset");
+      f.front_radius =
+          Number(Require(v, "front_radius", path), path + "/front_radius");
+      f.rear_offset =
+          Number(Require(v, "rear_offset", path), path + "/rear_offset");
+      f.rear_radius =
+          Number(Require(v, "rear_radius", path), path + "/rear_radius");
+      break;
+    case FootprintSpec::Type::kLine:
+      CheckKeys(v, path, {"type", "start", "end"});
+      f.line_start = Point(Require(v, "start", path), path + "/start");
+      f.line_end = Point(Require(v, "end", path), path + "/end");
+      break;
+    case FootprintSpec::Type::kPolygon:
+      CheckKeys(v, path, {"type", "vertices"});
+      f.vertices = ReadVertices(v, path, ProblemLimits::kMaxFootprintVertices,
+                                "vertices");
+      break;
   }
   return f;
 }

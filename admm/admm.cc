@@ -132,15 +132,13 @@ void AdmmCoordinator::Attach(TebProblem* problem, const Band& band) {
         }
       }
     }
-    if (best != nullptr) {
-      *c.slack = best->slack;
-      *c.multiplier = best->multiplier;
-    } else {
-      *c.slack = c.equality
-                     ? 0.0
-                     : std::max(0.0, -g[k]);  // feasible slack, no price yet
-      *c.multiplier = 0.0;
-    }
+    // The carried price (none for a new component), and a v-step on this
+    // band: the slack the carried one would be after the band moved.
+    *c.multiplier = best != nullptr ? best->multiplier : 0.0;
+    *c.slack = c.equality || !options_.refresh_slacks
+                   ? (best != nullptr ? best->slack : 0.0)
+                   : std::max(0.0, -g[k] - *c.multiplier / rho_);
+    if (best == nullptr && !c.equality) *c.slack = std::max(0.0, -g[k]);
   }
 }
 
@@ -203,63 +201,136 @@ void AppendSteps(int round, std::vector<SolverIteration>* steps,
   }
 }
 
-// The augmented Lagrangian and the residuals after a multiplier update.
+// The augmented Lagrangian and the residuals after a multiplier update:
+// primal max(|g + v|, |c|) with its scale max(|g|, |v|, |c|), the slacks'
+// change (0 for equalities) for the dual residual.
 struct DualUpdate {
-  double lagrangian, primal, dual;
+  double lagrangian, primal, primal_scale;
+  double excess;  // the largest limit excess max(g, 0), |c|
+  std::vector<double> slack_change;
 };
 
 // The v- and multiplier steps for constraint values `g` at the new x (whose
 // objective is `objective`), in place in the components.
 DualUpdate UpdateMultipliers(const std::vector<SplitComponent>& comps,
                              const std::vector<double>& g, double objective,
-                             double gamma, double rho) {
-  double lagrangian = objective, primal = 0, dual = 0;
+                             double gamma, double rho, double alpha) {
+  DualUpdate d{objective, 0.0, 0.0, 0.0,
+               std::vector<double>(comps.size(), 0.0)};
   for (size_t k = 0; k < comps.size(); ++k) {
     const SplitComponent& c = comps[k];
     // L at the new iterate (x, v, eta, zeta after their updates), the
     // quantity of the paper's Lemma 1.
     if (c.equality) {
       *c.multiplier += gamma * g[k];
-      lagrangian += *c.multiplier * g[k] + 0.5 * gamma * g[k] * g[k];
-      primal = std::max(primal, std::abs(g[k]));
+      d.lagrangian += *c.multiplier * g[k] + 0.5 * gamma * g[k] * g[k];
+      d.primal = std::max(d.primal, std::abs(g[k]));
+      d.primal_scale = std::max(d.primal_scale, std::abs(g[k]));
+      d.excess = std::max(d.excess, std::abs(g[k]));
     } else {
-      const InequalityUpdate u =
-          UpdateInequality(g[k], *c.slack, *c.multiplier, rho);
+      // Over-relaxation (Boyd et al. 2011, 3.4.3): the v- and multiplier
+      // steps see alpha g - (1 - alpha) (-v_old) in place of g.
+      const double gk = alpha * g[k] - (1.0 - alpha) * *c.slack;
+      InequalityUpdate u = UpdateInequality(gk, *c.slack, *c.multiplier, rho);
+      u.primal = std::abs(g[k] + u.slack);
       const double r = g[k] + u.slack;
-      lagrangian += u.multiplier * r + 0.5 * rho * r * r;
+      d.lagrangian += u.multiplier * r + 0.5 * rho * r * r;
+      d.slack_change[k] = u.slack - *c.slack;
       *c.slack = u.slack;
       *c.multiplier = u.multiplier;
-      primal = std::max(primal, u.primal);
-      dual = std::max(dual, u.dual);
+      d.primal = std::max(d.primal, u.primal);
+      d.excess = std::max(d.excess, g[k]);
+      d.primal_scale = std::max({d.primal_scale, std::abs(g[k]), u.slack});
     }
   }
-  return {lagrangian, primal, dual};
+  return d;
 }
 
-// The penalty update after an iteration with residuals `primal` and `dual`:
-// true if rho (and gamma with it) changed.
-bool UpdatePenalty(const AdmmOptions& options, bool fixed_rho, double primal,
-                   double dual, double last_primal, double rho0, double* rho,
+// What the penalty rule reads after an iteration.
+struct PenaltyInputs {
+  int iteration;  // of the plan, 1-based
+  double primal, primal_scale, primal_tolerance, last_primal;
+  double dual, dual_scale;
+};
+
+// The penalty update after an iteration with residuals `d` and `dr`: true if
+// rho (and gamma with it) changed.
+//  - adaptive_rho (OSQP's rule on the normalised residuals): every
+//    rho_update_interval iterations rho *= sqrt((primal / primal scale) /
+//    (dual / dual scale)) when that factor is beyond [1 / 5, 5], within
+//    [rho0 / max_rho_factor, rho0 * max_rho_factor];
+//  - rho_growth (the method of multipliers' rule): rho doubles while the
+//    primal residual is above its tolerance and did not fall to a quarter.
+bool UpdatePenalty(const AdmmOptions& options, bool fixed_rho,
+                   const PenaltyInputs& in, double rho0, double* rho,
                    double* gamma) {
-  if (options.rho_growth && !fixed_rho && primal > options.primal_tolerance &&
-      primal > 0.25 * last_primal) {
-    // The method of multipliers' rule: the primal residual did not fall to a
-    // quarter.
-    const double next = std::min(*rho * 2.0, rho0 * options.max_rho_factor);
-    *gamma *= next / *rho;
-    *rho = next;
-    return true;
+  if (fixed_rho) return false;
+  double next = *rho;
+  if (options.adaptive_rho) {
+    if (in.iteration % std::max(1, options.rho_update_interval) != 0 ||
+        in.dual_scale <= 0 || in.primal_scale <= 0)
+      return false;
+    const double p = in.primal / in.primal_scale;
+    const double d = std::max(in.dual / in.dual_scale, 1e-12);
+    const double factor = std::sqrt(p / d);
+    if (factor < 5.0 && factor > 0.2) return false;
+    next = std::clamp(*rho * factor, rho0 / options.max_rho_factor,
+                      rho0 * options.max_rho_factor);
+  } else if (options.rho_growth && in.primal > in.primal_tolerance &&
+             in.primal > 0.25 * in.last_primal) {
+    next = std::min(*rho * 2.0, rho0 * options.max_rho_factor);
   }
-  if (options.adaptive_rho && !fixed_rho) {
-    double factor = 1.0;
-    if (primal > 10.0 * dual) factor = 2.0;
-    if (dual > 10.0 * primal) factor = 0.5;
-    const double next = std::clamp(*rho * factor, rho0 * 1e-2, rho0 * 1e4);
-    *gamma *= next / *rho;
-    *rho = next;
-    return true;
-  }
-  return false;
+  if (next == *rho) return false;
+  *gamma *= next / *rho;
+  *rho = next;
+  return true;
+}
+
+// Where an iteration stands: the plan's count, rho, whether rho is fixed.
+struct IterationContext {
+  const AdmmOptions& options;
+  int iteration;
+  double rho;
+  bool fixed_rho;
+};
+
+// The history row of an iteration after its multiplier update `d`: primal
+// residual and tolerance; the dual residual, its tolerance and the
+// stationarity where the Jacobian was evaluated (-1 elsewhere), with the dual
+// scale into `dual_scale`.
+AdmmIteration Record(const IterationContext& at, TebProblem* problem,
+                     const DualUpdate& d, double objective,
+                     int x_step_iterations, SplitJacobian* jac,
+                     double* dual_scale) {
+  const AdmmOptions& options = at.options;
+  AdmmIteration rec{at.iteration, d.lagrangian, objective,        d.primal,
+                    -1.0,         at.rho,       x_step_iterations};
+  rec.primal_tolerance = options.primal_tolerance +
+                         options.primal_relative_tolerance * d.primal_scale;
+  // The Jacobian costs about an x-step: evaluated only when the stopping test
+  // can pass or the penalty rule reads the dual residual.
+  const bool penalty_reads = options.adaptive_rho && !at.fixed_rho &&
+                             at.iteration % options.rho_update_interval == 0;
+  if (d.primal > rec.primal_tolerance && !penalty_reads) return rec;
+  std::vector<double> g;
+  double f = 0;
+  problem->EvaluateSplit(&g, &f, jac);
+  const DualResiduals dr =
+      MeasureDual(problem->split_components(), *jac, d.slack_change, at.rho);
+  rec.dual_residual = dr.dual;
+  rec.dual_tolerance =
+      options.dual_tolerance + options.dual_relative_tolerance * dr.dual_scale;
+  rec.stationarity = dr.stationarity;
+  *dual_scale = dr.dual_scale;
+  return rec;
+}
+
+// The stopping test (admm/admm.h).
+bool Converged(const AdmmOptions& options, const AdmmIteration& rec) {
+  return rec.primal_residual <= rec.primal_tolerance &&
+         rec.dual_residual >= 0 && rec.dual_residual <= rec.dual_tolerance &&
+         (!options.check_stationarity ||
+          rec.stationarity <= rec.dual_tolerance);
 }
 
 }  // namespace
@@ -271,7 +342,7 @@ RoundSummary AdmmCoordinator::SolveRound(const Round& round, Result* result) {
   using Clock = std::chrono::steady_clock;
   const Clock::time_point t0 = Clock::now();
   TebProblem* const problem = round.problem;
-  const Band& band = *round.band;
+  Band& band = *round.band;
   const double time_left = round.time_left;
   RoundSummary out;
   out.termination = RoundTermination::kIterationLimit;
@@ -280,6 +351,9 @@ RoundSummary AdmmCoordinator::SolveRound(const Round& round, Result* result) {
   problem->gamma() = gamma_;
   const auto& comps = problem->split_components();
   std::vector<double> g;
+  SplitJacobian jac;
+  BestIterate best;
+  best.tolerance = options_.primal_tolerance;
   for (int it = 0; MoreIterations(options_, round.last, fixed_rho_, it,
                                   iterations_, last_primal_);
        ++it) {
@@ -290,6 +364,12 @@ RoundSummary AdmmCoordinator::SolveRound(const Round& round, Result* result) {
     if (time_left > 0 && spent >= time_left && iterations_ > 0) {
       out.termination = RoundTermination::kTimeLimit;
       break;
+    }
+    // Moving obstacles follow the band's stamps from iteration to iteration,
+    // so that the split clearance holds where the obstacle is when the robot
+    // gets there (the round's prediction goes stale as the band re-times).
+    if (it > 0 && options_.repredict_moving_obstacles) {
+      problem->Repredict(band.TimeStamps());
     }
     BandedLmSummary s = problem->MakeBandedSolver().Solve(XStepOptions(
         round.lm, options_, fixed_rho_, radius_, time_left, spent));
@@ -304,24 +384,60 @@ RoundSummary AdmmCoordinator::SolveRound(const Round& round, Result* result) {
     }
     double objective = 0;
     problem->EvaluateSplit(&g, &objective);
-    const DualUpdate d = UpdateMultipliers(comps, g, objective, gamma_, rho_);
+    const DualUpdate d = UpdateMultipliers(comps, g, objective, gamma_, rho_,
+                                           options_.over_relaxation);
     ++iterations_;
-    result->admm_history.push_back({iterations_, d.lagrangian, objective,
-                                    d.primal, d.dual, rho_, s.iterations});
+    double dual_scale = 0;
+    const AdmmIteration rec =
+        Record({options_, iterations_, rho_, fixed_rho_}, problem, d, objective,
+               s.iterations, &jac, &dual_scale);
+    result->admm_history.push_back(rec);
     result->stats.admm_iterations = iterations_;
-    if (d.primal <= options_.primal_tolerance &&
-        d.dual <= options_.dual_tolerance) {
+    best.Offer(d.excess, objective, iterations_, band, comps);
+    if (Converged(options_, rec)) {
       out.termination = RoundTermination::kConverged;
       break;
     }
-    if (UpdatePenalty(options_, fixed_rho_, d.primal, d.dual, last_primal_,
-                      rho0_, &rho_, &gamma_)) {
+    const PenaltyInputs pin{
+        iterations_,  d.primal,          d.primal_scale, rec.primal_tolerance,
+        last_primal_, rec.dual_residual, dual_scale};
+    if (UpdatePenalty(options_, fixed_rho_, pin, rho0_, &rho_, &gamma_)) {
       problem->rho() = rho_;
       problem->gamma() = gamma_;
     }
     last_primal_ = d.primal;
   }
+  if (out.termination == RoundTermination::kTimeLimit &&
+      best.Restore(iterations_, &band, comps)) {
+    result->stats.admm_returned_iteration = best.iteration();
+  }
   Save(*problem, band);
+  return out;
+}
+
+DualResiduals MeasureDual(const std::vector<SplitComponent>& comps,
+                          const SplitJacobian& jac,
+                          const std::vector<double>& slack_change, double rho) {
+  const size_t n = jac.objective_gradient.size();
+  std::vector<double> jt_dv(n, 0.0), jt_eta(n, 0.0), jt_zeta(n, 0.0);
+  for (size_t k = 0; k < comps.size(); ++k) {
+    std::vector<double>& to = comps[k].equality ? jt_zeta : jt_eta;
+    const double m = *comps[k].multiplier, dv = rho * slack_change[k];
+    for (int e = jac.row_start[k]; e < jac.row_start[k + 1]; ++e) {
+      const auto& [u, value] = jac.entries[e];
+      to[u] += m * value;
+      jt_dv[u] += dv * value;
+    }
+  }
+  DualResiduals out;
+  for (size_t u = 0; u < n; ++u) {
+    const double f = jac.objective_gradient[u];
+    out.dual = std::max(out.dual, std::abs(jt_dv[u]));
+    out.dual_scale = std::max({out.dual_scale, std::abs(f), std::abs(jt_eta[u]),
+                               std::abs(jt_zeta[u])});
+    out.stationarity =
+        std::max(out.stationarity, std::abs(f + jt_eta[u] + jt_zeta[u]));
+  }
   return out;
 }
 

@@ -3,6 +3,7 @@
 #ifndef TEBVS_ADMM_ADMM_COORDINATOR_H_
 #define TEBVS_ADMM_ADMM_COORDINATOR_H_
 
+#include <algorithm>
 #include <array>
 #include <vector>
 
@@ -10,6 +11,73 @@
 #include "teb/round_solver.h"
 
 namespace tebvs {
+
+// The first-order residuals at the new iterate (Boyd et al. 2011, 3.3; OSQP's
+// scaled tolerances): dual rho |J_g^T (v_k - v_{k-1})|, its scale
+// max(|grad F|, |J_g^T eta|, |J_c^T zeta|), and the stationarity
+// |grad F + J_g^T eta + J_c^T zeta| (all max norms over the unknowns).
+struct DualResiduals {
+  double dual = 0, dual_scale = 0, stationarity = 0;
+};
+
+DualResiduals MeasureDual(const std::vector<SplitComponent>& comps,
+                          const SplitJacobian& jac,
+                          const std::vector<double>& slack_change, double rho);
+
+// The best iterate of a round (least limit excess beyond the primal
+// tolerance, then least objective) with its split state, returned when the
+// time budget cuts the round short. A round that ran its iterations returns
+// its last iterate: returning the best there (even only when its excess was
+// lower) made the paper experiment's commands jerkier, |dv| 0.0081 m/s instead
+// of 0.0064 (docs/design.md, "In closed loop").
+class BestIterate {
+ public:
+  // Keeps the current iterate if it is the best so far.
+  void Offer(double excess, double objective, int iteration, const Band& band,
+             const std::vector<SplitComponent>& comps) {
+    if (valid_ && !Better(excess, objective)) return;
+    valid_ = true;
+    excess_ = excess;
+    objective_ = objective;
+    iteration_ = iteration;
+    poses_ = band.poses();
+    dts_ = band.dts();
+    state_.resize(2 * comps.size());
+    for (size_t k = 0; k < comps.size(); ++k) {
+      state_[2 * k] = *comps[k].slack;
+      state_[2 * k + 1] = *comps[k].multiplier;
+    }
+  }
+  // Puts the best iterate back into `band` and `comps` unless the last one
+  // offered (`iteration`) is it. True if it did.
+  bool Restore(int iteration, Band* band,
+               const std::vector<SplitComponent>& comps) const {
+    if (!valid_ || iteration_ == iteration) return false;
+    std::copy(poses_.begin(), poses_.end(), band->poses().begin());
+    std::copy(dts_.begin(), dts_.end(), band->dts().begin());
+    for (size_t k = 0; k < comps.size(); ++k) {
+      *comps[k].slack = state_[2 * k];
+      *comps[k].multiplier = state_[2 * k + 1];
+    }
+    return true;
+  }
+  double tolerance = 0.0;  // excesses up to this count as none
+  int iteration() const { return iteration_; }
+
+ private:
+  double Beyond(double excess) const {
+    return std::max(0.0, excess - tolerance);
+  }
+  bool Better(double excess, double objective) const {
+    const double a = Beyond(excess), b = Beyond(excess_);
+    return a < b || (a == b && objective < objective_);
+  }
+  bool valid_ = false;
+  double excess_ = 0, objective_ = 0;
+  int iteration_ = -1;
+  std::vector<Pose2> poses_;
+  std::vector<double> dts_, state_;
+};
 
 class AdmmCoordinator : public RoundSolver {
  public:

@@ -193,6 +193,28 @@ inline constexpr double kParameterMagnitudeLimit = 1e9;
     true, "ADMM primal residual tolerance")                                    \
   X(admm, admm, double, dual_tolerance, 1e-4, 0.0, kParameterMagnitudeLimit,   \
     true, "ADMM dual residual tolerance")                                      \
+  X(admm, admm, double, primal_relative_tolerance, 0.0, 0.0,                   \
+    kParameterMagnitudeLimit, false,                                           \
+    "Relative part of the primal tolerance: times max(|g|, |v|, |c|)")         \
+  X(admm, admm, double, dual_relative_tolerance, 1e-3, 0.0,                    \
+    kParameterMagnitudeLimit, false,                                           \
+    "Relative part of the dual tolerance: times max(|grad F|, |J^T eta|, "     \
+    "|J^T zeta|)")                                                             \
+  X(admm, admm, double, over_relaxation, 1.0, 0.0, 2.0, true,                  \
+    "Over-relaxation alpha of the v- and multiplier steps (1: none)")          \
+  X(admm, admm, bool, repredict_moving_obstacles, true, 0, 1, false,           \
+    "Moving obstacles are predicted at the band's stamps before every ADMM "   \
+    "x-step (off: once per round, as classic TEB)")                            \
+  /* Off by default: the carried slacks hold the band to the last plan's */    \
+  /* shape (the x-step's proximal pull); refreshed, the paper experiment */    \
+  /* took 20.6 s to the goal instead of 16.7 with |dv| 0.077 m/s instead */    \
+  /* of 0.008 (docs/design.md, "In closed loop"). */                           \
+  X(admm, admm, bool, refresh_slacks, false, 0, 1, false,                      \
+    "A (re)built problem's carried slacks get a v-step on the new band "       \
+    "before the first x-step (off: carried as they were)")                     \
+  X(admm, admm, bool, check_stationarity, true, 0, 1, false,                   \
+    "Also require |grad_x L(x, eta, zeta)| within the dual tolerance (the "    \
+    "x-steps are inexact)")                                                    \
   /* Residual balancing. Off by default: on the paper's manoeuvre it */        \
   /* lowered rho from 10 to 2.5 (the dual residual is dominated by slacks */   \
   /* that track inactive constraints) and left a velocity excess of 6.2e-3 */  \
@@ -203,6 +225,8 @@ inline constexpr double kParameterMagnitudeLimit = 1e9;
   /* minimized jointly with x (r = sqrt(rho) max(0, g + eta / rho), the */     \
   /* method of multipliers); the updates after the x-step are the same. */     \
   /* Measured in the README (Status). */                                       \
+  X(admm, admm, int, rho_update_interval, 5, 1, 1000, false,                   \
+    "adaptive_rho changes rho at most every this many ADMM iterations")        \
   X(admm, admm, bool, joint_slack, false, 0, 1, false,                         \
     "Minimize the slacks with x in the x-step (method of multipliers)")        \
   /* A plan that starts a fresh band solves its first round classic (every */  \

@@ -78,6 +78,9 @@ struct PlanStats {
   int outer_iterations = 0;
   int ceres_iterations = 0;
   int admm_iterations = 0;
+  // The ADMM iteration whose band was returned when it was not the last one
+  // (the best iterate of the last round, admm/admm.h); 0: the last.
+  int admm_returned_iteration = 0;
   int problem_builds = 0;
   std::map<std::string, double>
       cost;  // final cost per term family (Ceres 1/2 |r|^2)
@@ -88,9 +91,17 @@ struct AdmmIteration {
   double augmented_lagrangian = 0.0;
   double objective = 0.0;
   double primal_residual = 0.0;
-  double dual_residual = 0.0;
+  double dual_residual = 0.0;  // -1: not evaluated (below)
   double rho = 0.0;
   int ceres_iterations = 0;
+  // The tolerances the residuals were tested against (absolute + relative
+  // part, admm/admm.h) and the stationarity |grad_x L(x, eta, zeta)|_inf.
+  // dual_residual, dual_tolerance and stationarity need the Jacobian of the
+  // split constraints, formed only where the primal test passes or the
+  // penalty rule reads them: -1 elsewhere (also in the result JSON).
+  double primal_tolerance = 0.0;
+  double dual_tolerance = -1.0;
+  double stationarity = -1.0;
 };
 
 // One step of a Levenberg-Marquardt solve (classic rounds and TEB-VS's

@@ -59,6 +59,7 @@ std::string ResultToJson(const Result& r, int indent) {
                 {"outer_iterations", s.outer_iterations},
                 {"ceres_iterations", s.ceres_iterations},
                 {"admm_iterations", s.admm_iterations},
+                {"admm_returned_iteration", s.admm_returned_iteration},
                 {"problem_builds", s.problem_builds},
                 {"cost", std::move(cost)}};
   ojson hist = ojson::array();
@@ -69,7 +70,10 @@ std::string ResultToJson(const Result& r, int indent) {
                     {"primal_residual", h.primal_residual},
                     {"dual_residual", h.dual_residual},
                     {"rho", h.rho},
-                    {"ceres_iterations", h.ceres_iterations}});
+                    {"ceres_iterations", h.ceres_iterations},
+                    {"primal_tolerance", h.primal_tolerance},
+                    {"dual_tolerance", h.dual_tolerance},
+                    {"stationarity", h.stationarity}});
   }
   j["admm_history"] = std::move(hist);
   if (!r.warnings.empty()) j["warnings"] = r.warnings;

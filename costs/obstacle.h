@@ -24,10 +24,14 @@ struct ObstacleConstraint {
   ConvexShape obstacle;  // world frame (predicted at the pose's time if moving)
   double min_obstacle_dist;  // [m]
   double inflation_dist;     // [m]
+  // A moving obstacle's prediction, read at every evaluation in place of
+  // `obstacle` (its owner, TebProblem, re-predicts it without a rebuild).
+  const ConvexShape* predicted = nullptr;
 
   template <typename T>
   bool operator()(const T* pose, T* g) const {
-    const T d = footprint.SignedDistanceTo(pose, obstacle);
+    const T d = footprint.SignedDistanceTo(
+        pose, predicted != nullptr ? *predicted : obstacle);
     g[0] = T(min_obstacle_dist) - d;
     g[1] = T(inflation_dist) - d;
     return true;

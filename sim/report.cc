@@ -575,23 +575,49 @@ std::string SolutionSvg(const Problem& problem, const Result& result) {
   return SvgPlot::Document({&plot, &pv});
 }
 
+namespace {
+
+// log10 series of an ADMM history: residuals, the tolerances each iteration
+// was tested against, rho; with their ranges. The dual residual and its
+// tolerance exist only where the Jacobian was evaluated (-1 elsewhere).
+struct AdmmSeries {
+  std::vector<Vec2> primal, dual, primal_tol, dual_tol, rho;
+  double lo, hi, rho_lo, rho_hi;
+};
+
+double Log10(double v) { return std::log10(std::max(v, 1e-12)); }
+
+AdmmSeries MakeAdmmSeries(const std::vector<AdmmIteration>& h,
+                          const AdmmOptions& admm) {
+  AdmmSeries s;
+  s.lo = std::min(Log10(admm.primal_tolerance), Log10(admm.dual_tolerance));
+  s.hi = std::max(Log10(admm.primal_tolerance), Log10(admm.dual_tolerance));
+  s.rho_lo = s.rho_hi = Log10(admm.rho);
+  auto add = [&s](std::vector<Vec2>* to, double x, double v) {
+    to->push_back({x, Log10(v)});
+    s.lo = std::min(s.lo, to->back().y);
+    s.hi = std::max(s.hi, to->back().y);
+  };
+  for (const AdmmIteration& it : h) {
+    const double x = it.iteration;
+    add(&s.primal, x, it.primal_residual);
+    add(&s.primal_tol, x, it.primal_tolerance);
+    if (it.dual_residual >= 0) {
+      add(&s.dual, x, it.dual_residual);
+      add(&s.dual_tol, x, it.dual_tolerance);
+    }
+    s.rho.push_back({x, Log10(it.rho)});
+    s.rho_lo = std::min(s.rho_lo, s.rho.back().y);
+    s.rho_hi = std::max(s.rho_hi, s.rho.back().y);
+  }
+  return s;
+}
+
+}  // namespace
+
 std::string AdmmHistorySvg(const Result& result, const AdmmOptions& admm) {
   const std::vector<AdmmIteration>& h = result.admm_history;
-  auto lg = [](double v) { return std::log10(std::max(v, 1e-12)); };
-  double lo = std::min(lg(admm.primal_tolerance), lg(admm.dual_tolerance));
-  double hi = std::max(lg(admm.primal_tolerance), lg(admm.dual_tolerance));
-  double rho_lo = lg(admm.rho), rho_hi = lg(admm.rho);
-  std::vector<Vec2> primal, dual, rho;
-  for (const AdmmIteration& it : h) {
-    primal.push_back(
-        {static_cast<double>(it.iteration), lg(it.primal_residual)});
-    dual.push_back({static_cast<double>(it.iteration), lg(it.dual_residual)});
-    rho.push_back({static_cast<double>(it.iteration), lg(it.rho)});
-    lo = std::min({lo, primal.back().y, dual.back().y});
-    hi = std::max({hi, primal.back().y, dual.back().y});
-    rho_lo = std::min(rho_lo, rho.back().y);
-    rho_hi = std::max(rho_hi, rho.back().y);
-  }
+  const AdmmSeries s = MakeAdmmSeries(h, admm);
   const double n = std::max<double>(1.0, static_cast<double>(h.size()));
   SvgPlot::Options opt;
   opt.height = 360;
@@ -601,27 +627,31 @@ std::string AdmmHistorySvg(const Result& result, const AdmmOptions& admm) {
     opt.title = "No ADMM iterations (classic TEB or a classic round only)";
   opt.x_label = "ADMM iteration";
   opt.y_label = "log10 residual";
-  SvgPlot res(opt, 0.0, n, lo - 0.5, hi + 0.5);
-  res.Polyline(
-      {{0.0, lg(admm.primal_tolerance)}, {n, lg(admm.primal_tolerance)}},
-      SvgPlot::Color(0), 1.0, "6,4");
+  SvgPlot res(opt, 0.0, n, s.lo - 0.5, s.hi + 0.5);
+  // The tolerances as tested (absolute + relative part); the options'
+  // absolute ones without a history.
+  const double pt = Log10(admm.primal_tolerance);
+  const double dt = Log10(admm.dual_tolerance);
+  res.Polyline(h.empty() ? std::vector<Vec2>{{0.0, pt}, {n, pt}} : s.primal_tol,
+               SvgPlot::Color(0), 1.0, "6,4");
   res.Legend("primal tolerance", SvgPlot::Color(0), "6,4");
-  res.Polyline({{0.0, lg(admm.dual_tolerance)}, {n, lg(admm.dual_tolerance)}},
+  res.Polyline(h.empty() ? std::vector<Vec2>{{0.0, dt}, {n, dt}} : s.dual_tol,
                SvgPlot::Color(1), 1.0, "2,3");
   res.Legend("dual tolerance", SvgPlot::Color(1), "2,3");
   if (!h.empty()) {
-    res.Polyline(primal, SvgPlot::Color(0));
+    res.Polyline(s.primal, SvgPlot::Color(0));
     res.Legend("primal residual", SvgPlot::Color(0));
-    res.Polyline(dual, SvgPlot::Color(1));
-    res.Legend("dual residual", SvgPlot::Color(1));
+    res.Polyline(s.dual, SvgPlot::Color(1));
+    res.Legend("dual residual (where the primal test passed)",
+               SvgPlot::Color(1));
   }
   SvgPlot::Options ropt = opt;
   ropt.height = 240;
   ropt.title = "Penalty";
   ropt.y_label = "log10 rho";
-  SvgPlot pen(ropt, 0.0, n, rho_lo - 0.5, rho_hi + 0.5);
+  SvgPlot pen(ropt, 0.0, n, s.rho_lo - 0.5, s.rho_hi + 0.5);
   if (!h.empty()) {
-    pen.Polyline(rho, SvgPlot::Color(2));
+    pen.Polyline(s.rho, SvgPlot::Color(2));
     pen.Legend("rho", SvgPlot::Color(2));
   }
   return SvgPlot::Document({&res, &pen});

@@ -395,10 +395,14 @@ void RoundLoop::Prepare(int round) {
     // stamps.
     std::vector<std::vector<int>> assoc =
         AssociateObstacles(*scene_, footprint_, *band_, p_.config.obstacles);
-    if (assoc != association_ || moving_obstacles_) {
+    if (assoc != association_) {
       association_ = std::move(assoc);
       obstacle_terms_.stamps = band_->TimeStamps();
       teb_.reset();
+    } else if (moving_obstacles_) {
+      // The same blocks, moving obstacles predicted at the new stamps.
+      obstacle_terms_.stamps = band_->TimeStamps();
+      if (teb_) teb_->Repredict(obstacle_terms_.stamps);
     }
   }
   split_round_ = split_ && !classic_phase_;

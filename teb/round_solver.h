@@ -35,7 +35,7 @@ struct RoundSummary {
 // One round's problem and limits.
 struct Round {
   TebProblem* problem = nullptr;  // built on `band`
-  const Band* band = nullptr;
+  Band* band = nullptr;  // the problem's values live here
   int index = 0;           // 0-based round of this plan
   bool rebuilt = false;    // the problem is new this round
   bool last = false;       // no resize follows: iterate to convergence

@@ -79,11 +79,38 @@ SplitBinding TebProblem::BindSplit(int n, const bool* split, const char* term,
   return out;
 }
 
-void TebProblem::EvaluateSplit(std::vector<double>* g, double* objective) {
+namespace {
+
+// Evaluates one block, with the Jacobian of every parameter block the band
+// solves for when `jac` is not null (row-major, m x size[k] each).
+bool EvaluateBlock(const BandResidualBlock& blk, double* r,
+                   std::vector<double>* jac) {
+  if (jac == nullptr) return blk.cost->Evaluate(blk.values.data(), r, nullptr);
+  const int m = blk.cost->num_residuals();
+  std::array<double*, BandResidualBlock::kMaxBlocks> rows{};
+  int total = 0;
+  for (int k = 0; k < blk.num_blocks; ++k) total += m * blk.size[k];
+  jac->resize(total);
+  for (int k = 0, at = 0; k < blk.num_blocks; at += m * blk.size[k], ++k) {
+    rows[k] = blk.offset[k] < 0 ? nullptr : jac->data() + at;
+  }
+  return blk.cost->Evaluate(blk.values.data(), r, rows.data());
+}
+
+}  // namespace
+
+void TebProblem::EvaluateSplit(std::vector<double>* g, double* objective,
+                               SplitJacobian* jacobian) {
   g->assign(split_.size(), 0.0);
   value_mode_ = true;  // split components return g; the others their residuals
-  std::vector<double> r;
+  std::vector<double> r, jac;
   std::vector<char> is_split;
+  if (jacobian != nullptr) {
+    jacobian->objective_gradient.assign(std::max(0, 4 * num_intervals_ - 3),
+                                        0.0);
+    jacobian->row_start.assign(1, 0);
+    jacobian->entries.clear();
+  }
   double f = 0.0;
   size_t next = 0;  // split_ is ordered by block
   for (int b = 0; b < static_cast<int>(band_blocks_.size()); ++b) {
@@ -91,7 +118,8 @@ void TebProblem::EvaluateSplit(std::vector<double>* g, double* objective) {
     const int m = blk.cost->num_residuals();
     r.resize(m);
     is_split.assign(m, 0);
-    blk.cost->Evaluate(blk.values.data(), r.data(), nullptr);
+    EvaluateBlock(blk, r.data(), jacobian ? &jac : nullptr);
+    const size_t first = next;
     for (; next < split_.size() && split_[next].block == b; ++next) {
       const SplitComponent& c = split_[next];
       (*g)[next] = r[c.component];  // value mode: the residual is g
@@ -100,9 +128,57 @@ void TebProblem::EvaluateSplit(std::vector<double>* g, double* objective) {
     for (int i = 0; i < m; ++i) {
       if (!is_split[i]) f += 0.5 * r[i] * r[i];
     }
+    if (jacobian != nullptr) {
+      AccumulateJacobian(blk, r, jac, is_split, first, next, jacobian);
+    }
   }
   value_mode_ = false;
   *objective = f;
+}
+
+void TebProblem::AccumulateJacobian(const BandResidualBlock& blk,
+                                    const std::vector<double>& r,
+                                    const std::vector<double>& jac,
+                                    const std::vector<char>& is_split,
+                                    size_t first, size_t end,
+                                    SplitJacobian* out) const {
+  const int m = blk.cost->num_residuals();
+  for (int k = 0, at = 0; k < blk.num_blocks; at += m * blk.size[k], ++k) {
+    if (blk.offset[k] < 0) continue;
+    for (int i = 0; i < m; ++i) {
+      if (is_split[i]) continue;
+      for (int j = 0; j < blk.size[k]; ++j) {
+        out->objective_gradient[blk.offset[k] + j] +=
+            r[i] * jac[at + i * blk.size[k] + j];
+      }
+    }
+  }
+  for (size_t c = first; c < end; ++c) {
+    const int i = split_[c].component;
+    for (int k = 0, at = 0; k < blk.num_blocks; at += m * blk.size[k], ++k) {
+      if (blk.offset[k] < 0) continue;
+      for (int j = 0; j < blk.size[k]; ++j) {
+        out->entries.emplace_back(blk.offset[k] + j,
+                                  jac[at + i * blk.size[k] + j]);
+      }
+    }
+    out->row_start.push_back(static_cast<int>(out->entries.size()));
+  }
+}
+
+ConvexShape* TebProblem::AddPrediction(int pose, int obstacle,
+                                       const ConvexShape& shape) {
+  predictions_.push_back({pose, obstacle, shape});
+  return &predictions_.back().shape;
+}
+
+bool TebProblem::Repredict(const std::vector<double>& stamps) {
+  if (predictions_.empty() || scene_ == nullptr) return false;
+  for (Prediction& p : predictions_) {
+    if (p.pose >= static_cast<int>(stamps.size())) continue;
+    p.shape = scene_->ShapeAt(p.obstacle, stamps[p.pose]);
+  }
+  return true;
 }
 
 int TebProblem::OffsetOf(const double* block) const {
@@ -179,6 +255,7 @@ TebProblem::TebProblem(Band* band, const Problem& p,
   problem_->SetParameterBlockConstant(pose(0));
   problem_->SetParameterBlockConstant(pose(n));
 
+  if (obstacles != nullptr) scene_ = obstacles->scene;
   TermBuilder terms(this, band, p, obstacles, split, &via_attachment);
   VisitTerms(terms);
 }

@@ -7,6 +7,7 @@
 #define TEBVS_TEB_TEB_PROBLEM_H_
 
 #include <array>
+#include <deque>
 #include <map>
 #include <memory>
 #include <string>
@@ -73,6 +74,15 @@ struct SplitComponent {
   double* multiplier;  // eta or zeta, read by the residual
 };
 
+// The first-order data of TEB-VS's stopping test (admm/): row k of J_g is
+// entries[row_start[k] .. row_start[k + 1]) as (unknown, dg_k/dx) pairs;
+// objective_gradient is dF/dx over the unknowns (num_unknowns of them).
+struct SplitJacobian {
+  std::vector<double> objective_gradient;
+  std::vector<int> row_start;
+  std::vector<std::pair<int, double>> entries;
+};
+
 class TebProblem {
  public:
   // Builds the problem on `band`, whose pose and dt storage the problem points
@@ -99,12 +109,20 @@ class TebProblem {
   const std::vector<SplitComponent>& split_components() const { return split_; }
   double& rho() { return rho_; }
   double& gamma() { return gamma_; }
-  void EvaluateSplit(std::vector<double>* g, double* objective);
+  // With `jacobian`, also the rows of dg/dx of every split component and the
+  // gradient of F, in the banded solver's ordering of the unknowns.
+  void EvaluateSplit(std::vector<double>* g, double* objective,
+                     SplitJacobian* jacobian = nullptr);
 
   // The same residual blocks for BandedLevenbergMarquardt, unknowns ordered
   // along the band: dt_k at 4k, pose i (1 <= i < n) at 4i - 3 .. 4i - 1; start
   // and goal held constant. Requires the manifold form of dt (kManifold).
   BandedLevenbergMarquardt MakeBandedSolver() const;
+
+  // Predicts every moving obstacle's shape at `stamps` (the band's time
+  // stamps, one per pose) in place: the obstacle terms read the new shapes at
+  // their next evaluation, no rebuild. False if there is nothing to predict.
+  bool Repredict(const std::vector<double>& stamps);
 
  private:
   friend class TermBuilder;  // the term table adds the blocks (teb/terms.h)
@@ -116,8 +134,23 @@ class TebProblem {
                          bool equality, const int* family, int anchor_pose,
                          int obstacle);
   int OffsetOf(const double* block) const;
+  ConvexShape* AddPrediction(int pose, int obstacle, const ConvexShape& shape);
+  // Adds block `blk`'s share to `out`: J^T r of its unsplit components to the
+  // objective gradient, the rows of split components first .. end - 1.
+  void AccumulateJacobian(const BandResidualBlock& blk,
+                          const std::vector<double>& r,
+                          const std::vector<double>& jac,
+                          const std::vector<char>& is_split, size_t first,
+                          size_t end, SplitJacobian* out) const;
 
   std::unique_ptr<DtLowerBoundManifold> dt_manifold_;  // outlives problem_
+  // Moving obstacles' predictions the obstacle terms read (stable addresses).
+  struct Prediction {
+    int pose, obstacle;
+    ConvexShape shape;
+  };
+  std::deque<Prediction> predictions_;
+  const CollisionScene* scene_ = nullptr;
   double obstacle_weight_scale_ = 1.0;
   std::unique_ptr<ceres::Problem> problem_;
   std::vector<std::pair<const char*, ceres::ResidualBlockId>> blocks_;

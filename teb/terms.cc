@@ -50,6 +50,10 @@ double* TermBuilder::obstacle_weight_scale() {
   return teb_->obstacle_weight_scale();
 }
 
+const ConvexShape* TermBuilder::Prediction(int i, int k, double t) {
+  return teb_->AddPrediction(i, k, obstacles_->scene->ShapeAt(k, t));
+}
+
 void TermBuilder::AddBlock(const char* term, ceres::CostFunction* cost,
                            std::vector<double*> blocks) {
   teb_->Add(term, cost, std::move(blocks));
@@ -310,7 +314,8 @@ void VisitObstacles(TermBuilder& b) {
       const ObstacleConstraint c{
           *obs->footprint, obs->scene->ShapeAt(k, obs->stamps[i]),
           oo.min_obstacle_dist,
-          moving ? oo.dynamic_obstacle_inflation_dist : oo.inflation_dist};
+          moving ? oo.dynamic_obstacle_inflation_dist : oo.inflation_dist,
+          moving ? b.Prediction(i, k, obs->stamps[i]) : nullptr};
       PenaltySpec<2> spec =
           MakeSpec<2>({w0, w1}, {b.eps(), 0.0}, b.obstacle_weight_scale());
       spec.unscaled = {false, true};

@@ -19,6 +19,7 @@
 
 #include "core/band.h"
 #include "core/families.h"
+#include "core/geometry.h"
 #include "core/problem.h"
 #include "core/result.h"
 #include "costs/penalty_spec.h"
@@ -75,6 +76,9 @@ class TermBuilder {
   const ObstacleTerms* obstacles() const { return obstacles_; }
   const std::vector<int>& via_attachment() const { return *via_; }
   double* obstacle_weight_scale();
+  // Storage for moving obstacle k's shape predicted at pose i's stamp `t`
+  // (assembly only), updated by TebProblem::Repredict.
+  const ConvexShape* Prediction(int i, int k, double t);
 
   // One residual block of constraint `c` on `blocks`: component i belongs to
   // family[i] (-1: none, e.g. the inflation buffer). `make` builds its cost

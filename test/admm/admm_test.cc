@@ -12,6 +12,7 @@
 #include <thread>
 #include <vector>
 
+#include "admm/admm_coordinator.h"
 #include "core/json_io.h"
 #include "teb/teb_problem.h"
 
@@ -119,7 +120,8 @@ TEST_P(TebVsExampleTest, HoldsTheLimitsClassicTebBends) {
             static_cast<int>(vs->admm_history.size()));
   for (const AdmmIteration& h : vs->admm_history) {
     EXPECT_GE(h.primal_residual, 0.0);
-    EXPECT_GE(h.dual_residual, 0.0);
+    // The dual residual is measured where the primal test passes (-1: not).
+    EXPECT_EQ(h.dual_residual >= 0, h.primal_residual <= h.primal_tolerance);
   }
   // rho only grows (rho_growth), from admm.rho.
   EXPECT_EQ(vs->admm_history.front().rho, p.config.admm.rho);
@@ -538,6 +540,9 @@ INSTANTIATE_TEST_SUITE_P(Examples, TebVsExtraIterationsTest,
 // The stopping rules: max_iterations without extra iterations; converged at
 // the first iteration where both residuals are below their tolerances;
 // time_limit under a budget.
+// The stopping test reads the tolerances recorded in the history: converged
+// exactly when primal <= primal_tolerance and, where the Jacobian was
+// evaluated, dual residual and stationarity <= dual_tolerance.
 TEST(TebVs, StoppingRules) {
   Problem p = Load("examples/car_like_turn.json");
   p.method = Method::kTebVs;
@@ -547,33 +552,56 @@ TEST(TebVs, StoppingRules) {
   EXPECT_EQ(static_cast<int>(r.admm_history.size()),
             p.config.admm.max_iterations);
   EXPECT_GT(r.admm_history.back().primal_residual, 1e-4);
+  for (const AdmmIteration& h : r.admm_history) {
+    // Absolute tolerance plus the relative one (0 by default).
+    EXPECT_DOUBLE_EQ(h.primal_tolerance, p.config.admm.primal_tolerance);
+    // The Jacobian is evaluated only where the primal test passes.
+    EXPECT_EQ(h.dual_residual<0, h.primal_residual> h.primal_tolerance);
+    EXPECT_EQ(h.stationarity < 0, h.dual_residual < 0);
+  }
 
+  // paper_case at the defaults: the primal test passes from iteration 16 on,
+  // but the multipliers of the cruise's active velocity chain are far from
+  // balanced (the relative dual residual stays near 1), so no stop.
   p = Load("examples/paper_case.json");
   p.method = Method::kTebVs;
-  p.config.admm.dual_tolerance = 2.0;  // the dual residual ends near 0.3
+  r = MakePlanner().Plan(p).value();
+  EXPECT_EQ(r.status, PlanStatus::kIterationLimit);
+  int evaluated = 0;
+  for (const AdmmIteration& h : r.admm_history) {
+    if (h.dual_residual < 0) continue;
+    ++evaluated;
+    EXPECT_GT(h.dual_residual, h.dual_tolerance);
+    // dual_tolerance = 1e-4 + 1e-3 * scale: the scale is at least the
+    // stationarity's terms, so the dual residual is within 10 of the scale.
+    EXPECT_LT(h.dual_residual, 10.0 * (h.dual_tolerance - 1e-4) / 1e-3);
+  }
+  EXPECT_GE(evaluated, 3);
+
+  // A loose relative dual tolerance: the last round stops at the first
+  // iteration that meets both, and only there.
+  p.config.admm.dual_relative_tolerance = 10.0;
   r = MakePlanner().Plan(p).value();
   EXPECT_EQ(r.status, PlanStatus::kConverged);
   ASSERT_FALSE(r.admm_history.empty());
   const AdmmIteration& last = r.admm_history.back();
-  EXPECT_LE(last.primal_residual, p.config.admm.primal_tolerance);
-  EXPECT_LE(last.dual_residual, p.config.admm.dual_tolerance);
+  EXPECT_LE(last.primal_residual, last.primal_tolerance);
+  EXPECT_GE(last.dual_residual, 0.0);
+  EXPECT_LE(last.dual_residual, last.dual_tolerance);
+  EXPECT_LE(last.stationarity, last.dual_tolerance);
   EXPECT_LT(static_cast<int>(r.admm_history.size()),
             p.config.admm.max_iterations);
-  // The last round stopped at the first of its iterations that met both. It
-  // starts after the classic first round (no ADMM iterations) and one
-  // iteration per split round before it.
-  const size_t last_round_start = r.stats.outer_iterations - 2;
-  ASSERT_LT(last_round_start, r.admm_history.size());
-  for (size_t i = last_round_start; i + 1 < r.admm_history.size(); ++i) {
+  for (size_t i = 0; i + 1 < r.admm_history.size(); ++i) {
     const AdmmIteration& h = r.admm_history[i];
-    EXPECT_FALSE(h.primal_residual <= p.config.admm.primal_tolerance &&
-                 h.dual_residual <= p.config.admm.dual_tolerance)
+    EXPECT_FALSE(h.primal_residual <= h.primal_tolerance &&
+                 h.dual_residual >= 0 && h.dual_residual <= h.dual_tolerance &&
+                 h.stationarity <= h.dual_tolerance)
         << i;
   }
 
   // Splitting from the first round, so that the budget runs out inside the
   // ADMM iteration (its first iteration always runs).
-  p.config.admm.dual_tolerance = 1e-4;
+  p.config.admm.dual_relative_tolerance = 1e-3;
   p.config.admm.classic_start = false;
   p.config.optimization.max_solve_time = 1e-3;
   r = MakePlanner().Plan(p).value();
@@ -581,6 +609,139 @@ TEST(TebVs, StoppingRules) {
   EXPECT_GE(r.admm_history.size(), 1u);
   EXPECT_LT(static_cast<int>(r.admm_history.size()),
             p.config.admm.max_iterations);
+}
+
+// Boyd's dual residual, its scale and the stationarity on two components
+// whose Jacobian rows are known: g_0 touches unknowns 0 and 1, g_1 (an
+// equality) unknown 1.
+TEST(MeasureDual, HandComputedValues) {
+  double v0 = 0.2, eta0 = 1.5, v1 = 0, zeta1 = -0.5;
+  std::vector<SplitComponent> comps(2);
+  comps[0].equality = false;
+  comps[0].slack = &v0;
+  comps[0].multiplier = &eta0;
+  comps[1].equality = true;
+  comps[1].slack = &v1;
+  comps[1].multiplier = &zeta1;
+  SplitJacobian jac;
+  jac.objective_gradient = {0.1, -0.4};
+  jac.row_start = {0, 2, 3};
+  jac.entries = {{0, 2.0}, {1, -1.0}, {1, 3.0}};
+  const double rho = 10;
+  const DualResiduals d = MeasureDual(comps, jac, {0.01, 0.0}, rho);
+  // rho J^T dv = 10 * (2 * 0.01, -1 * 0.01) = (0.2, -0.1).
+  EXPECT_DOUBLE_EQ(d.dual, 0.2);
+  // J^T eta = (3, -1.5), J^T zeta = (0, -1.5), grad F = (0.1, -0.4).
+  EXPECT_DOUBLE_EQ(d.dual_scale, 3.0);
+  // grad F + J^T eta + J^T zeta = (3.1, -3.4).
+  EXPECT_DOUBLE_EQ(d.stationarity, 3.4);
+}
+
+// The Jacobian rows EvaluateSplit returns are dg/dx: checked against central
+// differences of g on a split problem of paper_case's band.
+TEST(EvaluateSplit, JacobianMatchesNumericDifferences) {
+  Problem p = Load("examples/paper_case.json");
+  p.method = Method::kTebVs;
+  Planner planner = MakePlanner();
+  ASSERT_TRUE(planner.Plan(p).ok());
+  Band band = planner.band();
+  const std::array<bool, kNumFamilies> split = SplitFamilies(p.config.admm);
+  TebProblem problem(&band, p, AttachViaPoints(band, p.via_points, true),
+                     DtLowerBound::kManifold, nullptr, &split);
+  std::vector<double> g, gp, gm;
+  double f = 0, fp = 0, fm = 0;
+  SplitJacobian jac;
+  problem.EvaluateSplit(&g, &f, &jac);
+  ASSERT_FALSE(g.empty());
+  ASSERT_EQ(jac.row_start.size(), g.size() + 1);
+  const int n = static_cast<int>(jac.objective_gradient.size());
+  ASSERT_EQ(n, 4 * band.num_intervals() - 3);
+  // Unknown u: dt_k at 4k, pose i's coordinates at 4i - 3 .. 4i - 1.
+  auto value = [&](int u) -> double& {
+    if (u % 4 == 0) return band.dts()[u / 4];
+    const int i = (u + 3) / 4;
+    return band.poses()[i].data()[(u + 3) % 4];
+  };
+  for (int u = 1; u < n; u += 7) {  // a spread of unknowns of every kind
+    const double x = value(u), h = 1e-6;
+    value(u) = x + h;
+    problem.EvaluateSplit(&gp, &fp);
+    value(u) = x - h;
+    problem.EvaluateSplit(&gm, &fm);
+    value(u) = x;
+    EXPECT_NEAR(jac.objective_gradient[u], (fp - fm) / (2 * h),
+                1e-5 * (1 + std::abs(jac.objective_gradient[u])))
+        << "dF/dx at unknown " << u;
+    for (size_t k = 0; k < g.size(); ++k) {
+      double analytic = 0;
+      for (int e = jac.row_start[k]; e < jac.row_start[k + 1]; ++e) {
+        if (jac.entries[e].first == u) analytic += jac.entries[e].second;
+      }
+      EXPECT_NEAR(analytic, (gp[k] - gm[k]) / (2 * h),
+                  1e-5 * (1 + std::abs(analytic)))
+          << "component " << k << " unknown " << u;
+    }
+  }
+}
+
+// The best iterate: least excess beyond the tolerance, then least objective;
+// restored with its split state unless it is the last one.
+TEST(BestIterate, KeepsLeastExcessThenLeastCost) {
+  Band band;
+  band.poses() = {Pose2(0, 0, 0), Pose2(1, 0, 0)};
+  band.dts() = {1.0};
+  double v = 0, eta = 0;
+  std::vector<SplitComponent> comps(1);
+  comps[0].slack = &v;
+  comps[0].multiplier = &eta;
+  BestIterate best;
+  best.tolerance = 1e-4;
+  auto offer = [&](double excess, double objective, int it, double x) {
+    band.poses()[1] = Pose2(x, 0, 0);
+    v = x;
+    eta = 2 * x;
+    best.Offer(excess, objective, it, band, comps);
+  };
+  offer(0.5, 1.0, 1, 1.0);
+  offer(0.1, 3.0, 2, 2.0);   // less excess: best
+  offer(0.2, 0.5, 3, 3.0);   // more excess, cheaper: not
+  offer(5e-5, 9.0, 4, 4.0);  // within tolerance: best
+  offer(8e-5, 8.0, 5, 5.0);  // within tolerance too, cheaper: best
+  offer(0.3, 0.1, 6, 6.0);
+  EXPECT_EQ(best.iteration(), 5);
+  ASSERT_TRUE(best.Restore(6, &band, comps));
+  EXPECT_DOUBLE_EQ(band.poses()[1].x(), 5.0);
+  EXPECT_DOUBLE_EQ(v, 5.0);
+  EXPECT_DOUBLE_EQ(eta, 10.0);
+  EXPECT_FALSE(best.Restore(5, &band, comps));  // it is the last one
+}
+
+// Under a time budget of a few ADMM iterations the plan returns the best
+// iterate of the round, never one worse than its first iteration.
+TEST(TebVs, TimeBudgetReturnsTheBestIterate) {
+  Problem p = Load("examples/paper_case.json");
+  p.method = Method::kTebVs;
+  p.config.admm.classic_start = false;
+  p.config.optimization.no_outer_iterations = 1;  // one round: every iterate
+  int limited = 0;
+  for (double budget : {1e-3, 2e-3, 3e-3, 5e-3, 8e-3}) {
+    p.config.optimization.max_solve_time = budget;
+    const Result r = MakePlanner().Plan(p).value();
+    if (r.status != PlanStatus::kTimeLimit || r.admm_history.empty()) continue;
+    ++limited;
+    double first = r.admm_history.front().primal_residual;  // >= its excess
+    double least = first;
+    for (const AdmmIteration& h : r.admm_history)
+      least = std::min(least, h.primal_residual);
+    const double excess =
+        std::max({r.violations.velocity, r.violations.angular_velocity,
+                  r.violations.acceleration, r.violations.angular_acceleration,
+                  r.violations.kinematics});
+    EXPECT_LE(excess, first + 1e-12) << budget;
+    EXPECT_LE(excess, std::max(least, p.config.admm.primal_tolerance) + 1e-12)
+        << budget;
+  }
+  EXPECT_GE(limited, 1);
 }
 
 TEST(TebVs, PlainPlannerRejectsItClearly) {

@@ -170,34 +170,43 @@ TEST(SvgTest, PathsAndSolutionPlotsHaveAxesAndLegends) {
   EXPECT_EQ(XmlEscape("a<b & \"c\">"), "a&lt;b &amp; &quot;c&quot;&gt;");
 }
 
-// The ADMM history plot: residuals and rho per iteration, the tolerances
-// dashed, every series in the legend.
+// The ADMM history plot: residuals and rho per iteration, the tolerances each
+// iteration was tested against dashed, the dual residual where it was
+// measured (-1: not), every series in the legend.
 TEST(Report, AdmmHistorySvgDrawsResidualsToleranceAndRho) {
   Result r;
   r.method = Method::kTebVs;
   r.status = PlanStatus::kIterationLimit;
-  r.admm_history = {{1, 0, 0, 1e-1, 1e-2, 10, 1},
-                    {2, 0, 0, 1e-3, 1e-3, 20, 1},
-                    {3, 0, 0, 1e-5, 1e-4, 40, 1}};
+  r.admm_history = {{1, 0, 0, 1e-1, -1, 10, 1, 1e-4, -1, -1},
+                    {2, 0, 0, 1e-3, -1, 20, 1, 2e-4, -1, -1},
+                    {3, 0, 0, 1e-5, 1e-2, 40, 1, 1e-4, 3e-3, 1e-2},
+                    {4, 0, 0, 2e-5, 1e-3, 40, 1, 1e-4, 2e-3, 1e-3}};
   AdmmOptions admm;
   const std::string svg = AdmmHistorySvg(r, admm);
   for (const char* s :
-       {">primal residual<", ">dual residual<", ">primal tolerance<",
-        ">dual tolerance<", ">rho<", "log10 residual", "log10 rho",
-        "ADMM iteration", "3 iterations"}) {
+       {">primal residual<", ">dual residual (where the primal test passed)<",
+        ">primal tolerance<", ">dual tolerance<", ">rho<", "log10 residual",
+        "log10 rho", "ADMM iteration", "4 iterations"}) {
     EXPECT_NE(svg.find(s), std::string::npos) << s;
   }
-  // Two tolerance lines of 2 points, primal, dual and rho of 3 points each.
-  int lines = 0, three = 0;
+  // Primal tolerance, primal residual and rho of 4 points; dual tolerance and
+  // dual residual of 2 (iterations 3 and 4).
+  int lines = 0, four = 0, two = 0;
   for (size_t at = svg.find("<polyline"); at != std::string::npos;
        at = svg.find("<polyline", at + 1)) {
     ++lines;
     const size_t q = svg.find("points=\"", at) + 8;
     const std::string pts = svg.substr(q, svg.find('"', q) - q);
-    three += std::count(pts.begin(), pts.end(), ',') == 3;
+    const auto points = std::count(pts.begin(), pts.end(), ',');
+    four += points == 4;
+    two += points == 2;
   }
   EXPECT_EQ(lines, 5);
-  EXPECT_EQ(three, 3);
+  EXPECT_EQ(four, 3);
+  EXPECT_EQ(two, 2);
+  const std::string flat = AdmmHistorySvg(
+      Result{}, admm);  // no history: the options' tolerances, 2 points each
+  EXPECT_NE(flat.find(">primal tolerance<"), std::string::npos);
   const std::string none = AdmmHistorySvg(Result(), admm);
   EXPECT_NE(none.find("No ADMM iterations"), std::string::npos);
   EXPECT_EQ(none.find(">primal residual<"), std::string::npos);

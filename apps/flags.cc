@@ -57,8 +57,6 @@ DEFINE_string(dump_problems, "",
 DEFINE_string(dump_cycles, "",
               "simulate: with --dump_problems, the cycles to write: "
               "0-based indices (e.g. 0,41) or 'failed'; default: all");
-DEFINE_string(method, "",
-              "Planning method: teb or teb_vs (overrides the problem file)");
 
 namespace tebvs::app {
 namespace {
@@ -68,11 +66,62 @@ struct FlagStorage {
   std::deque<double> doubles;
   std::deque<gflags::int32> ints;
   std::deque<bool> bools;
+  std::deque<std::string> strings;
 };
 
 FlagStorage& Storage() {
   static FlagStorage storage;
   return storage;
+}
+
+// The name options' flags: strings, a list comma-separated.
+void RegisterChoiceFlags(FlagStorage* s) {
+  const Problem defaults;
+  for (const ChoiceInfo& c : Choices()) {
+    if (!c.has_flag) continue;
+    std::string d;
+    for (const std::string& n : c.get(defaults))
+      d += (d.empty() ? "" : ",") + n;
+    s->strings.push_back(d);
+    s->strings.push_back(d);
+    std::string* cur = &s->strings[s->strings.size() - 2];
+    std::string* def = &s->strings.back();
+    gflags::FlagRegisterer reg(c.name, c.doc, "tebvs", cur, def);
+  }
+}
+
+// The names of a flag's value: one, or for a list the comma-separated items
+// (none for an empty value).
+std::vector<std::string> FlagNames(const ChoiceInfo& c,
+                                   const std::string& text) {
+  if (c.kind == ChoiceKind::kOne) return {text};
+  std::vector<std::string> names;
+  if (text.empty()) return names;
+  std::string cur;
+  for (char ch : text + ",") {
+    if (ch != ',') {
+      if (ch != ' ') cur += ch;
+      continue;
+    }
+    names.push_back(cur);
+    cur.clear();
+  }
+  return names;
+}
+
+// Sets the name option `c` from its flag's text: "--kinematics: expected one
+// of diff_drive, car_like, omni, got 'tank'".
+Status ApplyChoiceFlag(const ChoiceInfo& c, const std::string& text,
+                       Problem* problem) {
+  const std::vector<std::string> names = FlagNames(c, text);
+  for (const std::string& n : names) {
+    if (!c.Allows(n))
+      return InvalidArgumentError(std::string("--") + c.name + ": expected " +
+                                  c.ExpectedText(false) + ", got '" +
+                                  ClipForMessage(n) + "'");
+  }
+  c.set(names, problem);
+  return Status::Ok();
 }
 
 }  // namespace
@@ -137,6 +186,7 @@ void RegisterParameterFlags() {
         }
       }
     }
+    RegisterChoiceFlags(&s);
     return true;
   }();
   (void)registered;
@@ -208,7 +258,8 @@ std::string FlagString(const char* name) {
   return value;
 }
 
-Status ApplyParameterFlags(PlannerConfig* config) {
+Status ApplyParameterFlags(Problem* problem) {
+  PlannerConfig* config = &problem->config;
   for (const ParamInfo& p : Parameters()) {
     if (!FlagWasSet(p.name)) continue;
     const std::string text = FlagString(p.name);
@@ -220,6 +271,11 @@ Status ApplyParameterFlags(PlannerConfig* config) {
       value = std::strtod(text.c_str(), &end);
     }
     Status s = SetParameter(p, value, std::string("--") + p.name, config);
+    if (!s.ok()) return s;
+  }
+  for (const ChoiceInfo& c : Choices()) {
+    if (!c.has_flag || !FlagWasSet(c.name)) continue;
+    Status s = ApplyChoiceFlag(c, FlagString(c.name), problem);
     if (!s.ok()) return s;
   }
   return ValidateConfig(*config);
@@ -241,36 +297,67 @@ std::string DefaultText(const ParamInfo& p) {
 
 }  // namespace
 
+namespace {
+
+nlohmann::ordered_json ParamJson(const ParamInfo& p) {
+  nlohmann::ordered_json j;
+  j["name"] = p.name;
+  j["path"] = p.Path();
+  j["type"] = TypeName(p);
+  const double d = p.Get(PlannerConfig());
+  if (p.type == ParamType::kBool) {
+    j["default"] = d != 0;
+  } else if (p.type == ParamType::kInt) {
+    j["default"] = static_cast<int64_t>(d);
+  } else {
+    j["default"] = d;
+  }
+  if (p.type != ParamType::kBool) {
+    // Unbounded ends are null.
+    j["min"] = std::isfinite(p.min) ? nlohmann::ordered_json(p.min)
+                                    : nlohmann::ordered_json();
+    j["max"] = std::isfinite(p.max) && p.max < kParameterMagnitudeLimit
+                   ? nlohmann::ordered_json(p.max)
+                   : nlohmann::ordered_json();
+    j["min_exclusive"] = p.min_exclusive;
+  }
+  j["range"] = p.RangeText();
+  j["doc"] = p.doc;
+  return j;
+}
+
+const char* TypeName(const ChoiceInfo& c) {
+  return c.kind == ChoiceKind::kList ? "list" : "enum";
+}
+
+// A name option: its default is a string (null for none) or, for a list, an
+// array; `values` the allowed names; `flag` whether it has one.
+nlohmann::ordered_json ChoiceJson(const ChoiceInfo& c) {
+  nlohmann::ordered_json j;
+  j["name"] = c.name;
+  j["path"] = c.path;
+  j["type"] = TypeName(c);
+  const std::vector<std::string> d = c.get(Problem());
+  if (c.kind == ChoiceKind::kList) {
+    j["default"] = d;
+  } else {
+    j["default"] =
+        d.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(d[0]);
+  }
+  j["values"] = c.values;
+  j["flag"] = c.has_flag;
+  j["range"] = c.RangeText();
+  j["doc"] = c.doc;
+  return j;
+}
+
+}  // namespace
+
 std::string ParamsText(bool json) {
   if (json) {
     nlohmann::ordered_json all = nlohmann::ordered_json::array();
-    const PlannerConfig defaults;
-    for (const ParamInfo& p : Parameters()) {
-      nlohmann::ordered_json j;
-      j["name"] = p.name;
-      j["path"] = p.Path();
-      j["type"] = TypeName(p);
-      const double d = p.Get(defaults);
-      if (p.type == ParamType::kBool) {
-        j["default"] = d != 0;
-      } else if (p.type == ParamType::kInt) {
-        j["default"] = static_cast<int64_t>(d);
-      } else {
-        j["default"] = d;
-      }
-      if (p.type != ParamType::kBool) {
-        // Unbounded ends are null.
-        j["min"] = std::isfinite(p.min) ? nlohmann::ordered_json(p.min)
-                                        : nlohmann::ordered_json();
-        j["max"] = std::isfinite(p.max) && p.max < kParameterMagnitudeLimit
-                       ? nlohmann::ordered_json(p.max)
-                       : nlohmann::ordered_json();
-        j["min_exclusive"] = p.min_exclusive;
-      }
-      j["range"] = p.RangeText();
-      j["doc"] = p.doc;
-      all.push_back(std::move(j));
-    }
+    for (const ParamInfo& p : Parameters()) all.push_back(ParamJson(p));
+    for (const ChoiceInfo& c : Choices()) all.push_back(ChoiceJson(c));
     return all.dump(1) + "\n";
   }
   std::ostringstream o;
@@ -278,6 +365,10 @@ std::string ParamsText(bool json) {
   for (const ParamInfo& p : Parameters()) {
     o << p.name << "\t" << TypeName(p) << "\t" << DefaultText(p) << "\t"
       << p.RangeText() << "\t" << p.Path() << "\t" << p.doc << "\n";
+  }
+  for (const ChoiceInfo& c : Choices()) {
+    o << c.name << "\t" << TypeName(c) << "\t" << c.DefaultText() << "\t"
+      << c.RangeText() << "\t" << c.path << "\t" << c.doc << "\n";
   }
   return o.str();
 }
@@ -295,7 +386,6 @@ constexpr CommandFlag kCommandFlags[] = {
      "solve: write the result JSON to this file; sweep: the CSV or JSON "
      "Lines file (required)",
      "solve sweep"},
-    {"--method (string) default from the file", "teb or teb_vs", "solve"},
     {"--svg (string) default \"\"",
      "solve: draw the solution here; sweep-summary: the plot of --metric",
      "solve sweep-summary"},
@@ -343,6 +433,19 @@ std::string CommandFlagsText(const std::string& command) {
         commands.find(" " + command + " ") == std::string::npos)
       continue;
     out += std::string("  ") + f.flag + ": " + f.text + "\n";
+  }
+  return out;
+}
+
+// The help lines of the name options of `section`; one without a flag is
+// listed without the "--".
+std::string ChoiceHelp(const std::string& section) {
+  std::string out;
+  for (const ChoiceInfo& c : Choices()) {
+    if (c.Section() != section) continue;
+    out += std::string("  ") + (c.has_flag ? "--" : "") + c.name + " (" +
+           TypeName(c) + ") default " + c.DefaultText() + ", " + c.RangeText() +
+           ": " + c.doc + "\n";
   }
   return out;
 }
@@ -395,12 +498,14 @@ std::string HelpText(const std::string& command) {
     << "Parameters (each overrides the field of the same name in the problem "
        "or scenario\nfile; [dwa] and [simulation] are read by tebvs "
        "simulate):\n";
+  o << "\n  [problem]\n" << ChoiceHelp("problem");
   std::string section;
   for (const ParamInfo& p : Parameters()) {
     if (section != p.section) {
       section = p.section;
       o << "\n  [" << (section == "obstacles" ? "obstacle_options" : section)
-        << "]\n";
+        << "]\n"
+        << ChoiceHelp(section);
     }
     o << "  --" << p.name << " (" << TypeName(p) << ") default "
       << DefaultText(p) << ", " << p.RangeText() << ": " << p.doc << "\n";

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/options.h"
+#include "core/problem.h"
 #include "core/status.h"
 
 namespace tebvs::app {
@@ -33,7 +34,8 @@ int OutputError(const std::string& flag, const Status& status);
 // same in every command.
 StatusOr<int> ThreadCount(size_t jobs, int unset);
 
-// Registers the registry flags with gflags (once per process).
+// Registers the registry flags with gflags (once per process): one per
+// numeric or boolean option, one string flag per name option with a flag.
 void RegisterParameterFlags();
 
 // Parses argv: `--name=value`, `--name value`, `--bool_flag`, `--nobool_flag`;
@@ -46,12 +48,14 @@ struct ParsedArgs {
 };
 StatusOr<ParsedArgs> ParseArgs(int argc, char** argv);
 
-// Applies the registry flags that were set on the command line to `config`,
-// each checked against its range ("--max_vel_x: must be > 0, got -1"), then the
-// cross-field rules.
-Status ApplyParameterFlags(PlannerConfig* config);
+// Applies the registry flags that were set on the command line to `problem`,
+// each checked against its range ("--max_vel_x: must be > 0, got -1") or its
+// names ("--kinematics: expected one of diff_drive, car_like, omni, got
+// 'tank'"; a list flag is comma-separated, --admm_split=velocity,acceleration,
+// and empty for none), then the cross-field rules.
+Status ApplyParameterFlags(Problem* problem);
 
-// The flags of the program's own (not registry): --out, --method.
+// The flags of the program's own (not registry): --out, --svg.
 std::string FlagString(const char* name);
 bool FlagWasSet(const char* name);
 
@@ -61,7 +65,8 @@ std::string HelpText(const std::string& command);
 // `tebvs params`: one tab-separated line per registered parameter (name, type,
 // default, range, JSON path, doc) after a header line, or with `json` an array
 // of objects with the same fields plus numeric min / max (null when unbounded)
-// and min_exclusive.
+// and min_exclusive; then the name options (type enum or list, default "none"
+// when empty; in JSON also `values` and `flag`).
 std::string ParamsText(bool json);
 
 }  // namespace tebvs::app

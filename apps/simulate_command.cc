@@ -136,7 +136,11 @@ int RunSimulate(const std::vector<std::string>& inputs) {
   if (!demo) read_files.push_back(source);
   if (Status s = LoadMapFiles(&scenario.problem, &read_files); !s.ok())
     return Usage(source + ": " + s.message());
-  if (Status s = ApplyParameterFlags(&scenario.problem.config); !s.ok()) {
+  if (FlagWasSet("method"))
+    return Usage(
+        "--method: tebvs simulate runs the planners of --planners (or the "
+        "scenario's list)");
+  if (Status s = ApplyParameterFlags(&scenario.problem); !s.ok()) {
     return Usage(s.message().rfind("--", 0) == 0
                      ? s.message()
                      : source + ": " + ScenarioMessage(s.message()));

@@ -210,6 +210,19 @@ std::vector<std::string> Row(const SweepJob& job,
   return v;
 }
 
+// Name options are not axes (docs/sweeps.md, "The space"): the method has its
+// own (--methods), a kinematics or split changes which other options apply,
+// and a sweep's values are numbers.
+Status ChoiceAxisError(const ChoiceInfo& c) {
+  const std::string name = c.name;
+  return InvalidArgumentError(
+      "--grid: '" + name + "' is a name option (" + c.RangeText() +
+      "), not a sweep axis: " +
+      (name == "method" ? "use --methods"
+                        : "set it in the problem files, one sweep per value "
+                          "(docs/sweeps.md)"));
+}
+
 }  // namespace
 
 StatusOr<std::vector<SweepAxis>> ParseGrid(const std::string& text,
@@ -223,6 +236,8 @@ StatusOr<std::vector<SweepAxis>> ParseGrid(const std::string& text,
     const size_t eq = item.find('=');
     const std::string name = Trim(item.substr(0, eq));
     const ParamInfo* p = FindParameter(name);
+    if (p == nullptr && FindChoice(name) != nullptr)
+      return ChoiceAxisError(*FindChoice(name));
     if (p == nullptr)
       return InvalidArgumentError("--grid: unknown parameter '" + name +
                                   "' (see tebvs params)");

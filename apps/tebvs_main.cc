@@ -42,15 +42,7 @@ int Solve(const ParsedArgs& args) {
   if (!demo) inputs.push_back(source);
   if (Status s = LoadMapFiles(&problem, &inputs); !s.ok())
     return Usage(source + ": " + s.message());
-  if (FlagWasSet("method")) {
-    const std::string m = FlagString("method");
-    const std::optional<Method> method = MethodFromName(m);
-    if (!method)
-      return Usage("--method: expected teb or teb_vs, got '" +
-                   ClipForMessage(m) + "'");
-    problem.method = *method;
-  }
-  if (Status s = ApplyParameterFlags(&problem.config); !s.ok()) {
+  if (Status s = ApplyParameterFlags(&problem); !s.ok()) {
     // Cross-field rules name the JSON path; say which file the other value came
     // from.
     return Usage(s.message().rfind("--", 0) == 0 ? s.message()

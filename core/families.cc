@@ -1,6 +1,8 @@
 // The family table's lookups (core/families.h).
 #include "core/families.h"
 
+#include <iterator>
+
 #include "core/result.h"
 
 namespace tebvs {
@@ -21,6 +23,10 @@ std::optional<Family> FamilyFromName(std::string_view name) {
     if (name == kNames[f]) return static_cast<Family>(f);
   }
   return std::nullopt;
+}
+
+std::vector<std::string> FamilyNames() {
+  return std::vector<std::string>(std::begin(kNames), std::end(kNames));
 }
 
 std::string FamilyNameList() {

@@ -48,6 +48,8 @@ constexpr int kNumFamilies = static_cast<int>(Family::kCount);
 const char* FamilyName(Family f);
 // The family of that name, if any.
 std::optional<Family> FamilyFromName(std::string_view name);
+// Every family name, in table order (the values admm.split takes).
+std::vector<std::string> FamilyNames();
 // Every family name, comma-separated, for error messages.
 std::string FamilyNameList();
 // Where `f`'s excess is recorded in `v`, or null when it is not reported.

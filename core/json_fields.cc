@@ -149,4 +149,37 @@ void ReadSection(const json& obj, const char* section, const std::string& path,
   }
 }
 
+std::string ChoiceName(const ChoiceInfo& c, const json& v,
+                       const std::string& path) {
+  const std::string name = String(v, path);
+  if (!c.Allows(name))
+    Fail(path, "expected " + c.ExpectedText(true) + ", got " + Describe(v));
+  return name;
+}
+
+void ReadChoice(const ChoiceInfo& c, const json& v, Problem* problem) {
+  const std::string path = c.path;
+  std::vector<std::string> names;
+  if (c.kind == ChoiceKind::kOne) {
+    names.push_back(ChoiceName(c, v, path));
+  } else {
+    if (!v.is_array()) {
+      const std::string noun = c.noun != nullptr ? c.noun : "";
+      // "a constraint family": "an array of constraint family names".
+      const std::string what =
+          noun.empty() ? "names" : noun.substr(noun.find(' ') + 1) + " names";
+      Fail(path, "expected an array of " + what + ", got " + Describe(v));
+    }
+    for (size_t i = 0; i < v.size(); ++i)
+      names.push_back(ChoiceName(c, v[i], path + "/" + std::to_string(i)));
+  }
+  c.set(names, problem);
+}
+
+void ReadChoiceKey(const json& obj, const char* key, const char* name,
+                   Problem* problem) {
+  if (auto it = obj.find(key); it != obj.end())
+    ReadChoice(*FindChoice(name), *it, problem);
+}
+
 }  // namespace tebvs::json_fields

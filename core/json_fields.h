@@ -14,6 +14,7 @@
 
 #include "core/file_io.h"
 #include "core/options.h"
+#include "core/parameters.h"
 #include "core/problem.h"
 #include "core/status.h"
 #include "core/strict_json.h"
@@ -61,6 +62,18 @@ std::vector<Vec2> Points(const json& v, const std::string& path,
 void ReadSection(const json& obj, const char* section, const std::string& path,
                  std::initializer_list<const char*> extra,
                  PlannerConfig* config);
+
+// One value of the name option `c` (core/parameters.h) found at `path`: a
+// string among c.values, else "<path>: expected one of \"a\", \"b\", ..., got
+// <v>".
+std::string ChoiceName(const ChoiceInfo& c, const json& v,
+                       const std::string& path);
+// Reads the name option `c` from its value `v` (at c.path: a string, or for a
+// list an array of strings) into `problem`.
+void ReadChoice(const ChoiceInfo& c, const json& v, Problem* problem);
+// ReadChoice of the row named `name`, when `obj` has the key `key`.
+void ReadChoiceKey(const json& obj, const char* key, const char* name,
+                   Problem* problem);
 
 // A problem object, not validated (core/problem_json.cc): for ParseProblem and
 // for documents that hold a problem (a scenario's "problem").

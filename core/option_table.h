@@ -12,6 +12,19 @@
 // the simulation). Ranges: [min, max], min excluded when min_exclusive; for
 // bools [0, 1]. kParameterMagnitudeLimit bounds options without a natural
 // upper bound. Why a default is what it is: the comments beside the rows.
+//
+// The options whose value is a name or a list of names are rows of
+// TEBVS_CHOICE_OPTIONS below (core/parameters.h, ChoiceInfo):
+//
+//   X(name, path, kind, flag, field, values, noun, doc)
+//
+// `name` is the row's flat name and, with `flag` true, its command-line flag;
+// `path` its JSON path; `kind` One (a string) or List (an array of strings, a
+// comma-separated flag); `field` where the value lives in a Problem `p` (an
+// enum, a std::string or a std::vector<std::string>); `values` the allowed
+// names, from the list beside the enum; `noun` what one value is called in
+// messages ("a constraint family"), or nullptr to list the quoted names. The
+// defaults are the fields' own (core/options.h, core/problem.h).
 #ifndef TEBVS_CORE_OPTION_TABLE_H_
 #define TEBVS_CORE_OPTION_TABLE_H_
 
@@ -353,5 +366,29 @@ inline constexpr double kParameterMagnitudeLimit = 1e9;
   X(solver, solver, double, min_lm_diagonal, 0.1, 0.0,                        \
     kParameterMagnitudeLimit, true,                                           \
     "Floor of Levenberg-Marquardt's damping diagonal")
+
+// The name and name-list options. The footprint's type has no flag: a
+// footprint is an object whose other keys (radius, vertices, ...) depend on
+// its type, so a type alone cannot make one; it is set in the problem file.
+#define TEBVS_CHOICE_OPTIONS(X)                                                \
+  X(method, "/method", One, true, p.method,                                    \
+    EnumNames(MethodName, Method::kTebVs), nullptr,                            \
+    "Planning method (tebvs solve; simulate: --planners, sweep: --methods)")   \
+  X(kinematics, "/robot/kinematics", One, true, p.config.robot.kinematics,     \
+    EnumNames(KinematicsName, Kinematics::kOmni), nullptr,                     \
+    "Drive of the robot: its kinematic constraint and command")                \
+  X(footprint_type, "/robot/footprint/type", One, false,                       \
+    p.config.robot.footprint.type,                                             \
+    EnumNames(FootprintTypeName, FootprintSpec::Type::kPolygon), nullptr,      \
+    "Shape of the robot's footprint (file only: its other keys depend on the " \
+    "type, docs/formats.md)")                                                  \
+  X(admm_preset, "/admm/preset", One, true, p.config.admm.preset,              \
+    AdmmPresetNames(), nullptr,                                                \
+    "TEB-VS: paper splits the velocity limits only (ignored when admm_split "  \
+    "is given)")                                                               \
+  X(admm_split, "/admm/split", List, true, p.config.admm.split, FamilyNames(), \
+    "a constraint family",                                                     \
+    "TEB-VS: the families taking the split form; none: every family but "      \
+    "forward_drive, or admm_preset's")
 
 #endif  // TEBVS_CORE_OPTION_TABLE_H_

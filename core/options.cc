@@ -64,6 +64,8 @@ std::optional<Method> MethodFromName(std::string_view name) {
   return FromName(name, Method::kTebVs, MethodName);
 }
 
+std::vector<std::string> AdmmPresetNames() { return {"paper"}; }
+
 const char* MethodName(Method m) {
   return m == Method::kTeb ? "teb" : "teb_vs";
 }

@@ -2,7 +2,10 @@
 // defaults. Every numeric and boolean field comes from its one row in
 // core/option_table.h, which also makes its registry row (core/parameters.h:
 // range, doc, JSON path, flag); ValidateConfig() checks ranges and the
-// cross-field rules and names the offending field by its JSON path.
+// cross-field rules and names the offending field by its JSON path. The
+// name options (kinematics, the footprint's type, admm.preset, admm.split,
+// and Problem::method) are typed fields here, each with its row in
+// TEBVS_CHOICE_OPTIONS (allowed names, JSON path, flag, doc).
 #ifndef TEBVS_CORE_OPTIONS_H_
 #define TEBVS_CORE_OPTIONS_H_
 
@@ -21,6 +24,17 @@
   type name = default_value;
 
 namespace tebvs {
+
+// Every name of the enum E in enumerator order, from its ToString function:
+// to_name(0) .. to_name(last). The allowed values of the enum options
+// (core/option_table.h, TEBVS_CHOICE_OPTIONS).
+template <typename E>
+std::vector<std::string> EnumNames(const char* (*to_name)(E), E last) {
+  std::vector<std::string> names;
+  for (int i = 0; i <= static_cast<int>(last); ++i)
+    names.push_back(to_name(static_cast<E>(i)));
+  return names;
+}
 
 enum class Kinematics { kDiffDrive, kCarLike, kOmni };
 const char* KinematicsName(Kinematics k);  // "diff_drive", "car_like", "omni"
@@ -61,8 +75,11 @@ struct OptimizationOptions {
   TEBVS_OPTIMIZATION_OPTIONS(TEBVS_OPTION_FIELD)
 };
 
+// The names admm.preset takes ("paper": split velocity only); "" is none.
+std::vector<std::string> AdmmPresetNames();
+
 struct AdmmOptions {
-  std::string preset;  // "" or "paper" (split velocity only)
+  std::string preset;  // "" or one of AdmmPresetNames()
   std::vector<std::string>
       split;  // families to split; empty with no preset: all
   TEBVS_ADMM_OPTIONS(TEBVS_OPTION_FIELD)

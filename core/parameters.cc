@@ -1,9 +1,12 @@
-// The parameter table, made from the option rows of core/option_table.h (each
+// The parameter tables, made from the option rows of core/option_table.h (each
 // option declared once there). Defaults are read from a default-constructed
-// PlannerConfig.
+// PlannerConfig (name options: Problem).
 #include "core/parameters.h"
 
+#include <algorithm>
 #include <cmath>
+
+#include "core/families.h"
 
 namespace tebvs {
 namespace {
@@ -151,6 +154,133 @@ Status SetParameter(const ParamInfo& param, double value,
 
 Status CheckParameter(const ParamInfo& param, const PlannerConfig& config) {
   return CheckValue(param, param.Get(config), param.Path());
+}
+
+namespace {
+
+using Names = std::vector<std::string>;
+
+ChoiceInfo MakeChoice(const char* name, const char* path, ChoiceKind kind,
+                      bool has_flag, Names values, const char* noun,
+                      const char* doc) {
+  ChoiceInfo c{name,    path,   kind, has_flag, noun, doc, std::move(values),
+               nullptr, nullptr};
+  return c;
+}
+
+// An enum field: stored as its enumerator, the index of its name in
+// `values` (EnumNames lists them in enumerator order).
+template <typename E>
+ChoiceInfo MakeChoice(const char* name, const char* path, ChoiceKind kind,
+                      bool has_flag, E* (*field)(Problem&), Names values,
+                      const char* noun, const char* doc) {
+  ChoiceInfo c = MakeChoice(name, path, kind, has_flag, values, noun, doc);
+  c.get = [field, values](const Problem& p) -> Names {
+    return {values[static_cast<size_t>(*field(const_cast<Problem&>(p)))]};
+  };
+  c.set = [field, values](const Names& names, Problem* p) {
+    const auto it = std::find(values.begin(), values.end(), names.at(0));
+    *field(*p) = static_cast<E>(it - values.begin());
+  };
+  return c;
+}
+
+// A string field ("" is none).
+ChoiceInfo MakeChoice(const char* name, const char* path, ChoiceKind kind,
+                      bool has_flag, std::string* (*field)(Problem&),
+                      Names values, const char* noun, const char* doc) {
+  ChoiceInfo c = MakeChoice(name, path, kind, has_flag, values, noun, doc);
+  c.get = [field](const Problem& p) -> Names {
+    const std::string& v = *field(const_cast<Problem&>(p));
+    return v.empty() ? Names{} : Names{v};
+  };
+  c.set = [field](const Names& names, Problem* p) { *field(*p) = names.at(0); };
+  return c;
+}
+
+// A list field.
+ChoiceInfo MakeChoice(const char* name, const char* path, ChoiceKind kind,
+                      bool has_flag, Names* (*field)(Problem&), Names values,
+                      const char* noun, const char* doc) {
+  ChoiceInfo c = MakeChoice(name, path, kind, has_flag, values, noun, doc);
+  c.get = [field](const Problem& p) -> Names {
+    return *field(const_cast<Problem&>(p));
+  };
+  c.set = [field](const Names& names, Problem* p) { *field(*p) = names; };
+  return c;
+}
+
+constexpr ChoiceKind One = ChoiceKind::kOne;
+constexpr ChoiceKind List = ChoiceKind::kList;
+
+#define TEBVS_CHOICE_ROW(name, path, kind, flag, field, values, noun, doc)   \
+  MakeChoice(                                                                \
+      #name, path, kind, flag, +[](Problem& p) { return &(field); }, values, \
+      noun, doc),
+
+std::vector<ChoiceInfo> MakeChoiceTable() {
+  return {TEBVS_CHOICE_OPTIONS(TEBVS_CHOICE_ROW)};
+}
+
+#undef TEBVS_CHOICE_ROW
+
+// "a, b or c" style lists: `a`, `a or b`, `one of a, b, c`.
+std::string Alternatives(const Names& names, bool quoted) {
+  std::string out;
+  for (size_t i = 0; i < names.size(); ++i) {
+    const std::string n = quoted ? "\"" + names[i] + "\"" : names[i];
+    out += (i == 0 ? "" : names.size() == 2 ? " or " : ", ") + n;
+  }
+  return names.size() > 2 ? "one of " + out : out;
+}
+
+std::string Joined(const Names& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+}  // namespace
+
+std::string ChoiceInfo::Section() const {
+  const std::string p = path;
+  const size_t slash = p.find('/', 1);
+  return slash == std::string::npos ? "problem" : p.substr(1, slash - 1);
+}
+
+bool ChoiceInfo::Allows(const std::string& value) const {
+  return std::find(values.begin(), values.end(), value) != values.end();
+}
+
+std::string ChoiceInfo::ExpectedText(bool quoted) const {
+  if (noun != nullptr) return std::string(noun) + " (" + Joined(values) + ")";
+  return Alternatives(values, quoted);
+}
+
+std::string ChoiceInfo::RangeText() const {
+  if (kind == ChoiceKind::kList) return "any of " + Joined(values);
+  return Alternatives(values, false);
+}
+
+std::string ChoiceInfo::DefaultText() const {
+  const Names d = get(Problem());
+  if (d.empty()) return "none";
+  std::string out;
+  for (const std::string& n : d) out += (out.empty() ? "" : ",") + n;
+  return out;
+}
+
+const std::vector<ChoiceInfo>& Choices() {
+  static const std::vector<ChoiceInfo> table =
+      MakeChoiceTable();  // immutable after init
+  return table;
+}
+
+const ChoiceInfo* FindChoice(std::string_view name) {
+  for (const ChoiceInfo& c : Choices()) {
+    if (name == c.name) return &c;
+  }
+  return nullptr;
 }
 
 }  // namespace tebvs

@@ -1,17 +1,20 @@
 // The registry of tunable parameters: one row per numeric or boolean option
-// (name, section, type, range, doc, where it lives in PlannerConfig), made
-// from its declaration in core/option_table.h. The JSON loader,
-// ValidateConfig(), the gflags flags of the program and its --help read this
-// one table.
+// (name, section, type, range, doc, where it lives in PlannerConfig), and one
+// per name or name-list option (ChoiceInfo: allowed names, JSON path, flag),
+// made from their declarations in core/option_table.h. The JSON loader,
+// ValidateConfig(), the gflags flags of the program, its --help and
+// `tebvs params` read these tables.
 #ifndef TEBVS_CORE_PARAMETERS_H_
 #define TEBVS_CORE_PARAMETERS_H_
 
+#include <functional>
 #include <limits>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "tebvs/core/options.h"
+#include "tebvs/core/problem.h"
 #include "tebvs/core/status.h"
 
 namespace tebvs {
@@ -53,6 +56,43 @@ Status SetParameter(const ParamInfo& param, double value,
 
 // Checks one parameter's current value against its range.
 Status CheckParameter(const ParamInfo& param, const PlannerConfig& config);
+
+// An option whose value is one name of a fixed set (an enum, admm.preset) or
+// a list of them (admm.split), from its row of TEBVS_CHOICE_OPTIONS.
+enum class ChoiceKind { kOne, kList };
+
+struct ChoiceInfo {
+  const char* name;  // flat name, unique: also the flag when has_flag
+  const char* path;  // JSON path: "/robot/kinematics"
+  ChoiceKind kind;
+  bool has_flag;
+  const char* noun;  // what one value is called in messages, or nullptr
+  const char* doc;
+  std::vector<std::string> values;  // the allowed names
+  // The value as names (one for kOne; none for an empty string or list).
+  std::function<std::vector<std::string>(const Problem&)> get;
+  // Stores names that are all in `values` (one for kOne).
+  std::function<void(const std::vector<std::string>&, Problem*)> set;
+
+  // The section it is grouped under: the first part of its path, or
+  // "problem" for the root ("/method").
+  std::string Section() const;
+  // Whether `name` is one of the allowed values.
+  bool Allows(const std::string& name) const;
+  // What a value must be, for messages: with `quoted` the names in JSON
+  // quotes. "\"paper\"", "teb or teb_vs", "one of \"point\", \"circle\", ...",
+  // and for rows with a noun "a constraint family (velocity, ...)".
+  std::string ExpectedText(bool quoted) const;
+  // "one of diff_drive, car_like, omni", "teb or teb_vs", "paper"; lists:
+  // "any of velocity, ..." (comma-separated as a flag).
+  std::string RangeText() const;
+  // The value of a default Problem: names comma-separated, "none" if empty.
+  std::string DefaultText() const;
+};
+
+// All name options, in documentation order. The table is immutable.
+const std::vector<ChoiceInfo>& Choices();
+const ChoiceInfo* FindChoice(std::string_view name);
 
 }  // namespace tebvs
 

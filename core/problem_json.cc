@@ -3,7 +3,6 @@
 // where they become a Status carrying the JSON path.
 #include "core/problem_json.h"
 
-#include "core/families.h"
 #include "core/geometry.h"
 #include "core/json_fields.h"
 #include "core/validate.h"
@@ -48,11 +47,9 @@ Pose2 ReadPose(const json& obj, const std::string& path) {
 FootprintSpec ReadFootprint(const json& v, const std::string& path) {
   Object(v, path);
   FootprintSpec f;
-  const std::optional<FootprintSpec::Type> type =
-      FootprintTypeFromName(String(Require(v, "type", path), path + "/type"));
-  if (!type)
-    FailType(v, path,
-             "\"point\", \"circle\", \"two_circles\", \"line\", \"polygon\"");
+  const std::optional<FootprintSpec::Type> type = FootprintTypeFromName(
+      ChoiceName(*FindChoice("footprint_type"), Require(v, "type", path),
+                 path + "/type"));
   f.type = *type;
   switch (*type) {
     case FootprintSpec::Type::kPoint:
@@ -89,19 +86,11 @@ FootprintSpec ReadFootprint(const json& v, const std::string& path) {
   return f;
 }
 
-void ReadRobot(const json& v, const std::string& path, PlannerConfig* config) {
-  ReadSection(v, "robot", path, {"kinematics", "footprint"}, config);
-  if (auto it = v.find("kinematics"); it != v.end()) {
-    const std::optional<Kinematics> k =
-        KinematicsFromName(String(*it, path + "/kinematics"));
-    if (!k)
-      Fail(path + "/kinematics",
-           "expected one of \"diff_drive\", \"car_like\", \"omni\", got " +
-               Describe(*it));
-    config->robot.kinematics = *k;
-  }
+void ReadRobot(const json& v, const std::string& path, Problem* problem) {
+  ReadSection(v, "robot", path, {"kinematics", "footprint"}, &problem->config);
+  ReadChoiceKey(v, "kinematics", "kinematics", problem);
   if (auto it = v.find("footprint"); it != v.end()) {
-    config->robot.footprint = ReadFootprint(*it, path + "/footprint");
+    problem->config.robot.footprint = ReadFootprint(*it, path + "/footprint");
   }
 }
 
@@ -206,28 +195,10 @@ MapSpec ReadMap(const json& v, const std::string& path,
   return m;
 }
 
-void ReadAdmm(const json& v, const std::string& path, PlannerConfig* config) {
-  ReadSection(v, "admm", path, {"preset", "split"}, config);
-  if (auto it = v.find("preset"); it != v.end()) {
-    const std::string p = String(*it, path + "/preset");
-    if (p != "paper")
-      Fail(path + "/preset", "expected \"paper\", got " + Describe(*it));
-    config->admm.preset = p;
-  }
-  if (auto it = v.find("split"); it != v.end()) {
-    if (!it->is_array())
-      Fail(path + "/split",
-           "expected an array of family names, got " + Describe(*it));
-    for (size_t i = 0; i < it->size(); ++i) {
-      const std::string p = path + "/split/" + std::to_string(i);
-      const std::string name = String((*it)[i], p);
-      if (!FamilyFromName(name)) {
-        Fail(p, "expected a constraint family (" + FamilyNameList() +
-                    "), got " + Describe((*it)[i]));
-      }
-      config->admm.split.push_back(name);
-    }
-  }
+void ReadAdmm(const json& v, const std::string& path, Problem* problem) {
+  ReadSection(v, "admm", path, {"preset", "split"}, &problem->config);
+  ReadChoiceKey(v, "preset", "admm_preset", problem);
+  ReadChoiceKey(v, "split", "admm_split", problem);
 }
 
 }  // namespace
@@ -253,7 +224,7 @@ Problem ReadProblem(const json& root, const std::string& base_dir) {
     p.goal.pose = ReadPose(g, "/goal");
     p.goal.v = OptionalNumber(g, "v", "/goal", 0.0);
   }
-  ReadRobot(Require(root, "robot", ""), "/robot", &p.config);
+  ReadRobot(Require(root, "robot", ""), "/robot", &p);
   if (auto it = root.find("initial_path"); it != root.end()) {
     p.initial_path = Points(*it, "/initial_path", 2, "points");
   }
@@ -265,12 +236,7 @@ Problem ReadProblem(const json& root, const std::string& base_dir) {
     p.obstacles = ReadObstacles(*it);
   if (auto it = root.find("map"); it != root.end())
     p.map = ReadMap(*it, "/map", base_dir);
-  if (auto it = root.find("method"); it != root.end()) {
-    const std::optional<Method> m = MethodFromName(String(*it, "/method"));
-    if (!m)
-      Fail("/method", "expected \"teb\" or \"teb_vs\", got " + Describe(*it));
-    p.method = *m;
-  }
+  ReadChoiceKey(root, "method", "method", &p);
   if (auto it = root.find("trajectory"); it != root.end()) {
     ReadSection(*it, "trajectory", "/trajectory", {}, &p.config);
   }
@@ -280,8 +246,7 @@ Problem ReadProblem(const json& root, const std::string& base_dir) {
   if (auto it = root.find("optimization"); it != root.end()) {
     ReadSection(*it, "optimization", "/optimization", {}, &p.config);
   }
-  if (auto it = root.find("admm"); it != root.end())
-    ReadAdmm(*it, "/admm", &p.config);
+  if (auto it = root.find("admm"); it != root.end()) ReadAdmm(*it, "/admm", &p);
   if (auto it = root.find("dwa"); it != root.end()) {
     ReadSection(*it, "dwa", "/dwa", {}, &p.config);
   }

@@ -96,6 +96,24 @@ void WriteOptions(const PlannerConfig& c, ojson* root) {
   }
 }
 
+// The name option `name` (core/parameters.h) at its JSON path; a value that
+// is empty (no admm.preset, no admm.split) is left out.
+void WriteChoice(const char* name, const Problem& p, ojson* root) {
+  const ChoiceInfo& c = *FindChoice(name);
+  const std::vector<std::string> value = c.get(p);
+  if (value.empty()) return;
+  const std::string path = c.path;
+  ojson* at = root;
+  size_t from = 1;  // after the leading "/"
+  for (size_t slash = path.find('/', from); slash != std::string::npos;
+       slash = path.find('/', from)) {
+    at = &(*at)[path.substr(from, slash - from)];
+    from = slash + 1;
+  }
+  (*at)[path.substr(from)] =
+      c.kind == ChoiceKind::kList ? ojson(value) : ojson(value[0]);
+}
+
 }  // namespace
 
 std::string ProblemToJson(const Problem& p, int indent) {
@@ -110,12 +128,13 @@ std::string ProblemToJson(const Problem& p, int indent) {
                {"y", p.goal.pose.y()},
                {"theta", p.goal.pose.theta()},
                {"v", p.goal.v}};
-  j["method"] = MethodName(p.method);
-  j["robot"] = {{"kinematics", KinematicsName(p.config.robot.kinematics)},
-                {"footprint", FootprintJson(p.config.robot.footprint)}};
+  WriteChoice("method", p, &j);
+  WriteChoice("kinematics", p, &j);
+  // The footprint's type is written with its geometry.
+  j["robot"]["footprint"] = FootprintJson(p.config.robot.footprint);
   WriteOptions(p.config, &j);
-  if (!p.config.admm.preset.empty()) j["admm"]["preset"] = p.config.admm.preset;
-  if (!p.config.admm.split.empty()) j["admm"]["split"] = p.config.admm.split;
+  WriteChoice("admm_preset", p, &j);
+  WriteChoice("admm_split", p, &j);
   if (!p.initial_path.empty()) j["initial_path"] = Points(p.initial_path);
   if (!p.via_points.empty()) j["via_points"] = Points(p.via_points);
   if (!p.obstacles.empty()) {

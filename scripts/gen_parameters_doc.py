@@ -13,7 +13,11 @@ help_text = subprocess.run([binary, "--help"], check=True, capture_output=True, 
 lines = ["# Parameters", "",
          "Generated from the parameter registry (`core/parameters.cc`) by",
          "`scripts/gen_parameters_doc.py build/tebvs`; a test fails when it is out of date.",
-         "Each is a field of the named section of the problem file and a flag of the same name.",
+         "Each is a field of the named section of the problem file and a flag of the same name;",
+         "`enum` and `list` rows take names (a list: a JSON array, a comma-separated flag) and are",
+         "named by their flag (`admm_preset` is `/admm/preset`, `method` the top-level `method`);",
+         "a name without `--` in `tebvs --help` (`footprint_type`) is set in the file only.",
+         "`tebvs params` lists every JSON path.",
          "Defaults are teb_local_planner's unless the name is tebvs's own (see docs/formats.md).",
          ""]
 # A section the registry lists twice (`simulation`, around `noise`) gets one table, in the order
@@ -26,7 +30,8 @@ for line in help_text.splitlines():
         section = m.group(1)
         sections.setdefault(section, [])
         continue
-    m = re.match(r"^  --(\w+) \((\w+)\) default ([^,]+), (.+?): (.+)$", line)
+    # Rows without a flag (name options set in the file only) have no "--".
+    m = re.match(r"^  (?:--)?(\w+) \((\w+)\) default ([^,]+), (.+?): (.+)$", line)
     if m and section:
         name, typ, default, rng, meaning = m.groups()
         sections[section].append(f"| `{name}` | {typ} | {default} | {rng} | {meaning} |")

@@ -267,7 +267,10 @@ TEST(Cli, HelpListsTheCommandsOwnFlags) {
             std::string::npos);
   EXPECT_EQ(summary.out.find("  --method (string)"), std::string::npos);
   const ProgramRun solve = Tebvs("solve --help");
-  EXPECT_NE(solve.out.find("  --method (string)"), std::string::npos);
+  // --method is the method row of the name options (core/option_table.h).
+  EXPECT_NE(solve.out.find("  [problem]\n  --method (enum) default teb, teb "
+                           "or teb_vs: "),
+            std::string::npos);
   EXPECT_EQ(solve.out.find("  --by (string)"), std::string::npos);
   const ProgramRun all = Tebvs("--help");
   for (const char* f : {"  --by (", "  --grid (", "  --dump_problems (",
@@ -318,6 +321,151 @@ TEST(Cli, ParamsListsEveryParameterAsTextAndJson) {
   const ProgramRun bad = Tebvs("params extra");
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_EQ(bad.err, "tebvs: params takes no arguments besides --json\n");
+}
+
+// The result JSON of `tebvs ARGS` without the wall-clock figure.
+nlohmann::json SolveJson(const std::string& args) {
+  const ProgramRun r = Tebvs(args);
+  EXPECT_EQ(r.exit_code, 0) << args << ": " << r.err;
+  if (r.exit_code != 0) return nlohmann::json();
+  nlohmann::json j = nlohmann::json::parse(r.out);
+  j["stats"].erase("solve_time_ms");
+  return j;
+}
+
+// `example` with `edit` applied, written to a file of its own; its path.
+std::string EditedExample(const std::string& example, const std::string& tag,
+                          void (*edit)(nlohmann::json*)) {
+  nlohmann::json j = nlohmann::json::parse(
+      Slurp(std::string(TEBVS_SOURCE_DIR) + "/" + example));
+  edit(&j);
+  const std::string path = ::testing::TempDir() + "/tebvs_cli_" + tag + ".json";
+  std::ofstream(path) << j.dump();
+  return path;
+}
+
+// A name option's flag overrides the file: the plan equals the one of a file
+// that says the same, and differs from the file's own.
+TEST(Cli, NameOptionFlagsOverrideTheFile) {
+  const std::string split_acc = EditedExample(
+      "examples/obstacles.json", "split_acc", [](nlohmann::json* j) {
+        (*j)["method"] = "teb_vs";
+        (*j)["admm"]["split"] = {"acceleration"};
+      });
+  const std::string split_vel = EditedExample(
+      "examples/obstacles.json", "split_vel", [](nlohmann::json* j) {
+        (*j)["method"] = "teb_vs";
+        (*j)["admm"]["split"] = {"velocity", "kinematics"};
+      });
+  const nlohmann::json by_flag =
+      SolveJson("solve " + split_acc + " --admm_split=velocity,kinematics");
+  EXPECT_EQ(by_flag, SolveJson("solve " + split_vel));
+  EXPECT_NE(by_flag, SolveJson("solve " + split_acc));
+  EXPECT_EQ(by_flag["method"], "teb_vs");
+
+  const std::string diff = EditedExample(
+      "examples/car_like_turn.json", "diff",
+      [](nlohmann::json* j) { (*j)["robot"]["kinematics"] = "diff_drive"; });
+  const nlohmann::json diff_by_flag =
+      SolveJson("solve examples/car_like_turn.json --kinematics=diff_drive");
+  EXPECT_EQ(diff_by_flag, SolveJson("solve " + diff));
+  EXPECT_NE(diff_by_flag, SolveJson("solve examples/car_like_turn.json"));
+
+  const std::string paper =
+      EditedExample("examples/obstacles.json", "paper", [](nlohmann::json* j) {
+        (*j)["method"] = "teb_vs";
+        (*j)["admm"]["preset"] = "paper";
+      });
+  EXPECT_EQ(SolveJson("solve examples/obstacles.json --method=teb_vs "
+                      "--admm_preset=paper"),
+            SolveJson("solve " + paper));
+  EXPECT_EQ(SolveJson("solve " + paper + " --method=teb")["method"], "teb");
+}
+
+TEST(Cli, BadNameOptionFlagsNameTheAllowedValues) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"--kinematics=tank",
+       "tebvs: --kinematics: expected one of diff_drive, car_like, omni, got "
+       "'tank'\n"},
+      {"--admm_preset=fast",
+       "tebvs: --admm_preset: expected paper, got 'fast'\n"},
+      {"--admm_split=velocity,speed",
+       "tebvs: --admm_split: expected a constraint family (velocity, "
+       "angular_velocity, acceleration, angular_acceleration, clearance, "
+       "dynamic_clearance, turning_radius, forward_drive, kinematics), got "
+       "'speed'\n"},
+      // The footprint is an object: set in the file only.
+      {"--footprint_type=circle",
+       "tebvs: unknown flag --footprint_type (see tebvs --help)\n"},
+  };
+  for (const auto& [flag, message] : cases) {
+    const ProgramRun r =
+        Tebvs(std::string("solve examples/straight.json ") + flag);
+    EXPECT_EQ(r.exit_code, 2) << flag;
+    EXPECT_EQ(r.err, message);
+  }
+  const ProgramRun sim = Tebvs("simulate --out_dir /nonexistent --method=teb");
+  EXPECT_EQ(sim.exit_code, 2);
+  EXPECT_EQ(sim.err,
+            "tebvs: --method: tebvs simulate runs the planners of --planners "
+            "(or the scenario's list)\n");
+}
+
+// `tebvs params` and --help list the name options: text rows, JSON with the
+// allowed values, help lines (a row without a flag has no "--").
+TEST(Cli, ParamsListsTheNameOptions) {
+  const ProgramRun text = Tebvs("params");
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  for (const char* row :
+       {"\nmethod\tenum\tteb\tteb or teb_vs\t/method\t",
+        "\nkinematics\tenum\tdiff_drive\tone of diff_drive, car_like, "
+        "omni\t/robot/kinematics\t",
+        "\nfootprint_type\tenum\tpoint\tone of point, circle, two_circles, "
+        "line, polygon\t/robot/footprint/type\t",
+        "\nadmm_preset\tenum\tnone\tpaper\t/admm/preset\t",
+        "\nadmm_split\tlist\tnone\tany of velocity, angular_velocity, "
+        "acceleration, angular_acceleration, clearance, dynamic_clearance, "
+        "turning_radius, forward_drive, kinematics\t/admm/split\t"})
+    EXPECT_NE(text.out.find(row), std::string::npos) << row;
+  const ProgramRun json = Tebvs("params --json");
+  ASSERT_EQ(json.exit_code, 0) << json.err;
+  const nlohmann::json all = nlohmann::json::parse(json.out);
+  int seen = 0;
+  for (const auto& p : all) {
+    if (p["name"] == "kinematics") {
+      ++seen;
+      EXPECT_EQ(p["type"], "enum");
+      EXPECT_EQ(p["default"], "diff_drive");
+      EXPECT_EQ(p["values"],
+                nlohmann::json::array({"diff_drive", "car_like", "omni"}));
+      EXPECT_EQ(p["flag"], true);
+      EXPECT_EQ(p["path"], "/robot/kinematics");
+    }
+    if (p["name"] == "admm_split") {
+      ++seen;
+      EXPECT_EQ(p["type"], "list");
+      EXPECT_EQ(p["default"], nlohmann::json::array());
+      EXPECT_EQ(p["values"].size(), 9u);
+    }
+    if (p["name"] == "admm_preset") {
+      ++seen;
+      EXPECT_TRUE(p["default"].is_null());
+    }
+    if (p["name"] == "footprint_type") {
+      ++seen;
+      EXPECT_EQ(p["flag"], false);
+    }
+  }
+  EXPECT_EQ(seen, 4);
+  const ProgramRun help = Tebvs("--help");
+  EXPECT_NE(help.out.find("\n  --kinematics (enum) default diff_drive, one of "
+                          "diff_drive, car_like, omni: "),
+            std::string::npos);
+  EXPECT_NE(help.out.find("\n  footprint_type (enum) default point, one of "),
+            std::string::npos);
+  EXPECT_NE(help.out.find("\n  --admm_split (list) default none, any of "
+                          "velocity, "),
+            std::string::npos);
 }
 
 }  // namespace

@@ -89,6 +89,20 @@ TEST(SweepGrid, BadSpacesAreRejectedWithTheirReason) {
       {"dt_ref=0.2;dt_ref=0.3", "--grid: 'dt_ref' given twice"},
       {"dt_ref=1:2",
        "--grid: dt_ref: expected a value or start:step:end, got '1:2'"},
+      // Name options are not axes (docs/sweeps.md).
+      {"kinematics=diff_drive,omni",
+       "--grid: 'kinematics' is a name option (one of diff_drive, car_like, "
+       "omni), not a sweep axis: set it in the problem files, one sweep per "
+       "value (docs/sweeps.md)"},
+      {"method=teb",
+       "--grid: 'method' is a name option (teb or teb_vs), not a sweep axis: "
+       "use --methods"},
+      {"admm_split",
+       "--grid: 'admm_split' is a name option (any of velocity, "
+       "angular_velocity, acceleration, angular_acceleration, clearance, "
+       "dynamic_clearance, turning_radius, forward_drive, kinematics), not a "
+       "sweep axis: set it in the problem files, one sweep per value "
+       "(docs/sweeps.md)"},
   };
   for (const auto& [grid, message] : cases) {
     StatusOr<std::vector<SweepAxis>> axes = ParseGrid(grid, false);

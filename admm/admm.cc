@@ -194,11 +194,14 @@ BandedLmOptions XStepOptions(const BandedLmOptions& lm,
   return x_step;
 }
 
-// Appends an x-step's LM steps, marked with the round, to the plan's history.
-void AppendSteps(int round, std::vector<SolverIteration>* steps,
+// Appends an x-step's LM steps, marked with the round and the ADMM iteration,
+// to the plan's history.
+void AppendSteps(int round, int admm_iteration,
+                 std::vector<SolverIteration>* steps,
                  std::vector<SolverIteration>* history) {
   for (SolverIteration& step : *steps) {
     step.round = round;
+    step.admm_iteration = admm_iteration;
     history->push_back(step);
   }
 }
@@ -294,7 +297,9 @@ RoundSummary AdmmCoordinator::SolveRound(const Round& round, Result* result) {
     BandedLmSummary s = problem->MakeBandedSolver().Solve(XStepOptions(
         round.lm, options_, fixed_rho_, radius_, time_left, spent));
     out.trials += s.iterations;
-    AppendSteps(round.index, &s.history, &result->solver_history);
+    out.successful_steps += s.successful_steps;
+    AppendSteps(round.index, iterations_ + 1, &s.history,
+                &result->solver_history);
     radius_ = std::max(s.final_trust_region_radius,
                        round.lm.initial_trust_region_radius);
     if (s.termination == BandedLmSummary::Termination::kFailure) {

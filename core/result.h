@@ -76,7 +76,11 @@ struct PlanStats {
   int poses = 0;
   double solve_time_ms = 0.0;
   int outer_iterations = 0;
+  // Levenberg-Marquardt steps tried, accepted or rejected, over every round
+  // and x-step (one row each in Result::solver_history). ceres::Solve: its
+  // Summary::iterations without iteration 0, the starting point.
   int ceres_iterations = 0;
+  int successful_steps = 0;  // of them accepted (g2o's iterations)
   int admm_iterations = 0;
   int problem_builds = 0;
   std::map<std::string, double>
@@ -103,6 +107,9 @@ struct SolverIteration {
   double step_norm = 0.0;            // |step| in the band's unknowns
   double trust_region_radius = 0.0;  // the radius the step was taken with
   bool step_is_successful = false;   // accepted
+  // TEB-VS: the ADMM iteration whose x-step this is (1-based, counted over
+  // the plan as admm_history's); 0 for classic rounds.
+  int admm_iteration = 0;
 };
 
 struct Result {
@@ -118,8 +125,8 @@ struct Result {
   Violations violations;
   PlanStats stats;
   std::vector<AdmmIteration> admm_history;
-  // Every LM step of the banded solver (classic TEB, TEB-VS's x-steps; not
-  // ceres::Solve's), in order.
+  // Every LM step of every round (classic TEB with either solver, TEB-VS's
+  // x-steps), in order; the result JSON's "solver_history".
   std::vector<SolverIteration> solver_history;
   std::vector<std::string> warnings;
 };

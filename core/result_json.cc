@@ -23,6 +23,23 @@ void CommandJson(const Result& r, nlohmann::ordered_json* j) {
   }
 }
 
+// One object per LM step (core/result.h, SolverIteration).
+nlohmann::ordered_json SolverHistoryJson(const Result& r) {
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
+  for (const SolverIteration& s : r.solver_history) {
+    nlohmann::ordered_json row = {{"round", s.round},
+                                  {"iteration", s.iteration}};
+    if (s.admm_iteration > 0) row["admm_iteration"] = s.admm_iteration;
+    row["cost"] = s.cost;
+    row["cost_change"] = s.cost_change;
+    row["step_norm"] = s.step_norm;
+    row["trust_region_radius"] = s.trust_region_radius;
+    row["step_is_successful"] = s.step_is_successful;
+    out.push_back(std::move(row));
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string ResultToJson(const Result& r, int indent) {
@@ -58,6 +75,7 @@ std::string ResultToJson(const Result& r, int indent) {
                 {"solve_time_ms", s.solve_time_ms},
                 {"outer_iterations", s.outer_iterations},
                 {"ceres_iterations", s.ceres_iterations},
+                {"successful_steps", s.successful_steps},
                 {"admm_iterations", s.admm_iterations},
                 {"problem_builds", s.problem_builds},
                 {"cost", std::move(cost)}};
@@ -72,6 +90,7 @@ std::string ResultToJson(const Result& r, int indent) {
                     {"ceres_iterations", h.ceres_iterations}});
   }
   j["admm_history"] = std::move(hist);
+  j["solver_history"] = SolverHistoryJson(r);
   if (!r.warnings.empty()) j["warnings"] = r.warnings;
   return j.dump(indent) + "\n";
 }

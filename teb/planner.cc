@@ -356,6 +356,7 @@ RoundLoop::Outcome RoundLoop::Run() {
     Prepare(round);
     const RoundSummary summary = Solve(round);
     result_->stats.ceres_iterations += summary.trials;
+    result_->stats.successful_steps += summary.successful_steps;
     if (!summary.message.empty()) result_->message = summary.message;
     out.last = summary.termination;
     ++result_->stats.outer_iterations;

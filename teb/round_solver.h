@@ -28,8 +28,11 @@ enum class RoundTermination {
 
 struct RoundSummary {
   RoundTermination termination = RoundTermination::kIterationLimit;
-  int trials = 0;       // LM steps tried, as stats.ceres_iterations counts them
-  std::string message;  // why it failed
+  // LM steps tried, accepted or rejected (stats.ceres_iterations): the rows
+  // the round added to Result::solver_history.
+  int trials = 0;
+  int successful_steps = 0;  // of them accepted (stats.successful_steps)
+  std::string message;       // why it failed
 };
 
 // One round's problem and limits.

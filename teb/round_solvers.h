@@ -38,6 +38,11 @@ class CeresRoundSolver : public ClassicRoundSolver {
 // The summary of a banded LM solve as a round's (time_limit -> kTimeLimit).
 RoundSummary FromBandedLm(const BandedLmSummary& s);
 
+// ceres::Solve's per-iteration records as Result::solver_history rows of
+// round `round` (teb/round_solvers.cc says how they map).
+std::vector<SolverIteration> FromCeresIterations(
+    int round, const std::vector<ceres::IterationSummary>& iterations);
+
 }  // namespace tebvs
 
 #endif  // TEBVS_TEB_ROUND_SOLVERS_H_

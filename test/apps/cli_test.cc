@@ -468,4 +468,31 @@ TEST(Cli, ParamsListsTheNameOptions) {
             std::string::npos);
 }
 
+// `tebvs solve` writes every LM step: as many as stats.ceres_iterations, the
+// accepted ones stats.successful_steps, TEB-VS's marked with their ADMM
+// iteration.
+TEST(Cli, SolveWritesTheSolverHistory) {
+  for (const char* method : {"teb", "teb_vs"}) {
+    const nlohmann::json j = SolveJson(
+        std::string("solve examples/paper_case.json --method=") + method);
+    const nlohmann::json& h = j["solver_history"];
+    ASSERT_TRUE(h.is_array()) << method;
+    EXPECT_GT(h.size(), 0u);
+    EXPECT_EQ(h.size(), j["stats"]["ceres_iterations"].get<size_t>());
+    size_t accepted = 0, marked = 0;
+    for (const auto& s : h) {
+      accepted += s["step_is_successful"].get<bool>() ? 1 : 0;
+      marked += s.contains("admm_iteration") ? 1 : 0;
+    }
+    EXPECT_EQ(accepted, j["stats"]["successful_steps"].get<size_t>());
+    // TEB-VS's classic first round has no ADMM iteration.
+    if (std::string(method) == "teb") {
+      EXPECT_EQ(marked, 0u);
+    } else {
+      EXPECT_GT(marked, 0u);
+      EXPECT_EQ(h.back()["admm_iteration"], j["stats"]["admm_iterations"]);
+    }
+  }
+}
+
 }  // namespace

@@ -126,6 +126,38 @@ TEST(ResultToJson, WritesTheSpecFields) {
   EXPECT_TRUE(j["admm_history"].is_array());
 }
 
+// solver_history: one object per LM step, every field written back as set;
+// admm_iteration only for TEB-VS's x-steps.
+TEST(ResultToJson, SolverHistoryRoundTrips) {
+  Result r;
+  r.stats.ceres_iterations = 3;
+  r.stats.successful_steps = 2;
+  r.solver_history = {{0, 1, 12.5, 2.5, 0.75, 1.0, true, 0},
+                      {0, 2, 12.5, 0.0, 0.125, 3.0, false, 0},
+                      {1, 1, 9.25, 3.25, 0.5, 1.5, true, 4}};
+  const nlohmann::json j = nlohmann::json::parse(ResultToJson(r));
+  EXPECT_EQ(j["stats"]["ceres_iterations"], 3);
+  EXPECT_EQ(j["stats"]["successful_steps"], 2);
+  const nlohmann::json& h = j["solver_history"];
+  ASSERT_TRUE(h.is_array());
+  ASSERT_EQ(h.size(), r.solver_history.size());
+  for (size_t k = 0; k < h.size(); ++k) {
+    const SolverIteration& s = r.solver_history[k];
+    EXPECT_EQ(h[k]["round"], s.round);
+    EXPECT_EQ(h[k]["iteration"], s.iteration);
+    EXPECT_EQ(h[k].value("admm_iteration", 0), s.admm_iteration);
+    EXPECT_EQ(h[k]["cost"], s.cost);
+    EXPECT_EQ(h[k]["cost_change"], s.cost_change);
+    EXPECT_EQ(h[k]["step_norm"], s.step_norm);
+    EXPECT_EQ(h[k]["trust_region_radius"], s.trust_region_radius);
+    EXPECT_EQ(h[k]["step_is_successful"], s.step_is_successful);
+  }
+  EXPECT_FALSE(h[0].contains("admm_iteration"));
+  EXPECT_EQ(h[2]["admm_iteration"], 4);
+  EXPECT_TRUE(
+      nlohmann::json::parse(ResultToJson(Result()))["solver_history"].empty());
+}
+
 TEST(WriteFileAtomically, WritesWholeFileOrNothing) {
   const std::string path = ::testing::TempDir() + "/tebvs_atomic.json";
   ASSERT_TRUE(WriteFileAtomically(path, "{}\n").ok());

@@ -46,6 +46,8 @@ TEST(RoundSolvers, ClassicPlanCarriesEveryStep) {
   ASSERT_TRUE(r.ok());
   const std::vector<SolverIteration>& h = r->solver_history;
   ASSERT_EQ(static_cast<int>(h.size()), r->stats.ceres_iterations);
+  EXPECT_GT(r->stats.successful_steps, 0);
+  EXPECT_LE(r->stats.successful_steps, r->stats.ceres_iterations);
   int accepted = 0;
   const SolverIteration* last_accepted = nullptr;
   for (size_t k = 0; k < h.size(); ++k) {
@@ -64,6 +66,8 @@ TEST(RoundSolvers, ClassicPlanCarriesEveryStep) {
     }
   }
   EXPECT_GT(accepted, 0);
+  EXPECT_EQ(accepted, r->stats.successful_steps);
+  for (const SolverIteration& s : h) EXPECT_EQ(s.admm_iteration, 0);
   ASSERT_NE(last_accepted, nullptr);
   double total = 0.0;
   for (const auto& [term, cost] : r->stats.cost) total += cost;
@@ -78,18 +82,86 @@ TEST(RoundSolvers, TebVsRecordsItsXSteps) {
   EXPECT_EQ(static_cast<int>(r->solver_history.size()),
             r->stats.ceres_iterations);
   EXPECT_FALSE(r->admm_history.empty());
+  // Each x-step's trials are marked with their ADMM iteration, and add up to
+  // the iteration's own count.
+  int successful = 0;
+  for (const AdmmIteration& a : r->admm_history) {
+    int rows = 0;
+    for (const SolverIteration& s : r->solver_history)
+      rows += s.admm_iteration == a.iteration ? 1 : 0;
+    EXPECT_EQ(rows, a.ceres_iterations) << a.iteration;
+  }
+  for (const SolverIteration& s : r->solver_history) {
+    EXPECT_GE(s.admm_iteration, 0);
+    EXPECT_LE(s.admm_iteration, r->stats.admm_iterations);
+    successful += s.step_is_successful ? 1 : 0;
+  }
+  EXPECT_EQ(successful, r->stats.successful_steps);
 }
 
-// ceres::Solve leaves no per-step record; its trials are still counted.
-TEST(RoundSolvers, CeresSolveCountsTrials) {
+// ceres::Solve's steps are recorded as the banded LM's: one row per trial
+// after Ceres's iteration 0 (the starting point), counted the same way.
+TEST(RoundSolvers, CeresSolveRecordsAndCountsItsTrials) {
   Problem p = PaperCase();
   SolverSettings settings;
   settings.banded_solver = false;
   StatusOr<Result> r = Planner(settings).Plan(p);
   ASSERT_TRUE(r.ok());
-  EXPECT_GT(r->stats.ceres_iterations, 0);
-  EXPECT_TRUE(r->solver_history.empty());
   EXPECT_NE(r->status, PlanStatus::kFailed);
+  EXPECT_GT(r->stats.ceres_iterations, 0);
+  ASSERT_EQ(static_cast<int>(r->solver_history.size()),
+            r->stats.ceres_iterations);
+  int successful = 0;
+  for (const SolverIteration& s : r->solver_history) {
+    EXPECT_GE(s.iteration, 1);
+    EXPECT_GT(s.trust_region_radius, 0.0);
+    successful += s.step_is_successful ? 1 : 0;
+    if (!s.step_is_successful) {
+      EXPECT_EQ(s.cost_change, 0.0);
+    }
+  }
+  EXPECT_EQ(successful, r->stats.successful_steps);
+  EXPECT_EQ(r->solver_history[0].round, 0);
+  EXPECT_EQ(r->solver_history[0].iteration, 1);
+  EXPECT_EQ(r->solver_history[0].trust_region_radius,
+            p.config.solver.initial_trust_region_radius);
+}
+
+// Ceres's iteration list as records, by hand: iteration 0 dropped, the radius
+// of each trial the one before it, rejected steps without a cost change.
+TEST(RoundSolvers, CeresIterationsMapOntoTheRecord) {
+  std::vector<ceres::IterationSummary> its(3);
+  its[0].iteration = 0;
+  its[0].cost = 10;
+  its[0].trust_region_radius = 1.0;
+  its[0].step_is_successful = true;
+  its[1].iteration = 1;
+  its[1].cost = 10;
+  its[1].cost_change = -2;
+  its[1].step_norm = 0.5;
+  its[1].trust_region_radius = 0.5;
+  its[1].step_is_successful = false;
+  its[2].iteration = 2;
+  its[2].cost = 7;
+  its[2].cost_change = 3;
+  its[2].step_norm = 0.25;
+  its[2].trust_region_radius = 1.5;
+  its[2].step_is_successful = true;
+  const std::vector<SolverIteration> h = FromCeresIterations(2, its);
+  ASSERT_EQ(h.size(), 2u);
+  EXPECT_EQ(h[0].round, 2);
+  EXPECT_EQ(h[0].iteration, 1);
+  EXPECT_EQ(h[0].cost, 10);
+  EXPECT_EQ(h[0].cost_change, 0);
+  EXPECT_EQ(h[0].step_norm, 0.5);
+  EXPECT_EQ(h[0].trust_region_radius, 1.0);
+  EXPECT_FALSE(h[0].step_is_successful);
+  EXPECT_EQ(h[1].iteration, 2);
+  EXPECT_EQ(h[1].cost, 7);
+  EXPECT_EQ(h[1].cost_change, 3);
+  EXPECT_EQ(h[1].trust_region_radius, 0.5);
+  EXPECT_TRUE(h[1].step_is_successful);
+  EXPECT_TRUE(FromCeresIterations(0, {its[0]}).empty());
 }
 
 }  // namespace
@@ -106,12 +178,21 @@ TEST(RoundSolvers, SettingsFromTheProblemUnlessThePlannerFixesThem) {
       "robot": {"max_vel_x": 0.5}, "solver": {"banded_solver": false}})");
   ASSERT_TRUE(p.ok()) << p.status().message();
   EXPECT_FALSE(p->config.solver.banded_solver);
-  StatusOr<Result> ceres = Planner().Plan(*p);  // ceres::Solve: no steps kept
+  StatusOr<Result> ceres = Planner().Plan(*p);  // ceres::Solve
   ASSERT_TRUE(ceres.ok());
-  EXPECT_TRUE(ceres->solver_history.empty());
   StatusOr<Result> fixed = Planner(SolverSettings()).Plan(*p);  // banded LM
   ASSERT_TRUE(fixed.ok());
-  EXPECT_FALSE(fixed->solver_history.empty());
+  // Both record their steps; which solver ran shows in the costs along the
+  // way (sparse Cholesky and the banded one round differently, and Ceres
+  // drops the step that meets its function tolerance).
+  auto costs = [](const Result& r) {
+    std::vector<double> c;
+    for (const SolverIteration& s : r.solver_history) c.push_back(s.cost);
+    return c;
+  };
+  ASSERT_FALSE(ceres->solver_history.empty());
+  ASSERT_FALSE(fixed->solver_history.empty());
+  EXPECT_NE(costs(*ceres), costs(*fixed));
   StatusOr<Problem> bad = ParseProblem(R"({
       "start": {"x": 0, "y": 0, "theta": 0}, "goal": {"x": 2, "y": 0, "theta": 0},
       "robot": {"max_vel_x": 0.5}, "solver": {"min_lm_diagonal": 0}})");

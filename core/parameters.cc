@@ -95,11 +95,19 @@ const std::vector<ParamInfo>& Parameters() {
   return table;
 }
 
-const ParamInfo* FindParameter(std::string_view name) {
-  for (const ParamInfo& p : Parameters()) {
-    if (name == p.name) return &p;
+namespace {
+// The row of `rows` named `name`, or null.
+template <typename Row>
+const Row* FindByName(const std::vector<Row>& rows, std::string_view name) {
+  for (const Row& r : rows) {
+    if (name == r.name) return &r;
   }
   return nullptr;
+}
+}  // namespace
+
+const ParamInfo* FindParameter(std::string_view name) {
+  return FindByName(Parameters(), name);
 }
 
 const ParamInfo* FindParameter(std::string_view section,
@@ -277,10 +285,7 @@ const std::vector<ChoiceInfo>& Choices() {
 }
 
 const ChoiceInfo* FindChoice(std::string_view name) {
-  for (const ChoiceInfo& c : Choices()) {
-    if (name == c.name) return &c;
-  }
-  return nullptr;
+  return FindByName(Choices(), name);
 }
 
 }  // namespace tebvs

@@ -34,8 +34,11 @@ DEFINE_int32(threads, 0,
 DEFINE_string(shard, "", "sweep: run only part i of n (i/n, 0 <= i < n)");
 DEFINE_string(by, "", "sweep-summary: group rows by these parameters");
 DEFINE_string(metric, "solve_time_ms",
-              "sweep-summary: the metric that picks the best setting and is "
-              "plotted");
+              "sweep-summary: the objectives, name[:min|max][,...]; the first "
+              "picks the best setting and is plotted");
+DEFINE_string(baseline, "",
+              "sweep-summary: divide each row's objectives by those of its "
+              "problem at this setting, name=value[;name=value]");
 DEFINE_string(admm_svg, "",
               "solve: draw the ADMM history (residuals, tolerances, rho) "
               "here");
@@ -329,8 +332,15 @@ constexpr CommandFlag kCommandFlags[] = {
     {"--shard (string) default \"\"", "run only part i of n (i/n)", "sweep"},
     {"--by (string)", "group rows by these parameters (required)",
      "sweep-summary"},
-    {"--metric (string) default solve_time_ms",
-     "the metric that picks the best setting and is plotted", "sweep-summary"},
+    {"--metric (string) default solve_time_ms (scenarios: time_s)",
+     "objectives name[:min|max][,...] (default max for feasible, reached, "
+     "min_clearance_m); the first picks the best among the successful rows "
+     "and is plotted",
+     "sweep-summary"},
+    {"--baseline (string) default \"\"",
+     "name=value[;name=value]: objectives as ratios to each problem's row at "
+     "this setting",
+     "sweep-summary"},
     {"--json (bool) default false", "print the parameters as JSON", "params"},
 };
 
@@ -383,9 +393,12 @@ std::string HelpText(const std::string& command) {
        "(with --random:\n"
     << "      name=lo:hi or name for its declared range). docs/sweeps.md.\n"
     << "  tebvs sweep-summary FILE... --by=PARAM[,PARAM] "
-       "[--metric=solve_time_ms] [--svg=PLOT.svg]\n"
+       "[--metric=NAME[:min|max][,...]]\n"
+    << "        [--baseline=PARAM=VALUE] [--svg=PLOT.svg]\n"
     << "      Mean and spread of the metrics per method and setting, the best "
-       "marked.\n"
+       "among the\n"
+    << "      successful rows marked; --svg: a line plot (one --by) or "
+       "heatmaps (two).\n"
     << "  tebvs --help | tebvs solve --help\n\n"
     << "Exit codes: 0 a result was written (its status says how good it is), 2 "
        "invalid input\n"

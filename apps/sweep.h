@@ -122,28 +122,7 @@ StatusOr<RowTable> ReadRows(const std::string& path);
 // start "line N: ".
 StatusOr<RowTable> ParseRows(const std::string& text, bool jsonl);
 
-// sweep-summary: rows grouped by method and the values of `by`; per group the
-// count, mean and standard deviation of each metric.
-struct SummaryGroup {
-  std::string method;
-  std::vector<std::string> by_values;
-  int count = 0;
-  std::map<std::string, double> mean, stddev;  // by metric
-};
-StatusOr<std::vector<SummaryGroup>> Summarize(
-    const RowTable& table, const std::vector<std::string>& by);
-
-// The summary as a Markdown table, the best group (lowest mean of `metric`)
-// marked with "*".
-std::string SummaryTable(const std::vector<SummaryGroup>& groups,
-                         const std::vector<std::string>& by,
-                         const std::string& metric);
-
-// An SVG plot of the mean of `metric` against the first `by` parameter, one
-// line per method (other `by` parameters are averaged over), with axes, units
-// from the column name and a legend.
-std::string SummarySvg(const RowTable& table, const std::string& by,
-                       const std::string& metric);
+// sweep-summary's groups, best, table and plots: apps/sweep_summary.h.
 
 }  // namespace tebvs::app
 

@@ -27,6 +27,7 @@
 #include "admm/admm.h"
 #include "apps/flags.h"
 #include "apps/sweep.h"
+#include "apps/sweep_summary.h"
 #include "collision/occupancy_map.h"
 #include "core/file_io.h"
 #include "core/problem_json.h"
@@ -387,35 +388,31 @@ int RunSweep(const std::vector<std::string>& inputs) {
   return kExitOk;
 }
 
-int RunSweepSummary(const std::vector<std::string>& inputs) {
-  if (inputs.empty())
-    return Usage("sweep-summary needs the sweep output files");
-  const std::string by_text = FlagString("by");
-  if (by_text.empty()) return Usage("sweep-summary needs --by=PARAM[,PARAM]");
-  std::vector<std::string> by;
-  std::string cur;
-  for (size_t i = 0; i <= by_text.size(); ++i) {
-    if (i == by_text.size() || by_text[i] == ',') {
-      by.push_back(cur);
-      cur.clear();
+namespace {
+
+// "a,b" as {"a", "b"}.
+std::vector<std::string> SplitList(const std::string& text) {
+  std::vector<std::string> out(1);
+  for (char c : text) {
+    if (c == ',') {
+      out.emplace_back();
     } else {
-      cur += by_text[i];
+      out.back() += c;
     }
   }
-  const std::string svg = FlagString("svg");
-  if (!svg.empty()) {
-    if (Status s = CheckOutputPath(svg, inputs).status(); !s.ok())
-      return OutputError("--svg", s);
-  }
-  // Shards merge: rows of every file, duplicates (the same key) once.
+  return out;
+}
+
+// The rows of every file, rows with the same key once (shards merge).
+StatusOr<RowTable> MergeRows(const std::vector<std::string>& inputs) {
   RowTable merged;
   std::set<std::string> keys;
   for (const std::string& f : inputs) {
     StatusOr<RowTable> t = ReadRows(f);
-    if (!t.ok()) return Usage(t.status().message());
+    if (!t.ok()) return t.status();
     if (merged.columns.empty()) merged.columns = t->columns;
     if (t->columns != merged.columns)
-      return Usage(f + ": other columns than " + inputs[0]);
+      return InvalidArgumentError(f + ": other columns than " + inputs[0]);
     const auto key_col =
         std::find(t->columns.begin(), t->columns.end(), "key") -
         t->columns.begin();
@@ -426,22 +423,65 @@ int RunSweepSummary(const std::vector<std::string>& inputs) {
       merged.rows.push_back(std::move(row));
     }
   }
+  return merged;
+}
+
+// --by, --metric and --baseline as summary options for `rows`.
+StatusOr<SummaryOptions> SummaryFlags(const RowTable& rows) {
+  SummaryOptions o;
+  o.by = SplitList(FlagString("by"));
+  for (const std::string& b : o.by)
+    if (b.empty())
+      return InvalidArgumentError("--by: expected PARAM[,PARAM], got '" +
+                                  FlagString("by") + "'");
   // Scenario rows (closed-loop runs) default to the time of the run.
-  const bool scenario_rows =
-      std::find(merged.columns.begin(), merged.columns.end(), "reached") !=
-      merged.columns.end();
+  const bool scenario_rows = std::find(rows.columns.begin(), rows.columns.end(),
+                                       "reached") != rows.columns.end();
   const std::string metric = FlagWasSet("metric") || !scenario_rows
                                  ? FlagString("metric")
                                  : std::string("time_s");
-  const std::vector<std::string>& known =
-      scenario_rows ? ScenarioMetricNames() : MetricNames();
-  if (std::find(known.begin(), known.end(), metric) == known.end())
-    return Usage("--metric: unknown metric '" + ClipForMessage(metric) + "'");
-  StatusOr<std::vector<SummaryGroup>> groups = Summarize(merged, by);
-  if (!groups.ok()) return Usage(groups.status().message());
-  std::cout << SummaryTable(*groups, by, metric);
+  StatusOr<std::vector<Objective>> objectives = ParseObjectives(
+      metric, scenario_rows ? ScenarioMetricNames() : MetricNames());
+  if (!objectives.ok()) return objectives.status();
+  o.objectives = std::move(objectives).value();
+  if (!FlagString("baseline").empty()) {
+    StatusOr<std::map<std::string, std::string>> b =
+        ParseBaseline(FlagString("baseline"));
+    if (!b.ok()) return b.status();
+    o.baseline = std::move(b).value();
+  }
+  return o;
+}
+
+}  // namespace
+
+int RunSweepSummary(const std::vector<std::string>& inputs) {
+  if (inputs.empty())
+    return Usage("sweep-summary needs the sweep output files");
+  if (FlagString("by").empty())
+    return Usage("sweep-summary needs --by=PARAM[,PARAM]");
+  const std::string svg = FlagString("svg");
+  const size_t by_count = SplitList(FlagString("by")).size();
+  if (!svg.empty() && by_count > 2)
+    return Usage(
+        "--svg: plots one --by parameter (lines) or two (heatmaps), "
+        "got " +
+        std::to_string(by_count));
   if (!svg.empty()) {
-    if (Status s = WriteFileAtomically(svg, SummarySvg(merged, by[0], metric));
+    if (Status s = CheckOutputPath(svg, inputs).status(); !s.ok())
+      return OutputError("--svg", s);
+  }
+  StatusOr<RowTable> merged = MergeRows(inputs);
+  if (!merged.ok()) return Usage(merged.status().message());
+  StatusOr<SummaryOptions> options = SummaryFlags(*merged);
+  if (!options.ok()) return Usage(options.status().message());
+  StatusOr<std::vector<SummaryGroup>> groups = Summarize(*merged, *options);
+  if (!groups.ok()) return Usage(groups.status().message());
+  const std::string title = SummaryTitle(*merged, *options, *groups);
+  std::cout << SummaryTable(*groups, *options, title);
+  if (!svg.empty()) {
+    if (Status s =
+            WriteFileAtomically(svg, SummarySvg(*groups, *options, title));
         !s.ok()) {
       std::cerr << "tebvs: " << s.message() << "\n";
       return 1;

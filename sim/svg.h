@@ -20,24 +20,40 @@ class SvgPlot {
     std::string title;
     std::string x_label;  // with the unit, e.g. "x [m]"
     std::string y_label;
+    // Tick positions (data units) with their labels, instead of the automatic
+    // ones: categories, or a logarithmic axis drawn on log10 of the values.
+    std::vector<std::pair<double, std::string>> x_ticks, y_ticks;
   };
   // The data range shown (widened to keep equal aspect, never degenerate).
   SvgPlot(const Options& options, double x0, double x1, double y0, double y1);
 
   void Polyline(const std::vector<Vec2>& points, const std::string& color,
-                double stroke_width = 2.0, const std::string& dash = "");
+                double stroke_width = 2.0, const std::string& dash = "",
+                const std::string& attributes = "");
   void Polygon(const std::vector<Vec2>& points, const std::string& fill,
                const std::string& stroke = "none");
-  void Rect(double x0, double y0, double x1, double y1,
-            const std::string& fill);
+  // `attributes` (raw, e.g. `class="cell"`) are added to the element.
+  void Rect(double x0, double y0, double x1, double y1, const std::string& fill,
+            const std::string& attributes = "");
+  // Text centred at `p` (data units), escaped; `attributes` as for Rect.
+  void Text(const Vec2& p, const std::string& text,
+            const std::string& attributes = "");
+  // A vertical bar from (x, lo) to (x, hi) with short caps.
+  void ErrorBar(double x, double lo, double hi, const std::string& color);
   // A circle of radius `r` in data units (x scale).
   void Circle(const Vec2& centre, double r, const std::string& fill,
               const std::string& stroke = "none");
   // A dot of `r_px` pixels, and a pose arrow `length` data units long.
   void Dot(const Vec2& p, double r_px, const std::string& fill);
+  // An unfilled circle of `r_px` pixels (a marker around a point).
+  void Ring(const Vec2& p, double r_px, const std::string& stroke,
+            const std::string& attributes = "");
   void Arrow(const Pose2& p, double length, const std::string& color);
+  // A legend entry drawn as a line (series, limits), or as a filled box
+  // (areas: obstacles, map cells). Legend texts have class="legend".
   void Legend(const std::string& label, const std::string& color,
               const std::string& dash = "");
+  void LegendBox(const std::string& label, const std::string& fill);
 
   // The plot as an SVG group at vertical offset `y` in the document.
   std::string Render(double y) const;
@@ -52,12 +68,15 @@ class SvgPlot {
  private:
   double Px(double x) const;
   double Py(double y) const;
+  // The legend entries right of the axes (x = r) from y = t down.
+  std::string RenderLegend(double r, double t) const;
   Options options_;
   double x0_, x1_, y0_, y1_;
   double left_ = 70, right_ = 170, top_ = 34, bottom_ = 50;
   std::string body_;
   struct Entry {
     std::string label, color, dash;
+    bool box = false;
   };
   std::vector<Entry> legend_;
 };

@@ -10,9 +10,11 @@
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <regex>
 #include <set>
 #include <sstream>
 
+#include "apps/sweep_summary.h"
 #include "test/apps/program_run.h"
 
 namespace tebvs::app {
@@ -223,7 +225,10 @@ TEST(SweepSummary, MeansAndSpreadsAgainstHandValues) {
     for (auto& row : r->rows) t.rows.push_back(row);
   }
   t.rows.pop_back();  // the duplicate (the command drops it by key)
-  StatusOr<std::vector<SummaryGroup>> g = Summarize(t, {"dt_ref"});
+  SummaryOptions options;
+  options.by = {"dt_ref"};
+  options.objectives = {{"duration_s", false}};
+  StatusOr<std::vector<SummaryGroup>> g = Summarize(t, options);
   ASSERT_TRUE(g.ok()) << g.status().message();
   ASSERT_EQ(g->size(), 3u);
   EXPECT_EQ((*g)[0].method, "teb");
@@ -236,8 +241,13 @@ TEST(SweepSummary, MeansAndSpreadsAgainstHandValues) {
   EXPECT_DOUBLE_EQ((*g)[1].stddev.at("solve_time_ms"), std::sqrt(8.0));
   EXPECT_EQ((*g)[2].method, "teb_vs");
   EXPECT_DOUBLE_EQ((*g)[2].stddev.at("duration_s"), 0.0);
-  const std::string table = SummaryTable(*g, {"dt_ref"}, "duration_s");
-  EXPECT_NE(table.find("| teb * | 0.3 | 2 | 8 (1.4) |"), std::string::npos)
+  const std::string title = SummaryTitle(t, options, *g);
+  EXPECT_EQ(title,
+            "duration_s (min) by dt_ref: 2 problems, 2 methods, 5 rows (0 "
+            "failed)");
+  const std::string table = SummaryTable(*g, options, title);
+  EXPECT_EQ(table.rfind("## " + title + "\n", 0), 0u) << table;
+  EXPECT_NE(table.find("| teb * | 0.3 | 2 | 0 | 8 (1.4) |"), std::string::npos)
       << table;
 
   // The command merges the shards (the duplicate once) and writes the plot.
@@ -252,7 +262,224 @@ TEST(SweepSummary, MeansAndSpreadsAgainstHandValues) {
   EXPECT_NE(plot.find(">teb</text>"), std::string::npos);  // legend
   EXPECT_NE(plot.find(">teb_vs</text>"), std::string::npos);
   EXPECT_NE(plot.find(">dt_ref</text>"), std::string::npos);  // x axis label
-  EXPECT_NE(plot.find("mean duration_s"), std::string::npos);
+  EXPECT_NE(plot.find("mean duration_s (min)"), std::string::npos);
+}
+
+// The "*" rows of a summary table: "method by-values..." of each.
+std::vector<std::string> BestRows(const std::string& table) {
+  std::vector<std::string> out;
+  std::istringstream in(table);
+  for (std::string line; std::getline(in, line);) {
+    const size_t star = line.find(" * |");
+    if (line.rfind("| ", 0) != 0 || star == std::string::npos) continue;
+    // "| teb * | 0.4 | ..." -> "teb 0.4"
+    const size_t next = line.find(" |", star + 5);
+    out.push_back(line.substr(2, star - 2) + " " +
+                  line.substr(star + 5, next - star - 5));
+  }
+  return out;
+}
+
+const char* kFeasibilityRows =
+    "job,key,problem,method,dt_ref,status,feasible,duration_s,solve_time_ms,"
+    "min_clearance_m\n"
+    "0,k0,p1,teb,0.2,converged,1,5,5,0.3\n"
+    "1,k1,p1,teb,0.3,converged,0,4,1,0.5\n"  // fastest, widest, infeasible
+    "2,k2,p1,teb,0.4,converged,1,6,3,0.2\n"
+    "3,k3,p1,teb,0.5,error,0,,,\n";
+
+// The best is chosen among the feasible rows, in each objective's direction;
+// the failed rows are counted.
+TEST(SweepSummary, BestIsFeasibleAndFollowsTheDirection) {
+  const std::string f = Write("summary_feasible.csv", kFeasibilityRows);
+  const std::pair<std::string, std::string> cases[] = {
+      {"solve_time_ms", "teb 0.4"},  // 0.3 is faster but infeasible
+      {"solve_time_ms:max", "teb 0.2"},
+      {"min_clearance_m", "teb 0.2"},  // larger is better by default
+      {"min_clearance_m:min", "teb 0.4"},
+      {"duration_s:max,solve_time_ms", "teb 0.4"},
+  };
+  for (const auto& [metric, best] : cases) {
+    const ProgramRun r =
+        Tebvs("sweep-summary " + f + " --by=dt_ref --metric=" + metric);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(BestRows(r.out), std::vector<std::string>{best}) << metric << "\n"
+                                                               << r.out;
+    EXPECT_NE(r.out.find("4 rows (2 failed)"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("| teb | 0.3 | 1 | 1 | - |"), std::string::npos)
+        << r.out;  // no objective value from an infeasible row
+  }
+  const ProgramRun r = Tebvs("sweep-summary " + f + " --by=dt_ref");
+  EXPECT_NE(r.out.find("min_clearance_m min |"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("| 0.2 |\n"), std::string::npos) << r.out;  // 0.4's
+}
+
+// --baseline: each problem's rows as ratios to its own baseline row, so that
+// a slow problem does not dominate the means.
+TEST(SweepSummary, BaselineNormalisesPerProblem) {
+  const std::string f =
+      Write("summary_baseline.csv",
+            "job,key,problem,method,dt_ref,status,feasible,solve_time_ms\n"
+            "0,k0,p1,teb,0.2,converged,1,100\n"
+            "1,k1,p2,teb,0.2,converged,1,1\n"
+            "2,k2,p1,teb,0.30,converged,1,200\n"
+            "3,k3,p2,teb,0.30,converged,1,4\n");
+  StatusOr<RowTable> t = ReadRows(f);
+  ASSERT_TRUE(t.ok());
+  SummaryOptions o;
+  o.by = {"dt_ref"};
+  o.objectives = {{"solve_time_ms", false}};
+  StatusOr<std::vector<SummaryGroup>> raw = Summarize(*t, o);
+  ASSERT_TRUE(raw.ok());
+  EXPECT_DOUBLE_EQ((*raw)[1].objective_mean.at("solve_time_ms"), 102.0);
+  o.baseline = {{"dt_ref", "0.2"}};
+  StatusOr<std::vector<SummaryGroup>> g = Summarize(*t, o);
+  ASSERT_TRUE(g.ok()) << g.status().message();
+  EXPECT_DOUBLE_EQ((*g)[0].objective_mean.at("solve_time_ms"), 1.0);
+  EXPECT_DOUBLE_EQ((*g)[1].objective_mean.at("solve_time_ms"), 3.0);
+  EXPECT_DOUBLE_EQ((*g)[1].objective_stddev.at("solve_time_ms"),
+                   std::sqrt(2.0));
+  for (const auto& [flag, message] :
+       std::vector<std::pair<std::string, std::string>>{
+           {"--baseline=dt_ref=0.7",
+            "tebvs: --baseline: no row has that setting\n"},
+           {"--baseline=problem=p1",
+            "tebvs: --baseline: 'problem' is not a swept parameter or "
+            "method\n"},
+           {"--baseline=dt_ref",
+            "tebvs: --baseline: expected "
+            "name=value[;name=value], got 'dt_ref'\n"},
+           {"--metric=solve_time_ms:up",
+            "tebvs: --metric: expected solve_time_ms:min or "
+            "solve_time_ms:max, got 'solve_time_ms:up'\n"},
+           {"--metric=bogus", "tebvs: --metric: unknown metric 'bogus'\n"}}) {
+    const std::string svg = ::testing::TempDir() + "/summary_bad.svg";
+    std::remove(svg.c_str());
+    const ProgramRun r =
+        Tebvs("sweep-summary " + f + " --by=dt_ref " + flag + " --svg=" + svg);
+    EXPECT_EQ(r.exit_code, 2) << flag;
+    EXPECT_EQ(r.err, message) << flag;
+    EXPECT_FALSE(Exists(svg)) << flag;
+  }
+}
+
+TEST(SweepSummary, GeometricValuesGetALogAxis) {
+  EXPECT_TRUE(GeometricValues({10, 50, 200}));
+  EXPECT_TRUE(GeometricValues({1000, 1, 10, 100}));
+  EXPECT_TRUE(GeometricValues({100, 1000}));
+  EXPECT_FALSE(GeometricValues({0.1, 0.2, 0.3}));
+  EXPECT_FALSE(GeometricValues({1, 5, 10, 15, 20}));
+  EXPECT_FALSE(GeometricValues({0, 10, 100}));
+}
+
+// The attributes of each `<TAG ...class="CLASS...` element of an SVG.
+std::vector<std::map<std::string, std::string>> Elements(
+    const std::string& svg, const std::string& tag, const std::string& cls) {
+  std::vector<std::map<std::string, std::string>> out;
+  const std::regex element("<" + tag + " [^>]*class=\"" + cls + "[^>]*>");
+  const std::regex attribute("([a-z-]+)=\"([^\"]*)\"");
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), element);
+       it != std::sregex_iterator(); ++it) {
+    std::map<std::string, std::string> attrs;
+    const std::string e = it->str();
+    for (auto a = std::sregex_iterator(e.begin(), e.end(), attribute);
+         a != std::sregex_iterator(); ++a)
+      attrs[(*a)[1]] = (*a)[2];
+    out.push_back(attrs);
+  }
+  return out;
+}
+
+// The legend texts of an SVG, in order.
+std::vector<std::string> LegendEntries(const std::string& svg) {
+  std::vector<std::string> out;
+  const std::regex legend("<text class=\"legend\"[^>]*>([^<]*)</text>");
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), legend);
+       it != std::sregex_iterator(); ++it)
+    out.push_back((*it)[1]);
+  return out;
+}
+
+// Two parameters: a heatmap per method, one cell per setting holding its
+// mean over the feasible rows, the best (feasible first) outlined.
+TEST(SweepSummary, TwoParametersMakeHeatmapsWithTheBestMarked) {
+  std::string text =
+      "job,key,problem,method,dt_ref,weight_kinematics_nh,status,feasible,"
+      "solve_time_ms\n";
+  int job = 0;
+  for (const char* method : {"teb", "teb_vs"})
+    for (const char* dt : {"0.2", "0.3"})
+      for (const char* w : {"10", "50", "200"})
+        for (const char* p : {"p1", "p2"}) {
+          const std::string k = std::to_string(job);
+          // The time: 10 * dt + w / 10, p2 twice p1; teb at 0.2 / 10 is
+          // fastest but infeasible on p2.
+          double ms = (10 * std::atof(dt) + std::atof(w) / 10) *
+                      (std::string(p) == "p2" ? 2 : 1);
+          const bool infeasible =
+              std::string(method) == "teb" && std::string(dt) == "0.2" &&
+              std::string(w) == "10" && std::string(p) == "p2";
+          if (std::string(method) == "teb_vs") ms += 3;
+          text += k + ",k" + k + "," + p + "," + method + "," + dt + "," + w +
+                  ",converged," + (infeasible ? "0" : "1") + "," +
+                  FormatNumber(ms) + "\n";
+          ++job;
+        }
+  const std::string f = Write("summary_heat.csv", text);
+  const std::string svg = ::testing::TempDir() + "/summary_heat.svg";
+  std::remove(svg.c_str());
+  const ProgramRun r = Tebvs("sweep-summary " + f +
+                             " --by=dt_ref,weight_kinematics_nh --svg=" + svg);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string plot = Slurp(svg);
+  const auto cells = Elements(plot, "rect", "cell");
+  ASSERT_EQ(cells.size(), 12u) << plot;  // 2 methods x 2 x 3 settings
+  std::map<std::string, std::string> mean, failed;
+  std::vector<std::string> best;
+  for (const auto& c : cells) {
+    const std::string at = c.at("data-x") + "/" + c.at("data-y");
+    if (c.at("class") == "cell best") best.push_back(at);
+    // Cells are drawn method by method: the first six are teb's.
+    if (mean.size() < 6 && !mean.count(at)) {
+      mean[at] = c.at("data-mean");
+      failed[at] = c.at("data-failed");
+    }
+  }
+  EXPECT_EQ(mean.at("0.2/10"), "3");  // p1 only: 2 + 1
+  EXPECT_EQ(failed.at("0.2/10"), "1");
+  EXPECT_EQ(mean.at("0.3/10"), "6");  // (4 + 8) / 2
+  EXPECT_EQ(mean.at("0.3/200"), "34.5");
+  // teb at 0.3 / 10 (teb_vs is 3 ms slower, 0.2 / 10 has an infeasible row).
+  EXPECT_EQ(best, std::vector<std::string>{"0.3/10"});
+  EXPECT_EQ(BestRows(r.out), std::vector<std::string>{"teb 0.3"});
+  EXPECT_EQ(
+      LegendEntries(plot),
+      (std::vector<std::string>{"3 (better)", "37.5 (worse)",
+                                "no successful row", "outlined, *: best"}));
+  EXPECT_NE(plot.find("solve_time_ms (min) by dt_ref x weight_kinematics_nh"),
+            std::string::npos);
+
+  // One parameter: lines with error bars, a log axis for 10 / 50 / 200.
+  std::remove(svg.c_str());
+  const ProgramRun one =
+      Tebvs("sweep-summary " + f + " --by=weight_kinematics_nh --svg=" + svg);
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  const std::string lines = Slurp(svg);
+  EXPECT_EQ(Elements(lines, "path", "error-bar").size(), 6u);
+  EXPECT_EQ(Elements(lines, "circle", "best").size(), 1u);
+  EXPECT_NE(lines.find(">weight_kinematics_nh (log scale)</text>"),
+            std::string::npos);
+  EXPECT_EQ(LegendEntries(lines),
+            (std::vector<std::string>{"teb", "teb_vs", "error bars: +-1 sd",
+                                      "ringed: best"}));
+  // Three parameters cannot be drawn: refused before anything is written.
+  std::remove(svg.c_str());
+  const ProgramRun three = Tebvs("sweep-summary " + f +
+                                 " --by=dt_ref,weight_kinematics_nh,problem "
+                                 "--svg=" +
+                                 svg);
+  EXPECT_EQ(three.exit_code, 2);
+  EXPECT_FALSE(Exists(svg));
 }
 
 // Every column but the wall-clock solve time.
@@ -389,8 +616,10 @@ TEST(SweepCommand, ScenarioSweepsRunTheSimulation) {
 
   r = Tebvs("sweep-summary " + one + " --by=max_vel_x");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.out.find("| method | max_vel_x | rows | time_s mean (sd) |"),
-            std::string::npos)
+  EXPECT_NE(
+      r.out.find("| method | max_vel_x | rows | failed | time_s (min) mean "
+                 "(sd) | reached mean (sd) |"),
+      std::string::npos)
       << r.out;
   EXPECT_NE(r.out.find("| dwa | 0.3 | 2 |"), std::string::npos) << r.out;
 }

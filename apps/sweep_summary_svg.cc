@@ -1,0 +1,250 @@
+// sweep-summary --svg: a line per method against one parameter (error bars,
+// log axis for geometric values), or a heatmap per method over two.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+#include <map>
+
+#include "apps/sweep_summary.h"
+#include "sim/svg.h"
+
+namespace tebvs::app {
+namespace {
+
+std::string Fmt(const char* format, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, format, v);
+  return buf;
+}
+
+bool IsNumber(const std::string& s) {
+  char* end = nullptr;
+  std::strtod(s.c_str(), &end);
+  return !s.empty() && *end == '\0';
+}
+
+// The distinct values of by-column `k` over the groups, in group order
+// (numeric), for an axis: positions (the values, their log10, or 0, 1, ...
+// for non-numbers) and tick labels.
+struct Axis {
+  std::vector<std::string> values;
+  std::vector<double> positions;
+  bool log = false;
+  double Of(const std::string& v) const {
+    const auto it = std::find(values.begin(), values.end(), v);
+    return positions[it - values.begin()];
+  }
+  std::vector<std::pair<double, std::string>> Ticks() const {
+    std::vector<std::pair<double, std::string>> t;
+    for (size_t i = 0; i < values.size(); ++i)
+      t.push_back({positions[i], values[i]});
+    return t;
+  }
+};
+Axis MakeAxis(const std::vector<SummaryGroup>& groups, size_t k,
+              bool categories) {
+  Axis a;
+  for (const SummaryGroup& g : groups)
+    if (std::find(a.values.begin(), a.values.end(), g.by_values[k]) ==
+        a.values.end())
+      a.values.push_back(g.by_values[k]);
+  std::sort(a.values.begin(), a.values.end(), [](const auto& x, const auto& y) {
+    const double u = std::strtod(x.c_str(), nullptr);
+    const double v = std::strtod(y.c_str(), nullptr);
+    return u != v ? u < v : x < y;
+  });
+  bool numeric = !categories;
+  std::vector<double> v;
+  for (const std::string& s : a.values) {
+    numeric = numeric && IsNumber(s);
+    v.push_back(std::strtod(s.c_str(), nullptr));
+  }
+  a.log = numeric && GeometricValues(v);
+  for (size_t i = 0; i < v.size(); ++i)
+    a.positions.push_back(!numeric ? double(i)
+                          : a.log  ? std::log10(v[i])
+                                   : v[i]);
+  return a;
+}
+
+// "what: over what" as two title lines.
+std::string TwoLines(std::string title) {
+  const size_t colon = title.find(": ");
+  if (colon != std::string::npos) title.replace(colon, 2, "\n");
+  return title;
+}
+
+std::string AxisLabel(const std::string& name, const Axis& a) {
+  return name + (a.log ? " (log scale)" : "");
+}
+
+std::string YLabel(const SummaryOptions& o) {
+  const Objective& obj = o.objectives[0];
+  return "mean " + obj.metric + (o.baseline.empty() ? "" : " / baseline") +
+         (obj.maximize ? " (max)" : " (min)");
+}
+
+std::string LinePlot(const std::vector<SummaryGroup>& groups,
+                     const SummaryOptions& options, const std::string& title) {
+  const std::string& metric = options.objectives[0].metric;
+  const Axis ax = MakeAxis(groups, 0, false);
+  const int best = BestGroup(groups, options.objectives);
+  double y0 = std::numeric_limits<double>::infinity(), y1 = -y0;
+  std::map<std::string, std::vector<const SummaryGroup*>> lines;
+  for (const SummaryGroup& g : groups) {
+    const auto m = g.objective_mean.find(metric);
+    if (m == g.objective_mean.end()) continue;
+    lines[g.method].push_back(&g);
+    const double sd = g.objective_stddev.at(metric);
+    y0 = std::min(y0, m->second - sd), y1 = std::max(y1, m->second + sd);
+  }
+  SvgPlot::Options o;
+  o.width = 760;
+  o.height = 420;
+  o.title = TwoLines(title);
+  o.x_label = AxisLabel(options.by[0], ax);
+  o.y_label = YLabel(options);
+  if (ax.log || !IsNumber(ax.values.empty() ? "" : ax.values[0]))
+    o.x_ticks = ax.Ticks();
+  const double x0 = ax.positions.empty() ? 0 : ax.positions.front();
+  const double x1 = ax.positions.empty() ? 1 : ax.positions.back();
+  const double mx = 0.1 * (x1 - x0) + (x1 == x0 ? 0.5 : 0),
+               my = 0.1 * (y1 - y0);
+  SvgPlot plot(o, x0 - mx, x1 + mx, y0 - my, y1 + my);
+  int k = 0;
+  for (auto& [method, gs] : lines) {
+    const char* c = SvgPlot::Color(k++);
+    std::vector<Vec2> pts;
+    for (const SummaryGroup* g : gs) {
+      const Vec2 p{ax.Of(g->by_values[0]), g->objective_mean.at(metric)};
+      const double sd = g->objective_stddev.at(metric);
+      pts.push_back(p);
+      plot.ErrorBar(p.x, p.y - sd, p.y + sd, c);
+      if (g == &groups[best < 0 ? 0 : best] && best >= 0)
+        plot.Ring(p, 8, "black", "class=\"best\"");
+    }
+    plot.Polyline(pts, c, 2);
+    for (const Vec2& p : pts) plot.Dot(p, 3, c);
+    plot.Legend(method, c);
+  }
+  plot.Legend("error bars: +-1 sd", "#555");
+  if (best >= 0) plot.Legend("ringed: best", "black");
+  return SvgPlot::Document({&plot});
+}
+
+// Colour of a cell: light yellow (worse) over teal to dark blue (better),
+// t in [0, 1] (ColorBrewer YlGnBu's ends and middle).
+std::string CellColor(double t) {
+  static const double kStops[3][3] = {
+      {255, 255, 204}, {65, 182, 196}, {37, 52, 148}};
+  const int k = t < 0.5 ? 0 : 1;
+  const double u = std::clamp(t < 0.5 ? 2 * t : 2 * t - 1, 0.0, 1.0);
+  int c[3];
+  for (int i = 0; i < 3; ++i)
+    c[i] =
+        static_cast<int>(kStops[k][i] + u * (kStops[k + 1][i] - kStops[k][i]));
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "#%02x%02x%02x", c[0], c[1], c[2]);
+  return buf;
+}
+
+// One heatmap cell: its colour on the scale [lo, hi] of means (grey without
+// successful rows), its mean, failed count and data attributes.
+void DrawCell(const SummaryGroup& g, const Objective& obj, const Axis& ax,
+              const Axis& ay, double lo, double hi, bool is_best,
+              SvgPlot* plot) {
+  const double x = ax.Of(g.by_values[0]), y = ay.Of(g.by_values[1]);
+  const auto m = g.objective_mean.find(obj.metric);
+  const bool has = m != g.objective_mean.end();
+  double t = has && hi > lo ? (m->second - lo) / (hi - lo) : 1.0;
+  if (!obj.maximize) t = 1.0 - t;
+  const std::string attrs =
+      std::string("class=\"cell") + (is_best ? " best" : "") + "\" data-x=\"" +
+      XmlEscape(g.by_values[0]) + "\" data-y=\"" + XmlEscape(g.by_values[1]) +
+      "\" data-mean=\"" + (has ? Fmt("%.6g", m->second) : "") +
+      "\" data-failed=\"" + std::to_string(g.failed) + "\" stroke=\"white\"";
+  plot->Rect(x - 0.5, y - 0.5, x + 0.5, y + 0.5, has ? CellColor(t) : "#d9d9d9",
+             attrs);
+  const std::string fill =
+      has && t > 0.55 ? "fill=\"white\"" : "fill=\"black\"";
+  plot->Text({x, y + 0.1},
+             (has ? Fmt("%.4g", m->second) : "no successful row") +
+                 (is_best ? " *" : ""),
+             fill);
+  if (g.failed > 0)
+    plot->Text(
+        {x, y - 0.2},
+        std::to_string(g.failed) + "/" + std::to_string(g.count) + " failed",
+        fill);
+}
+
+std::string Heatmaps(const std::vector<SummaryGroup>& groups,
+                     const SummaryOptions& options, const std::string& title) {
+  const Objective& obj = options.objectives[0];
+  const Axis ax = MakeAxis(groups, 0, true), ay = MakeAxis(groups, 1, true);
+  const int best = BestGroup(groups, options.objectives);
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  std::vector<std::string> methods;
+  for (const SummaryGroup& g : groups) {
+    if (std::find(methods.begin(), methods.end(), g.method) == methods.end())
+      methods.push_back(g.method);
+    const auto m = g.objective_mean.find(obj.metric);
+    if (m != g.objective_mean.end())
+      lo = std::min(lo, m->second), hi = std::max(hi, m->second);
+  }
+  std::vector<SvgPlot> plots;
+  for (const std::string& method : methods) {
+    SvgPlot::Options o;
+    o.width = 760;
+    o.height = 120 + 60.0 * ay.values.size();
+    // The first heatmap carries the sweep's title.
+    o.title = (plots.empty() ? TwoLines(title) + "\n" : std::string()) +
+              method + ": " + YLabel(options);
+    o.x_label = options.by[0];
+    o.y_label = options.by[1];
+    o.x_ticks = ax.Ticks();
+    o.y_ticks = ay.Ticks();
+    SvgPlot plot(o, -0.5, ax.values.size() - 0.5, -0.5, ay.values.size() - 0.5);
+    for (size_t i = 0; i < groups.size(); ++i)
+      if (groups[i].method == method)
+        DrawCell(groups[i], obj, ax, ay, lo, hi, static_cast<int>(i) == best,
+                 &plot);
+    // The best cell's outline last, over its neighbours' borders.
+    if (best >= 0 && groups[best].method == method) {
+      const double x = ax.Of(groups[best].by_values[0]);
+      const double y = ay.Of(groups[best].by_values[1]);
+      plot.Rect(x - 0.5, y - 0.5, x + 0.5, y + 0.5, "none",
+                "stroke=\"black\" stroke-width=\"4\"");
+    }
+    plots.push_back(std::move(plot));
+  }
+  if (!plots.empty()) {
+    SvgPlot& first = plots.front();
+    // The colour scale's two ends.
+    const bool any = std::isfinite(lo);
+    first.LegendBox(
+        (any ? Fmt("%.4g", obj.maximize ? hi : lo) : "-") + " (better)",
+        CellColor(1));
+    first.LegendBox(
+        (any ? Fmt("%.4g", obj.maximize ? lo : hi) : "-") + " (worse)",
+        CellColor(0));
+    first.LegendBox("no successful row", "#d9d9d9");
+    if (best >= 0) first.Legend("outlined, *: best", "black");
+  }
+  std::vector<const SvgPlot*> ptrs;
+  for (const SvgPlot& p : plots) ptrs.push_back(&p);
+  return SvgPlot::Document(ptrs);
+}
+
+}  // namespace
+
+std::string SummarySvg(const std::vector<SummaryGroup>& groups,
+                       const SummaryOptions& options,
+                       const std::string& title) {
+  if (options.by.size() >= 2) return Heatmaps(groups, options, title);
+  return LinePlot(groups, options, title);
+}
+
+}  // namespace tebvs::app

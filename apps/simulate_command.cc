@@ -47,9 +47,9 @@ const ReportFile kReportFiles[] = {
     {"report.md", ReportMarkdown},
     {"paths.svg", PathsSvg},
     {"velocities.svg",
-     [](const Scenario&, const std::vector<std::string>& planners,
+     [](const Scenario& sc, const std::vector<std::string>& planners,
         const std::vector<RunResult>& runs) {
-       return VelocitySvg(planners, runs);
+       return VelocitySvg(planners, runs, sc.problem.config.robot);
      }}};
 constexpr const char* kPrintedReport = "report.md";
 

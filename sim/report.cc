@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "collision/occupancy_map.h"
 #include "collision/scene.h"
 #include "core/footprint.h"
 #include "sim/svg.h"
@@ -102,30 +103,117 @@ void AddWorldBounds(const Problem& p, const CollisionScene* scene, Bounds* b) {
   b->Add(p.goal.pose.position());
 }
 
-// The scene's obstacles (map cell runs darker), drawn at time 0; moving ones
-// with their velocity as a dashed arrow (1 s long).
-void DrawWorld(const CollisionScene* scene, SvgPlot* plot) {
-  for (int i = 0; scene && i < scene->size(); ++i) {
-    const SceneObstacle& o = scene->obstacle(i);
-    const std::string fill = o.source < 0 ? "#444444" : "#888888";
-    const ConvexShape& s = o.shape;
-    if (s.vertices.size() == 1) {
-      if (s.radius > 0) {
-        plot->Circle(s.vertices[0], s.radius, fill);
-      } else {
-        plot->Dot(s.vertices[0], 3, fill);
+constexpr const char* kObstacleColor = "#888888";
+constexpr const char* kMapCellColor = "#444444";
+constexpr const char* kUnknownColor = "#ddd5ea";
+constexpr const char* kMovingColor = "#ff7f0e";
+constexpr const char* kLimitColor = "#d62728";
+
+// The map's unknown (-1) cells, row runs as boxes; false without any.
+bool DrawUnknownCells(const Problem& p, SvgPlot* plot) {
+  if (!p.map || p.map->data.empty()) return false;
+  const OccupancyGrid g = GridFromSpec(*p.map);
+  const double r = g.resolution;
+  bool any = false;
+  for (int row = 0; row < g.height; ++row) {
+    for (int col = 0; col < g.width;) {
+      if (g.At(col, row) >= 0) {
+        ++col;
+        continue;
       }
-    } else if (s.vertices.size() == 2) {
-      plot->Polyline(s.vertices, fill, 3);
-    } else {
-      plot->Polygon(s.vertices, fill);
-    }
-    if (o.dynamic) {
-      const Vec2 c = s.vertices[0];
-      plot->Polyline({c, {c.x + o.velocity.x, c.y + o.velocity.y}}, "#ff7f0e",
-                     2, "4,2");
+      const int first = col;
+      while (col < g.width && g.At(col, row) < 0) ++col;
+      plot->Rect(g.origin.x + first * r, g.origin.y + row * r,
+                 g.origin.x + col * r, g.origin.y + (row + 1) * r,
+                 kUnknownColor);
+      any = true;
     }
   }
+  return any;
+}
+
+// A shape in world coordinates, translated by `d`: filled, or outlined when
+// `fill` is "none".
+void DrawShape(const ConvexShape& s, const Vec2& d, const std::string& fill,
+               const std::string& stroke, SvgPlot* plot) {
+  std::vector<Vec2> v;
+  for (const Vec2& p : s.vertices) v.push_back({p.x + d.x, p.y + d.y});
+  if (v.size() == 1) {
+    if (s.radius > 0) {
+      plot->Circle(v[0], s.radius, fill, stroke);
+    } else {
+      plot->Dot(v[0], 3, fill == "none" ? stroke : fill);
+    }
+  } else if (v.size() == 2) {
+    plot->Polyline(v, fill == "none" ? stroke : fill, 3);
+  } else {
+    plot->Polygon(v, fill, stroke);
+  }
+}
+
+// A step of about eight marks over `horizon` seconds: 1, 2 or 5 x 10^k.
+double TimeStep(double horizon) {
+  const double raw = std::max(horizon, 1e-3) / 8.0;
+  const double p = std::pow(10.0, std::floor(std::log10(raw)));
+  for (double m : {1.0, 2.0, 5.0})
+    if (m * p >= raw) return m * p;
+  return 10.0 * p;
+}
+
+// A moving obstacle along its path over [0, horizon]: the path dashed, its
+// outline and a "t = X s" label at every time mark.
+void DrawMovingObstacle(const SceneObstacle& o, double horizon, SvgPlot* plot) {
+  const Vec2 c = o.shape.vertices[0];
+  const double step = TimeStep(horizon);
+  plot->Polyline(
+      {c, {c.x + o.velocity.x * horizon, c.y + o.velocity.y * horizon}},
+      kMovingColor, 1.5, "4,2", "class=\"moving-path\"");
+  for (double t = step; t <= horizon + 1e-9; t += step) {
+    const Vec2 d{o.velocity.x * t, o.velocity.y * t};
+    DrawShape(o.shape, d, "none", kMovingColor, plot);
+    char label[32];
+    std::snprintf(label, sizeof label, "t = %g s", t);
+    plot->Text({c.x + d.x, c.y + d.y}, label,
+               "class=\"time-mark\" font-size=\"10\" fill=\"#a04000\"");
+  }
+}
+
+// The problem's unknown map cells, the scene's obstacles and occupied map
+// cells at time 0, and moving obstacles along their path until `horizon`
+// [s]; a legend entry for each kind drawn.
+void DrawWorld(const Problem& p, const CollisionScene* scene, double horizon,
+               SvgPlot* plot) {
+  if (DrawUnknownCells(p, plot))
+    plot->LegendBox("unknown map cells", kUnknownColor);
+  bool obstacles = false, cells = false, moving = false;
+  for (int i = 0; scene && i < scene->size(); ++i) {
+    const SceneObstacle& o = scene->obstacle(i);
+    DrawShape(o.shape, {0, 0}, o.source < 0 ? kMapCellColor : kObstacleColor,
+              "none", plot);
+    (o.source < 0 ? cells : obstacles) = true;
+    if (o.dynamic) {
+      DrawMovingObstacle(o, horizon, plot);
+      moving = true;
+    }
+  }
+  if (obstacles) plot->LegendBox("obstacles (at t = 0)", kObstacleColor);
+  if (cells) plot->LegendBox("occupied map cells", kMapCellColor);
+  if (moving)
+    plot->Legend("moving obstacle, " + Fmt("%g", TimeStep(horizon)) + " s",
+                 kMovingColor, "4,2");
+}
+
+// Dashed lines at `lo` and `hi` over [0, t1] with one legend entry; a limit
+// of 0 (none set) is not drawn.
+void LimitLines(double t1, double lo, double hi, const std::string& color,
+                const std::string& label, SvgPlot* plot) {
+  bool any = false;
+  for (double y : {lo, hi}) {
+    if (y == 0 || !std::isfinite(y)) continue;
+    plot->Polyline({{0.0, y}, {t1, y}}, color, 1.2, "6,3", "class=\"limit\"");
+    any = true;
+  }
+  if (any) plot->Legend(label, color, "6,3");
 }
 
 void DrawFootprint(const Footprint& fp, const Pose2& pose,
@@ -422,6 +510,84 @@ std::string TraceCsv(const RunResult& run) {
   return o;
 }
 
+namespace {
+
+// The last sample time of all runs (at least 1 s).
+double Horizon(const std::vector<RunResult>& runs) {
+  double t1 = 1.0;
+  for (const RunResult& r : runs)
+    if (!r.trace.empty()) t1 = std::max(t1, r.trace.back().t);
+  return t1;
+}
+
+// Each planner's paths (its first seed bold with a dot every `step` s, other
+// seeds thin) and its final footprint.
+void DrawRuns(const std::vector<std::string>& planners,
+              const std::vector<RunResult>& runs, const Footprint& fp,
+              double step, SvgPlot* plot) {
+  bool several = false;
+  for (size_t k = 0; k < planners.size(); ++k) {
+    const std::string color = SvgPlot::Color(static_cast<int>(k));
+    bool first = true;
+    for (const RunResult& r : runs) {
+      if (r.planner != planners[k]) continue;
+      std::vector<Vec2> pts;
+      for (const TraceSample& s : r.trace) pts.push_back(s.pose.position());
+      plot->Polyline(pts, color, first ? 2.0 : 0.6);
+      if (first && !r.trace.empty()) {
+        DrawFootprint(fp, r.trace.back().pose, color, plot);
+        double next = 0.0;
+        for (const TraceSample& s : r.trace) {
+          if (s.t + 1e-9 < next) continue;
+          plot->Dot(s.pose.position(), 2.5, color);
+          next += step;
+        }
+      }
+      several = several || !first;
+      first = false;
+    }
+    plot->Legend(planners[k], color);
+  }
+  if (several) plot->Legend("other seeds (thin)", "#bbbbbb");
+  plot->Legend("dots: every " + Fmt("%g", step) + " s", "#555");
+}
+
+// Clearance of the true pose over time, the first seed of each planner, with
+// the collision line at 0.
+SvgPlot ClearancePlot(const std::vector<std::string>& planners,
+                      const std::vector<RunResult>& runs, double t1) {
+  std::vector<std::vector<Vec2>> lines(planners.size());
+  double c1 = 0.5;
+  for (size_t k = 0; k < planners.size(); ++k) {
+    for (const RunResult& r : runs) {
+      if (r.planner != planners[k]) continue;
+      for (const TraceSample& s : r.trace) {
+        if (!std::isfinite(s.clearance)) continue;
+        lines[k].push_back({s.t, s.clearance});
+        c1 = std::max(c1, s.clearance);
+      }
+      break;
+    }
+  }
+  SvgPlot::Options o;
+  o.width = 900;
+  o.height = 300;
+  o.title = "Clearance over time (first seed)";
+  o.x_label = "t [s]";
+  o.y_label = "clearance [m]";
+  SvgPlot plot(o, 0.0, t1, -0.05, std::min(c1, 5.0) + 0.05);
+  for (size_t k = 0; k < planners.size(); ++k) {
+    plot.Polyline(lines[k], SvgPlot::Color(static_cast<int>(k)), 1.5);
+    plot.Legend(planners[k], SvgPlot::Color(static_cast<int>(k)));
+  }
+  plot.Polyline({{0.0, 0.0}, {t1, 0.0}}, kLimitColor, 1.2, "6,3",
+                "class=\"limit\"");
+  plot.Legend("collision (0 m)", kLimitColor, "6,3");
+  return plot;
+}
+
+}  // namespace
+
 std::string PathsSvg(const Scenario& sc,
                      const std::vector<std::string>& planners,
                      const std::vector<RunResult>& runs) {
@@ -441,7 +607,8 @@ std::string PathsSvg(const Scenario& sc,
   opt.x_label = "x [m]";
   opt.y_label = "y [m]";
   SvgPlot plot(opt, b.x0, b.x1, b.y0, b.y1);
-  DrawWorld(world.get(), &plot);
+  const double t1 = Horizon(runs);
+  DrawWorld(sc.problem, world.get(), t1, &plot);
   if (!sc.global_path.empty()) {
     plot.Polyline(sc.global_path, "#999999", 1.5, "6,4");
     plot.Legend("global path", "#999999", "6,4");
@@ -451,43 +618,46 @@ std::string PathsSvg(const Scenario& sc,
   DrawFootprint(fp, sc.problem.goal.pose, kGoalColor, &plot);
   plot.Arrow(sc.problem.start.pose, 0.5, "black");
   plot.Arrow(sc.problem.goal.pose, 0.5, kGoalColor);
-  for (size_t k = 0; k < planners.size(); ++k) {
-    const std::string color = SvgPlot::Color(static_cast<int>(k));
-    bool first = true;
-    for (const RunResult& r : runs) {
-      if (r.planner != planners[k]) continue;
-      std::vector<Vec2> pts;
-      for (const TraceSample& s : r.trace) pts.push_back(s.pose.position());
-      plot.Polyline(pts, color, first ? 2.0 : 0.6);
-      if (first && !r.trace.empty())
-        DrawFootprint(fp, r.trace.back().pose, color, &plot);
-      first = false;
-    }
-    plot.Legend(planners[k], color);
-  }
+  DrawRuns(planners, runs, fp, TimeStep(t1), &plot);
   plot.Legend("start", "black");
   plot.Legend("goal", kGoalColor);
-  return SvgPlot::Document({&plot});
+  plot.Legend("footprint", "#555");
+  const SvgPlot clearance = ClearancePlot(planners, runs, t1);
+  return SvgPlot::Document({&plot, &clearance});
 }
 
 std::string VelocitySvg(const std::vector<std::string>& planners,
                         const std::vector<RunResult>& runs) {
-  double t1 = 1.0, v0 = 0.0, v1 = 0.0, w0 = 0.0, w1 = 0.0;
+  return VelocitySvg(planners, runs, std::nullopt);
+}
+
+std::string VelocitySvg(const std::vector<std::string>& planners,
+                        const std::vector<RunResult>& runs,
+                        const std::optional<RobotOptions>& robot) {
+  const double t1 = Horizon(runs);
+  double v0 = 0.0, v1 = 0.0, w0 = 0.0, w1 = 0.0;
   for (const RunResult& r : runs) {
     for (const TraceSample& s : r.trace) {
-      t1 = std::max(t1, s.t);
       v0 = std::min(v0, s.command.v), v1 = std::max(v1, s.command.v);
       w0 = std::min(w0, s.command.omega), w1 = std::max(w1, s.command.omega);
     }
   }
+  if (robot) {
+    v0 = std::min(v0, -robot->max_vel_x_backwards);
+    v1 = std::max(v1, robot->max_vel_x);
+    w0 = std::min(w0, -robot->max_vel_theta);
+    w1 = std::max(w1, robot->max_vel_theta);
+  }
   SvgPlot::Options ov;
   ov.height = 320;
   ov.title = "Commanded linear velocity (first seed)";
+  if (robot) ov.title += "; dashed: max_vel_x, -max_vel_x_backwards";
   ov.x_label = "t [s]";
   ov.y_label = "v [m/s]";
   SvgPlot pv(ov, 0.0, t1, v0 - 0.05, v1 + 0.05);
   SvgPlot::Options ow = ov;
   ow.title = "Commanded angular velocity (first seed)";
+  if (robot) ow.title += "; dashed: +-max_vel_theta";
   ow.y_label = "omega [rad/s]";
   SvgPlot pw(ow, 0.0, t1, w0 - 0.05, w1 + 0.05);
   for (size_t k = 0; k < planners.size(); ++k) {
@@ -507,10 +677,19 @@ std::string VelocitySvg(const std::vector<std::string>& planners,
     pv.Legend(planners[k], color);
     pw.Legend(planners[k], color);
   }
+  if (robot) {
+    LimitLines(t1, -robot->max_vel_x_backwards, robot->max_vel_x, kLimitColor,
+               "v limits", &pv);
+    LimitLines(t1, -robot->max_vel_theta, robot->max_vel_theta, kLimitColor,
+               "omega limits", &pw);
+  }
   return SvgPlot::Document({&pv, &pw});
 }
 
-std::string SolutionSvg(const Problem& problem, const Result& result) {
+namespace {
+
+// The trajectory over the world: footprints along it, pose arrows, the goal.
+SvgPlot SolutionMap(const Problem& problem, const Result& result) {
   const std::shared_ptr<const CollisionScene> world = WorldOf(problem);
   Bounds b;
   AddWorldBounds(problem, world.get(), &b);
@@ -526,7 +705,10 @@ std::string SolutionSvg(const Problem& problem, const Result& result) {
   opt.x_label = "x [m]";
   opt.y_label = "y [m]";
   SvgPlot plot(opt, b.x0, b.x1, b.y0, b.y1);
-  DrawWorld(world.get(), &plot);
+  const double t1 = result.trajectory.empty()
+                        ? 1.0
+                        : std::max(1.0, result.trajectory.back().t);
+  DrawWorld(problem, world.get(), t1, &plot);
   if (!problem.initial_path.empty()) {
     plot.Polyline(problem.initial_path, "#999999", 1.5, "6,4");
     plot.Legend("initial path", "#999999", "6,4");
@@ -549,30 +731,93 @@ std::string SolutionSvg(const Problem& problem, const Result& result) {
   plot.Legend("footprint", "#aec7e8");
   plot.Arrow(problem.goal.pose, 0.4, kGoalColor);
   plot.Legend("goal", kGoalColor);
+  return plot;
+}
 
-  double t1 = 1e-3, v0 = 0, v1 = 0, w0 = 0, w1 = 0;
-  std::vector<Vec2> v, w;
-  for (size_t i = 0; i + 1 < n; ++i) {
-    const TrajectoryPoint& p = result.trajectory[i];
-    const double tn = result.trajectory[i + 1].t;
-    v.push_back({p.t, p.v}), v.push_back({tn, p.v});
-    w.push_back({p.t, p.omega}), w.push_back({tn, p.omega});
-    t1 = std::max(t1, tn);
-    v0 = std::min(v0, p.v), v1 = std::max(v1, p.v);
-    w0 = std::min(w0, p.omega), w1 = std::max(w1, p.omega);
+// One series over time per plot: a step function of the segment values.
+struct Series {
+  std::string label;
+  std::vector<Vec2> points;
+  double lo_limit = 0, hi_limit = 0;
+  std::string limit_label;
+};
+
+SvgPlot SeriesPlot(const std::string& title, const std::string& y_label,
+                   const std::vector<Series>& series, double t1) {
+  double y0 = 0, y1 = 0;
+  for (const Series& s : series) {
+    for (const Vec2& p : s.points)
+      y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
+    y0 = std::min(y0, s.lo_limit), y1 = std::max(y1, s.hi_limit);
   }
-  SvgPlot::Options ov;
-  ov.width = 900;
-  ov.height = 300;
-  ov.title = "Velocity along the trajectory";
-  ov.x_label = "t [s]";
-  ov.y_label = "v [m/s] / omega [rad/s]";
-  SvgPlot pv(ov, 0.0, t1, std::min(v0, w0) - 0.05, std::max(v1, w1) + 0.05);
-  pv.Polyline(v, SvgPlot::Color(0), 1.5);
-  pv.Polyline(w, SvgPlot::Color(1), 1.5);
-  pv.Legend("v [m/s]", SvgPlot::Color(0));
-  pv.Legend("omega [rad/s]", SvgPlot::Color(1));
-  return SvgPlot::Document({&plot, &pv});
+  SvgPlot::Options o;
+  o.width = 900;
+  o.height = 260;
+  o.title = title;
+  o.x_label = "t [s]";
+  o.y_label = y_label;
+  const double m = 0.05 * std::max(1e-3, y1 - y0) + 0.02;
+  SvgPlot plot(o, 0.0, t1, y0 - m, y1 + m);
+  for (size_t k = 0; k < series.size(); ++k) {
+    const Series& s = series[k];
+    plot.Polyline(s.points, SvgPlot::Color(static_cast<int>(k)), 1.5);
+    plot.Legend(s.label, SvgPlot::Color(static_cast<int>(k)));
+    LimitLines(t1, s.lo_limit, s.hi_limit, SvgPlot::Color(static_cast<int>(k)),
+               s.limit_label, &plot);
+  }
+  return plot;
+}
+
+}  // namespace
+
+std::string SolutionSvg(const Problem& problem, const Result& result) {
+  const SvgPlot map = SolutionMap(problem, result);
+  const RobotOptions& robot = problem.config.robot;
+  const std::vector<TrajectoryPoint>& tr = result.trajectory;
+  double t1 = 1e-3;
+  Series v{
+      "v [m/s]", {}, -robot.max_vel_x_backwards, robot.max_vel_x, "v limits"};
+  Series vy{"vy [m/s]", {}, -robot.max_vel_y, robot.max_vel_y, "vy limits"};
+  Series w{"omega [rad/s]",
+           {},
+           -robot.max_vel_theta,
+           robot.max_vel_theta,
+           "omega limits"};
+  Series a{"a [m/s^2]", {}, -robot.acc_lim_x, robot.acc_lim_x, "a limits"};
+  Series alpha{"alpha [rad/s^2]",
+               {},
+               -robot.acc_lim_theta,
+               robot.acc_lim_theta,
+               "alpha limits"};
+  for (size_t i = 0; i + 1 < tr.size(); ++i) {
+    const double tn = tr[i + 1].t;
+    v.points.push_back({tr[i].t, tr[i].v}), v.points.push_back({tn, tr[i].v});
+    vy.points.push_back({tr[i].t, tr[i].vy}),
+        vy.points.push_back({tn, tr[i].vy});
+    w.points.push_back({tr[i].t, tr[i].omega}),
+        w.points.push_back({tn, tr[i].omega});
+    t1 = std::max(t1, tn);
+    // Accelerations between segment midpoints (finite differences).
+    if (i + 2 < tr.size()) {
+      const double dt = 0.5 * (tr[i + 2].t - tr[i].t);
+      if (dt <= 0) continue;
+      a.points.push_back({tn, (tr[i + 1].v - tr[i].v) / dt});
+      alpha.points.push_back({tn, (tr[i + 1].omega - tr[i].omega) / dt});
+    }
+  }
+  std::vector<Series> vel = {v};
+  if (robot.kinematics == Kinematics::kOmni) vel.push_back(vy);
+  const SvgPlot pv = SeriesPlot(
+      "Velocity along the trajectory; dashed: max_vel_x, -max_vel_x_backwards" +
+          std::string(vel.size() > 1 ? ", +-max_vel_y" : ""),
+      "v [m/s]", vel, t1);
+  const SvgPlot pw = SeriesPlot("Angular velocity; dashed: +-max_vel_theta",
+                                "omega [rad/s]", {w}, t1);
+  const SvgPlot pa = SeriesPlot(
+      "Acceleration (finite differences); dashed: +-acc_lim_x, "
+      "+-acc_lim_theta",
+      "a [m/s^2] / alpha [rad/s^2]", {a, alpha}, t1);
+  return SvgPlot::Document({&map, &pv, &pw, &pa});
 }
 
 std::string AdmmHistorySvg(const Result& result, const AdmmOptions& admm) {

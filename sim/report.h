@@ -52,16 +52,24 @@ std::string ReportMarkdown(const Scenario& scenario,
 // vy_cmd, omega_cmd, planning_ms, phase, clearance, plan_ok, plan_status,
 // plan_poses, plan_iterations.
 std::string TraceCsv(const RunResult& run);
-// The paths of all runs (the first seed of each planner bold, other seeds
-// thin) over the obstacles and the map, start, goal and global path.
+// The paths of all runs (the first seed of each planner bold with time marks,
+// other seeds thin) over the obstacles, the map (unknown cells too), moving
+// obstacles along their path, start, goal and global path; below it the
+// clearance over time of each planner's first seed.
 std::string PathsSvg(const Scenario& scenario,
                      const std::vector<std::string>& planners,
                      const std::vector<RunResult>& runs);
-// Commanded v and omega over time, the first seed of each planner.
+// Commanded v and omega over time, the first seed of each planner; with
+// `robot`, its limits as dashed lines (max_vel_x, -max_vel_x_backwards,
+// +-max_vel_theta).
 std::string VelocitySvg(const std::vector<std::string>& planners,
                         const std::vector<RunResult>& runs);
+std::string VelocitySvg(const std::vector<std::string>& planners,
+                        const std::vector<RunResult>& runs,
+                        const std::optional<RobotOptions>& robot);
 // One planned trajectory over its problem's obstacles and map, with the
-// footprint along it, and its v and omega over time.
+// footprint along it; then v (and vy for omni robots), omega and the
+// accelerations over time, each with its limits dashed.
 std::string SolutionSvg(const Problem& problem, const Result& result);
 // A TEB-VS plan's ADMM history: log10 of the primal and dual residuals per
 // iteration with their tolerances (dashed), and log10 rho below. A plan

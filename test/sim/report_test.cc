@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <sstream>
 
 #include "sim/scenario_json.h"
@@ -168,6 +169,123 @@ TEST(SvgTest, PathsAndSolutionPlotsHaveAxesAndLegends) {
     EXPECT_NE(sol.find(s), std::string::npos) << s;
   }
   EXPECT_EQ(XmlEscape("a<b & \"c\">"), "a&lt;b &amp; &quot;c&quot;&gt;");
+}
+
+// The legend texts of an SVG, in order.
+std::vector<std::string> LegendEntries(const std::string& svg) {
+  std::vector<std::string> out;
+  const std::regex legend("<text class=\"legend\"[^>]*>([^<]*)</text>");
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), legend);
+       it != std::sregex_iterator(); ++it)
+    out.push_back((*it)[1]);
+  return out;
+}
+
+int Count(const std::string& text, const std::string& what) {
+  int n = 0;
+  for (size_t at = text.find(what); at != std::string::npos;
+       at = text.find(what, at + 1))
+    ++n;
+  return n;
+}
+
+// A problem with every kind of thing a plot draws: a static obstacle, a
+// moving one, a map with occupied and unknown cells.
+Problem EveryKindProblem() {
+  Problem p;
+  p.start.pose = Pose2(0, 0, 0);
+  p.goal.pose = Pose2(4, 0, 0);
+  Obstacle still;
+  still.type = Obstacle::Type::kCircle;
+  still.position = {2, 1};
+  still.radius = 0.3;
+  Obstacle moving = still;
+  moving.position = {2, -2};
+  moving.dynamic = true;
+  moving.velocity = {0, 0.5};
+  p.obstacles = {still, moving};
+  MapSpec map;
+  map.resolution = 0.5;
+  map.origin = {-1, -3};
+  map.width = 4;
+  map.height = 2;
+  // Row 0: unknown, unknown, free, occupied; row 1: free, unknown x 3.
+  map.data = {-1, -1, 0, 100, 0, -1, -1, -1};
+  p.map = map;
+  p.config.robot.max_vel_x = 0.5;
+  return p;
+}
+
+// solve --svg: a legend entry for every kind drawn, unknown cells, the moving
+// obstacle along its path with time marks, limit lines on the velocity and
+// acceleration panels.
+TEST(SvgTest, SolutionPlotShowsLimitsAndEveryKindInTheLegend) {
+  const Problem p = EveryKindProblem();
+  Result result;
+  // 0.83 m/s against a 0.5 limit, over 4 s.
+  result.trajectory = {{0, 0, 0, 0, 0.83, 0, 0.1},
+                       {2, 1.66, 0, 0.1, 0.4, 0, 0},
+                       {4, 4, 0, 0, 0, 0, 0}};
+  const std::string svg = SolutionSvg(p, result);
+  const std::vector<std::string> legend = LegendEntries(svg);
+  for (const char* entry :
+       {"unknown map cells", "obstacles (at t = 0)", "occupied map cells",
+        "moving obstacle, 0.5 s", "trajectory (poses)", "footprint", "goal",
+        "v [m/s]", "v limits", "omega [rad/s]", "omega limits", "a [m/s^2]",
+        "a limits", "alpha [rad/s^2]", "alpha limits"}) {
+    EXPECT_EQ(std::count(legend.begin(), legend.end(), entry), 1) << entry;
+  }
+  // Unknown cells in two row runs; the obstacle outlined every 0.5 s to 4 s.
+  EXPECT_EQ(Count(svg, "fill=\"#ddd5ea\""), 2 + 1);  // + the legend box
+  for (const char* mark : {">t = 1 s<", ">t = 2 s<", ">t = 3 s<", ">t = 4 s<"})
+    EXPECT_EQ(Count(svg, mark), 1) << mark;
+  EXPECT_EQ(Count(svg, "class=\"moving-path\""), 1);
+  // Two lines per limit pair: v, omega, a and alpha.
+  EXPECT_EQ(Count(svg, "class=\"limit\""), 8);
+
+  // No map, no obstacles: no entries for them.
+  Problem bare = p;
+  bare.obstacles.clear();
+  bare.map.reset();
+  const std::vector<std::string> few = LegendEntries(SolutionSvg(bare, result));
+  for (const char* entry :
+       {"unknown map cells", "obstacles (at t = 0)", "occupied map cells"})
+    EXPECT_EQ(std::count(few.begin(), few.end(), entry), 0) << entry;
+}
+
+// simulate's velocities.svg: the robot's limits on both panels; paths.svg:
+// the moving obstacle, time marks and the clearance panel.
+TEST(SvgTest, SimulatePlotsShowLimitsMovingObstaclesAndClearance) {
+  RobotOptions robot;
+  robot.max_vel_x = 0.5;
+  robot.max_vel_x_backwards = 0.2;
+  robot.max_vel_theta = 0.3;
+  const std::string vel = VelocitySvg({"teb", "dwa"}, Fixture(), robot);
+  const std::vector<std::string> legend = LegendEntries(vel);
+  EXPECT_EQ(legend, (std::vector<std::string>{"teb", "dwa", "v limits", "teb",
+                                              "dwa", "omega limits"}));
+  EXPECT_EQ(Count(vel, "class=\"limit\""), 4);
+  EXPECT_EQ(Count(VelocitySvg({"teb", "dwa"}, Fixture()), "class=\"limit\""),
+            0);
+
+  Scenario sc = LoadScenarioFile(std::string(TEBVS_SOURCE_DIR) +
+                                 "/examples/paper_experiment.json")
+                    .value();
+  sc.problem.obstacles = EveryKindProblem().obstacles;
+  std::vector<RunResult> runs = Fixture();
+  for (RunResult& r : runs)
+    for (TraceSample& s : r.trace) s.clearance = 1.0 - s.t;
+  const std::string paths = PathsSvg(sc, {"teb", "dwa"}, runs);
+  const std::vector<std::string> entries = LegendEntries(paths);
+  for (const char* entry :
+       {"obstacles (at t = 0)", "moving obstacle, 0.2 s", "global path", "teb",
+        "dwa", "other seeds (thin)", "dots: every 0.2 s", "start", "goal",
+        "footprint", "collision (0 m)"}) {
+    EXPECT_GE(std::count(entries.begin(), entries.end(), entry), 1) << entry;
+  }
+  EXPECT_NE(paths.find(">Clearance over time (first seed)<"),
+            std::string::npos);
+  EXPECT_NE(paths.find(">clearance [m]<"), std::string::npos);
 }
 
 // The ADMM history plot: residuals and rho per iteration, the tolerances

@@ -47,6 +47,15 @@ if(TEBVS_GNU_PARALLEL)
             ${PROJECT_BINARY_DIR}/parallel_recipe)
 endif()
 
+# docs/sweeps.md's Slurm recipe on a real one-node cluster (munged, slurmctld, slurmd on this
+# host, Debian's slurm-wlm and munge; .ci/run installs them): skipped, with a message, where they
+# are missing. Not in a sanitizer build: it tests the recipe, not memory, and CI time counts.
+if(NOT TEBVS_SANITIZE)
+  add_test(NAME sweep_slurm_recipe
+    COMMAND bash ${PROJECT_SOURCE_DIR}/test/apps/slurm_recipe.sh $<TARGET_FILE:tebvs_app>)
+  set_tests_properties(sweep_slurm_recipe PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 400)
+endif()
+
 # The installed package: install to a prefix, build examples/consumer against it, run it.
 # Not in a sanitizer build: the consumer is built without the sanitizer, and an
 # uninstrumented program cannot load the instrumented libtebvs.so (the runtime must come first).

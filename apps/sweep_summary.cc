@@ -349,6 +349,42 @@ int BestGroup(const std::vector<SummaryGroup>& groups,
   return best;
 }
 
+namespace {
+double FailedShare(const SummaryGroup& g) {
+  return g.count ? static_cast<double>(g.failed) / g.count : 1.0;
+}
+}  // namespace
+
+std::vector<int> ParetoFront(const std::vector<SummaryGroup>& groups,
+                             const std::vector<Objective>& objectives) {
+  if (objectives.size() < 2) return {};
+  const Objective &a = objectives[0], &b = objectives[1];
+  // The candidates: a value of both objectives and the lowest failed share.
+  std::vector<int> cand;
+  double share = 2.0;
+  for (size_t i = 0; i < groups.size(); ++i) {
+    const SummaryGroup& g = groups[i];
+    if (!g.objective_mean.count(a.metric) || !g.objective_mean.count(b.metric))
+      continue;
+    if (FailedShare(g) < share) cand.clear(), share = FailedShare(g);
+    if (FailedShare(g) == share) cand.push_back(static_cast<int>(i));
+  }
+  // Larger-is-better values of group i.
+  auto value = [&](int i, const Objective& o) {
+    const double v = groups[i].objective_mean.at(o.metric);
+    return o.maximize ? v : -v;
+  };
+  std::vector<int> front;
+  for (int i : cand) {
+    const bool dominated = std::any_of(cand.begin(), cand.end(), [&](int j) {
+      return value(j, a) >= value(i, a) && value(j, b) >= value(i, b) &&
+             (value(j, a) > value(i, a) || value(j, b) > value(i, b));
+    });
+    if (!dominated) front.push_back(i);
+  }
+  return front;
+}
+
 std::string SummaryTitle(const RowTable& table, const SummaryOptions& options,
                          const std::vector<SummaryGroup>& groups) {
   std::string t;
@@ -377,61 +413,95 @@ std::string SummaryTitle(const RowTable& table, const SummaryOptions& options,
          std::to_string(failed) + " failed)";
 }
 
+namespace {
+
+// What the table shows besides method, settings, rows and failed.
+struct TableLayout {
+  std::vector<std::string> shown;  // other metrics
+  bool clearance = false;          // the smallest min_clearance_m
+  bool pareto = false;             // two or more objectives
+  std::string ratio;               // " / baseline" with --baseline
+};
+
+std::string MeanCell(const std::map<std::string, double>& mean,
+                     const std::map<std::string, double>& sd,
+                     const std::string& m) {
+  const auto it = mean.find(m);
+  return it == mean.end()
+             ? std::string(" - |")
+             : Fmt(" %.4g", it->second) + Fmt(" (%.2g) |", sd.at(m));
+}
+
+std::string TableHeader(const SummaryOptions& options, const TableLayout& l) {
+  std::ostringstream o;
+  o << "| method |";
+  for (const std::string& b : options.by) o << " " << b << " |";
+  o << " rows | failed |";
+  for (const Objective& obj : options.objectives)
+    o << " " << obj.metric << l.ratio << (obj.maximize ? " (max)" : " (min)")
+      << " mean (sd) |";
+  for (const std::string& c : l.shown) o << " " << c << " mean (sd) |";
+  if (l.clearance) o << " min_clearance_m min |";
+  if (l.pareto) o << " pareto |";
+  o << "\n|---|";
+  for (size_t i = 0; i < options.by.size() + 2 + options.objectives.size() +
+                             l.shown.size() + l.clearance + l.pareto;
+       ++i)
+    o << "---|";
+  return o.str() + "\n";
+}
+
+std::string TableRow(const SummaryGroup& g, const SummaryOptions& options,
+                     const TableLayout& l, bool best, bool on_front) {
+  std::ostringstream o;
+  o << "| " << g.method << (best ? " *" : "") << " |";
+  for (const std::string& v : g.by_values) o << " " << v << " |";
+  o << " " << g.count << " | " << g.failed << " |";
+  for (const Objective& obj : options.objectives)
+    o << MeanCell(g.objective_mean, g.objective_stddev, obj.metric);
+  for (const std::string& c : l.shown) o << MeanCell(g.mean, g.stddev, c);
+  if (l.clearance) {
+    const auto m = g.min.find("min_clearance_m");
+    o << (m == g.min.end() ? std::string(" - |") : Fmt(" %.4g |", m->second));
+  }
+  if (l.pareto) o << (on_front ? " yes |" : " |");
+  return o.str() + "\n";
+}
+
+}  // namespace
+
 std::string SummaryTable(const std::vector<SummaryGroup>& groups,
                          const SummaryOptions& options,
                          const std::string& title) {
   const bool scenario = !groups.empty() && groups[0].mean.count("reached");
-  const std::vector<std::string> shown = ShownColumns(groups, options);
-  const bool clearance = std::any_of(
-      groups.begin(), groups.end(),
-      [](const auto& g) { return g.min.count("min_clearance_m") > 0; });
-  const std::string ratio = options.baseline.empty() ? "" : " / baseline";
-  std::ostringstream o;
-  o << "## " << title << "\n\n| method |";
-  for (const std::string& b : options.by) o << " " << b << " |";
-  o << " rows | failed |";
-  for (const Objective& obj : options.objectives)
-    o << " " << obj.metric << ratio << (obj.maximize ? " (max)" : " (min)")
-      << " mean (sd) |";
-  for (const std::string& c : shown) o << " " << c << " mean (sd) |";
-  if (clearance) o << " min_clearance_m min |";
-  o << "\n|---|";
-  for (size_t i = 0; i < options.by.size() + 2 + options.objectives.size() +
-                             shown.size() + clearance;
-       ++i)
-    o << "---|";
-  o << "\n";
+  TableLayout l;
+  l.shown = ShownColumns(groups, options);
+  l.clearance = std::any_of(groups.begin(), groups.end(), [](const auto& g) {
+    return g.min.count("min_clearance_m") > 0;
+  });
+  l.pareto = options.objectives.size() >= 2;
+  l.ratio = options.baseline.empty() ? "" : " / baseline";
   const int best = BestGroup(groups, options.objectives);
-  auto cell = [&](const std::map<std::string, double>& mean,
-                  const std::map<std::string, double>& sd,
-                  const std::string& m) {
-    const auto it = mean.find(m);
-    return it == mean.end()
-               ? std::string(" - |")
-               : Fmt(" %.4g", it->second) + Fmt(" (%.2g) |", sd.at(m));
-  };
+  const std::vector<int> front = ParetoFront(groups, options.objectives);
+  std::ostringstream o;
+  o << "## " << title << "\n\n" << TableHeader(options, l);
   for (size_t i = 0; i < groups.size(); ++i) {
-    const SummaryGroup& g = groups[i];
-    o << "| " << g.method << (static_cast<int>(i) == best ? " *" : "") << " |";
-    for (const std::string& v : g.by_values) o << " " << v << " |";
-    o << " " << g.count << " | " << g.failed << " |";
-    for (const Objective& obj : options.objectives)
-      o << cell(g.objective_mean, g.objective_stddev, obj.metric);
-    for (const std::string& c : shown) o << cell(g.mean, g.stddev, c);
-    if (clearance) {
-      const auto m = g.min.find("min_clearance_m");
-      o << (m == g.min.end() ? std::string(" - |") : Fmt(" %.4g |", m->second));
-    }
-    o << "\n";
+    const int k = static_cast<int>(i);
+    o << TableRow(groups[i], options, l, k == best,
+                  std::count(front.begin(), front.end(), k) > 0);
   }
   o << "\nObjectives over the successful rows ("
     << (scenario ? "reached" : "feasible") << " = 1, status not error)"
-    << (ratio.empty() ? "" : ", each divided by its problem's baseline row")
+    << (l.ratio.empty() ? "" : ", each divided by its problem's baseline row")
     << "; other columns over all rows.\n";
   if (best >= 0)
     o << "* best: the fewest failed rows, then the "
       << (options.objectives[0].maximize ? "highest" : "lowest") << " mean "
-      << options.objectives[0].metric << ratio << "\n";
+      << options.objectives[0].metric << l.ratio << "\n";
+  if (l.pareto)
+    o << "pareto: no group with as few failed rows is as good in both "
+      << options.objectives[0].Label() << " and "
+      << options.objectives[1].Label() << " and better in one\n";
   return o.str();
 }
 

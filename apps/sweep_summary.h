@@ -76,6 +76,13 @@ StatusOr<std::vector<SummaryGroup>> Summarize(
 int BestGroup(const std::vector<SummaryGroup>& groups,
               const std::vector<Objective>& objectives);
 
+// The Pareto front of the first two objectives: among the groups with a
+// value of both and the lowest share of failed rows, those that no other is
+// as good as in both and better than in one; indices in `groups` order.
+// Empty with fewer than two objectives.
+std::vector<int> ParetoFront(const std::vector<SummaryGroup>& groups,
+                             const std::vector<Objective>& objectives);
+
 // What was swept and over what: "time_s (min) by rho x dt_ref: 20 problems,
 // 3 methods, 3 seeds, 540 rows (12 failed)".
 std::string SummaryTitle(const RowTable& table, const SummaryOptions& options,
@@ -84,7 +91,8 @@ std::string SummaryTitle(const RowTable& table, const SummaryOptions& options,
 // The Markdown table under a "## title" line: per group the rows, failed
 // rows, the objectives (mean and sample sd over the successful rows), other
 // metrics over all rows, and the smallest min_clearance_m; the best group's
-// method marked "*", and a footer that says how the best was chosen.
+// method marked "*", with two or more objectives a "pareto" column (yes on
+// the front), and a footer that says how the best was chosen.
 std::string SummaryTable(const std::vector<SummaryGroup>& groups,
                          const SummaryOptions& options,
                          const std::string& title);
@@ -98,7 +106,10 @@ bool GeometricValues(std::vector<double> values);
 // parameter, one line per method, error bars of one sample sd (the spread
 // over problems and seeds), the best group ringed. Two: one heatmap per
 // method, a cell per setting (class="cell", data-x / data-y / data-mean /
-// data-failed attributes), the best cell outlined (class="cell best").
+// data-failed attributes), the best cell outlined (class="cell best"). With
+// two or more objectives, below: every group's means of the first two
+// (x, y), the Pareto front ringed (class="pareto") and joined, each front
+// point labelled with its setting.
 std::string SummarySvg(const std::vector<SummaryGroup>& groups,
                        const SummaryOptions& options, const std::string& title);
 

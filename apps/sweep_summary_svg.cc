@@ -86,8 +86,8 @@ std::string YLabel(const SummaryOptions& o) {
          (obj.maximize ? " (max)" : " (min)");
 }
 
-std::string LinePlot(const std::vector<SummaryGroup>& groups,
-                     const SummaryOptions& options, const std::string& title) {
+SvgPlot LinePlot(const std::vector<SummaryGroup>& groups,
+                 const SummaryOptions& options, const std::string& title) {
   const std::string& metric = options.objectives[0].metric;
   const Axis ax = MakeAxis(groups, 0, false);
   const int best = BestGroup(groups, options.objectives);
@@ -131,7 +131,7 @@ std::string LinePlot(const std::vector<SummaryGroup>& groups,
   }
   plot.Legend("error bars: +-1 sd", "#555");
   if (best >= 0) plot.Legend("ringed: best", "black");
-  return SvgPlot::Document({&plot});
+  return plot;
 }
 
 // Colour of a cell: light yellow (worse) over teal to dark blue (better),
@@ -180,8 +180,9 @@ void DrawCell(const SummaryGroup& g, const Objective& obj, const Axis& ax,
         fill);
 }
 
-std::string Heatmaps(const std::vector<SummaryGroup>& groups,
-                     const SummaryOptions& options, const std::string& title) {
+std::vector<SvgPlot> Heatmaps(const std::vector<SummaryGroup>& groups,
+                              const SummaryOptions& options,
+                              const std::string& title) {
   const Objective& obj = options.objectives[0];
   const Axis ax = MakeAxis(groups, 0, true), ay = MakeAxis(groups, 1, true);
   const int best = BestGroup(groups, options.objectives);
@@ -233,9 +234,68 @@ std::string Heatmaps(const std::vector<SummaryGroup>& groups,
     first.LegendBox("no successful row", "#d9d9d9");
     if (best >= 0) first.Legend("outlined, *: best", "black");
   }
-  std::vector<const SvgPlot*> ptrs;
-  for (const SvgPlot& p : plots) ptrs.push_back(&p);
-  return SvgPlot::Document(ptrs);
+  return plots;
+}
+
+// "a=1, b=2": a group's setting.
+std::string SettingText(const SummaryGroup& g, const SummaryOptions& o) {
+  std::string t;
+  for (size_t k = 0; k < g.by_values.size(); ++k)
+    t += (k ? ", " : "") + o.by[k] + "=" + g.by_values[k];
+  return t;
+}
+
+// The first two objectives' means of every group, one colour per method
+// (grey: more failed rows than the fewest), the Pareto front ringed, joined
+// and labelled.
+SvgPlot ParetoPlot(const std::vector<SummaryGroup>& groups,
+                   const SummaryOptions& options) {
+  const Objective &a = options.objectives[0], &b = options.objectives[1];
+  const std::vector<int> front = ParetoFront(groups, options.objectives);
+  std::vector<int> shown;
+  double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, y0 = x0,
+         y1 = -x0;
+  for (size_t i = 0; i < groups.size(); ++i) {
+    const auto& m = groups[i].objective_mean;
+    if (!m.count(a.metric) || !m.count(b.metric)) continue;
+    shown.push_back(static_cast<int>(i));
+    x0 = std::min(x0, m.at(a.metric)), x1 = std::max(x1, m.at(a.metric));
+    y0 = std::min(y0, m.at(b.metric)), y1 = std::max(y1, m.at(b.metric));
+  }
+  SvgPlot::Options o;
+  o.width = 760;
+  o.height = 420;
+  o.title = "Pareto front: " + a.Label() + " against " + b.Label();
+  o.x_label = "mean " + a.Label();
+  o.y_label = "mean " + b.Label();
+  const double mx = 0.1 * (x1 - x0), my = 0.1 * (y1 - y0);
+  SvgPlot plot(o, x0 - mx, x1 + mx, y0 - my, y1 + my);
+  auto at = [&](int i) {
+    const auto& m = groups[i].objective_mean;
+    return Vec2{m.at(a.metric), m.at(b.metric)};
+  };
+  std::vector<Vec2> line;
+  for (int i : front) line.push_back(at(i));
+  std::sort(line.begin(), line.end(),
+            [](const Vec2& p, const Vec2& q) { return p.x < q.x; });
+  plot.Polyline(line, "black", 1.2, "5,3");
+  std::vector<std::string> methods;
+  for (int i : shown) {
+    auto it = std::find(methods.begin(), methods.end(), groups[i].method);
+    if (it == methods.end())
+      it = methods.insert(methods.end(), groups[i].method);
+    const bool on = std::count(front.begin(), front.end(), i) > 0;
+    plot.Dot(at(i), 4, SvgPlot::Color(static_cast<int>(it - methods.begin())));
+    if (!on) continue;
+    plot.Ring(at(i), 8, "black", "class=\"pareto\"");
+    plot.Text({at(i).x, at(i).y + 0.04 * (y1 - y0 + 1e-9)},
+              groups[i].method + " " + SettingText(groups[i], options),
+              "font-size=\"10\"");
+  }
+  for (size_t k = 0; k < methods.size(); ++k)
+    plot.Legend(methods[k], SvgPlot::Color(static_cast<int>(k)));
+  plot.Legend("ringed: Pareto front", "black", "5,3");
+  return plot;
 }
 
 }  // namespace
@@ -243,8 +303,17 @@ std::string Heatmaps(const std::vector<SummaryGroup>& groups,
 std::string SummarySvg(const std::vector<SummaryGroup>& groups,
                        const SummaryOptions& options,
                        const std::string& title) {
-  if (options.by.size() >= 2) return Heatmaps(groups, options, title);
-  return LinePlot(groups, options, title);
+  std::vector<SvgPlot> plots;
+  if (options.by.size() >= 2) {
+    plots = Heatmaps(groups, options, title);
+  } else {
+    plots.push_back(LinePlot(groups, options, title));
+  }
+  if (options.objectives.size() >= 2)
+    plots.push_back(ParetoPlot(groups, options));
+  std::vector<const SvgPlot*> ptrs;
+  for (const SvgPlot& p : plots) ptrs.push_back(&p);
+  return SvgPlot::Document(ptrs);
 }
 
 }  // namespace tebvs::app

@@ -400,6 +400,56 @@ std::vector<std::string> LegendEntries(const std::string& svg) {
   return out;
 }
 
+// Two objectives: the Pareto front among the groups with the fewest failed
+// rows, in the table and drawn below the plot.
+TEST(SweepSummary, TwoObjectivesGiveTheParetoFront) {
+  const std::string f = Write(
+      "summary_pareto.csv",
+      "job,key,problem,method,dt_ref,status,feasible,solve_time_ms,"
+      "min_clearance_m\n"
+      "0,k0,p1,teb,0.1,converged,1,1,0.1\n"    // fastest
+      "1,k1,p1,teb,0.2,converged,1,2,0.3\n"    // on the front
+      "2,k2,p1,teb,0.3,converged,1,3,0.2\n"    // dominated by 0.2
+      "3,k3,p1,teb,0.4,converged,1,4,0.5\n"    // widest feasible
+      "4,k4,p1,teb,0.5,converged,0,0.5,0.9\n"  // dominates all, infeasible
+  );
+  StatusOr<RowTable> t = ReadRows(f);
+  ASSERT_TRUE(t.ok());
+  SummaryOptions o;
+  o.by = {"dt_ref"};
+  o.objectives = {{"solve_time_ms", false}, {"min_clearance_m", true}};
+  StatusOr<std::vector<SummaryGroup>> g = Summarize(*t, o);
+  ASSERT_TRUE(g.ok());
+  EXPECT_EQ(ParetoFront(*g, o.objectives), (std::vector<int>{0, 1, 3}));
+  o.objectives[1].maximize = false;  // both smaller: 0.1 dominates
+  EXPECT_EQ(ParetoFront(*g, o.objectives), (std::vector<int>{0}));
+  EXPECT_TRUE(ParetoFront(*g, {{"solve_time_ms", false}}).empty());
+
+  const std::string svg = ::testing::TempDir() + "/summary_pareto.svg";
+  std::remove(svg.c_str());
+  const ProgramRun r =
+      Tebvs("sweep-summary " + f +
+            " --by=dt_ref --metric=solve_time_ms,min_clearance_m --svg=" + svg);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::vector<std::string> on_front;
+  std::istringstream in(r.out);
+  for (std::string line; std::getline(in, line);)
+    if (line.size() > 7 && line.substr(line.size() - 7) == "| yes |")
+      on_front.push_back(line.substr(0, line.find(" |", 8)));
+  EXPECT_EQ(on_front, (std::vector<std::string>{"| teb * | 0.1", "| teb | 0.2",
+                                                "| teb | 0.4"}))
+      << r.out;
+  const std::string plot = Slurp(svg);
+  EXPECT_EQ(Elements(plot, "circle", "pareto").size(), 3u);
+  EXPECT_NE(plot.find(">teb dt_ref=0.2</text>"), std::string::npos);
+  EXPECT_NE(plot.find("Pareto front: solve_time_ms (min) against "
+                      "min_clearance_m (max)"),
+            std::string::npos);
+  const std::vector<std::string> legend = LegendEntries(plot);
+  EXPECT_EQ(std::count(legend.begin(), legend.end(), "ringed: Pareto front"),
+            1);
+}
+
 // Two parameters: a heatmap per method, one cell per setting holding its
 // mean over the feasible rows, the best (feasible first) outlined.
 TEST(SweepSummary, TwoParametersMakeHeatmapsWithTheBestMarked) {

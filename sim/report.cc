@@ -125,7 +125,7 @@ bool DrawUnknownCells(const Problem& p, SvgPlot* plot) {
       while (col < g.width && g.At(col, row) < 0) ++col;
       plot->Rect(g.origin.x + first * r, g.origin.y + row * r,
                  g.origin.x + col * r, g.origin.y + (row + 1) * r,
-                 kUnknownColor);
+                 kUnknownColor, "shape-rendering=\"crispEdges\"");
       any = true;
     }
   }

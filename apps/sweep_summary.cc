@@ -405,10 +405,12 @@ std::string SummaryTitle(const RowTable& table, const SummaryOptions& options,
   };
   int failed = 0;
   for (const SummaryGroup& g : groups) failed += g.failed;
-  t += ": " + std::to_string(distinct("problem")) + " problems, " +
-       std::to_string(distinct("method")) + " methods, ";
-  if (ColumnOf(table, "seed") >= 0)
-    t += std::to_string(distinct("seed")) + " seeds, ";
+  auto count = [](size_t n, const std::string& what) {
+    return std::to_string(n) + " " + what + (n == 1 ? "" : "s") + ", ";
+  };
+  t += ": " + count(distinct("problem"), "problem") +
+       count(distinct("method"), "method");
+  if (ColumnOf(table, "seed") >= 0) t += count(distinct("seed"), "seed");
   return t + std::to_string(table.rows.size()) + " rows (" +
          std::to_string(failed) + " failed)";
 }

@@ -237,11 +237,11 @@ std::vector<SvgPlot> Heatmaps(const std::vector<SummaryGroup>& groups,
   return plots;
 }
 
-// "a=1, b=2": a group's setting.
-std::string SettingText(const SummaryGroup& g, const SummaryOptions& o) {
+// "0.1/250": a group's setting, its values in --by order.
+std::string SettingText(const SummaryGroup& g) {
   std::string t;
   for (size_t k = 0; k < g.by_values.size(); ++k)
-    t += (k ? ", " : "") + o.by[k] + "=" + g.by_values[k];
+    t += (k ? "/" : "") + g.by_values[k];
   return t;
 }
 
@@ -266,6 +266,10 @@ SvgPlot ParetoPlot(const std::vector<SummaryGroup>& groups,
   o.width = 760;
   o.height = 420;
   o.title = "Pareto front: " + a.Label() + " against " + b.Label();
+  std::string by;
+  for (size_t k = 0; k < options.by.size(); ++k)
+    by += (k ? "/" : "") + options.by[k];
+  o.title += "\nfront labelled method " + by;
   o.x_label = "mean " + a.Label();
   o.y_label = "mean " + b.Label();
   const double mx = 0.1 * (x1 - x0), my = 0.1 * (y1 - y0);
@@ -280,6 +284,7 @@ SvgPlot ParetoPlot(const std::vector<SummaryGroup>& groups,
             [](const Vec2& p, const Vec2& q) { return p.x < q.x; });
   plot.Polyline(line, "black", 1.2, "5,3");
   std::vector<std::string> methods;
+  int labelled = 0;
   for (int i : shown) {
     auto it = std::find(methods.begin(), methods.end(), groups[i].method);
     if (it == methods.end())
@@ -288,8 +293,10 @@ SvgPlot ParetoPlot(const std::vector<SummaryGroup>& groups,
     plot.Dot(at(i), 4, SvgPlot::Color(static_cast<int>(it - methods.begin())));
     if (!on) continue;
     plot.Ring(at(i), 8, "black", "class=\"pareto\"");
-    plot.Text({at(i).x, at(i).y + 0.04 * (y1 - y0 + 1e-9)},
-              groups[i].method + " " + SettingText(groups[i], options),
+    // Labels above and below in turn, so that neighbours do not overlap.
+    const double dy = (labelled++ % 2 ? -0.06 : 0.05) * (y1 - y0 + 1e-9);
+    plot.Text({at(i).x, at(i).y + dy},
+              groups[i].method + " " + SettingText(groups[i]),
               "font-size=\"10\"");
   }
   for (size_t k = 0; k < methods.size(); ++k)

@@ -441,7 +441,7 @@ TEST(SweepSummary, TwoObjectivesGiveTheParetoFront) {
       << r.out;
   const std::string plot = Slurp(svg);
   EXPECT_EQ(Elements(plot, "circle", "pareto").size(), 3u);
-  EXPECT_NE(plot.find(">teb dt_ref=0.2</text>"), std::string::npos);
+  EXPECT_NE(plot.find(">teb 0.2</text>"), std::string::npos);
   EXPECT_NE(plot.find("Pareto front: solve_time_ms (min) against "
                       "min_clearance_m (max)"),
             std::string::npos);

@@ -86,6 +86,32 @@ std::string YLabel(const SummaryOptions& o) {
          (obj.maximize ? " (max)" : " (min)");
 }
 
+// One colour per method, whether or not it has successful rows.
+std::map<std::string, const char*> MethodColors(
+    const std::vector<SummaryGroup>& groups) {
+  std::map<std::string, const char*> out;
+  for (const SummaryGroup& g : groups)
+    if (!out.count(g.method))
+      out[g.method] = SvgPlot::Color(static_cast<int>(out.size()));
+  return out;
+}
+
+// An x at height `y` for each setting without a successful row; whether any.
+bool CrossUnsuccessful(const std::vector<SummaryGroup>& groups,
+                       const std::string& metric, const Axis& ax, double y,
+                       const std::map<std::string, const char*>& colors,
+                       SvgPlot* plot) {
+  bool any = false;
+  for (const SummaryGroup& g : groups) {
+    if (g.objective_mean.count(metric)) continue;
+    plot->Text({ax.Of(g.by_values[0]), y}, "x",
+               std::string("class=\"no-success\" fill=\"") +
+                   colors.at(g.method) + "\"");
+    any = true;
+  }
+  return any;
+}
+
 SvgPlot LinePlot(const std::vector<SummaryGroup>& groups,
                  const SummaryOptions& options, const std::string& title) {
   const std::string& metric = options.objectives[0].metric;
@@ -113,9 +139,12 @@ SvgPlot LinePlot(const std::vector<SummaryGroup>& groups,
   const double mx = 0.1 * (x1 - x0) + (x1 == x0 ? 0.5 : 0),
                my = 0.1 * (y1 - y0);
   SvgPlot plot(o, x0 - mx, x1 + mx, y0 - my, y1 + my);
-  int k = 0;
+  const std::map<std::string, const char*> colors = MethodColors(groups);
+  const bool crossed =
+      CrossUnsuccessful(groups, metric, ax,
+                        std::isfinite(y0) ? y0 - 0.5 * my : 0.0, colors, &plot);
   for (auto& [method, gs] : lines) {
-    const char* c = SvgPlot::Color(k++);
+    const char* c = colors.at(method);
     std::vector<Vec2> pts;
     for (const SummaryGroup* g : gs) {
       const Vec2 p{ax.Of(g->by_values[0]), g->objective_mean.at(metric)};
@@ -131,6 +160,7 @@ SvgPlot LinePlot(const std::vector<SummaryGroup>& groups,
   }
   plot.Legend("error bars: +-1 sd", "#555");
   if (best >= 0) plot.Legend("ringed: best", "black");
+  if (crossed) plot.Legend("x: no successful row", "#888");
   return plot;
 }
 

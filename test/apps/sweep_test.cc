@@ -441,12 +441,16 @@ TEST(SweepSummary, TwoObjectivesGiveTheParetoFront) {
       << r.out;
   const std::string plot = Slurp(svg);
   EXPECT_EQ(Elements(plot, "circle", "pareto").size(), 3u);
+  // dt_ref 0.5 has no feasible row: crossed on the line plot.
+  EXPECT_EQ(Elements(plot, "text", "no-success").size(), 1u);
   EXPECT_NE(plot.find(">teb 0.2</text>"), std::string::npos);
   EXPECT_NE(plot.find("Pareto front: solve_time_ms (min) against "
                       "min_clearance_m (max)"),
             std::string::npos);
   const std::vector<std::string> legend = LegendEntries(plot);
   EXPECT_EQ(std::count(legend.begin(), legend.end(), "ringed: Pareto front"),
+            1);
+  EXPECT_EQ(std::count(legend.begin(), legend.end(), "x: no successful row"),
             1);
 }
 

@@ -10,12 +10,12 @@
 #include <cstdio>
 #include <fstream>
 #include <map>
-#include <regex>
 #include <set>
 #include <sstream>
 
 #include "apps/sweep_summary.h"
 #include "test/apps/program_run.h"
+#include "test/svg_elements.h"
 
 namespace tebvs::app {
 namespace {
@@ -372,33 +372,8 @@ TEST(SweepSummary, GeometricValuesGetALogAxis) {
   EXPECT_FALSE(GeometricValues({0, 10, 100}));
 }
 
-// The attributes of each `<TAG ...class="CLASS...` element of an SVG.
-std::vector<std::map<std::string, std::string>> Elements(
-    const std::string& svg, const std::string& tag, const std::string& cls) {
-  std::vector<std::map<std::string, std::string>> out;
-  const std::regex element("<" + tag + " [^>]*class=\"" + cls + "[^>]*>");
-  const std::regex attribute("([a-z-]+)=\"([^\"]*)\"");
-  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), element);
-       it != std::sregex_iterator(); ++it) {
-    std::map<std::string, std::string> attrs;
-    const std::string e = it->str();
-    for (auto a = std::sregex_iterator(e.begin(), e.end(), attribute);
-         a != std::sregex_iterator(); ++a)
-      attrs[(*a)[1]] = (*a)[2];
-    out.push_back(attrs);
-  }
-  return out;
-}
-
-// The legend texts of an SVG, in order.
-std::vector<std::string> LegendEntries(const std::string& svg) {
-  std::vector<std::string> out;
-  const std::regex legend("<text class=\"legend\"[^>]*>([^<]*)</text>");
-  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), legend);
-       it != std::sregex_iterator(); ++it)
-    out.push_back((*it)[1]);
-  return out;
-}
+using tebvs_test::SvgElements;
+using tebvs_test::SvgLegendEntries;
 
 // Two objectives: the Pareto front among the groups with the fewest failed
 // rows, in the table and drawn below the plot.
@@ -440,14 +415,14 @@ TEST(SweepSummary, TwoObjectivesGiveTheParetoFront) {
                                                 "| teb | 0.4"}))
       << r.out;
   const std::string plot = Slurp(svg);
-  EXPECT_EQ(Elements(plot, "circle", "pareto").size(), 3u);
+  EXPECT_EQ(SvgElements(plot, "circle", "pareto").size(), 3u);
   // dt_ref 0.5 has no feasible row: crossed on the line plot.
-  EXPECT_EQ(Elements(plot, "text", "no-success").size(), 1u);
+  EXPECT_EQ(SvgElements(plot, "text", "no-success").size(), 1u);
   EXPECT_NE(plot.find(">teb 0.2</text>"), std::string::npos);
   EXPECT_NE(plot.find("Pareto front: solve_time_ms (min) against "
                       "min_clearance_m (max)"),
             std::string::npos);
-  const std::vector<std::string> legend = LegendEntries(plot);
+  const std::vector<std::string> legend = SvgLegendEntries(plot);
   EXPECT_EQ(std::count(legend.begin(), legend.end(), "ringed: Pareto front"),
             1);
   EXPECT_EQ(std::count(legend.begin(), legend.end(), "x: no successful row"),
@@ -486,7 +461,7 @@ TEST(SweepSummary, TwoParametersMakeHeatmapsWithTheBestMarked) {
                              " --by=dt_ref,weight_kinematics_nh --svg=" + svg);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string plot = Slurp(svg);
-  const auto cells = Elements(plot, "rect", "cell");
+  const auto cells = SvgElements(plot, "rect", "cell");
   ASSERT_EQ(cells.size(), 12u) << plot;  // 2 methods x 2 x 3 settings
   std::map<std::string, std::string> mean, failed;
   std::vector<std::string> best;
@@ -507,7 +482,7 @@ TEST(SweepSummary, TwoParametersMakeHeatmapsWithTheBestMarked) {
   EXPECT_EQ(best, std::vector<std::string>{"0.3/10"});
   EXPECT_EQ(BestRows(r.out), std::vector<std::string>{"teb 0.3"});
   EXPECT_EQ(
-      LegendEntries(plot),
+      SvgLegendEntries(plot),
       (std::vector<std::string>{"3 (better)", "37.5 (worse)",
                                 "no successful row", "outlined, *: best"}));
   EXPECT_NE(plot.find("solve_time_ms (min) by dt_ref x weight_kinematics_nh"),
@@ -519,11 +494,11 @@ TEST(SweepSummary, TwoParametersMakeHeatmapsWithTheBestMarked) {
       Tebvs("sweep-summary " + f + " --by=weight_kinematics_nh --svg=" + svg);
   ASSERT_EQ(one.exit_code, 0) << one.err;
   const std::string lines = Slurp(svg);
-  EXPECT_EQ(Elements(lines, "path", "error-bar").size(), 6u);
-  EXPECT_EQ(Elements(lines, "circle", "best").size(), 1u);
+  EXPECT_EQ(SvgElements(lines, "path", "error-bar").size(), 6u);
+  EXPECT_EQ(SvgElements(lines, "circle", "best").size(), 1u);
   EXPECT_NE(lines.find(">weight_kinematics_nh (log scale)</text>"),
             std::string::npos);
-  EXPECT_EQ(LegendEntries(lines),
+  EXPECT_EQ(SvgLegendEntries(lines),
             (std::vector<std::string>{"teb", "teb_vs", "error bars: +-1 sd",
                                       "ringed: best"}));
   // Three parameters cannot be drawn: refused before anything is written.

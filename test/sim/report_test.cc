@@ -5,11 +5,11 @@
 #include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
-#include <regex>
 #include <sstream>
 
 #include "sim/scenario_json.h"
 #include "sim/svg.h"
+#include "test/svg_elements.h"
 
 namespace tebvs {
 namespace {
@@ -171,15 +171,7 @@ TEST(SvgTest, PathsAndSolutionPlotsHaveAxesAndLegends) {
   EXPECT_EQ(XmlEscape("a<b & \"c\">"), "a&lt;b &amp; &quot;c&quot;&gt;");
 }
 
-// The legend texts of an SVG, in order.
-std::vector<std::string> LegendEntries(const std::string& svg) {
-  std::vector<std::string> out;
-  const std::regex legend("<text class=\"legend\"[^>]*>([^<]*)</text>");
-  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), legend);
-       it != std::sregex_iterator(); ++it)
-    out.push_back((*it)[1]);
-  return out;
-}
+using tebvs_test::SvgLegendEntries;
 
 int Count(const std::string& text, const std::string& what) {
   int n = 0;
@@ -227,7 +219,7 @@ TEST(SvgTest, SolutionPlotShowsLimitsAndEveryKindInTheLegend) {
                        {2, 1.66, 0, 0.1, 0.4, 0, 0},
                        {4, 4, 0, 0, 0, 0, 0}};
   const std::string svg = SolutionSvg(p, result);
-  const std::vector<std::string> legend = LegendEntries(svg);
+  const std::vector<std::string> legend = SvgLegendEntries(svg);
   for (const char* entry :
        {"unknown map cells", "obstacles (at t = 0)", "occupied map cells",
         "moving obstacle, 0.5 s", "trajectory (poses)", "footprint", "goal",
@@ -247,7 +239,8 @@ TEST(SvgTest, SolutionPlotShowsLimitsAndEveryKindInTheLegend) {
   Problem bare = p;
   bare.obstacles.clear();
   bare.map.reset();
-  const std::vector<std::string> few = LegendEntries(SolutionSvg(bare, result));
+  const std::vector<std::string> few =
+      SvgLegendEntries(SolutionSvg(bare, result));
   for (const char* entry :
        {"unknown map cells", "obstacles (at t = 0)", "occupied map cells"})
     EXPECT_EQ(std::count(few.begin(), few.end(), entry), 0) << entry;
@@ -261,7 +254,7 @@ TEST(SvgTest, SimulatePlotsShowLimitsMovingObstaclesAndClearance) {
   robot.max_vel_x_backwards = 0.2;
   robot.max_vel_theta = 0.3;
   const std::string vel = VelocitySvg({"teb", "dwa"}, Fixture(), robot);
-  const std::vector<std::string> legend = LegendEntries(vel);
+  const std::vector<std::string> legend = SvgLegendEntries(vel);
   EXPECT_EQ(legend, (std::vector<std::string>{"teb", "dwa", "v limits", "teb",
                                               "dwa", "omega limits"}));
   EXPECT_EQ(Count(vel, "class=\"limit\""), 4);
@@ -276,7 +269,7 @@ TEST(SvgTest, SimulatePlotsShowLimitsMovingObstaclesAndClearance) {
   for (RunResult& r : runs)
     for (TraceSample& s : r.trace) s.clearance = 1.0 - s.t;
   const std::string paths = PathsSvg(sc, {"teb", "dwa"}, runs);
-  const std::vector<std::string> entries = LegendEntries(paths);
+  const std::vector<std::string> entries = SvgLegendEntries(paths);
   for (const char* entry :
        {"obstacles (at t = 0)", "moving obstacle, 0.2 s", "global path", "teb",
         "dwa", "other seeds (thin)", "dots: every 0.2 s", "start", "goal",

@@ -339,6 +339,20 @@ TEST(SweepSummary, BaselineNormalisesPerProblem) {
   EXPECT_DOUBLE_EQ((*g)[1].objective_mean.at("solve_time_ms"), 3.0);
   EXPECT_DOUBLE_EQ((*g)[1].objective_stddev.at("solve_time_ms"),
                    std::sqrt(2.0));
+  // method=teb: each method against TEB on the same problem and setting.
+  RowTable two = *t;
+  for (auto row : t->rows) {
+    row[1] += "vs", row[3] = "teb_vs", row[7] = row[2] == "p1" ? "50" : "3";
+    two.rows.push_back(row);
+  }
+  o.baseline = {{"method", "teb"}};
+  g = Summarize(two, o);
+  ASSERT_TRUE(g.ok()) << g.status().message();
+  ASSERT_EQ(g->size(), 4u);
+  EXPECT_EQ((*g)[2].method, "teb_vs");
+  EXPECT_DOUBLE_EQ((*g)[2].objective_mean.at("solve_time_ms"), 1.75);  // .5, 3
+  EXPECT_DOUBLE_EQ((*g)[3].objective_mean.at("solve_time_ms"),
+                   0.5);  // .25, .75
   for (const auto& [flag, message] :
        std::vector<std::pair<std::string, std::string>>{
            {"--baseline=dt_ref=0.7",

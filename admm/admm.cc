@@ -345,16 +345,11 @@ RoundSummary AdmmCoordinator::SolveRound(const Round& round, Result* result) {
   using Clock = std::chrono::steady_clock;
   const Clock::time_point t0 = Clock::now();
   TebProblem* const problem = round.problem;
-  Band& band = *round.band;
-  const double time_left = round.time_left;
   RoundSummary out;
   out.termination = RoundTermination::kIterationLimit;
-  if (round.rebuilt) Attach(problem, band);
+  if (round.rebuilt) Attach(problem, *round.band);
   problem->rho() = rho_;
   problem->gamma() = gamma_;
-  const auto& comps = problem->split_components();
-  std::vector<double> g;
-  SplitJacobian jac;
   BestIterate best;
   best.tolerance = options_.primal_tolerance;
   for (int it = 0; MoreIterations(options_, round.last, fixed_rho_, it,
@@ -364,7 +359,7 @@ RoundSummary AdmmCoordinator::SolveRound(const Round& round, Result* result) {
         std::chrono::duration<double>(Clock::now() - t0).count();
     // The plan's first ADMM iteration always runs (minimum progress, as the
     // planner's first round and the solver's first iteration).
-    if (time_left > 0 && spent >= time_left && iterations_ > 0) {
+    if (round.time_left > 0 && spent >= round.time_left && iterations_ > 0) {
       out.termination = RoundTermination::kTimeLimit;
       break;
     }
@@ -372,52 +367,62 @@ RoundSummary AdmmCoordinator::SolveRound(const Round& round, Result* result) {
     // so that the split clearance holds where the obstacle is when the robot
     // gets there (the round's prediction goes stale as the band re-times).
     if (it > 0 && options_.repredict_moving_obstacles) {
-      problem->Repredict(band.TimeStamps());
+      problem->Repredict(round.band->TimeStamps());
     }
-    BandedLmSummary s = problem->MakeBandedSolver().Solve(XStepOptions(
-        round.lm, options_, fixed_rho_, radius_, time_left, spent));
-    out.trials += s.iterations;
-    out.successful_steps += s.successful_steps;
-    AppendSteps(round.index, iterations_ + 1, &s.history,
-                &result->solver_history);
-    radius_ = std::max(s.final_trust_region_radius,
-                       round.lm.initial_trust_region_radius);
-    if (s.termination == BandedLmSummary::Termination::kFailure) {
-      out.termination = RoundTermination::kFailed;
-      out.message = "the band could not be evaluated";
-      break;
-    }
-    double objective = 0;
-    problem->EvaluateSplit(&g, &objective);
-    const DualUpdate d = UpdateMultipliers(comps, g, objective, gamma_, rho_,
-                                           options_.over_relaxation);
-    ++iterations_;
-    double dual_scale = 0;
-    const AdmmIteration rec =
-        Record({options_, iterations_, rho_, fixed_rho_}, problem, d, objective,
-               s.iterations, &jac, &dual_scale);
-    result->admm_history.push_back(rec);
-    result->stats.admm_iterations = iterations_;
-    best.Offer(d.excess, objective, iterations_, band, comps);
-    if (Converged(options_, rec)) {
-      out.termination = RoundTermination::kConverged;
-      break;
-    }
-    const PenaltyInputs pin{
-        iterations_,  d.primal,          d.primal_scale, rec.primal_tolerance,
-        last_primal_, rec.dual_residual, dual_scale};
-    if (UpdatePenalty(options_, fixed_rho_, pin, rho0_, &rho_, &gamma_)) {
-      problem->rho() = rho_;
-      problem->gamma() = gamma_;
-    }
-    last_primal_ = d.primal;
+    if (!Iterate(round, spent, result, &out, &best)) break;
   }
   if (out.termination == RoundTermination::kTimeLimit &&
-      best.Restore(iterations_, &band, comps)) {
+      best.Restore(iterations_, round.band, problem->split_components())) {
     result->stats.admm_returned_iteration = best.iteration();
   }
-  Save(*problem, band);
+  Save(*problem, *round.band);
   return out;
+}
+
+// One ADMM iteration, `spent` seconds into the round: false when the round
+// ends here (`out->termination` says why).
+bool AdmmCoordinator::Iterate(const Round& round, double spent, Result* result,
+                              RoundSummary* out, BestIterate* best) {
+  TebProblem* const problem = round.problem;
+  BandedLmSummary s = problem->MakeBandedSolver().Solve(XStepOptions(
+      round.lm, options_, fixed_rho_, radius_, round.time_left, spent));
+  out->trials += s.iterations;
+  out->successful_steps += s.successful_steps;
+  AppendSteps(round.index, iterations_ + 1, &s.history,
+              &result->solver_history);
+  radius_ = std::max(s.final_trust_region_radius,
+                     round.lm.initial_trust_region_radius);
+  if (s.termination == BandedLmSummary::Termination::kFailure) {
+    out->termination = RoundTermination::kFailed;
+    out->message = "the band could not be evaluated";
+    return false;
+  }
+  const auto& comps = problem->split_components();
+  double objective = 0;
+  problem->EvaluateSplit(&g_, &objective);
+  const DualUpdate d = UpdateMultipliers(comps, g_, objective, gamma_, rho_,
+                                         options_.over_relaxation);
+  ++iterations_;
+  double dual_scale = 0;
+  const AdmmIteration rec =
+      Record({options_, iterations_, rho_, fixed_rho_}, problem, d, objective,
+             s.iterations, &jac_, &dual_scale);
+  result->admm_history.push_back(rec);
+  result->stats.admm_iterations = iterations_;
+  best->Offer(d.excess, objective, iterations_, *round.band, comps);
+  if (Converged(options_, rec)) {
+    out->termination = RoundTermination::kConverged;
+    return false;
+  }
+  const PenaltyInputs pin{
+      iterations_,  d.primal,          d.primal_scale, rec.primal_tolerance,
+      last_primal_, rec.dual_residual, dual_scale};
+  if (UpdatePenalty(options_, fixed_rho_, pin, rho0_, &rho_, &gamma_)) {
+    problem->rho() = rho_;
+    problem->gamma() = gamma_;
+  }
+  last_primal_ = d.primal;
+  return true;
 }
 
 DualResiduals MeasureDual(const std::vector<SplitComponent>& comps,

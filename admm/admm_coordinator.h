@@ -95,6 +95,8 @@ class AdmmCoordinator : public RoundSolver {
     double slack, multiplier;
   };
   void Attach(TebProblem* problem, const Band& band);
+  bool Iterate(const Round& round, double spent, Result* result,
+               RoundSummary* out, BestIterate* best);
   void Save(const TebProblem& problem, const Band& band);
 
   AdmmOptions options_;
@@ -108,6 +110,8 @@ class AdmmCoordinator : public RoundSolver {
   bool fixed_rho_ = false;
   double last_primal_ = 0.0;  // previous iteration's primal residual
   std::vector<Saved> saved_;
+  std::vector<double> g_;  // scratch of Iterate: g(x) of the split components
+  SplitJacobian jac_;
 };
 
 }  // namespace tebvs

@@ -209,7 +209,8 @@ void AppendSteps(int round, int admm_iteration,
 // change (0 for equalities) for the dual residual.
 struct DualUpdate {
   double lagrangian, primal, primal_scale;
-  double excess;  // the largest limit excess max(g, 0), |c|
+  double excess;      // the largest limit excess max(g, 0), |c|
+  double slack_dual;  // rho max |v_k - v_{k-1}|
   std::vector<double> slack_change;
 };
 
@@ -218,8 +219,8 @@ struct DualUpdate {
 DualUpdate UpdateMultipliers(const std::vector<SplitComponent>& comps,
                              const std::vector<double>& g, double objective,
                              double gamma, double rho, double alpha) {
-  DualUpdate d{objective, 0.0, 0.0, 0.0,
-               std::vector<double>(comps.size(), 0.0)};
+  DualUpdate d{objective, 0.0, 0.0,
+               0.0,       0.0, std::vector<double>(comps.size(), 0.0)};
   for (size_t k = 0; k < comps.size(); ++k) {
     const SplitComponent& c = comps[k];
     // L at the new iterate (x, v, eta, zeta after their updates), the
@@ -232,7 +233,9 @@ DualUpdate UpdateMultipliers(const std::vector<SplitComponent>& comps,
       d.excess = std::max(d.excess, std::abs(g[k]));
     } else {
       // Over-relaxation (Boyd et al. 2011, 3.4.3): the v- and multiplier
-      // steps see alpha g - (1 - alpha) (-v_old) in place of g.
+      // steps see alpha g - (1 - alpha) v_old in place of g (Boyd's alpha A x
+      // - (1 - alpha) (B z - c) with A x = g, B z = v, c = 0; = g at a fixed
+      // point, where g = -v).
       const double gk = alpha * g[k] - (1.0 - alpha) * *c.slack;
       InequalityUpdate u = UpdateInequality(gk, *c.slack, *c.multiplier, rho);
       u.primal = std::abs(g[k] + u.slack);
@@ -243,6 +246,7 @@ DualUpdate UpdateMultipliers(const std::vector<SplitComponent>& comps,
       *c.multiplier = u.multiplier;
       d.primal = std::max(d.primal, u.primal);
       d.excess = std::max(d.excess, g[k]);
+      d.slack_dual = std::max(d.slack_dual, u.dual);
       d.primal_scale = std::max({d.primal_scale, std::abs(g[k]), u.slack});
     }
   }
@@ -307,7 +311,7 @@ AdmmIteration Record(const IterationContext& at, TebProblem* problem,
                      double* dual_scale) {
   const AdmmOptions& options = at.options;
   AdmmIteration rec{at.iteration, d.lagrangian, objective,        d.primal,
-                    -1.0,         at.rho,       x_step_iterations};
+                    d.slack_dual, at.rho,       x_step_iterations};
   rec.primal_tolerance = options.primal_tolerance +
                          options.primal_relative_tolerance * d.primal_scale;
   // The Jacobian costs about an x-step: evaluated only when the stopping test
@@ -320,7 +324,7 @@ AdmmIteration Record(const IterationContext& at, TebProblem* problem,
   problem->EvaluateSplit(&g, &f, jac);
   const DualResiduals dr =
       MeasureDual(problem->split_components(), *jac, d.slack_change, at.rho);
-  rec.dual_residual = dr.dual;
+  rec.jt_dual_residual = dr.dual;
   rec.dual_tolerance =
       options.dual_tolerance + options.dual_relative_tolerance * dr.dual_scale;
   rec.stationarity = dr.stationarity;
@@ -331,7 +335,8 @@ AdmmIteration Record(const IterationContext& at, TebProblem* problem,
 // The stopping test (admm/admm.h).
 bool Converged(const AdmmOptions& options, const AdmmIteration& rec) {
   return rec.primal_residual <= rec.primal_tolerance &&
-         rec.dual_residual >= 0 && rec.dual_residual <= rec.dual_tolerance &&
+         rec.jt_dual_residual >= 0 &&
+         rec.jt_dual_residual <= rec.dual_tolerance &&
          (!options.check_stationarity ||
           rec.stationarity <= rec.dual_tolerance);
 }
@@ -414,9 +419,10 @@ bool AdmmCoordinator::Iterate(const Round& round, double spent, Result* result,
     out->termination = RoundTermination::kConverged;
     return false;
   }
-  const PenaltyInputs pin{
-      iterations_,  d.primal,          d.primal_scale, rec.primal_tolerance,
-      last_primal_, rec.dual_residual, dual_scale};
+  const PenaltyInputs pin{iterations_,    d.primal,
+                          d.primal_scale, rec.primal_tolerance,
+                          last_primal_,   rec.jt_dual_residual,
+                          dual_scale};
   if (UpdatePenalty(options_, fixed_rho_, pin, rho0_, &rho_, &gamma_)) {
     problem->rho() = rho_;
     problem->gamma() = gamma_;

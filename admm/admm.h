@@ -7,13 +7,22 @@
 //   v     <- max(0, -p(x) - eta / rho)
 //   eta   <- eta + rho (p(x) + v)        (>= 0 by construction)
 //   zeta  <- zeta + gamma c(x)
-// Stops when the primal residual max(|p + v|, |c|) <= primal_tolerance and the
-// dual residual rho |v_new - v_old| <= dual_tolerance, at max_iterations (the
-// last round goes on up to max_extra_iterations more while the primal residual
-// is above primal_tolerance), or at the time budget. Residual balancing
-// (adaptive_rho): rho and gamma double when the primal residual exceeds 10 x
-// the dual one and halve in the opposite case, within [rho0 / 100, rho0 *
-// 10^4]; the multipliers are stored unscaled, so nothing needs rescaling. State
+// Stops (Boyd et al. 2011, 3.3) when the primal residual max(|p + v|, |c|) <=
+// primal_tolerance + primal_relative_tolerance * max(|p|, |v|, |c|) and
+// Boyd's dual residual rho |J_p^T (v_new - v_old)| (and, with
+// check_stationarity, |grad F + J_p^T eta + J_c^T zeta|) <= dual_tolerance +
+// dual_relative_tolerance * max(|grad F|, |J_p^T eta|, |J_c^T zeta|) (max
+// norms over the band's unknowns); else at max_iterations (the last round goes
+// on up to max_extra_iterations more while the primal residual is above
+// primal_tolerance), or at the time budget, which returns the round's best
+// iterate. Penalty: rho_growth doubles rho (and gamma) while the primal
+// residual is above its tolerance and did not fall to a quarter; adaptive_rho
+// replaces that rule by OSQP's, rho *= sqrt((primal / its scale) / (dual / its
+// scale)) every rho_update_interval iterations when the factor is beyond [1/5,
+// 5], within [rho0 / max_rho_factor, rho0 * max_rho_factor]. The multipliers
+// are stored unscaled, so nothing needs rescaling. Moving obstacles are
+// re-predicted at the band's stamps before every x-step
+// (repredict_moving_obstacles). State
 // is carried over when the problem is rebuilt (band resized, obstacles
 // re-associated) and from one plan to the next: each split component takes the
 // state of the component of the same term, index and obstacle whose anchor pose

@@ -213,7 +213,7 @@ inline constexpr double kParameterMagnitudeLimit = 1e9;
     kParameterMagnitudeLimit, false,                                           \
     "Relative part of the dual tolerance: times max(|grad F|, |J^T eta|, "     \
     "|J^T zeta|)")                                                             \
-  X(admm, admm, double, over_relaxation, 1.0, 0.0, 2.0, true,                  \
+  X(admm, admm, double, over_relaxation, 1.0, 0.0, 1.99, true,                 \
     "Over-relaxation alpha of the v- and multiplier steps (1: none)")          \
   X(admm, admm, bool, repredict_moving_obstacles, true, 0, 1, false,           \
     "Moving obstacles are predicted at the band's stamps before every ADMM "   \
@@ -228,18 +228,18 @@ inline constexpr double kParameterMagnitudeLimit = 1e9;
   X(admm, admm, bool, check_stationarity, true, 0, 1, false,                   \
     "Also require |grad_x L(x, eta, zeta)| within the dual tolerance (the "    \
     "x-steps are inexact)")                                                    \
-  /* Residual balancing. Off by default: on the paper's manoeuvre it */        \
-  /* lowered rho from 10 to 2.5 (the dual residual is dominated by slacks */   \
-  /* that track inactive constraints) and left a velocity excess of 6.2e-3 */  \
-  /* m/s after 100 iterations against 3.9e-3 with rho fixed. */                \
+  /* OSQP's residual balancing on the normalised residuals; it replaces */     \
+  /* rho_growth. Off by default: the normalised dual residual stays near 1 */  \
+  /* whatever rho is, so it drove rho from 10 to 0.01 on paper_case and */     \
+  /* obstacles, whose primal residual then rose to 0.3-3 (docs/design.md). */  \
   X(admm, admm, bool, adaptive_rho, false, 0, 1, false,                        \
-    "Balance rho between primal and dual residuals")                           \
+    "OSQP's rho rule on the normalised residuals (replaces rho_growth)")       \
+  X(admm, admm, int, rho_update_interval, 5, 1, 1000, false,                   \
+    "adaptive_rho changes rho at most every this many ADMM iterations")        \
   /* x-step with each slack held fixed (the paper's alternating ADMM) or */    \
   /* minimized jointly with x (r = sqrt(rho) max(0, g + eta / rho), the */     \
   /* method of multipliers); the updates after the x-step are the same. */     \
   /* Measured in the README (Status). */                                       \
-  X(admm, admm, int, rho_update_interval, 5, 1, 1000, false,                   \
-    "adaptive_rho changes rho at most every this many ADMM iterations")        \
   X(admm, admm, bool, joint_slack, false, 0, 1, false,                         \
     "Minimize the slacks with x in the x-step (method of multipliers)")        \
   /* A plan that starts a fresh band solves its first round classic (every */  \
@@ -258,7 +258,9 @@ inline constexpr double kParameterMagnitudeLimit = 1e9;
   X(admm, admm, bool, rho_growth, true, 0, 1, false,                           \
     "Double rho while the primal residual falls too slowly")                   \
   X(admm, admm, double, max_rho_factor, 1e3, 1.0, kParameterMagnitudeLimit,    \
-    false, "rho_growth stops at this multiple of rho")                         \
+    false,                                                                     \
+    "rho_growth stops at this multiple of rho; adaptive_rho stays within "     \
+    "rho / this and rho * this")                                               \
   /* Levenberg-Marquardt iterations of one x-step; 0: no_inner_iterations. */  \
   /* One iteration per x-step (an inexact ADMM), with the trust region */      \
   /* carried from x-step to x-step, met the limits to 2e-5 at 1.1-2.0x */      \

@@ -94,18 +94,20 @@ struct AdmmIteration {
   int iteration = 0;
   double augmented_lagrangian = 0.0;
   double objective = 0.0;
-  double primal_residual = 0.0;
-  double dual_residual = 0.0;  // -1: not evaluated (below)
+  double primal_residual = 0.0;  // max |g + v|, |c|
+  double dual_residual = 0.0;    // rho max |v_k - v_{k-1}| (every iteration)
   double rho = 0.0;
   int ceres_iterations = 0;
-  // The tolerances the residuals were tested against (absolute + relative
-  // part, admm/admm.h) and the stationarity |grad_x L(x, eta, zeta)|_inf.
-  // dual_residual, dual_tolerance and stationarity need the Jacobian of the
-  // split constraints, formed only where the primal test passes or the
-  // penalty rule reads them: -1 elsewhere (also in the result JSON).
+  // The stopping test's figures (admm/admm.h): the tolerances the residuals
+  // were tested against (absolute + relative part), Boyd's dual residual
+  // rho |J_g^T (v_k - v_{k-1})|_inf and the stationarity |grad_x L(x, eta,
+  // zeta)|_inf. The last three need the Jacobian of the split constraints,
+  // formed only where the primal test passes or the penalty rule reads them:
+  // -1 elsewhere (and left out of the result JSON).
   double primal_tolerance = 0.0;
   double dual_tolerance = -1.0;
   double stationarity = -1.0;
+  double jt_dual_residual = -1.0;
 };
 
 // One step of a Levenberg-Marquardt solve (classic rounds and TEB-VS's

@@ -82,16 +82,20 @@ std::string ResultToJson(const Result& r, int indent) {
                 {"cost", std::move(cost)}};
   ojson hist = ojson::array();
   for (const AdmmIteration& h : r.admm_history) {
-    hist.push_back({{"iteration", h.iteration},
-                    {"augmented_lagrangian", h.augmented_lagrangian},
-                    {"objective", h.objective},
-                    {"primal_residual", h.primal_residual},
-                    {"dual_residual", h.dual_residual},
-                    {"rho", h.rho},
-                    {"ceres_iterations", h.ceres_iterations},
-                    {"primal_tolerance", h.primal_tolerance},
-                    {"dual_tolerance", h.dual_tolerance},
-                    {"stationarity", h.stationarity}});
+    ojson row = {{"iteration", h.iteration},
+                 {"augmented_lagrangian", h.augmented_lagrangian},
+                 {"objective", h.objective},
+                 {"primal_residual", h.primal_residual},
+                 {"dual_residual", h.dual_residual},
+                 {"rho", h.rho},
+                 {"ceres_iterations", h.ceres_iterations},
+                 {"primal_tolerance", h.primal_tolerance}};
+    if (h.jt_dual_residual >= 0) {  // where the Jacobian was evaluated
+      row["jt_dual_residual"] = h.jt_dual_residual;
+      row["dual_tolerance"] = h.dual_tolerance;
+      row["stationarity"] = h.stationarity;
+    }
+    hist.push_back(std::move(row));
   }
   j["admm_history"] = std::move(hist);
   j["solver_history"] = SolverHistoryJson(r);

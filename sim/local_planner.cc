@@ -46,6 +46,7 @@ class TebLocalPlanner final : public LocalPlanner {
     PlannerOutput out;
     out.status = r->status;
     out.iterations = r->stats.ceres_iterations;
+    out.clearance_excess_at_poses = r->violations.clearance_at_poses;
     out.plan = std::move(r->trajectory);
     if (r->status == PlanStatus::kFailed || !r->feasible) {
       out.ok = false;

@@ -33,6 +33,9 @@ struct PlannerOutput {
   PlanStatus status = PlanStatus::kConverged;  // TEB's status; DWA: converged
   std::vector<TrajectoryPoint> plan;           // the planned trajectory, if any
   int iterations = 0;  // TEB: solver (Ceres) iterations; DWA: samples scored
+  // TEB: the plan's violations.clearance_at_poses (metres inside
+  // min_obstacle_dist at its poses); -1: not a TEB plan (DWA).
+  double clearance_excess_at_poses = -1.0;
 };
 
 class LocalPlanner {

@@ -361,7 +361,12 @@ const TraceColumn kTraceColumns[] = {
     {"plan_poses",
      [](const TraceSample& s) { return std::to_string(s.plan_poses); }},
     {"plan_iterations",
-     [](const TraceSample& s) { return std::to_string(s.plan_iterations); }}};
+     [](const TraceSample& s) { return std::to_string(s.plan_iterations); }},
+    {"plan_clearance_excess", [](const TraceSample& s) {
+       return s.has_command && s.plan_clearance_excess >= 0
+                  ? Fmt("%.6g", s.plan_clearance_excess)
+                  : std::string();
+     }}};
 
 }  // namespace
 
@@ -847,8 +852,8 @@ AdmmSeries MakeAdmmSeries(const std::vector<AdmmIteration>& h,
     const double x = it.iteration;
     add(&s.primal, x, it.primal_residual);
     add(&s.primal_tol, x, it.primal_tolerance);
-    if (it.dual_residual >= 0) {
-      add(&s.dual, x, it.dual_residual);
+    if (it.jt_dual_residual >= 0) {
+      add(&s.dual, x, it.jt_dual_residual);
       add(&s.dual_tol, x, it.dual_tolerance);
     }
     s.rho.push_back({x, Log10(it.rho)});
@@ -887,7 +892,7 @@ std::string AdmmHistorySvg(const Result& result, const AdmmOptions& admm) {
     res.Polyline(s.primal, SvgPlot::Color(0));
     res.Legend("primal residual", SvgPlot::Color(0));
     res.Polyline(s.dual, SvgPlot::Color(1));
-    res.Legend("dual residual (where the primal test passed)",
+    res.Legend("dual residual rho |J^T dv| (where the primal test passed)",
                SvgPlot::Color(1));
   }
   SvgPlot::Options ropt = opt;

@@ -239,6 +239,7 @@ Status Plan(LocalPlanner* planner, SimRobot* robot, PathFollower* follower,
   s->plan_status = out->status;
   s->plan_poses = static_cast<int>(out->plan.size());
   s->plan_iterations = out->iterations;
+  s->plan_clearance_excess = out->clearance_excess_at_poses;
   s->phase = PhaseOf(s->command, phase_radius);
   return Status();
 }

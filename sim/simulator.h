@@ -59,8 +59,9 @@ struct TraceSample {
   double clearance = 0.0;  // of the true pose (+inf without obstacles)
   bool plan_ok = true;
   PlanStatus plan_status = PlanStatus::kConverged;
-  int plan_poses = 0;       // poses of the planned trajectory
-  int plan_iterations = 0;  // PlannerOutput::iterations
+  int plan_poses = 0;                   // poses of the planned trajectory
+  int plan_iterations = 0;              // PlannerOutput::iterations
+  double plan_clearance_excess = -1.0;  // PlannerOutput::clearance_excess_...
   bool has_command = true;  // false for the final state after the last cycle
 };
 

@@ -13,6 +13,8 @@
 #include <vector>
 
 #include "admm/admm_coordinator.h"
+#include "collision/association.h"
+#include "collision/scene.h"
 #include "core/json_io.h"
 #include "teb/teb_problem.h"
 
@@ -120,8 +122,9 @@ TEST_P(TebVsExampleTest, HoldsTheLimitsClassicTebBends) {
             static_cast<int>(vs->admm_history.size()));
   for (const AdmmIteration& h : vs->admm_history) {
     EXPECT_GE(h.primal_residual, 0.0);
-    // The dual residual is measured where the primal test passes (-1: not).
-    EXPECT_EQ(h.dual_residual >= 0, h.primal_residual <= h.primal_tolerance);
+    EXPECT_GE(h.dual_residual, 0.0);  // rho |dv|, every iteration
+    // Boyd's dual residual where the primal test passes (-1: not measured).
+    EXPECT_EQ(h.jt_dual_residual >= 0, h.primal_residual <= h.primal_tolerance);
   }
   // rho only grows (rho_growth), from admm.rho.
   EXPECT_EQ(vs->admm_history.front().rho, p.config.admm.rho);
@@ -464,6 +467,71 @@ TEST(TebVs, CrossingMovingObstacleIsWaitedFor) {
   }
 }
 
+// Re-predicting in place gives the problem a rebuild at the new stamps would:
+// the same g(x) and objective, for a band whose intervals all changed.
+TEST(TebProblem, RepredictEqualsRebuildingAtTheNewStamps) {
+  Problem p = Load("examples/crossing_obstacle.json");
+  p.method = Method::kTebVs;
+  Planner planner = MakePlanner();
+  ASSERT_TRUE(planner.Plan(p).ok());
+  Band band = planner.band();
+  const std::shared_ptr<const CollisionScene> scene =
+      CollisionScene::Build(p).value();
+  const Footprint footprint = Footprint::From(p.config.robot.footprint);
+  const std::vector<std::vector<int>> assoc =
+      AssociateObstacles(*scene, footprint, band, p.config.obstacles);
+  ObstacleTerms terms;
+  terms.scene = scene.get();
+  terms.footprint = &footprint;
+  terms.association = &assoc;
+  terms.stamps = band.TimeStamps();
+  const std::array<bool, kNumFamilies> split = SplitFamilies(p.config.admm);
+  const std::vector<int> via = AttachViaPoints(band, p.via_points, true);
+  TebProblem kept(&band, p, via, DtLowerBound::kManifold, &terms, &split);
+  for (double& dt : band.dts()) dt *= 1.3;  // every stamp moves
+  EXPECT_TRUE(kept.Repredict(band.TimeStamps()));
+  std::vector<double> g_kept, g_built;
+  double f_kept = 0, f_built = 0;
+  kept.EvaluateSplit(&g_kept, &f_kept);
+  Band copy = band;
+  ObstacleTerms later = terms;
+  later.stamps = copy.TimeStamps();
+  TebProblem built(&copy, p, via, DtLowerBound::kManifold, &later, &split);
+  built.EvaluateSplit(&g_built, &f_built);
+  ASSERT_EQ(g_kept.size(), g_built.size());
+  int moved = 0;  // components whose value the re-prediction changed
+  std::vector<double> g_stale;
+  double f_stale = 0;
+  for (size_t k = 0; k < g_kept.size(); ++k) {
+    EXPECT_DOUBLE_EQ(g_kept[k], g_built[k]) << k;
+  }
+  EXPECT_DOUBLE_EQ(f_kept, f_built);
+  // Without it the obstacle terms still see the old prediction.
+  TebProblem stale(&band, p, via, DtLowerBound::kManifold, &terms, &split);
+  stale.EvaluateSplit(&g_stale, &f_stale);
+  for (size_t k = 0; k < g_kept.size(); ++k)
+    moved += std::abs(g_stale[k] - g_kept[k]) > 1e-6;
+  EXPECT_GT(moved, 0);
+  // Nothing to predict without moving obstacles.
+  Problem still = Load("examples/obstacles.json");
+  Band sb = band;
+  TebProblem none(&sb, still, {}, DtLowerBound::kManifold, nullptr, &split);
+  EXPECT_FALSE(none.Repredict(sb.TimeStamps()));
+}
+
+// TEB-VS holds the split clearance of a crossing obstacle at the returned
+// stamps because it re-predicts before every x-step; once per round, the
+// band's re-timing leaves it 0.026 m inside min_obstacle_dist.
+TEST(TebVs, RepredictionHoldsTheClearanceOfACrossingObstacle) {
+  Problem p = Load("examples/crossing_obstacle.json");
+  p.method = Method::kTebVs;
+  const Result on = MakePlanner().Plan(p).value();
+  EXPECT_LE(on.violations.clearance_at_poses, 1e-3);
+  p.config.admm.repredict_moving_obstacles = false;
+  const Result off = MakePlanner().Plan(p).value();
+  EXPECT_GT(off.violations.clearance_at_poses, 1e-2);
+}
+
 // Rounds are never added after a split round: its ADMM iterations are spent,
 // and a further round resized the band and returned it unoptimized (a faster
 // crossing obstacle, or more extra rounds allowed, ended 0.19-0.20 m/s^2 over
@@ -556,8 +624,9 @@ TEST(TebVs, StoppingRules) {
     // Absolute tolerance plus the relative one (0 by default).
     EXPECT_DOUBLE_EQ(h.primal_tolerance, p.config.admm.primal_tolerance);
     // The Jacobian is evaluated only where the primal test passes.
-    EXPECT_EQ(h.dual_residual<0, h.primal_residual> h.primal_tolerance);
-    EXPECT_EQ(h.stationarity < 0, h.dual_residual < 0);
+    EXPECT_EQ(h.jt_dual_residual<0, h.primal_residual> h.primal_tolerance);
+    EXPECT_EQ(h.stationarity < 0, h.jt_dual_residual < 0);
+    EXPECT_GE(h.dual_residual, 0.0);
   }
 
   // paper_case at the defaults: the primal test passes from iteration 16 on,
@@ -569,12 +638,12 @@ TEST(TebVs, StoppingRules) {
   EXPECT_EQ(r.status, PlanStatus::kIterationLimit);
   int evaluated = 0;
   for (const AdmmIteration& h : r.admm_history) {
-    if (h.dual_residual < 0) continue;
+    if (h.jt_dual_residual < 0) continue;
     ++evaluated;
-    EXPECT_GT(h.dual_residual, h.dual_tolerance);
+    EXPECT_GT(h.jt_dual_residual, h.dual_tolerance);
     // dual_tolerance = 1e-4 + 1e-3 * scale: the scale is at least the
     // stationarity's terms, so the dual residual is within 10 of the scale.
-    EXPECT_LT(h.dual_residual, 10.0 * (h.dual_tolerance - 1e-4) / 1e-3);
+    EXPECT_LT(h.jt_dual_residual, 10.0 * (h.dual_tolerance - 1e-4) / 1e-3);
   }
   EXPECT_GE(evaluated, 3);
 
@@ -586,15 +655,16 @@ TEST(TebVs, StoppingRules) {
   ASSERT_FALSE(r.admm_history.empty());
   const AdmmIteration& last = r.admm_history.back();
   EXPECT_LE(last.primal_residual, last.primal_tolerance);
-  EXPECT_GE(last.dual_residual, 0.0);
-  EXPECT_LE(last.dual_residual, last.dual_tolerance);
+  EXPECT_GE(last.jt_dual_residual, 0.0);
+  EXPECT_LE(last.jt_dual_residual, last.dual_tolerance);
   EXPECT_LE(last.stationarity, last.dual_tolerance);
   EXPECT_LT(static_cast<int>(r.admm_history.size()),
             p.config.admm.max_iterations);
   for (size_t i = 0; i + 1 < r.admm_history.size(); ++i) {
     const AdmmIteration& h = r.admm_history[i];
     EXPECT_FALSE(h.primal_residual <= h.primal_tolerance &&
-                 h.dual_residual >= 0 && h.dual_residual <= h.dual_tolerance &&
+                 h.jt_dual_residual >= 0 &&
+                 h.jt_dual_residual <= h.dual_tolerance &&
                  h.stationarity <= h.dual_tolerance)
         << i;
   }

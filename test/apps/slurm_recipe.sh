@@ -5,12 +5,18 @@
 # (sweep.sbatch and the CI commands, both extracted from docs/sweeps.md) with sbatch --wait;
 # checks that the merged shards hold exactly the rows of a single-process sweep (every column
 # but the wall-clock solve time); stops the daemons it started and removes the folder.
-# Exits 77 (ctest: skipped) when the Slurm or MUNGE programs are missing.
+# Exits 77 (ctest: skipped) when the Slurm or MUNGE programs are missing or when not run as
+# root (slurmd refuses to run as another user).
 # Usage: slurm_recipe.sh TEBVS_BINARY
 set -euo pipefail
 tebvs=$(realpath "$1")
 src=$(cd "$(dirname "$0")/../.." && pwd)
-for p in munged mungekey slurmctld slurmd sbatch sinfo python3; do
+if [ "$(id -u)" -ne 0 ]; then
+  echo "SKIPPED: the Slurm test needs root (slurmd runs only as root); run ctest as root"
+  exit 77
+fi
+export PATH="$PATH:/usr/sbin:/sbin"  # munged, slurmctld, slurmd live there
+for p in munged mungekey slurmctld slurmd sbatch sinfo squeue scancel python3; do
   if ! command -v "$p" >/dev/null; then
     echo "SKIPPED: $p not found: the Slurm test needs Debian's slurm-wlm and munge" \
       "(apt-get install slurm-wlm munge; .ci/run installs them)"
@@ -20,12 +26,29 @@ done
 work=$(mktemp -d "${TMPDIR:-/tmp}/tebvs_slurm.XXXXXX")
 pids=()
 cleanup() {
-  # The daemons this script started, by their process ids, then the folder.
+  # This cluster's jobs first (a timed-out sbatch --wait leaves its tasks running; with
+  # proctrack/linuxproc stopping slurmd does not end them), then the daemons this script
+  # started, by their process ids (SIGKILL after 10 s), then the folder.
+  if [ -n "${SLURM_CONF:-}" ] && [ "${#pids[@]}" -ge 3 ]; then
+    timeout 10 scancel --full --signal=KILL --user="$(id -un)" 2>/dev/null || true
+    for ((i = 0; i < 50; ++i)); do
+      [ -z "$(timeout 5 squeue -h 2>/dev/null)" ] && break
+      sleep 0.2
+    done
+  fi
   for pid in "${pids[@]}"; do kill "$pid" 2>/dev/null || true; done
+  for ((i = 0; i < 50; ++i)); do
+    alive=0
+    for pid in "${pids[@]}"; do kill -0 "$pid" 2>/dev/null && alive=1; done
+    [ "$alive" = 0 ] && break
+    sleep 0.2
+  done
+  for pid in "${pids[@]}"; do kill -9 "$pid" 2>/dev/null || true; done
   for pid in "${pids[@]}"; do wait "$pid" 2>/dev/null || true; done
   rm -rf "$work"
 }
 trap cleanup EXIT
+trap 'exit 1' INT TERM  # ctest's timeout: run the cleanup too
 fail() {
   echo "slurm recipe: $*" >&2
   for log in "$work"/*.log; do
@@ -112,12 +135,12 @@ open(run + "/sweep.sbatch", "w").write(sbatch[0])
 open(run + "/ci.sh", "w").write(ci[0])
 PY
 start=$(date +%s)
-(cd "$work/run" && timeout 300 bash -euo pipefail ci.sh > summary.md) ||
+(cd "$work/run" && timeout 200 bash -euo pipefail ci.sh > summary.md) ||
   fail "the recipe failed: $(cat "$work"/run/slurm-*.out 2>/dev/null | tail -n 20)"
 echo "slurm recipe: sbatch --wait and the summary took $(($(date +%s) - start)) s"
 
 # --- the same sweep in one process ---
-(cd "$work/run" && ./build/tebvs sweep examples/straight.json examples/paper_case.json \
+(cd "$work/run" && timeout 60 ./build/tebvs sweep examples/straight.json examples/paper_case.json \
   examples/obstacles.json --grid="dt_ref=0.2,0.3,0.4" --threads=1 --out one.csv 2>/dev/null)
 python3 - "$work/run" <<'PY'
 import csv, glob, sys

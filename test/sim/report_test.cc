@@ -110,6 +110,8 @@ TEST(ReportTest, MarkdownHasTheTables) {
 TEST(ReportTest, CsvTraceOneRowPerSample) {
   RunResult r = MakeRun("teb", 1, Outcome::kReached, 1.0, {0.0, 0.5});
   r.trace.back().has_command = false;
+  r.trace.front().plan_clearance_excess = 0.0125;
+  r.trace.back().plan_clearance_excess = 0.5;  // no command: not written
   const std::string csv = TraceCsv(r);
   std::istringstream in(csv);
   std::string line;
@@ -118,10 +120,12 @@ TEST(ReportTest, CsvTraceOneRowPerSample) {
   ASSERT_EQ(lines.size(), 3u);
   EXPECT_EQ(lines[0],
             "t,x,y,theta,v,vy,omega,v_cmd,vy_cmd,omega_cmd,planning_ms,phase,"
-            "clearance,plan_ok,plan_status,plan_poses,plan_iterations");
+            "clearance,plan_ok,plan_status,plan_poses,plan_iterations,"
+            "plan_clearance_excess");
   EXPECT_EQ(lines[1].rfind("0.000,0.000000,0.000000,0.000000,", 0), 0u);
-  EXPECT_NE(lines[1].find(",linear,0.000000,1,converged,0,0"),
+  EXPECT_NE(lines[1].find(",linear,0.000000,1,converged,0,0,0.0125"),
             std::string::npos);
+  EXPECT_EQ(lines[2].back(), ',');  // the final state has no plan
   EXPECT_NE(lines[2].find(",end,"), std::string::npos);
 }
 
@@ -288,14 +292,15 @@ TEST(Report, AdmmHistorySvgDrawsResidualsToleranceAndRho) {
   Result r;
   r.method = Method::kTebVs;
   r.status = PlanStatus::kIterationLimit;
-  r.admm_history = {{1, 0, 0, 1e-1, -1, 10, 1, 1e-4, -1, -1},
-                    {2, 0, 0, 1e-3, -1, 20, 1, 2e-4, -1, -1},
-                    {3, 0, 0, 1e-5, 1e-2, 40, 1, 1e-4, 3e-3, 1e-2},
-                    {4, 0, 0, 2e-5, 1e-3, 40, 1, 1e-4, 2e-3, 1e-3}};
+  r.admm_history = {{1, 0, 0, 1e-1, 0.5, 10, 1, 1e-4, -1, -1, -1},
+                    {2, 0, 0, 1e-3, 0.5, 20, 1, 2e-4, -1, -1, -1},
+                    {3, 0, 0, 1e-5, 0.5, 40, 1, 1e-4, 3e-3, 1e-2, 1e-2},
+                    {4, 0, 0, 2e-5, 0.5, 40, 1, 1e-4, 2e-3, 1e-3, 1e-3}};
   AdmmOptions admm;
   const std::string svg = AdmmHistorySvg(r, admm);
   for (const char* s :
-       {">primal residual<", ">dual residual (where the primal test passed)<",
+       {">primal residual<",
+        ">dual residual rho |J^T dv| (where the primal test passed)<",
         ">primal tolerance<", ">dual tolerance<", ">rho<", "log10 residual",
         "log10 rho", "ADMM iteration", "4 iterations"}) {
     EXPECT_NE(svg.find(s), std::string::npos) << s;

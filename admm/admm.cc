@@ -61,10 +61,15 @@ void AdmmCoordinator::BeginPlan(const Problem& p, bool warm) {
     // cold plan, a fixed-rho warm plan then jumped: 4 infeasible plans and a
     // 2.4 MB larger band in test/sim/long_run_test.cc). After a fixed-rho plan
     // rho_ is the initial rho and the multipliers pass unchanged.
-    for (Saved& sv : saved_) sv.multiplier *= options_.rho / rho_;
+    for (Saved& sv : saved_) sv.multiplier *= options_.rho / state_.rho;
   }
-  rho0_ = rho_ = options_.rho;
-  gamma_ = options_.gamma;
+  rho0_ = options_.rho;
+  // Penalties back at their initial values, no components until the planner
+  // builds the plan's problem on this state; split residuals evaluate their
+  // penalty form until the first split round (the classic phase).
+  state_.Configure(SplitFamiliesFor(p), options_);
+  state_.active = false;
+  attached_generation_ = -1;
 }
 
 namespace {
@@ -101,8 +106,6 @@ int64_t Cell(double v) {
 void AdmmCoordinator::Attach(TebProblem* problem, const Band& band) {
   std::vector<double> g;
   double objective = 0;
-  problem->rho() = rho_;
-  problem->gamma() = gamma_;
   problem->EvaluateSplit(&g, &objective);
   std::unordered_map<CellKey, std::vector<const Saved*>, CellKeyHash> cells;
   cells.reserve(saved_.size());
@@ -137,7 +140,7 @@ void AdmmCoordinator::Attach(TebProblem* problem, const Band& band) {
     *c.multiplier = best != nullptr ? best->multiplier : 0.0;
     *c.slack = c.equality || !options_.refresh_slacks
                    ? (best != nullptr ? best->slack : 0.0)
-                   : std::max(0.0, -g[k] - *c.multiplier / rho_);
+                   : std::max(0.0, -g[k] - *c.multiplier / state_.rho);
     if (best == nullptr && !c.equality) *c.slack = std::max(0.0, -g[k]);
   }
 }
@@ -352,9 +355,13 @@ RoundSummary AdmmCoordinator::SolveRound(const Round& round, Result* result) {
   TebProblem* const problem = round.problem;
   RoundSummary out;
   out.termination = RoundTermination::kIterationLimit;
-  if (round.rebuilt) Attach(problem, *round.band);
-  problem->rho() = rho_;
-  problem->gamma() = gamma_;
+  // The split form from here on; a problem new to the state (built this
+  // round, or in the classic phase) gets the carried state.
+  state_.active = true;
+  if (round.rebuilt || state_.generation() != attached_generation_) {
+    Attach(problem, *round.band);
+    attached_generation_ = state_.generation();
+  }
   BestIterate best;
   best.tolerance = options_.primal_tolerance;
   for (int it = 0; MoreIterations(options_, round.last, fixed_rho_, it,
@@ -405,13 +412,13 @@ bool AdmmCoordinator::Iterate(const Round& round, double spent, Result* result,
   const auto& comps = problem->split_components();
   double objective = 0;
   problem->EvaluateSplit(&g_, &objective);
-  const DualUpdate d = UpdateMultipliers(comps, g_, objective, gamma_, rho_,
-                                         options_.over_relaxation);
+  const DualUpdate d = UpdateMultipliers(comps, g_, objective, state_.gamma,
+                                         state_.rho, options_.over_relaxation);
   ++iterations_;
   double dual_scale = 0;
   const AdmmIteration rec =
-      Record({options_, iterations_, rho_, fixed_rho_}, problem, d, objective,
-             s.iterations, &jac_, &dual_scale);
+      Record({options_, iterations_, state_.rho, fixed_rho_}, problem, d,
+             objective, s.iterations, &jac_, &dual_scale);
   result->admm_history.push_back(rec);
   result->stats.admm_iterations = iterations_;
   best->Offer(d.excess, objective, iterations_, *round.band, comps);
@@ -423,10 +430,7 @@ bool AdmmCoordinator::Iterate(const Round& round, double spent, Result* result,
                           d.primal_scale, rec.primal_tolerance,
                           last_primal_,   rec.jt_dual_residual,
                           dual_scale};
-  if (UpdatePenalty(options_, fixed_rho_, pin, rho0_, &rho_, &gamma_)) {
-    problem->rho() = rho_;
-    problem->gamma() = gamma_;
-  }
+  UpdatePenalty(options_, fixed_rho_, pin, rho0_, &state_.rho, &state_.gamma);
   last_primal_ = d.primal;
   return true;
 }

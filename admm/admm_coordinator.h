@@ -81,8 +81,9 @@ class BestIterate {
 
 class AdmmCoordinator : public RoundSolver {
  public:
-  std::array<bool, kNumFamilies> SplitFamiliesFor(
-      const Problem& problem) const override;
+  // Families whose constraints take the split form for `problem`.
+  std::array<bool, kNumFamilies> SplitFamiliesFor(const Problem& problem) const;
+  SplitState* split_state() override { return &state_; }
   void BeginPlan(const Problem& problem, bool warm) override;
   RoundSummary SolveRound(const Round& round, Result* result) override;
 
@@ -101,8 +102,11 @@ class AdmmCoordinator : public RoundSolver {
 
   AdmmOptions options_;
   double heading_scale_ = 1.0;  // m/rad when matching anchor poses
-  double rho0_ = AdmmOptions().rho, rho_ = AdmmOptions().rho,
-         gamma_ = AdmmOptions().gamma;
+  // The split state the plan's problems bind to: slacks, multipliers, rho
+  // and gamma (rho grows within a plan; rho0_ is the plan's initial value).
+  SplitState state_;
+  int attached_generation_ = -1;  // state_.generation() Attach last saw
+  double rho0_ = AdmmOptions().rho;
   double radius_ = 0.0;  // trust region carried from x-step to x-step; 0: none
   int iterations_ = 0;   // this plan
   // A warm plan of a static scene without warm_rho_growth: rho fixed,

@@ -4,9 +4,11 @@
 //
 //   classic TEB (PenaltyForm):   r_i = s_i * max(0, g_i + eps_i)   (inequality)
 //                                r_i = s_i * c_i                   (equality)
-//   TEB-VS (augmented Lagrangian, the TEB-VS issue adds it here beside
-//   PenaltyForm, reading v, eta, zeta, rho, gamma through a pointer fixed when
-//   the block is added).
+//   TEB-VS (augmented Lagrangian, split components of PenaltyForm):
+//                                r_i = sqrt(rho) (g_i + v_i + eta_i / rho)
+//                                r_i = sqrt(gamma) (c_i + zeta_i / gamma)
+//   reading v, eta, zeta, rho, gamma through pointers fixed when the block is
+//   added (costs/penalty_spec.h); the ADMM coordinator recovers g from r.
 //
 // Weight mapping. g2o (teb_local_planner) minimizes chi^2 = sum_i w_i e_i^2
 // with the information matrix diag(w); Ceres minimizes 1/2 sum_i r_i^2. With
@@ -69,12 +71,9 @@ class PenaltyForm {
   template <typename T>
   bool Apply(const T* g, T* r) const {
     const double scale = spec_.scale == nullptr ? 1.0 : std::sqrt(*spec_.scale);
+    const bool split_active = spec_.active == nullptr || *spec_.active;
     for (int i = 0; i < kNum; ++i) {
-      if (spec_.split[i]) {  // augmented Lagrangian (TEB-VS)
-        if (spec_.value_mode != nullptr && *spec_.value_mode) {
-          r[i] = g[i];  // the constraint value itself, for the ADMM updates
-          continue;
-        }
+      if (spec_.split[i] && split_active) {  // augmented Lagrangian (TEB-VS)
         const double rho = *spec_.rho;
         const T shifted = g[i] + T(spec_.multiplier[i] / rho);
         if (Constraint::kIsEquality) {

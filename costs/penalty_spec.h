@@ -22,18 +22,19 @@ struct PenaltySpec {
   std::array<bool, N> unscaled{};  // ... except for the components marked here
   // TEB-VS. Components marked `split` take the augmented-Lagrangian form
   // instead of the penalty, reading their state through these pointers (the
-  // storage belongs to TebProblem, the values to admm/; they change between
-  // solves without a rebuild):
+  // state belongs to the ADMM coordinator, teb/split_state.h; the values
+  // change between solves without a rebuild):
   //   inequality, slack given:  r = sqrt(rho) (g + v + eta / rho)
   //   inequality, slack null:   r = sqrt(rho) max(0, g + eta / rho)
   //                             (the slack minimized jointly with x)
   //   equality:                 r = sqrt(gamma) (c + zeta / gamma)
-  // While *value_mode is true, split components return g itself.
+  // While *active is false (TEB-VS's classic phase) they take the penalty
+  // form like the other components.
   std::array<bool, N> split{};
   const double* slack = nullptr;       // v per component (inequalities)
   const double* multiplier = nullptr;  // eta (zeta for equalities)
   const double* rho = nullptr;         // rho (gamma for equalities)
-  const bool* value_mode = nullptr;
+  const bool* active = nullptr;        // null: always split
 };
 
 // Builds a spec whose components take weights in the pattern given (e.g. {w_v,

@@ -275,7 +275,6 @@ class RoundLoop {
   const Clock::time_point t0_;
   Result* const result_;
   const double budget_;
-  std::array<bool, kNumFamilies> families_{};
   DtLowerBound dt_mode_;
   std::vector<std::vector<int>> association_;
   ObstacleTerms obstacle_terms_;
@@ -328,10 +327,7 @@ RoundLoop::RoundLoop(const Problem& p, bool warm,
   for (int k = 0; scene != nullptr && k < scene->size(); ++k) {
     moving_obstacles_ = moving_obstacles_ || scene->obstacle(k).dynamic;
   }
-  if (split_) {
-    families_ = split_solver_->SplitFamiliesFor(p);
-    split_solver_->BeginPlan(p, warm);
-  }
+  if (split_) split_solver_->BeginPlan(p, warm);
   // TEB-VS always runs on the banded solver and the dt manifold (its x-step
   // re-solves the same residual blocks).
   dt_mode_ = settings.dt_bound_with_manifold || split_
@@ -376,7 +372,10 @@ RoundLoop::Outcome RoundLoop::Run() {
 }
 
 // Resize, attach the via-points, associate the obstacles, and rebuild the
-// problem when any of them changed it (or at the switch to split rounds).
+// problem when any of them changed it. A TEB-VS problem is bound to the split
+// solver's state from the classic phase on: its split components evaluate
+// their penalty form until the first split round, so the switch rebuilds
+// nothing.
 void RoundLoop::Prepare(int round) {
   const TrajectoryOptions& tr = p_.config.trajectory;
   if (tr.teb_autosize && band_->NeedsResize(tr.dt_ref, tr.dt_hysteresis,
@@ -409,9 +408,9 @@ void RoundLoop::Prepare(int round) {
   split_round_ = split_ && !classic_phase_;
   rebuilt_ = false;
   if (!teb_) {
-    teb_ = std::make_unique<TebProblem>(band_, p_, via_, dt_mode_,
-                                        scene_ ? &obstacle_terms_ : nullptr,
-                                        split_round_ ? &families_ : nullptr);
+    teb_ = std::make_unique<TebProblem>(
+        band_, p_, via_, dt_mode_, scene_ ? &obstacle_terms_ : nullptr,
+        split_ ? split_solver_->split_state() : nullptr);
     ++result_->stats.problem_builds;
     rebuilt_ = true;
   }
@@ -441,9 +440,9 @@ void RoundLoop::AfterRound(int round) {
       StampDrift(band_->TimeStamps(), obstacle_terms_.stamps, association_,
                  *scene_) > p_.config.trajectory.dt_hysteresis;
   if (classic_phase_ && !(stamps_drifted && extra_rounds_left_ > 0)) {
-    // The split rounds start from this band (at least one of them).
+    // The split rounds start from this band (at least one of them), on the
+    // same problem.
     classic_phase_ = false;
-    teb_.reset();
     if (round + 1 == rounds_) ++rounds_;
   } else if (round + 1 == rounds_ && stamps_drifted && extra_rounds_left_ > 0 &&
              !split_round_) {

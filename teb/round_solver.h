@@ -38,20 +38,20 @@ struct RoundSummary {
 // One round's problem and limits.
 struct Round {
   TebProblem* problem = nullptr;  // built on `band`
-  Band* band = nullptr;  // the problem's values live here
-  int index = 0;           // 0-based round of this plan
-  bool rebuilt = false;    // the problem is new this round
-  bool last = false;       // no resize follows: iterate to convergence
-  BandedLmOptions lm;      // the inner iteration's settings
-  double time_left = 0.0;  // <= 0: unlimited
+  Band* band = nullptr;           // the problem's values live here
+  int index = 0;                  // 0-based round of this plan
+  bool rebuilt = false;           // the problem is new this round
+  bool last = false;              // no resize follows: iterate to convergence
+  BandedLmOptions lm;             // the inner iteration's settings
+  double time_left = 0.0;         // <= 0: unlimited
 };
 
 class RoundSolver {
  public:
   virtual ~RoundSolver() = default;
-  // Families whose constraints take the split form (none: classic TEB).
-  virtual std::array<bool, kNumFamilies> SplitFamiliesFor(
-      const Problem& problem) const = 0;
+  // The split state the plan's problems bind to (null: classic TEB), set up
+  // for the plan by BeginPlan.
+  virtual SplitState* split_state() { return nullptr; }
   // Called at the start of a plan; `warm` when the band was warm-started.
   virtual void BeginPlan(const Problem& problem, bool warm) = 0;
   // Solves one round; may append to result->admm_history and

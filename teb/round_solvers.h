@@ -11,10 +11,6 @@ namespace tebvs {
 // A solver without split families (classic TEB's rounds).
 class ClassicRoundSolver : public RoundSolver {
  public:
-  std::array<bool, kNumFamilies> SplitFamiliesFor(
-      const Problem&) const override {
-    return {};
-  }
   void BeginPlan(const Problem&, bool) override {}
 };
 

@@ -6,7 +6,6 @@
 #include <array>
 #include <cmath>
 #include <limits>
-#include <optional>
 
 #include "ceres/cost_function.h"
 #include "teb/terms.h"
@@ -36,47 +35,16 @@ std::vector<int> AttachViaPoints(const Band& band,
   return out;
 }
 
-std::array<bool, kNumFamilies> SplitFamilies(const AdmmOptions& admm) {
-  std::array<bool, kNumFamilies> out{};
-  if (!admm.split.empty()) {
-    for (const std::string& name : admm.split) {
-      if (std::optional<Family> f = FamilyFromName(name))
-        out[static_cast<int>(*f)] = true;
-    }
-  } else if (admm.preset == "paper") {
-    out[static_cast<int>(Family::kVelocity)] = true;
-    out[static_cast<int>(Family::kAngularVelocity)] = true;
-  } else {
-    // Default: every limit and the kinematics equality; forward drive stays a
-    // penalty (split, it is a sign constraint on every segment that the
-    // examples never need hard, and it stalled car_like_turn). Measured in the
-    // README (Status).
-    out.fill(true);
-    out[static_cast<int>(Family::kForwardDrive)] = false;
-  }
-  return out;
-}
-
 SplitBinding TebProblem::BindSplit(int n, const bool* split, const char* term,
                                    bool equality, const int* family,
                                    int anchor_pose, int obstacle) {
-  split_storage_.push_back(std::make_unique<double[]>(2 * n));  // zeros
-  double* slack = split_storage_.back().get();
-  double* multiplier = slack + n;
-  const int block = static_cast<int>(band_blocks_.size());
-  split_blocks_.push_back(block);
-  for (int i = 0; i < n; ++i) {
-    if (!split[i]) continue;
-    split_.push_back({static_cast<Family>(family[i]), equality, term,
-                      anchor_pose, i, obstacle, block, slack + i,
-                      multiplier + i});
-  }
-  SplitBinding out;
-  out.slack = joint_slack_ && !equality ? nullptr : slack;
-  out.multiplier = multiplier;
-  out.rho = equality ? &gamma_ : &rho_;
-  out.value_mode = &value_mode_;
-  return out;
+  return split_->Bind(n, split, term, equality, family, anchor_pose, obstacle,
+                      static_cast<int>(band_blocks_.size()));
+}
+
+const std::vector<SplitComponent>& TebProblem::split_components() const {
+  static const std::vector<SplitComponent> kNone;
+  return split_ != nullptr ? split_->components() : kNone;
 }
 
 namespace {
@@ -101,8 +69,8 @@ bool EvaluateBlock(const BandResidualBlock& blk, double* r,
 
 void TebProblem::EvaluateSplit(std::vector<double>* g, double* objective,
                                SplitJacobian* jacobian) {
-  g->assign(split_.size(), 0.0);
-  value_mode_ = true;  // split components return g; the others their residuals
+  const std::vector<SplitComponent>& split = split_components();
+  g->assign(split.size(), 0.0);
   std::vector<double> r, jac;
   std::vector<char> is_split;
   if (jacobian != nullptr) {
@@ -120,9 +88,9 @@ void TebProblem::EvaluateSplit(std::vector<double>* g, double* objective,
     is_split.assign(m, 0);
     EvaluateBlock(blk, r.data(), jacobian ? &jac : nullptr);
     const size_t first = next;
-    for (; next < split_.size() && split_[next].block == b; ++next) {
-      const SplitComponent& c = split_[next];
-      (*g)[next] = r[c.component];  // value mode: the residual is g
+    for (; next < split.size() && split[next].block == b; ++next) {
+      const SplitComponent& c = split[next];
+      (*g)[next] = r[c.component];  // its residual; g below
       is_split[c.component] = 1;
     }
     for (int i = 0; i < m; ++i) {
@@ -132,7 +100,7 @@ void TebProblem::EvaluateSplit(std::vector<double>* g, double* objective,
       AccumulateJacobian(blk, r, jac, is_split, first, next, jacobian);
     }
   }
-  value_mode_ = false;
+  if (split_ != nullptr) split_->ToConstraintValues(g, jacobian);
   *objective = f;
 }
 
@@ -153,8 +121,9 @@ void TebProblem::AccumulateJacobian(const BandResidualBlock& blk,
       }
     }
   }
+  const std::vector<SplitComponent>& split = split_components();
   for (size_t c = first; c < end; ++c) {
-    const int i = split_[c].component;
+    const int i = split[c].component;
     for (int k = 0, at = 0; k < blk.num_blocks; at += m * blk.size[k], ++k) {
       if (blk.offset[k] < 0) continue;
       for (int j = 0; j < blk.size[k]; ++j) {
@@ -214,13 +183,9 @@ BandedLevenbergMarquardt TebProblem::MakeBandedSolver() const {
 TebProblem::TebProblem(Band* band, const Problem& p,
                        const std::vector<int>& via_attachment,
                        DtLowerBound dt_lower_bound,
-                       const ObstacleTerms* obstacles,
-                       const std::array<bool, kNumFamilies>* split) {
-  if (split != nullptr) {
-    rho_ = p.config.admm.rho;
-    gamma_ = p.config.admm.gamma;
-    joint_slack_ = p.config.admm.joint_slack;
-  }
+                       const ObstacleTerms* obstacles, SplitState* split)
+    : split_(split) {
+  if (split_ != nullptr) split_->BeginProblem();
   ceres::Problem::Options po;
   po.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
   problem_ = std::make_unique<ceres::Problem>(po);
@@ -256,7 +221,9 @@ TebProblem::TebProblem(Band* band, const Problem& p,
   problem_->SetParameterBlockConstant(pose(n));
 
   if (obstacles != nullptr) scene_ = obstacles->scene;
-  TermBuilder terms(this, band, p, obstacles, split, &via_attachment);
+  TermBuilder terms(this, band, p, obstacles,
+                    split_ != nullptr ? &split_->families() : nullptr,
+                    &via_attachment);
   VisitTerms(terms);
 }
 

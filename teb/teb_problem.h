@@ -23,6 +23,7 @@
 #include "costs/penalty_spec.h"
 #include "teb/banded_lm.h"
 #include "teb/dt_manifold.h"
+#include "teb/split_state.h"
 
 namespace tebvs {
 
@@ -46,53 +47,18 @@ struct ObstacleTerms {
   std::vector<double> stamps;
 };
 
-// Which families take the split (augmented-Lagrangian) form: admm.split by
-// name; the preset "paper" splits the velocity limits (linear and angular: the
-// paper's velocity edge); neither given: all families.
-std::array<bool, kNumFamilies> SplitFamilies(const AdmmOptions& admm);
-
-// One split constraint component and its state, for the ADMM coordinator
-// (admm/).
-// The state pointers a split residual block reads (TebProblem::BindSplit).
-struct SplitBinding {
-  double* slack = nullptr;  // null: the slack is minimized with x
-  double* multiplier = nullptr;
-  const double* rho = nullptr;  // rho, or gamma for an equality
-  const bool* value_mode = nullptr;
-};
-
-struct SplitComponent {
-  Family family;
-  bool equality;       // uses gamma and no slack
-  const char* term;    // the term it belongs to
-  int anchor_pose;     // first pose of its residual block (for carrying state
-                       // over)
-  int component;       // index within the residual block
-  int obstacle;        // scene obstacle index, or -1
-  int block;           // residual block index
-  double* slack;       // v (inequalities), read by the residual
-  double* multiplier;  // eta or zeta, read by the residual
-};
-
-// The first-order data of TEB-VS's stopping test (admm/): row k of J_g is
-// entries[row_start[k] .. row_start[k + 1]) as (unknown, dg_k/dx) pairs;
-// objective_gradient is dF/dx over the unknowns (num_unknowns of them).
-struct SplitJacobian {
-  std::vector<double> objective_gradient;
-  std::vector<int> row_start;
-  std::vector<std::pair<int, double>> entries;
-};
-
 class TebProblem {
  public:
   // Builds the problem on `band`, whose pose and dt storage the problem points
   // into: the band must not be resized while the problem lives.
-  // `via_attachment` from AttachViaPoints.
+  // `via_attachment` from AttachViaPoints. With `split` (TEB-VS), the
+  // components of split->families() are bound to that state (which forgets
+  // any previous problem's components): it must outlive the problem.
   TebProblem(Band* band, const Problem& problem,
              const std::vector<int>& via_attachment,
              DtLowerBound dt_lower_bound,
              const ObstacleTerms* obstacles = nullptr,
-             const std::array<bool, kNumFamilies>* split = nullptr);
+             SplitState* split = nullptr);
 
   ceres::Problem& problem() { return *problem_; }
   // Multiplier of the obstacle weights (weight_adapt_factor^round); read at
@@ -103,14 +69,14 @@ class TebProblem {
   double TotalCost();
   int num_residual_blocks() const { return static_cast<int>(blocks_.size()); }
 
-  // TEB-VS state: the split components (empty without `split`), the penalty
-  // parameters their residuals read, and g(x) of every split component with the
-  // cost F(x) of everything else.
-  const std::vector<SplitComponent>& split_components() const { return split_; }
-  double& rho() { return rho_; }
-  double& gamma() { return gamma_; }
-  // With `jacobian`, also the rows of dg/dx of every split component and the
-  // gradient of F, in the banded solver's ordering of the unknowns.
+  // TEB-VS: the split components (empty without a split state) and, at the
+  // current state, g(x) of every split component with the cost F(x) of
+  // everything else. With `jacobian`, also the rows of dg/dx of every split
+  // component and the gradient of F, in the banded solver's ordering of the
+  // unknowns. g comes from the split residuals (SplitState::
+  // ToConstraintValues): requires the state to be active.
+  const std::vector<SplitComponent>& split_components() const;
+  SplitState* split_state() const { return split_; }  // null: classic
   void EvaluateSplit(std::vector<double>* g, double* objective,
                      SplitJacobian* jacobian = nullptr);
 
@@ -128,8 +94,8 @@ class TebProblem {
   friend class TermBuilder;  // the term table adds the blocks (teb/terms.h)
   void Add(const char* term, ceres::CostFunction* cost,
            std::vector<double*> blocks);
-  // Gives the `n` components of the next residual block marked in `split`
-  // state storage and records them; `family[i]` is component i's family.
+  // Binds the `n` components of the next residual block marked in `split` to
+  // the split state; `family[i]` is component i's family.
   SplitBinding BindSplit(int n, const bool* split, const char* term,
                          bool equality, const int* family, int anchor_pose,
                          int obstacle);
@@ -155,14 +121,7 @@ class TebProblem {
   std::unique_ptr<ceres::Problem> problem_;
   std::vector<std::pair<const char*, ceres::ResidualBlockId>> blocks_;
   std::vector<BandResidualBlock> band_blocks_;
-  std::vector<std::unique_ptr<double[]>>
-      split_storage_;  // per block: N slacks, N multipliers
-  std::vector<SplitComponent> split_;
-  std::vector<int> split_blocks_;   // residual blocks with a split component
-  double rho_ = AdmmOptions().rho;  // set from the problem's admm options
-  double gamma_ = AdmmOptions().gamma;
-  bool joint_slack_ = false;
-  bool value_mode_ = false;  // read by the split residuals (EvaluateSplit)
+  SplitState* split_ = nullptr;  // TEB-VS's state (admm/), not owned
   const double* first_pose_ =
       nullptr;  // poses and dts are contiguous in the band
   const double* first_dt_ = nullptr;

@@ -77,7 +77,7 @@ PenaltySpec<N> TermBuilder::BindSplit(const PenaltySpec<N>& spec,
   out.slack = bind.slack;
   out.multiplier = bind.multiplier;
   out.rho = bind.rho;
-  out.value_mode = bind.value_mode;
+  out.active = bind.active;
   return out;
 }
 

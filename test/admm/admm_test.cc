@@ -66,6 +66,12 @@ Band StraightBand(const Problem& p) {
   return band;
 }
 
+// A split state of `p`'s families at its admm options, for one problem (a
+// problem built on a state forgets the previous one's components).
+void ConfigureSplit(const Problem& p, SplitState* state) {
+  state->Configure(SplitFamilies(p.config.admm), p.config.admm);
+}
+
 // One ADMM iteration by hand on `t`, whose component storage holds v, eta and
 // zeta: the x-step (continuing the trust region in `lm`), then the closed-form
 // updates at t's rho and gamma. Returns the primal residual; `g` gets the
@@ -80,12 +86,12 @@ double IterateByHand(TebProblem* t, BandedLmOptions* lm,
   for (size_t k = 0; k < comps.size(); ++k) {
     const double gk = (*g)[k];
     if (comps[k].equality) {
-      *comps[k].multiplier += t->gamma() * gk;
+      *comps[k].multiplier += t->split_state()->gamma * gk;
       primal = std::max(primal, std::abs(gk));
       continue;
     }
-    const InequalityUpdate u =
-        UpdateInequality(gk, *comps[k].slack, *comps[k].multiplier, t->rho());
+    const InequalityUpdate u = UpdateInequality(
+        gk, *comps[k].slack, *comps[k].multiplier, t->split_state()->rho);
     *comps[k].slack = u.slack;
     *comps[k].multiplier = u.multiplier;
     primal = std::max(primal, u.primal);
@@ -233,12 +239,14 @@ TEST(TebVs, WarmPlansWithMovingObstaclesKeepTheRamp) {
 // the same bands to 1e-9.
 TEST(TebVs, ResolvingEqualsRebuilding) {
   Problem p = Load("examples/paper_case.json");
-  const auto families = SplitFamilies(p.config.admm);
+  SplitState kept_state, fresh_state;
+  ConfigureSplit(p, &kept_state);
+  ConfigureSplit(p, &fresh_state);
   const Band init = StraightBand(p);
   BandedLmOptions lm_kept, lm_fresh;
   auto iterate = [&](TebProblem* t, BandedLmOptions* lm,
                      std::vector<double>* slack, std::vector<double>* eta) {
-    t->rho() = 10.0;
+    t->split_state()->rho = 10.0;
     const auto& comps = t->split_components();
     for (size_t k = 0; k < comps.size(); ++k) {
       *comps[k].slack = (*slack)[k];
@@ -252,13 +260,13 @@ TEST(TebVs, ResolvingEqualsRebuilding) {
     }
   };
   Band a = init, b = init;
-  TebProblem kept(&a, p, {}, DtLowerBound::kManifold, nullptr, &families);
+  TebProblem kept(&a, p, {}, DtLowerBound::kManifold, nullptr, &kept_state);
   const size_t n = kept.split_components().size();
   ASSERT_GT(n, 100u);
   std::vector<double> sa(n, 0.0), ea(n, 0.0), sb(n, 0.0), eb(n, 0.0);
   for (int it = 0; it < 3; ++it) {
     iterate(&kept, &lm_kept, &sa, &ea);
-    TebProblem fresh(&b, p, {}, DtLowerBound::kManifold, nullptr, &families);
+    TebProblem fresh(&b, p, {}, DtLowerBound::kManifold, nullptr, &fresh_state);
     iterate(&fresh, &lm_fresh, &sb, &eb);
   }
   for (int i = 0; i < a.num_poses(); ++i) {
@@ -310,15 +318,16 @@ TEST(TebVs, AugmentedLagrangianDoesNotIncreaseUnderThePapersCondition) {
 // inactive has a zero multiplier.
 TEST(TebVs, ComplementarySlacknessAtTheEnd) {
   Problem p = Load("examples/paper_case.json");
-  const auto families = SplitFamilies(p.config.admm);
+  SplitState state;
+  ConfigureSplit(p, &state);
   Band band = StraightBand(p);
-  TebProblem t(&band, p, {}, DtLowerBound::kManifold, nullptr, &families);
+  TebProblem t(&band, p, {}, DtLowerBound::kManifold, nullptr, &state);
   const double rho = 1000.0;
-  t.rho() = rho;
+  t.split_state()->rho = rho;
   // Fixed rho and gamma (no growth): at gamma 4000 (the default) the
   // kinematics equality ends at 1.4e-4 after 100 iterations, at 2000 below
   // 1e-4, where the multipliers have settled.
-  t.gamma() = 2000.0;
+  t.split_state()->gamma = 2000.0;
   const auto& comps = t.split_components();
   std::vector<double> g;
   double f = 0;
@@ -438,10 +447,41 @@ TEST(TebVs, ColdPlanWithObstaclesStaysClear) {
   // straight interpolation between two poses 0.3 m apart cuts up to 8 mm
   // deeper.
   EXPECT_LE(r.violations.clearance, 1e-2);
-  // The classic round's problem, then the split one.
   EXPECT_EQ(r.stats.outer_iterations,
             p.config.optimization.no_outer_iterations);
-  EXPECT_GE(r.stats.problem_builds, 2);
+}
+
+// The classic phase and the split rounds of a cold plan share one problem
+// when the band keeps its size: the split components evaluate their penalty
+// form while the state is inactive, and the switch only activates it (the
+// problem used to be rebuilt there: 2 builds).
+TEST(TebVs, ClassicToSplitSwitchKeepsTheProblem) {
+  Problem p = Load("examples/straight.json");
+  p.method = Method::kTebVs;
+  p.config.trajectory.teb_autosize = false;
+  ASSERT_TRUE(p.config.admm.classic_start);
+  const Result r = MakePlanner().Plan(p).value();
+  EXPECT_EQ(r.stats.problem_builds, 1);
+  EXPECT_GT(r.stats.admm_iterations, 0);
+  // The classic round ran on the penalty form of every component: step for
+  // step it is classic TEB's first round (both on the banded solver).
+  Problem classic = p;
+  classic.method = Method::kTeb;
+  const Result c = MakePlanner().Plan(classic).value();
+  std::vector<double> vs_round0, teb_round0;
+  for (const SolverIteration& s : r.solver_history)
+    if (s.round == 0) vs_round0.push_back(s.cost);
+  for (const SolverIteration& s : c.solver_history)
+    if (s.round == 0) teb_round0.push_back(s.cost);
+  ASSERT_GE(vs_round0.size(), 2u);
+  ASSERT_EQ(vs_round0.size(), teb_round0.size());
+  for (size_t i = 0; i < vs_round0.size(); ++i)
+    EXPECT_DOUBLE_EQ(vs_round0[i], teb_round0[i]) << i;
+  // Then the split rounds hold the limits classic TEB bends.
+  EXPECT_GT(c.violations.velocity, 1e-2);
+  EXPECT_LE(r.violations.velocity, 1e-4);
+  EXPECT_LE(r.violations.acceleration, 1e-3);
+  EXPECT_LE(r.violations.kinematics, 1e-4);
 }
 
 // The crossing obstacle of examples/crossing_obstacle.json: a cold TEB-VS
@@ -485,9 +525,11 @@ TEST(TebProblem, RepredictEqualsRebuildingAtTheNewStamps) {
   terms.footprint = &footprint;
   terms.association = &assoc;
   terms.stamps = band.TimeStamps();
-  const std::array<bool, kNumFamilies> split = SplitFamilies(p.config.admm);
+  SplitState kept_state, built_state, stale_state, none_state;
+  for (SplitState* s : {&kept_state, &built_state, &stale_state, &none_state})
+    ConfigureSplit(p, s);
   const std::vector<int> via = AttachViaPoints(band, p.via_points, true);
-  TebProblem kept(&band, p, via, DtLowerBound::kManifold, &terms, &split);
+  TebProblem kept(&band, p, via, DtLowerBound::kManifold, &terms, &kept_state);
   for (double& dt : band.dts()) dt *= 1.3;  // every stamp moves
   EXPECT_TRUE(kept.Repredict(band.TimeStamps()));
   std::vector<double> g_kept, g_built;
@@ -496,7 +538,8 @@ TEST(TebProblem, RepredictEqualsRebuildingAtTheNewStamps) {
   Band copy = band;
   ObstacleTerms later = terms;
   later.stamps = copy.TimeStamps();
-  TebProblem built(&copy, p, via, DtLowerBound::kManifold, &later, &split);
+  TebProblem built(&copy, p, via, DtLowerBound::kManifold, &later,
+                   &built_state);
   built.EvaluateSplit(&g_built, &f_built);
   ASSERT_EQ(g_kept.size(), g_built.size());
   int moved = 0;  // components whose value the re-prediction changed
@@ -507,7 +550,8 @@ TEST(TebProblem, RepredictEqualsRebuildingAtTheNewStamps) {
   }
   EXPECT_DOUBLE_EQ(f_kept, f_built);
   // Without it the obstacle terms still see the old prediction.
-  TebProblem stale(&band, p, via, DtLowerBound::kManifold, &terms, &split);
+  TebProblem stale(&band, p, via, DtLowerBound::kManifold, &terms,
+                   &stale_state);
   stale.EvaluateSplit(&g_stale, &f_stale);
   for (size_t k = 0; k < g_kept.size(); ++k)
     moved += std::abs(g_stale[k] - g_kept[k]) > 1e-6;
@@ -515,7 +559,8 @@ TEST(TebProblem, RepredictEqualsRebuildingAtTheNewStamps) {
   // Nothing to predict without moving obstacles.
   Problem still = Load("examples/obstacles.json");
   Band sb = band;
-  TebProblem none(&sb, still, {}, DtLowerBound::kManifold, nullptr, &split);
+  TebProblem none(&sb, still, {}, DtLowerBound::kManifold, nullptr,
+                  &none_state);
   EXPECT_FALSE(none.Repredict(sb.TimeStamps()));
 }
 
@@ -715,7 +760,8 @@ TEST(EvaluateSplit, JacobianMatchesNumericDifferences) {
   Planner planner = MakePlanner();
   ASSERT_TRUE(planner.Plan(p).ok());
   Band band = planner.band();
-  const std::array<bool, kNumFamilies> split = SplitFamilies(p.config.admm);
+  SplitState split;
+  ConfigureSplit(p, &split);
   TebProblem problem(&band, p, AttachViaPoints(band, p.via_points, true),
                      DtLowerBound::kManifold, nullptr, &split);
   std::vector<double> g, gp, gm;

@@ -53,14 +53,14 @@ TEST(SplitForm, EqualityUsesNoSlack) {
               std::sqrt(5.0) * (-0.6 + 0.6), 1e-12);
 }
 
-TEST(SplitForm, JointSlackAndValueMode) {
+TEST(SplitForm, JointSlackAndInactive) {
   double eta[4] = {2.0, 0.0, 1.0, 0.0}, rho = 10.0;
-  bool value_mode = false;
+  bool active = true;
   PenaltySpec<4> spec = MakeSpec<4>({2, 2, 1, 1}, {0.05, 0.05, 0.05, 0.05});
   spec.split = {true, true, true, true};
   spec.multiplier = eta;
   spec.rho = &rho;
-  spec.value_mode = &value_mode;  // no slack: minimized with x
+  spec.active = &active;  // no slack: minimized with x
   std::unique_ptr<ceres::CostFunction> cost(
       CreateVelocityPenalty({0.4, 0.2, 0.2}, spec));
   // g = [0.2, -0.8, 0.1, -0.5]: r = sqrt(rho) max(0, g + eta / rho).
@@ -69,11 +69,14 @@ TEST(SplitForm, JointSlackAndValueMode) {
   EXPECT_EQ(r[1], 0.0);
   EXPECT_NEAR(r[2], std::sqrt(10.0) * 0.2, 1e-12);
   EXPECT_EQ(r[3], 0.0);
-  value_mode = true;  // the constraint values themselves
+  // Inactive (TEB-VS's classic phase): the penalty form, sqrt(2 w) max(0, g +
+  // eps), whatever the multipliers.
+  active = false;
   r = Evaluate(*cost, {{0, 0, 0}, {0.6, 0, 0.3}, {1.0}});
-  EXPECT_NEAR(r[0], 0.2, 1e-12);
-  EXPECT_NEAR(r[1], -0.8, 1e-12);
-  EXPECT_NEAR(r[3], -0.5, 1e-12);
+  EXPECT_NEAR(r[0], 2.0 * 0.25, 1e-12);
+  EXPECT_EQ(r[1], 0.0);
+  EXPECT_NEAR(r[2], std::sqrt(2.0) * 0.15, 1e-12);
+  EXPECT_EQ(r[3], 0.0);
 }
 
 TEST(SplitForm, JacobianMatchesNumericDifferentiation) {

@@ -141,8 +141,9 @@ TEST(TebProblem, SplitComponentsExposeTheirConstraintValues) {
   Band band = NoisyBand(10, 5);
   Problem p;
   p.config.admm.split = {"velocity", "angular_velocity", "kinematics"};
-  const auto families = SplitFamilies(p.config.admm);
-  TebProblem teb(&band, p, {}, DtLowerBound::kManifold, nullptr, &families);
+  SplitState state;
+  state.Configure(SplitFamilies(p.config.admm), p.config.admm);
+  TebProblem teb(&band, p, {}, DtLowerBound::kManifold, nullptr, &state);
   const auto& split = teb.split_components();
   ASSERT_EQ(split.size(),
             9u * 4 + 9u);  // 9 segments: 4 velocity components, 1 kinematics
@@ -152,8 +153,8 @@ TEST(TebProblem, SplitComponentsExposeTheirConstraintValues) {
     *c.slack = u(rng);
     *c.multiplier = u(rng);
   }
-  teb.rho() = 7.0;
-  teb.gamma() = 3.0;
+  state.rho = 7.0;
+  state.gamma = 3.0;
   std::vector<double> g;
   double objective = 0;
   teb.EvaluateSplit(&g, &objective);
@@ -187,7 +188,7 @@ TEST(TebProblem, SplitComponentsExposeTheirConstraintValues) {
   double time_cost = 0;
   for (double dt : band.dts()) time_cost += dt * dt;
   EXPECT_GE(objective, time_cost - 1e-12);
-  teb.rho() = 70.0;  // read at evaluation time
+  state.rho = 70.0;  // read at evaluation time
   EXPECT_NE(teb.TotalCost(), objective + al_terms);
 }
 

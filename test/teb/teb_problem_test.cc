@@ -192,6 +192,61 @@ TEST(TebProblem, SplitComponentsExposeTheirConstraintValues) {
   EXPECT_NE(teb.TotalCost(), objective + al_terms);
 }
 
+// The constraint values from the split residuals, by hand: g = r / sqrt(rho)
+// - eta / rho - v, c = r / sqrt(gamma) - zeta / gamma, rows divided by the
+// same root; under joint_slack a zero residual reports its bound -eta / rho
+// and a zero row.
+TEST(SplitState, ConstraintValuesFromResiduals) {
+  for (const bool joint : {false, true}) {
+    AdmmOptions admm;
+    admm.joint_slack = joint;
+    admm.rho = 4.0;
+    admm.gamma = 9.0;
+    SplitState state;
+    state.Configure(SplitFamilies(admm), admm);
+    const bool split[2] = {true, true};
+    const int ineq[2] = {static_cast<int>(Family::kVelocity),
+                         static_cast<int>(Family::kVelocity)};
+    const int eq[1] = {static_cast<int>(Family::kKinematics)};
+    const SplitBinding a =
+        state.Bind(2, split, "velocity", false, ineq, 0, -1, 0);
+    const SplitBinding b =
+        state.Bind(1, split, "kinematics", true, eq, 0, -1, 1);
+    EXPECT_EQ(a.slack == nullptr, joint);
+    EXPECT_EQ(*a.rho, 4.0);
+    EXPECT_EQ(*b.rho, 9.0);
+    ASSERT_EQ(state.components().size(), 3u);
+    double* slack = state.components()[0].slack;
+    slack[0] = 0.5, slack[1] = 0.25;
+    a.multiplier[0] = 2.0, a.multiplier[1] = 1.0;
+    b.multiplier[0] = 3.0;
+    // g = (0.1, -1.0), c = 0.2: the residuals of the split form.
+    std::vector<double> r;
+    if (joint) {
+      r = {2.0 * std::max(0.0, 0.1 + 0.5), 2.0 * std::max(0.0, -1.0 + 0.25),
+           3.0 * (0.2 + 3.0 / 9.0)};
+    } else {
+      r = {2.0 * (0.1 + 0.5 + 0.5), 2.0 * (-1.0 + 0.25 + 0.25),
+           3.0 * (0.2 + 3.0 / 9.0)};
+    }
+    SplitJacobian rows;
+    rows.row_start = {0, 1, 2, 3};
+    rows.entries = {{0, 2.0 * 0.7}, {1, 2.0 * -0.3}, {2, 3.0 * 1.5}};
+    state.ToConstraintValues(&r, &rows);
+    EXPECT_NEAR(r[0], 0.1, 1e-15);
+    EXPECT_NEAR(r[1], joint ? -0.25 : -1.0, 1e-15);  // joint: its bound
+    EXPECT_NEAR(r[2], 0.2, 1e-15);
+    EXPECT_NEAR(rows.entries[0].second, 0.7, 1e-15);
+    EXPECT_NEAR(rows.entries[1].second, joint ? 0.0 : -0.3, 1e-15);
+    EXPECT_NEAR(rows.entries[2].second, 1.5, 1e-15);
+    // A new problem on the state forgets the components.
+    const int generation = state.generation();
+    state.BeginProblem();
+    EXPECT_TRUE(state.components().empty());
+    EXPECT_EQ(state.generation(), generation + 1);
+  }
+}
+
 TEST(AttachViaPoints, NearestInnerPoseOrderedOrNot) {
   Band band;
   for (int i = 0; i < 6; ++i) band.poses().emplace_back(i, 0, 0);

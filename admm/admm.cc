@@ -375,12 +375,6 @@ RoundSummary AdmmCoordinator::SolveRound(const Round& round, Result* result) {
       out.termination = RoundTermination::kTimeLimit;
       break;
     }
-    // Moving obstacles follow the band's stamps from iteration to iteration,
-    // so that the split clearance holds where the obstacle is when the robot
-    // gets there (the round's prediction goes stale as the band re-times).
-    if (it > 0 && options_.repredict_moving_obstacles) {
-      problem->Repredict(round.band->TimeStamps());
-    }
     if (!Iterate(round, spent, result, &out, &best)) break;
   }
   if (out.termination == RoundTermination::kTimeLimit &&
@@ -408,6 +402,14 @@ bool AdmmCoordinator::Iterate(const Round& round, double spent, Result* result,
     out->termination = RoundTermination::kFailed;
     out->message = "the band could not be evaluated";
     return false;
+  }
+  // Moving obstacles follow the band's stamps from iteration to iteration,
+  // so that the split clearance holds where the obstacle is when the robot
+  // gets there (the round's prediction goes stale as the band re-times): g
+  // of the v- and multiplier steps (and of the stopping test) is the clearance
+  // at the new x's stamps, and the next x-step starts from there.
+  if (options_.repredict_moving_obstacles) {
+    problem->Repredict(round.band->TimeStamps());
   }
   const auto& comps = problem->split_components();
   double objective = 0;

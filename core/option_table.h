@@ -216,7 +216,7 @@ inline constexpr double kParameterMagnitudeLimit = 1e9;
   X(admm, admm, double, over_relaxation, 1.0, 0.0, 1.99, true,                 \
     "Over-relaxation alpha of the v- and multiplier steps (1: none)")          \
   X(admm, admm, bool, repredict_moving_obstacles, true, 0, 1, false,           \
-    "Moving obstacles are predicted at the band's stamps before every ADMM "   \
+    "Moving obstacles are predicted at the band's stamps after every ADMM "    \
     "x-step (off: once per round, as classic TEB)")                            \
   /* Off by default: the carried slacks hold the band to the last plan's */    \
   /* shape (the x-step's proximal pull); refreshed, the paper experiment */    \

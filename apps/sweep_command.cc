@@ -187,6 +187,12 @@ class Progress {
   double last_ = -1e9;
 };
 
+// A registry flag's error as the solve command words it: a flag's own range
+// names the flag; a cross-field rule names the JSON path, in `file`.
+std::string FlagMessage(const std::string& file, const std::string& message) {
+  return message.rfind("--", 0) == 0 ? message : file + ": " + message;
+}
+
 }  // namespace
 
 int RunSweep(const std::vector<std::string>& inputs) {
@@ -230,6 +236,15 @@ int RunSweep(const std::vector<std::string>& inputs) {
                                                        : FlagString("methods"),
                    scenarios);
   if (!methods.ok()) return Usage(methods.status().message());
+  if (FlagWasSet("method"))
+    return Usage("--method: tebvs sweep runs the methods of --methods");
+  // Registry flags apply to every input, between its file and the grid
+  // point; one both flagged and swept would be silently overridden.
+  for (const SweepAxis& a : *axes) {
+    if (FlagWasSet(a.param->name))
+      return Usage(std::string("--") + a.param->name +
+                   ": also swept by --grid; give it in one place");
+  }
   // Load and check every input with every point before any job runs.
   std::vector<Problem> problems;
   std::vector<std::string> read_files = *files;  // inputs, maps included
@@ -244,6 +259,8 @@ int RunSweep(const std::vector<std::string>& inputs) {
       if (!sc.ok()) return Usage(sc.status().message());
       if (Status s = LoadMapFiles(&sc->problem, &read_files); !s.ok())
         return Usage(f + ": " + s.message());
+      if (Status s = ApplyParameterFlags(&sc->problem); !s.ok())
+        return Usage(FlagMessage(f, ScenarioMessage(s.message())));
       config = sc->problem.config;
       base_seeds.push_back(sc->seed);
       scenario_list.push_back(std::move(sc).value());
@@ -252,6 +269,8 @@ int RunSweep(const std::vector<std::string>& inputs) {
       if (!p.ok()) return Usage(p.status().message());
       if (Status s = LoadMapFiles(&*p, &read_files); !s.ok())
         return Usage(f + ": " + s.message());
+      if (Status s = ApplyParameterFlags(&*p); !s.ok())
+        return Usage(FlagMessage(f, s.message()));
       config = p->config;
       problems.push_back(std::move(p).value());
     }

@@ -248,7 +248,7 @@ StatusOr<std::vector<Objective>> ParseObjectives(
     if (std::find(known.begin(), known.end(), o.metric) == known.end())
       return InvalidArgumentError("--metric: unknown metric '" +
                                   ClipForMessage(o.metric, 60) + "'");
-    if (dir != "" && dir != "min" && dir != "max")
+    if (colon != std::string::npos && dir != "min" && dir != "max")
       return InvalidArgumentError("--metric: expected " + o.metric +
                                   ":min or " + o.metric + ":max, got '" +
                                   ClipForMessage(item, 60) + "'");

@@ -380,6 +380,9 @@ TEST(SweepSummary, BaselineNormalisesPerProblem) {
            {"--metric=solve_time_ms:up",
             "tebvs: --metric: expected solve_time_ms:min or "
             "solve_time_ms:max, got 'solve_time_ms:up'\n"},
+           {"--metric=solve_time_ms:",
+            "tebvs: --metric: expected solve_time_ms:min or "
+            "solve_time_ms:max, got 'solve_time_ms:'\n"},
            {"--metric=bogus", "tebvs: --metric: unknown metric 'bogus'\n"}}) {
     const std::string svg = ::testing::TempDir() + "/summary_bad.svg";
     std::remove(svg.c_str());
@@ -599,6 +602,50 @@ TEST(SweepCommand, SameRowsForOneAndTwoThreadsAndResumeSkipsDoneJobs) {
     for (const auto& row : t->rows) EXPECT_TRUE(jobs.insert(row[0]).second);
   }
   EXPECT_EQ(jobs.size(), 16u);
+}
+
+// Registry flags apply to every input under the grid (they were ignored): a
+// lower max_vel_x makes straight.json's band last longer, exactly as the same
+// value in the grid does. A flag that the grid also sweeps, and --method, are
+// refused.
+TEST(SweepCommand, RegistryFlagsApplyToEveryInput) {
+  const std::string dir = ::testing::TempDir();
+  auto duration = [&](const std::string& extra, const std::string& name) {
+    const std::string out = dir + "/sweep_flags_" + name + ".csv";
+    std::remove(out.c_str());
+    const ProgramRun r = Tebvs(
+        "sweep examples/straight.json --methods=teb --out " + out + extra);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    StatusOr<RowTable> t = ReadRows(out);
+    EXPECT_TRUE(t.ok());
+    if (!t.ok() || t->rows.size() != 1u) return -1.0;
+    const size_t col =
+        std::find(t->columns.begin(), t->columns.end(), "duration_s") -
+        t->columns.begin();
+    return std::stod(t->rows[0].at(col));
+  };
+  const double plain = duration("", "plain");
+  const double flagged = duration(" --max_vel_x=0.25", "flagged");
+  const double gridded = duration(" --grid=max_vel_x=0.25", "gridded");
+  EXPECT_GT(flagged, 1.3 * plain);
+  EXPECT_EQ(flagged, gridded);
+  const std::string out = dir + "/sweep_flags_bad.csv";
+  std::remove(out.c_str());
+  ProgramRun r = Tebvs(
+      "sweep examples/straight.json --grid=max_vel_x=0.3,0.4 "
+      "--max_vel_x=0.2 --out " +
+      out);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err,
+            "tebvs: --max_vel_x: also swept by --grid; give it in one place\n");
+  r = Tebvs("sweep examples/straight.json --method=teb_vs --out " + out);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err,
+            "tebvs: --method: tebvs sweep runs the methods of --methods\n");
+  r = Tebvs("sweep examples/straight.json --max_vel_x=-1 --out " + out);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "tebvs: --max_vel_x: must be > 0, got -1\n");
+  EXPECT_FALSE(Exists(out));
 }
 
 TEST(SweepShards, ScenarioJobsRunEverySeed) {

@@ -123,7 +123,8 @@ set(TEBVS_PUBLIC_HEADERS
   collision/association.h collision/occupancy_map.h collision/scene.h
   teb/command.h teb/planner.h teb/violations.h
   admm/admm.h
-  sim/local_planner.h sim/report.h sim/robot_model.h sim/scenario.h
+  sim/costmap.h sim/laser.h sim/local_planner.h sim/localization.h
+  sim/perception.h sim/report.h sim/robot_model.h sim/scenario.h
   sim/scenario_json.h sim/simulator.h sim/svg.h)
 foreach(header ${TEBVS_PUBLIC_HEADERS})
   get_filename_component(dir ${header} DIRECTORY)

@@ -358,7 +358,81 @@ inline constexpr double kParameterMagnitudeLimit = 1e9;
     "Simulation: commands turning tighter than this radius are the rotation "  \
     "phase [m]")                                                               \
   X(simulation, simulation, bool, stop_on_collision, true, 0, 1, false,        \
-    "Simulation: end a run at its first collision")
+    "Simulation: end a run at its first collision")                            \
+  /* The localization model (docs/simulation.md, "Localization"): false */    \
+  /* keeps the white pose noise (pose_std) of before. */                      \
+  X(simulation, noise, bool, odometry, false, 0, 1, false,                     \
+    "Simulation: the planner sees an odometry-frame pose with correlated "     \
+    "slip and low-rate map corrections (false: pose_std white noise)")         \
+  /* Slip: first-order Gauss-Markov (Ornstein-Uhlenbeck) errors with */       \
+  /* correlation time odom_slip_time, scaling odometry's increments. */       \
+  X(simulation, noise, double, odom_slip_std, 0.02, 0.0, 1.0, false,           \
+    "Simulation: std of odometry's relative error of the distance driven")     \
+  X(simulation, noise, double, odom_yaw_slip_std, 0.05, 0.0, 1.0, false,       \
+    "Simulation: std of odometry's relative error of the angle turned")        \
+  X(simulation, noise, double, odom_yaw_bias_std, 0.005, 0.0, 10.0, false,     \
+    "Simulation: std of odometry's heading drift rate [rad/s]")                \
+  X(simulation, noise, double, odom_slip_time, 5.0, 0.0,                       \
+    kParameterMagnitudeLimit, true,                                            \
+    "Simulation: correlation time of odometry's slip errors [s]")              \
+  /* AMCL-like: every 1 / localization_rate s the map->odom estimate is */    \
+  /* reset to the truth plus N(0, localization_std) (x, y) and */             \
+  /* N(0, localization_yaw_std); 0: never (the map frame is odom's start). */ \
+  X(simulation, noise, double, localization_rate, 1.0, 0.0, 1000.0, false,     \
+    "Simulation: map-frame corrections per second, odometry model [Hz]")       \
+  X(simulation, noise, double, localization_std, 0.02, 0.0, 10.0, false,       \
+    "Simulation: std of a map-frame correction's position error [m]")          \
+  X(simulation, noise, double, localization_yaw_std, 0.01, 0.0, 10.0, false,   \
+    "Simulation: std of a map-frame correction's heading error [rad]")                                                  \
+  /* Perception (docs/simulation.md, "Perception"): a 2D laser into a */      \
+  /* rolling costmap instead of the exact obstacles. Defaults: a Hokuyo */    \
+  /* UTM-30LX (270 deg, 0.1-30 m; 720 beams as on a Jackal) and */            \
+  /* costmap_2d's / teb_local_planner's tutorial local costmap. */            \
+  X(simulation, perception, bool, perception, false, 0, 1, false,              \
+    "Simulation: planners see obstacles through the laser and the rolling "    \
+    "costmap (false: the exact obstacle list)")                                \
+  X(simulation, perception, double, laser_fov, 4.71238898038469, 0.0,          \
+    6.283185307179586, true, "Simulation: laser field of view [rad]")          \
+  X(simulation, perception, int, laser_beams, 720, 1, 100000, false,           \
+    "Simulation: laser beams per scan, spread evenly over the field of view")  \
+  X(simulation, perception, double, laser_range_min, 0.1, 0.0,                 \
+    kParameterMagnitudeLimit, false,                                           \
+    "Simulation: shorter laser returns are dropped [m]")                       \
+  X(simulation, perception, double, laser_range_max, 30.0, 0.0,                \
+    kParameterMagnitudeLimit, true,                                            \
+    "Simulation: laser range; nothing closer: no return [m]")                  \
+  X(simulation, perception, double, laser_range_std, 0.01, 0.0, 10.0, false,   \
+    "Simulation: noise std of a laser range [m]")                              \
+  X(simulation, perception, double, laser_rate, 10.0, 0.0,                     \
+    kParameterMagnitudeLimit, true,                                            \
+    "Simulation: scans per second, taken at control cycles (at most one per "  \
+    "cycle) [Hz]")                                                             \
+  X(simulation, perception, double, costmap_size, 6.0, 0.0,                    \
+    kParameterMagnitudeLimit, true,                                            \
+    "Simulation: side of the rolling local costmap around the robot [m]")      \
+  X(simulation, perception, double, costmap_resolution, 0.05, 0.0,             \
+    kParameterMagnitudeLimit, true, "Simulation: costmap cell size [m]")       \
+  X(simulation, perception, double, costmap_inflation, 0.3, 0.0,               \
+    kParameterMagnitudeLimit, false,                                           \
+    "Simulation: costmap inflation radius around lethal cells [m]")            \
+  X(simulation, perception, double, obstacle_range, 2.5, 0.0,                  \
+    kParameterMagnitudeLimit, true,                                            \
+    "Simulation: laser returns closer than this mark the costmap [m]")         \
+  X(simulation, perception, double, raytrace_range, 3.0, 0.0,                  \
+    kParameterMagnitudeLimit, true,                                            \
+    "Simulation: each beam clears the costmap up to this far [m]")             \
+  X(simulation, perception, bool, costmap_static_map, true, 0, 1, false,       \
+    "Simulation: the scenario's map is the costmap's static layer")            \
+  X(simulation, perception, double, costmap_obstacles_behind_robot_dist, 1.5,  \
+    0.0, kParameterMagnitudeLimit, false,                                      \
+    "Simulation: costmap cells further behind the robot are not obstacles "    \
+    "for TEB [m]")                                                             \
+  X(simulation, perception, bool, extract_obstacles, false, 0, 1, false,       \
+    "Simulation: TEB gets lines and convex polygons extracted from the "       \
+    "costmap (false: every occupied cell as a point)")                         \
+  X(simulation, perception, double, extract_cluster_extent, 1.0, 0.0,          \
+    kParameterMagnitudeLimit, true,                                            \
+    "Simulation: extraction splits clusters of cells larger than this [m]")
 
 // Solver choices that are implementation details rather than TEB parameters
 // (SolverSettings; the problem file's "solver" section).

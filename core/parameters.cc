@@ -55,9 +55,10 @@ std::string ParamInfo::Path() const {
   // The obstacles section is called obstacle_options in the problem file.
   // The noise parameters sit in the simulation section's "noise" object.
   const std::string sec = section;
-  const std::string s = sec == "obstacles" ? "obstacle_options"
-                        : sec == "noise"   ? "simulation/noise"
-                                           : sec;
+  const std::string s = sec == "obstacles"    ? "obstacle_options"
+                        : sec == "noise"      ? "simulation/noise"
+                        : sec == "perception" ? "simulation/perception"
+                                              : sec;
   return "/" + s + "/" + name;
 }
 

@@ -78,7 +78,9 @@ ojson MapJson(const MapSpec& m) {
 void WriteOptions(const PlannerConfig& c, ojson* root) {
   for (const ParamInfo& p : Parameters()) {
     const std::string section = p.section;
-    if (section == "simulation" || section == "noise") continue;  // scenarios
+    if (section == "simulation" || section == "noise" ||
+        section == "perception")
+      continue;  // scenarios
     const std::string key =
         section == "obstacles" ? "obstacle_options" : section;
     ojson& s = (*root)[key];

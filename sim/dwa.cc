@@ -11,6 +11,22 @@
 namespace tebvs {
 namespace {
 
+// A perceived obstacle as a shape (polygons are the costmap's cells:
+// counter-clockwise already).
+ConvexShape ShapeOf(const Obstacle& o) {
+  switch (o.type) {
+    case Obstacle::Type::kPoint:
+      return {{o.position}, 0.0};
+    case Obstacle::Type::kCircle:
+      return {{o.position}, o.radius};
+    case Obstacle::Type::kSegment:
+      return {{o.start, o.end}, 0.0};
+    case Obstacle::Type::kPolygon:
+      break;
+  }
+  return {o.vertices, 0.0};
+}
+
 // Clearance beyond which the obstacle cost is taken as 252 exp(-10 * 1.5),
 // 8e-5 of its maximum [m].
 constexpr double kObstacleCostRange = 1.5;
@@ -143,7 +159,24 @@ StatusOr<PlannerOutput> DwaPlanner::Compute(const PlannerInput& in) {
     double radius = 0.0;
   };
   std::vector<Candidate> near;
-  if (scene_) {
+  auto add = [&near](ConvexShape shape) {
+    Candidate c;
+    c.shape = std::move(shape);
+    double sx = 0, sy = 0;
+    for (const Vec2& v : c.shape.vertices) sx += v.x, sy += v.y;
+    c.centre = {sx / c.shape.vertices.size(), sy / c.shape.vertices.size()};
+    for (const Vec2& v : c.shape.vertices)
+      c.radius =
+          std::max(c.radius, std::hypot(v.x - c.centre.x, v.y - c.centre.y));
+    c.radius += c.shape.radius;
+    near.push_back(std::move(c));
+  };
+  if (in.obstacles) {
+    // Perceived obstacles (the costmap's cells): the scene is not used.
+    for (size_t k = 0; k < in.obstacles->size(); ++k) {
+      add(ShapeOf((*in.obstacles)[k]));
+    }
+  } else if (scene_) {
     const double reach =
         std::max(robot.max_vel_x,
                  std::hypot(robot.max_vel_x, robot.max_vel_y)) *
@@ -152,18 +185,7 @@ StatusOr<PlannerOutput> DwaPlanner::Compute(const PlannerInput& in) {
     std::vector<int> ids;
     scene_->Query(pose.x(), pose.y(), reach, in.time, &ids);
     near.reserve(ids.size());
-    for (int id : ids) {
-      Candidate c;
-      c.shape = scene_->ShapeAt(id, in.time);
-      double sx = 0, sy = 0;
-      for (const Vec2& v : c.shape.vertices) sx += v.x, sy += v.y;
-      c.centre = {sx / c.shape.vertices.size(), sy / c.shape.vertices.size()};
-      for (const Vec2& v : c.shape.vertices)
-        c.radius =
-            std::max(c.radius, std::hypot(v.x - c.centre.x, v.y - c.centre.y));
-      c.radius += c.shape.radius;
-      near.push_back(std::move(c));
-    }
+    for (int id : ids) add(scene_->ShapeAt(id, in.time));
   }
   // Exact clearance of the footprint at q, or kObstacleCostRange if larger.
   auto clearance = [&](const Pose2& q) {

@@ -29,8 +29,12 @@ class TebLocalPlanner final : public LocalPlanner {
     problem_.start = in.state;
     problem_.goal = in.goal;
     problem_.initial_path = in.path.size() >= 2 ? in.path : std::vector<Vec2>{};
+    if (in.obstacles) {  // perceived: they replace the world's
+      problem_.obstacles = *in.obstacles;
+      problem_.map.reset();
+    }
     // Moving obstacles where they are now; the band predicts them from here.
-    for (size_t i = 0; i < world_obstacles_.size(); ++i) {
+    for (size_t i = 0; !in.obstacles && i < world_obstacles_.size(); ++i) {
       const Obstacle& o = world_obstacles_[i];
       if (!o.dynamic) continue;
       Obstacle& moved = problem_.obstacles[i];

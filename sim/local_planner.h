@@ -9,6 +9,7 @@
 #define TEBVS_SIM_LOCAL_PLANNER_H_
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,9 @@ struct PlannerInput {
   bool final_goal = true;  // `goal` is the scenario's goal
   std::vector<Vec2> path;  // the global path ahead: robot, ..., local goal
   double time = 0.0;       // simulation time (moving obstacles) [s]
+  // With perception (sim/perception.h): the obstacles the planner sees, in
+  // its frame, standing still; they replace the world's obstacles and map.
+  std::optional<std::vector<Obstacle>> obstacles;
 };
 
 struct PlannerOutput {

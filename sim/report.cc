@@ -362,10 +362,14 @@ const TraceColumn kTraceColumns[] = {
      [](const TraceSample& s) { return std::to_string(s.plan_poses); }},
     {"plan_iterations",
      [](const TraceSample& s) { return std::to_string(s.plan_iterations); }},
-    {"plan_clearance_excess", [](const TraceSample& s) {
+    {"plan_clearance_excess",
+     [](const TraceSample& s) {
        return s.has_command && s.plan_clearance_excess >= 0
                   ? Fmt("%.6g", s.plan_clearance_excess)
                   : std::string();
+     }},
+    {"obstacles_seen", [](const TraceSample& s) {
+       return s.has_command ? std::to_string(s.obstacles_seen) : std::string();
      }}};
 
 }  // namespace

@@ -50,8 +50,8 @@ Scenario ReadScenario(const json& root, const std::string& base_dir) {
   if (auto it = root.find("global_path"); it != root.end())
     sc.global_path = Points(*it, "/global_path", 2, "points");
   if (auto it = root.find("simulation"); it != root.end()) {
-    ReadSection(*it, "simulation", "/simulation", {"seed", "noise"},
-                &sc.problem.config);
+    ReadSection(*it, "simulation", "/simulation",
+                {"seed", "noise", "perception"}, &sc.problem.config);
     if (auto s = it->find("seed"); s != it->end()) {
       const double seed = Number(*s, "/simulation/seed");
       if (seed != std::floor(seed) || seed < 0 || seed > 9.0e15)
@@ -61,6 +61,9 @@ Scenario ReadScenario(const json& root, const std::string& base_dir) {
     }
     if (auto n = it->find("noise"); n != it->end())
       ReadSection(*n, "noise", "/simulation/noise", {}, &sc.problem.config);
+    if (auto n = it->find("perception"); n != it->end())
+      ReadSection(*n, "perception", "/simulation/perception", {},
+                  &sc.problem.config);
   }
   if (auto it = root.find("planners"); it != root.end()) {
     if (!it->is_array() || it->empty())

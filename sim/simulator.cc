@@ -10,6 +10,8 @@
 #include "collision/scene.h"
 #include "core/footprint.h"
 #include "core/geometry.h"
+#include "sim/localization.h"
+#include "sim/perception.h"
 
 namespace tebvs {
 
@@ -193,6 +195,17 @@ struct Rig {
   std::shared_ptr<const CollisionScene> scene;
   Footprint footprint;
   SimRobot robot;
+  OdometryModel odometry;  // used with noise.odometry
+  bool use_odometry = false;
+  std::optional<Perception> perception;  // with perception.perception
+  int world_obstacles = 0;
+
+  // Executes `command` for one period ending at time `t_end`.
+  void Step(const VelocityCommand& command, double t_end) {
+    const Pose2 from = robot.state().pose;
+    robot.Step(command);
+    if (use_odometry) odometry.Step(from, robot.state().pose, t_end);
+  }
 };
 StatusOr<std::unique_ptr<Rig>> MakeRig(const Problem& world, int64_t seed,
                                        LocalPlanner* planner) {
@@ -202,8 +215,14 @@ StatusOr<std::unique_ptr<Rig>> MakeRig(const Problem& world, int64_t seed,
   auto rig = std::make_unique<Rig>(Rig{
       std::move(scene).value(), Footprint::From(world.config.robot.footprint),
       SimRobot(world.config.robot, world.config.simulation,
-               static_cast<uint64_t>(seed))});
+               static_cast<uint64_t>(seed)),
+      OdometryModel(world.config.simulation, static_cast<uint64_t>(seed)),
+      world.config.simulation.odometry, std::nullopt, 0});
+  if (world.config.simulation.perception)
+    rig->perception.emplace(world, rig->scene, static_cast<uint64_t>(seed));
+  rig->world_obstacles = static_cast<int>(world.obstacles.size());
   rig->robot.Reset(world.start);
+  rig->odometry.Reset(world.start.pose);
   planner->Reset();
   return rig;
 }
@@ -216,18 +235,67 @@ bool AtGoal(const Pose2& p, const Pose2& goal, const SimulationOptions& sim) {
              sim.yaw_goal_tolerance;
 }
 
-// One planning cycle: the measured state and the local goal to the planner,
-// its command and diagnostics into `s`.
-Status Plan(LocalPlanner* planner, SimRobot* robot, PathFollower* follower,
+// The state, local goal and path ahead the planner is given
+// (sim/localization.h): with the odometry model, the odometry-frame picture
+// mapped into the map frame by the true map->odom transform; otherwise the
+// white-noise pose.
+// The frames of one cycle: the robot in the costmap's frame (odometry's, or
+// the map's with the white-noise pose), the map placed in it, and the
+// costmap's frame placed in the planner's.
+struct Frames {
+  Pose2 costmap_pose;
+  Pose2 map_from_costmap;
+  Pose2 planner_from_costmap;
+};
+
+Frames Localize(Rig* rig, PathFollower* follower, PlannerInput* in) {
+  const RobotState& state = rig->robot.state();
+  // Drawn in both models, so that the robot's stream does not depend on it.
+  const Pose2 white = rig->robot.MeasuredPose();
+  const Pose2 identity(0.0, 0.0, 0.0);
+  if (!rig->use_odometry) {
+    in->state.pose = white;
+    in->state.v = state.v;
+    in->state.vy = state.vy;
+    in->state.omega = state.omega;
+    follower->Target(in->state.pose, in);
+    return Frames{white, identity, identity};
+  }
+  const OdometryModel& odo = rig->odometry;
+  const Pose2 true_map_from_odom =
+      Compose(state.pose, Inverse(odo.odom_pose()));
+  const Pose2 planner_from_map =
+      Compose(true_map_from_odom, Inverse(odo.map_from_odom_estimate()));
+  follower->Target(odo.estimated_map_pose(), in);
+  in->goal.pose = Compose(planner_from_map, in->goal.pose);
+  for (Vec2& p : in->path) p = Apply(planner_from_map, p);
+  in->state.pose = state.pose;
+  // What odometry reports: the executed velocity with the current slip.
+  in->state.v = state.v * odo.VelocityScale();
+  in->state.vy = state.vy * odo.VelocityScale();
+  in->state.omega = state.omega * odo.OmegaScale() + odo.yaw_bias();
+  return Frames{odo.odom_pose(), odo.map_from_odom_estimate(),
+                true_map_from_odom};
+}
+
+// One planning cycle: the localized state, the local goal and (with
+// perception) the perceived obstacles to the planner, its command and
+// diagnostics into `s`.
+Status Plan(LocalPlanner* planner, Rig* rig, PathFollower* follower,
             double phase_radius, TraceSample* s) {
-  const RobotState& state = robot->state();
   PlannerInput in;
   in.time = s->t;
-  in.state.pose = robot->MeasuredPose();
-  in.state.v = state.v;
-  in.state.vy = state.vy;
-  in.state.omega = state.omega;
-  follower->Target(in.state.pose, &in);
+  const Frames f = Localize(rig, follower, &in);
+  s->obstacles_seen = rig->world_obstacles;
+  if (rig->perception) {
+    rig->perception->Sense(s->t, rig->robot.state().pose, f.costmap_pose,
+                           f.map_from_costmap);
+    in.obstacles =
+        std::string(planner->name()) == "dwa"
+            ? rig->perception->ForDwa(f.planner_from_costmap)
+            : rig->perception->ForTeb(f.planner_from_costmap, in.state.pose);
+    s->obstacles_seen = static_cast<int>(in.obstacles->size());
+  }
   const auto t0 = std::chrono::steady_clock::now();
   StatusOr<PlannerOutput> out = planner->Compute(in);
   s->planning_ms = std::chrono::duration<double, std::milli>(
@@ -298,14 +366,15 @@ StatusOr<RunResult> Simulate(
       m.outcome = m.collisions > 0 ? Outcome::kCollision : Outcome::kTimeout;
     } else {
       // Plan and execute.
-      if (Status st = Plan(planner, &robot, &follower, sim.phase_radius, &s);
+      if (Status st =
+              Plan(planner, rig->get(), &follower, sim.phase_radius, &s);
           !st.ok())
         return st;
       if (!s.plan_ok) ++m.failed_plans;
       plan_ms.push_back(s.planning_ms);
       run.trace.push_back(s);
       if (on_cycle) on_cycle(run.trace.back());
-      robot.Step(s.command);
+      (*rig)->Step(s.command, t + sim.control_period);
       ++m.cycles;
       continue;
     }
@@ -361,12 +430,13 @@ StatusOr<LoopStats> SimulateLoop(
       follower = std::make_unique<PathFollower>(
           paths[stats.legs % 2], ends[stats.legs % 2], sim.lookahead);
     }
-    if (Status st = Plan(planner, &robot, follower.get(), sim.phase_radius, &s);
+    if (Status st =
+            Plan(planner, rig->get(), follower.get(), sim.phase_radius, &s);
         !st.ok())
       return st;
     if (!s.plan_ok) ++stats.failed_plans;
     if (on_cycle) on_cycle(cycle, s);
-    robot.Step(s.command);
+    (*rig)->Step(s.command, t + sim.control_period);
     ++stats.cycles;
   }
   return stats;

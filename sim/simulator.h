@@ -62,6 +62,9 @@ struct TraceSample {
   int plan_poses = 0;                   // poses of the planned trajectory
   int plan_iterations = 0;              // PlannerOutput::iterations
   double plan_clearance_excess = -1.0;  // PlannerOutput::clearance_excess_...
+  // Obstacles the planner was given: the world's (map cells aside), or with
+  // perception the perceived ones (sim/perception.h).
+  int obstacles_seen = 0;
   bool has_command = true;  // false for the final state after the last cycle
 };
 

@@ -359,13 +359,13 @@ inline constexpr double kParameterMagnitudeLimit = 1e9;
     "phase [m]")                                                               \
   X(simulation, simulation, bool, stop_on_collision, true, 0, 1, false,        \
     "Simulation: end a run at its first collision")                            \
-  /* The localization model (docs/simulation.md, "Localization"): false */    \
-  /* keeps the white pose noise (pose_std) of before. */                      \
+  /* The localization model (docs/simulation.md, "Localization"): false */     \
+  /* keeps the white pose noise (pose_std) of before. */                       \
   X(simulation, noise, bool, odometry, false, 0, 1, false,                     \
     "Simulation: the planner sees an odometry-frame pose with correlated "     \
     "slip and low-rate map corrections (false: pose_std white noise)")         \
-  /* Slip: first-order Gauss-Markov (Ornstein-Uhlenbeck) errors with */       \
-  /* correlation time odom_slip_time, scaling odometry's increments. */       \
+  /* Slip: first-order Gauss-Markov (Ornstein-Uhlenbeck) errors with */        \
+  /* correlation time odom_slip_time, scaling odometry's increments. */        \
   X(simulation, noise, double, odom_slip_std, 0.02, 0.0, 1.0, false,           \
     "Simulation: std of odometry's relative error of the distance driven")     \
   X(simulation, noise, double, odom_yaw_slip_std, 0.05, 0.0, 1.0, false,       \
@@ -375,19 +375,19 @@ inline constexpr double kParameterMagnitudeLimit = 1e9;
   X(simulation, noise, double, odom_slip_time, 5.0, 0.0,                       \
     kParameterMagnitudeLimit, true,                                            \
     "Simulation: correlation time of odometry's slip errors [s]")              \
-  /* AMCL-like: every 1 / localization_rate s the map->odom estimate is */    \
-  /* reset to the truth plus N(0, localization_std) (x, y) and */             \
-  /* N(0, localization_yaw_std); 0: never (the map frame is odom's start). */ \
+  /* AMCL-like: every 1 / localization_rate s the map->odom estimate is */     \
+  /* reset to the truth plus N(0, localization_std) (x, y) and */              \
+  /* N(0, localization_yaw_std); 0: never (the map frame is odom's start). */  \
   X(simulation, noise, double, localization_rate, 1.0, 0.0, 1000.0, false,     \
     "Simulation: map-frame corrections per second, odometry model [Hz]")       \
   X(simulation, noise, double, localization_std, 0.02, 0.0, 10.0, false,       \
     "Simulation: std of a map-frame correction's position error [m]")          \
   X(simulation, noise, double, localization_yaw_std, 0.01, 0.0, 10.0, false,   \
-    "Simulation: std of a map-frame correction's heading error [rad]")                                                  \
-  /* Perception (docs/simulation.md, "Perception"): a 2D laser into a */      \
-  /* rolling costmap instead of the exact obstacles. Defaults: a Hokuyo */    \
-  /* UTM-30LX (270 deg, 0.1-30 m; 720 beams as on a Jackal) and */            \
-  /* costmap_2d's / teb_local_planner's tutorial local costmap. */            \
+    "Simulation: std of a map-frame correction's heading error [rad]")         \
+  /* Perception (docs/simulation.md, "Perception"): a 2D laser into a */       \
+  /* rolling costmap instead of the exact obstacles. Defaults: a Hokuyo */     \
+  /* UTM-30LX (270 deg, 0.1-30 m; 720 beams as on a Jackal) and */             \
+  /* costmap_2d's / teb_local_planner's tutorial local costmap. */             \
   X(simulation, perception, bool, perception, false, 0, 1, false,              \
     "Simulation: planners see obstacles through the laser and the rolling "    \
     "costmap (false: the exact obstacle list)")                                \

@@ -132,7 +132,8 @@ std::vector<uint8_t> RollingCostmap::Costs(double inscribed_radius,
                                            double cost_scaling_factor) const {
   const double inf = std::numeric_limits<double>::infinity();
   std::vector<double> dist(marks_.size(), inf);
-  const int reach = static_cast<int>(std::ceil(sim_.costmap_inflation / res_));
+  const int reach =
+      static_cast<int>(std::ceil(sim_.costmap_inflation / res_ - 1e-9));
   for (int j = 0; j < n_; ++j) {
     for (int i = 0; i < n_; ++i) {
       if (!Lethal(i, j)) continue;
@@ -153,7 +154,7 @@ std::vector<uint8_t> RollingCostmap::Costs(double inscribed_radius,
       cost[k] = kLethal;
     } else if (d <= inscribed_radius) {
       cost[k] = kInscribed;
-    } else if (d <= sim_.costmap_inflation) {
+    } else if (d <= sim_.costmap_inflation + 1e-9) {  // cells exactly at it
       cost[k] = static_cast<uint8_t>(
           252.0 * std::exp(-cost_scaling_factor * (d - inscribed_radius)));
     }

@@ -192,6 +192,13 @@ Status ValidateConfig(const PlannerConfig& c) {
                FormatNumber(1e7 * sim.control_period) + " s)",
            sim.max_time);
   if (!s.ok()) return s;
+  // The rolling costmap has at most 4000 x 4000 cells (16 MB per layer).
+  s = Rule(sim.costmap_size <= 4000 * sim.costmap_resolution,
+           "/simulation/perception/costmap_size",
+           "<= 4000 costmap_resolution (" +
+               FormatNumber(4000 * sim.costmap_resolution) + " m)",
+           sim.costmap_size);
+  if (!s.ok()) return s;
   if (r.kinematics == Kinematics::kCarLike) {
     s = Rule(r.min_turning_radius > 0, "/robot/min_turning_radius",
              "> 0 for kinematics car_like", r.min_turning_radius);

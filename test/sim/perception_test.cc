@@ -9,8 +9,10 @@
 
 #include "collision/scene.h"
 #include "core/geometry.h"
+#include "core/options.h"
 #include "sim/costmap.h"
 #include "sim/laser.h"
+#include "sim/scenario_json.h"
 #include "sim/simulator.h"
 
 namespace tebvs {
@@ -430,6 +432,49 @@ TEST(PerceptionTest, ClosedLoopSeesThroughTheCostmap) {
       }
     }
   }
+}
+
+// The perception and odometry options are read from the scenario's
+// simulation section; bad values name their JSON path.
+TEST(PerceptionTest, ScenarioOptionsAndTheirErrors) {
+  const std::string head =
+      R"({"problem": {"start": {"x": 0, "y": 0, "theta": 0},
+                      "goal": {"x": 2, "y": 0, "theta": 0},
+                      "robot": {"footprint": {"type": "circle",
+                                              "radius": 0.2}}},
+          "simulation": )";
+  StatusOr<Scenario> ok =
+      ParseScenario(head + R"({"noise": {"odometry": true, "odom_slip_time": 2},
+                 "perception": {"perception": true, "laser_beams": 360}}})");
+  ASSERT_TRUE(ok.ok()) << ok.status().message();
+  EXPECT_TRUE(ok->problem.config.simulation.odometry);
+  EXPECT_EQ(ok->problem.config.simulation.odom_slip_time, 2.0);
+  EXPECT_TRUE(ok->problem.config.simulation.perception);
+  EXPECT_EQ(ok->problem.config.simulation.laser_beams, 360);
+  StatusOr<Scenario> beams =
+      ParseScenario(head + R"({"perception": {"laser_beams": 0}}})");
+  ASSERT_FALSE(beams.ok());
+  EXPECT_NE(beams.status().message().find(
+                "/simulation/perception/laser_beams: must be an integer >= 1"),
+            std::string::npos)
+      << beams.status().message();
+  StatusOr<Scenario> key =
+      ParseScenario(head + R"({"perception": {"lasr_fov": 1}}})");
+  ASSERT_FALSE(key.ok());
+  EXPECT_NE(key.status().message().find(
+                "/simulation/perception/lasr_fov: unknown key"),
+            std::string::npos);
+  StatusOr<Scenario> slip =
+      ParseScenario(head + R"({"noise": {"odom_slip_time": 0}}})");
+  ASSERT_FALSE(slip.ok());
+  EXPECT_NE(slip.status().message().find("/simulation/noise/odom_slip_time"),
+            std::string::npos);
+  PlannerConfig c;
+  c.simulation.costmap_resolution = 0.001;  // 6000 cells a side
+  const Status big = ValidateConfig(c);
+  ASSERT_FALSE(big.ok());
+  EXPECT_NE(big.message().find("/simulation/perception/costmap_size"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -41,6 +41,21 @@ ojson TimesJson(const TimeStats& t) {
   return {{"mean", t.mean}, {"p50", t.p50}, {"p95", t.p95}, {"max", t.max}};
 }
 
+// Mean and maximum of the obstacles the planner was given per cycle.
+ojson ObstaclesSeenJson(const std::vector<const RunResult*>& runs) {
+  double sum = 0.0;
+  int n = 0, most = 0;
+  for (const RunResult* r : runs) {
+    for (const TraceSample& t : r->trace) {
+      if (!t.has_command) continue;
+      sum += t.obstacles_seen;
+      ++n;
+      most = std::max(most, t.obstacles_seen);
+    }
+  }
+  return {{"mean", n > 0 ? sum / n : 0.0}, {"max", most}};
+}
+
 ojson MetricsJson(const RunResult& r) {
   const RunMetrics& m = r.metrics;
   return {{"seed", r.seed},
@@ -56,7 +71,8 @@ ojson MetricsJson(const RunResult& r) {
           {"cycles", m.cycles},
           {"failed_plans", m.failed_plans},
           {"planning_ms", TimesJson(m.plan_ms)},
-          {"variation", VariationJson(m.variation)}};
+          {"variation", VariationJson(m.variation)},
+          {"obstacles_seen", ObstaclesSeenJson({&r})}};
 }
 
 std::string Fmt(const char* format, double v) {
@@ -368,8 +384,12 @@ const TraceColumn kTraceColumns[] = {
                   ? Fmt("%.6g", s.plan_clearance_excess)
                   : std::string();
      }},
-    {"obstacles_seen", [](const TraceSample& s) {
+    {"obstacles_seen",
+     [](const TraceSample& s) {
        return s.has_command ? std::to_string(s.obstacles_seen) : std::string();
+     }},
+    {"localization_error", [](const TraceSample& s) {
+       return s.has_command ? Fmt("%.6f", s.localization_error) : std::string();
      }}};
 
 }  // namespace
@@ -460,9 +480,13 @@ std::string ReportJson(const Scenario& sc,
                     {"planning_ms", TimesJson(s.plan_ms)},
                     {"variation", VariationJson(s.variation)}};
     ojson rs = ojson::array();
+    std::vector<const RunResult*> mine;
     for (const RunResult& r : runs) {
-      if (r.planner == name) rs.push_back(MetricsJson(r));
+      if (r.planner != name) continue;
+      rs.push_back(MetricsJson(r));
+      mine.push_back(&r);
     }
+    p["summary"]["obstacles_seen"] = ObstaclesSeenJson(mine);
     p["runs"] = rs;
     ps[name] = p;
   }

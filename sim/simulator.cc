@@ -286,6 +286,9 @@ Status Plan(LocalPlanner* planner, Rig* rig, PathFollower* follower,
   PlannerInput in;
   in.time = s->t;
   const Frames f = Localize(rig, follower, &in);
+  const Pose2 believed = Compose(f.map_from_costmap, f.costmap_pose);
+  s->localization_error =
+      std::hypot(believed.x() - s->pose.x(), believed.y() - s->pose.y());
   s->obstacles_seen = rig->world_obstacles;
   if (rig->perception) {
     rig->perception->Sense(s->t, rig->robot.state().pose, f.costmap_pose,

@@ -65,6 +65,9 @@ struct TraceSample {
   // Obstacles the planner was given: the world's (map cells aside), or with
   // perception the perceived ones (sim/perception.h).
   int obstacles_seen = 0;
+  // Distance from the pose the robot believes it is at in the map frame (the
+  // white-noise pose, or odometry's estimated map pose) to the true pose [m].
+  double localization_error = 0.0;
   bool has_command = true;  // false for the final state after the last cycle
 };
 

@@ -432,7 +432,23 @@ inline constexpr double kParameterMagnitudeLimit = 1e9;
     "costmap (false: every occupied cell as a point)")                         \
   X(simulation, perception, double, extract_cluster_extent, 1.0, 0.0,          \
     kParameterMagnitudeLimit, true,                                            \
-    "Simulation: extraction splits clusters of cells larger than this [m]")
+    "Simulation: extraction splits clusters of cells larger than this [m]")    \
+  X(simulation, perception, bool, track_obstacles, false, 0, 1, false,         \
+    "Simulation: TEB gets tracked moving obstacles with their velocity "       \
+    "instead of their cells")                                                  \
+  X(simulation, perception, double, tracker_gap, 0.15, 0.0,                    \
+    kParameterMagnitudeLimit, true,                                            \
+    "Simulation: tracker: consecutive returns further apart start a new "      \
+    "segment [m]")                                                             \
+  X(simulation, perception, double, tracker_gate, 0.3, 0.0,                    \
+    kParameterMagnitudeLimit, true,                                            \
+    "Simulation: tracker: a segment joins a track predicted within this [m]")  \
+  X(simulation, perception, double, tracker_window, 1.0, 0.0,                  \
+    kParameterMagnitudeLimit, true,                                            \
+    "Simulation: tracker: velocity fitted over this long [s]")                 \
+  X(simulation, perception, double, tracker_min_speed, 0.1, 0.0,               \
+    kParameterMagnitudeLimit, false,                                           \
+    "Simulation: tracker: slower tracks are static (their cells stay) [m/s]")
 
 // Solver choices that are implementation details rather than TEB parameters
 // (SolverSettings; the problem file's "solver" section).

@@ -180,7 +180,8 @@ Perception::Perception(const Problem& world,
       truth_(std::move(truth)),
       costmap_(sim_, StaticMapOf(world, sim_),
                world.config.obstacles.unknown_is_occupied),
-      rng_(seed * kLaserStreamMix + 3) {}
+      rng_(seed * kLaserStreamMix + 3),
+      tracker_(sim_) {}
 
 void Perception::Sense(double t, const Pose2& true_pose,
                        const Pose2& costmap_pose,
@@ -190,29 +191,58 @@ void Perception::Sense(double t, const Pose2& true_pose,
   if (t + 1e-9 < next_scan_) return;
   scan_ = Scan(sim_, truth_.get(), true_pose, t, &rng_);
   costmap_.AddScan(*scan_, costmap_pose);
+  if (sim_.track_obstacles) tracker_.Update(*scan_, costmap_pose, t);
   next_scan_ += 1.0 / sim_.laser_rate;
   if (next_scan_ <= t) next_scan_ = t + 1.0 / sim_.laser_rate;
 }
 
 std::vector<Obstacle> Perception::ForTeb(const Pose2& planner_from_costmap,
-                                         const Pose2& robot) const {
+                                         const Pose2& robot, double t) const {
   std::vector<Vec2> cells;
+  std::vector<Obstacle> out;
+  std::vector<const Track*> moving;
+  if (sim_.track_obstacles) {
+    const double c = std::cos(planner_from_costmap.theta());
+    const double s = std::sin(planner_from_costmap.theta());
+    for (const Track& tr : tracker_.tracks()) {
+      if (!tr.moving) continue;
+      moving.push_back(&tr);
+      const double dt = t - tr.last_seen;
+      Obstacle o;
+      o.type = Obstacle::Type::kCircle;
+      o.position =
+          Apply(planner_from_costmap, {tr.position.x + tr.velocity.x * dt,
+                                       tr.position.y + tr.velocity.y * dt});
+      o.radius = tr.radius;
+      o.dynamic = true;
+      o.velocity = {c * tr.velocity.x - s * tr.velocity.y,
+                    s * tr.velocity.x + c * tr.velocity.y};
+      out.push_back(o);
+    }
+  }
   const Vec2 ahead{std::cos(robot.theta()), std::sin(robot.theta())};
   for (const Vec2& c : costmap_.LethalCells()) {
+    bool on_track = false;
+    for (const Track* tr : moving) {
+      const double dt = t - tr->last_seen;
+      on_track =
+          on_track || std::hypot(c.x - tr->position.x - tr->velocity.x * dt,
+                                 c.y - tr->position.y - tr->velocity.y * dt) <=
+                          tr->radius + 2.0 * costmap_.resolution();
+    }
+    if (on_track) continue;
     const Vec2 p = Apply(planner_from_costmap, c);
     const double along =
         (p.x - robot.x()) * ahead.x + (p.y - robot.y()) * ahead.y;
     if (along < -sim_.costmap_obstacles_behind_robot_dist) continue;
     cells.push_back(c);
   }
-  std::vector<Obstacle> out;
   if (sim_.extract_obstacles) {
     for (Obstacle& o : ExtractObstacles(cells, costmap_.resolution(),
                                         sim_.extract_cluster_extent))
       out.push_back(Moved(planner_from_costmap, std::move(o)));
     return out;
   }
-  out.reserve(cells.size());
   for (const Vec2& c : cells) {
     Obstacle o;
     o.type = Obstacle::Type::kPoint;

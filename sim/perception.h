@@ -8,6 +8,8 @@
 //   costmap_obstacles_behind_robot_dist behind the robot dropped; or, with
 //   extract_obstacles, the shapes of ExtractObstacles() (costmap_converter's
 //   way: clusters, then lines and convex hulls).
+//   With track_obstacles, tracked moving obstacles (sim/tracker.h) replace
+//   their cells as moving circles with their estimated velocity.
 // - DWA: every lethal cell as its square, scored with the footprint's exact
 //   clearance as with the exact obstacles.
 #ifndef TEBVS_SIM_PERCEPTION_H_
@@ -23,6 +25,7 @@
 #include "tebvs/core/se2.h"
 #include "tebvs/sim/costmap.h"
 #include "tebvs/sim/laser.h"
+#include "tebvs/sim/tracker.h"
 
 namespace tebvs {
 
@@ -52,12 +55,16 @@ class Perception {
              const Pose2& map_from_costmap);
 
   // The obstacles for a planner (kinds above) in its frame.
+  // With track_obstacles, moving tracks (sim/tracker.h) become moving
+  // circles at their position at time t with their velocity, and the cells
+  // within their radius plus two cells are dropped.
   std::vector<Obstacle> ForTeb(const Pose2& planner_from_costmap,
-                               const Pose2& robot_in_planner) const;
+                               const Pose2& robot_in_planner, double t) const;
   std::vector<Obstacle> ForDwa(const Pose2& planner_from_costmap) const;
 
   const RollingCostmap& costmap() const { return costmap_; }
   const std::optional<LaserScan>& last_scan() const { return scan_; }
+  const ObstacleTracker& tracker() const { return tracker_; }
 
  private:
   SimulationOptions sim_;
@@ -65,6 +72,7 @@ class Perception {
   RollingCostmap costmap_;
   std::mt19937_64 rng_;
   std::optional<LaserScan> scan_;
+  ObstacleTracker tracker_;
   double next_scan_ = 0.0;
 };
 

@@ -293,10 +293,10 @@ Status Plan(LocalPlanner* planner, Rig* rig, PathFollower* follower,
   if (rig->perception) {
     rig->perception->Sense(s->t, rig->robot.state().pose, f.costmap_pose,
                            f.map_from_costmap);
-    in.obstacles =
-        std::string(planner->name()) == "dwa"
-            ? rig->perception->ForDwa(f.planner_from_costmap)
-            : rig->perception->ForTeb(f.planner_from_costmap, in.state.pose);
+    in.obstacles = std::string(planner->name()) == "dwa"
+                       ? rig->perception->ForDwa(f.planner_from_costmap)
+                       : rig->perception->ForTeb(f.planner_from_costmap,
+                                                 in.state.pose, s->t);
     s->obstacles_seen = static_cast<int>(in.obstacles->size());
   }
   const auto t0 = std::chrono::steady_clock::now();

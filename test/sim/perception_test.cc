@@ -14,6 +14,7 @@
 #include "sim/laser.h"
 #include "sim/scenario_json.h"
 #include "sim/simulator.h"
+#include "sim/tracker.h"
 
 namespace tebvs {
 namespace {
@@ -432,6 +433,49 @@ TEST(PerceptionTest, ClosedLoopSeesThroughTheCostmap) {
       }
     }
   }
+}
+
+// A circle crossing in front of a standing laser at constant velocity: its
+// track's velocity within 10% after the fitting window; a standing circle's
+// track does not move.
+TEST(TrackerTest, ConstantVelocityWithinTenPercent) {
+  Problem p;
+  Obstacle m = Circle(2.0, -1.0, 0.2);
+  m.dynamic = true;
+  m.velocity = {-0.1, 0.5};
+  p.obstacles.push_back(m);
+  p.obstacles.push_back(Circle(1.0, 1.5, 0.15));
+  StatusOr<std::shared_ptr<const CollisionScene>> scene =
+      CollisionScene::Build(p);
+  ASSERT_TRUE(scene.ok());
+  SimulationOptions sim;  // the Hokuyo defaults, tracker defaults
+  std::mt19937_64 rng(3);
+  ObstacleTracker tracker(sim);
+  const Pose2 laser(0.0, 0.0, 0.0);
+  for (int k = 0; k <= 30; ++k) {
+    const double t = 0.1 * k;
+    tracker.Update(Scan(sim, scene->get(), laser, t, &rng), laser, t);
+  }
+  int moving = 0, still = 0;
+  for (const Track& tr : tracker.tracks()) {
+    if (tr.moving) {
+      ++moving;
+      EXPECT_NEAR(tr.velocity.x, -0.1, 0.1 * 0.51);
+      EXPECT_NEAR(tr.velocity.y, 0.5, 0.1 * 0.51);
+      EXPECT_NEAR(
+          std::hypot(tr.velocity.x, tr.velocity.y) / std::hypot(0.1, 0.5), 1.0,
+          0.1);
+      // Where the circle is at t = 3: (1.7, 0.5); the centroid of the seen
+      // arc lies on the near side, within the radius.
+      EXPECT_NEAR(tr.position.x, 1.7, 0.25);
+      EXPECT_NEAR(tr.position.y, 0.5, 0.25);
+    } else {
+      ++still;
+      EXPECT_LT(std::hypot(tr.velocity.x, tr.velocity.y), 0.1);
+    }
+  }
+  EXPECT_EQ(moving, 1);
+  EXPECT_EQ(still, 1);
 }
 
 // The perception and odometry options are read from the scenario's

@@ -124,7 +124,7 @@ set(TEBVS_PUBLIC_HEADERS
   teb/command.h teb/planner.h teb/violations.h
   admm/admm.h
   sim/costmap.h sim/laser.h sim/local_planner.h sim/localization.h
-  sim/perception.h sim/report.h sim/robot_model.h sim/scenario.h
+  sim/perception.h sim/report.h sim/robot_model.h sim/scenario.h sim/tracker.h
   sim/scenario_json.h sim/simulator.h sim/svg.h)
 foreach(header ${TEBVS_PUBLIC_HEADERS})
   get_filename_component(dir ${header} DIRECTORY)

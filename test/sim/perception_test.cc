@@ -478,6 +478,26 @@ TEST(TrackerTest, ConstantVelocityWithinTenPercent) {
   EXPECT_EQ(still, 1);
 }
 
+// examples/crossing_scenario.json seen through the laser: with the tracker,
+// TEB and TEB-VS predict the crossing circle and pass it (as cells only,
+// standing still, they ran into it in 5 of 5 seeds: docs/simulation.md).
+TEST(TrackerTest, CrossingScenarioIsPassedWithTracking) {
+  StatusOr<Scenario> sc = LoadScenarioFile(std::string(TEBVS_SOURCE_DIR) +
+                                           "/examples/crossing_scenario.json");
+  ASSERT_TRUE(sc.ok()) << sc.status().message();
+  sc->problem.config.simulation.perception = true;
+  sc->problem.config.simulation.track_obstacles = true;
+  for (const char* planner : {"teb", "teb_vs"}) {
+    StatusOr<RunResult> r = Simulate(*sc, planner, 1);
+    ASSERT_TRUE(r.ok());
+    EXPECT_TRUE(r->metrics.reached) << planner;
+    EXPECT_EQ(r->metrics.collisions, 0) << planner;
+    bool saw_obstacles = false;
+    for (const TraceSample& s : r->trace) saw_obstacles |= s.obstacles_seen > 0;
+    EXPECT_TRUE(saw_obstacles);
+  }
+}
+
 // The perception and odometry options are read from the scenario's
 // simulation section; bad values name their JSON path.
 TEST(PerceptionTest, ScenarioOptionsAndTheirErrors) {

@@ -160,7 +160,7 @@ INSTANTIATE_TEST_SUITE_P(
                 "control_rate: unknown key (expected one of: control_period, "
                 "max_time, xy_goal_tolerance, yaw_goal_tolerance, lookahead, "
                 "actuator_time_constant, phase_radius, stop_on_collision, "
-                "seed, noise)"},
+                "seed, noise, perception)"},
         BadCase{"seed", "test/data/bad_scenarios/fractional_seed.json",
                 "test/data/bad_scenarios/fractional_seed.json: "
                 "/simulation/seed: expected a whole number >= 0, got 1.5"},

@@ -57,6 +57,11 @@ DEFINE_int32(seeds, 1,
 DEFINE_string(dump_problems, "",
               "simulate: write the exact problem of TEB and TEB-VS cycles "
               "here as problem JSON (replay one with tebvs solve)");
+// tebvs bench (docs/formats.md, "tebvs bench").
+DEFINE_int32(reps, 100, "bench: timed plans per problem and stage");
+DEFINE_int32(warm, 10,
+             "bench: calls of one planner per warm plan, the last timed (0: "
+             "cold only)");
 DEFINE_string(dump_cycles, "",
               "simulate: with --dump_problems, the cycles to write: "
               "0-based indices (e.g. 0,41) or 'failed'; default: all");
@@ -387,8 +392,12 @@ struct CommandFlag {
 constexpr CommandFlag kCommandFlags[] = {
     {"--out (string) default \"\"",
      "solve: write the result JSON to this file; sweep: the CSV or JSON "
-     "Lines file (required)",
-     "solve sweep"},
+     "Lines file (required); bench: write the CSV here",
+     "solve sweep bench"},
+    {"--reps (int) default 100", "timed plans per problem and stage", "bench"},
+    {"--warm (int) default 10",
+     "calls of one fresh planner per warm plan, the last timed (0: cold only)",
+     "bench"},
     {"--svg (string) default \"\"",
      "solve: draw the solution here; sweep-summary: the plot of --metric",
      "solve sweep-summary"},
@@ -502,6 +511,15 @@ std::string HelpText(const std::string& command) {
        "among the\n"
     << "      successful rows marked; --svg: a line plot (one --by) or "
        "heatmaps (two).\n"
+    << "  tebvs bench PROBLEM.json... [--method=teb|teb_vs] [--reps=N] "
+       "[--warm=K]\n"
+    << "        [--out=FILE.csv] [--PARAM=VALUE ...]\n"
+    << "      Times plans in-process: cold (a fresh planner, one plan) and "
+       "warm (a fresh\n"
+    << "      planner called K times, the K-th timed), N each; prints min, "
+       "median, max [ms],\n"
+    << "      poses, duration and the worst limit excesses per problem and "
+       "stage; --out: CSV.\n"
     << "  tebvs --help | tebvs solve --help\n\n"
     << "Exit codes: 0 a result was written (its status says how good it is), 2 "
        "invalid input\n"

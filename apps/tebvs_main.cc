@@ -1,9 +1,10 @@
 // The tebvs program: `tebvs solve [PROBLEM.json] [--out FILE] [--svg FILE]
 // [--method=...] [--PARAM=...]`, `tebvs simulate [SCENARIO.json] --out_dir DIR`
 // (apps/simulate_command.h), `tebvs sweep`, `tebvs sweep-summary`,
-// `tebvs params`. Exit codes (../shared/spec/problem-format.md): 0 a result was
-// written, 2 invalid input or usage (one line on stderr naming the file, the
-// JSON path and what was expected), 1 other.
+// `tebvs params`, `tebvs bench` (apps/bench_command.h). Exit codes
+// (../shared/spec/problem-format.md): 0 a result was written, 2 invalid input
+// or usage (one line on stderr naming the file, the JSON path and what was
+// expected), 1 other.
 #include <csignal>
 #include <cstdio>
 #include <iostream>
@@ -12,6 +13,7 @@
 #include <vector>
 
 #include "admm/admm.h"
+#include "apps/bench_command.h"
 #include "apps/demo_problem.h"
 #include "apps/flags.h"
 #include "apps/simulate_command.h"
@@ -134,6 +136,10 @@ int Main(int argc, char** argv) {
     const std::vector<std::string> inputs(args->positional.begin() + 1,
                                           args->positional.end());
     return command == "sweep" ? RunSweep(inputs) : RunSweepSummary(inputs);
+  }
+  if (command == "bench") {
+    return RunBench(std::vector<std::string>(args->positional.begin() + 1,
+                                             args->positional.end()));
   }
   if (command == "simulate") {
     return RunSimulate(std::vector<std::string>(args->positional.begin() + 1,

@@ -10,34 +10,78 @@
 
 namespace tebvs {
 
-bool SolveBandedCholesky(int n, int w, std::vector<double>* band,
-                         std::vector<double>* b) {
-  std::vector<double>& a = *band;
-  auto at = [&](int i, int j) -> double& { return a[i * (w + 1) + (i - j)]; };
+namespace {
+
+// Right-looking: once column j of L is final, its outer product is taken off
+// the trailing triangle. Every entry receives the same subtractions in the
+// same order (column 0 first) as in the left-looking dot products (A(i,j) -
+// sum_k L(i,k) L(j,k) in increasing k), so the factor is bit for bit the
+// same, but the updates are independent instead of one chain of dependent
+// subtractions per entry.
+bool FactorBand(int n, int w, double* a, double* l) {
+  const int w1 = w + 1;
   for (int j = 0; j < n; ++j) {
-    double s = at(j, j);
-    for (int k = std::max(0, j - w); k < j; ++k) s -= at(j, k) * at(j, k);
+    double* rj = a + static_cast<size_t>(j) * w1;
+    const double s = rj[0];
     if (!(s > 0.0)) return false;
     const double d = std::sqrt(s);
-    at(j, j) = d;
-    for (int i = j + 1; i <= std::min(n - 1, j + w); ++i) {
-      double t = at(i, j);
-      for (int k = std::max(0, i - w); k < j; ++k) t -= at(i, k) * at(j, k);
-      at(i, j) = t / d;
+    rj[0] = d;
+    const int count = std::min(n - 1, j + w) - j;
+    for (int t = 1; t <= count; ++t) {  // L(j + t, j)
+      double& lij = a[static_cast<size_t>(j + t) * w1 + t];
+      lij = lij / d;
+      l[t - 1] = lij;
+    }
+    for (int t = 1; t <= count; ++t) {  // row i = j + t, columns j + 1 .. i
+      double* ri =
+          a + static_cast<size_t>(j + t) * w1 + t;  // ri[-u]: A(i, j+u)
+      const double li = l[t - 1];
+      for (int u = 1; u <= t; ++u) ri[-u] -= li * l[u - 1];
     }
   }
-  std::vector<double>& x = *b;
-  for (int i = 0; i < n; ++i) {  // L y = b
-    double s = x[i];
-    for (int k = std::max(0, i - w); k < i; ++k) s -= at(i, k) * x[k];
-    x[i] = s / at(i, i);
-  }
-  for (int i = n - 1; i >= 0; --i) {  // L^T x = y
-    double s = x[i];
-    for (int k = i + 1; k <= std::min(n - 1, i + w); ++k) s -= at(k, i) * x[k];
-    x[i] = s / at(i, i);
-  }
   return true;
+}
+
+// L y = b by columns (each y_i taken off the next w entries as soon as it is
+// final: the same subtractions in the same order as row by row), then L^T x =
+// y by rows.
+void SolveFactored(int n, int w, const double* a, double* x) {
+  const int w1 = w + 1;
+  for (int i = 0; i < n; ++i) {
+    x[i] = x[i] / a[static_cast<size_t>(i) * w1];
+    const double xi = x[i];
+    const int count = std::min(n - 1, i + w) - i;
+    for (int t = 1; t <= count; ++t)
+      x[i + t] -= a[static_cast<size_t>(i + t) * w1 + t] * xi;
+  }
+  for (int i = n - 1; i >= 0; --i) {
+    double s = x[i];
+    const int last = std::min(n - 1, i + w);
+    for (int k = i + 1; k <= last; ++k)
+      s -= a[static_cast<size_t>(k) * w1 + (k - i)] * x[k];
+    x[i] = s / a[static_cast<size_t>(i) * w1];
+  }
+}
+
+}  // namespace
+
+bool SolveBandedCholesky(int n, int w, double* band, double* b) {
+  constexpr int kSmall = 64;
+  double small[kSmall];
+  std::vector<double> large;
+  double* l = small;
+  if (w > kSmall) {
+    large.resize(w);
+    l = large.data();
+  }
+  if (!FactorBand(n, w, band, l)) return false;
+  SolveFactored(n, w, band, b);
+  return true;
+}
+
+bool SolveBandedCholesky(int n, int w, std::vector<double>* band,
+                         std::vector<double>* b) {
+  return SolveBandedCholesky(n, w, band->data(), b->data());
 }
 
 BandedLevenbergMarquardt::BandedLevenbergMarquardt(

@@ -36,6 +36,59 @@ TEST(SolveBandedCholesky, MatchesADenseSolve) {
   }
 }
 
+// The left-looking factorization SolveBandedCholesky replaced (dot products
+// row by row), kept here as the reference its results must equal bit for bit.
+bool LeftLookingCholesky(int n, int w, std::vector<double> *band,
+                         std::vector<double> *b) {
+  std::vector<double> &a = *band;
+  auto at = [&](int i, int j) -> double & { return a[i * (w + 1) + (i - j)]; };
+  for (int j = 0; j < n; ++j) {
+    double s = at(j, j);
+    for (int k = std::max(0, j - w); k < j; ++k) s -= at(j, k) * at(j, k);
+    if (!(s > 0.0)) return false;
+    const double d = std::sqrt(s);
+    at(j, j) = d;
+    for (int i = j + 1; i <= std::min(n - 1, j + w); ++i) {
+      double t = at(i, j);
+      for (int k = std::max(0, i - w); k < j; ++k) t -= at(i, k) * at(j, k);
+      at(i, j) = t / d;
+    }
+  }
+  std::vector<double> &x = *b;
+  for (int i = 0; i < n; ++i) {
+    double s = x[i];
+    for (int k = std::max(0, i - w); k < i; ++k) s -= at(i, k) * x[k];
+    x[i] = s / at(i, i);
+  }
+  for (int i = n - 1; i >= 0; --i) {
+    double s = x[i];
+    for (int k = i + 1; k <= std::min(n - 1, i + w); ++k) s -= at(k, i) * x[k];
+    x[i] = s / at(i, i);
+  }
+  return true;
+}
+
+TEST(SolveBandedCholesky, EqualsTheLeftLookingFactorBitForBit) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int w : {0, 1, 3, 10, 70}) {
+    for (int n : {1, 2, 11, 241}) {
+      std::vector<double> band(n * (w + 1), 0.0), rhs(n);
+      for (int i = 0; i < n; ++i) {
+        rhs[i] = u(rng);
+        band[i * (w + 1)] = 2.0 * (w + 1);  // diagonally dominant
+        for (int j = std::max(0, i - w); j < i; ++j)
+          band[i * (w + 1) + (i - j)] = u(rng);
+      }
+      std::vector<double> band_ref = band, x = rhs, x_ref = rhs;
+      ASSERT_TRUE(SolveBandedCholesky(n, w, &band, &x));
+      ASSERT_TRUE(LeftLookingCholesky(n, w, &band_ref, &x_ref));
+      EXPECT_EQ(band, band_ref) << "n " << n << " w " << w;
+      EXPECT_EQ(x, x_ref) << "n " << n << " w " << w;
+    }
+  }
+}
+
 TEST(SolveBandedCholesky, RejectsAnIndefiniteMatrix) {
   // n = 2, w = 1, A = [[1, .5], [.5, -1]]; rows store [a_ii, a_i,i-1].
   std::vector<double> band = {1.0, 0.0, -1.0, 0.5};

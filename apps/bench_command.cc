@@ -1,5 +1,7 @@
 #include "apps/bench_command.h"
 
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -20,12 +22,20 @@ namespace {
 constexpr int kMaxReps = 1000000;
 constexpr int kMaxWarm = 100000;
 
-// Plans `problem` with `planner` and returns the wall time of Plan() alone.
-StatusOr<Result> TimedPlan(Planner* planner, const Problem& problem,
-                           double* ms) {
+long MinorFaults() {
+  struct rusage u;
+  return ::getrusage(RUSAGE_SELF, &u) == 0 ? u.ru_minflt : 0;
+}
+
+// Plans `problem` with `planner` and returns the wall time of Plan() alone
+// and the page faults it took (counted outside the timed part).
+StatusOr<Result> TimedPlan(Planner* planner, const Problem& problem, double* ms,
+                           long* faults) {
+  const long f0 = MinorFaults();
   const auto t0 = std::chrono::steady_clock::now();
   StatusOr<Result> r = planner->Plan(problem);
   const auto t1 = std::chrono::steady_clock::now();
+  *faults = MinorFaults() - f0;
   *ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
   return r;
 }
@@ -80,12 +90,15 @@ StatusOr<BenchRow> RunStage(const Problem& problem, const std::string& stage,
   for (int rep = 0; rep < reps; ++rep) {
     Planner planner = MakePlanner();
     double ms = 0.0;
+    long faults = 0;
     for (int call = 0; call < calls; ++call) {
-      StatusOr<Result> r = TimedPlan(&planner, problem, &ms);
+      StatusOr<Result> r = TimedPlan(&planner, problem, &ms, &faults);
       if (!r.ok()) return r.status();
       if (call + 1 == calls) AddPlan(*r, problem.config.robot, &row);
     }
     times.push_back(ms);
+    if (rep == 0) row.first_faults = faults;
+    row.last_faults = faults;
   }
   SetTimes(std::move(times), &row);
   return row;
@@ -234,11 +247,13 @@ int RunBench(const std::vector<std::string>& inputs) {
     return kExitFailure;
   }
   // The first plan of the process pays for what later plans find ready.
+  const BenchRow& f = rows.front();
   std::fprintf(stderr,
-               "tebvs: bench: first plan of the process %.3f ms (%s %s; its "
-               "median %.3f ms)\n",
-               rows.front().first_ms, rows.front().scenario.c_str(),
-               rows.front().stage.c_str(), rows.front().t_median_ms);
+               "tebvs: bench: first plan of the process %.3f ms, %ld page "
+               "faults (%s %s; its median %.3f ms, its last plan %ld page "
+               "faults)\n",
+               f.first_ms, f.first_faults, f.scenario.c_str(), f.stage.c_str(),
+               f.t_median_ms, f.last_faults);
   return kExitOk;
 }
 

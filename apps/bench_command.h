@@ -34,6 +34,8 @@ struct BenchRow {
   std::string method;     // "teb" or "teb_vs"
   std::string status;     // the last timed plan's status
   double first_ms = 0.0;  // the first timed plan of this row
+  long first_faults = 0;  // page faults (minor) of that plan
+  long last_faults = 0;   // and of the last timed plan
 };
 
 // Times `problem` (with its method): a cold row, and a warm row unless

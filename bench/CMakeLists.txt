@@ -16,3 +16,11 @@ tebvs_add_bench(teb_bench teb_bench.cc)
 tebvs_add_bench(collision_bench collision_bench.cc)
 # The 10^4-cycle closed-loop run (memory and planning time over time): docs/benchmarks.md.
 tebvs_add_bench(long_run long_run.cc)
+# The banded Cholesky against its alternatives; LAPACK's dpbtrf/dpbtrs only
+# when CMake finds a LAPACK (a measuring instrument: the library does not use it).
+tebvs_add_bench(banded_bench banded_bench.cc)
+find_package(LAPACK QUIET)
+if(LAPACK_FOUND)
+  target_compile_definitions(banded_bench PRIVATE TEBVS_BENCH_LAPACK)
+  target_link_libraries(banded_bench PRIVATE ${LAPACK_LIBRARIES})
+endif()

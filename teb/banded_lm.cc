@@ -115,6 +115,42 @@ BandedLevenbergMarquardt::BandedLevenbergMarquardt(
   g_.assign(n_, 0.0);
   residuals_.resize(max_residuals_);
   jacobian_storage_.resize(max_jac);
+  MakeWindows();
+  for (std::vector<double>* v :
+       {&state_.x, &state_.x_new, &state_.step, &state_.band, &state_.rhs})
+    v->reserve(h_.size());
+}
+
+void BandedLevenbergMarquardt::MakeWindows() {
+  windows_.resize(blocks_.size());
+  std::vector<int> seen;
+  int max_span = 0;
+  for (size_t b = 0; b < blocks_.size(); ++b) {
+    const BandResidualBlock& blk = blocks_[b];
+    Window& w = windows_[b];
+    int lo = n_, hi = -1;
+    for (int k = 0; k < blk.num_blocks; ++k) {
+      if (blk.offset[k] < 0) continue;
+      lo = std::min(lo, blk.offset[k]);
+      hi = std::max(hi, blk.offset[k] + blk.size[k] - 1);
+    }
+    w.lo = hi >= lo ? lo : 0;
+    w.span = hi >= lo ? hi - lo + 1 : 0;
+    w.used = static_cast<int>(window_used_.size());
+    window_used_.resize(window_used_.size() + w.span, 0);
+    seen.assign(w.span, 0);
+    for (int k = 0; k < blk.num_blocks; ++k) {
+      if (blk.offset[k] < 0) continue;
+      for (int a = 0; a < blk.size[k]; ++a) {
+        const int c = blk.offset[k] - w.lo + a;
+        w.overlap = w.overlap || seen[c]++ > 0;
+        window_used_[w.used + c] = 1;
+      }
+    }
+    for (int c = 0; c < w.span; ++c) w.gaps = w.gaps || !seen[c];
+    max_span = std::max(max_span, w.span);
+  }
+  window_jac_.assign(static_cast<size_t>(max_span) * max_residuals_, 0.0);
 }
 
 void BandedLevenbergMarquardt::Gather(std::vector<double>* x) const {
@@ -143,59 +179,132 @@ double BandedLevenbergMarquardt::Cost() {
   return EvaluateCost(&c) ? c : std::numeric_limits<double>::infinity();
 }
 
-bool BandedLevenbergMarquardt::Linearize(double* cost) {
-  std::fill(h_.begin(), h_.end(), 0.0);
-  std::fill(g_.begin(), g_.end(), 0.0);
-  const int w1 = bandwidth_ + 1;
-  double c = 0.0;
-  std::array<double*, BandResidualBlock::kMaxBlocks> jac{};
-  for (const BandResidualBlock& b : blocks_) {
-    const int m = b.cost->num_residuals();
-    double* next = jacobian_storage_.data();
-    for (int k = 0; k < b.num_blocks; ++k) {
-      jac[k] = b.offset[k] < 0 ? nullptr : next;
-      next += m * b.size[k];
+namespace {
+
+// J^T J (lower band, row lo + c holding columns lo + c - d at h[d]) and J^T r
+// of one block whose Jacobian is given by window column (jt[c * M + i] =
+// dr_i / dx_{lo + c}). Every entry is the same sum in the same order as the
+// block-by-block loops of AccumulateGeneral (row's J times column's J, i
+// increasing), so the band is bit for bit the same.
+template <int M, bool kGaps>
+void AccumulateWindow(const double* jt, const double* r, const char* used,
+                      int span, int lo, int w1, double* h, double* g) {
+  for (int c = 0; c < span; ++c) {
+    if (kGaps && !used[c]) continue;
+    const double* jc = jt + c * M;
+    double gr = 0.0;
+    for (int i = 0; i < M; ++i) gr += jc[i] * r[i];
+    g[lo + c] += gr;
+    double* row = h + static_cast<size_t>(lo + c) * w1 + c;  // row[-e]
+    for (int e = 0; e <= c; ++e) {
+      if (kGaps && !used[e]) continue;
+      const double* je = jt + e * M;
+      double s = 0.0;
+      for (int i = 0; i < M; ++i) s += jc[i] * je[i];
+      row[-e] += s;
     }
-    if (!b.cost->Evaluate(b.values.data(), residuals_.data(), jac.data()))
-      return false;
-    for (int i = 0; i < m; ++i) c += residuals_[i] * residuals_[i];
-    // Accumulate J^T J (lower band) and J^T r block by block.
-    for (int p = 0; p < b.num_blocks; ++p) {
-      if (b.offset[p] < 0) continue;
-      const double* jp = jac[p];
-      for (int a = 0; a < b.size[p]; ++a) {
-        const int row = b.offset[p] + a;
-        double gr = 0.0;
-        for (int i = 0; i < m; ++i) gr += jp[i * b.size[p] + a] * residuals_[i];
-        g_[row] += gr;
-        for (int q = 0; q < b.num_blocks; ++q) {
-          if (b.offset[q] < 0) continue;
-          const double* jq = jac[q];
-          for (int e = 0; e < b.size[q]; ++e) {
-            const int col = b.offset[q] + e;
-            if (col > row) continue;
-            double s = 0.0;
-            for (int i = 0; i < m; ++i)
-              s += jp[i * b.size[p] + a] * jq[i * b.size[q] + e];
-            h_[row * w1 + (row - col)] += s;
-          }
+  }
+}
+
+template <int M>
+void AccumulateWindow(bool gaps, const double* jt, const double* r,
+                      const char* used, int span, int lo, int w1, double* h,
+                      double* g) {
+  if (gaps) {
+    AccumulateWindow<M, true>(jt, r, used, span, lo, w1, h, g);
+  } else {
+    AccumulateWindow<M, false>(jt, r, used, span, lo, w1, h, g);
+  }
+}
+
+}  // namespace
+
+void BandedLevenbergMarquardt::AccumulateGeneral(const BandResidualBlock& b,
+                                                 double* const* jac) {
+  const int w1 = bandwidth_ + 1;
+  const int m = b.cost->num_residuals();
+  for (int p = 0; p < b.num_blocks; ++p) {
+    if (b.offset[p] < 0) continue;
+    const double* jp = jac[p];
+    for (int a = 0; a < b.size[p]; ++a) {
+      const int row = b.offset[p] + a;
+      double gr = 0.0;
+      for (int i = 0; i < m; ++i) gr += jp[i * b.size[p] + a] * residuals_[i];
+      g_[row] += gr;
+      for (int q = 0; q < b.num_blocks; ++q) {
+        if (b.offset[q] < 0) continue;
+        const double* jq = jac[q];
+        for (int e = 0; e < b.size[q]; ++e) {
+          const int col = b.offset[q] + e;
+          if (col > row) continue;
+          double s = 0.0;
+          for (int i = 0; i < m; ++i)
+            s += jp[i * b.size[p] + a] * jq[i * b.size[q] + e];
+          h_[row * w1 + (row - col)] += s;
         }
       }
     }
   }
+}
+
+void BandedLevenbergMarquardt::Accumulate(size_t b, double* const* jac) {
+  const BandResidualBlock& blk = blocks_[b];
+  const Window& w = windows_[b];
+  const int m = blk.cost->num_residuals();
+  if (w.overlap || m > 4) {
+    AccumulateGeneral(blk, jac);
+    return;
+  }
+  // The Jacobian by window column: jt[c * m + i].
+  double* jt = window_jac_.data();
+  if (w.gaps) std::fill(jt, jt + static_cast<size_t>(w.span) * m, 0.0);
+  for (int k = 0; k < blk.num_blocks; ++k) {
+    if (blk.offset[k] < 0) continue;
+    const int size = blk.size[k];
+    double* dst = jt + static_cast<size_t>(blk.offset[k] - w.lo) * m;
+    for (int i = 0; i < m; ++i)
+      for (int a = 0; a < size; ++a) dst[a * m + i] = jac[k][i * size + a];
+  }
+  const char* used = window_used_.data() + w.used;
+  const int w1 = bandwidth_ + 1;
+  const double* r = residuals_.data();
+  switch (m) {
+    case 1:
+      return AccumulateWindow<1>(w.gaps, jt, r, used, w.span, w.lo, w1,
+                                 h_.data(), g_.data());
+    case 2:
+      return AccumulateWindow<2>(w.gaps, jt, r, used, w.span, w.lo, w1,
+                                 h_.data(), g_.data());
+    case 3:
+      return AccumulateWindow<3>(w.gaps, jt, r, used, w.span, w.lo, w1,
+                                 h_.data(), g_.data());
+    default:
+      return AccumulateWindow<4>(w.gaps, jt, r, used, w.span, w.lo, w1,
+                                 h_.data(), g_.data());
+  }
+}
+
+bool BandedLevenbergMarquardt::Linearize(double* cost) {
+  std::fill(h_.begin(), h_.end(), 0.0);
+  std::fill(g_.begin(), g_.end(), 0.0);
+  double c = 0.0;
+  std::array<double*, BandResidualBlock::kMaxBlocks> jac{};
+  for (size_t b = 0; b < blocks_.size(); ++b) {
+    const BandResidualBlock& blk = blocks_[b];
+    const int m = blk.cost->num_residuals();
+    double* next = jacobian_storage_.data();
+    for (int k = 0; k < blk.num_blocks; ++k) {
+      jac[k] = blk.offset[k] < 0 ? nullptr : next;
+      next += m * blk.size[k];
+    }
+    if (!blk.cost->Evaluate(blk.values.data(), residuals_.data(), jac.data()))
+      return false;
+    for (int i = 0; i < m; ++i) c += residuals_[i] * residuals_[i];
+    Accumulate(b, jac.data());
+  }
   *cost = 0.5 * c;
   return std::isfinite(*cost);
 }
-
-// The state of one Solve: the iterate, the trust region and the scratch.
-struct BandedLevenbergMarquardt::LmState {
-  double radius = 0.0;
-  double nu = 2.0;
-  double cost = 0.0;
-  bool need_linearize = false;
-  int trials = 0;  // rejected steps since the last accepted one
-  std::vector<double> x, x_new, step, band, rhs;
-};
 
 // The Gauss-Newton model along a step: g^T d, d^T H d, |d|^2 and |x|^2.
 struct BandedLevenbergMarquardt::StepModel {
@@ -206,8 +315,14 @@ BandedLmSummary BandedLevenbergMarquardt::Solve(const BandedLmOptions& o) {
   using Clock = std::chrono::steady_clock;
   const Clock::time_point start = Clock::now();
   BandedLmSummary sum;
-  LmState s;
+  sum.history.reserve(static_cast<size_t>(std::max(0, o.max_iterations)) *
+                      (std::max(0, o.max_trials_per_iteration) + 1));
+  LmState& s = state_;
   s.radius = o.initial_trust_region_radius;
+  s.nu = 2.0;
+  s.cost = 0.0;
+  s.need_linearize = false;
+  s.trials = 0;
   if (!Linearize(&s.cost)) {
     sum.termination = BandedLmSummary::Termination::kFailure;
     return sum;

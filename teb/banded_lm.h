@@ -91,9 +91,32 @@ class BandedLevenbergMarquardt {
   bool EvaluateCost(double* cost);
   void Gather(std::vector<double>* x) const;
   void Scatter(const std::vector<double>& x);
+  // The state of one Solve: the iterate, the trust region and the scratch,
+  // sized once by the constructor and reused by every Solve.
+  struct LmState {
+    double radius = 0.0;
+    double nu = 2.0;
+    double cost = 0.0;
+    bool need_linearize = false;
+    int trials = 0;  // rejected steps since the last accepted one
+    std::vector<double> x, x_new, step, band, rhs;
+  };
+  // Where a block's Jacobian lands: its unknowns lie in the window [lo, lo +
+  // span) of the band ordering; used[c] (c < span) says whether column lo + c
+  // is one of them (a held pose leaves a gap).
+  struct Window {
+    int lo = 0;
+    int span = 0;
+    int used = 0;  // offset into window_used_
+    bool gaps = false;
+    bool overlap = false;  // two blocks on one unknown: the general path
+  };
   // The steps of Solve (teb/banded_lm.cc).
-  struct LmState;
   struct StepModel;
+  void MakeWindows();
+  // Adds block b's J^T J (lower band) and J^T r from its Jacobian `jac`.
+  void Accumulate(size_t b, double* const* jac);
+  void AccumulateGeneral(const BandResidualBlock& blk, double* const* jac);
   // One trial: relinearize, test the gradient, solve the damped system, take
   // the step and accept or reject it. False: stop.
   bool Trial(const BandedLmOptions& options, LmState* state,
@@ -125,6 +148,10 @@ class BandedLevenbergMarquardt {
       h_;  // lower band of J^T J: h_[i * (w + 1) + (i - j)], j in [i - w, i]
   std::vector<double> g_;  // J^T r
   std::vector<double> residuals_, jacobian_storage_;
+  std::vector<Window> windows_;     // one per block
+  std::vector<char> window_used_;   // the windows' used[] flags
+  std::vector<double> window_jac_;  // a block's Jacobian by window column
+  LmState state_;
 };
 
 // Cholesky of a symmetric positive definite band matrix (lower band as above,

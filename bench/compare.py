@@ -2,11 +2,61 @@
 """Runs bench/teb_bench and prints tebvs against teb_local_planner (../shared/bench/README.md).
 
 usage: python3 bench/compare.py [BUILD_DIR] [--min_time SECONDS]
+       python3 bench/compare.py [BUILD_DIR] --reference [--reps N] [--warm K]
 All ratios come from one run on one machine; the machine is shared, so rerun before quoting.
+
+--reference: issue 17's table from one run. Runs ../shared/bench/teb_local_planner_bench and
+`tebvs bench` (both methods) on ../shared/bench/reference_{A,B,C}.json in the same minutes, cold
+and warm medians, and prints the ratios tebvs / teb_local_planner with the worst excesses.
 """
+import csv
 import json
+import os
 import subprocess
 import sys
+import tempfile
+
+
+def read_csv(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def reference_table(build, reps, warm):
+    """Runs both instruments in turn and prints the comparison of their medians."""
+    shared = "../shared/bench"
+    tlp = os.path.join(shared, "teb_local_planner_bench")
+    with tempfile.TemporaryDirectory(prefix="tebvs_compare_") as tmp:
+        subprocess.run([tlp, "--reps", str(reps), "--warm", str(warm), "--scenarios", "ABC",
+                        "--out", os.path.join(tmp, "ref")], check=True, capture_output=True)
+        ref = {(r["scenario"], r["stage"]): r for r in read_csv(os.path.join(tmp, "ref", "summary.csv"))}
+        ours = {}
+        for method in ("teb", "teb_vs"):
+            out = os.path.join(tmp, f"{method}.csv")
+            subprocess.run([f"{build}/tebvs", "bench"] +
+                           [os.path.join(shared, f"reference_{x}.json") for x in "ABC"] +
+                           [f"--method={method}", f"--reps={reps}", f"--warm={warm}", f"--out={out}"],
+                           check=True, capture_output=True)
+            for r in read_csv(out):
+                ours[(r["scenario"][-1], r["stage"], method)] = r
+    f = lambda row: float(row["t_median_ms"])
+    excess = lambda row: max(float(row[k]) for k in ("max_vel_viol", "max_vel_back_viol", "max_theta_viol",
+                                                     "max_acc_viol", "max_theta_acc_viol"))
+    print(f"Medians of {reps} plans (warm: the {warm}th call of a fresh planner), one run, in-process:")
+    print("| problem | teb_local_planner cold / warm [ms] | tebvs TEB cold / warm | ratio | "
+          "tebvs TEB-VS cold / warm | ratio | worst excess teb_local_planner / TEB / TEB-VS (cold) |")
+    print("| --- | --- | --- | --- | --- | --- | --- |")
+    for x in "ABC":
+        rc, rw = ref[(x, "cold")], ref[(x, "warm")]
+        cells = [f"reference_{x}", f"{f(rc):.2f} / {f(rw):.2f}"]
+        for method in ("teb", "teb_vs"):
+            oc, ow = ours[(x, "cold", method)], ours[(x, "warm", method)]
+            cells += [f"{f(oc):.2f} / {f(ow):.2f}", f"{f(oc) / f(rc):.2f} / {f(ow) / f(rw):.2f}"]
+        cells.append(f"{excess(rc):.3f} / {excess(ours[(x, 'cold', 'teb')]):.3f} / "
+                     f"{excess(ours[(x, 'cold', 'teb_vs')]):.3f}")
+        print("| " + " | ".join(cells) + " |")
+    print("(issue 17's goal: ratio <= 0.2 for TEB, <= 0.5 for TEB-VS)")
+
 
 build = "build"
 min_time = "0.5"
@@ -15,6 +65,10 @@ if args and not args[0].startswith("--"):
     build = args.pop(0)
 if "--min_time" in args:
     min_time = args[args.index("--min_time") + 1]
+if "--reference" in args:
+    value = lambda flag, default: args[args.index(flag) + 1] if flag in args else default
+    reference_table(build, int(value("--reps", 100)), int(value("--warm", 10)))
+    sys.exit(0)
 
 out = subprocess.run([f"{build}/bench/teb_bench", f"--benchmark_min_time={min_time}",
                       "--benchmark_format=json"], check=True, capture_output=True, text=True).stdout
@@ -52,7 +106,7 @@ print("\nTEB-VS against classic TEB, one cold plan each, same run:")
 print("| problem | TEB [ms] | TEB-VS [ms] | ratio | velocity excess TEB / TEB-VS | acceleration excess TEB / TEB-VS | ADMM iterations |")
 print("| --- | --- | --- | --- | --- | --- | --- |")
 pairs = [("reference_A", "BM_ReferenceA_Cold", "BM_ReferenceA_TebVs")]
-pairs += [(f"straight, {n} poses", f"BM_PlanCold/{n}", f"BM_PlanCold_TebVs/{n}") for n in (20, 50, 100)]
+pairs += [(f"straight, {n} poses", f"BM_PlanCold/{n}", f"BM_PlanCold_TebVs/{n}") for n in (20, 50, 100, 200, 400)]
 for label, a, b in pairs:
     if a in rows and b in rows:
         ra, rb = rows[a], rows[b]
@@ -82,7 +136,7 @@ if ratios:
 print("\nScaling with band length (straight drive), one plan [ms]:")
 print("| poses | cold | warm | cold, ceres::Solve sparse | cold, ceres::Solve + dt bounds | cold, ceres::Solve dense QR | cold ms per pose |")
 print("| --- | --- | --- | --- | --- | --- | --- |")
-for n in (20, 50, 100, 200):
+for n in (20, 50, 100, 200, 400):
     cold = f"BM_PlanCold/{n}"
     if cold not in rows:
         continue

@@ -1,6 +1,6 @@
 // One classic TEB plan, cold (fresh planner) and warm (the previous solution,
 // start moved by one 0.1 s control step along it), on straight bands of about
-// 20, 50, 100 and 200 poses and on ../shared/bench/reference_A.json; and the
+// 20, 50, 100, 200 and 400 poses and on ../shared/bench/reference_A.json; and the
 // solver choices measured against their alternatives (dt kept above dt_min by
 // bounds instead of the manifold, dense QR instead of sparse Cholesky,
 // ceres::Solve instead of the banded LM). Counters: poses of the returned band,
@@ -160,12 +160,14 @@ BENCHMARK(BM_PlanCold)
     ->Arg(50)
     ->Arg(100)
     ->Arg(200)
+    ->Arg(400)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PlanWarm)
     ->Arg(20)
     ->Arg(50)
     ->Arg(100)
     ->Arg(200)
+    ->Arg(400)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PlanCold_DtBounds)
     ->Arg(20)
@@ -186,6 +188,8 @@ BENCHMARK(BM_PlanCold_TebVs)
     ->Arg(20)
     ->Arg(50)
     ->Arg(100)
+    ->Arg(200)
+    ->Arg(400)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ReferenceA_Warm)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ReferenceA_Cold_CeresSparse)->Unit(benchmark::kMillisecond);

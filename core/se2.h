@@ -74,16 +74,26 @@ inline T SafeSqrt(const T& x) {
 // The sign is exact (teb_local_planner smooths it with x / (1 + |x|), which
 // under-reports speed by 6% on a 0.15 m segment); its derivative is zero almost
 // everywhere.
+// The value of x without derivatives: x itself, or a Ceres Jet's scalar part
+// (core/ does not include Ceres: any type with a member `a`).
+inline double ScalarPart(double x) { return x; }
+template <typename T>
+inline auto ScalarPart(const T& x) -> decltype(x.a) {
+  return x.a;
+}
+
 template <typename T>
 inline void DiffDriveVelocity(const T* a, const T* b, const T& dt, T* v,
                               T* omega) {
-  using std::cos;
-  using std::sin;
   const T dx = b[0] - a[0];
   const T dy = b[1] - a[1];
-  const T forward = cos(a[2]) * dx + sin(a[2]) * dy;
+  // Only the sign of the forward component is used: computed on the values
+  // (the same value a Jet's scalar part would hold), without derivatives.
+  const double theta = ScalarPart(a[2]);
+  const double forward =
+      std::cos(theta) * ScalarPart(dx) + std::sin(theta) * ScalarPart(dy);
   const T speed = SafeNorm(dx, dy) / dt;
-  *v = forward < T(0.0) ? -speed : speed;
+  *v = forward < 0.0 ? -speed : speed;
   *omega = NormalizeAngle(b[2] - a[2]) / dt;
 }
 

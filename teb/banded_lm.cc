@@ -27,16 +27,20 @@ bool FactorBand(int n, int w, double* a, double* l) {
     const double d = std::sqrt(s);
     rj[0] = d;
     const int count = std::min(n - 1, j + w) - j;
-    for (int t = 1; t <= count; ++t) {  // L(j + t, j)
+    // l[w - u] = L(j + u, j): reversed, so that a row's update runs forward
+    // through both arrays.
+    for (int t = 1; t <= count; ++t) {
       double& lij = a[static_cast<size_t>(j + t) * w1 + t];
       lij = lij / d;
-      l[t - 1] = lij;
+      l[w - t] = lij;
     }
-    for (int t = 1; t <= count; ++t) {  // row i = j + t, columns j + 1 .. i
-      double* ri =
-          a + static_cast<size_t>(j + t) * w1 + t;  // ri[-u]: A(i, j+u)
-      const double li = l[t - 1];
-      for (int u = 1; u <= t; ++u) ri[-u] -= li * l[u - 1];
+    for (int t = 1; t <= count; ++t) {
+      // Row i = j + t: ri[e] = A(i, i - e) for the columns j + 1 .. i, e = 0
+      // .. t - 1, each less L(i, j) L(i - e, j) = li * lt[e].
+      double* ri = a + static_cast<size_t>(j + t) * w1;
+      const double li = l[w - t];
+      const double* lt = l + (w - t);
+      for (int e = 0; e < t; ++e) ri[e] -= li * lt[e];
     }
   }
   return true;
@@ -181,27 +185,34 @@ double BandedLevenbergMarquardt::Cost() {
 
 namespace {
 
+// The widest window the kernels below take (a block on three poses and two
+// intervals spans 11 unknowns); wider blocks take the general loops.
+constexpr int kMaxWindow = 16;
+
 // J^T J (lower band, row lo + c holding columns lo + c - d at h[d]) and J^T r
-// of one block whose Jacobian is given by window column (jt[c * M + i] =
-// dr_i / dx_{lo + c}). Every entry is the same sum in the same order as the
-// block-by-block loops of AccumulateGeneral (row's J times column's J, i
-// increasing), so the band is bit for bit the same.
+// of one block whose Jacobian is given row by row over its window (jw[i * span
+// + c] = dr_i / dx_{lo + c}). Every entry is the same sum in the same order as
+// in the block-by-block loops of AccumulateGeneral (0, then row's J times
+// column's J for i = 0, 1, ...), so the band is bit for bit the same; the sums
+// of one row run side by side over the columns.
 template <int M, bool kGaps>
-void AccumulateWindow(const double* jt, const double* r, const char* used,
+void AccumulateWindow(const double* jw, const double* r, const char* used,
                       int span, int lo, int w1, double* h, double* g) {
+  double acc[kMaxWindow];
   for (int c = 0; c < span; ++c) {
     if (kGaps && !used[c]) continue;
-    const double* jc = jt + c * M;
     double gr = 0.0;
-    for (int i = 0; i < M; ++i) gr += jc[i] * r[i];
+    for (int i = 0; i < M; ++i) gr += jw[i * span + c] * r[i];
     g[lo + c] += gr;
+    for (int e = 0; e <= c; ++e) acc[e] = 0.0;
+    for (int i = 0; i < M; ++i) {
+      const double* ji = jw + i * span;
+      const double jic = ji[c];
+      for (int e = 0; e <= c; ++e) acc[e] += jic * ji[e];
+    }
     double* row = h + static_cast<size_t>(lo + c) * w1 + c;  // row[-e]
     for (int e = 0; e <= c; ++e) {
-      if (kGaps && !used[e]) continue;
-      const double* je = jt + e * M;
-      double s = 0.0;
-      for (int i = 0; i < M; ++i) s += jc[i] * je[i];
-      row[-e] += s;
+      if (!kGaps || used[e]) row[-e] += acc[e];
     }
   }
 }
@@ -251,19 +262,19 @@ void BandedLevenbergMarquardt::Accumulate(size_t b, double* const* jac) {
   const BandResidualBlock& blk = blocks_[b];
   const Window& w = windows_[b];
   const int m = blk.cost->num_residuals();
-  if (w.overlap || m > 4) {
+  if (w.overlap || m > 4 || w.span > kMaxWindow) {
     AccumulateGeneral(blk, jac);
     return;
   }
-  // The Jacobian by window column: jt[c * m + i].
+  // The Jacobian row by row over the window: jt[i * span + c].
   double* jt = window_jac_.data();
   if (w.gaps) std::fill(jt, jt + static_cast<size_t>(w.span) * m, 0.0);
   for (int k = 0; k < blk.num_blocks; ++k) {
     if (blk.offset[k] < 0) continue;
     const int size = blk.size[k];
-    double* dst = jt + static_cast<size_t>(blk.offset[k] - w.lo) * m;
+    double* dst = jt + (blk.offset[k] - w.lo);
     for (int i = 0; i < m; ++i)
-      for (int a = 0; a < size; ++a) dst[a * m + i] = jac[k][i * size + a];
+      std::copy(jac[k] + i * size, jac[k] + (i + 1) * size, dst + i * w.span);
   }
   const char* used = window_used_.data() + w.used;
   const int w1 = bandwidth_ + 1;

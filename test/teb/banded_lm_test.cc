@@ -5,6 +5,7 @@
 #include <Eigen/Dense>
 #include <random>
 
+#include "ceres/autodiff_cost_function.h"
 #include "ceres/solver.h"
 #include "core/json_io.h"
 #include "teb/teb_problem.h"
@@ -38,10 +39,10 @@ TEST(SolveBandedCholesky, MatchesADenseSolve) {
 
 // The left-looking factorization SolveBandedCholesky replaced (dot products
 // row by row), kept here as the reference its results must equal bit for bit.
-bool LeftLookingCholesky(int n, int w, std::vector<double> *band,
-                         std::vector<double> *b) {
-  std::vector<double> &a = *band;
-  auto at = [&](int i, int j) -> double & { return a[i * (w + 1) + (i - j)]; };
+bool LeftLookingCholesky(int n, int w, std::vector<double>* band,
+                         std::vector<double>* b) {
+  std::vector<double>& a = *band;
+  auto at = [&](int i, int j) -> double& { return a[i * (w + 1) + (i - j)]; };
   for (int j = 0; j < n; ++j) {
     double s = at(j, j);
     for (int k = std::max(0, j - w); k < j; ++k) s -= at(j, k) * at(j, k);
@@ -54,7 +55,7 @@ bool LeftLookingCholesky(int n, int w, std::vector<double> *band,
       at(i, j) = t / d;
     }
   }
-  std::vector<double> &x = *b;
+  std::vector<double>& x = *b;
   for (int i = 0; i < n; ++i) {
     double s = x[i];
     for (int k = std::max(0, i - w); k < i; ++k) s -= at(i, k) * x[k];
@@ -96,6 +97,90 @@ TEST(SolveBandedCholesky, RejectsAnIndefiniteMatrix) {
   EXPECT_FALSE(SolveBandedCholesky(2, 1, &band, &x));
 }
 
+// Residuals of a linear least-squares problem on three 2-vectors x, y, z
+// (band unknowns 0-1, 2-3, 4-5) that take every path of the Jacobian
+// accumulation: a block on x and z (a gap in its window), a block on y twice
+// (two blocks on the same unknowns), one with 6 residuals (the general loops),
+// one with 1.
+struct OnXY {  // 2 residuals, evaluated before OnXZ (scratch it reuses)
+  template <typename T>
+  bool operator()(const T* x, const T* y, T* r) const {
+    r[0] = x[0] - y[1];
+    r[1] = T(2.0) * x[1] + y[0] - T(1.0);
+    return true;
+  }
+};
+struct OnXZ {  // 2 residuals
+  template <typename T>
+  bool operator()(const T* x, const T* z, T* r) const {
+    r[0] = x[0] + T(2.0) * z[0] - T(1.0);
+    r[1] = x[1] - z[1] + T(0.5);
+    return true;
+  }
+};
+struct OnYTwice {  // 1 residual
+  template <typename T>
+  bool operator()(const T* p, const T* q, T* r) const {
+    r[0] = T(3.0) * p[0] + q[1] - T(3.0);
+    return true;
+  }
+};
+struct Prior {  // 6 residuals, x y z - (1, 2, ..., 6)
+  template <typename T>
+  bool operator()(const T* x, const T* y, const T* z, T* r) const {
+    for (int i = 0; i < 2; ++i) {
+      r[i] = x[i] - T(1.0 + i);
+      r[2 + i] = y[i] - T(3.0 + i);
+      r[4 + i] = T(0.5) * (z[i] - T(5.0 + i));
+    }
+    return true;
+  }
+};
+
+TEST(BandedLevenbergMarquardt, AccumulatesGapsRepeatedBlocksAndWideBlocks) {
+  std::array<double, 6> v{};  // x, y, z
+  ceres::AutoDiffCostFunction<OnXY, 2, 2, 2> xy(new OnXY);
+  ceres::AutoDiffCostFunction<OnXZ, 2, 2, 2> xz(new OnXZ);
+  ceres::AutoDiffCostFunction<OnYTwice, 1, 2, 2> yy(new OnYTwice);
+  ceres::AutoDiffCostFunction<Prior, 6, 2, 2, 2> prior(new Prior);
+  auto block = [&](const ceres::CostFunction* cost, std::vector<int> offsets) {
+    BandResidualBlock b;
+    b.cost = cost;
+    b.num_blocks = static_cast<int>(offsets.size());
+    for (int k = 0; k < b.num_blocks; ++k) {
+      b.values[k] = v.data() + offsets[k];
+      b.offset[k] = offsets[k];
+      b.size[k] = 2;
+    }
+    return b;
+  };
+  BandedLevenbergMarquardt lm({block(&xy, {0, 2}), block(&xz, {0, 4}),
+                               block(&yy, {2, 2}), block(&prior, {0, 2, 4})},
+                              6, std::vector<bool>(6, false), nullptr);
+  BandedLmOptions o;
+  o.max_iterations = 200;
+  o.min_lm_diagonal = 1e-12;
+  o.function_tolerance = 1e-16;
+  o.parameter_tolerance = 1e-16;
+  lm.Solve(o);
+  // The same least squares, dense: rows of A x = b.
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(11, 6);
+  Eigen::VectorXd b(11);
+  a(9, 0) = 1, a(9, 3) = -1, b[9] = 0;
+  a(10, 1) = 2, a(10, 2) = 1, b[10] = 1;
+  a(0, 0) = 1, a(0, 4) = 2, b[0] = 1;
+  a(1, 1) = 1, a(1, 5) = -1, b[1] = -0.5;
+  a(2, 2) = 3, a(2, 3) = 1, b[2] = 3;
+  for (int i = 0; i < 6; ++i) {
+    const double wgt = i < 4 ? 1.0 : 0.5;
+    a(3 + i, i) = wgt;
+    b[3 + i] = wgt * (1.0 + i);
+  }
+  const Eigen::VectorXd expected = a.colPivHouseholderQr().solve(b);
+  for (int i = 0; i < 6; ++i) EXPECT_NEAR(v[i], expected[i], 1e-8) << i;
+  EXPECT_NEAR(lm.Cost(), 0.5 * (a * expected - b).squaredNorm(), 1e-12);
+}
+
 Problem PaperCase() {
   StatusOr<Problem> p = LoadProblemFile(std::string(TEBVS_SOURCE_DIR) +
                                         "/examples/paper_case.json");
@@ -115,12 +200,12 @@ TEST(BandedLevenbergMarquardt, BandwidthIsTenInBandOrder) {
 
 // Two copies of p's straight initial band, a TEB problem on each.
 struct TwoCopies {
-  explicit TwoCopies(const Problem &p)
+  explicit TwoCopies(const Problem& p)
       : a(Straight(p)),
         b(a),
         ta(&a, p, {}, DtLowerBound::kManifold),
         tb(&b, p, {}, DtLowerBound::kManifold) {}
-  static Band Straight(const Problem &p) {
+  static Band Straight(const Problem& p) {
     Band band;
     band.InitStraight(p.start.pose, p.goal.pose,
                       BandInitOptions::From(p.config));

@@ -185,34 +185,27 @@ double BandedLevenbergMarquardt::Cost() {
 
 namespace {
 
-// The widest window the kernels below take (a block on three poses and two
-// intervals spans 11 unknowns); wider blocks take the general loops.
-constexpr int kMaxWindow = 16;
-
 // J^T J (lower band, row lo + c holding columns lo + c - d at h[d]) and J^T r
-// of one block whose Jacobian is given row by row over its window (jw[i * span
-// + c] = dr_i / dx_{lo + c}). Every entry is the same sum in the same order as
-// in the block-by-block loops of AccumulateGeneral (0, then row's J times
-// column's J for i = 0, 1, ...), so the band is bit for bit the same; the sums
-// of one row run side by side over the columns.
+// of one block whose Jacobian is given by window column (jt[c * M + i] =
+// dr_i / dx_{lo + c}). Every entry is the same sum in the same order as the
+// block-by-block loops of AccumulateGeneral (row's J times column's J, i
+// increasing), so the band is bit for bit the same.
 template <int M, bool kGaps>
-void AccumulateWindow(const double* jw, const double* r, const char* used,
+void AccumulateWindow(const double* jt, const double* r, const char* used,
                       int span, int lo, int w1, double* h, double* g) {
-  double acc[kMaxWindow];
   for (int c = 0; c < span; ++c) {
     if (kGaps && !used[c]) continue;
+    const double* jc = jt + c * M;
     double gr = 0.0;
-    for (int i = 0; i < M; ++i) gr += jw[i * span + c] * r[i];
+    for (int i = 0; i < M; ++i) gr += jc[i] * r[i];
     g[lo + c] += gr;
-    for (int e = 0; e <= c; ++e) acc[e] = 0.0;
-    for (int i = 0; i < M; ++i) {
-      const double* ji = jw + i * span;
-      const double jic = ji[c];
-      for (int e = 0; e <= c; ++e) acc[e] += jic * ji[e];
-    }
     double* row = h + static_cast<size_t>(lo + c) * w1 + c;  // row[-e]
     for (int e = 0; e <= c; ++e) {
-      if (!kGaps || used[e]) row[-e] += acc[e];
+      if (kGaps && !used[e]) continue;
+      const double* je = jt + e * M;
+      double s = 0.0;
+      for (int i = 0; i < M; ++i) s += jc[i] * je[i];
+      row[-e] += s;
     }
   }
 }
@@ -262,19 +255,19 @@ void BandedLevenbergMarquardt::Accumulate(size_t b, double* const* jac) {
   const BandResidualBlock& blk = blocks_[b];
   const Window& w = windows_[b];
   const int m = blk.cost->num_residuals();
-  if (w.overlap || m > 4 || w.span > kMaxWindow) {
+  if (w.overlap || m > 4) {
     AccumulateGeneral(blk, jac);
     return;
   }
-  // The Jacobian row by row over the window: jt[i * span + c].
+  // The Jacobian by window column: jt[c * m + i].
   double* jt = window_jac_.data();
   if (w.gaps) std::fill(jt, jt + static_cast<size_t>(w.span) * m, 0.0);
   for (int k = 0; k < blk.num_blocks; ++k) {
     if (blk.offset[k] < 0) continue;
     const int size = blk.size[k];
-    double* dst = jt + (blk.offset[k] - w.lo);
+    double* dst = jt + static_cast<size_t>(blk.offset[k] - w.lo) * m;
     for (int i = 0; i < m; ++i)
-      std::copy(jac[k] + i * size, jac[k] + (i + 1) * size, dst + i * w.span);
+      for (int a = 0; a < size; ++a) dst[a * m + i] = jac[k][i * size + a];
   }
   const char* used = window_used_.data() + w.used;
   const int w1 = bandwidth_ + 1;

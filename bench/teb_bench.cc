@@ -1,8 +1,8 @@
 // One classic TEB plan, cold (fresh planner) and warm (the previous solution,
 // start moved by one 0.1 s control step along it), on straight bands of about
-// 20, 50, 100, 200 and 400 poses and on ../shared/bench/reference_A.json; and the
-// solver choices measured against their alternatives (dt kept above dt_min by
-// bounds instead of the manifold, dense QR instead of sparse Cholesky,
+// 20, 50, 100, 200 and 400 poses and on ../shared/bench/reference_A.json; and
+// the solver choices measured against their alternatives (dt kept above dt_min
+// by bounds instead of the manifold, dense QR instead of sparse Cholesky,
 // ceres::Solve instead of the banded LM). Counters: poses of the returned band,
 // Ceres iterations.
 #include <benchmark/benchmark.h>

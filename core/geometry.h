@@ -14,8 +14,11 @@
 #ifndef TEBVS_CORE_GEOMETRY_H_
 #define TEBVS_CORE_GEOMETRY_H_
 
+#include <array>
 #include <cmath>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "tebvs/core/se2.h"
@@ -47,6 +50,36 @@ struct P2 {
   T x, y;
 };
 
+// A core's vertices, on the stack up to kInline of them (points, segments,
+// boxes and the usual footprints: no allocation in a residual's evaluation),
+// on the heap beyond.
+template <typename T>
+class CorePoints {
+ public:
+  explicit CorePoints(size_t n) : n_(n) {
+    if (n > kInline) heap_.resize(n);
+    data_ = n > kInline ? heap_.data() : inline_.data();
+  }
+  CorePoints(const CorePoints&) = delete;
+  CorePoints& operator=(const CorePoints&) = delete;
+  size_t size() const { return n_; }
+  P2<T>& operator[](size_t i) { return data_[i]; }
+  const P2<T>& operator[](size_t i) const { return data_[i]; }
+  const P2<T>* begin() const { return data_; }
+  const P2<T>* end() const { return data_ + n_; }
+
+ private:
+  static constexpr size_t kInline = 8;
+  std::array<P2<T>, kInline> inline_;
+  std::vector<P2<T>> heap_;
+  P2<T>* data_ = nullptr;
+  size_t n_ = 0;
+};
+
+// The scalar of a core's vertices (std::vector<P2<T>> or CorePoints<T>).
+template <typename Core>
+using CoreScalar = std::decay_t<decltype(std::declval<const Core&>()[0].x)>;
+
 // Squared distance from p to segment ab; the closest point goes to *q when q is
 // not null.
 template <typename T>
@@ -65,9 +98,8 @@ T SegmentDistance2(const P2<T>& p, const P2<T>& a, const P2<T>& b,
 
 // Squared distance from p to the core (point, segment or polygon boundary); the
 // closest point goes to *q when q is not null.
-template <typename T>
-T CoreBoundaryDistance2(const P2<T>& p, const std::vector<P2<T>>& c,
-                        P2<T>* q = nullptr) {
+template <typename T, typename Core>
+T CoreBoundaryDistance2(const P2<T>& p, const Core& c, P2<T>* q = nullptr) {
   if (c.size() == 1) {
     if (q != nullptr) *q = c[0];
     const T dx = p.x - c[0].x, dy = p.y - c[0].y;
@@ -101,8 +133,8 @@ bool SegmentsIntersect(const P2<T>& a, const P2<T>& b, const P2<T>& c,
 }
 
 // Whether p lies inside (or on) the counter-clockwise polygon c.
-template <typename T>
-bool InsidePolygon(const P2<T>& p, const std::vector<P2<T>>& c) {
+template <typename T, typename Core>
+bool InsidePolygon(const P2<T>& p, const Core& c) {
   if (c.size() < 3) return false;
   for (size_t i = 0; i < c.size(); ++i) {
     if (Cross(c[i], c[(i + 1) % c.size()], p) < T(0.0)) return false;
@@ -111,8 +143,8 @@ bool InsidePolygon(const P2<T>& p, const std::vector<P2<T>>& c) {
 }
 
 // Whether the cores overlap (share a point).
-template <typename T>
-bool CoresOverlap(const std::vector<P2<T>>& a, const std::vector<P2<T>>& b) {
+template <typename Core>
+bool CoresOverlap(const Core& a, const Core& b) {
   if (InsidePolygon(a[0], b) || InsidePolygon(b[0], a)) return true;
   if (a.size() < 2 || b.size() < 2) return false;
   const size_t na = a.size() == 2 ? 1 : a.size(),
@@ -132,14 +164,13 @@ bool CoresOverlap(const std::vector<P2<T>>& a, const std::vector<P2<T>>& b) {
 // overlap. With `wa`, `wb` not null, the deepest points: A's support point
 // along the separating direction n and B's along -n (n points from B into A's
 // way out).
-template <typename T>
-T PenetrationDepth(const std::vector<P2<T>>& a, const std::vector<P2<T>>& b,
-                   P2<T>* wa = nullptr, P2<T>* wb = nullptr,
-                   P2<T>* dir = nullptr) {
+template <typename Core, typename T = CoreScalar<Core>>
+T PenetrationDepth(const Core& a, const Core& b, P2<T>* wa = nullptr,
+                   P2<T>* wb = nullptr, P2<T>* dir = nullptr) {
   using std::sqrt;
   bool have = false;
   T best(0.0);
-  auto axes_of = [&](const std::vector<P2<T>>& c) {
+  auto axes_of = [&](const Core& c) {
     const size_t edges = c.size() == 2 ? 1 : (c.size() >= 3 ? c.size() : 0);
     for (size_t i = 0; i < edges; ++i) {
       const P2<T>& u = c[i];
@@ -207,7 +238,8 @@ T SignedDistance(const T* pose, const ConvexShape& robot,
   using std::sin;
   using std::sqrt;
   const T c = cos(pose[2]), s = sin(pose[2]);
-  std::vector<P2<T>> a(robot.vertices.size()), b(obstacle.vertices.size());
+  geometry_internal::CorePoints<T> a(robot.vertices.size()),
+      b(obstacle.vertices.size());
   for (size_t i = 0; i < a.size(); ++i) {
     const Vec2& v = robot.vertices[i];
     a[i] = {pose[0] + c * v.x - s * v.y, pose[1] + s * v.x + c * v.y};

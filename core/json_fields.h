@@ -20,6 +20,10 @@
 #include "core/strict_json.h"
 #include "core/validate.h"
 
+namespace tebvs {
+struct RosParamsContext;  // core/ros_params.h
+}  // namespace tebvs
+
 namespace tebvs::json_fields {
 
 using nlohmann::json;
@@ -76,8 +80,12 @@ void ReadChoiceKey(const json& obj, const char* key, const char* name,
                    Problem* problem);
 
 // A problem object, not validated (core/problem_json.cc): for ParseProblem and
-// for documents that hold a problem (a scenario's "problem").
-Problem ReadProblem(const json& root, const std::string& base_dir);
+// for documents that hold a problem (a scenario's "problem"). With `ros`, its
+// teb_local_planner parameter file ("ros_params", or the context's flag file)
+// is applied first (core/ros_params.h); without, a "ros_params" key is
+// refused (a scenario's sits at its root).
+Problem ReadProblem(const json& root, const std::string& base_dir,
+                    RosParamsContext* ros = nullptr);
 
 // Parses `text` as JSON and reads it with `read` (which throws JsonError
 // for a bad field); `what` names the document in other errors.

@@ -3,8 +3,11 @@
 // where they become a Status carrying the JSON path.
 #include "core/problem_json.h"
 
+#include <optional>
+
 #include "core/geometry.h"
 #include "core/json_fields.h"
+#include "core/ros_params.h"
 #include "core/validate.h"
 
 namespace tebvs {
@@ -203,8 +206,18 @@ void ReadAdmm(const json& v, const std::string& path, Problem* problem) {
 
 }  // namespace
 
-Problem ReadProblem(const json& root, const std::string& base_dir) {
-  Object(root, "");
+Problem ReadProblem(const json& doc, const std::string& base_dir,
+                    RosParamsContext* ros) {
+  Object(doc, "");
+  if (ros == nullptr && doc.contains("ros_params"))
+    Fail("/ros_params",
+         "in a scenario the teb_local_planner parameter file is given at the "
+         "scenario's root");
+  // defaults < the parameter file < the document's fields: the file's values
+  // fill in what the document does not give.
+  const json merged =
+      ros == nullptr ? json() : ApplyRosParams(doc, base_dir, false, ros);
+  const json& root = ros == nullptr ? doc : merged;
   CheckKeys(root, "",
             {"start", "goal", "initial_path", "via_points", "robot",
              "obstacles", "map", "method", "trajectory", "obstacle_options",
@@ -258,20 +271,57 @@ Problem ReadProblem(const json& root, const std::string& base_dir) {
 
 }  // namespace json_fields
 
-StatusOr<Problem> ParseProblem(const std::string& text,
-                               const std::string& base_dir) {
+namespace {
+
+// ParseProblem with the flag's parameter file already read (or nullptr).
+StatusOr<Problem> Parse(const std::string& text, const std::string& base_dir,
+                        const RosParamsOptions& options,
+                        const RosParamsOverlay* flag) {
+  RosParamsOverlay used;
+  RosParamsContext ctx{flag, options.strict, &used};
   StatusOr<Problem> problem = json_fields::ParseDocument<Problem>(
       text, "problem", [&](const json_fields::json& root) {
-        return json_fields::ReadProblem(root, base_dir);
+        return json_fields::ReadProblem(root, base_dir, &ctx);
       });
-  if (!problem.ok()) return problem;
-  Status s = ValidateProblem(*problem);
-  if (!s.ok()) return s;
+  if (problem.ok()) {
+    Status s = ValidateProblem(*problem);
+    if (!s.ok()) problem = s;
+  }
+  // A bad value that came from the parameter file says so.
+  if (!problem.ok() && ctx.applied)
+    return Status(problem.status().code(),
+                  WithRosOrigin(problem.status().message(), used));
+  if (problem.ok()) ReportRosParams(ctx, options);
   return problem;
 }
 
+}  // namespace
+
+StatusOr<Problem> ParseProblem(const std::string& text,
+                               const std::string& base_dir) {
+  return ParseProblem(text, base_dir, RosParamsOptions());
+}
+
+StatusOr<Problem> ParseProblem(const std::string& text,
+                               const std::string& base_dir,
+                               const RosParamsOptions& ros) {
+  std::optional<RosParamsOverlay> flag;
+  if (Status s = LoadRosParamsFlagFile(ros, &flag); !s.ok()) return s;
+  return Parse(text, base_dir, ros, flag ? &*flag : nullptr);
+}
+
 StatusOr<Problem> LoadProblemFile(const std::string& path) {
-  return json_fields::LoadFile<Problem>(path, ParseProblem);
+  return LoadProblemFile(path, RosParamsOptions());
+}
+
+StatusOr<Problem> LoadProblemFile(const std::string& path,
+                                  const RosParamsOptions& ros) {
+  std::optional<RosParamsOverlay> flag;
+  if (Status s = LoadRosParamsFlagFile(ros, &flag); !s.ok()) return s;
+  return json_fields::LoadFile<Problem>(
+      path, [&](const std::string& text, const std::string& dir) {
+        return Parse(text, dir, ros, flag ? &*flag : nullptr);
+      });
 }
 
 }  // namespace tebvs

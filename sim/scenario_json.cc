@@ -4,8 +4,10 @@
 #include "sim/scenario_json.h"
 
 #include <cmath>
+#include <optional>
 
 #include "core/json_fields.h"
+#include "core/ros_params.h"
 #include "core/validate.h"
 
 namespace tebvs {
@@ -25,8 +27,10 @@ using json_fields::Require;
 using json_fields::String;
 
 // A scenario: ReadProblem's paths get the "/problem" prefix.
-Scenario ReadScenario(const json& root, const std::string& base_dir) {
-  Object(root, "");
+Scenario ReadScenario(const json& doc, const std::string& base_dir,
+                      RosParamsContext* ros) {
+  // defaults < the parameter file < the scenario's fields.
+  const json root = ApplyRosParams(doc, base_dir, true, ros);
   CheckKeys(root, "",
             {"name", "description", "source", "difficulty", "problem",
              "global_path", "simulation", "planners"});
@@ -86,17 +90,57 @@ Scenario ReadScenario(const json& root, const std::string& base_dir) {
 
 }  // namespace
 
-StatusOr<Scenario> ParseScenario(const std::string& text,
-                                 const std::string& base_dir) {
+namespace {
+
+StatusOr<Scenario> Parse(const std::string& text, const std::string& base_dir,
+                         const RosParamsOptions& options,
+                         const RosParamsOverlay* flag) {
+  RosParamsOverlay used;
+  RosParamsContext ctx{flag, options.strict, &used};
   StatusOr<Scenario> scenario = json_fields::ParseDocument<Scenario>(
       text, "scenario",
-      [&](const json& root) { return ReadScenario(root, base_dir); });
-  if (!scenario.ok()) return scenario;
-  Status s = ValidateProblem(scenario->problem);
-  if (!s.ok()) return Status(s.code(), ScenarioMessage(s.message()));
-  s = ValidatePath(scenario->global_path, "/global_path");
-  if (!s.ok()) return s;
+      [&](const json& root) { return ReadScenario(root, base_dir, &ctx); });
+  if (scenario.ok()) {
+    Status s = ValidateProblem(scenario->problem);
+    if (!s.ok()) s = Status(s.code(), ScenarioMessage(s.message()));
+    if (s.ok()) s = ValidatePath(scenario->global_path, "/global_path");
+    if (!s.ok()) scenario = s;
+  }
+  if (!scenario.ok() && ctx.applied) {
+    // A bad value that came from the parameter file says so (its problem
+    // paths sit under /problem, the simulation's at the root).
+    std::string m =
+        WithRosOrigin(scenario.status().message(), used, "/problem");
+    if (m == scenario.status().message()) m = WithRosOrigin(m, used);
+    return Status(scenario.status().code(), m);
+  }
+  if (scenario.ok()) ReportRosParams(ctx, options);
   return scenario;
+}
+
+}  // namespace
+
+StatusOr<Scenario> ParseScenario(const std::string& text,
+                                 const std::string& base_dir) {
+  return ParseScenario(text, base_dir, RosParamsOptions());
+}
+
+StatusOr<Scenario> ParseScenario(const std::string& text,
+                                 const std::string& base_dir,
+                                 const RosParamsOptions& ros) {
+  std::optional<RosParamsOverlay> flag;
+  if (Status s = LoadRosParamsFlagFile(ros, &flag); !s.ok()) return s;
+  return Parse(text, base_dir, ros, flag ? &*flag : nullptr);
+}
+
+StatusOr<Scenario> LoadScenarioFile(const std::string& path,
+                                    const RosParamsOptions& ros) {
+  std::optional<RosParamsOverlay> flag;
+  if (Status s = LoadRosParamsFlagFile(ros, &flag); !s.ok()) return s;
+  return json_fields::LoadFile<Scenario>(
+      path, [&](const std::string& text, const std::string& dir) {
+        return Parse(text, dir, ros, flag ? &*flag : nullptr);
+      });
 }
 
 std::string ScenarioMessage(const std::string& m) {
@@ -107,7 +151,7 @@ std::string ScenarioMessage(const std::string& m) {
 }
 
 StatusOr<Scenario> LoadScenarioFile(const std::string& path) {
-  return json_fields::LoadFile<Scenario>(path, ParseScenario);
+  return LoadScenarioFile(path, RosParamsOptions());
 }
 
 }  // namespace tebvs

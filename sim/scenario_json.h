@@ -6,6 +6,7 @@
 
 #include <string>
 
+#include "tebvs/core/problem_json.h"
 #include "tebvs/core/status.h"
 #include "tebvs/sim/scenario.h"
 
@@ -23,6 +24,16 @@ std::string ScenarioMessage(const std::string& message);
 
 // Reads and parses a scenario file: "<file>: <json path>: <what>".
 StatusOr<Scenario> LoadScenarioFile(const std::string& path);
+
+// The same with a teb_local_planner parameter file (core/problem_json.h,
+// RosParamsOptions): the scenario's "ros_params" at its root (relative to its
+// folder) or `ros.file`, applied to its problem and its simulation section
+// (goal tolerances, look-ahead) before their own fields.
+StatusOr<Scenario> ParseScenario(const std::string& text,
+                                 const std::string& base_dir,
+                                 const RosParamsOptions& ros);
+StatusOr<Scenario> LoadScenarioFile(const std::string& path,
+                                    const RosParamsOptions& ros);
 
 }  // namespace tebvs
 

@@ -16,9 +16,19 @@
 
 #include "core/file_io.h"
 #include "core/parameters.h"
+#include "core/ros_params.h"
 
 DEFINE_string(out, "", "Write the result JSON to this file instead of stdout");
 DEFINE_bool(json, false, "tebvs params: print the parameters as JSON");
+DEFINE_bool(teb_local_planner, false,
+            "tebvs params: print the teb_local_planner mapping table");
+// teb_local_planner parameter files (docs/formats.md, "ROS parameter files").
+DEFINE_string(ros_params, "",
+              "solve, simulate, sweep: read this teb_local_planner YAML "
+              "before the JSON fields (instead of the file's ros_params)");
+DEFINE_bool(strict, false,
+            "solve, simulate, sweep: keys of the ros_params file that are not "
+            "applied are an error (exit 2), not a warning");
 // tebvs sweep / sweep-summary (docs/sweeps.md).
 DEFINE_string(grid, "",
               "sweep: the parameter space, name=v1,v2;name=start:step:end");
@@ -376,6 +386,44 @@ std::string ParamsText(bool json) {
   return o.str();
 }
 
+std::string TebMappingText(bool json) {
+  if (json) {
+    nlohmann::ordered_json all = nlohmann::ordered_json::array();
+    for (const TebMappingRow& r : TebLocalPlannerMapping()) {
+      nlohmann::ordered_json row;
+      row["field"] = r.field;
+      row["group"] = r.group;
+      row["kind"] = TebMappingKindName(r.kind);
+      row["tebvs"] = r.tebvs;
+      row["note"] = r.note;
+      all.push_back(row);
+    }
+    return all.dump(1) + "\n";
+  }
+  std::ostringstream o;
+  o << "field\tgroup\tkind\ttebvs\tnote\n";
+  for (const TebMappingRow& r : TebLocalPlannerMapping()) {
+    o << r.field << "\t" << r.group << "\t" << TebMappingKindName(r.kind)
+      << "\t" << r.tebvs << "\t" << r.note << "\n";
+  }
+  return o.str();
+}
+
+RosParamsOptions RosParamsFlags(std::vector<std::string>* warnings,
+                                std::vector<std::string>* files_read) {
+  RosParamsOptions o;
+  o.file = FlagString("ros_params");
+  o.strict = FlagWasSet("strict") && FlagString("strict") == "true";
+  o.warnings = warnings;
+  o.files_read = files_read;
+  return o;
+}
+
+void PrintWarnings(const std::vector<std::string>& warnings) {
+  for (const std::string& w : warnings)
+    std::cerr << "tebvs: warning: " << ClipForMessage(w, 2000) << "\n";
+}
+
 namespace {
 
 // The program's own flags (not parameters), with the commands that read them.
@@ -432,6 +480,18 @@ constexpr CommandFlag kCommandFlags[] = {
      "this setting",
      "sweep-summary"},
     {"--json (bool) default false", "print the parameters as JSON", "params"},
+    {"--teb_local_planner (bool) default false",
+     "print the teb_local_planner mapping table (field, group, kind, tebvs "
+     "parameter, note; with --json as JSON)",
+     "params"},
+    {"--ros_params (string) default \"\"",
+     "read this teb_local_planner YAML (flat or under TebLocalPlannerROS:) "
+     "before the JSON fields; replaces the file's ros_params",
+     "solve simulate sweep"},
+    {"--strict (bool) default false",
+     "keys of the teb_local_planner YAML that are not applied are an error "
+     "(exit 2) instead of a warning",
+     "solve simulate sweep"},
 };
 
 // The flags `command` reads (every flag without a command), one per line.

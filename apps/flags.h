@@ -10,6 +10,7 @@
 
 #include "core/options.h"
 #include "core/problem.h"
+#include "core/problem_json.h"
 #include "core/status.h"
 
 namespace tebvs::app {
@@ -68,6 +69,20 @@ std::string HelpText(const std::string& command);
 // and min_exclusive; then the name options (type enum or list, default "none"
 // when empty; in JSON also `values` and `flag`).
 std::string ParamsText(bool json);
+
+// `tebvs params --teb_local_planner`: the teb_local_planner mapping table
+// (core/teb_local_planner_table.h), one tab-separated line per field (field,
+// group, kind, tebvs parameter, note) after a header line, or with `json` an
+// array of objects with the same keys.
+std::string TebMappingText(bool json);
+
+// --ros_params and --strict as the readers' options; `warnings` and
+// `files_read` receive what the readers report.
+RosParamsOptions RosParamsFlags(std::vector<std::string>* warnings,
+                                std::vector<std::string>* files_read);
+
+// "tebvs: warning: ..." on stderr, one line each.
+void PrintWarnings(const std::vector<std::string>& warnings);
 
 }  // namespace tebvs::app
 

@@ -124,15 +124,21 @@ int RunSimulate(const std::vector<std::string>& inputs) {
     return Usage("simulate takes at most one SCENARIO.json");
   const bool demo = inputs.empty();
   const std::string source = demo ? kDemoScenarioName : inputs[0];
-  StatusOr<Scenario> loaded =
-      demo ? ParseScenario(kDemoScenario) : LoadScenarioFile(source);
+  // The teb_local_planner YAML (--ros_params or the scenario's ros_params) is
+  // an input too.
+  std::vector<std::string> warnings;
+  std::vector<std::string> read_files;
+  const RosParamsOptions ros = RosParamsFlags(&warnings, &read_files);
+  StatusOr<Scenario> loaded = demo ? ParseScenario(kDemoScenario, ".", ros)
+                                   : LoadScenarioFile(source, ros);
   if (!loaded.ok()) {
     const std::string& m = loaded.status().message();
-    return Usage(demo ? source + ": " + m : m);
+    const bool own = !demo || m.rfind(ros.file + ": ", 0) == 0;
+    return Usage(own ? m : source + ": " + m);
   }
+  PrintWarnings(warnings);
   Scenario scenario = std::move(loaded).value();
   // The map file is read here, not inside the runs.
-  std::vector<std::string> read_files;
   if (!demo) read_files.push_back(source);
   if (Status s = LoadMapFiles(&scenario.problem, &read_files); !s.ok())
     return Usage(source + ": " + s.message());

@@ -237,10 +237,14 @@ int RunSweep(const std::vector<std::string>& inputs) {
   std::vector<int64_t> base_seeds;
   const std::vector<std::vector<double>> points =
       SweepPoints(*axes, random, std::stoull(FlagString("seed")));
+  // The teb_local_planner YAML (--ros_params or each file's ros_params) is an
+  // input too; its warnings are printed once per file read.
+  std::vector<std::string> warnings;
+  const RosParamsOptions ros = RosParamsFlags(&warnings, &read_files);
   for (const std::string& f : *files) {
     PlannerConfig config;
     if (scenarios) {
-      StatusOr<Scenario> sc = LoadScenarioFile(f);
+      StatusOr<Scenario> sc = LoadScenarioFile(f, ros);
       if (!sc.ok()) return Usage(sc.status().message());
       if (Status s = LoadMapFiles(&sc->problem, &read_files); !s.ok())
         return Usage(f + ": " + s.message());
@@ -248,7 +252,7 @@ int RunSweep(const std::vector<std::string>& inputs) {
       base_seeds.push_back(sc->seed);
       scenario_list.push_back(std::move(sc).value());
     } else {
-      StatusOr<Problem> p = LoadProblemFile(f);
+      StatusOr<Problem> p = LoadProblemFile(f, ros);
       if (!p.ok()) return Usage(p.status().message());
       if (Status s = LoadMapFiles(&*p, &read_files); !s.ok())
         return Usage(f + ": " + s.message());
@@ -262,6 +266,10 @@ int RunSweep(const std::vector<std::string>& inputs) {
                      (scenarios ? ScenarioMessage(s.message()) : s.message()));
     }
   }
+  // One warning per distinct file (--ros_params is read with every input).
+  std::sort(warnings.begin(), warnings.end());
+  warnings.erase(std::unique(warnings.begin(), warnings.end()), warnings.end());
+  PrintWarnings(warnings);
   // A regular file (it is appended to and read back on resume), not an input
   // (the map files read included); checked before any job runs.
   if (Status s = CheckOutputPath(out_path, read_files, true).status(); !s.ok())

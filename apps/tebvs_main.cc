@@ -30,15 +30,22 @@ int Solve(const ParsedArgs& args) {
     return Usage("solve takes at most one PROBLEM.json");
   const bool demo = args.positional.size() < 2;
   const std::string source = demo ? kDemoProblemName : args.positional[1];
-  StatusOr<Problem> loaded =
-      demo ? ParseProblem(kDemoProblem) : LoadProblemFile(source);
+  // The teb_local_planner YAML (--ros_params or the file's ros_params) is an
+  // input too.
+  std::vector<std::string> warnings;
+  std::vector<std::string> inputs;
+  const RosParamsOptions ros = RosParamsFlags(&warnings, &inputs);
+  StatusOr<Problem> loaded = demo ? ParseProblem(kDemoProblem, ".", ros)
+                                  : LoadProblemFile(source, ros);
   if (!loaded.ok()) {
     const std::string& m = loaded.status().message();
-    return Usage(demo ? source + ": " + m : m);
+    // The flag's file names itself.
+    const bool own = !demo || m.rfind(ros.file + ": ", 0) == 0;
+    return Usage(own ? m : source + ": " + m);
   }
+  PrintWarnings(warnings);
   Problem problem = std::move(loaded).value();
   // The map file is read here, not inside the plan.
-  std::vector<std::string> inputs;
   if (!demo) inputs.push_back(source);
   if (Status s = LoadMapFiles(&problem, &inputs); !s.ok())
     return Usage(source + ": " + s.message());
@@ -141,8 +148,12 @@ int Main(int argc, char** argv) {
   }
   if (command == "params") {
     if (args->positional.size() > 1)
-      return Usage("params takes no arguments besides --json");
-    std::cout << ParamsText(FlagWasSet("json") && FlagString("json") == "true");
+      return Usage(
+          "params takes no arguments besides --json and --teb_local_planner");
+    const bool json = FlagWasSet("json") && FlagString("json") == "true";
+    std::cout << (FlagString("teb_local_planner") == "true"
+                      ? TebMappingText(json)
+                      : ParamsText(json));
     return kExitOk;
   }
   return Usage("unknown command '" + command + "' (try: tebvs --help)");

@@ -320,7 +320,9 @@ TEST(Cli, ParamsListsEveryParameterAsTextAndJson) {
 
   const ProgramRun bad = Tebvs("params extra");
   EXPECT_EQ(bad.exit_code, 2);
-  EXPECT_EQ(bad.err, "tebvs: params takes no arguments besides --json\n");
+  EXPECT_EQ(bad.err,
+            "tebvs: params takes no arguments besides --json and "
+            "--teb_local_planner\n");
 }
 
 // The result JSON of `tebvs ARGS` without the wall-clock figure.

@@ -38,6 +38,24 @@ for line in help_text.splitlines():
 for section, rows in sections.items():
     lines += ["", f"## `{section}`", "", "| name | type | default | range | meaning |",
               "| --- | --- | --- | --- | --- |"] + rows
+# The teb_local_planner mapping (core/teb_local_planner_table.h), from
+# `tebvs params --teb_local_planner`: every field of TebConfig and footprint_model.
+mapping = subprocess.run([binary, "params", "--teb_local_planner"], check=True,
+                         capture_output=True, text=True).stdout.splitlines()[1:]
+lines += ["", "## teb_local_planner mapping", "",
+          "Every field of teb_local_planner 0.9.1's `TebConfig` (the list and where it came from:",
+          "`test/data/ros_params/teb_config_fields.txt`) and the plugin's `footprint_model`, as a",
+          "teb_local_planner YAML read with `--ros_params` or `\"ros_params\"` takes it",
+          "(docs/formats.md, \"ROS parameter files\"): `same` and `renamed` keys set the tebvs",
+          "parameter named, `footprint_model` sets `robot.footprint`; a `min_turning_radius` > 0 makes",
+          "the robot `car_like` and a `max_vel_y` > 0 `omni` unless the JSON names its kinematics.",
+          "Every other key is reported as not applied (a warning, or exit 2 with `--strict`).",
+          "Generated from `core/teb_local_planner_table.h`; test/core/teb_mapping_test.cc fails when",
+          "the table and the registry or the field list disagree.",
+          "", "| teb_local_planner | group | kind | tebvs | note |", "| --- | --- | --- | --- | --- |"]
+for row in mapping:
+    field, group, kind, tebvs, note = row.split("\t")
+    lines.append(f"| `{field}` | {group} | {kind} | {('`' + tebvs + '`') if tebvs else ''} | {note} |")
 text = "\n".join(lines) + "\n"
 if check:
     if not doc.exists() or doc.read_text() != text:

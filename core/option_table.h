@@ -78,6 +78,8 @@ inline constexpr double kParameterMagnitudeLimit = 1e9;
     "Initialize driving backwards when the goal is behind the start")          \
   X(trajectory, trajectory, bool, via_points_ordered, false, 0, 1, false,      \
     "Attach via-points to poses in their given order")                         \
+  X(trajectory, trajectory, bool, free_goal_vel, false, 0, 1, false,           \
+    "Leave the velocity at the goal free (no acceleration term to goal.v)")    \
   X(trajectory, trajectory, double, force_reinit_new_goal_dist, 1.0, 0.0,      \
     kParameterMagnitudeLimit, false,                                           \
     "Re-initialize the band if the goal moved farther than this [m]")          \

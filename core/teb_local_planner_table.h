@@ -59,7 +59,7 @@
   X(robot, transform_tolerance, kNotApplicable, "", "ROS plumbing (tf look-ups)") \
   X(goal_tolerance, yaw_goal_tolerance, kSame, "yaw_goal_tolerance", "tebvs simulate's goal test") \
   X(goal_tolerance, xy_goal_tolerance, kSame, "xy_goal_tolerance", "tebvs simulate's goal test") \
-  X(goal_tolerance, free_goal_vel, kNotYetBuilt, "", "a free goal velocity (tebvs: goal.v fixes it)") \
+  X(goal_tolerance, free_goal_vel, kSame, "free_goal_vel", "trajectory.free_goal_vel: no acceleration term to goal.v; the last point carries the band's end velocity") \
   X(goal_tolerance, trans_stopped_vel, kNotYetBuilt, "", "goal reached only once stopped") \
   X(goal_tolerance, theta_stopped_vel, kNotYetBuilt, "", "goal reached only once stopped") \
   X(goal_tolerance, complete_global_plan, kNotYetBuilt, "", "goal reached only after the global plan's via-points (with global_plan_viapoint_sep)") \

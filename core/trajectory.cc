@@ -42,6 +42,12 @@ std::vector<TrajectoryPoint> MakeTrajectory(const Band& band,
       p.v = vel[i].v;
       p.vy = vel[i].vy;
       p.omega = vel[i].omega;
+    } else if (problem.config.trajectory.free_goal_vel &&
+               band.num_intervals() > 0) {
+      // A free goal velocity: the band's own at its end.
+      p.v = vel[band.num_intervals() - 1].v;
+      p.vy = vel[band.num_intervals() - 1].vy;
+      p.omega = vel[band.num_intervals() - 1].omega;
     } else {
       p.v = problem.goal.v;
     }

@@ -163,6 +163,8 @@ void VisitOmniAcceleration(TermBuilder& b, const PenaltySpec<6>& spec) {
         spec, fam, i, -1, b.pose(i), b.pose(i + 1), b.pose(i + 2), b.dt(i),
         b.dt(i + 1));
   }
+  // teb_local_planner's free_goal_vel: no EdgeAccelerationGoal.
+  if (p.config.trajectory.free_goal_vel) return;
   const OmniAccelerationGoalConstraint goal{lim, p.goal.v};
   b.Constraint(
       {"acceleration", "acceleration_goal"}, goal,
@@ -197,6 +199,8 @@ void VisitDiffAcceleration(TermBuilder& b, const PenaltySpec<4>& spec) {
         spec, fam, i, -1, b.pose(i), b.pose(i + 1), b.pose(i + 2), b.dt(i),
         b.dt(i + 1));
   }
+  // teb_local_planner's free_goal_vel: no EdgeAccelerationGoal.
+  if (p.config.trajectory.free_goal_vel) return;
   const AccelerationGoalConstraint goal{r.acc_lim_x, r.acc_lim_theta, p.goal.v};
   b.Constraint(
       {"acceleration", "acceleration_goal"}, goal,

@@ -148,7 +148,7 @@ TEST(RosParamsCli, ParamsPrintsTheMappingTable) {
   EXPECT_EQ(r.out.rfind("field\tgroup\tkind\ttebvs\tnote\n", 0), 0u);
   EXPECT_NE(r.out.find("max_vel_x\trobot\tsame\tmax_vel_x\t"),
             std::string::npos);
-  EXPECT_NE(r.out.find("free_goal_vel\tgoal_tolerance\tnot yet built (issue "
+  EXPECT_NE(r.out.find("oscillation_recovery\trecovery\tnot yet built (issue "
                        "20)\t\t"),
             std::string::npos);
   size_t lines = 0;

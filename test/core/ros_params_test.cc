@@ -87,7 +87,8 @@ TEST(RosParams, TutorialFileMapsItsValues) {
       w.find("not yet built (issue 20): global_plan_overwrite_orientation"),
       std::string::npos)
       << w;
-  EXPECT_NE(w.find("free_goal_vel"), std::string::npos);
+  EXPECT_EQ(w.find("free_goal_vel"), std::string::npos) << "applied: " << w;
+  EXPECT_FALSE(c.trajectory.free_goal_vel);
   EXPECT_NE(w.find("obstacle_cost_exponent"), std::string::npos);
   EXPECT_NE(
       w.find("homotopy classes (issue 19): enable_homotopy_class_planning"),
@@ -104,11 +105,15 @@ TEST(RosParams, ReportListsEveryKeyNotAppliedAndTheUnknownOnes) {
   ASSERT_TRUE(o.ok()) << o.status().message();
   EXPECT_TRUE(Has(o->not_applied, "odom_topic", "not applicable"));
   EXPECT_TRUE(Has(o->not_applied, "costmap_converter_rate", "not applicable"));
-  EXPECT_TRUE(Has(o->not_applied, "free_goal_vel", "not yet built (issue 20)"));
+  EXPECT_TRUE(Has(o->not_applied, "costmap_obstacles_behind_robot_dist",
+                  "not yet built (issue 20)"));
+  EXPECT_FALSE(
+      Has(o->not_applied, "free_goal_vel", "not yet built (issue 20)"));
+  EXPECT_EQ(o->problem["trajectory"]["free_goal_vel"], false);
   EXPECT_TRUE(
       Has(o->not_applied, "max_number_classes", "homotopy classes (issue 19)"));
   EXPECT_EQ(o->unknown, std::vector<std::string>{"controller_frequency"});
-  EXPECT_EQ(o->not_applied.size(), 15u);
+  EXPECT_EQ(o->not_applied.size(), 14u);
   EXPECT_NE(RosParamsReport(*o).find("unknown: controller_frequency"),
             std::string::npos);
 }

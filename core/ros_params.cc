@@ -208,11 +208,13 @@ void Read(const YAML::Node& root, RosParamsOverlay* out) {
     const json jv = p.type == ParamType::kBool  ? json(value != 0.0)
                     : p.type == ParamType::kInt ? json(static_cast<int>(value))
                                                 : json(value);
-    const std::string section = p.Path().substr(1, p.Path().rfind('/') - 1);
-    if (section == "simulation")
-      out->simulation[p.name] = jv;
+    // The scenario's simulation section may nest (/simulation/perception/X);
+    // a problem file has no simulation section and ignores those.
+    const std::string path = p.Path();
+    if (path.rfind("/simulation/", 0) == 0)
+      out->simulation[json::json_pointer(path.substr(11))] = jv;
     else
-      out->problem[section][p.name] = jv;
+      out->problem[json::json_pointer(path)] = jv;
     out->origins.emplace_back(p.Path(), out->file + ": " + where);
   }
   // teb_local_planner plans car-like with a turning radius, omni with a

@@ -68,7 +68,7 @@
   X(obstacles, dynamic_obstacle_inflation_dist, kSame, "dynamic_obstacle_inflation_dist", "") \
   X(obstacles, include_dynamic_obstacles, kSame, "include_dynamic_obstacles", "") \
   X(obstacles, include_costmap_obstacles, kReplaced, "", "the problem's map (an occupancy grid) and obstacles are what is avoided: leave map out for false") \
-  X(obstacles, costmap_obstacles_behind_robot_dist, kNotYetBuilt, "", "dropping map cells behind the robot") \
+  X(obstacles, costmap_obstacles_behind_robot_dist, kSame, "costmap_obstacles_behind_robot_dist", "tebvs simulate's perception: costmap cells further behind the robot are not obstacles") \
   X(obstacles, obstacle_poses_affected, kNotYetBuilt, "", "the legacy obstacle association") \
   X(obstacles, legacy_obstacle_association, kNotYetBuilt, "", "the legacy obstacle association (tebvs has the other: the force-inclusion and cut-off factors)") \
   X(obstacles, obstacle_association_force_inclusion_factor, kSame, "obstacle_association_force_inclusion_factor", "") \

@@ -105,15 +105,18 @@ TEST(RosParams, ReportListsEveryKeyNotAppliedAndTheUnknownOnes) {
   ASSERT_TRUE(o.ok()) << o.status().message();
   EXPECT_TRUE(Has(o->not_applied, "odom_topic", "not applicable"));
   EXPECT_TRUE(Has(o->not_applied, "costmap_converter_rate", "not applicable"));
-  EXPECT_TRUE(Has(o->not_applied, "costmap_obstacles_behind_robot_dist",
-                  "not yet built (issue 20)"));
+  // tebvs simulate's perception reads it (a scenario's simulation section).
+  EXPECT_FALSE(Has(o->not_applied, "costmap_obstacles_behind_robot_dist",
+                   "not yet built (issue 20)"));
+  EXPECT_EQ(o->simulation["perception"]["costmap_obstacles_behind_robot_dist"],
+            1.0);
   EXPECT_FALSE(
       Has(o->not_applied, "free_goal_vel", "not yet built (issue 20)"));
   EXPECT_EQ(o->problem["trajectory"]["free_goal_vel"], false);
   EXPECT_TRUE(
       Has(o->not_applied, "max_number_classes", "homotopy classes (issue 19)"));
   EXPECT_EQ(o->unknown, std::vector<std::string>{"controller_frequency"});
-  EXPECT_EQ(o->not_applied.size(), 14u);
+  EXPECT_EQ(o->not_applied.size(), 13u);
   EXPECT_NE(RosParamsReport(*o).find("unknown: controller_frequency"),
             std::string::npos);
 }

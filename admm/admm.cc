@@ -64,6 +64,7 @@ void AdmmCoordinator::BeginPlan(const Problem& p, bool warm) {
     for (Saved& sv : saved_) sv.multiplier *= options_.rho / state_.rho;
   }
   rho0_ = options_.rho;
+  solver_.reset();  // it points into the last plan's problem
   // Penalties back at their initial values, no components until the planner
   // builds the plan's problem on this state; split residuals evaluate their
   // penalty form until the first split round (the classic phase).
@@ -390,7 +391,11 @@ RoundSummary AdmmCoordinator::SolveRound(const Round& round, Result* result) {
 bool AdmmCoordinator::Iterate(const Round& round, double spent, Result* result,
                               RoundSummary* out, BestIterate* best) {
   TebProblem* const problem = round.problem;
-  BandedLmSummary s = problem->MakeBandedSolver().Solve(XStepOptions(
+  if (!solver_ || solver_for_ != state_.generation()) {
+    solver_.emplace(problem->MakeBandedSolver());
+    solver_for_ = state_.generation();
+  }
+  BandedLmSummary s = solver_->Solve(XStepOptions(
       round.lm, options_, fixed_rho_, radius_, round.time_left, spent));
   out->trials += s.iterations;
   out->successful_steps += s.successful_steps;

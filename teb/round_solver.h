@@ -40,10 +40,12 @@ struct Round {
   TebProblem* problem = nullptr;  // built on `band`
   Band* band = nullptr;           // the problem's values live here
   int index = 0;                  // 0-based round of this plan
-  bool rebuilt = false;           // the problem is new this round
-  bool last = false;              // no resize follows: iterate to convergence
-  BandedLmOptions lm;             // the inner iteration's settings
-  double time_left = 0.0;         // <= 0: unlimited
+  // The problem is new this round: solvers keep per-problem state (the banded
+  // solver and its buffers) until a round says so.
+  bool rebuilt = false;
+  bool last = false;       // no resize follows: iterate to convergence
+  BandedLmOptions lm;      // the inner iteration's settings
+  double time_left = 0.0;  // <= 0: unlimited
 };
 
 class RoundSolver {

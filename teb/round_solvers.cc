@@ -25,7 +25,13 @@ RoundSummary BandedLmRoundSolver::SolveRound(const Round& round,
                                              Result* result) {
   BandedLmOptions lm = round.lm;
   lm.max_time_seconds = std::max(round.time_left, 0.0);
-  BandedLmSummary s = round.problem->MakeBandedSolver().Solve(lm);
+  // One solver per problem: a round on the problem of the round before reuses
+  // it (and its buffers); a rebuilt problem gets its own.
+  if (round.rebuilt || !solver_ || solver_problem_ != round.problem) {
+    solver_.emplace(round.problem->MakeBandedSolver());
+    solver_problem_ = round.problem;
+  }
+  BandedLmSummary s = solver_->Solve(lm);
   for (SolverIteration& it : s.history) {
     it.round = round.index;
     result->solver_history.push_back(it);

@@ -3,6 +3,8 @@
 #ifndef TEBVS_TEB_ROUND_SOLVERS_H_
 #define TEBVS_TEB_ROUND_SOLVERS_H_
 
+#include <optional>
+
 #include "ceres/solver.h"
 #include "teb/round_solver.h"
 
@@ -17,6 +19,12 @@ class ClassicRoundSolver : public RoundSolver {
 class BandedLmRoundSolver : public ClassicRoundSolver {
  public:
   RoundSummary SolveRound(const Round& round, Result* result) override;
+
+ private:
+  // The solver of the last round's problem (Round::rebuilt says when the
+  // problem is new; the pointer guards a caller that does not set it).
+  std::optional<BandedLevenbergMarquardt> solver_;
+  const TebProblem* solver_problem_ = nullptr;
 };
 
 // ceres::Solve with `options` (max_num_iterations and the time limit are set

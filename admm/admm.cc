@@ -381,6 +381,10 @@ RoundSummary AdmmCoordinator::SolveRound(const Round& round, Result* result) {
   if (out.termination == RoundTermination::kTimeLimit &&
       best.Restore(iterations_, round.band, problem->split_components())) {
     result->stats.admm_returned_iteration = best.iteration();
+    // Moving obstacles back at the restored band's stamps (the final cost
+    // and the next round read them).
+    if (options_.repredict_moving_obstacles)
+      problem->Repredict(round.band->TimeStamps());
   }
   Save(*problem, *round.band);
   return out;

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -106,11 +107,11 @@ class AdmmCoordinator : public RoundSolver {
   // The split state the plan's problems bind to: slacks, multipliers, rho
   // and gamma (rho grows within a plan; rho0_ is the plan's initial value).
   SplitState state_;
-  int attached_generation_ = -1;  // state_.generation() Attach last saw
+  int64_t attached_generation_ = -1;  // state_.generation() Attach last saw
   // The x-step's solver on the current problem (built once per problem, so
   // its buffers serve every x-step): for state_.generation() solver_for_.
   std::optional<BandedLevenbergMarquardt> solver_;
-  int solver_for_ = -1;
+  int64_t solver_for_ = -1;
   double rho0_ = AdmmOptions().rho;
   double radius_ = 0.0;  // trust region carried from x-step to x-step; 0: none
   int iterations_ = 0;   // this plan

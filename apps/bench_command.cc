@@ -205,9 +205,15 @@ int RunBench(const std::vector<std::string>& inputs) {
   // Every problem is read and checked before the first plan.
   std::vector<Problem> problems;
   std::vector<std::string> read_files = inputs;
+  // The teb_local_planner YAML (--ros_params or a file's ros_params) is read
+  // as by solve, and is an input --out must not replace.
+  std::vector<std::string> warnings;
+  const RosParamsOptions ros = RosParamsFlags(&warnings, &read_files);
   for (const std::string& f : inputs) {
-    StatusOr<Problem> p = LoadProblemFile(f);
+    StatusOr<Problem> p = LoadProblemFile(f, ros);
     if (!p.ok()) return Usage(p.status().message());
+    PrintWarnings(warnings);
+    warnings.clear();
     if (Status s = LoadMapFiles(&*p, &read_files); !s.ok())
       return Usage(f + ": " + s.message());
     if (Status s = ApplyParameterFlags(&*p); !s.ok())

@@ -24,10 +24,11 @@ DEFINE_bool(teb_local_planner, false,
             "tebvs params: print the teb_local_planner mapping table");
 // teb_local_planner parameter files (docs/formats.md, "ROS parameter files").
 DEFINE_string(ros_params, "",
-              "solve, simulate, sweep: read this teb_local_planner YAML "
+              "solve, simulate, sweep, bench: read this teb_local_planner YAML "
               "before the JSON fields (instead of the file's ros_params)");
 DEFINE_bool(strict, false,
-            "solve, simulate, sweep: keys of the ros_params file that are not "
+            "solve, simulate, sweep, bench: keys of the ros_params file that "
+            "are not "
             "applied are an error (exit 2), not a warning");
 // tebvs sweep / sweep-summary (docs/sweeps.md).
 DEFINE_string(grid, "",
@@ -496,11 +497,11 @@ constexpr CommandFlag kCommandFlags[] = {
     {"--ros_params (string) default \"\"",
      "read this teb_local_planner YAML (flat or under TebLocalPlannerROS:) "
      "before the JSON fields; replaces the file's ros_params",
-     "solve simulate sweep"},
+     "solve simulate sweep bench"},
     {"--strict (bool) default false",
      "keys of the teb_local_planner YAML that are not applied are an error "
      "(exit 2) instead of a warning",
-     "solve simulate sweep"},
+     "solve simulate sweep bench"},
 };
 
 // The flags `command` reads (every flag without a command), one per line.

@@ -355,6 +355,42 @@ std::string WithRosOrigin(const std::string& message,
   return message;
 }
 
+namespace {
+
+// Whether the problem object `problem` names its robot's kinematics itself.
+bool NamesKinematics(const json& problem) {
+  if (!problem.is_object()) return false;
+  const auto r = problem.find("robot");
+  return r != problem.end() && r->is_object() && r->contains("kinematics");
+}
+
+// The YAML's kinematics guess (min_turning_radius > 0: car-like, max_vel_y >
+// 0: omni), redone on the merged robot section, so that the JSON's own values
+// win over the YAML's: a JSON min_turning_radius of 0 keeps the robot
+// diff-drive. A kinematics the JSON names is kept as it is.
+void ReinferKinematics(const RosParamsOverlay& used, bool named,
+                       json* problem) {
+  if (named) return;
+  const auto yaml_robot = used.problem.find("robot");
+  if (yaml_robot == used.problem.end() || !yaml_robot->contains("kinematics"))
+    return;
+  const auto r = problem->find("robot");
+  if (r == problem->end() || !r->is_object()) return;
+  auto positive = [&](const char* key) {
+    const auto it = r->find(key);
+    return it != r->end() && it->is_number() && it->get<double>() > 0.0;
+  };
+  if (positive("min_turning_radius")) {
+    (*r)["kinematics"] = "car_like";
+  } else if (positive("max_vel_y")) {
+    (*r)["kinematics"] = "omni";
+  } else {
+    r->erase("kinematics");
+  }
+}
+
+}  // namespace
+
 json ApplyRosParams(const json& doc, const std::string& base_dir, bool scenario,
                     RosParamsContext* ctx) {
   using json_fields::Fail;
@@ -386,11 +422,16 @@ json ApplyRosParams(const json& doc, const std::string& base_dir, bool scenario,
   json out = doc;
   out.erase("ros_params");
   if (!scenario) {
+    const bool named = NamesKinematics(out);
     MergeMissing(used->problem, &out);
+    ReinferKinematics(*used, named, &out);
     return out;
   }
-  if (auto p = out.find("problem"); p != out.end() && p->is_object())
+  if (auto p = out.find("problem"); p != out.end() && p->is_object()) {
+    const bool named = NamesKinematics(*p);
     MergeMissing(used->problem, &*p);
+    ReinferKinematics(*used, named, &*p);
+  }
   if (!used->simulation.empty()) {
     if (auto s = out.find("simulation"); s == out.end())
       out["simulation"] = used->simulation;

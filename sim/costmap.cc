@@ -90,8 +90,12 @@ void RollingCostmap::AddScan(const LaserScan& scan, const Pose2& laser) {
     const double a = laser.theta() + scan.Angle(k);
     return Vec2{laser.x() + r * std::cos(a), laser.y() + r * std::sin(a)};
   };
+  // No beam clears beyond the window: a longer ray (raytrace_range up to the
+  // parameter limit, a beam without a return) is clipped to its diagonal, so
+  // the walk stays within the window's cells.
+  const double window = 2.0 * n_ * res_;
   for (int k = 0; k < n; ++k) {
-    const double r = std::min(scan.ranges[k], sim_.raytrace_range);
+    const double r = std::min({scan.ranges[k], sim_.raytrace_range, window});
     const Vec2 e = end_of(k, r);
     Raytrace(x0, y0, static_cast<int64_t>(std::floor(e.x / res_)),
              static_cast<int64_t>(std::floor(e.y / res_)),
@@ -132,8 +136,10 @@ std::vector<uint8_t> RollingCostmap::Costs(double inscribed_radius,
                                            double cost_scaling_factor) const {
   const double inf = std::numeric_limits<double>::infinity();
   std::vector<double> dist(marks_.size(), inf);
+  // At most the window's size (the cast of a larger quotient is undefined).
   const int reach =
-      static_cast<int>(std::ceil(sim_.costmap_inflation / res_ - 1e-9));
+      static_cast<int>(std::min(std::ceil(sim_.costmap_inflation / res_ - 1e-9),
+                                static_cast<double>(n_)));
   for (int j = 0; j < n_; ++j) {
     for (int i = 0; i < n_; ++i) {
       if (!Lethal(i, j)) continue;

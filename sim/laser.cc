@@ -143,11 +143,13 @@ LaserScan Scan(const SimulationOptions& sim, const CollisionScene* scene,
       // its copies a turn away (a window across the scan's start or end).
       for (double shift : {-2.0 * kPi, 0.0, 2.0 * kPi}) {
         const double u = centre - half - scan.angle_min + shift;
-        const int first =
-            std::max(0, static_cast<int>(std::ceil(u / scan.angle_increment)));
-        const int last =
-            std::min(n - 1, static_cast<int>(std::floor((u + 2.0 * half) /
-                                                        scan.angle_increment)));
+        // Clamped in double before the cast (a tiny field of view makes
+        // the quotients far larger than an int).
+        const int first = static_cast<int>(std::clamp(
+            std::ceil(u / scan.angle_increment), 0.0, static_cast<double>(n)));
+        const int last = static_cast<int>(
+            std::clamp(std::floor((u + 2.0 * half) / scan.angle_increment),
+                       -1.0, static_cast<double>(n - 1)));
         for (int i = first; i <= last; ++i)
           exact[i] = std::min(exact[i], RayCast(o, dirs[i], shape));
       }

@@ -6,6 +6,7 @@
 
 #include "collision/occupancy_map.h"
 #include "collision/scene.h"
+#include "core/validate.h"
 #include "sim/localization.h"
 
 namespace tebvs {
@@ -196,6 +197,27 @@ void Perception::Sense(double t, const Pose2& true_pose,
   if (next_scan_ <= t) next_scan_ = t + 1.0 / sim_.laser_rate;
 }
 
+namespace {
+
+// A cell-built obstacle list within the problem limit (ProblemLimits::
+// kMaxObstacles, which a plan refuses beyond): the nearest to `centre` are
+// kept. A 10 m window at 0.05 m has 40000 cells; walls of the static layer
+// can fill thousands of them.
+void KeepNearest(const Vec2& centre, std::vector<Obstacle>* out) {
+  const size_t max = ProblemLimits::kMaxObstacles;
+  if (out->size() <= max) return;
+  auto dist = [&](const Obstacle& o) {
+    const Vec2 p = o.vertices.empty() ? o.position : o.vertices.front();
+    return std::hypot(p.x - centre.x, p.y - centre.y);
+  };
+  std::nth_element(
+      out->begin(), out->begin() + (max - 1), out->end(),
+      [&](const Obstacle& a, const Obstacle& b) { return dist(a) < dist(b); });
+  out->resize(max);
+}
+
+}  // namespace
+
 std::vector<Obstacle> Perception::ForTeb(const Pose2& planner_from_costmap,
                                          const Pose2& robot, double t) const {
   std::vector<Vec2> cells;
@@ -217,6 +239,13 @@ std::vector<Obstacle> Perception::ForTeb(const Pose2& planner_from_costmap,
       o.dynamic = true;
       o.velocity = {c * tr.velocity.x - s * tr.velocity.y,
                     s * tr.velocity.x + c * tr.velocity.y};
+      // A fit over a short window can give any speed; a plan refuses one
+      // beyond ProblemLimits::kMaxSpeed per component (NaN: not moving).
+      for (double* v : {&o.velocity.x, &o.velocity.y}) {
+        *v = std::isfinite(*v) ? std::clamp(*v, -ProblemLimits::kMaxSpeed,
+                                            ProblemLimits::kMaxSpeed)
+                               : 0.0;
+      }
       out.push_back(o);
     }
   }
@@ -241,6 +270,7 @@ std::vector<Obstacle> Perception::ForTeb(const Pose2& planner_from_costmap,
     for (Obstacle& o : ExtractObstacles(cells, costmap_.resolution(),
                                         sim_.extract_cluster_extent))
       out.push_back(Moved(planner_from_costmap, std::move(o)));
+    KeepNearest({robot.x(), robot.y()}, &out);
     return out;
   }
   for (const Vec2& c : cells) {
@@ -249,6 +279,7 @@ std::vector<Obstacle> Perception::ForTeb(const Pose2& planner_from_costmap,
     o.position = Apply(planner_from_costmap, c);
     out.push_back(o);
   }
+  KeepNearest({robot.x(), robot.y()}, &out);
   return out;
 }
 
@@ -265,6 +296,11 @@ std::vector<Obstacle> Perception::ForDwa(
                   Apply(planner_from_costmap, {c.x - h, c.y + h})};
     out.push_back(std::move(o));
   }
+  // The robot is at the window's centre.
+  const double half = 0.5 * costmap_.size() * costmap_.resolution();
+  const Vec2 centre = Apply(planner_from_costmap, {costmap_.origin().x + half,
+                                                   costmap_.origin().y + half});
+  KeepNearest(centre, &out);
   return out;
 }
 

@@ -8,6 +8,7 @@
 #define TEBVS_TEB_SPLIT_STATE_H_
 
 #include <array>
+#include <cstdint>
 #include <memory>
 #include <utility>
 #include <vector>
@@ -83,7 +84,7 @@ class SplitState {
                     int block);
   const std::vector<SplitComponent>& components() const { return components_; }
   // Incremented by BeginProblem: tells the coordinator a problem is new.
-  int generation() const { return generation_; }
+  int64_t generation() const { return generation_; }
 
   // The constraint values from the split components' residuals `r` (in
   // components() order, as their augmented-Lagrangian form evaluated them at
@@ -99,7 +100,7 @@ class SplitState {
  private:
   std::array<bool, kNumFamilies> families_{};
   bool joint_slack_ = false;
-  int generation_ = 0;
+  int64_t generation_ = 0;
   std::vector<std::unique_ptr<double[]>> storage_;  // per block: slacks,
                                                     // multipliers
   std::vector<SplitComponent> components_;

@@ -255,6 +255,47 @@ TEST(BenchCli, OutputThatIsAnInputIsRefusedAndLeftAlone) {
   EXPECT_EQ(unwritable.exit_code, 1);
 }
 
+// --ros_params reads a teb_local_planner YAML as solve does (the band's
+// duration is solve's with the same file, not the plain problem's), and the
+// YAML is an input --out must not replace.
+TEST(BenchCli, RosParamsApplyAndTheYamlIsAnInput) {
+  const std::string dir = OwnDir();
+  const std::string out = dir + "/bench_ros.csv";
+  const std::string yaml = dir + "/teb.yaml";
+  {
+    const std::string text =
+        Slurp(std::string(TEBVS_SOURCE_DIR) +
+              "/test/data/ros_params/turtlebot3_burger.yaml");
+    FILE* f = std::fopen(yaml.c_str(), "w");
+    ASSERT_NE(f, nullptr);
+    std::fputs(text.c_str(), f);
+    std::fclose(f);
+  }
+  ProgramRun r =
+      Tebvs("bench examples/straight.json --reps=1 --warm=0 --out=" + out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const double plain = std::stod(CsvRows(Slurp(out))[1][7]);
+  r = Tebvs("bench examples/straight.json --reps=1 --warm=0 --ros_params=" +
+            yaml + " --out=" + out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("not applied"), std::string::npos) << r.err;
+  const double with_yaml = std::stod(CsvRows(Slurp(out))[1][7]);
+  EXPECT_GT(std::abs(with_yaml - plain), 0.1);
+  const std::string json = dir + "/solve_ros.json";
+  ASSERT_EQ(Tebvs("solve examples/straight.json --ros_params=" + yaml +
+                  " --out=" + json)
+                .exit_code,
+            0);
+  EXPECT_NEAR(with_yaml,
+              nlohmann::json::parse(Slurp(json))["duration"].get<double>(),
+              1e-4);
+  const std::string before = Slurp(yaml);
+  r = Tebvs("bench examples/straight.json --reps=1 --warm=0 --ros_params=" +
+            yaml + " --out=" + yaml);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(Slurp(yaml), before);
+}
+
 TEST(BenchCli, HelpListsTheBenchFlags) {
   const ProgramRun r = Tebvs("bench --help");
   ASSERT_EQ(r.exit_code, 0);

@@ -340,3 +340,30 @@ TEST(RosParams, MergeMissingKeepsTheDocumentsValues) {
 
 }  // namespace
 }  // namespace tebvs
+
+namespace tebvs {
+namespace {
+
+// The YAML's kinematics guess follows the merged values: a car-like YAML
+// (min_turning_radius 0.5) under a JSON robot with min_turning_radius 0 stays
+// diff-drive (it was made car-like and then refused for its zero radius); a
+// kinematics the JSON names is kept.
+TEST(RosParams, JsonValuesWinOverTheYamlsKinematicsGuess) {
+  StatusOr<Problem> p = ParseProblem(
+      ProblemText("tutorial_carlike.yaml", R"({"min_turning_radius": 0})"),
+      kData);
+  ASSERT_TRUE(p.ok()) << p.status().message();
+  EXPECT_EQ(p->config.robot.kinematics, Kinematics::kDiffDrive);
+  EXPECT_EQ(p->config.robot.min_turning_radius, 0.0);
+  p = ParseProblem(ProblemText("tutorial_carlike.yaml"), kData);
+  ASSERT_TRUE(p.ok()) << p.status().message();
+  EXPECT_EQ(p->config.robot.kinematics, Kinematics::kCarLike);
+  p = ParseProblem(ProblemText("tutorial_carlike.yaml",
+                               R"({"kinematics": "omni", "max_vel_y": 0.2})"),
+                   kData);
+  ASSERT_TRUE(p.ok()) << p.status().message();
+  EXPECT_EQ(p->config.robot.kinematics, Kinematics::kOmni);
+}
+
+}  // namespace
+}  // namespace tebvs

@@ -240,7 +240,7 @@ TEST(SplitState, ConstraintValuesFromResiduals) {
     EXPECT_NEAR(rows.entries[1].second, joint ? 0.0 : -0.3, 1e-15);
     EXPECT_NEAR(rows.entries[2].second, 1.5, 1e-15);
     // A new problem on the state forgets the components.
-    const int generation = state.generation();
+    const int64_t generation = state.generation();
     state.BeginProblem();
     EXPECT_TRUE(state.components().empty());
     EXPECT_EQ(state.generation(), generation + 1);

@@ -185,7 +185,9 @@ void Read(const YAML::Node& root, RosParamsOverlay* out) {
       out->unknown.push_back(ClipForMessage(key, 40));
       continue;
     }
-    const YAML::Node& v = it->second;
+    // A copy (a node is a handle): `it->second` lives in a proxy that dies at
+    // the end of this statement (ASan: stack-use-after-scope).
+    const YAML::Node v = it->second;
     if (row->kind == TebMappingKind::kFootprint) {
       (*out).problem["robot"]["footprint"] = ToFootprint(v, where, out);
       out->origins.emplace_back("/robot/footprint", out->file + ": " + where);

@@ -41,6 +41,7 @@ void AdmmCoordinator::BeginPlan(const Problem& p, bool warm) {
   iterations_ = 0;
   radius_ = 0.0;
   last_primal_ = std::numeric_limits<double>::infinity();
+  clearance_excess_ = 0.0;
   bool moving = false;
   for (const Obstacle& o : p.obstacles) {
     // Moving whether the planner predicts it or not (without
@@ -76,6 +77,25 @@ void AdmmCoordinator::BeginPlan(const Problem& p, bool warm) {
 namespace {
 
 constexpr double kMatchRadius = 0.5;  // m: farther anchors never match
+// A static obstacle's carried price follows the obstacle, not its index: a
+// perceived obstacle list (costmap cells, extracted shapes) is rebuilt and
+// reordered every cycle. Reference points farther apart than this are
+// different obstacles.
+constexpr double kObstacleMatch = 0.1;  // m
+constexpr int kStaticObstacle = -2;
+
+// The reference point of scene obstacle k (the mean of its vertices), and
+// whether it is static (moving ones match by index: they move between plans).
+bool StaticReference(const CollisionScene* scene, int k, Vec2* where) {
+  if (scene == nullptr || k < 0 || k >= scene->size()) return false;
+  const SceneObstacle& o = scene->obstacle(k);
+  if (o.dynamic || o.shape.vertices.empty()) return false;
+  double x = 0, y = 0;
+  for (const Vec2& v : o.shape.vertices) x += v.x, y += v.y;
+  const double n = static_cast<double>(o.shape.vertices.size());
+  *where = {x / n, y / n};
+  return true;
+}
 
 // Saved components bucketed by (term, component, obstacle) and the 0.5 m cell
 // of their anchor, so that matching a band of n components against the
@@ -121,14 +141,20 @@ void AdmmCoordinator::Attach(TebProblem* problem, const Band& band) {
     const Pose2& a = band.pose(c.anchor_pose);
     const Saved* best = nullptr;
     double best_d = kMatchRadius;
+    Vec2 where;
+    const bool by_place = StaticReference(problem->scene(), c.obstacle, &where);
+    const int key = by_place ? kStaticObstacle : c.obstacle;
     // The distance is at least the planar one, so the 3 x 3 cells around the
     // anchor hold every candidate.
     const int64_t cx = Cell(a.x()), cy = Cell(a.y());
     for (int64_t x = cx - 1; x <= cx + 1; ++x) {
       for (int64_t y = cy - 1; y <= cy + 1; ++y) {
-        auto it = cells.find({c.term, c.component, c.obstacle, x, y});
+        auto it = cells.find({c.term, c.component, key, x, y});
         if (it == cells.end()) continue;
         for (const Saved* s : it->second) {
+          if (by_place && std::hypot(s->where.x - where.x,
+                                     s->where.y - where.y) > kObstacleMatch)
+            continue;
           const double d = std::hypot(
               std::hypot(s->anchor.x() - a.x(), s->anchor.y() - a.y()),
               heading_scale_ * NormalizeAngle(s->anchor.theta() - a.theta()));
@@ -149,8 +175,11 @@ void AdmmCoordinator::Attach(TebProblem* problem, const Band& band) {
 void AdmmCoordinator::Save(const TebProblem& problem, const Band& band) {
   saved_.clear();
   for (const SplitComponent& c : problem.split_components()) {
-    saved_.push_back({c.term, c.component, c.obstacle, band.pose(c.anchor_pose),
-                      *c.slack, *c.multiplier});
+    Vec2 where;
+    const bool by_place = StaticReference(problem.scene(), c.obstacle, &where);
+    saved_.push_back(
+        {c.term, c.component, by_place ? kStaticObstacle : c.obstacle,
+         band.pose(c.anchor_pose), *c.slack, *c.multiplier, where});
   }
 }
 
@@ -365,9 +394,22 @@ RoundSummary AdmmCoordinator::SolveRound(const Round& round, Result* result) {
   }
   BestIterate best;
   best.tolerance = options_.primal_tolerance;
-  for (int it = 0; MoreIterations(options_, round.last, fixed_rho_, it,
-                                  iterations_, last_primal_);
-       ++it) {
+  for (int it = 0;; ++it) {
+    if (!MoreIterations(options_, round.last, fixed_rho_, it, iterations_,
+                        last_primal_)) {
+      // A fixed-rho warm plan that left its split clearance well inside
+      // min_obstacle_dist (new obstacles, whose price starts at zero) goes on
+      // as a cold plan does: rho growth and the extra iterations.
+      if (!(round.last && fixed_rho_ &&
+            options_.warm_escalation_clearance > 0 &&
+            clearance_excess_ > options_.warm_escalation_clearance))
+        break;
+      fixed_rho_ = false;
+      result->stats.admm_escalated = true;
+      if (!MoreIterations(options_, round.last, fixed_rho_, it, iterations_,
+                          last_primal_))
+        break;
+    }
     const double spent =
         std::chrono::duration<double>(Clock::now() - t0).count();
     // The plan's first ADMM iteration always runs (minimum progress, as the
@@ -425,6 +467,12 @@ bool AdmmCoordinator::Iterate(const Round& round, double spent, Result* result,
   problem->EvaluateSplit(&g_, &objective);
   const DualUpdate d = UpdateMultipliers(comps, g_, objective, state_.gamma,
                                          state_.rho, options_.over_relaxation);
+  clearance_excess_ = 0.0;
+  for (size_t k = 0; k < comps.size(); ++k) {
+    if (comps[k].family == Family::kClearance ||
+        comps[k].family == Family::kDynamicClearance)
+      clearance_excess_ = std::max(clearance_excess_, g_[k]);
+  }
   ++iterations_;
   double dual_scale = 0;
   const AdmmIteration rec =

@@ -93,9 +93,10 @@ class AdmmCoordinator : public RoundSolver {
   struct Saved {
     const char* term;
     int component;
-    int obstacle;
+    int obstacle;  // scene index, or kStaticObstacle (matched by `where`)
     Pose2 anchor;
     double slack, multiplier;
+    Vec2 where;  // a static obstacle's reference point
   };
   void Attach(TebProblem* problem, const Band& band);
   bool Iterate(const Round& round, double spent, Result* result,
@@ -118,7 +119,8 @@ class AdmmCoordinator : public RoundSolver {
   // A warm plan of a static scene without warm_rho_growth: rho fixed,
   // multipliers carried unscaled (AdmmOptions::warm_rho_growth).
   bool fixed_rho_ = false;
-  double last_primal_ = 0.0;  // previous iteration's primal residual
+  double last_primal_ = 0.0;       // previous iteration's primal residual
+  double clearance_excess_ = 0.0;  // the last iteration's, max(g, 0) [m]
   std::vector<Saved> saved_;
   std::vector<double> g_;  // scratch of Iterate: g(x) of the split components
   SplitJacobian jac_;

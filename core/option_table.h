@@ -290,7 +290,23 @@ inline constexpr double kParameterMagnitudeLimit = 1e9;
     "max_iterations")                                                          \
   X(admm, admm, int, warm_x_step_iterations, 3, 0, 1000, false,                \
     "Solver iterations per x-step of a warm plan without moving obstacles; "   \
-    "0: x_step_iterations")
+    "0: x_step_iterations")                                                    \
+  /* A fixed-rho warm plan whose split clearance is still more than this */    \
+  /* inside min_obstacle_dist after warm_max_iterations goes on as a cold */   \
+  /* plan does: rho growth and extra iterations (docs/design.md, "Warm */      \
+  /* escalation"). 0: never. */                                                \
+  X(admm, admm, double, warm_escalation_clearance, 5e-3, 0.0,                  \
+    kParameterMagnitudeLimit, false,                                           \
+    "A warm plan still this far inside min_obstacle_dist after "               \
+    "warm_max_iterations continues with rho growth [m]; 0: never")             \
+  /* A warm plan whose returned band is more than this inside */               \
+  /* min_obstacle_dist at its poses is planned again cold in the same call */  \
+  /* (a fresh band, the classic start, the rho ramp). Off: measured worse */   \
+  /* in closed loop (docs/design.md, "Warm escalation"). 0: never. */          \
+  X(admm, admm, double, warm_fallback_clearance, 0.0, 0.0,                     \
+    kParameterMagnitudeLimit, false,                                           \
+    "A warm plan this far inside min_obstacle_dist at its poses is planned "   \
+    "again from a fresh band [m]; 0: never")
 
 #define TEBVS_DWA_OPTIONS(X)                                                   \
   X(dwa, dwa, double, sim_time, 1.7, 0.0, kParameterMagnitudeLimit, true,      \

@@ -85,6 +85,12 @@ struct PlanStats {
   // The ADMM iteration whose band was returned when it was not the last one
   // (the best iterate of the last round, admm/admm.h); 0: the last.
   int admm_returned_iteration = 0;
+  // A fixed-rho warm plan that went on with rho growth because its split
+  // clearance was still beyond admm.warm_escalation_clearance.
+  bool admm_escalated = false;
+  // A warm TEB-VS plan planned again from a fresh band because it ended
+  // beyond admm.warm_fallback_clearance inside min_obstacle_dist.
+  bool warm_fallback = false;
   int problem_builds = 0;
   std::map<std::string, double>
       cost;  // final cost per term family (Ceres 1/2 |r|^2)

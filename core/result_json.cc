@@ -78,6 +78,8 @@ std::string ResultToJson(const Result& r, int indent) {
                 {"successful_steps", s.successful_steps},
                 {"admm_iterations", s.admm_iterations},
                 {"admm_returned_iteration", s.admm_returned_iteration},
+                {"admm_escalated", s.admm_escalated},
+                {"warm_fallback", s.warm_fallback},
                 {"problem_builds", s.problem_builds},
                 {"cost", std::move(cost)}};
   ojson hist = ojson::array();

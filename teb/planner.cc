@@ -46,6 +46,9 @@ struct Planner::Impl {
   bool scene_unknown_occupied = false;
 
   Status UpdateScene(const Problem& p);
+  // One plan from the current band (warm) or a fresh one, `t0` its start.
+  Result Run(const Problem& p, bool warm,
+             std::chrono::steady_clock::time_point t0);
 };
 
 Planner::Planner() : impl_(std::make_unique<Impl>()) {}
@@ -524,14 +527,64 @@ void CheckClearance(const CollisionScene& scene, const Footprint& footprint,
 // The pipeline: check, scene, band, rounds, result.
 StatusOr<Result> Planner::Plan(const Problem& p) {
   const Clock::time_point t0 = Clock::now();
+  Impl& im = *impl_;
+  if (Status s = CheckRequest(p, im.split_solver.get()); !s.ok()) return s;
+  const bool warm = CanWarmStart(im.band, p);
+  if (Status s = im.UpdateScene(p); !s.ok()) return s;
+  Result result = im.Run(p, warm, t0);
+  // A warm TEB-VS plan keeps rho fixed and carries the prices (closed loop):
+  // an obstacle that appeared next to the band (a new scan, a cell) starts
+  // with no price, and the band can stay inside min_obstacle_dist. Planned
+  // again as a cold plan (a fresh band, the classic start, the rho ramp)
+  // within what is left of max_solve_time, and the cold plan taken when it is
+  // feasible or keeps farther off (docs/design.md, "Warm escalation"; off by
+  // default: measured worse in closed loop).
+  const double limit = p.config.admm.warm_fallback_clearance;
+  const double budget = p.config.optimization.max_solve_time;
+  const double spent = std::chrono::duration<double>(Clock::now() - t0).count();
+  if (warm && p.method == Method::kTebVs && limit > 0 && im.scene &&
+      result.violations.clearance_at_poses > limit &&
+      (budget <= 0 || spent < 0.5 * budget)) {
+    // Not for the part no band can mend: the start pose's own excess.
+    const double start_excess = std::max(
+        0.0, p.config.obstacles.min_obstacle_dist -
+                 im.scene
+                     ->Clearance(Footprint::From(p.config.robot.footprint),
+                                 p.start.pose, 0.0)
+                     .distance);
+    if (result.violations.clearance_at_poses > start_excess + limit) {
+      Result cold = im.Run(p, /*warm=*/false, t0);
+      cold.stats.warm_fallback = true;
+      cold.warnings.push_back(
+          "the warm plan ended " +
+          FormatNumber(result.violations.clearance_at_poses) +
+          " m inside min_obstacle_dist: planned again from a fresh band");
+      // The band is the fresh one's either way; its result is returned when
+      // it is feasible where the warm one was not, or keeps farther off.
+      if (cold.status == PlanStatus::kFailed) {
+        result.stats.warm_fallback = true;
+        Reset();  // the fresh band failed: the next plan starts afresh
+      } else if ((cold.feasible && !result.feasible) ||
+                 (cold.feasible == result.feasible &&
+                  cold.violations.clearance_at_poses <
+                      result.violations.clearance_at_poses)) {
+        result = std::move(cold);
+      } else {
+        result.stats.warm_fallback = true;
+      }
+    }
+  }
+  if (result.status == PlanStatus::kFailed) Reset();  // start afresh next time
+  MakeCommandSafe(&result);
+  return result;
+}
+
+Result Planner::Impl::Run(const Problem& p, bool warm, Clock::time_point t0) {
   auto elapsed = [&] {
     return std::chrono::duration<double>(Clock::now() - t0).count();
   };
-  Impl& im = *impl_;
-  if (Status s = CheckRequest(p, im.split_solver.get()); !s.ok()) return s;
+  Impl& im = *this;
   const PlannerConfig& cfg = p.config;
-  const bool warm = CanWarmStart(im.band, p);
-  if (Status s = im.UpdateScene(p); !s.ok()) return s;
   const std::shared_ptr<const CollisionScene> scene = im.scene;
   const Footprint footprint = Footprint::From(cfg.robot.footprint);
   if (warm) {
@@ -575,8 +628,6 @@ StatusOr<Result> Planner::Plan(const Problem& p) {
     CheckClearance(*scene, footprint, band, cfg, check_time, &result);
   }
   result.stats.solve_time_ms = 1e3 * elapsed();
-  if (result.status == PlanStatus::kFailed) Reset();  // start afresh next time
-  MakeCommandSafe(&result);
   return result;
 }
 

@@ -77,6 +77,8 @@ class TebProblem {
   // ToConstraintValues): requires the state to be active.
   const std::vector<SplitComponent>& split_components() const;
   SplitState* split_state() const { return split_; }  // null: classic
+  // The scene the obstacle terms were built from (null: none).
+  const CollisionScene* scene() const { return scene_; }
   void EvaluateSplit(std::vector<double>* g, double* objective,
                      SplitJacobian* jacobian = nullptr);
 

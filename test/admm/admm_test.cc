@@ -221,6 +221,113 @@ TEST(TebVs, WarmStartCarriesTheMultipliers) {
   }
 }
 
+// A warm plan of a static scene keeps rho fixed and carries the prices: an
+// obstacle that appears on the band (a new scan) starts with no price, and
+// after warm_max_iterations the band is still well inside min_obstacle_dist.
+// admm.warm_fallback_clearance plans it again from a fresh band (classic
+// start, rho ramp), which clears it; admm.warm_escalation_clearance (off by
+// default) goes on with rho growth instead, which helps less.
+Problem StraightWithNewObstacle(Planner* planner, Result* first) {
+  Problem p = Load("examples/straight.json");
+  p.method = Method::kTebVs;
+  StatusOr<Result> r = planner->Plan(p);
+  EXPECT_TRUE(r.ok());
+  if (r.ok()) *first = *r;
+  Obstacle o;
+  o.type = Obstacle::Type::kCircle;
+  o.position = {3.0, 0.0};
+  o.radius = 0.2;
+  p.obstacles.push_back(o);
+  return p;
+}
+
+TEST(TebVs, WarmPlanFallsBackToAFreshBandNearANewObstacle) {
+  double excess[2] = {0, 0};
+  for (int fallback : {0, 1}) {
+    Planner planner = MakePlanner();
+    Result first;
+    Problem p = StraightWithNewObstacle(&planner, &first);
+    EXPECT_FALSE(first.stats.warm_fallback);  // a cold plan
+    p.config.admm.warm_escalation_clearance = 0.0;
+    p.config.admm.warm_fallback_clearance = fallback ? 5e-3 : 0.0;
+    StatusOr<Result> warm = planner.Plan(p);
+    ASSERT_TRUE(warm.ok());
+    excess[fallback] = warm->violations.clearance_at_poses;
+    EXPECT_EQ(warm->stats.warm_fallback, fallback == 1);
+    if (!fallback) {
+      // The warm plan: fixed rho, warm_max_iterations.
+      EXPECT_EQ(static_cast<int>(warm->admm_history.size()),
+                p.config.admm.warm_max_iterations);
+    } else {
+      // The fresh band's plan: the classic round, then the ramp.
+      EXPECT_GT(warm->admm_history.back().rho, p.config.admm.rho);
+      EXPECT_TRUE(warm->feasible);
+    }
+    // The next plan warm-starts from the band returned.
+    StatusOr<Result> next = planner.Plan(p);
+    ASSERT_TRUE(next.ok());
+    if (fallback) {
+      EXPECT_LT(next->violations.clearance_at_poses, 5e-3);
+    }
+  }
+  EXPECT_GT(excess[0], 0.05);
+  EXPECT_LT(excess[1], 1e-3);
+}
+
+TEST(TebVs, WarmPlanEscalationGrowsRho) {
+  double excess[2] = {0, 0};
+  for (int escalate : {0, 1}) {
+    Planner planner = MakePlanner();
+    Result first;
+    Problem p = StraightWithNewObstacle(&planner, &first);
+    p.config.admm.warm_fallback_clearance = 0.0;
+    p.config.admm.warm_escalation_clearance = escalate ? 5e-3 : 0.0;
+    StatusOr<Result> warm = planner.Plan(p);
+    ASSERT_TRUE(warm.ok());
+    excess[escalate] = warm->violations.clearance_at_poses;
+    EXPECT_EQ(warm->stats.admm_escalated, escalate == 1);
+    const int n = static_cast<int>(warm->admm_history.size());
+    if (escalate) {
+      EXPECT_EQ(
+          n, p.config.admm.max_iterations + p.config.admm.max_extra_iterations);
+      EXPECT_GT(warm->admm_history.back().rho, p.config.admm.rho);
+    } else {
+      EXPECT_EQ(n, p.config.admm.warm_max_iterations);
+    }
+  }
+  // 0.128 -> 0.049 m on this one (docs/design.md).
+  EXPECT_LT(excess[1], 0.5 * excess[0]);
+}
+
+// A perceived obstacle list is rebuilt and reordered every cycle: the carried
+// prices of static obstacles follow the obstacle, not its index. A warm plan
+// of examples/obstacles.json with the obstacle list reversed is the warm plan
+// of the list as it was (matched by index, the prices landed on other
+// obstacles).
+TEST(TebVs, CarriedPricesFollowReorderedObstacles) {
+  Problem p = Load("examples/obstacles.json");
+  p.method = Method::kTebVs;
+  ASSERT_GE(p.obstacles.size(), 3u);
+  Planner same = MakePlanner(), reordered = MakePlanner();
+  ASSERT_TRUE(same.Plan(p).ok());
+  ASSERT_TRUE(reordered.Plan(p).ok());
+  // A step along the band, as in closed loop.
+  const Band& b = same.band();
+  p.start.pose = b.pose(2);
+  StatusOr<Result> a = same.Plan(p);
+  std::reverse(p.obstacles.begin(), p.obstacles.end());
+  StatusOr<Result> r = reordered.Plan(p);
+  ASSERT_TRUE(a.ok() && r.ok());
+  ASSERT_EQ(a->admm_history.size(), r->admm_history.size());
+  EXPECT_NEAR(a->admm_history.front().primal_residual,
+              r->admm_history.front().primal_residual, 1e-9);
+  ASSERT_EQ(a->trajectory.size(), r->trajectory.size());
+  for (size_t i = 0; i < a->trajectory.size(); ++i) {
+    EXPECT_NEAR(a->trajectory[i].x, r->trajectory[i].x, 1e-6);
+    EXPECT_NEAR(a->trajectory[i].y, r->trajectory[i].y, 1e-6);
+  }
+}
+
 // With a moving obstacle the carried prices are stale (every prediction moves
 // the constraints): warm plans keep restarting the rho ramp.
 TEST(TebVs, WarmPlansWithMovingObstaclesKeepTheRamp) {

@@ -76,6 +76,10 @@ DEFINE_int32(warm, 10,
 DEFINE_string(dump_cycles, "",
               "simulate: with --dump_problems, the cycles to write: "
               "0-based indices (e.g. 0,41) or 'failed'; default: all");
+DEFINE_string(plot_cycles, "",
+              "simulate: draw what each planner's first seed saw at these "
+              "0-based cycles (e.g. 10,50) in paths.svg: the laser scan, the "
+              "costmap's lethal cells, its obstacle list");
 
 namespace tebvs::app {
 namespace {
@@ -467,6 +471,11 @@ constexpr CommandFlag kCommandFlags[] = {
     {"--dump_cycles (string) default all",
      "with --dump_problems, the cycles to write: 0-based indices (0,41) or "
      "'failed'",
+     "simulate"},
+    {"--plot_cycles (string) default \"\"",
+     "draw in paths.svg, at these 0-based cycles (10,50) of each planner's "
+     "first seed, the laser scan, the costmap's lethal cells and the "
+     "planner's obstacle list beside the true obstacles",
      "simulate"},
     {"--grid (string)",
      "the space: name=v1,v2;name=start:step:end (with --random: name=lo:hi "

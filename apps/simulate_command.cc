@@ -91,6 +91,31 @@ StatusOr<DumpCycles> ParseDumpCycles(const std::string& text) {
   return d;
 }
 
+// --plot_cycles: 0-based indices, at most kMaxPlotCycles of them.
+constexpr size_t kMaxPlotCycles = 50;
+StatusOr<std::vector<int>> ParsePlotCycles(const std::string& text) {
+  std::vector<int> out;
+  for (const std::string& item : SplitComma(text)) {
+    char* end = nullptr;
+    const long v = std::strtol(item.c_str(), &end, 10);
+    if (end == item.c_str() || *end != '\0' || v < 0 || v > 100000000)
+      return InvalidArgumentError(
+          "--plot_cycles: expected cycle indices >= 0 separated by commas, "
+          "got '" +
+          ClipForMessage(item) + "'");
+    if (std::find(out.begin(), out.end(), v) == out.end())
+      out.push_back(static_cast<int>(v));
+  }
+  if (out.size() > kMaxPlotCycles)
+    return InvalidArgumentError("--plot_cycles: at most " +
+                                std::to_string(kMaxPlotCycles) +
+                                " cycles, got " + std::to_string(out.size()));
+  if (!text.empty() && out.empty())
+    return InvalidArgumentError(
+        "--plot_cycles: expected cycle indices >= 0 separated by commas");
+  return out;
+}
+
 std::string DumpFileName(const std::string& planner, int64_t seed, int cycle) {
   return planner + "_seed" + std::to_string(seed) + "_cycle" +
          std::to_string(cycle) + ".json";
@@ -98,23 +123,28 @@ std::string DumpFileName(const std::string& planner, int64_t seed, int cycle) {
 
 // One run; with a dump folder, the problems of the chosen cycles as {file
 // name, JSON} (DWA plans no problem).
+// The first seed's run keeps the snapshots of `plot_cycles` (paths.svg).
 StatusOr<RunResult> RunOne(
     const Scenario& scenario, const std::string& planner, int64_t seed,
-    const DumpCycles* dump,
+    const DumpCycles* dump, const std::vector<int>& plot_cycles,
     std::vector<std::pair<std::string, std::string>>* dumped) {
-  if (dump == nullptr) return Simulate(scenario, planner, seed);
   StatusOr<std::unique_ptr<LocalPlanner>> made =
       MakeLocalPlanner(planner, scenario.problem);
   if (!made.ok()) return made.status();
   LocalPlanner* lp = made->get();
+  SimulateOptions options;
+  if (seed == scenario.seed) options.snapshot_cycles = plot_cycles;
   int cycle = 0;
-  return Simulate(scenario, lp, seed, [&](const TraceSample& s) {
-    const Problem* p = lp->last_problem();
-    if (p != nullptr && dump->Wants(cycle, s.plan_ok))
-      dumped->push_back(
-          {DumpFileName(planner, seed, cycle), ProblemToJson(*p) + "\n"});
-    ++cycle;
-  });
+  if (dump != nullptr) {
+    options.on_cycle = [&](const TraceSample& s) {
+      const Problem* p = lp->last_problem();
+      if (p != nullptr && dump->Wants(cycle, s.plan_ok))
+        dumped->push_back(
+            {DumpFileName(planner, seed, cycle), ProblemToJson(*p) + "\n"});
+      ++cycle;
+    };
+  }
+  return Simulate(scenario, lp, seed, options);
 }
 
 }  // namespace
@@ -179,6 +209,9 @@ int RunSimulate(const std::vector<std::string>& inputs) {
   const StatusOr<DumpCycles> dump_cycles =
       ParseDumpCycles(FlagString("dump_cycles"));
   if (!dump_cycles.ok()) return Usage(dump_cycles.status().message());
+  const StatusOr<std::vector<int>> plot_cycles =
+      ParsePlotCycles(FlagString("plot_cycles"));
+  if (!plot_cycles.ok()) return Usage(plot_cycles.status().message());
   if (FlagWasSet("dump_cycles") && dump_dir.empty())
     return Usage("--dump_cycles needs --dump_problems DIR");
   if (!dump_dir.empty() && std::filesystem::exists(dump_dir, ec) &&
@@ -233,8 +266,8 @@ int RunSimulate(const std::vector<std::string>& inputs) {
   const bool tty = isatty(fileno(stderr));
   auto worker = [&] {
     for (size_t i = next++; i < jobs.size(); i = next++) {
-      results[i] =
-          RunOne(scenario, jobs[i].planner, jobs[i].seed, dump, &dumped[i]);
+      results[i] = RunOne(scenario, jobs[i].planner, jobs[i].seed, dump,
+                          *plot_cycles, &dumped[i]);
       std::lock_guard<std::mutex> lock(progress_mutex);
       ++done;
       std::string line = "simulate: " + std::to_string(done) + "/" +

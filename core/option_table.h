@@ -361,6 +361,19 @@ inline constexpr double kParameterMagnitudeLimit = 1e9;
     "phase [m]")                                                               \
   X(simulation, simulation, bool, stop_on_collision, true, 0, 1, false,        \
     "Simulation: end a run at its first collision")                            \
+  /* Latency (docs/simulation.md, "Latency"): a command takes effect */        \
+  /* command_latency s after its cycle started, plus latency_scale times */    \
+  /* the plan's own wall time with measured_latency; until then the */         \
+  /* previous command stays in effect. 0 and false: at once, as before. */     \
+  X(simulation, simulation, double, command_latency, 0.0, 0.0,                 \
+    kParameterMagnitudeLimit, false,                                           \
+    "Simulation: fixed delay before a command takes effect [s]")               \
+  X(simulation, simulation, bool, measured_latency, false, 0, 1, false,        \
+    "Simulation: a command also waits for the plan's own wall time "           \
+    "(times latency_scale)")                                                   \
+  X(simulation, simulation, double, latency_scale, 1.0, 0.0, 1000.0, false,     \
+    "Simulation: measured_latency counts this many times the plan's wall "     \
+    "time (a slower computer)")                                                \
   /* The localization model (docs/simulation.md, "Localization"): false */     \
   /* keeps the white pose noise (pose_std) of before. */                       \
   X(simulation, noise, bool, odometry, false, 0, 1, false,                     \

@@ -192,6 +192,13 @@ Status ValidateConfig(const PlannerConfig& c) {
                FormatNumber(1e7 * sim.control_period) + " s)",
            sim.max_time);
   if (!s.ok()) return s;
+  // Commands waiting for their latency are queued: at most 10^4 of them.
+  s = Rule(sim.command_latency <= 1e4 * sim.control_period,
+           "/simulation/command_latency",
+           "<= 10^4 control periods (" +
+               FormatNumber(1e4 * sim.control_period) + " s)",
+           sim.command_latency);
+  if (!s.ok()) return s;
   // The rolling costmap has at most 4000 x 4000 cells (16 MB per layer).
   s = Rule(sim.costmap_size <= 4000 * sim.costmap_resolution,
            "/simulation/perception/costmap_size",

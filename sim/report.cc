@@ -151,19 +151,20 @@ bool DrawUnknownCells(const Problem& p, SvgPlot* plot) {
 // A shape in world coordinates, translated by `d`: filled, or outlined when
 // `fill` is "none".
 void DrawShape(const ConvexShape& s, const Vec2& d, const std::string& fill,
-               const std::string& stroke, SvgPlot* plot) {
+               const std::string& stroke, SvgPlot* plot,
+               const std::string& attributes = "") {
   std::vector<Vec2> v;
   for (const Vec2& p : s.vertices) v.push_back({p.x + d.x, p.y + d.y});
   if (v.size() == 1) {
     if (s.radius > 0) {
-      plot->Circle(v[0], s.radius, fill, stroke);
+      plot->Circle(v[0], s.radius, fill, stroke, attributes);
     } else {
-      plot->Dot(v[0], 3, fill == "none" ? stroke : fill);
+      plot->Dot(v[0], 3, fill == "none" ? stroke : fill, attributes);
     }
   } else if (v.size() == 2) {
-    plot->Polyline(v, fill == "none" ? stroke : fill, 3);
+    plot->Polyline(v, fill == "none" ? stroke : fill, 3, "", attributes);
   } else {
-    plot->Polygon(v, fill, stroke);
+    plot->Polygon(v, fill, stroke, attributes);
   }
 }
 
@@ -388,8 +389,12 @@ const TraceColumn kTraceColumns[] = {
      [](const TraceSample& s) {
        return s.has_command ? std::to_string(s.obstacles_seen) : std::string();
      }},
-    {"localization_error", [](const TraceSample& s) {
+    {"localization_error",
+     [](const TraceSample& s) {
        return s.has_command ? Fmt("%.6f", s.localization_error) : std::string();
+     }},
+    {"latency", [](const TraceSample& s) {
+       return s.has_command ? Fmt("%.6f", s.latency) : std::string();
      }}};
 
 }  // namespace
@@ -619,6 +624,109 @@ SvgPlot ClearancePlot(const std::vector<std::string>& planners,
   return plot;
 }
 
+constexpr const char* kScanRayColor = "#b8e0b8";
+constexpr const char* kScanHitColor = "#2ca02c";
+constexpr const char* kCostmapCellColor = "#f2a0a0";
+constexpr const char* kPerceivedColor = "#1f3fbf";
+
+// One obstacle of a planner's list, outlined (class "perceived-obstacle"); a
+// moving one with its velocity over 1 s dashed.
+void DrawPerceived(const Obstacle& o, SvgPlot* plot) {
+  const std::string cls = "class=\"perceived-obstacle\"";
+  Vec2 centre = o.position;
+  switch (o.type) {
+    case Obstacle::Type::kPoint:
+      plot->Ring(o.position, 2.5, kPerceivedColor, cls);
+      break;
+    case Obstacle::Type::kCircle:
+      plot->Circle(o.position, o.radius, "none", kPerceivedColor, cls);
+      break;
+    case Obstacle::Type::kSegment:
+      plot->Polyline({o.start, o.end}, kPerceivedColor, 1.5, "", cls);
+      centre = {0.5 * (o.start.x + o.end.x), 0.5 * (o.start.y + o.end.y)};
+      break;
+    case Obstacle::Type::kPolygon: {
+      plot->Polygon(o.vertices, "none", kPerceivedColor, cls);
+      break;
+    }
+  }
+  if (o.dynamic)
+    plot->Polyline({centre, {centre.x + o.velocity.x, centre.y + o.velocity.y}},
+                   kPerceivedColor, 1.2, "3,2", "class=\"perceived-velocity\"");
+}
+
+// One snapshot of a run over the world's bounds `b`: the true obstacles at
+// its time (grey), the costmap's lethal cells, the laser's rays and returns,
+// the planner's obstacle list outlined, and the robot.
+SvgPlot SnapshotPlot(const Scenario& sc, const CollisionScene* world,
+                     const RunResult& run, const PerceptionSnapshot& snap,
+                     const Bounds& b) {
+  SvgPlot::Options opt;
+  opt.width = 900;
+  opt.height = 640;
+  opt.equal_aspect = true;
+  opt.title =
+      "What " + run.planner + " saw at cycle " + std::to_string(snap.cycle) +
+      " (t = " + Fmt("%.1f", snap.t) + " s, seed " + std::to_string(run.seed) +
+      ")\n" + std::to_string(snap.obstacles.size()) +
+      " obstacles given to the planner" +
+      (snap.has_scan
+           ? ", " + std::to_string(snap.scan_hits.size()) + " laser returns, " +
+                 std::to_string(snap.costmap_cells.size()) +
+                 " lethal costmap cells"
+           : std::string(" (the exact world: perception off)"));
+  opt.x_label = "x [m]";
+  opt.y_label = "y [m]";
+  SvgPlot plot(opt, b.x0, b.x1, b.y0, b.y1);
+  if (DrawUnknownCells(sc.problem, &plot))
+    plot.LegendBox("unknown map cells", kUnknownColor);
+  bool obstacles = false, cells = false;
+  for (int i = 0; world && i < world->size(); ++i) {
+    const SceneObstacle& o = world->obstacle(i);
+    const Vec2 d = o.dynamic
+                       ? Vec2{o.velocity.x * snap.t, o.velocity.y * snap.t}
+                       : Vec2{0.0, 0.0};
+    DrawShape(o.shape, d, o.source < 0 ? kMapCellColor : kObstacleColor, "none",
+              &plot, "class=\"true-obstacle\"");
+    (o.source < 0 ? cells : obstacles) = true;
+  }
+  if (obstacles)
+    plot.LegendBox("true obstacles (at t = " + Fmt("%.1f", snap.t) + " s)",
+                   kObstacleColor);
+  if (cells) plot.LegendBox("occupied map cells", kMapCellColor);
+  // The costmap's cells, turned into the planner's frame.
+  const double h = 0.5 * snap.cell_size;
+  const double c = std::cos(snap.cell_angle), s = std::sin(snap.cell_angle);
+  for (const Vec2& m : snap.costmap_cells) {
+    std::vector<Vec2> sq;
+    for (const Vec2& k : {Vec2{-h, -h}, Vec2{h, -h}, Vec2{h, h}, Vec2{-h, h}})
+      sq.push_back({m.x + c * k.x - s * k.y, m.y + s * k.x + c * k.y});
+    plot.Polygon(sq, kCostmapCellColor, "none",
+                 "class=\"costmap-cell\" fill-opacity=\"0.8\"");
+  }
+  if (!snap.costmap_cells.empty())
+    plot.LegendBox("costmap: lethal cells", kCostmapCellColor);
+  if (snap.has_scan) {
+    std::vector<std::pair<Vec2, Vec2>> rays;
+    for (const Vec2& p : snap.scan_hits)
+      rays.push_back({snap.scan_origin.position(), p});
+    plot.Segments(rays, kScanRayColor, 0.5, "class=\"scan-rays\"");
+    for (const Vec2& p : snap.scan_hits)
+      plot.Dot(p, 1.5, kScanHitColor, "class=\"scan-hit\"");
+    plot.Legend("laser rays (returns only)", kScanRayColor);
+    plot.Legend("laser returns", kScanHitColor);
+  }
+  for (const Obstacle& o : snap.obstacles) DrawPerceived(o, &plot);
+  if (!snap.obstacles.empty())
+    plot.Legend("planner's obstacles", kPerceivedColor);
+  const Footprint fp = Footprint::From(sc.problem.config.robot.footprint);
+  DrawFootprint(fp, snap.pose, "black", &plot);
+  plot.Arrow(snap.pose, 0.4, "black");
+  plot.Dot(snap.pose.position(), 2.5, "black", "class=\"snapshot-robot\"");
+  plot.Legend("robot (true pose)", "black");
+  return plot;
+}
+
 }  // namespace
 
 std::string PathsSvg(const Scenario& sc,
@@ -656,7 +764,19 @@ std::string PathsSvg(const Scenario& sc,
   plot.Legend("goal", kGoalColor);
   plot.Legend("footprint", "#555");
   const SvgPlot clearance = ClearancePlot(planners, runs, t1);
-  return SvgPlot::Document({&plot, &clearance});
+  // The snapshots of each planner's first run (--plot_cycles).
+  std::vector<SvgPlot> snapshots;
+  for (const std::string& planner : planners) {
+    for (const RunResult& r : runs) {
+      if (r.planner != planner) continue;
+      for (const PerceptionSnapshot& snap : r.snapshots)
+        snapshots.push_back(SnapshotPlot(sc, world.get(), r, snap, b));
+      break;
+    }
+  }
+  std::vector<const SvgPlot*> plots = {&plot, &clearance};
+  for (const SvgPlot& p : snapshots) plots.push_back(&p);
+  return SvgPlot::Document(plots);
 }
 
 std::string VelocitySvg(const std::vector<std::string>& planners,

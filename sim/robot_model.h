@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <random>
+#include <vector>
 
 #include "tebvs/core/options.h"
 #include "tebvs/core/problem.h"
@@ -40,6 +41,18 @@ class SimRobot {
   // min_turning_radius), so |omega| <= |v| / min_turning_radius; diff-drive
   // robots ignore vy. The pose is integrated in 10 midpoint steps.
   void Step(const VelocityCommand& command);
+
+  // A command that replaces the one in effect `after` seconds into the
+  // period (0 < after < control_period; sim/simulator.h, latency).
+  struct CommandSwitch {
+    double after = 0.0;
+    VelocityCommand command;
+  };
+  // One control period that starts with `command` in effect and switches to
+  // each of `switches` (in increasing `after`) at its time: a substep that a
+  // switch falls in is split there. Without switches the same as Step().
+  void Step(const VelocityCommand& command,
+            const std::vector<CommandSwitch>& switches);
 
   // The pose the planner is given: the true pose plus N(0, pose_std) on x, y
   // and the heading.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <deque>
 #include <limits>
 #include <memory>
 #include <utility>
@@ -199,11 +200,50 @@ struct Rig {
   bool use_odometry = false;
   std::optional<Perception> perception;  // with perception.perception
   int world_obstacles = 0;
+  // Latency: the command in effect, and those computed but not yet in
+  // effect, by increasing effective time.
+  struct Pending {
+    double effective = 0.0;
+    VelocityCommand command;
+  };
+  VelocityCommand in_effect;
+  std::deque<Pending> pending;
+  SimulationOptions sim;
+  std::vector<Obstacle> obstacles;  // the scenario's (for snapshots)
 
-  // Executes `command` for one period ending at time `t_end`.
-  void Step(const VelocityCommand& command, double t_end) {
+  // Sends `command`, computed at `t`, to take effect `latency` seconds later,
+  // and executes the period [t, t_end]: the command in effect until then,
+  // each pending one from its time. A newer command that takes effect before
+  // an older pending one cancels it (the older one arrives stale).
+  void Step(const VelocityCommand& command, double latency, double t,
+            double t_end) {
     const Pose2 from = robot.state().pose;
-    robot.Step(command);
+    if (latency <= 0.0 && pending.empty()) {
+      in_effect = command;
+      robot.Step(command);  // bit for bit as without latency
+    } else {
+      const double e = t + std::max(0.0, latency);
+      while (!pending.empty() && pending.back().effective >= e)
+        pending.pop_back();
+      pending.push_back({e, command});
+      const double eps = 1e-9 * (t_end - t);
+      const VelocityCommand start = [&] {
+        // Those due at the period's start are in effect for all of it.
+        while (!pending.empty() && pending.front().effective <= t + eps) {
+          in_effect = pending.front().command;
+          pending.pop_front();
+        }
+        return in_effect;
+      }();
+      std::vector<SimRobot::CommandSwitch> switches;
+      while (!pending.empty() && pending.front().effective < t_end - eps) {
+        switches.push_back(
+            {pending.front().effective - t, pending.front().command});
+        in_effect = pending.front().command;
+        pending.pop_front();
+      }
+      robot.Step(start, switches);
+    }
     if (use_odometry) odometry.Step(from, robot.state().pose, t_end);
   }
 };
@@ -212,15 +252,23 @@ StatusOr<std::unique_ptr<Rig>> MakeRig(const Problem& world, int64_t seed,
   StatusOr<std::shared_ptr<const CollisionScene>> scene =
       CollisionScene::BuildIfAny(world);
   if (!scene.ok()) return scene.status();
-  auto rig = std::make_unique<Rig>(Rig{
-      std::move(scene).value(), Footprint::From(world.config.robot.footprint),
-      SimRobot(world.config.robot, world.config.simulation,
-               static_cast<uint64_t>(seed)),
-      OdometryModel(world.config.simulation, static_cast<uint64_t>(seed)),
-      world.config.simulation.odometry, std::nullopt, 0});
+  auto rig = std::make_unique<Rig>(
+      Rig{std::move(scene).value(),
+          Footprint::From(world.config.robot.footprint),
+          SimRobot(world.config.robot, world.config.simulation,
+                   static_cast<uint64_t>(seed)),
+          OdometryModel(world.config.simulation, static_cast<uint64_t>(seed)),
+          world.config.simulation.odometry,
+          std::nullopt,
+          static_cast<int>(world.obstacles.size()),
+          // Before the first command takes effect the robot keeps its start
+          // velocity.
+          VelocityCommand(world.start.v, world.start.vy, world.start.omega),
+          {},
+          world.config.simulation,
+          world.obstacles});
   if (world.config.simulation.perception)
     rig->perception.emplace(world, rig->scene, static_cast<uint64_t>(seed));
-  rig->world_obstacles = static_cast<int>(world.obstacles.size());
   rig->robot.Reset(world.start);
   rig->odometry.Reset(world.start.pose);
   planner->Reset();
@@ -281,8 +329,55 @@ Frames Localize(Rig* rig, PathFollower* follower, PlannerInput* in) {
 // One planning cycle: the localized state, the local goal and (with
 // perception) the perceived obstacles to the planner, its command and
 // diagnostics into `s`.
+// Obstacles moved to where they are at time t (moving ones along their
+// velocity).
+std::vector<Obstacle> ObstaclesAt(const std::vector<Obstacle>& obstacles,
+                                  double t) {
+  std::vector<Obstacle> out = obstacles;
+  for (Obstacle& o : out) {
+    if (!o.dynamic) continue;
+    const Vec2 d{o.velocity.x * t, o.velocity.y * t};
+    auto move = [&d](Vec2& p) { p = Vec2{p.x + d.x, p.y + d.y}; };
+    move(o.position);
+    move(o.start);
+    move(o.end);
+    for (Vec2& v : o.vertices) move(v);
+  }
+  return out;
+}
+
+// Plan()'s picture for a plot: the scan, the costmap's cells and the
+// obstacles the planner is given (`given`: null for the world's).
+void TakeSnapshot(const Rig& rig, const Frames& f, const TraceSample& s,
+                  const std::vector<Obstacle>* given,
+                  const std::vector<Obstacle>& world,
+                  PerceptionSnapshot* snap) {
+  snap->t = s.t;
+  snap->pose = s.pose;
+  snap->obstacles = given ? *given : ObstaclesAt(world, s.t);
+  if (!rig.perception) return;
+  const std::optional<LaserScan>& scan = rig.perception->last_scan();
+  if (scan) {
+    snap->has_scan = true;
+    snap->scan_origin = scan->origin;
+    for (size_t i = 0; i < scan->ranges.size(); ++i) {
+      const double r = scan->ranges[i];
+      if (!std::isfinite(r)) continue;
+      const double a = scan->origin.theta() + scan->Angle(static_cast<int>(i));
+      snap->scan_hits.push_back({scan->origin.x() + r * std::cos(a),
+                                 scan->origin.y() + r * std::sin(a)});
+    }
+  }
+  const RollingCostmap& cm = rig.perception->costmap();
+  for (const Vec2& c : cm.LethalCells())
+    snap->costmap_cells.push_back(Apply(f.planner_from_costmap, c));
+  snap->cell_size = cm.resolution();
+  snap->cell_angle = f.planner_from_costmap.theta();
+}
+
 Status Plan(LocalPlanner* planner, Rig* rig, PathFollower* follower,
-            double phase_radius, TraceSample* s) {
+            double phase_radius, TraceSample* s,
+            PerceptionSnapshot* snap = nullptr) {
   PlannerInput in;
   in.time = s->t;
   const Frames f = Localize(rig, follower, &in);
@@ -299,12 +394,21 @@ Status Plan(LocalPlanner* planner, Rig* rig, PathFollower* follower,
                                                  in.state.pose, s->t);
     s->obstacles_seen = static_cast<int>(in.obstacles->size());
   }
+  if (snap)
+    TakeSnapshot(*rig, f, *s, in.obstacles ? &*in.obstacles : nullptr,
+                 rig->obstacles, snap);
   const auto t0 = std::chrono::steady_clock::now();
   StatusOr<PlannerOutput> out = planner->Compute(in);
   s->planning_ms = std::chrono::duration<double, std::milli>(
                        std::chrono::steady_clock::now() - t0)
                        .count();
   if (!out.ok()) return out.status();
+  const SimulationOptions& sim = rig->sim;
+  s->latency = sim.command_latency;
+  if (sim.measured_latency)
+    s->latency += sim.latency_scale * 1e-3 * s->planning_ms;
+  // At most 10^4 periods (the queue of pending commands stays bounded).
+  s->latency = std::min(s->latency, 1e4 * sim.control_period);
   s->command = out->command;
   s->plan_ok = out->ok;
   s->plan_status = out->status;
@@ -328,6 +432,18 @@ StatusOr<RunResult> Simulate(const Scenario& scenario,
 StatusOr<RunResult> Simulate(
     const Scenario& scenario, LocalPlanner* planner, int64_t seed,
     const std::function<void(const TraceSample&)>& on_cycle) {
+  SimulateOptions options;
+  options.on_cycle = on_cycle;
+  return Simulate(scenario, planner, seed, options);
+}
+
+StatusOr<RunResult> Simulate(const Scenario& scenario, LocalPlanner* planner,
+                             int64_t seed, const SimulateOptions& options) {
+  const std::function<void(const TraceSample&)>& on_cycle = options.on_cycle;
+  std::vector<int> snap_cycles = options.snapshot_cycles;
+  std::sort(snap_cycles.begin(), snap_cycles.end());
+  snap_cycles.erase(std::unique(snap_cycles.begin(), snap_cycles.end()),
+                    snap_cycles.end());
   const Problem& world = scenario.problem;
   const SimulationOptions& sim = world.config.simulation;
   StatusOr<std::unique_ptr<Rig>> rig = MakeRig(world, seed, planner);
@@ -369,15 +485,21 @@ StatusOr<RunResult> Simulate(
       m.outcome = m.collisions > 0 ? Outcome::kCollision : Outcome::kTimeout;
     } else {
       // Plan and execute.
+      PerceptionSnapshot* snap = nullptr;
+      if (std::binary_search(snap_cycles.begin(), snap_cycles.end(), cycle)) {
+        run.snapshots.emplace_back();
+        snap = &run.snapshots.back();
+        snap->cycle = cycle;
+      }
       if (Status st =
-              Plan(planner, rig->get(), &follower, sim.phase_radius, &s);
+              Plan(planner, rig->get(), &follower, sim.phase_radius, &s, snap);
           !st.ok())
         return st;
       if (!s.plan_ok) ++m.failed_plans;
       plan_ms.push_back(s.planning_ms);
       run.trace.push_back(s);
       if (on_cycle) on_cycle(run.trace.back());
-      (*rig)->Step(s.command, t + sim.control_period);
+      (*rig)->Step(s.command, s.latency, t, t + sim.control_period);
       ++m.cycles;
       continue;
     }
@@ -439,7 +561,7 @@ StatusOr<LoopStats> SimulateLoop(
       return st;
     if (!s.plan_ok) ++stats.failed_plans;
     if (on_cycle) on_cycle(cycle, s);
-    (*rig)->Step(s.command, t + sim.control_period);
+    (*rig)->Step(s.command, s.latency, t, t + sim.control_period);
     ++stats.cycles;
   }
   return stats;

@@ -68,6 +68,9 @@ struct TraceSample {
   // Distance from the pose the robot believes it is at in the map frame (the
   // white-noise pose, or odometry's estimated map pose) to the true pose [m].
   double localization_error = 0.0;
+  // Seconds from t until `command` takes effect (simulation.command_latency,
+  // plus the plan's wall time with measured_latency); 0: at once.
+  double latency = 0.0;
   bool has_command = true;  // false for the final state after the last cycle
 };
 
@@ -123,11 +126,35 @@ struct RunMetrics {
 // The p-quantile (0..1, nearest rank) of `values`; 0 for none.
 double Quantile(std::vector<double> values, double p);
 
+// What the planner saw at one cycle, for plots (PathsSvg): the laser scan,
+// the costmap's lethal cells and the obstacle list it was given.
+struct PerceptionSnapshot {
+  int cycle = 0;
+  double t = 0.0;
+  Pose2 pose;  // true pose
+  // With perception: the last scan's origin (map frame, the true pose when it
+  // scanned) and the end points of its returns (beams without one left out).
+  bool has_scan = false;
+  Pose2 scan_origin;
+  std::vector<Vec2> scan_hits;
+  // With perception: the centres of the costmap's lethal cells in the
+  // planner's frame, squares of `cell_size` turned by `cell_angle`.
+  std::vector<Vec2> costmap_cells;
+  double cell_size = 0.0;
+  double cell_angle = 0.0;
+  // The obstacles the planner was given, in its frame (which is the map
+  // frame up to the localization error, docs/simulation.md "Frames"): the
+  // perceived ones, or the world's with moving ones where they are at t.
+  std::vector<Obstacle> obstacles;
+};
+
 struct RunResult {
   std::string planner;
   int64_t seed = 0;
   RunMetrics metrics;
   std::vector<TraceSample> trace;  // one per cycle, then the final state
+  std::vector<PerceptionSnapshot>
+      snapshots;  // SimulateOptions::snapshot_cycles
 };
 
 // Runs `planner` ("dwa", "teb" or "teb_vs") on `scenario` with `seed`. An
@@ -140,6 +167,17 @@ StatusOr<RunResult> Simulate(const Scenario& scenario,
 StatusOr<RunResult> Simulate(
     const Scenario& scenario, LocalPlanner* planner, int64_t seed,
     const std::function<void(const TraceSample&)>& on_cycle = nullptr);
+
+// Options of one run beyond the scenario.
+struct SimulateOptions {
+  // Called after every cycle (progress, dumps).
+  std::function<void(const TraceSample&)> on_cycle;
+  // The 0-based cycles whose PerceptionSnapshot is kept (RunResult::snapshots,
+  // in cycle order; cycles the run does not reach are left out).
+  std::vector<int> snapshot_cycles;
+};
+StatusOr<RunResult> Simulate(const Scenario& scenario, LocalPlanner* planner,
+                             int64_t seed, const SimulateOptions& options);
 
 // A long run: drives back and forth between the scenario's start and goal
 // (the global path reversed on every return, the goal heading turned round)

@@ -135,10 +135,29 @@ void SvgPlot::Polyline(const std::vector<Vec2>& points,
 }
 
 void SvgPlot::Polygon(const std::vector<Vec2>& points, const std::string& fill,
-                      const std::string& stroke) {
+                      const std::string& stroke,
+                      const std::string& attributes) {
   std::ostringstream o;
-  o << "<polygon fill=\"" << fill << "\" stroke=\"" << stroke << "\" points=\"";
+  o << "<polygon fill=\"" << fill << "\" stroke=\"" << stroke << "\"";
+  if (!attributes.empty()) o << " " << attributes;
+  o << " points=\"";
   for (const Vec2& p : points) o << Num(Px(p.x)) << "," << Num(Py(p.y)) << " ";
+  o << "\"/>\n";
+  body_ += o.str();
+}
+
+void SvgPlot::Segments(const std::vector<std::pair<Vec2, Vec2>>& segments,
+                       const std::string& color, double stroke_width,
+                       const std::string& attributes) {
+  if (segments.empty()) return;
+  std::ostringstream o;
+  o << "<path fill=\"none\" stroke=\"" << color << "\" stroke-width=\""
+    << stroke_width << "\"";
+  if (!attributes.empty()) o << " " << attributes;
+  o << " d=\"";
+  for (const auto& [a, b] : segments)
+    o << "M" << Num(Px(a.x)) << "," << Num(Py(a.y)) << " L" << Num(Px(b.x))
+      << "," << Num(Py(b.y)) << " ";
   o << "\"/>\n";
   body_ += o.str();
 }
@@ -176,18 +195,23 @@ void SvgPlot::ErrorBar(double x, double lo, double hi,
 }
 
 void SvgPlot::Circle(const Vec2& c, double r, const std::string& fill,
-                     const std::string& stroke) {
+                     const std::string& stroke, const std::string& attributes) {
   std::ostringstream o;
   o << "<circle cx=\"" << Num(Px(c.x)) << "\" cy=\"" << Num(Py(c.y))
     << "\" r=\"" << Num(std::max(0.5, Px(c.x + r) - Px(c.x))) << "\" fill=\""
-    << fill << "\" stroke=\"" << stroke << "\"/>\n";
+    << fill << "\" stroke=\"" << stroke << "\"";
+  if (!attributes.empty()) o << " " << attributes;
+  o << "/>\n";
   body_ += o.str();
 }
 
-void SvgPlot::Dot(const Vec2& p, double r_px, const std::string& fill) {
+void SvgPlot::Dot(const Vec2& p, double r_px, const std::string& fill,
+                  const std::string& attributes) {
   std::ostringstream o;
   o << "<circle cx=\"" << Num(Px(p.x)) << "\" cy=\"" << Num(Py(p.y))
-    << "\" r=\"" << r_px << "\" fill=\"" << fill << "\"/>\n";
+    << "\" r=\"" << r_px << "\" fill=\"" << fill << "\"";
+  if (!attributes.empty()) o << " " << attributes;
+  o << "/>\n";
   body_ += o.str();
 }
 

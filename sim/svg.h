@@ -5,6 +5,7 @@
 #define TEBVS_SIM_SVG_H_
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "tebvs/core/se2.h"
@@ -31,7 +32,12 @@ class SvgPlot {
                 double stroke_width = 2.0, const std::string& dash = "",
                 const std::string& attributes = "");
   void Polygon(const std::vector<Vec2>& points, const std::string& fill,
-               const std::string& stroke = "none");
+               const std::string& stroke = "none",
+               const std::string& attributes = "");
+  // Line segments {a, b} as one <path> of "M a L b" pieces.
+  void Segments(const std::vector<std::pair<Vec2, Vec2>>& segments,
+                const std::string& color, double stroke_width,
+                const std::string& attributes = "");
   // `attributes` (raw, e.g. `class="cell"`) are added to the element.
   void Rect(double x0, double y0, double x1, double y1, const std::string& fill,
             const std::string& attributes = "");
@@ -42,9 +48,11 @@ class SvgPlot {
   void ErrorBar(double x, double lo, double hi, const std::string& color);
   // A circle of radius `r` in data units (x scale).
   void Circle(const Vec2& centre, double r, const std::string& fill,
-              const std::string& stroke = "none");
+              const std::string& stroke = "none",
+              const std::string& attributes = "");
   // A dot of `r_px` pixels, and a pose arrow `length` data units long.
-  void Dot(const Vec2& p, double r_px, const std::string& fill);
+  void Dot(const Vec2& p, double r_px, const std::string& fill,
+           const std::string& attributes = "");
   // An unfilled circle of `r_px` pixels (a marker around a point).
   void Ring(const Vec2& p, double r_px, const std::string& stroke,
             const std::string& attributes = "");

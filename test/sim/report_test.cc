@@ -4,8 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <string>
 
 #include "sim/scenario_json.h"
 #include "sim/svg.h"
@@ -121,9 +123,10 @@ TEST(ReportTest, CsvTraceOneRowPerSample) {
   EXPECT_EQ(lines[0],
             "t,x,y,theta,v,vy,omega,v_cmd,vy_cmd,omega_cmd,planning_ms,phase,"
             "clearance,plan_ok,plan_status,plan_poses,plan_iterations,"
-            "plan_clearance_excess,obstacles_seen,localization_error");
+            "plan_clearance_excess,obstacles_seen,localization_error,latency");
   EXPECT_EQ(lines[1].rfind("0.000,0.000000,0.000000,0.000000,", 0), 0u);
-  EXPECT_NE(lines[1].find(",linear,0.000000,1,converged,0,0,0.0125,0,0.000000"),
+  EXPECT_NE(lines[1].find(
+                ",linear,0.000000,1,converged,0,0,0.0125,0,0.000000,0.000000"),
             std::string::npos);
   EXPECT_EQ(lines[2].back(), ',');  // the final state has no plan
   EXPECT_NE(lines[2].find(",end,"), std::string::npos);
@@ -326,6 +329,111 @@ TEST(Report, AdmmHistorySvgDrawsResidualsToleranceAndRho) {
   const std::string none = AdmmHistorySvg(Result(), admm);
   EXPECT_NE(none.find("No ADMM iterations"), std::string::npos);
   EXPECT_EQ(none.find(">primal residual<"), std::string::npos);
+}
+
+// A planner that stands still.
+class StandStill final : public LocalPlanner {
+ public:
+  const char* name() const override { return "still"; }
+  void Reset() override {}
+  StatusOr<PlannerOutput> Compute(const PlannerInput&) override {
+    return PlannerOutput();
+  }
+};
+
+// The pixel coordinates of an SVG circle element.
+double Attr(const std::map<std::string, std::string>& e, const char* name) {
+  return std::stod(e.at(name));
+}
+
+// --plot_cycles' snapshots in paths.svg: a robot at the origin facing a
+// circle of radius 0.5 at (2, 0) through a 721-beam laser (beam 360 looks
+// straight ahead and returns at (1.5, 0)). Each chosen cycle draws the scan's
+// returns and rays, the costmap's lethal cells and the planner's obstacles
+// (one element each), told apart by class and colour, with legend entries;
+// without snapshots none of them.
+TEST(SvgTest, SnapshotsDrawScanCostmapAndThePlannersObstacles) {
+  Scenario sc;
+  Problem& p = sc.problem;
+  p.start.pose = Pose2(0.0, 0.0, 0.0);
+  p.goal.pose = Pose2(0.0, 3.0, 0.0);
+  Obstacle circle;
+  circle.type = Obstacle::Type::kCircle;
+  circle.position = {2.0, 0.0};
+  circle.radius = 0.5;
+  p.obstacles = {circle};
+  SimulationOptions& sim = p.config.simulation;
+  sim.max_time = 1.0;
+  sim.perception = true;
+  sim.laser_beams = 721;
+  sim.laser_range_std = 0.0;
+  StandStill planner;
+  SimulateOptions options;
+  options.snapshot_cycles = {5, 0, 99};  // 99: beyond the run, left out
+  const RunResult run = Simulate(sc, &planner, 1, options).value();
+  ASSERT_EQ(run.snapshots.size(), 2u);
+  EXPECT_EQ(run.snapshots[0].cycle, 0);
+  EXPECT_EQ(run.snapshots[1].cycle, 5);
+  size_t hits = 0, cells = 0, obstacles = 0;
+  for (const PerceptionSnapshot& snap : run.snapshots) {
+    ASSERT_TRUE(snap.has_scan);
+    EXPECT_GT(snap.scan_hits.size(), 50u);
+    for (const Vec2& h : snap.scan_hits)
+      EXPECT_NEAR(std::hypot(h.x - 2.0, h.y), 0.5, 1e-9);
+    EXPECT_GT(snap.costmap_cells.size(), 10u);
+    EXPECT_EQ(snap.obstacles.size(), snap.costmap_cells.size());  // points
+    hits += snap.scan_hits.size();
+    cells += snap.costmap_cells.size();
+    obstacles += snap.obstacles.size();
+  }
+  const std::string svg = PathsSvg(sc, {"still"}, {run});
+  using tebvs_test::SvgElements;
+  const auto hit_dots = SvgElements(svg, "circle", "scan-hit");
+  EXPECT_EQ(hit_dots.size(), hits);
+  EXPECT_EQ(SvgElements(svg, "path", "scan-rays").size(), 2u);
+  EXPECT_EQ(SvgElements(svg, "polygon", "costmap-cell").size(), cells);
+  EXPECT_EQ(SvgElements(svg, "circle", "perceived-obstacle").size(), obstacles);
+  for (const auto& e : hit_dots) EXPECT_EQ(e.at("fill"), "#2ca02c");
+  // The true circle (grey) and the return straight ahead on its near side:
+  // (1.5, 0) is the circle's centre less its radius, at the same height. The
+  // snapshot panels come after the paths and the clearance plots, each its
+  // own group; compare within the first snapshot's.
+  const size_t panel = svg.find("What still saw at cycle 0");
+  ASSERT_NE(panel, std::string::npos);
+  const size_t panel_end = svg.find("What still saw at cycle 5");
+  ASSERT_NE(panel_end, std::string::npos);
+  const std::string first = svg.substr(panel, panel_end - panel);
+  const auto truth = SvgElements(first, "circle", "true-obstacle");
+  double cx = 0, cy = 0, r = 0;
+  for (const auto& e : truth) {
+    if (e.at("fill") == "#888888")
+      cx = Attr(e, "cx"), cy = Attr(e, "cy"), r = Attr(e, "r");
+  }
+  ASSERT_GT(r, 1.0);
+  int ahead = 0;
+  for (const auto& e : SvgElements(first, "circle", "scan-hit")) {
+    if (std::abs(Attr(e, "cx") - (cx - r)) <= 0.02 &&
+        std::abs(Attr(e, "cy") - cy) <= 0.02)
+      ++ahead;
+  }
+  EXPECT_EQ(ahead, 1);
+  const std::vector<std::string> legend = tebvs_test::SvgLegendEntries(svg);
+  for (const char* entry :
+       {"true obstacles (at t = 0.0 s)", "costmap: lethal cells",
+        "laser rays (returns only)", "laser returns", "planner's obstacles",
+        "robot (true pose)"})
+    EXPECT_NE(std::find(legend.begin(), legend.end(), entry), legend.end())
+        << entry;
+
+  // Not asked: none of them.
+  RunResult plain = run;
+  plain.snapshots.clear();
+  const std::string none = PathsSvg(sc, {"still"}, {plain});
+  for (const char* cls :
+       {"scan-hit", "scan-rays", "costmap-cell", "perceived-obstacle"})
+    EXPECT_EQ(none.find(cls), std::string::npos) << cls;
+  EXPECT_EQ(none.find("laser returns"), std::string::npos);
+  EXPECT_EQ(Simulate(sc, &planner, 1).value().snapshots.size(), 0u);
 }
 
 }  // namespace

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <thread>
 
@@ -389,6 +391,183 @@ TEST(SimulateTest, MovingObstaclesReachThePlannerWhereTheyAreNow) {
   EXPECT_EQ(r.metrics.outcome, Outcome::kReached);
   // The simulator's clearance sees the obstacle at its predicted place.
   EXPECT_GT(*r.metrics.min_clearance, 0.5);
+}
+
+// A planner whose command depends on the time only (not on the state), so
+// that runs with different latencies get the same commands; optionally it
+// sleeps in Compute() so that its wall time is not negligible.
+class TimedPlanner final : public LocalPlanner {
+ public:
+  explicit TimedPlanner(double omega = 0.0, int sleep_us = 0)
+      : omega_(omega), sleep_us_(sleep_us) {}
+  const char* name() const override { return "timed"; }
+  void Reset() override {}
+  static double V(double t) {
+    const int k = static_cast<int>(std::lround(t / 0.1));
+    return 0.1 + 0.05 * (k % 5) + (k % 3 == 0 ? 0.2 : 0.0);
+  }
+  StatusOr<PlannerOutput> Compute(const PlannerInput& in) override {
+    if (sleep_us_ > 0)
+      std::this_thread::sleep_for(std::chrono::microseconds(sleep_us_));
+    PlannerOutput out;
+    out.command = VelocityCommand(V(in.time), 0.0, omega_);
+    return out;
+  }
+
+ private:
+  double omega_;
+  int sleep_us_;
+};
+
+// The corridor with an actuator that follows a command within a substep.
+Scenario InstantCorridor(double latency) {
+  Scenario sc = Corridor();
+  sc.problem.config.robot.acc_lim_x = 1e9;
+  sc.problem.config.robot.acc_lim_theta = 1e9;
+  sc.problem.config.simulation.max_time = 4.0;
+  sc.problem.config.simulation.command_latency = latency;
+  return sc;
+}
+
+// With a fixed latency of k periods the executed velocity is the commanded
+// one k periods later than without (zero latency: one sample later, the
+// period it was executed in), the trace records the latency, and the run is
+// the zero-latency run shifted by k periods bit for bit (the robot stands
+// still, at its start velocity 0, until the first command takes effect).
+TEST(LatencyTest, FixedLatencyDelaysTheExecutedVelocityByThatTime) {
+  TimedPlanner p(0.2);
+  const RunResult now = Simulate(InstantCorridor(0.0), &p, 1).value();
+  const RunResult late = Simulate(InstantCorridor(0.3), &p, 1).value();
+  ASSERT_GT(now.trace.size(), 30u);
+  ASSERT_GT(late.trace.size(), 30u);
+  for (size_t i = 0; i + 1 < now.trace.size(); ++i) {
+    EXPECT_EQ(now.trace[i].latency, 0.0);
+    EXPECT_NEAR(now.trace[i + 1].v, now.trace[i].command.v, 1e-12) << i;
+    EXPECT_NEAR(now.trace[i + 1].omega, 0.2, 1e-12) << i;
+  }
+  for (size_t i = 0; i + 4 < late.trace.size(); ++i) {
+    EXPECT_EQ(late.trace[i].latency, 0.3);
+    EXPECT_NEAR(late.trace[i + 4].v, late.trace[i].command.v, 1e-12) << i;
+    // The same commands: the planner does not look at the state.
+    EXPECT_EQ(late.trace[i].command.v, now.trace[i].command.v);
+  }
+  for (size_t i = 0; i <= 3; ++i) {
+    EXPECT_EQ(late.trace[i].v, 0.0) << i;  // not yet in effect
+    EXPECT_EQ(late.trace[i].pose.x(), 0.0) << i;
+  }
+  for (size_t i = 0; i + 3 < late.trace.size() && i < now.trace.size(); ++i) {
+    EXPECT_EQ(late.trace[i + 3].pose.x(), now.trace[i].pose.x()) << i;
+    EXPECT_EQ(late.trace[i + 3].pose.y(), now.trace[i].pose.y()) << i;
+    EXPECT_EQ(late.trace[i + 3].pose.theta(), now.trace[i].pose.theta()) << i;
+  }
+}
+
+// A latency inside a substep (0.035 s of a 0.1 s period): the period drives
+// the previous command for 0.035 s and the new one for the rest.
+TEST(LatencyTest, ASwitchInsideASubstepSplitsIt) {
+  TimedPlanner p;
+  const RunResult r = Simulate(InstantCorridor(0.035), &p, 1).value();
+  ASSERT_GT(r.trace.size(), 20u);
+  for (size_t i = 1; i + 1 < r.trace.size(); ++i) {
+    const double dx = r.trace[i + 1].pose.x() - r.trace[i].pose.x();
+    const double expected =
+        0.035 * r.trace[i - 1].command.v + 0.065 * r.trace[i].command.v;
+    EXPECT_NEAR(dx, expected, 1e-12) << i;
+  }
+  EXPECT_NEAR(r.trace[1].pose.x(), 0.065 * r.trace[0].command.v, 1e-12);
+}
+
+// The velocity in effect at time `tau` by the rule of docs/simulation.md:
+// the newest command whose time plus latency has passed (a newer one that
+// takes effect first cancels an older pending one); the start's 0 before.
+double InEffect(const std::vector<TraceSample>& trace, double tau) {
+  double v = 0.0;
+  for (const TraceSample& s : trace) {
+    if (s.has_command && s.t + s.latency <= tau) v = s.command.v;
+  }
+  return v;
+}
+
+// Measured latency: each command waits latency_scale times its plan's own
+// wall time (a planner that sleeps, so that it is milliseconds), and the
+// robot drives the command in effect by the rule above. No wall-clock
+// assertion: the check is against the latencies the trace recorded.
+TEST(LatencyTest, MeasuredLatencyIsThePlansWallTime) {
+  Scenario sc = InstantCorridor(0.01);
+  sc.problem.config.simulation.max_time = 2.0;
+  sc.problem.config.simulation.measured_latency = true;
+  sc.problem.config.simulation.latency_scale = 10.0;
+  TimedPlanner p(0.0, 3000);
+  const RunResult r = Simulate(sc, &p, 1).value();
+  ASSERT_EQ(r.trace.size(), 21u);
+  for (size_t i = 0; i + 1 < r.trace.size(); ++i) {
+    const TraceSample& s = r.trace[i];
+    EXPECT_GT(s.latency, 0.01 + 10.0 * 3e-3 - 1e-12);
+    EXPECT_NEAR(s.latency, 0.01 + 10.0 * 1e-3 * s.planning_ms, 1e-12);
+    // The distance driven over the period, integrated at the switch times.
+    std::vector<double> cuts = {s.t, s.t + 0.1};
+    for (const TraceSample& o : r.trace) {
+      const double e = o.t + o.latency;
+      if (o.has_command && e > s.t && e < s.t + 0.1) cuts.push_back(e);
+    }
+    std::sort(cuts.begin(), cuts.end());
+    double expected = 0.0;
+    for (size_t k = 0; k + 1 < cuts.size(); ++k)
+      expected += (cuts[k + 1] - cuts[k]) *
+                  InEffect(r.trace, 0.5 * (cuts[k] + cuts[k + 1]));
+    EXPECT_NEAR(r.trace[i + 1].pose.x() - s.pose.x(), expected, 1e-9) << i;
+  }
+}
+
+// Every planner of tebvs simulate pays the latency: with 0.2 s the executed
+// velocity follows the commanded one three samples later instead of one.
+TEST(LatencyTest, AppliesToEveryPlanner) {
+  Scenario sc = ParseScenario(kScenario).value();
+  SimulationOptions& sim = sc.problem.config.simulation;
+  sim.v_std = sim.omega_std = sim.pose_std = 0.0;
+  sim.actuator_time_constant = 0.0;
+  sim.max_time = 6.0;
+  sc.problem.config.robot.acc_lim_x = 1e9;
+  sc.problem.config.robot.acc_lim_theta = 1e9;
+  for (const char* planner : {"dwa", "teb", "teb_vs"}) {
+    for (double latency : {0.0, 0.2}) {
+      sim.command_latency = latency;
+      const RunResult r = Simulate(sc, planner, 1).value();
+      const size_t lag = latency > 0 ? 3 : 1;
+      ASSERT_GT(r.trace.size(), 20u) << planner;
+      int moving = 0;
+      for (size_t i = 0; i + lag < r.trace.size(); ++i) {
+        EXPECT_NEAR(r.trace[i + lag].v, r.trace[i].command.v, 1e-9)
+            << planner << " " << latency << " " << i;
+        EXPECT_NEAR(r.trace[i + lag].omega, r.trace[i].command.omega, 1e-9)
+            << planner << " " << latency << " " << i;
+        moving += std::abs(r.trace[i].command.omega) > 0.05;
+      }
+      EXPECT_GT(moving, 5) << planner;
+    }
+  }
+}
+
+TEST(LatencyTest, TooLongALatencyIsRefused) {
+  const std::string head =
+      R"({"problem": {"start": {"x": 0, "y": 0, "theta": 0},
+                      "goal": {"x": 2, "y": 0, "theta": 0},
+                      "robot": {"footprint": {"type": "circle",
+                                              "radius": 0.2}}},
+          "simulation": )";
+  StatusOr<Scenario> ok = ParseScenario(
+      head + R"({"command_latency": 0.25, "measured_latency": true,
+                 "latency_scale": 4}})");
+  ASSERT_TRUE(ok.ok()) << ok.status().message();
+  EXPECT_EQ(ok->problem.config.simulation.command_latency, 0.25);
+  EXPECT_TRUE(ok->problem.config.simulation.measured_latency);
+  EXPECT_EQ(ok->problem.config.simulation.latency_scale, 4.0);
+  StatusOr<Scenario> bad =
+      ParseScenario(head + R"({"command_latency": 2000}})");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.status().message().find("/simulation/command_latency"),
+            std::string::npos)
+      << bad.status().message();
 }
 
 }  // namespace

@@ -32,10 +32,40 @@ Vec2 Slope(const std::deque<std::pair<double, Vec2>>& h) {
 void ObstacleTracker::Update(const LaserScan& scan, const Pose2& laser,
                              double t) {
   // Segments of consecutive returns.
+  std::vector<std::vector<Vec2>> segments;
+  bool open = false;  // the last segment is still growing
+  bool first_at_beam0 = false, last_at_end = false;
+  const size_t n = scan.ranges.size();
+  for (size_t k = 0; k < n; ++k) {
+    const double r = scan.ranges[k];
+    if (!(r < sim_.obstacle_range)) {
+      open = false;
+      continue;
+    }
+    const double a = laser.theta() + scan.Angle(static_cast<int>(k));
+    const Vec2 p{laser.x() + r * std::cos(a), laser.y() + r * std::sin(a)};
+    if (!open || std::hypot(p.x - segments.back().back().x,
+                            p.y - segments.back().back().y) > sim_.tracker_gap)
+      segments.emplace_back();
+    if (k == 0) first_at_beam0 = true;
+    segments.back().push_back(p);
+    open = true;
+    last_at_end = k + 1 == n;
+  }
+  // A full circle's last beam is next to its first (the +-180 degree seam):
+  // a segment across it is one segment, the last beams' then the first's.
+  const bool full_circle =
+      n > 1 && std::abs(scan.angle_increment) * n >= 2.0 * kPi - 1e-9;
+  if (full_circle && first_at_beam0 && last_at_end && segments.size() > 1 &&
+      std::hypot(segments.back().back().x - segments.front().front().x,
+                 segments.back().back().y - segments.front().front().y) <=
+          sim_.tracker_gap) {
+    segments.back().insert(segments.back().end(), segments.front().begin(),
+                           segments.front().end());
+    segments.erase(segments.begin());
+  }
   std::vector<Blob> blobs;
-  std::vector<Vec2> seg;
-  auto flush = [&]() {
-    if (seg.empty()) return;
+  for (const std::vector<Vec2>& seg : segments) {
     Blob b;
     for (const Vec2& p : seg) {
       b.centroid.x += p.x / seg.size();
@@ -45,22 +75,7 @@ void ObstacleTracker::Update(const LaserScan& scan, const Pose2& laser,
         std::hypot(seg.back().x - seg.front().x, seg.back().y - seg.front().y);
     b.radius = std::max(0.5 * extent, sim_.costmap_resolution);
     blobs.push_back(b);
-    seg.clear();
-  };
-  for (size_t k = 0; k < scan.ranges.size(); ++k) {
-    const double r = scan.ranges[k];
-    if (!(r < sim_.obstacle_range)) {
-      flush();
-      continue;
-    }
-    const double a = laser.theta() + scan.Angle(static_cast<int>(k));
-    const Vec2 p{laser.x() + r * std::cos(a), laser.y() + r * std::sin(a)};
-    if (!seg.empty() &&
-        std::hypot(p.x - seg.back().x, p.y - seg.back().y) > sim_.tracker_gap)
-      flush();
-    seg.push_back(p);
   }
-  flush();
   // Nearest-neighbour association, each track and blob used once.
   std::vector<bool> used(tracks_.size(), false);
   for (const Blob& b : blobs) {

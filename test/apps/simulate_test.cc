@@ -160,7 +160,8 @@ INSTANTIATE_TEST_SUITE_P(
                 "control_rate: unknown key (expected one of: control_period, "
                 "max_time, xy_goal_tolerance, yaw_goal_tolerance, lookahead, "
                 "actuator_time_constant, phase_radius, stop_on_collision, "
-                "seed, noise, perception)"},
+                "command_latency, measured_latency, latency_scale, seed, "
+                "noise, perception)"},
         BadCase{"seed", "test/data/bad_scenarios/fractional_seed.json",
                 "test/data/bad_scenarios/fractional_seed.json: "
                 "/simulation/seed: expected a whole number >= 0, got 1.5"},
@@ -183,6 +184,13 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"endless", "test/data/scenarios/short.json --max_time=1e9",
                 "test/data/scenarios/short.json: /simulation/max_time: must "
                 "be <= 10^7 control periods (1000000 s), got 1000000000"},
+        BadCase{"plot_cycles",
+                "test/data/scenarios/short.json --plot_cycles=1,x",
+                "--plot_cycles: expected cycle indices >= 0 separated by "
+                "commas, got 'x'"},
+        BadCase{"latency",
+                "test/data/scenarios/short.json --command_latency=-0.1",
+                "--command_latency: must be >= 0, got -0.1"},
         BadCase{"missing", "test/data/scenarios/nonexistent.json",
                 "test/data/scenarios/nonexistent.json: cannot open file"}),
     [](const ::testing::TestParamInfo<BadCase>& i) { return i.param.name; });
@@ -257,6 +265,38 @@ TEST(Simulate, DumpsProblemsForReplay) {
                   " --dump_cycles=0")
                 .exit_code,
             2);
+}
+
+// --plot_cycles draws what the first seed of each planner saw at those
+// cycles in paths.svg (here with perception: scan, costmap, obstacle list);
+// without it, nothing of the kind. With --command_latency the trace records
+// the latency.
+TEST(Simulate, PlotCyclesDrawTheScanInPathsSvg) {
+  const std::string d = FreshDir("plot_cycles");
+  auto r = Tebvs(
+      "simulate test/data/scenarios/short.json --planners=teb --seeds=2 "
+      "--perception=true --command_latency=0.05 --plot_cycles=2,4 --out_dir " +
+      d);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string svg = Slurp(d + "/paths.svg");
+  EXPECT_NE(svg.find("What teb saw at cycle 2"), std::string::npos);
+  EXPECT_NE(svg.find("What teb saw at cycle 4"), std::string::npos);
+  EXPECT_EQ(svg.find("seed 4)"), std::string::npos);  // the first seed only
+  EXPECT_NE(svg.find("class=\"scan-hit\""), std::string::npos);
+  EXPECT_NE(svg.find("class=\"costmap-cell\""), std::string::npos);
+  EXPECT_NE(svg.find("class=\"perceived-obstacle\""), std::string::npos);
+  const std::string trace = Slurp(d + "/trace_teb_seed3.csv");
+  EXPECT_NE(trace.find(",latency\n"), std::string::npos);
+  EXPECT_NE(trace.find(",0.050000\n"), std::string::npos);
+  const std::string plain = FreshDir("plot_cycles_none");
+  r = Tebvs(
+      "simulate test/data/scenarios/short.json --planners=teb "
+      "--perception=true --out_dir " +
+      plain);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string none = Slurp(plain + "/paths.svg");
+  EXPECT_EQ(none.find("What teb saw"), std::string::npos);
+  EXPECT_EQ(none.find("scan-hit"), std::string::npos);
 }
 
 }  // namespace

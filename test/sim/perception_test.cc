@@ -478,6 +478,45 @@ TEST(TrackerTest, ConstantVelocityWithinTenPercent) {
   EXPECT_EQ(still, 1);
 }
 
+// A full-circle laser's beams run from -180 to +180 degrees: a circle
+// passing behind the laser, across that seam, is seen by the first and the
+// last beams of a scan. It stays one track, and its velocity stays within 10%
+// while it crosses (split in two, each half's centroid slid along the circle
+// and the halves' tracks swapped; the velocity was off by far more).
+TEST(TrackerTest, ObstacleCrossingTheScansSeamIsOneTrack) {
+  Problem p;
+  // A small circle: the centroid of the arc a laser sees lies on its near
+  // side and turns with the bearing, which biases the fitted velocity in
+  // proportion to the radius (0.2 m: 0.44-0.45 m/s instead of 0.5).
+  Obstacle m = Circle(-1.5, -1.0, 0.1);
+  m.dynamic = true;
+  m.velocity = {0.0, 0.5};  // crosses y = 0 behind the laser at t = 2 s
+  p.obstacles.push_back(m);
+  StatusOr<std::shared_ptr<const CollisionScene>> scene =
+      CollisionScene::Build(p);
+  ASSERT_TRUE(scene.ok());
+  SimulationOptions sim;
+  sim.laser_fov = 2.0 * kPi;
+  sim.laser_beams = 360;
+  std::mt19937_64 rng(5);
+  ObstacleTracker tracker(sim);
+  const Pose2 laser(0.0, 0.0, 0.0);
+  int checked = 0;
+  for (int k = 0; k <= 40; ++k) {
+    const double t = 0.1 * k;
+    tracker.Update(Scan(sim, scene->get(), laser, t, &rng), laser, t);
+    if (t < 1.45 || t > 2.75) continue;  // seen a window long, then crossing
+    ASSERT_EQ(tracker.tracks().size(), 1u) << t;
+    const Track& tr = tracker.tracks()[0];
+    EXPECT_TRUE(tr.moving) << t;
+    EXPECT_NEAR(tr.velocity.x, 0.0, 0.05) << t;
+    EXPECT_NEAR(tr.velocity.y, 0.5, 0.05) << t;
+    EXPECT_NEAR(tr.position.y, -1.0 + 0.5 * t, 0.1) << t;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 13);
+}
+
 // examples/crossing_scenario.json seen through the laser: with the tracker,
 // TEB and TEB-VS predict the crossing circle and pass it (as cells only,
 // standing still, they ran into it in 5 of 5 seeds: docs/simulation.md).

@@ -56,6 +56,16 @@ ojson ObstaclesSeenJson(const std::vector<const RunResult*>& runs) {
   return {{"mean", n > 0 ? sum / n : 0.0}, {"max", most}};
 }
 
+// The perception's wall time per cycle (TraceSample::perception_ms).
+ojson PerceptionMsJson(const std::vector<const RunResult*>& runs) {
+  std::vector<double> ms;
+  for (const RunResult* r : runs) {
+    for (const TraceSample& t : r->trace)
+      if (t.has_command) ms.push_back(t.perception_ms);
+  }
+  return TimesJson(TimesOf(ms));
+}
+
 ojson MetricsJson(const RunResult& r) {
   const RunMetrics& m = r.metrics;
   return {{"seed", r.seed},
@@ -72,7 +82,8 @@ ojson MetricsJson(const RunResult& r) {
           {"failed_plans", m.failed_plans},
           {"planning_ms", TimesJson(m.plan_ms)},
           {"variation", VariationJson(m.variation)},
-          {"obstacles_seen", ObstaclesSeenJson({&r})}};
+          {"obstacles_seen", ObstaclesSeenJson({&r})},
+          {"perception_ms", PerceptionMsJson({&r})}};
 }
 
 std::string Fmt(const char* format, double v) {
@@ -393,8 +404,12 @@ const TraceColumn kTraceColumns[] = {
      [](const TraceSample& s) {
        return s.has_command ? Fmt("%.6f", s.localization_error) : std::string();
      }},
-    {"latency", [](const TraceSample& s) {
+    {"latency",
+     [](const TraceSample& s) {
        return s.has_command ? Fmt("%.6f", s.latency) : std::string();
+     }},
+    {"perception_ms", [](const TraceSample& s) {
+       return s.has_command ? Fmt("%.4f", s.perception_ms) : std::string();
      }}};
 
 }  // namespace
@@ -492,6 +507,7 @@ std::string ReportJson(const Scenario& sc,
       mine.push_back(&r);
     }
     p["summary"]["obstacles_seen"] = ObstaclesSeenJson(mine);
+    p["summary"]["perception_ms"] = PerceptionMsJson(mine);
     p["runs"] = rs;
     ps[name] = p;
   }

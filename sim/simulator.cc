@@ -386,6 +386,7 @@ Status Plan(LocalPlanner* planner, Rig* rig, PathFollower* follower,
       std::hypot(believed.x() - s->pose.x(), believed.y() - s->pose.y());
   s->obstacles_seen = rig->world_obstacles;
   if (rig->perception) {
+    const auto p0 = std::chrono::steady_clock::now();
     rig->perception->Sense(s->t, rig->robot.state().pose, f.costmap_pose,
                            f.map_from_costmap);
     in.obstacles = std::string(planner->name()) == "dwa"
@@ -393,6 +394,9 @@ Status Plan(LocalPlanner* planner, Rig* rig, PathFollower* follower,
                        : rig->perception->ForTeb(f.planner_from_costmap,
                                                  in.state.pose, s->t);
     s->obstacles_seen = static_cast<int>(in.obstacles->size());
+    s->perception_ms = std::chrono::duration<double, std::milli>(
+                           std::chrono::steady_clock::now() - p0)
+                           .count();
   }
   if (snap)
     TakeSnapshot(*rig, f, *s, in.obstacles ? &*in.obstacles : nullptr,

@@ -68,6 +68,9 @@ struct TraceSample {
   // Distance from the pose the robot believes it is at in the map frame (the
   // white-noise pose, or odometry's estimated map pose) to the true pose [m].
   double localization_error = 0.0;
+  // With perception: wall time of this cycle's laser scan, costmap update
+  // and obstacle list (Perception::Sense, ForTeb / ForDwa) [ms]; 0 without.
+  double perception_ms = 0.0;
   // Seconds from t until `command` takes effect (simulation.command_latency,
   // plus the plan's wall time with measured_latency); 0: at once.
   double latency = 0.0;

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -10,6 +11,7 @@
 #include "collision/scene.h"
 #include "core/geometry.h"
 #include "core/options.h"
+#include "core/validate.h"
 #include "sim/costmap.h"
 #include "sim/laser.h"
 #include "sim/scenario_json.h"
@@ -20,6 +22,8 @@ namespace tebvs {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// The clearance the closed-loop perception tests ask for [m].
+constexpr double kMinClearance = 0.05;
 
 Obstacle Circle(double x, double y, double r) {
   Obstacle o;
@@ -433,6 +437,136 @@ TEST(PerceptionTest, ClosedLoopSeesThroughTheCostmap) {
       }
     }
   }
+}
+
+// A costmap fuller than a plan may take (ProblemLimits::kMaxObstacles,
+// 10000): a static map occupied everywhere fills the 6 m window's 14400
+// cells; TEB's and DWA's lists are cut to the 10000 nearest cells, to the
+// robot (TEB) and to the window's centre (DWA), no farther cell kept before a
+// nearer one.
+TEST(PerceptionTest, ObstacleListsAreCutToTheTenThousandNearest) {
+  Problem world;
+  MapSpec map;
+  map.resolution = 0.05;
+  map.origin = {0.0, 0.0};
+  map.width = map.height = 200;  // 10 m
+  map.data.assign(200 * 200, 100);
+  world.map = map;
+  world.config.simulation.perception = true;
+  world.config.simulation.costmap_obstacles_behind_robot_dist = 100.0;
+  Perception perception(world, nullptr, 1);
+  const Pose2 robot(5.02, 4.97, 0.3);
+  const Pose2 identity(0.0, 0.0, 0.0);
+  perception.Sense(0.0, robot, robot, identity);
+  const std::vector<Vec2> cells = perception.costmap().LethalCells();
+  ASSERT_EQ(cells.size(), 14400u);
+  auto sorted_distances = [](std::vector<double> d) {
+    std::sort(d.begin(), d.end());
+    return d;
+  };
+  std::vector<double> all;
+  for (const Vec2& c : cells)
+    all.push_back(std::hypot(c.x - robot.x(), c.y - robot.y()));
+  all = sorted_distances(all);
+  all.resize(ProblemLimits::kMaxObstacles);
+
+  const std::vector<Obstacle> teb = perception.ForTeb(identity, robot, 0.0);
+  ASSERT_EQ(teb.size(), ProblemLimits::kMaxObstacles);
+  std::vector<double> kept;
+  for (const Obstacle& o : teb) {
+    EXPECT_EQ(o.type, Obstacle::Type::kPoint);
+    kept.push_back(
+        std::hypot(o.position.x - robot.x(), o.position.y - robot.y()));
+  }
+  EXPECT_EQ(sorted_distances(kept), all);
+
+  const std::vector<Obstacle> dwa = perception.ForDwa(identity);
+  ASSERT_EQ(dwa.size(), ProblemLimits::kMaxObstacles);
+  const RollingCostmap& cm = perception.costmap();
+  const double half = 0.5 * cm.size() * cm.resolution();
+  const Vec2 centre{cm.origin().x + half, cm.origin().y + half};
+  std::vector<double> window, dwa_kept;
+  for (const Vec2& c : cells)
+    window.push_back(std::hypot(c.x - 0.5 * cm.resolution() - centre.x,
+                                c.y - 0.5 * cm.resolution() - centre.y));
+  window = sorted_distances(window);
+  window.resize(ProblemLimits::kMaxObstacles);
+  for (const Obstacle& o : dwa) {
+    ASSERT_EQ(o.vertices.size(), 4u);
+    dwa_kept.push_back(
+        std::hypot(o.vertices[0].x - centre.x, o.vertices[0].y - centre.y));
+  }
+  dwa_kept = sorted_distances(dwa_kept);
+  ASSERT_EQ(dwa_kept.size(), window.size());
+  for (size_t i = 0; i < window.size(); ++i)
+    EXPECT_NEAR(dwa_kept[i], window[i], 1e-9) << i;
+  // Below the limit nothing is cut.
+  world.config.simulation.costmap_size = 4.0;  // 6400 cells
+  Perception small(world, nullptr, 1);
+  small.Sense(0.0, robot, robot, identity);
+  EXPECT_EQ(small.ForTeb(identity, robot, 0.0).size(), 6400u);
+  EXPECT_EQ(small.ForDwa(identity).size(), 6400u);
+}
+
+// Closed loop with an obstacle ON the path: a circle on the straight global
+// path between start and goal, seen only through the laser and the costmap.
+// TEB and TEB-VS (cells or extracted shapes) see it from the start, go round
+// it with clearance and reach the goal. DWA, as dwa_local_planner, follows the
+// path up to the obstacle and stops there without touching it (move_base's
+// global planner would replan round it); given such a path round it, it
+// passes with clearance too.
+TEST(PerceptionTest, ClosedLoopAvoidsAnObstacleOnThePath) {
+  Scenario sc;
+  sc.problem.start.pose = Pose2(0.0, 0.0, 0.0);
+  sc.problem.goal.pose = Pose2(5.0, 0.0, 0.0);
+  sc.problem.config.robot.max_vel_x = 0.5;
+  sc.problem.config.robot.max_vel_theta = 1.0;
+  sc.problem.config.robot.footprint.type = FootprintSpec::Type::kCircle;
+  sc.problem.config.robot.footprint.radius = 0.2;
+  sc.problem.config.simulation.max_time = 40.0;
+  sc.problem.config.simulation.xy_goal_tolerance = 0.2;
+  sc.problem.config.simulation.perception = true;
+  sc.global_path = {{0.0, 0.0}, {5.0, 0.0}};
+  sc.problem.obstacles.push_back(Circle(2.5, 0.0, 0.25));
+  // The widest lateral offset of the robot while passing the circle.
+  auto widest = [](const RunResult& r) {
+    double w = 0.0;
+    for (const TraceSample& s : r.trace) {
+      if (std::abs(s.pose.x() - 2.5) < 0.1)
+        w = std::max(w, std::abs(s.pose.y()));
+    }
+    return w;
+  };
+  for (const char* planner : {"teb", "teb_vs"}) {
+    for (bool extract : {false, true}) {
+      sc.problem.config.simulation.extract_obstacles = extract;
+      StatusOr<RunResult> r = Simulate(sc, planner, 1);
+      ASSERT_TRUE(r.ok()) << planner;
+      EXPECT_TRUE(r->metrics.reached) << planner << " " << extract;
+      EXPECT_EQ(r->metrics.collisions, 0) << planner;
+      ASSERT_TRUE(r->metrics.min_clearance.has_value());
+      // Most of min_obstacle_dist (0.5 m; measured 0.53-0.58 m).
+      EXPECT_GT(*r->metrics.min_clearance, 0.4) << planner << " " << extract;
+      // Seen from the start (2.25 m ahead, within obstacle_range), and
+      // passed to one side: the circle's radius plus the robot's.
+      EXPECT_GT(r->trace.front().obstacles_seen, 0) << planner;
+      EXPECT_GT(widest(*r), 0.45 + kMinClearance) << planner << " " << extract;
+    }
+  }
+  sc.problem.config.simulation.extract_obstacles = false;
+  StatusOr<RunResult> dwa = Simulate(sc, "dwa", 1);
+  ASSERT_TRUE(dwa.ok());
+  EXPECT_EQ(dwa->metrics.outcome, Outcome::kTimeout);
+  EXPECT_EQ(dwa->metrics.collisions, 0);
+  EXPECT_GT(*dwa->metrics.min_clearance, kMinClearance);
+  EXPECT_GT(dwa->trace.front().obstacles_seen, 0);
+  EXPECT_GT(dwa->trace.back().pose.x(), 1.5);  // drove up to it
+  sc.global_path = {{0.0, 0.0}, {1.8, 0.6}, {3.2, 0.6}, {5.0, 0.0}};
+  dwa = Simulate(sc, "dwa", 1);
+  ASSERT_TRUE(dwa.ok());
+  EXPECT_TRUE(dwa->metrics.reached);
+  EXPECT_GT(*dwa->metrics.min_clearance, kMinClearance);
+  EXPECT_GT(widest(*dwa), 0.45 + kMinClearance);
 }
 
 // A circle crossing in front of a standing laser at constant velocity: its

@@ -123,11 +123,13 @@ TEST(ReportTest, CsvTraceOneRowPerSample) {
   EXPECT_EQ(lines[0],
             "t,x,y,theta,v,vy,omega,v_cmd,vy_cmd,omega_cmd,planning_ms,phase,"
             "clearance,plan_ok,plan_status,plan_poses,plan_iterations,"
-            "plan_clearance_excess,obstacles_seen,localization_error,latency");
+            "plan_clearance_excess,obstacles_seen,localization_error,latency,"
+            "perception_ms");
   EXPECT_EQ(lines[1].rfind("0.000,0.000000,0.000000,0.000000,", 0), 0u);
-  EXPECT_NE(lines[1].find(
-                ",linear,0.000000,1,converged,0,0,0.0125,0,0.000000,0.000000"),
-            std::string::npos);
+  EXPECT_NE(
+      lines[1].find(
+          ",linear,0.000000,1,converged,0,0,0.0125,0,0.000000,0.000000,0.0000"),
+      std::string::npos);
   EXPECT_EQ(lines[2].back(), ',');  // the final state has no plan
   EXPECT_NE(lines[2].find(",end,"), std::string::npos);
 }

@@ -706,9 +706,7 @@ SvgPlot SnapshotPlot(const Scenario& sc, const CollisionScene* world,
               &plot, "class=\"true-obstacle\"");
     (o.source < 0 ? cells : obstacles) = true;
   }
-  if (obstacles)
-    plot.LegendBox("true obstacles (at t = " + Fmt("%.1f", snap.t) + " s)",
-                   kObstacleColor);
+  if (obstacles) plot.LegendBox("true obstacles", kObstacleColor);
   if (cells) plot.LegendBox("occupied map cells", kMapCellColor);
   // The costmap's cells, turned into the planner's frame.
   const double h = 0.5 * snap.cell_size;
@@ -721,7 +719,7 @@ SvgPlot SnapshotPlot(const Scenario& sc, const CollisionScene* world,
                  "class=\"costmap-cell\" fill-opacity=\"0.8\"");
   }
   if (!snap.costmap_cells.empty())
-    plot.LegendBox("costmap: lethal cells", kCostmapCellColor);
+    plot.LegendBox("costmap lethal cells", kCostmapCellColor);
   if (snap.has_scan) {
     std::vector<std::pair<Vec2, Vec2>> rays;
     for (const Vec2& p : snap.scan_hits)
@@ -729,7 +727,7 @@ SvgPlot SnapshotPlot(const Scenario& sc, const CollisionScene* world,
     plot.Segments(rays, kScanRayColor, 0.5, "class=\"scan-rays\"");
     for (const Vec2& p : snap.scan_hits)
       plot.Dot(p, 1.5, kScanHitColor, "class=\"scan-hit\"");
-    plot.Legend("laser rays (returns only)", kScanRayColor);
+    plot.Legend("laser rays", kScanRayColor);
     plot.Legend("laser returns", kScanHitColor);
   }
   for (const Obstacle& o : snap.obstacles) DrawPerceived(o, &plot);

@@ -421,9 +421,8 @@ TEST(SvgTest, SnapshotsDrawScanCostmapAndThePlannersObstacles) {
   EXPECT_EQ(ahead, 1);
   const std::vector<std::string> legend = tebvs_test::SvgLegendEntries(svg);
   for (const char* entry :
-       {"true obstacles (at t = 0.0 s)", "costmap: lethal cells",
-        "laser rays (returns only)", "laser returns", "planner's obstacles",
-        "robot (true pose)"})
+       {"true obstacles", "costmap lethal cells", "laser rays", "laser returns",
+        "planner's obstacles", "robot (true pose)"})
     EXPECT_NE(std::find(legend.begin(), legend.end(), entry), legend.end())
         << entry;
 

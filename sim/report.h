@@ -50,12 +50,16 @@ std::string ReportMarkdown(const Scenario& scenario,
                            const std::vector<RunResult>& runs);
 // One row per sample: t, x, y, theta, v, vy, omega (executed), v_cmd,
 // vy_cmd, omega_cmd, planning_ms, phase, clearance, plan_ok, plan_status,
-// plan_poses, plan_iterations, plan_clearance_excess.
+// plan_poses, plan_iterations, plan_clearance_excess, obstacles_seen,
+// localization_error, latency, perception_ms.
 std::string TraceCsv(const RunResult& run);
 // The paths of all runs (the first seed of each planner bold with time marks,
 // other seeds thin) over the obstacles, the map (unknown cells too), moving
 // obstacles along their path, start, goal and global path; below it the
-// clearance over time of each planner's first seed.
+// clearance over time of each planner's first seed; then one panel per
+// snapshot of each planner's first run (RunResult::snapshots): the true
+// obstacles, the costmap's lethal cells, the laser's rays and returns and the
+// planner's obstacle list, each kind with its colour, class and legend entry.
 std::string PathsSvg(const Scenario& scenario,
                      const std::vector<std::string>& planners,
                      const std::vector<RunResult>& runs);

@@ -326,9 +326,6 @@ Frames Localize(Rig* rig, PathFollower* follower, PlannerInput* in) {
                 true_map_from_odom};
 }
 
-// One planning cycle: the localized state, the local goal and (with
-// perception) the perceived obstacles to the planner, its command and
-// diagnostics into `s`.
 // Obstacles moved to where they are at time t (moving ones along their
 // velocity).
 std::vector<Obstacle> ObstaclesAt(const std::vector<Obstacle>& obstacles,
@@ -375,6 +372,10 @@ void TakeSnapshot(const Rig& rig, const Frames& f, const TraceSample& s,
   snap->cell_angle = f.planner_from_costmap.theta();
 }
 
+// One planning cycle: the localized state, the local goal and (with
+// perception) the perceived obstacles to the planner, its command and
+// diagnostics into `s`; with `snap`, what it saw
+// (PerceptionSnapshot).
 Status Plan(LocalPlanner* planner, Rig* rig, PathFollower* follower,
             double phase_radius, TraceSample* s,
             PerceptionSnapshot* snap = nullptr) {

@@ -286,8 +286,8 @@ TEST(Simulate, PlotCyclesDrawTheScanInPathsSvg) {
   EXPECT_NE(svg.find("class=\"costmap-cell\""), std::string::npos);
   EXPECT_NE(svg.find("class=\"perceived-obstacle\""), std::string::npos);
   const std::string trace = Slurp(d + "/trace_teb_seed3.csv");
-  EXPECT_NE(trace.find(",latency\n"), std::string::npos);
-  EXPECT_NE(trace.find(",0.050000\n"), std::string::npos);
+  EXPECT_NE(trace.find(",latency,perception_ms\n"), std::string::npos);
+  EXPECT_NE(trace.find(",0.050000,"), std::string::npos);
   const std::string plain = FreshDir("plot_cycles_none");
   r = Tebvs(
       "simulate test/data/scenarios/short.json --planners=teb "

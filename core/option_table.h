@@ -371,7 +371,7 @@ inline constexpr double kParameterMagnitudeLimit = 1e9;
   X(simulation, simulation, bool, measured_latency, false, 0, 1, false,        \
     "Simulation: a command also waits for the plan's own wall time "           \
     "(times latency_scale)")                                                   \
-  X(simulation, simulation, double, latency_scale, 1.0, 0.0, 1000.0, false,     \
+  X(simulation, simulation, double, latency_scale, 1.0, 0.0, 1000.0, false,    \
     "Simulation: measured_latency counts this many times the plan's wall "     \
     "time (a slower computer)")                                                \
   /* The localization model (docs/simulation.md, "Localization"): false */     \

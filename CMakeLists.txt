@@ -121,7 +121,7 @@ set(TEBVS_PUBLIC_HEADERS
   core/problem_json.h core/result.h core/result_json.h core/scenario.h
   core/se2.h core/status.h core/trajectory.h core/validate.h
   collision/association.h collision/occupancy_map.h collision/scene.h
-  teb/command.h teb/planner.h teb/violations.h
+  teb/command.h teb/planner.h teb/recovery.h teb/violations.h
   admm/admm.h
   sim/costmap.h sim/laser.h sim/local_planner.h sim/localization.h
   sim/perception.h sim/report.h sim/robot_model.h sim/scenario.h sim/tracker.h

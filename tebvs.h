@@ -21,5 +21,6 @@
 #include "tebvs/core/validate.h"
 #include "tebvs/sim/report.h"
 #include "tebvs/teb/planner.h"
+#include "tebvs/teb/recovery.h"
 
 #endif  // TEBVS_TEBVS_H_

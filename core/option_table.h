@@ -57,7 +57,9 @@ inline constexpr double kParameterMagnitudeLimit = 1e9;
     kParameterMagnitudeLimit, false,                                           \
     "Minimum turning radius, car-like robots [m]")                             \
   X(robot, robot, double, wheelbase, 1.0, 0.0, kParameterMagnitudeLimit, true, \
-    "Distance between axles, car-like robots (steering command) [m]")
+    "Distance between axles, car-like robots (steering command) [m]")          \
+  X(robot, robot, bool, use_proportional_saturation, false, 0, 1, false,       \
+    "Scale v and omega by the same factor when one of them saturates")
 
 #define TEBVS_TRAJECTORY_OPTIONS(X)                                            \
   X(trajectory, trajectory, bool, teb_autosize, true, 0, 1, false,             \
@@ -101,7 +103,20 @@ inline constexpr double kParameterMagnitudeLimit = 1e9;
   /* Its window: the leg's box plus this plus a quarter of the leg [m]. */     \
   X(trajectory, trajectory, double, detour_margin, 2.0, 0.0, 1000.0, false,    \
     "Window of the detour search: the leg's box plus this plus a quarter of "  \
-    "the leg [m]")
+    "the leg [m]")                                                             \
+  /* Closed loop (tebvs simulate, PlanSupervisor in teb/recovery.h): how */    \
+  /* the global path ahead becomes a cycle's problem, teb_local_planner's. */  \
+  X(trajectory, trajectory, double, global_plan_viapoint_sep, -0.1,            \
+    -kParameterMagnitudeLimit, kParameterMagnitudeLimit, false,                \
+    "Closed loop: a via-point every this along the global path ahead; <= 0 "   \
+    "none [m]")                                                                \
+  X(trajectory, trajectory, double, global_plan_prune_distance, 1.0, 0.0,      \
+    kParameterMagnitudeLimit, false,                                           \
+    "Closed loop: the global path is pruned this far behind the robot [m]")    \
+  X(trajectory, trajectory, bool, global_plan_overwrite_orientation, true, 0,  \
+    1, false,                                                                  \
+    "Closed loop: a local goal's heading from the global path's direction "    \
+    "over the next metre (false: the direction of its segment)")
 
 #define TEBVS_OBSTACLE_OPTIONS(X)                                              \
   X(obstacles, obstacles, double, min_obstacle_dist, 0.5, 0.0,                 \
@@ -326,6 +341,51 @@ inline constexpr double kParameterMagnitudeLimit = 1e9;
   X(dwa, dwa, double, footprint_padding, 0.01, 0.0, kParameterMagnitudeLimit,  \
     false, "DWA: rollouts closer than this to an obstacle collide [m]")
 
+// teb_local_planner's recovery group: what its ROS plugin does around the
+// planner each control cycle (PlanSupervisor, teb/recovery.h; tebvs simulate
+// uses it for TEB and TEB-VS), and the divergence check of a plan. The rows
+// marked tebvs are tebvs's own (docs/simulation.md, "Recovery").
+#define TEBVS_RECOVERY_OPTIONS(X)                                              \
+  X(recovery, recovery, bool, shrink_horizon_backup, true, 0, 1, false,        \
+    "Closed loop: halve the local goal's distance after an infeasible plan")   \
+  X(recovery, recovery, double, shrink_horizon_min_duration, 10.0, 0.0,        \
+    kParameterMagnitudeLimit, false,                                           \
+    "Closed loop: keep the shrunk horizon this long after the last "           \
+    "infeasible plan [s]")                                                     \
+  X(recovery, recovery, bool, oscillation_recovery, true, 0, 1, false,         \
+    "Closed loop: detect oscillation and prefer one turning direction")        \
+  X(recovery, recovery, double, oscillation_v_eps, 0.1, 0.0, 1.0, false,       \
+    "Closed loop: oscillating below this mean |v| / max_vel_x")                \
+  X(recovery, recovery, double, oscillation_omega_eps, 0.1, 0.0, 1.0, false,   \
+    "Closed loop: ... and this mean |omega| / max_vel_theta")                  \
+  X(recovery, recovery, double, oscillation_recovery_min_duration, 10.0, 0.0,  \
+    kParameterMagnitudeLimit, false,                                           \
+    "Closed loop: a turning direction is preferred at least this long [s]")    \
+  X(recovery, recovery, double, oscillation_filter_duration, 10.0, 0.0,        \
+    kParameterMagnitudeLimit, true,                                            \
+    "Closed loop: the moving averages of v and omega span this [s]")           \
+  X(recovery, recovery, bool, divergence_detection_enable, false, 0, 1, false, \
+    "A plan whose final chi-squared exceeds the bound is diverged")            \
+  X(recovery, recovery, double, divergence_detection_max_chi_squared, 10.0,    \
+    0.0, kParameterMagnitudeLimit, true,                                       \
+    "Bound of the plan's final chi-squared (sum of squared residuals)")        \
+  /* tebvs: the local goal clear of obstacles (teb/recovery.h). */             \
+  X(recovery, recovery, bool, clear_local_goal, true, 0, 1, false,             \
+    "Closed loop: a local goal the footprint does not clear by "               \
+    "min_obstacle_dist moves back to the farthest clear point of the "         \
+    "window")                                                                  \
+  /* tebvs: after this many infeasible plans in a row, a fresh band along */   \
+  /* a detour that keeps min_obstacle_dist (0: never). */                      \
+  X(recovery, recovery, int, fresh_band_after, 3, 0, 100000, false,            \
+    "Closed loop: infeasible plans in a row before a fresh band along a "      \
+    "clear detour (0: never)")                                                 \
+  /* tebvs: after this many, back off (0: never). */                           \
+  X(recovery, recovery, int, back_off_after, 20, 0, 100000, false,             \
+    "Closed loop: infeasible plans in a row before backing off (0: never)")    \
+  X(recovery, recovery, double, back_off_distance, 0.3, 0.0,                   \
+    kParameterMagnitudeLimit, false,                                           \
+    "Closed loop: how far a back-off reverses [m]")
+
 #define TEBVS_SIMULATION_OPTIONS(X)                                            \
   X(simulation, simulation, double, control_period, 0.1, 0.0,                  \
     kParameterMagnitudeLimit, true, "Simulation: one planning cycle [s]")      \
@@ -341,6 +401,13 @@ inline constexpr double kParameterMagnitudeLimit = 1e9;
   X(simulation, simulation, double, lookahead, 3.0, 0.0,                       \
     kParameterMagnitudeLimit, true,                                            \
     "Simulation: local goal this far along global_path [m]")                   \
+  X(simulation, simulation, double, trans_stopped_vel, 0.1, 0.0,               \
+    kParameterMagnitudeLimit, false,                                           \
+    "Simulation: the goal is reached only with |v| below this [m/s]")          \
+  X(simulation, simulation, double, theta_stopped_vel, 0.1, 0.0,               \
+    kParameterMagnitudeLimit, false,                                           \
+    "Simulation: ... and |omega| below this (free_goal_vel: not needed) "      \
+    "[rad/s]")                                                                 \
   X(simulation, noise, double, v_std, 0.0, 0.0, 10.0, false,                   \
     "Simulation: noise std of the executed velocity [m/s]")                    \
   X(simulation, noise, double, omega_std, 0.0, 0.0, 10.0, false,               \

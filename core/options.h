@@ -92,6 +92,12 @@ struct DwaOptions {
   TEBVS_DWA_OPTIONS(TEBVS_OPTION_FIELD)
 };
 
+// teb_local_planner's recovery group (teb/recovery.h) and the divergence
+// check of a plan.
+struct RecoveryOptions {
+  TEBVS_RECOVERY_OPTIONS(TEBVS_OPTION_FIELD)
+};
+
 // The closed-loop simulation of a scenario (sim/simulator.h).
 struct SimulationOptions {
   TEBVS_SIMULATION_OPTIONS(TEBVS_OPTION_FIELD)
@@ -116,6 +122,7 @@ struct PlannerConfig {
   OptimizationOptions optimization;
   AdmmOptions admm;
   DwaOptions dwa;
+  RecoveryOptions recovery;
   SimulationOptions simulation;  // read from scenarios only
   SolverSettings solver;
 };

@@ -221,7 +221,7 @@ Problem ReadProblem(const json& doc, const std::string& base_dir,
   CheckKeys(root, "",
             {"start", "goal", "initial_path", "via_points", "robot",
              "obstacles", "map", "method", "trajectory", "obstacle_options",
-             "optimization", "admm", "dwa", "solver"});
+             "optimization", "admm", "dwa", "recovery", "solver"});
   Problem p;
   {
     const json& s = Object(Require(root, "start", ""), "/start");
@@ -262,6 +262,9 @@ Problem ReadProblem(const json& doc, const std::string& base_dir,
   if (auto it = root.find("admm"); it != root.end()) ReadAdmm(*it, "/admm", &p);
   if (auto it = root.find("dwa"); it != root.end()) {
     ReadSection(*it, "dwa", "/dwa", {}, &p.config);
+  }
+  if (auto it = root.find("recovery"); it != root.end()) {
+    ReadSection(*it, "recovery", "/recovery", {}, &p.config);
   }
   if (auto it = root.find("solver"); it != root.end()) {
     ReadSection(*it, "solver", "/solver", {}, &p.config);

@@ -6,13 +6,17 @@
 #include "collision/scene.h"
 #include "sim/dwa.h"
 #include "teb/planner.h"
+#include "teb/recovery.h"
 
 namespace tebvs {
 namespace {
 
 // Classic TEB or TEB-VS through teb/planner.h. The band (and TEB-VS's
 // multipliers) persist in the Planner between cycles; a failed or infeasible
-// plan stops the robot and resets the band, as teb_local_planner does.
+// plan stops the robot and resets the band, as teb_local_planner does. The
+// cycle's problem comes from the PlanSupervisor (teb/recovery.h): local goal
+// clear of obstacles, via-points, shrinking horizon, fresh band, back-off,
+// oscillation recovery.
 class TebLocalPlanner final : public LocalPlanner {
  public:
   TebLocalPlanner(const Problem& world, Method method)
@@ -22,7 +26,10 @@ class TebLocalPlanner final : public LocalPlanner {
     problem_.method = method;
   }
   const char* name() const override { return MethodName(problem_.method); }
-  void Reset() override { planner_.Reset(); }
+  void Reset() override {
+    planner_.Reset();
+    supervisor_.Reset();
+  }
   const Problem* last_problem() const override { return &problem_; }
 
   StatusOr<PlannerOutput> Compute(const PlannerInput& in) override {
@@ -45,9 +52,30 @@ class TebLocalPlanner final : public LocalPlanner {
       for (size_t k = 0; k < o.vertices.size(); ++k)
         moved.vertices[k] = {o.vertices[k].x + d.x, o.vertices[k].y + d.y};
     }
+    StatusOr<std::shared_ptr<const CollisionScene>> scene =
+        planner_.SceneFor(problem_);
+    if (!scene.ok()) return scene.status();
+    PlanWindow window;
+    window.state = in.state;
+    window.goal = in.goal;
+    window.final_goal = in.final_goal;
+    window.path = in.path;
+    window.time = in.time;
+    const PlanSupervisor::Prepared prepared =
+        supervisor_.Prepare(window, scene->get(), &problem_);
+    PlannerOutput out;
+    out.recovery = prepared.actions;
+    if (prepared.command) {  // backing off: no plan
+      out.command = *prepared.command;
+      out.status = PlanStatus::kInfeasible;
+      out.message = "backing off (recovery)";
+      if (prepared.fresh_band) planner_.Reset();
+      supervisor_.Record(true, out.command, in.time, problem_.config);
+      return out;
+    }
+    if (prepared.fresh_band) planner_.Reset();
     StatusOr<Result> r = planner_.Plan(problem_);
     if (!r.ok()) return r.status();
-    PlannerOutput out;
     out.status = r->status;
     out.iterations = r->stats.ceres_iterations;
     out.clearance_excess_at_poses = r->violations.clearance_at_poses;
@@ -56,14 +84,17 @@ class TebLocalPlanner final : public LocalPlanner {
       out.ok = false;
       out.message = r->message.empty() ? PlanStatusName(r->status) : r->message;
       planner_.Reset();
+      supervisor_.Record(false, out.command, in.time, problem_.config);
       return out;
     }
     out.command = r->command;
+    supervisor_.Record(true, out.command, in.time, problem_.config);
     return out;
   }
 
  private:
   Planner planner_;
+  PlanSupervisor supervisor_;
   Problem problem_;  // the world with this cycle's start and goal
   std::vector<Obstacle> world_obstacles_;
 };

@@ -40,6 +40,9 @@ struct PlannerOutput {
   // TEB: the plan's violations.clearance_at_poses (metres inside
   // min_obstacle_dist at its poses); -1: not a TEB plan (DWA).
   double clearance_excess_at_poses = -1.0;
+  // TEB and TEB-VS: the recovery actions of the cycle (RecoveryAction bits,
+  // teb/recovery.h; RecoveryActionsName); 0 for none and for DWA.
+  int recovery = 0;
 };
 
 class LocalPlanner {

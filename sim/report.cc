@@ -12,6 +12,7 @@
 #include "collision/scene.h"
 #include "core/footprint.h"
 #include "sim/svg.h"
+#include "teb/recovery.h"
 
 namespace tebvs {
 namespace {
@@ -388,8 +389,12 @@ const TraceColumn kTraceColumns[] = {
      [](const TraceSample& s) {
        return s.has_command ? std::to_string(s.obstacles_seen) : std::string();
      }},
-    {"localization_error", [](const TraceSample& s) {
+    {"localization_error",
+     [](const TraceSample& s) {
        return s.has_command ? Fmt("%.6f", s.localization_error) : std::string();
+     }},
+    {"recovery", [](const TraceSample& s) {
+       return s.has_command ? RecoveryActionsName(s.recovery) : std::string();
      }}};
 
 }  // namespace

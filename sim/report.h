@@ -50,7 +50,8 @@ std::string ReportMarkdown(const Scenario& scenario,
                            const std::vector<RunResult>& runs);
 // One row per sample: t, x, y, theta, v, vy, omega (executed), v_cmd,
 // vy_cmd, omega_cmd, planning_ms, phase, clearance, plan_ok, plan_status,
-// plan_poses, plan_iterations, plan_clearance_excess.
+// plan_poses, plan_iterations, plan_clearance_excess, obstacles_seen,
+// localization_error, recovery (RecoveryActionsName, teb/recovery.h).
 std::string TraceCsv(const RunResult& run);
 // The paths of all runs (the first seed of each planner bold with time marks,
 // other seeds thin) over the obstacles, the map (unknown cells too), moving

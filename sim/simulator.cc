@@ -105,8 +105,13 @@ TimeStats TimesOf(const std::vector<double>& values) {
 }
 
 PathFollower::PathFollower(std::vector<Vec2> path, const GoalState& goal,
-                           double lookahead)
-    : path_(std::move(path)), goal_(goal), lookahead_(lookahead) {
+                           double lookahead, double prune_distance,
+                           bool overwrite_orientation)
+    : path_(std::move(path)),
+      goal_(goal),
+      lookahead_(lookahead),
+      prune_distance_(prune_distance),
+      overwrite_orientation_(overwrite_orientation) {
   const Vec2 g = goal.pose.position();
   if (!path_.empty() &&
       std::hypot(path_.back().x - g.x, path_.back().y - g.y) > 1e-9) {
@@ -127,27 +132,32 @@ void PathFollower::Target(const Pose2& p, PlannerInput* in) {
     in->path.clear();
     return;
   }
-  // Progress: the nearest projection within [progress, progress + 2
-  // lookahead] of arc length, never moving backwards.
+  // Progress: the nearest projection within [progress - prune_distance,
+  // progress + 2 lookahead] of arc length (the path behind that is pruned).
   const double total = s_.back();
   const double window = progress_ + 2.0 * lookahead_;
+  const double from = std::max(0.0, progress_ - prune_distance_);
   double best_d = std::numeric_limits<double>::infinity();
   double best_s = progress_;
   for (size_t i = 0; i + 1 < path_.size(); ++i) {
-    if (s_[i + 1] < progress_) continue;
+    if (s_[i + 1] < from) continue;
     if (s_[i] > window) break;
     using geometry_internal::P2;
-    const P2<double> a{path_[i].x, path_[i].y};
+    // The part of the segment at or after `from`.
+    const double len = s_[i + 1] - s_[i];
+    const double u0 = len > 0 && s_[i] < from ? (from - s_[i]) / len : 0.0;
+    const P2<double> a{path_[i].x + u0 * (path_[i + 1].x - path_[i].x),
+                       path_[i].y + u0 * (path_[i + 1].y - path_[i].y)};
     P2<double> q;
     const double d = std::sqrt(geometry_internal::SegmentDistance2(
         P2<double>{here.x, here.y}, a,
         P2<double>{path_[i + 1].x, path_[i + 1].y}, &q));
-    if (d < best_d) {
+    if (d < best_d - 1e-12) {
       best_d = d;
-      best_s = s_[i] + std::hypot(q.x - a.x, q.y - a.y);
+      best_s = std::max(s_[i], from) + std::hypot(q.x - a.x, q.y - a.y);
     }
   }
-  progress_ = std::max(progress_, best_s);
+  progress_ = prune_distance_ > 0 ? best_s : std::max(progress_, best_s);
   const double target = progress_ + lookahead_;
   in->path.assign(1, here);
   if (target >= total) {
@@ -168,7 +178,27 @@ void PathFollower::Target(const Pose2& p, PlannerInput* in) {
   const double u = len > 0 ? (target - s_[k]) / len : 0.0;
   const Vec2 point{a.x + u * (b.x - a.x), a.y + u * (b.y - a.y)};
   in->path.push_back(point);
-  in->goal.pose = Pose2(point.x, point.y, std::atan2(b.y - a.y, b.x - a.x));
+  double heading = std::atan2(b.y - a.y, b.x - a.x);
+  if (overwrite_orientation_) {
+    // teb_local_planner's estimateLocalGoalOrientation: the mean direction
+    // of the next poses of a dense plan (three, about 0.1 m), the goal's
+    // heading near the end.
+    if (target + 0.1 >= total) {
+      heading = goal_.pose.theta();
+    } else {
+      double sx = 0.0, sy = 0.0;
+      for (double ds : {0.0, 0.05, 0.1}) {
+        size_t j = k;
+        while (j + 2 < path_.size() && s_[j + 1] <= target + ds) ++j;
+        const double dir = std::atan2(path_[j + 1].y - path_[j].y,
+                                      path_[j + 1].x - path_[j].x);
+        sx += std::cos(dir);
+        sy += std::sin(dir);
+      }
+      heading = std::atan2(sy, sx);
+    }
+  }
+  in->goal.pose = Pose2(point.x, point.y, heading);
   in->goal.v = 0.0;
   in->final_goal = false;
 }
@@ -227,9 +257,19 @@ StatusOr<std::unique_ptr<Rig>> MakeRig(const Problem& world, int64_t seed,
   return rig;
 }
 
-// Within the goal tolerances of `goal`.
-bool AtGoal(const Pose2& p, const Pose2& goal, const SimulationOptions& sim) {
-  return std::hypot(goal.x() - p.x(), goal.y() - p.y()) <=
+// Within the goal tolerances of `goal` and, unless free_goal_vel,
+// stopped: |v|, |vy| below trans_stopped_vel and |omega| below
+// theta_stopped_vel (teb_local_planner's goal test).
+bool AtGoal(const TraceSample& s, const Pose2& goal,
+            const PlannerConfig& config) {
+  const SimulationOptions& sim = config.simulation;
+  const Pose2& p = s.pose;
+  const bool stopped = config.trajectory.free_goal_vel ||
+                       (std::abs(s.v) < sim.trans_stopped_vel &&
+                        std::abs(s.vy) < sim.trans_stopped_vel &&
+                        std::abs(s.omega) < sim.theta_stopped_vel);
+  return stopped &&
+         std::hypot(goal.x() - p.x(), goal.y() - p.y()) <=
              sim.xy_goal_tolerance &&
          std::abs(NormalizeAngle(goal.theta() - p.theta())) <=
              sim.yaw_goal_tolerance;
@@ -311,6 +351,7 @@ Status Plan(LocalPlanner* planner, Rig* rig, PathFollower* follower,
   s->plan_poses = static_cast<int>(out->plan.size());
   s->plan_iterations = out->iterations;
   s->plan_clearance_excess = out->clearance_excess_at_poses;
+  s->recovery = out->recovery;
   s->phase = PhaseOf(s->command, phase_radius);
   return Status();
 }
@@ -335,7 +376,10 @@ StatusOr<RunResult> Simulate(
   const std::shared_ptr<const CollisionScene>& scene = (*rig)->scene;
   const Footprint& footprint = (*rig)->footprint;
   SimRobot& robot = (*rig)->robot;
-  PathFollower follower(scenario.global_path, world.goal, sim.lookahead);
+  PathFollower follower(
+      scenario.global_path, world.goal, sim.lookahead,
+      world.config.trajectory.global_plan_prune_distance,
+      world.config.trajectory.global_plan_overwrite_orientation);
 
   RunResult run;
   run.planner = planner->name();
@@ -361,7 +405,7 @@ StatusOr<RunResult> Simulate(
     m.time = t;
     if (colliding && sim.stop_on_collision) {
       m.outcome = Outcome::kCollision;
-    } else if (AtGoal(s.pose, goal, sim)) {
+    } else if (AtGoal(s, goal, world.config)) {
       m.outcome = Outcome::kReached;
       m.reached = m.collisions == 0;
       if (!m.reached) m.outcome = Outcome::kCollision;
@@ -418,8 +462,10 @@ StatusOr<LoopStats> SimulateLoop(
   const GoalState ends[2] = {world.goal, back};
   std::vector<Vec2> paths[2] = {scenario.global_path, scenario.global_path};
   std::reverse(paths[1].begin(), paths[1].end());
-  auto follower =
-      std::make_unique<PathFollower>(paths[0], ends[0], sim.lookahead);
+  const TrajectoryOptions& tr = world.config.trajectory;
+  auto follower = std::make_unique<PathFollower>(
+      paths[0], ends[0], sim.lookahead, tr.global_plan_prune_distance,
+      tr.global_plan_overwrite_orientation);
   LoopStats stats;
   bool in_collision = false;
   for (int cycle = 0; cycle < cycles; ++cycle) {
@@ -428,10 +474,11 @@ StatusOr<LoopStats> SimulateLoop(
     const bool colliding = s.clearance < 0.0;
     if (colliding && !in_collision) ++stats.collisions;
     in_collision = colliding;
-    if (AtGoal(s.pose, ends[stats.legs % 2].pose, sim)) {
+    if (AtGoal(s, ends[stats.legs % 2].pose, world.config)) {
       ++stats.legs;
       follower = std::make_unique<PathFollower>(
-          paths[stats.legs % 2], ends[stats.legs % 2], sim.lookahead);
+          paths[stats.legs % 2], ends[stats.legs % 2], sim.lookahead,
+          tr.global_plan_prune_distance, tr.global_plan_overwrite_orientation);
     }
     if (Status st =
             Plan(planner, rig->get(), follower.get(), sim.phase_radius, &s);

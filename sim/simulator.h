@@ -32,12 +32,17 @@ MotionPhase PhaseOf(const VelocityCommand& command, double phase_radius);
 
 // The local goal on a global path: the point `lookahead` metres of arc length
 // ahead of the robot's progress (the nearest path point, searched forward from
-// the last progress so that a path passing near itself is not skipped), its
-// heading the path's direction there; the final goal once the path ends within
-// the lookahead. Without a path the goal is the target.
+// `prune_distance` metres of arc length behind the last progress, so that a
+// path passing near itself is not skipped and a robot that backed off finds
+// itself again: teb_local_planner's global_plan_prune_distance), its heading
+// the path's direction there (with `overwrite_orientation`, the mean
+// direction over the next 0.1 m, and the goal's heading within 0.1 m of the
+// path's end: global_plan_overwrite_orientation); the final goal once the path
+// ends within the lookahead. Without a path the goal is the target.
 class PathFollower {
  public:
-  PathFollower(std::vector<Vec2> path, const GoalState& goal, double lookahead);
+  PathFollower(std::vector<Vec2> path, const GoalState& goal, double lookahead,
+               double prune_distance = 0.0, bool overwrite_orientation = false);
   // Sets input->goal, ->final_goal and ->path for a robot at `p`.
   void Target(const Pose2& p, PlannerInput* input);
 
@@ -46,6 +51,8 @@ class PathFollower {
   std::vector<double> s_;  // arc length at each vertex
   GoalState goal_;
   double lookahead_;
+  double prune_distance_;
+  bool overwrite_orientation_;
   double progress_ = 0.0;  // arc length of the robot's projection
 };
 
@@ -62,6 +69,7 @@ struct TraceSample {
   int plan_poses = 0;                   // poses of the planned trajectory
   int plan_iterations = 0;              // PlannerOutput::iterations
   double plan_clearance_excess = -1.0;  // PlannerOutput::clearance_excess_...
+  int recovery = 0;                     // PlannerOutput::recovery
   // Obstacles the planner was given: the world's (map cells aside), or with
   // perception the perceived ones (sim/perception.h).
   int obstacles_seen = 0;

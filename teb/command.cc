@@ -36,6 +36,24 @@ VelocityCommand ExtractCommand(const Band& band, const PlannerConfig& config) {
 }
 
 VelocityCommand SaturateCommand(VelocityCommand cmd, const RobotOptions& r) {
+  if (r.use_proportional_saturation) {
+    // teb_local_planner's saturateVelocity: one ratio for all, the smallest
+    // (the path's curvature kept).
+    auto ratio = [](double value, double lo, double hi) {
+      if (value > hi && value > 0) return hi / value;
+      if (value < -lo && value < 0) return -lo / value;
+      return 1.0;
+    };
+    double k = std::min(ratio(cmd.v, r.max_vel_x_backwards, r.max_vel_x),
+                        ratio(cmd.omega, r.max_vel_theta, r.max_vel_theta));
+    if (r.kinematics == Kinematics::kOmni)
+      k = std::min(k, ratio(cmd.vy, r.max_vel_y, r.max_vel_y));
+    if (std::isfinite(k)) {
+      cmd.v *= k;
+      cmd.vy *= k;
+      cmd.omega *= k;
+    }
+  }
   cmd.v = std::clamp(cmd.v, -r.max_vel_x_backwards, r.max_vel_x);
   cmd.omega = std::clamp(cmd.omega, -r.max_vel_theta, r.max_vel_theta);
   if (r.kinematics == Kinematics::kOmni) {

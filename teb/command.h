@@ -17,7 +17,9 @@ VelocityCommand ExtractCommand(const Band& band, const PlannerConfig& config);
 // omega to
 // [-max_vel_theta, max_vel_theta]; omni: (v, vy) scaled into max_vel_trans.
 // Car-like: the steering angle atan(wheelbase / R) with R = v / omega held >=
-// min_turning_radius.
+// min_turning_radius. With use_proportional_saturation, v, vy and omega are
+// first scaled by one factor, the smallest that brings each within its limit
+// (teb_local_planner's), so the command keeps its turning radius.
 VelocityCommand SaturateCommand(VelocityCommand cmd, const RobotOptions& robot);
 
 // Makes result->command safe to send (Planner::Plan calls it last): keeps the

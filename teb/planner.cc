@@ -24,6 +24,7 @@
 #include "core/validate.h"
 #include "teb/command.h"
 #include "teb/detour.h"
+#include "teb/recovery.h"
 #include "teb/round_solver.h"
 #include "teb/round_solvers.h"
 #include "teb/teb_problem.h"
@@ -67,6 +68,12 @@ Planner& Planner::operator=(Planner&&) noexcept = default;
 void Planner::Reset() { impl_->band = Band(); }
 const Band& Planner::band() const { return impl_->band; }
 std::shared_ptr<const CollisionScene> Planner::scene() const {
+  return impl_->scene;
+}
+
+StatusOr<std::shared_ptr<const CollisionScene>> Planner::SceneFor(
+    const Problem& problem) {
+  if (Status s = impl_->UpdateScene(problem); !s.ok()) return s;
   return impl_->scene;
 }
 
@@ -573,6 +580,18 @@ StatusOr<Result> Planner::Plan(const Problem& p) {
     const double check_time =
         budget > 0 ? std::max(0.1 * budget, budget - elapsed()) : 0.0;
     CheckClearance(*scene, footprint, band, cfg, check_time, &result);
+  }
+  if (PlanDiverged(result, cfg.recovery) &&
+      result.status != PlanStatus::kFailed) {
+    // teb_local_planner's hasDiverged: not a plan to follow.
+    double cost = 0.0;
+    for (const auto& [family, c] : result.stats.cost) cost += c;
+    result.feasible = false;
+    result.status = PlanStatus::kInfeasible;
+    result.message =
+        "the plan diverged: chi-squared " + FormatNumber(2.0 * cost) +
+        " > divergence_detection_max_chi_squared " +
+        FormatNumber(cfg.recovery.divergence_detection_max_chi_squared);
   }
   result.stats.solve_time_ms = 1e3 * elapsed();
   if (result.status == PlanStatus::kFailed) Reset();  // start afresh next time

@@ -46,6 +46,12 @@ class Planner {
   // include_dynamic_obstacles and unknown_is_occupied stay the same: a map is
   // read once, not every control cycle.
   std::shared_ptr<const CollisionScene> scene() const;
+  // The collision scene of `problem`'s obstacles and map as the next Plan()
+  // of it will use it (built now and kept, under the rule of scene()), for a
+  // caller that checks its goal before planning (PlanSupervisor,
+  // teb/recovery.h). Null without obstacles; an error for an invalid map.
+  StatusOr<std::shared_ptr<const CollisionScene>> SceneFor(
+      const Problem& problem);
 
  private:
   struct Impl;

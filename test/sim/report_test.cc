@@ -9,6 +9,7 @@
 
 #include "sim/scenario_json.h"
 #include "sim/svg.h"
+#include "teb/recovery.h"
 #include "test/svg_elements.h"
 
 namespace tebvs {
@@ -111,6 +112,7 @@ TEST(ReportTest, CsvTraceOneRowPerSample) {
   RunResult r = MakeRun("teb", 1, Outcome::kReached, 1.0, {0.0, 0.5});
   r.trace.back().has_command = false;
   r.trace.front().plan_clearance_excess = 0.0125;
+  r.trace.front().recovery = kRecoveryClearGoal | kRecoveryFreshBand;
   r.trace.back().plan_clearance_excess = 0.5;  // no command: not written
   const std::string csv = TraceCsv(r);
   std::istringstream in(csv);
@@ -121,9 +123,11 @@ TEST(ReportTest, CsvTraceOneRowPerSample) {
   EXPECT_EQ(lines[0],
             "t,x,y,theta,v,vy,omega,v_cmd,vy_cmd,omega_cmd,planning_ms,phase,"
             "clearance,plan_ok,plan_status,plan_poses,plan_iterations,"
-            "plan_clearance_excess,obstacles_seen,localization_error");
+            "plan_clearance_excess,obstacles_seen,localization_error,"
+            "recovery");
   EXPECT_EQ(lines[1].rfind("0.000,0.000000,0.000000,0.000000,", 0), 0u);
-  EXPECT_NE(lines[1].find(",linear,0.000000,1,converged,0,0,0.0125,0,0.000000"),
+  EXPECT_NE(lines[1].find(",linear,0.000000,1,converged,0,0,0.0125,0,0.000000,"
+                          "clear_goal+fresh_band"),
             std::string::npos);
   EXPECT_EQ(lines[2].back(), ',');  // the final state has no plan
   EXPECT_NE(lines[2].find(",end,"), std::string::npos);

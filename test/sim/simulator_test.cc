@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "sim/scenario_json.h"
+#include "teb/recovery.h"
 
 namespace tebvs {
 namespace {
@@ -140,6 +141,8 @@ TEST(PathFollowerTest, HeadingAndCornersOfAPolyline) {
 
 TEST(SimulateTest, ReachesTheGoalDrivingStraight) {
   Scenario sc = Corridor();
+  // The fixed command never stops: the goal counts at speed.
+  sc.problem.config.simulation.trans_stopped_vel = 1.0;
   FixedPlanner p({0.5, 0, 0, 0});
   const RunResult r = Simulate(sc, &p, 1).value();
   EXPECT_EQ(r.metrics.outcome, Outcome::kReached);
@@ -328,18 +331,52 @@ TEST(SimulateTest, CrossingMovingObstacleNoCollision) {
   }
 }
 
+// The closed-loop recoveries (teb/recovery.h) off.
+void NoRecovery(Scenario* sc) {
+  RecoveryOptions& r = sc->problem.config.recovery;
+  r.clear_local_goal = false;
+  r.shrink_horizon_backup = false;
+  r.fresh_band_after = 0;
+  r.back_off_after = 0;
+  r.oscillation_recovery = false;
+}
+
 // examples/blocked_path_scenario.json: the global path runs through a circle.
 // A cold band starts along the detour search's path round it (teb/detour.h);
 // with the search off the band stayed in front of the circle, every plan
-// infeasible, until the run timed out.
+// infeasible, until the run timed out. With the search off the recoveries
+// still get it round (the local goal moved clear of the circle).
 TEST(SimulateTest, GlobalPathThroughAnObstacle) {
   Scenario sc = Example("blocked_path_scenario.json");
   ReachedByTebAndTebVs(sc);
   sc.problem.config.trajectory.detour_search = false;
   sc.problem.config.simulation.max_time = 20.0;
+  EXPECT_EQ(Simulate(sc, "teb", sc.seed).value().metrics.outcome,
+            Outcome::kReached);
+  NoRecovery(&sc);
   const RunResult stuck = Simulate(sc, "teb", sc.seed).value();
   EXPECT_EQ(stuck.metrics.outcome, Outcome::kTimeout);
   EXPECT_LT(stuck.metrics.path_length, 1.0);
+}
+
+// examples/corner_graze_scenario.json: a global path 0.045 m from a box
+// corner puts the look-ahead local goal inside the inflated box; every plan
+// to it was infeasible and the robot stood until the time-out. The local goal
+// moved back to where the footprint clears the box gets both planners past.
+TEST(SimulateTest, GlobalPathGrazingABoxCorner) {
+  Scenario sc = Example("corner_graze_scenario.json");
+  for (const RunResult& r : ReachedByTebAndTebVs(sc)) {
+    int cleared = 0;
+    for (const TraceSample& s : r.trace)
+      cleared += (s.recovery & kRecoveryClearGoal) != 0;
+    EXPECT_GT(cleared, 0) << r.planner << ": the trace reports it";
+  }
+  NoRecovery(&sc);
+  for (const char* planner : {"teb", "teb_vs"}) {
+    const RunResult stuck = Simulate(sc, planner, sc.seed).value();
+    EXPECT_EQ(stuck.metrics.outcome, Outcome::kTimeout) << planner;
+    EXPECT_GT(stuck.metrics.failed_plans, stuck.metrics.cycles / 2) << planner;
+  }
 }
 
 // Two simulations (TEB-VS and DWA, each with its own planner and robot) in

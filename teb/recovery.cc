@@ -1,0 +1,315 @@
+#include "teb/recovery.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "collision/scene.h"
+#include "core/footprint.h"
+#include "teb/detour.h"
+
+namespace tebvs {
+
+std::string RecoveryActionsName(int actions) {
+  static constexpr const char* kNames[] = {
+      "clear_goal", "shrink_horizon", "fresh_band", "back_off", "oscillation"};
+  std::string out;
+  for (int i = 0; i < 5; ++i) {
+    if ((actions & (1 << i)) == 0) continue;
+    if (!out.empty()) out += '+';
+    out += kNames[i];
+  }
+  return out;
+}
+
+double PathLength(const std::vector<Vec2>& path) {
+  double s = 0.0;
+  for (size_t i = 1; i < path.size(); ++i)
+    s += std::hypot(path[i].x - path[i - 1].x, path[i].y - path[i - 1].y);
+  return s;
+}
+
+std::vector<Vec2> CutPath(const std::vector<Vec2>& path, double s,
+                          double* heading) {
+  std::vector<Vec2> out;
+  if (path.empty()) return out;
+  out.push_back(path[0]);
+  double at = 0.0;
+  double dir = 0.0;
+  for (size_t i = 1; i < path.size(); ++i) {
+    const Vec2 a = path[i - 1], b = path[i];
+    const double len = std::hypot(b.x - a.x, b.y - a.y);
+    if (len > 0.0) dir = std::atan2(b.y - a.y, b.x - a.x);
+    if (at + len >= s) {
+      const double u = len > 0.0 ? std::clamp((s - at) / len, 0.0, 1.0) : 1.0;
+      out.push_back({a.x + u * (b.x - a.x), a.y + u * (b.y - a.y)});
+      if (heading != nullptr) *heading = dir;
+      return out;
+    }
+    out.push_back(b);
+    at += len;
+  }
+  if (heading != nullptr) *heading = dir;
+  return out;
+}
+
+std::vector<Vec2> ViaPointsAlong(const std::vector<Vec2>& path,
+                                 double separation) {
+  std::vector<Vec2> out;
+  if (!(separation > 0.0) || path.size() < 2) return out;
+  const double total = PathLength(path);
+  // Bounded like the problem's via-points (ProblemLimits).
+  for (double s = separation; s < total - 1e-9 && out.size() < 1000;
+       s += separation) {
+    out.push_back(CutPath(path, s, nullptr).back());
+  }
+  return out;
+}
+
+std::optional<double> FarthestClearPoint(const CollisionScene& scene,
+                                         const FootprintSpec& footprint_spec,
+                                         const std::vector<Vec2>& path,
+                                         double min_dist, double time,
+                                         double step) {
+  const double total = PathLength(path);
+  if (path.size() < 2 || !(total > 0.0) || !(step > 0.0)) return std::nullopt;
+  const Footprint footprint = Footprint::From(footprint_spec);
+  const int n = static_cast<int>(std::min(std::ceil(total / step), 1e5));
+  for (int k = n; k >= 1; --k) {
+    const double s = std::min(total, k * step);
+    double heading = 0.0;
+    const Vec2 p = CutPath(path, s, &heading).back();
+    if (scene.Clearance(footprint, Pose2(p.x, p.y, heading), time).distance >=
+        min_dist)
+      return s;
+  }
+  return std::nullopt;
+}
+
+bool PlanDiverged(const Result& result, const RecoveryOptions& options) {
+  if (!options.divergence_detection_enable) return false;
+  double cost = 0.0;
+  for (const auto& [family, c] : result.stats.cost) cost += c;
+  // g2o's chi2 is the sum of squared residuals, twice Ceres's cost.
+  return 2.0 * cost > options.divergence_detection_max_chi_squared;
+}
+
+void OscillationDetector::Add(double time, double v, double omega,
+                              const RobotOptions& robot,
+                              const RecoveryOptions& options) {
+  // teb_local_planner normalizes by the limits; a car-like robot's angular
+  // limit is at least what its turning radius allows at full speed.
+  const double v_max = v >= 0 ? robot.max_vel_x : robot.max_vel_x_backwards;
+  double omega_max = robot.max_vel_theta;
+  if (robot.min_turning_radius > 0 && v_max > 0)
+    omega_max = std::max(omega_max, v_max / robot.min_turning_radius);
+  if (v_max > 0) v /= v_max;
+  if (omega_max > 0) omega /= omega_max;
+  samples_.push_back({time, v, omega});
+  const double span = options.oscillation_filter_duration;
+  while (!samples_.empty() && samples_.front().t <= time - span)
+    samples_.pop_front();
+  oscillating_ = false;
+  if (samples_.empty() || time - samples_.front().t < 0.5 * span) return;
+  double v_mean = 0.0, omega_mean = 0.0;
+  int crossings = 0;
+  auto sign = [](double x) { return x > 0 ? 1 : (x < 0 ? -1 : 0); };
+  for (size_t i = 0; i < samples_.size(); ++i) {
+    v_mean += samples_[i].v;
+    omega_mean += samples_[i].omega;
+    if (i > 0 && sign(samples_[i].omega) != sign(samples_[i - 1].omega))
+      ++crossings;
+  }
+  v_mean /= samples_.size();
+  omega_mean /= samples_.size();
+  oscillating_ = std::abs(v_mean) < options.oscillation_v_eps &&
+                 std::abs(omega_mean) < options.oscillation_omega_eps &&
+                 crossings > 1;
+}
+
+void PlanSupervisor::Reset() { *this = PlanSupervisor(); }
+
+namespace {
+
+// Whether the footprint clears `scene` along the straight way from `from`
+// `distance` metres backwards (heading kept), at `time`.
+bool BackClear(const CollisionScene& scene, const Footprint& footprint,
+               const Pose2& from, double distance, double time) {
+  const int n = std::max(1, static_cast<int>(std::ceil(distance / 0.05)));
+  for (int k = 1; k <= n; ++k) {
+    const double d = distance * k / n;
+    const Pose2 p(from.x() - d * std::cos(from.theta()),
+                  from.y() - d * std::sin(from.theta()), from.theta());
+    if (scene.Clearance(footprint, p, time).distance <= 0.0) return false;
+  }
+  return true;
+}
+
+// The window with each leg a static obstacle blocks routed round it, keeping
+// as close to min_obstacle_dist as the ends allow.
+std::vector<Vec2> ClearDetour(const CollisionScene& scene,
+                              const Footprint& footprint,
+                              const std::vector<Vec2>& path, double time,
+                              const PlannerConfig& cfg) {
+  DetourOptions d;
+  d.resolution = cfg.trajectory.detour_resolution;
+  d.margin = cfg.trajectory.detour_margin;
+  const double inscribed = InscribedRadius(footprint);
+  // A centre closer than this to an obstacle leaves the footprint less than
+  // min_obstacle_dist: the ends must be outside it, or there is no path.
+  double ends = std::numeric_limits<double>::infinity();
+  for (const Vec2& p : {path.front(), path.back()}) {
+    const double c =
+        scene.Clearance(footprint, Pose2(p.x, p.y, 0.0), time).distance;
+    ends = std::min(ends, c + inscribed);
+  }
+  d.blocked =
+      std::clamp(footprint.bounding_radius + cfg.obstacles.min_obstacle_dist,
+                 inscribed, std::max(inscribed, ends - 1e-3));
+  d.wanted = std::max(d.blocked, footprint.bounding_radius +
+                                     cfg.obstacles.min_obstacle_dist +
+                                     cfg.obstacles.inflation_dist * 0.5);
+  return RouteAround(scene, path, d);
+}
+
+}  // namespace
+
+PlanSupervisor::Prepared PlanSupervisor::Prepare(const PlanWindow& window,
+                                                 const CollisionScene* scene,
+                                                 Problem* problem) {
+  const PlannerConfig& cfg = problem->config;
+  const RecoveryOptions& rc = cfg.recovery;
+  Prepared out;
+  measured_omega_ = window.state.omega;
+  problem->start = window.state;
+  problem->goal = window.goal;
+  std::vector<Vec2> path = window.path;
+  if (path.size() < 2)
+    path = {window.state.pose.position(), window.goal.pose.position()};
+  path.front() = window.state.pose.position();
+  const bool empty_scene = scene == nullptr || scene->empty();
+  const Footprint footprint = Footprint::From(cfg.robot.footprint);
+
+  // Backing off: the command, no plan.
+  if (window.time < back_off_until_) {
+    out.actions |= kRecoveryBackOff;
+    out.command = back_off_command_;
+    problem->initial_path = path;
+    return out;
+  }
+  if (rc.back_off_after > 0 && infeasible_in_row_ >= rc.back_off_after &&
+      !empty_scene) {
+    const double speed =
+        std::min(cfg.robot.max_vel_x_backwards, cfg.robot.max_vel_x);
+    infeasible_in_row_ = 0;
+    if (speed > 0 && rc.back_off_distance > 0 &&
+        BackClear(*scene, footprint, window.state.pose, rc.back_off_distance,
+                  window.time)) {
+      back_off_command_ = VelocityCommand(-speed, 0.0, 0.0);
+      back_off_until_ = window.time + rc.back_off_distance / speed;
+      out.actions |= kRecoveryBackOff;
+      out.command = back_off_command_;
+      out.fresh_band = true;
+      problem->initial_path = path;
+      return out;
+    }
+  }
+
+  bool moved = false;  // the goal is not the window's end any more
+  double heading = window.goal.pose.theta();
+  // The shrinking horizon (teb_local_planner: not once the goal is the
+  // final one, its orientation could change).
+  if (rc.shrink_horizon_backup && !window.final_goal &&
+      (infeasible_in_row_ > 0 ||
+       window.time - last_infeasible_ < rc.shrink_horizon_min_duration)) {
+    const double total = PathLength(path);
+    if (total > 0) {
+      path = CutPath(path, 0.5 * total, &heading);
+      moved = true;
+      out.actions |= kRecoveryShrinkHorizon;
+    }
+  }
+  // The local goal clear of obstacles.
+  if (rc.clear_local_goal && !window.final_goal && !empty_scene) {
+    const double total = PathLength(path);
+    const double step = std::max(0.02, cfg.trajectory.detour_resolution);
+    std::optional<double> s =
+        FarthestClearPoint(*scene, cfg.robot.footprint, path,
+                           cfg.obstacles.min_obstacle_dist, window.time, step);
+    if (s && *s < total - 1e-9) {
+      path = CutPath(path, *s, &heading);
+      moved = true;
+      out.actions |= kRecoveryClearGoal;
+    }
+  }
+  if (moved) {
+    problem->goal.pose = Pose2(path.back().x, path.back().y, heading);
+    problem->goal.v = 0.0;
+  }
+  // A fresh band along a clear detour.
+  if (rc.fresh_band_after > 0 && infeasible_in_row_ > 0 &&
+      infeasible_in_row_ % rc.fresh_band_after == 0 && !empty_scene) {
+    path = ClearDetour(*scene, footprint, path, window.time, cfg);
+    out.fresh_band = true;
+    out.actions |= kRecoveryFreshBand;
+  }
+  // The oscillation recovery's preferred side: a fresh band whose path
+  // starts towards it, once per preference.
+  if (preferred_rotation_ != 0) {
+    out.preferred_rotation = preferred_rotation_;
+    out.actions |= kRecoveryOscillation;
+    if (!preference_applied_) {
+      preference_applied_ = true;
+      const Pose2& r = window.state.pose;
+      const double side = r.theta() + preferred_rotation_ * 0.5 * kPi;
+      const double reach = std::min(
+          0.5, 0.5 * std::hypot(path.back().x - r.x(), path.back().y - r.y()));
+      const Vec2 p{r.x() + reach * (std::cos(r.theta()) + std::cos(side)),
+                   r.y() + reach * (std::sin(r.theta()) + std::sin(side))};
+      const bool clear =
+          empty_scene ||
+          scene->Clearance(footprint, Pose2(p.x, p.y, side), window.time)
+                  .distance > 0.0;
+      if (clear && reach > 0) {
+        path.insert(path.begin() + 1, p);
+        out.fresh_band = true;
+      }
+    }
+  }
+  problem->via_points =
+      ViaPointsAlong(path, cfg.trajectory.global_plan_viapoint_sep);
+  // No window given and still the straight line: none, as given.
+  if (window.path.size() < 2 && path.size() == 2) path.clear();
+  problem->initial_path = std::move(path);
+  return out;
+}
+
+void PlanSupervisor::Record(bool usable, const VelocityCommand& sent,
+                            double time, const PlannerConfig& config) {
+  if (time < back_off_until_) {
+    // Backing off is no plan: the counters stay.
+  } else if (usable) {
+    infeasible_in_row_ = 0;
+  } else {
+    ++infeasible_in_row_;
+    last_infeasible_ = time;
+  }
+  const RecoveryOptions& rc = config.recovery;
+  if (!rc.oscillation_recovery) return;
+  detector_.Add(time, sent.v, sent.omega, config.robot, rc);
+  const bool recently =
+      time - last_oscillation_ < rc.oscillation_recovery_min_duration;
+  if (detector_.oscillating()) {
+    if (!recently) {
+      // teb_local_planner: the current turning direction (the measured
+      // velocity), left when positive.
+      preferred_rotation_ = measured_omega_ > 0 ? 1 : -1;
+      preference_applied_ = false;
+    }
+    last_oscillation_ = time;
+  } else if (!recently && preferred_rotation_ != 0) {
+    preferred_rotation_ = 0;
+    preference_applied_ = false;
+  }
+}
+
+}  // namespace tebvs

@@ -28,12 +28,12 @@
   X(trajectory, dt_hysteresis, kSame, "dt_hysteresis", "") \
   X(trajectory, min_samples, kSame, "min_samples", "") \
   X(trajectory, max_samples, kSame, "max_samples", "") \
-  X(trajectory, global_plan_overwrite_orientation, kNotYetBuilt, "", "orientation of the local goals taken from the global plan") \
+  X(trajectory, global_plan_overwrite_orientation, kSame, "global_plan_overwrite_orientation", "tebvs simulate: the local goal's heading from the global path's direction (PathFollower, sim/simulator.h)") \
   X(trajectory, allow_init_with_backwards_motion, kSame, "allow_init_with_backwards_motion", "") \
-  X(trajectory, global_plan_viapoint_sep, kNotYetBuilt, "", "via-points taken from the global plan; tebvs plans through the problem's via_points as given") \
+  X(trajectory, global_plan_viapoint_sep, kSame, "global_plan_viapoint_sep", "tebvs simulate: via-points along the path ahead (PlanSupervisor, teb/recovery.h); a problem file gives via_points directly") \
   X(trajectory, via_points_ordered, kSame, "via_points_ordered", "") \
   X(trajectory, max_global_plan_lookahead_dist, kRenamed, "lookahead", "tebvs simulate's local goal this far along global_path (teb_local_planner also bounds it by the local costmap; <= 0 there: not applied)") \
-  X(trajectory, global_plan_prune_distance, kNotYetBuilt, "", "pruning of the global plan behind the robot") \
+  X(trajectory, global_plan_prune_distance, kSame, "global_plan_prune_distance", "tebvs simulate: how far behind its progress the path is searched for the robot (PathFollower, sim/simulator.h)") \
   X(trajectory, exact_arc_length, kNotYetBuilt, "", "exact arc length in the velocity terms") \
   X(trajectory, force_reinit_new_goal_dist, kSame, "force_reinit_new_goal_dist", "") \
   X(trajectory, force_reinit_new_goal_angular, kSame, "force_reinit_new_goal_angular", "") \
@@ -55,13 +55,13 @@
   X(robot, wheelbase, kSame, "wheelbase", "") \
   X(robot, cmd_angle_instead_rotvel, kReplaced, "", "a car-like robot's result has command.steering_angle (atan(wheelbase / R)) beside omega") \
   X(robot, is_footprint_dynamic, kNotApplicable, "", "each problem carries its footprint; a live loop sends a new problem per cycle") \
-  X(robot, use_proportional_saturation, kNotYetBuilt, "", "proportional saturation of the command") \
+  X(robot, use_proportional_saturation, kSame, "use_proportional_saturation", "") \
   X(robot, transform_tolerance, kNotApplicable, "", "ROS plumbing (tf look-ups)") \
   X(goal_tolerance, yaw_goal_tolerance, kSame, "yaw_goal_tolerance", "tebvs simulate's goal test") \
   X(goal_tolerance, xy_goal_tolerance, kSame, "xy_goal_tolerance", "tebvs simulate's goal test") \
   X(goal_tolerance, free_goal_vel, kSame, "free_goal_vel", "trajectory.free_goal_vel: no acceleration term to goal.v; the last point carries the band's end velocity") \
-  X(goal_tolerance, trans_stopped_vel, kNotYetBuilt, "", "goal reached only once stopped") \
-  X(goal_tolerance, theta_stopped_vel, kNotYetBuilt, "", "goal reached only once stopped") \
+  X(goal_tolerance, trans_stopped_vel, kSame, "trans_stopped_vel", "tebvs simulate's goal test (simulation section)") \
+  X(goal_tolerance, theta_stopped_vel, kSame, "theta_stopped_vel", "tebvs simulate's goal test (simulation section)") \
   X(goal_tolerance, complete_global_plan, kNotYetBuilt, "", "goal reached only after the global plan's via-points (with global_plan_viapoint_sep)") \
   X(obstacles, min_obstacle_dist, kSame, "min_obstacle_dist", "") \
   X(obstacles, inflation_dist, kSame, "inflation_dist", "") \
@@ -130,15 +130,15 @@
   X(hcp, detours_orientation_tolerance, kHomotopy, "", "") \
   X(hcp, length_start_orientation_vector, kHomotopy, "", "") \
   X(hcp, max_ratio_detours_duration_best_duration, kHomotopy, "", "") \
-  X(recovery, shrink_horizon_backup, kNotYetBuilt, "", "the shrinking-horizon backup after infeasible plans") \
-  X(recovery, shrink_horizon_min_duration, kNotYetBuilt, "", "the shrinking-horizon backup after infeasible plans") \
-  X(recovery, oscillation_recovery, kNotYetBuilt, "", "oscillation detection and recovery") \
-  X(recovery, oscillation_v_eps, kNotYetBuilt, "", "oscillation detection and recovery") \
-  X(recovery, oscillation_omega_eps, kNotYetBuilt, "", "oscillation detection and recovery") \
-  X(recovery, oscillation_recovery_min_duration, kNotYetBuilt, "", "oscillation detection and recovery") \
-  X(recovery, oscillation_filter_duration, kNotYetBuilt, "", "oscillation detection and recovery") \
-  X(recovery, divergence_detection_enable, kNotYetBuilt, "", "divergence detection") \
-  X(recovery, divergence_detection_max_chi_squared, kNotYetBuilt, "", "divergence detection") \
+  X(recovery, shrink_horizon_backup, kSame, "shrink_horizon_backup", "closed loop (PlanSupervisor, teb/recovery.h)") \
+  X(recovery, shrink_horizon_min_duration, kSame, "shrink_horizon_min_duration", "closed loop (PlanSupervisor, teb/recovery.h)") \
+  X(recovery, oscillation_recovery, kSame, "oscillation_recovery", "closed loop (PlanSupervisor, teb/recovery.h): the preferred direction starts a fresh band towards that side") \
+  X(recovery, oscillation_v_eps, kSame, "oscillation_v_eps", "closed loop (PlanSupervisor, teb/recovery.h)") \
+  X(recovery, oscillation_omega_eps, kSame, "oscillation_omega_eps", "closed loop (PlanSupervisor, teb/recovery.h)") \
+  X(recovery, oscillation_recovery_min_duration, kSame, "oscillation_recovery_min_duration", "closed loop (PlanSupervisor, teb/recovery.h)") \
+  X(recovery, oscillation_filter_duration, kSame, "oscillation_filter_duration", "closed loop (PlanSupervisor, teb/recovery.h): a time window, not a count of cycles") \
+  X(recovery, divergence_detection_enable, kSame, "divergence_detection_enable", "") \
+  X(recovery, divergence_detection_max_chi_squared, kSame, "divergence_detection_max_chi_squared", "chi-squared: twice the sum of the result's stats.cost") \
   X(ros, footprint_model, kFootprint, "footprint_type", "robot.footprint: point, circular (circle), line, two_circles, polygon with their keys")
 // clang-format on
 

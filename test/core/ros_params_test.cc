@@ -83,10 +83,19 @@ TEST(RosParams, TutorialFileMapsItsValues) {
   EXPECT_NE(w.find("not applicable: odom_topic, map_frame, publish_feedback"),
             std::string::npos)
       << w;
-  EXPECT_NE(
-      w.find("not yet built (issue 20): global_plan_overwrite_orientation"),
-      std::string::npos)
-      << w;
+  EXPECT_NE(w.find("complete_global_plan"), std::string::npos) << w;
+  // Built: the global-plan handling and the recovery group are applied.
+  for (const char* built :
+       {"global_plan_overwrite_orientation", "global_plan_viapoint_sep",
+        "global_plan_prune_distance", "shrink_horizon_backup",
+        "oscillation_recovery", "oscillation_filter_duration"})
+    EXPECT_EQ(w.find(built), std::string::npos) << built << ": " << w;
+  EXPECT_TRUE(c.trajectory.global_plan_overwrite_orientation);
+  EXPECT_DOUBLE_EQ(c.trajectory.global_plan_viapoint_sep, -1.0);
+  EXPECT_DOUBLE_EQ(c.trajectory.global_plan_prune_distance, 1.0);
+  EXPECT_TRUE(c.recovery.shrink_horizon_backup);
+  EXPECT_DOUBLE_EQ(c.recovery.shrink_horizon_min_duration, 10.0);
+  EXPECT_DOUBLE_EQ(c.recovery.oscillation_filter_duration, 10.0);
   EXPECT_EQ(w.find("free_goal_vel"), std::string::npos) << "applied: " << w;
   EXPECT_FALSE(c.trajectory.free_goal_vel);
   EXPECT_NE(w.find("obstacle_cost_exponent"), std::string::npos);
@@ -116,7 +125,10 @@ TEST(RosParams, ReportListsEveryKeyNotAppliedAndTheUnknownOnes) {
   EXPECT_TRUE(
       Has(o->not_applied, "max_number_classes", "homotopy classes (issue 19)"));
   EXPECT_EQ(o->unknown, std::vector<std::string>{"controller_frequency"});
-  EXPECT_EQ(o->not_applied.size(), 13u);
+  // global_plan_overwrite_orientation is applied since it is built.
+  EXPECT_EQ(o->problem["trajectory"]["global_plan_overwrite_orientation"],
+            true);
+  EXPECT_EQ(o->not_applied.size(), 12u);
   EXPECT_NE(RosParamsReport(*o).find("unknown: controller_frequency"),
             std::string::npos);
 }

@@ -112,9 +112,10 @@ TEST(TebMapping, KindNamesSayWhichIssue) {
                "not yet built (issue 20)");
   EXPECT_STREQ(TebMappingKindName(TebMappingKind::kHomotopy),
                "homotopy classes (issue 19)");
-  ASSERT_NE(FindTebField("oscillation_recovery"), nullptr);
-  EXPECT_EQ(FindTebField("oscillation_recovery")->kind,
+  ASSERT_NE(FindTebField("complete_global_plan"), nullptr);
+  EXPECT_EQ(FindTebField("complete_global_plan")->kind,
             TebMappingKind::kNotYetBuilt);
+  EXPECT_EQ(FindTebField("oscillation_recovery")->kind, TebMappingKind::kSame);
   EXPECT_EQ(FindTebField("free_goal_vel")->kind, TebMappingKind::kSame);
   EXPECT_EQ(FindTebField("odom_topic")->kind, TebMappingKind::kNotApplicable);
   EXPECT_STREQ(FindTebField("max_global_plan_lookahead_dist")->tebvs,

@@ -331,6 +331,67 @@ TEST(SimulateTest, CrossingMovingObstacleNoCollision) {
   }
 }
 
+// teb_local_planner's goal test: within the tolerances and stopped (|v| <
+// trans_stopped_vel, |omega| < theta_stopped_vel), unless free_goal_vel.
+TEST(SimulateTest, GoalReachedOnlyOnceStopped) {
+  Scenario sc = Corridor();
+  FixedPlanner p({0.5, 0, 0, 0});  // drives through the goal
+  EXPECT_EQ(Simulate(sc, &p, 1).value().metrics.outcome, Outcome::kTimeout);
+  sc.problem.config.trajectory.free_goal_vel = true;
+  const RunResult at_speed = Simulate(sc, &p, 1).value();
+  EXPECT_EQ(at_speed.metrics.outcome, Outcome::kReached);
+  EXPECT_NEAR(at_speed.metrics.time, 7.9, 1e-9);
+  // Slow enough: reached, whatever free_goal_vel says.
+  sc.problem.config.trajectory.free_goal_vel = false;
+  FixedPlanner slow({0.05, 0, 0, 0});
+  sc.problem.config.simulation.max_time = 100.0;
+  EXPECT_EQ(Simulate(sc, &slow, 1).value().metrics.outcome, Outcome::kReached);
+  // ... unless turning faster than theta_stopped_vel.
+  sc.problem.config.simulation.theta_stopped_vel = 0.0;
+  EXPECT_EQ(Simulate(sc, &slow, 1).value().metrics.outcome, Outcome::kTimeout);
+}
+
+// global_plan_prune_distance: the robot's progress may move back this far
+// along the path (a robot that backed off finds itself again); 0 keeps it
+// monotonic.
+TEST(PathFollowerTest, PruneDistanceLetsProgressMoveBack) {
+  GoalState goal;
+  goal.pose = Pose2(10, 0, 0);
+  for (double prune : {0.0, 1.0}) {
+    PathFollower f({{0, 0}, {10, 0}}, goal, 3.0, prune);
+    PlannerInput in;
+    f.Target(Pose2(2, 0, 0), &in);
+    EXPECT_NEAR(in.goal.pose.x(), 5.0, 1e-12);
+    f.Target(Pose2(1.5, 0, 0), &in);  // backed off 0.5 m
+    EXPECT_NEAR(in.goal.pose.x(), prune > 0 ? 4.5 : 5.0, 1e-12) << prune;
+    f.Target(Pose2(0.0, 0, 0), &in);  // 1.5 m further: beyond the pruning
+    EXPECT_NEAR(in.goal.pose.x(), prune > 0 ? 3.5 : 5.0, 1e-12) << prune;
+  }
+}
+
+// global_plan_overwrite_orientation: the local goal's heading is the mean
+// direction over the next 0.1 m of the path (a dense plan's next poses), and
+// the goal's own heading within 0.1 m of the end.
+TEST(PathFollowerTest, OverwriteOrientationAveragesThePathAhead) {
+  GoalState goal;
+  goal.pose = Pose2(2, 2, 0.3);
+  const std::vector<Vec2> path = {{0, 0}, {2, 0}, {2, 2}};
+  PlannerInput in;
+  // The local goal 0.05 m before the corner: its segment heads +x; the mean
+  // of the directions at 0, 0.05 and 0.1 m ahead is atan2(2, 1).
+  PathFollower plain(path, goal, 1.95, 0.0, false);
+  plain.Target(Pose2(0, 0, 0), &in);
+  EXPECT_NEAR(in.goal.pose.theta(), 0.0, 1e-12);
+  PathFollower over(path, goal, 1.95, 0.0, true);
+  over.Target(Pose2(0, 0, 0), &in);
+  EXPECT_NEAR(in.goal.pose.theta(), std::atan2(2.0, 1.0), 1e-9);
+  // 0.05 m before the end: the goal's heading.
+  PathFollower near_end(path, goal, 3.95, 0.0, true);
+  near_end.Target(Pose2(0, 0, 0), &in);
+  EXPECT_FALSE(in.final_goal);
+  EXPECT_NEAR(in.goal.pose.theta(), 0.3, 1e-12);
+}
+
 // The closed-loop recoveries (teb/recovery.h) off.
 void NoRecovery(Scenario* sc) {
   RecoveryOptions& r = sc->problem.config.recovery;

@@ -6,7 +6,7 @@
 # input that did it is left in build-fuzz/artifacts/, the log in build-fuzz/fuzz_<target>.log, and
 # a line per target (executions, seconds, cov, ft, corpus) in build-fuzz/fuzz_summary.txt.
 # Usage: test/fuzz/run.sh [SECONDS] [--runs=N] [--targets=a,b] [--replay] [-- libFuzzer flags]
-#   SECONDS       time per target (default 60, as CI runs it: six targets, about 6 minutes).
+#   SECONDS       time per target (default 60, as CI runs it: seven targets, about 7 minutes).
 #   --runs=N      the long run: each target until N executions (libFuzzer's -runs=N), with no
 #                 time limit unless SECONDS is also given (then whichever comes first). The
 #                 documented run (docs/design.md, "Fuzzing: the long run"): --runs=1000000.
@@ -15,7 +15,7 @@
 # One run at a time: each rebuilds build-fuzz/corpus/.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-all_targets=(problem_json ros_map sweep_grid scenario_json pgm sweep_rows)
+all_targets=(problem_json ros_map sweep_grid scenario_json pgm sweep_rows ros_params)
 seconds=""
 runs=""
 replay_only=0
@@ -148,6 +148,10 @@ PY
   > "$corpus/sweep_rows/quoted"
 python3 -c 'import sys; sys.stdout.write("\x01{\"job\":" + "[" * 200 + "]" * 200 + "}\n")' \
   > "$corpus/sweep_rows/deep"
+# ROS parameter seeds: the teb_local_planner YAML files of the tests (tutorial, TurtleBot3,
+# Jackal, namespaced, broken ones) and of examples/.
+cp test/data/ros_params/*.yaml "$corpus/ros_params/" 2>/dev/null || true
+cp examples/*.yaml "$corpus/ros_params/" 2>/dev/null || true
 # Regression: every kept input once (libFuzzer runs the files given as arguments once each).
 # Inputs that no longer crash become seeds too (one that still does would stop the fuzzing).
 status=0

@@ -440,6 +440,19 @@ TEST(SimulateTest, GlobalPathGrazingABoxCorner) {
   }
 }
 
+// examples/ros_params_scenario.json: the world in JSON, everything else from
+// a teb_local_planner YAML file, in closed loop.
+TEST(SimulateTest, ScenarioDrivenByATebLocalPlannerYamlFile) {
+  const Scenario sc = Example("ros_params_scenario.json");
+  const PlannerConfig& c = sc.problem.config;
+  EXPECT_DOUBLE_EQ(c.robot.footprint.radius, 0.2);
+  EXPECT_DOUBLE_EQ(c.simulation.lookahead, 1.5);  // max_global_plan_...
+  EXPECT_DOUBLE_EQ(c.trajectory.global_plan_viapoint_sep, 0.5);
+  EXPECT_DOUBLE_EQ(c.obstacles.min_obstacle_dist, 0.2);
+  EXPECT_TRUE(c.recovery.oscillation_recovery);
+  ReachedByTebAndTebVs(sc);
+}
+
 // Two simulations (TEB-VS and DWA, each with its own planner and robot) in
 // two threads, three times over: the same traces as single-threaded runs.
 // Run under ThreadSanitizer by scripts/sanitize.sh.

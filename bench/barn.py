@@ -37,8 +37,13 @@ def path_length(points):
 def run_world(args, path):
     name = os.path.splitext(os.path.basename(path))[0]
     out_dir = os.path.join(args.out, name)
+    # BARN counts a run as reached when the robot arrives within the tolerance, moving or
+    # not (the-barn-challenge); tebvs simulate's goal test also asks it to be stopped
+    # (teb_local_planner's trans_stopped_vel, theta_stopped_vel): lifted here, --extra may
+    # set them again.
+    arrival = ["--trans_stopped_vel=1e9", "--theta_stopped_vel=1e9"]
     cmd = [os.path.join(args.build, "tebvs"), "simulate", path, "--out_dir", out_dir,
-           f"--seeds={args.seeds}", f"--planners={args.planners}"] + args.extra
+           f"--seeds={args.seeds}", f"--planners={args.planners}"] + arrival + args.extra
     p = subprocess.run(cmd, capture_output=True, text=True)
     if p.returncode != 0:
         sys.exit(f"barn.py: {' '.join(cmd)} failed ({p.returncode}): {p.stderr.strip()}")

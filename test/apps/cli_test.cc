@@ -102,12 +102,12 @@ const BadFile kBadFiles[] = {
     {"unknown_robot_key.json",
      "/robot/max_vel_xx: unknown key (expected one of: max_vel_x, "
      "max_vel_x_backwards, max_vel_y, max_vel_trans, max_vel_theta, acc_lim_x, "
-     "acc_lim_y, acc_lim_theta, min_turning_radius, wheelbase, kinematics, "
-     "footprint)"},
+     "acc_lim_y, acc_lim_theta, min_turning_radius, wheelbase, "
+     "use_proportional_saturation, kinematics, footprint)"},
     {"unknown_top_level_key.json",
      "/planer: unknown key (expected one of: start, goal, initial_path, "
      "via_points, robot, obstacles, map, method, trajectory, obstacle_options, "
-     "optimization, admm, dwa, solver)"},
+     "optimization, admm, dwa, recovery, solver)"},
     {"via_point_three_coordinates.json",
      "/via_points/0: expected [x, y], got an array"},
     {"x_is_a_string.json", "/start/x: expected a number, got string \"a\""},

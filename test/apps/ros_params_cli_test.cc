@@ -148,8 +148,11 @@ TEST(RosParamsCli, ParamsPrintsTheMappingTable) {
   EXPECT_EQ(r.out.rfind("field\tgroup\tkind\ttebvs\tnote\n", 0), 0u);
   EXPECT_NE(r.out.find("max_vel_x\trobot\tsame\tmax_vel_x\t"),
             std::string::npos);
-  EXPECT_NE(r.out.find("oscillation_recovery\trecovery\tnot yet built (issue "
-                       "20)\t\t"),
+  EXPECT_NE(r.out.find("complete_global_plan\tgoal_tolerance\tnot yet built "
+                       "(issue 20)\t\t"),
+            std::string::npos);
+  EXPECT_NE(r.out.find("oscillation_recovery\trecovery\tsame\t"
+                       "oscillation_recovery\t"),
             std::string::npos);
   size_t lines = 0;
   for (char c : r.out) lines += c == '\n';

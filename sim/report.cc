@@ -12,6 +12,7 @@
 #include "collision/scene.h"
 #include "core/footprint.h"
 #include "sim/svg.h"
+#include "teb/recovery.h"
 
 namespace tebvs {
 namespace {
@@ -408,8 +409,12 @@ const TraceColumn kTraceColumns[] = {
      [](const TraceSample& s) {
        return s.has_command ? Fmt("%.6f", s.latency) : std::string();
      }},
-    {"perception_ms", [](const TraceSample& s) {
+    {"perception_ms",
+     [](const TraceSample& s) {
        return s.has_command ? Fmt("%.4f", s.perception_ms) : std::string();
+     }},
+    {"recovery", [](const TraceSample& s) {
+       return s.has_command ? RecoveryActionsName(s.recovery) : std::string();
      }}};
 
 }  // namespace

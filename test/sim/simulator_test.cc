@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "sim/scenario_json.h"
+#include "teb/recovery.h"
 
 namespace tebvs {
 namespace {
@@ -142,6 +143,8 @@ TEST(PathFollowerTest, HeadingAndCornersOfAPolyline) {
 
 TEST(SimulateTest, ReachesTheGoalDrivingStraight) {
   Scenario sc = Corridor();
+  // The fixed command never stops: the goal counts at speed.
+  sc.problem.config.simulation.trans_stopped_vel = 1.0;
   FixedPlanner p({0.5, 0, 0, 0});
   const RunResult r = Simulate(sc, &p, 1).value();
   EXPECT_EQ(r.metrics.outcome, Outcome::kReached);
@@ -330,18 +333,126 @@ TEST(SimulateTest, CrossingMovingObstacleNoCollision) {
   }
 }
 
+// teb_local_planner's goal test: within the tolerances and stopped (|v| <
+// trans_stopped_vel, |omega| < theta_stopped_vel), unless free_goal_vel.
+TEST(SimulateTest, GoalReachedOnlyOnceStopped) {
+  Scenario sc = Corridor();
+  FixedPlanner p({0.5, 0, 0, 0});  // drives through the goal
+  EXPECT_EQ(Simulate(sc, &p, 1).value().metrics.outcome, Outcome::kTimeout);
+  sc.problem.config.trajectory.free_goal_vel = true;
+  const RunResult at_speed = Simulate(sc, &p, 1).value();
+  EXPECT_EQ(at_speed.metrics.outcome, Outcome::kReached);
+  EXPECT_NEAR(at_speed.metrics.time, 7.9, 1e-9);
+  // Slow enough: reached, whatever free_goal_vel says.
+  sc.problem.config.trajectory.free_goal_vel = false;
+  FixedPlanner slow({0.05, 0, 0, 0});
+  sc.problem.config.simulation.max_time = 100.0;
+  EXPECT_EQ(Simulate(sc, &slow, 1).value().metrics.outcome, Outcome::kReached);
+  // ... unless turning faster than theta_stopped_vel.
+  sc.problem.config.simulation.theta_stopped_vel = 0.0;
+  EXPECT_EQ(Simulate(sc, &slow, 1).value().metrics.outcome, Outcome::kTimeout);
+}
+
+// global_plan_prune_distance: the robot's progress may move back this far
+// along the path (a robot that backed off finds itself again); 0 keeps it
+// monotonic.
+TEST(PathFollowerTest, PruneDistanceLetsProgressMoveBack) {
+  GoalState goal;
+  goal.pose = Pose2(10, 0, 0);
+  for (double prune : {0.0, 1.0}) {
+    PathFollower f({{0, 0}, {10, 0}}, goal, 3.0, prune);
+    PlannerInput in;
+    f.Target(Pose2(2, 0, 0), &in);
+    EXPECT_NEAR(in.goal.pose.x(), 5.0, 1e-12);
+    f.Target(Pose2(1.5, 0, 0), &in);  // backed off 0.5 m
+    EXPECT_NEAR(in.goal.pose.x(), prune > 0 ? 4.5 : 5.0, 1e-12) << prune;
+    f.Target(Pose2(0.0, 0, 0), &in);  // 1.5 m further: beyond the pruning
+    EXPECT_NEAR(in.goal.pose.x(), prune > 0 ? 3.5 : 5.0, 1e-12) << prune;
+  }
+}
+
+// global_plan_overwrite_orientation: the local goal's heading is the mean
+// direction over the next 0.1 m of the path (a dense plan's next poses), and
+// the goal's own heading within 0.1 m of the end.
+TEST(PathFollowerTest, OverwriteOrientationAveragesThePathAhead) {
+  GoalState goal;
+  goal.pose = Pose2(2, 2, 0.3);
+  const std::vector<Vec2> path = {{0, 0}, {2, 0}, {2, 2}};
+  PlannerInput in;
+  // The local goal 0.05 m before the corner: its segment heads +x; the mean
+  // of the directions at 0, 0.05 and 0.1 m ahead is atan2(2, 1).
+  PathFollower plain(path, goal, 1.95, 0.0, false);
+  plain.Target(Pose2(0, 0, 0), &in);
+  EXPECT_NEAR(in.goal.pose.theta(), 0.0, 1e-12);
+  PathFollower over(path, goal, 1.95, 0.0, true);
+  over.Target(Pose2(0, 0, 0), &in);
+  EXPECT_NEAR(in.goal.pose.theta(), std::atan2(2.0, 1.0), 1e-9);
+  // 0.05 m before the end: the goal's heading.
+  PathFollower near_end(path, goal, 3.95, 0.0, true);
+  near_end.Target(Pose2(0, 0, 0), &in);
+  EXPECT_FALSE(in.final_goal);
+  EXPECT_NEAR(in.goal.pose.theta(), 0.3, 1e-12);
+}
+
+// The closed-loop recoveries (teb/recovery.h) off.
+void NoRecovery(Scenario* sc) {
+  RecoveryOptions& r = sc->problem.config.recovery;
+  r.clear_local_goal = false;
+  r.shrink_horizon_backup = false;
+  r.fresh_band_after = 0;
+  r.back_off_after = 0;
+  r.oscillation_recovery = false;
+}
+
 // examples/blocked_path_scenario.json: the global path runs through a circle.
 // A cold band starts along the detour search's path round it (teb/detour.h);
 // with the search off the band stayed in front of the circle, every plan
-// infeasible, until the run timed out.
+// infeasible, until the run timed out. With the search off the recoveries
+// still get it round (the local goal moved clear of the circle).
 TEST(SimulateTest, GlobalPathThroughAnObstacle) {
   Scenario sc = Example("blocked_path_scenario.json");
   ReachedByTebAndTebVs(sc);
   sc.problem.config.trajectory.detour_search = false;
   sc.problem.config.simulation.max_time = 20.0;
+  EXPECT_EQ(Simulate(sc, "teb", sc.seed).value().metrics.outcome,
+            Outcome::kReached);
+  NoRecovery(&sc);
   const RunResult stuck = Simulate(sc, "teb", sc.seed).value();
   EXPECT_EQ(stuck.metrics.outcome, Outcome::kTimeout);
   EXPECT_LT(stuck.metrics.path_length, 1.0);
+}
+
+// examples/corner_graze_scenario.json: a global path 0.045 m from a box
+// corner puts the look-ahead local goal inside the inflated box; every plan
+// to it was infeasible and the robot stood until the time-out. The local goal
+// moved back to where the footprint clears the box gets both planners past.
+TEST(SimulateTest, GlobalPathGrazingABoxCorner) {
+  Scenario sc = Example("corner_graze_scenario.json");
+  for (const RunResult& r : ReachedByTebAndTebVs(sc)) {
+    int cleared = 0;
+    for (const TraceSample& s : r.trace)
+      cleared += (s.recovery & kRecoveryClearGoal) != 0;
+    EXPECT_GT(cleared, 0) << r.planner << ": the trace reports it";
+  }
+  NoRecovery(&sc);
+  for (const char* planner : {"teb", "teb_vs"}) {
+    const RunResult stuck = Simulate(sc, planner, sc.seed).value();
+    EXPECT_EQ(stuck.metrics.outcome, Outcome::kTimeout) << planner;
+    EXPECT_GT(stuck.metrics.failed_plans, stuck.metrics.cycles / 2) << planner;
+  }
+}
+
+// examples/ros_params_scenario.json: the world in JSON, everything else from
+// a teb_local_planner YAML file, in closed loop.
+TEST(SimulateTest, ScenarioDrivenByATebLocalPlannerYamlFile) {
+  const Scenario sc = Example("ros_params_scenario.json");
+  const PlannerConfig& c = sc.problem.config;
+  EXPECT_DOUBLE_EQ(c.robot.footprint.radius, 0.2);
+  EXPECT_DOUBLE_EQ(c.simulation.lookahead, 1.5);  // max_global_plan_...
+  EXPECT_DOUBLE_EQ(c.trajectory.global_plan_viapoint_sep, 0.5);
+  EXPECT_DOUBLE_EQ(c.obstacles.min_obstacle_dist, 0.2);
+  EXPECT_TRUE(c.recovery.oscillation_recovery);
+  ReachedByTebAndTebVs(sc);
 }
 
 // Two simulations (TEB-VS and DWA, each with its own planner and robot) in

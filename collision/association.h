@@ -1,5 +1,7 @@
 // Which obstacles constrain which pose (teb_local_planner's default
-// association): obstacles within obstacle_association_force_inclusion_factor *
+// association; with legacy_obstacle_association its legacy one for the static
+// obstacles, each on its nearest pose and obstacle_poses_affected neighbours):
+// obstacles within obstacle_association_force_inclusion_factor *
 // min_obstacle_dist of the footprint always; beyond
 // obstacle_association_cutoff_factor * min_obstacle_dist never; otherwise the
 // nearest on the left and the nearest on the right of the pose's heading.
@@ -17,8 +19,13 @@
 
 namespace tebvs {
 
+// The obstacles associated with one pose at time `t` (sorted indices).
+std::vector<int> AssociatePose(const CollisionScene& scene,
+                               const Footprint& footprint, const Pose2& pose,
+                               double t, const ObstacleOptions& options);
+
 // Per pose, the associated obstacle indices (empty for start and goal, which
-// are fixed).
+// are fixed): AssociatePose of each other pose at its time stamp.
 std::vector<std::vector<int>> AssociateObstacles(
     const CollisionScene& scene, const Footprint& footprint, const Band& band,
     const ObstacleOptions& options);

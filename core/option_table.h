@@ -80,6 +80,9 @@ inline constexpr double kParameterMagnitudeLimit = 1e9;
     "Attach via-points to poses in their given order")                         \
   X(trajectory, trajectory, bool, free_goal_vel, false, 0, 1, false,           \
     "Leave the velocity at the goal free (no acceleration term to goal.v)")    \
+  X(trajectory, trajectory, bool, exact_arc_length, false, 0, 1, false,        \
+    "Velocity and acceleration terms use the arc length of each segment, not " \
+    "its chord (diff-drive, car-like)")                                        \
   X(trajectory, trajectory, double, force_reinit_new_goal_dist, 1.0, 0.0,      \
     kParameterMagnitudeLimit, false,                                           \
     "Re-initialize the band if the goal moved farther than this [m]")          \
@@ -88,6 +91,9 @@ inline constexpr double kParameterMagnitudeLimit = 1e9;
     "Re-initialize the band if the goal turned more than this [rad]")          \
   X(trajectory, trajectory, int, control_look_ahead_poses, 1, 1, 10000, false, \
     "Pose index the velocity command is extracted towards")                    \
+  X(trajectory, trajectory, int, prevent_look_ahead_poses_near_goal, 0, 0,     \
+    10000, false,                                                              \
+    "The command's look-ahead pose stays this many poses before the goal")     \
   X(trajectory, trajectory, int, feasibility_check_no_poses, 5, 0, 10000,      \
     false, "Poses checked for collision after each plan")                      \
   /* A fresh band whose straight line, or a leg of its initial_path or via- */ \
@@ -121,6 +127,13 @@ inline constexpr double kParameterMagnitudeLimit = 1e9;
     false,                                                                     \
     "Rounds added while the band's time stamps drift more than dt_hysteresis " \
     "from the moving obstacles' prediction")                                   \
+  X(obstacles, obstacles, bool, legacy_obstacle_association, false, 0, 1,      \
+    false,                                                                     \
+    "Associate each static obstacle with its nearest pose and neighbours "     \
+    "(obstacle_poses_affected) instead of each pose with its relevant "        \
+    "obstacles")                                                               \
+  X(obstacles, obstacles, int, obstacle_poses_affected, 25, 0, 10000, false,   \
+    "Legacy association: poses around the nearest one an obstacle acts on")    \
   X(obstacles, obstacles, double, obstacle_association_force_inclusion_factor, \
     1.5, 0.0, kParameterMagnitudeLimit, false,                                 \
     "Obstacles within factor * min_obstacle_dist always count")                \
@@ -128,7 +141,17 @@ inline constexpr double kParameterMagnitudeLimit = 1e9;
     0.0, kParameterMagnitudeLimit, false,                                      \
     "Obstacles beyond factor * min_obstacle_dist are ignored")                 \
   X(obstacles, obstacles, bool, unknown_is_occupied, false, 0, 1, false,       \
-    "Treat unknown map cells (-1) as occupied")
+    "Treat unknown map cells (-1) as occupied")                                \
+  X(obstacles, obstacles, double, obstacle_proximity_ratio_max_vel, 1.0, 0.0,  \
+    kParameterMagnitudeLimit, false,                                           \
+    "Velocity-obstacle term: share of max_vel_x and max_vel_theta allowed "    \
+    "beyond obstacle_proximity_upper_bound")                                   \
+  X(obstacles, obstacles, double, obstacle_proximity_lower_bound, 0.0, 0.0,    \
+    kParameterMagnitudeLimit, false,                                           \
+    "Velocity-obstacle term: clearance at which the limits are 0 [m]")         \
+  X(obstacles, obstacles, double, obstacle_proximity_upper_bound, 0.5, 0.0,    \
+    kParameterMagnitudeLimit, false,                                           \
+    "Velocity-obstacle term: clearance from which the limits are whole [m]")
 
 #define TEBVS_OPTIMIZATION_OPTIONS(X)                                          \
   X(optimization, optimization, int, no_inner_iterations, 5, 1, 1000, false,   \
@@ -177,6 +200,15 @@ inline constexpr double kParameterMagnitudeLimit = 1e9;
     "Weight of the moving-obstacle inflation buffer")                          \
   X(optimization, optimization, double, weight_viapoint, 1.0, 0.0,             \
     kParameterMagnitudeLimit, false, "Weight of the via-point attraction")     \
+  X(optimization, optimization, double, weight_velocity_obstacle_ratio, 0.0,   \
+    0.0, kParameterMagnitudeLimit, false,                                      \
+    "Weight of the velocity limits shrinking near static obstacles (0: off)")  \
+  X(optimization, optimization, double, weight_prefer_rotdir, 50.0, 0.0,       \
+    kParameterMagnitudeLimit, false,                                           \
+    "Weight of the preferred turning direction (with prefer_rotdir)")          \
+  X(optimization, optimization, double, obstacle_cost_exponent, 1.0, 0.01,     \
+    100.0, false,                                                              \
+    "Exponent of the obstacle clearance penalty (1: linear)")                  \
   X(optimization, optimization, double, weight_adapt_factor, 2.0, 1.0,         \
     kParameterMagnitudeLimit, false,                                           \
     "Obstacle weights are multiplied by this each outer round")                \
@@ -500,6 +532,11 @@ inline constexpr double kParameterMagnitudeLimit = 1e9;
     EnumNames(FootprintTypeName, FootprintSpec::Type::kPolygon), nullptr,      \
     "Shape of the robot's footprint (file only: its other keys depend on the " \
     "type, docs/formats.md)")                                                  \
+  X(prefer_rotdir, "/optimization/prefer_rotdir", One, true,                   \
+    p.config.optimization.prefer_rotdir,                                       \
+    EnumNames(RotDirName, RotDir::kRight), nullptr,                            \
+    "Turning direction the first segments prefer (weight_prefer_rotdir; "      \
+    "teb_local_planner's oscillation recovery sets it)")                       \
   X(admm_preset, "/admm/preset", One, true, p.config.admm.preset,              \
     AdmmPresetNames(), nullptr,                                                \
     "TEB-VS: paper splits the velocity limits only (ignored when admm_split "  \

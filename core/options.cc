@@ -64,6 +64,22 @@ std::optional<Method> MethodFromName(std::string_view name) {
   return FromName(name, Method::kTebVs, MethodName);
 }
 
+const char* RotDirName(RotDir d) {
+  switch (d) {
+    case RotDir::kNone:
+      return "none";
+    case RotDir::kLeft:
+      return "left";
+    case RotDir::kRight:
+      return "right";
+  }
+  return "?";
+}
+
+std::optional<RotDir> RotDirFromName(std::string_view name) {
+  return FromName(name, RotDir::kRight, RotDirName);
+}
+
 std::vector<std::string> AdmmPresetNames() { return {"paper"}; }
 
 const char* MethodName(Method m) {

@@ -71,7 +71,15 @@ struct ObstacleOptions {
   TEBVS_OBSTACLE_OPTIONS(TEBVS_OPTION_FIELD)
 };
 
+// The turning direction the band's first segments prefer (teb_local_planner's
+// RotType, set by its oscillation recovery): none, left (counter-clockwise),
+// right.
+enum class RotDir { kNone, kLeft, kRight };
+const char* RotDirName(RotDir d);  // "none", "left", "right"
+std::optional<RotDir> RotDirFromName(std::string_view name);
+
 struct OptimizationOptions {
+  RotDir prefer_rotdir = RotDir::kNone;
   TEBVS_OPTIMIZATION_OPTIONS(TEBVS_OPTION_FIELD)
 };
 

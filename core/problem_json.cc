@@ -257,7 +257,9 @@ Problem ReadProblem(const json& doc, const std::string& base_dir,
     ReadSection(*it, "obstacles", "/obstacle_options", {}, &p.config);
   }
   if (auto it = root.find("optimization"); it != root.end()) {
-    ReadSection(*it, "optimization", "/optimization", {}, &p.config);
+    ReadSection(*it, "optimization", "/optimization", {"prefer_rotdir"},
+                &p.config);
+    ReadChoiceKey(*it, "prefer_rotdir", "prefer_rotdir", &p);
   }
   if (auto it = root.find("admm"); it != root.end()) ReadAdmm(*it, "/admm", &p);
   if (auto it = root.find("dwa"); it != root.end()) {

@@ -135,6 +135,10 @@ std::string ProblemToJson(const Problem& p, int indent) {
   // The footprint's type is written with its geometry.
   j["robot"]["footprint"] = FootprintJson(p.config.robot.footprint);
   WriteOptions(p.config, &j);
+  // Written only when a direction is preferred: dumps of problems without one
+  // stay as they were.
+  if (p.config.optimization.prefer_rotdir != RotDir::kNone)
+    WriteChoice("prefer_rotdir", p, &j);
   WriteChoice("admm_preset", p, &j);
   WriteChoice("admm_split", p, &j);
   if (!p.initial_path.empty()) j["initial_path"] = Points(p.initial_path);

@@ -82,9 +82,29 @@ inline auto ScalarPart(const T& x) -> decltype(x.a) {
   return x.a;
 }
 
+// The arc length of a segment of chord length 1 that turns by `turn` (in
+// [-pi, pi)) on a circle: (turn / 2) / sin(turn / 2), 1 for a straight
+// segment (teb_local_planner's exact_arc_length: |turn * chord / (2 sin(turn /
+// 2))|). Near 0 its series 1 + x^2/6 + 7 x^4/360 (x = turn / 2), smooth
+// through 0.
+template <typename T>
+inline T ArcLengthFactor(const T& turn) {
+  using std::abs;
+  using std::sin;
+  const T x = T(0.5) * turn;
+  if (abs(x) < T(1e-3)) {
+    const T x2 = x * x;
+    return T(1.0) + x2 / T(6.0) + T(7.0 / 360.0) * x2 * x2;
+  }
+  return x / sin(x);
+}
+
+// With `exact_arc_length` (teb_local_planner's trajectory.exact_arc_length)
+// the speed is the arc length over dt, the chord times ArcLengthFactor, not the
+// chord.
 template <typename T>
 inline void DiffDriveVelocity(const T* a, const T* b, const T& dt, T* v,
-                              T* omega) {
+                              T* omega, bool exact_arc_length = false) {
   const T dx = b[0] - a[0];
   const T dy = b[1] - a[1];
   // Only the sign of the forward component is used: computed on the values
@@ -92,9 +112,11 @@ inline void DiffDriveVelocity(const T* a, const T* b, const T& dt, T* v,
   const double theta = ScalarPart(a[2]);
   const double forward =
       std::cos(theta) * ScalarPart(dx) + std::sin(theta) * ScalarPart(dy);
-  const T speed = SafeNorm(dx, dy) / dt;
+  const T turn = NormalizeAngle(b[2] - a[2]);
+  T speed = SafeNorm(dx, dy) / dt;
+  if (exact_arc_length) speed = speed * ArcLengthFactor(turn);
   *v = forward < 0.0 ? -speed : speed;
-  *omega = NormalizeAngle(b[2] - a[2]) / dt;
+  *omega = turn / dt;
 }
 
 // Velocity of the segment a -> b of a holonomic robot in the frame of pose a.

@@ -34,7 +34,7 @@
   X(trajectory, via_points_ordered, kSame, "via_points_ordered", "") \
   X(trajectory, max_global_plan_lookahead_dist, kRenamed, "lookahead", "tebvs simulate's local goal this far along global_path (teb_local_planner also bounds it by the local costmap; <= 0 there: not applied)") \
   X(trajectory, global_plan_prune_distance, kNotYetBuilt, "", "pruning of the global plan behind the robot") \
-  X(trajectory, exact_arc_length, kNotYetBuilt, "", "exact arc length in the velocity terms") \
+  X(trajectory, exact_arc_length, kSame, "exact_arc_length", "in the velocity, acceleration and velocity-obstacle terms of diff-drive and car-like robots, as teb_local_planner") \
   X(trajectory, force_reinit_new_goal_dist, kSame, "force_reinit_new_goal_dist", "") \
   X(trajectory, force_reinit_new_goal_angular, kSame, "force_reinit_new_goal_angular", "") \
   X(trajectory, feasibility_check_no_poses, kSame, "feasibility_check_no_poses", "") \
@@ -42,7 +42,7 @@
   X(trajectory, publish_feedback, kNotApplicable, "", "ROS plumbing (a feedback topic): the result JSON holds the trajectory, violations and stats") \
   X(trajectory, min_resolution_collision_check_angular, kReplaced, "", "the feasibility check measures the exact clearance of the footprint at the poses and between them (result min_clearance)") \
   X(trajectory, control_look_ahead_poses, kSame, "control_look_ahead_poses", "") \
-  X(trajectory, prevent_look_ahead_poses_near_goal, kNotYetBuilt, "", "keeping control_look_ahead_poses off the last poses") \
+  X(trajectory, prevent_look_ahead_poses_near_goal, kSame, "prevent_look_ahead_poses_near_goal", "the command's look-ahead pose is at most n - 1 - this (at least pose 1)") \
   X(robot, max_vel_x, kSame, "max_vel_x", "") \
   X(robot, max_vel_x_backwards, kSame, "max_vel_x_backwards", "") \
   X(robot, max_vel_y, kSame, "max_vel_y", "> 0 also makes the robot omni when the JSON names no kinematics") \
@@ -69,16 +69,16 @@
   X(obstacles, include_dynamic_obstacles, kSame, "include_dynamic_obstacles", "") \
   X(obstacles, include_costmap_obstacles, kReplaced, "", "the problem's map (an occupancy grid) and obstacles are what is avoided: leave map out for false") \
   X(obstacles, costmap_obstacles_behind_robot_dist, kSame, "costmap_obstacles_behind_robot_dist", "tebvs simulate's perception: costmap cells further behind the robot are not obstacles") \
-  X(obstacles, obstacle_poses_affected, kNotYetBuilt, "", "the legacy obstacle association") \
-  X(obstacles, legacy_obstacle_association, kNotYetBuilt, "", "the legacy obstacle association (tebvs has the other: the force-inclusion and cut-off factors)") \
+  X(obstacles, obstacle_poses_affected, kSame, "obstacle_poses_affected", "with legacy_obstacle_association") \
+  X(obstacles, legacy_obstacle_association, kSame, "legacy_obstacle_association", "static obstacles only (moving ones keep the default association); the nearest pose gets its term once, not three times as in teb_local_planner's loop") \
   X(obstacles, obstacle_association_force_inclusion_factor, kSame, "obstacle_association_force_inclusion_factor", "") \
   X(obstacles, obstacle_association_cutoff_factor, kSame, "obstacle_association_cutoff_factor", "") \
   X(obstacles, costmap_converter_plugin, kNotApplicable, "", "ROS plumbing (costmap_converter plugins): polygons, segments, circles and points are given directly as obstacles") \
   X(obstacles, costmap_converter_spin_thread, kNotApplicable, "", "ROS plumbing (costmap_converter plugins)") \
   X(obstacles, costmap_converter_rate, kNotApplicable, "", "ROS plumbing (costmap_converter plugins)") \
-  X(obstacles, obstacle_proximity_ratio_max_vel, kNotYetBuilt, "", "the velocity-dependent obstacle term") \
-  X(obstacles, obstacle_proximity_lower_bound, kNotYetBuilt, "", "the velocity-dependent obstacle term") \
-  X(obstacles, obstacle_proximity_upper_bound, kNotYetBuilt, "", "the velocity-dependent obstacle term") \
+  X(obstacles, obstacle_proximity_ratio_max_vel, kSame, "obstacle_proximity_ratio_max_vel", "the velocity-dependent obstacle term (weight_velocity_obstacle_ratio)") \
+  X(obstacles, obstacle_proximity_lower_bound, kSame, "obstacle_proximity_lower_bound", "the velocity-dependent obstacle term (weight_velocity_obstacle_ratio)") \
+  X(obstacles, obstacle_proximity_upper_bound, kSame, "obstacle_proximity_upper_bound", "the velocity-dependent obstacle term (weight_velocity_obstacle_ratio)") \
   X(optim, no_inner_iterations, kSame, "no_inner_iterations", "") \
   X(optim, no_outer_iterations, kSame, "no_outer_iterations", "") \
   X(optim, optimization_activate, kNotYetBuilt, "", "planning without optimizing (tebvs always optimizes)") \
@@ -99,11 +99,11 @@
   X(optim, weight_inflation, kSame, "weight_inflation", "") \
   X(optim, weight_dynamic_obstacle, kSame, "weight_dynamic_obstacle", "") \
   X(optim, weight_dynamic_obstacle_inflation, kSame, "weight_dynamic_obstacle_inflation", "") \
-  X(optim, weight_velocity_obstacle_ratio, kNotYetBuilt, "", "the velocity-dependent obstacle term") \
+  X(optim, weight_velocity_obstacle_ratio, kSame, "weight_velocity_obstacle_ratio", "static obstacles associated with each segment's first pose, the start included") \
   X(optim, weight_viapoint, kSame, "weight_viapoint", "") \
-  X(optim, weight_prefer_rotdir, kNotYetBuilt, "", "the rotation-direction preference of the oscillation recovery") \
+  X(optim, weight_prefer_rotdir, kSame, "weight_prefer_rotdir", "acts while optimization.prefer_rotdir is left or right (teb_local_planner's oscillation recovery sets the direction)") \
   X(optim, weight_adapt_factor, kSame, "weight_adapt_factor", "") \
-  X(optim, obstacle_cost_exponent, kNotYetBuilt, "", "the obstacle cost exponent") \
+  X(optim, obstacle_cost_exponent, kSame, "obstacle_cost_exponent", "static obstacles' clearance penalty, as teb_local_planner (not the moving obstacles' nor the split clearance of TEB-VS)") \
   X(hcp, enable_homotopy_class_planning, kHomotopy, "", "") \
   X(hcp, enable_multithreading, kHomotopy, "", "the homotopy classes' plans in parallel") \
   X(hcp, simple_exploration, kHomotopy, "", "") \

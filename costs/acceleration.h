@@ -9,6 +9,8 @@
 //   start:  the measured start velocity (v0, omega0), then segment (a, b, dt):
 //   a = (v1 - v0)/dt goal:   segment (a, b, dt), then the goal velocity
 //   (v_goal, 0): a = (v_goal - v)/dt
+// With exact_arc_length every v is the arc length over dt (DiffDriveVelocity),
+// as teb_local_planner's trajectory.exact_arc_length.
 #ifndef TEBVS_COSTS_ACCELERATION_H_
 #define TEBVS_COSTS_ACCELERATION_H_
 
@@ -33,13 +35,14 @@ struct AccelerationConstraint {
   static constexpr bool kIsEquality = false;
   double acc_lim_x;      // [m/s^2]
   double acc_lim_theta;  // [rad/s^2]
+  bool exact_arc_length = false;
 
   template <typename T>
   bool operator()(const T* a, const T* b, const T* c, const T* dt1,
                   const T* dt2, T* g) const {
     T v1, w1, v2, w2;
-    DiffDriveVelocity(a, b, dt1[0], &v1, &w1);
-    DiffDriveVelocity(b, c, dt2[0], &v2, &w2);
+    DiffDriveVelocity(a, b, dt1[0], &v1, &w1, exact_arc_length);
+    DiffDriveVelocity(b, c, dt2[0], &v2, &w2, exact_arc_length);
     internal::AccelerationLimits(Acceleration(v1, v2, dt1[0], dt2[0]),
                                  Acceleration(w1, w2, dt1[0], dt2[0]),
                                  acc_lim_x, acc_lim_theta, g);
@@ -54,11 +57,12 @@ struct AccelerationStartConstraint {
   double acc_lim_theta;
   double start_v;      // measured linear velocity [m/s]
   double start_omega;  // measured angular velocity [rad/s]
+  bool exact_arc_length = false;
 
   template <typename T>
   bool operator()(const T* a, const T* b, const T* dt, T* g) const {
     T v, w;
-    DiffDriveVelocity(a, b, dt[0], &v, &w);
+    DiffDriveVelocity(a, b, dt[0], &v, &w, exact_arc_length);
     internal::AccelerationLimits(Acceleration(T(start_v), v, dt[0], dt[0]),
                                  Acceleration(T(start_omega), w, dt[0], dt[0]),
                                  acc_lim_x, acc_lim_theta, g);
@@ -72,11 +76,12 @@ struct AccelerationGoalConstraint {
   double acc_lim_x;
   double acc_lim_theta;
   double goal_v;  // linear velocity wanted at the goal [m/s]; angular: 0
+  bool exact_arc_length = false;
 
   template <typename T>
   bool operator()(const T* a, const T* b, const T* dt, T* g) const {
     T v, w;
-    DiffDriveVelocity(a, b, dt[0], &v, &w);
+    DiffDriveVelocity(a, b, dt[0], &v, &w, exact_arc_length);
     internal::AccelerationLimits(Acceleration(v, T(goal_v), dt[0], dt[0]),
                                  Acceleration(w, T(0.0), dt[0], dt[0]),
                                  acc_lim_x, acc_lim_theta, g);

@@ -24,11 +24,25 @@
 
 #include <array>
 #include <cmath>
+#include <type_traits>
 
 #include "ceres/autodiff_cost_function.h"
 #include "costs/penalty_spec.h"
 
 namespace tebvs {
+
+// A constraint may reshape its penalty: with `static constexpr bool
+// kHasPenaltyShape = true` and a member
+//   template <typename T> T PenaltyShape(int i, const T& shifted) const,
+// an active inequality component of the penalty form is r_i = s_i *
+// PenaltyShape(i, g_i + eps_i) instead of s_i * (g_i + eps_i)
+// (teb_local_planner's obstacle_cost_exponent, costs/obstacle.h). The split
+// form and the violations use g itself.
+template <class C, class = void>
+struct HasPenaltyShape : std::false_type {};
+template <class C>
+struct HasPenaltyShape<C, std::void_t<decltype(C::kHasPenaltyShape)>>
+    : std::bool_constant<C::kHasPenaltyShape> {};
 
 template <class Constraint>
 class PenaltyForm {
@@ -90,7 +104,12 @@ class PenaltyForm {
         r[i] = s * g[i];
       } else {
         const T shifted = g[i] + T(spec_.epsilon[i]);
-        r[i] = shifted > T(0.0) ? s * shifted : T(0.0);
+        if constexpr (HasPenaltyShape<Constraint>::value) {
+          r[i] = shifted > T(0.0) ? s * constraint_.PenaltyShape(i, shifted)
+                                  : T(0.0);
+        } else {
+          r[i] = shifted > T(0.0) ? s * shifted : T(0.0);
+        }
       }
     }
     return true;

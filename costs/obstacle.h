@@ -8,8 +8,19 @@
 // component 1 the inflation buffer. The derivative is exact almost everywhere:
 // autodiff through the closed-form distance to the nearest feature pair, chosen
 // again at every evaluation (no stale witness points).
+//
+// obstacle_cost_exponent (teb_local_planner's EdgeObstacle and
+// EdgeInflatedObstacle; not its moving-obstacle edge): the clearance
+// component's penalty e = max(0, min_obstacle_dist + eps - d) becomes
+//   min_obstacle_dist * (e / min_obstacle_dist)^cost_exponent
+// (the same at e = min_obstacle_dist, d = -eps; smaller below it for an
+// exponent > 1, larger beyond it). 1, or min_obstacle_dist 0: unchanged. Only
+// the penalty form is reshaped; g, its split form and the reported clearance
+// are not.
 #ifndef TEBVS_COSTS_OBSTACLE_H_
 #define TEBVS_COSTS_OBSTACLE_H_
+
+#include <cmath>
 
 #include "core/footprint.h"
 #include "core/geometry.h"
@@ -27,6 +38,17 @@ struct ObstacleConstraint {
   // A moving obstacle's prediction, read at every evaluation in place of
   // `obstacle` (its owner, TebProblem, re-predicts it without a rebuild).
   const ConvexShape* predicted = nullptr;
+  double cost_exponent = 1.0;  // of the clearance component's penalty
+
+  static constexpr bool kHasPenaltyShape = true;
+  template <typename T>
+  T PenaltyShape(int i, const T& shifted) const {
+    if (i != 0 || cost_exponent == 1.0 || min_obstacle_dist <= 0.0)
+      return shifted;
+    using std::pow;
+    return T(min_obstacle_dist) *
+           pow(shifted / T(min_obstacle_dist), cost_exponent);
+  }
 
   template <typename T>
   bool operator()(const T* pose, T* g) const {

@@ -4,6 +4,7 @@
 //         -omega - max_vel_theta ] <= 0
 // with v, omega from DiffDriveVelocity (core/se2.h). Components 0-1 are the
 // "velocity" family, 2-3 "angular_velocity". teb_local_planner: EdgeVelocity.
+// With exact_arc_length, v is the arc length over dt (DiffDriveVelocity).
 #ifndef TEBVS_COSTS_VELOCITY_H_
 #define TEBVS_COSTS_VELOCITY_H_
 
@@ -18,11 +19,12 @@ struct VelocityConstraint {
   double max_vel_x;            // [m/s]
   double max_vel_x_backwards;  // [m/s], magnitude
   double max_vel_theta;        // [rad/s]
+  bool exact_arc_length = false;
 
   template <typename T>
   bool operator()(const T* a, const T* b, const T* dt, T* g) const {
     T v, omega;
-    DiffDriveVelocity(a, b, dt[0], &v, &omega);
+    DiffDriveVelocity(a, b, dt[0], &v, &omega, exact_arc_length);
     g[0] = v - T(max_vel_x);
     g[1] = -v - T(max_vel_x_backwards);
     g[2] = omega - T(max_vel_theta);

@@ -13,9 +13,12 @@ namespace tebvs {
 VelocityCommand ExtractCommand(const Band& band, const PlannerConfig& config) {
   VelocityCommand cmd;
   if (band.num_poses() < 2) return cmd;
-  int look_ahead =
-      std::max(1, std::min(config.trajectory.control_look_ahead_poses,
-                           band.num_poses() - 1));
+  // teb_local_planner's getVelocityCommand, prevent_look_ahead_poses_near_goal
+  // included (default 0: pose n - 1 at the farthest).
+  int look_ahead = std::max(
+      1, std::min(config.trajectory.control_look_ahead_poses,
+                  band.num_poses() - 1 -
+                      config.trajectory.prevent_look_ahead_poses_near_goal));
   double dt = 0.0;
   for (int k = 0; k < look_ahead; ++k) {
     dt += band.dt(k);

@@ -1,5 +1,6 @@
 // The velocity command from the first poses of a band (teb_local_planner's
-// getVelocityCommand): towards pose min(control_look_ahead_poses, n - 1),
+// getVelocityCommand): towards pose min(control_look_ahead_poses, n - 1 -
+// prevent_look_ahead_poses_near_goal), at least pose 1,
 // stopping earlier once the elapsed time reaches dt_ref * look_ahead; then
 // saturated to the robot's limits.
 #ifndef TEBVS_TEB_COMMAND_H_

@@ -3,6 +3,7 @@
 
 #include <utility>
 
+#include "collision/association.h"
 #include "core/trajectory.h"
 #include "costs/acceleration.h"
 #include "costs/forward_drive.h"
@@ -10,10 +11,12 @@
 #include "costs/obstacle.h"
 #include "costs/omni_acceleration.h"
 #include "costs/omni_velocity.h"
+#include "costs/prefer_rotdir.h"
 #include "costs/shortest_path.h"
 #include "costs/time_optimal.h"
 #include "costs/turning_radius.h"
 #include "costs/velocity.h"
+#include "costs/velocity_obstacle_ratio.h"
 #include "costs/via_point.h"
 #include "teb/teb_problem.h"
 #include "teb/violations.h"
@@ -126,8 +129,9 @@ void VisitVelocity(TermBuilder& b) {
           {kV, kV, kV, kV, kW, kW, kV}, i, -1, b.pose(i), b.pose(i + 1),
           b.dt(i));
     } else {
-      const VelocityConstraint c{r.max_vel_x, r.max_vel_x_backwards,
-                                 r.max_vel_theta};
+      const VelocityConstraint c{
+          r.max_vel_x, r.max_vel_x_backwards, r.max_vel_theta,
+          b.problem().config.trajectory.exact_arc_length};
       b.Constraint(
           "velocity", c,
           [&](const PenaltySpec<4>& s) { return CreateVelocityPenalty(c, s); },
@@ -181,15 +185,16 @@ void VisitDiffAcceleration(TermBuilder& b, const PenaltySpec<4>& spec) {
   const Problem& p = b.problem();
   const int n = b.num_intervals();
   const std::array<int, 4> fam = {kA, kA, kAA, kAA};
+  const bool arc = p.config.trajectory.exact_arc_length;
   const AccelerationStartConstraint start{r.acc_lim_x, r.acc_lim_theta,
-                                          p.start.v, p.start.omega};
+                                          p.start.v, p.start.omega, arc};
   b.Constraint(
       {"acceleration", "acceleration_start"}, start,
       [&](const PenaltySpec<4>& s) {
         return CreateAccelerationStartPenalty(start, s);
       },
       spec, fam, 0, -1, b.pose(0), b.pose(1), b.dt(0));
-  const AccelerationConstraint mid{r.acc_lim_x, r.acc_lim_theta};
+  const AccelerationConstraint mid{r.acc_lim_x, r.acc_lim_theta, arc};
   for (int i = 0; i + 1 < n; ++i) {
     b.Constraint(
         "acceleration", mid,
@@ -201,7 +206,8 @@ void VisitDiffAcceleration(TermBuilder& b, const PenaltySpec<4>& spec) {
   }
   // teb_local_planner's free_goal_vel: no EdgeAccelerationGoal.
   if (p.config.trajectory.free_goal_vel) return;
-  const AccelerationGoalConstraint goal{r.acc_lim_x, r.acc_lim_theta, p.goal.v};
+  const AccelerationGoalConstraint goal{r.acc_lim_x, r.acc_lim_theta, p.goal.v,
+                                        arc};
   b.Constraint(
       {"acceleration", "acceleration_goal"}, goal,
       [&](const PenaltySpec<4>& s) {
@@ -319,7 +325,9 @@ void VisitObstacles(TermBuilder& b) {
           *obs->footprint, obs->scene->ShapeAt(k, obs->stamps[i]),
           oo.min_obstacle_dist,
           moving ? oo.dynamic_obstacle_inflation_dist : oo.inflation_dist,
-          moving ? b.Prediction(i, k, obs->stamps[i]) : nullptr};
+          moving ? b.Prediction(i, k, obs->stamps[i]) : nullptr,
+          // teb_local_planner's moving-obstacle edge has no exponent.
+          moving ? 1.0 : o.obstacle_cost_exponent};
       PenaltySpec<2> spec =
           MakeSpec<2>({w0, w1}, {b.eps(), 0.0}, b.obstacle_weight_scale());
       spec.unscaled = {false, true};
@@ -346,6 +354,66 @@ void VisitViaPoints(TermBuilder& b) {
   }
 }
 
+// The preferred turning direction on the first three segments
+// (teb_local_planner's AddEdgesPreferRotDir), while one is preferred. A
+// penalty for both methods (no family).
+void VisitPreferRotDir(TermBuilder& b) {
+  const OptimizationOptions& o = b.weights();
+  if (!b.assembling() || o.prefer_rotdir == RotDir::kNone ||
+      o.weight_prefer_rotdir <= 0)
+    return;
+  const PreferRotDirConstraint c{o.prefer_rotdir == RotDir::kLeft ? 1.0 : -1.0};
+  for (int i = 0; i < b.num_intervals() && i < 3; ++i) {
+    b.Constraint(
+        "prefer_rotdir", c,
+        [&](const PenaltySpec<1>& s) {
+          return CreatePreferRotDirPenalty(c, s);
+        },
+        MakeSpec<1>({o.weight_prefer_rotdir}, {0.0}), {-1}, i, -1, b.pose(i),
+        b.pose(i + 1));
+  }
+}
+
+// The velocity limits near static obstacles (teb_local_planner's
+// AddEdgesVelocityObstacleRatio): one block per segment i and static obstacle
+// associated with its first pose i, the start pose included (associated here:
+// it is fixed, so its association does not change within a plan). A penalty
+// for both methods (no family). Assembly only.
+void VisitVelocityObstacleRatio(TermBuilder& b) {
+  const ObstacleTerms* obs = b.obstacles();
+  const OptimizationOptions& o = b.weights();
+  if (!b.assembling() || o.weight_velocity_obstacle_ratio <= 0 ||
+      obs == nullptr || obs->scene == nullptr)
+    return;
+  const RobotOptions& r = b.robot();
+  const ObstacleOptions& oo = b.problem().config.obstacles;
+  const double w = o.weight_velocity_obstacle_ratio;
+  const std::vector<int> at_start =
+      AssociatePose(*obs->scene, *obs->footprint, b.problem().start.pose,
+                    obs->stamps.empty() ? 0.0 : obs->stamps[0], oo);
+  for (int i = 0; i < b.num_intervals(); ++i) {
+    for (int k : i == 0 ? at_start : (*obs->association)[i]) {
+      if (obs->scene->obstacle(k).dynamic) continue;  // static ones only
+      const VelocityObstacleRatioConstraint c{
+          *obs->footprint,
+          obs->scene->ShapeAt(k, 0.0),
+          r.max_vel_x,
+          r.max_vel_theta,
+          oo.obstacle_proximity_ratio_max_vel,
+          oo.obstacle_proximity_lower_bound,
+          oo.obstacle_proximity_upper_bound,
+          b.problem().config.trajectory.exact_arc_length};
+      b.Constraint(
+          "velocity_obstacle_ratio", c,
+          [&](const PenaltySpec<4>& s) {
+            return CreateVelocityObstacleRatioPenalty(c, s);
+          },
+          MakeSpec<4>({w, w, w, w}, {0.0, 0.0, 0.0, 0.0}), {-1, -1, -1, -1}, i,
+          k, b.pose(i), b.pose(i + 1), b.dt(i));
+    }
+  }
+}
+
 }  // namespace
 
 const std::vector<TermRow>& TermTable() {
@@ -359,6 +427,8 @@ const std::vector<TermRow>& TermTable() {
       {"shortest_path", VisitShortestPath},
       {"obstacle", VisitObstacles},
       {"via_points", VisitViaPoints},
+      {"prefer_rotdir", VisitPreferRotDir},
+      {"velocity_obstacle_ratio", VisitVelocityObstacleRatio},
   };
   return table;
 }

@@ -36,6 +36,11 @@ TEST(Choices, EachNameOptionIsOneRowWithItsValuesAndDefault) {
        {"point", "circle", "two_circles", "line", "polygon"},
        "point",
        false},
+      {"prefer_rotdir",
+       "/optimization/prefer_rotdir",
+       {"none", "left", "right"},
+       "none",
+       true},
       {"admm_preset", "/admm/preset", {"paper"}, "none", true},
       {"admm_split", "/admm/split", FamilyNames(), "none", true}};
   ASSERT_EQ(Choices().size(), rows.size());

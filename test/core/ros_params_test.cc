@@ -89,7 +89,10 @@ TEST(RosParams, TutorialFileMapsItsValues) {
       << w;
   EXPECT_EQ(w.find("free_goal_vel"), std::string::npos) << "applied: " << w;
   EXPECT_FALSE(c.trajectory.free_goal_vel);
-  EXPECT_NE(w.find("obstacle_cost_exponent"), std::string::npos);
+  // Built (issue 20's cost-side options): applied, not reported.
+  EXPECT_EQ(w.find("obstacle_cost_exponent"), std::string::npos) << w;
+  EXPECT_DOUBLE_EQ(c.optimization.obstacle_cost_exponent, 4.0);
+  EXPECT_EQ(w.find("exact_arc_length"), std::string::npos) << w;
   EXPECT_NE(
       w.find("homotopy classes (issue 19): enable_homotopy_class_planning"),
       std::string::npos)
@@ -116,7 +119,11 @@ TEST(RosParams, ReportListsEveryKeyNotAppliedAndTheUnknownOnes) {
   EXPECT_TRUE(
       Has(o->not_applied, "max_number_classes", "homotopy classes (issue 19)"));
   EXPECT_EQ(o->unknown, std::vector<std::string>{"controller_frequency"});
-  EXPECT_EQ(o->not_applied.size(), 13u);
+  // Applied since issue 20's cost-side options: obstacle_poses_affected.
+  EXPECT_FALSE(Has(o->not_applied, "obstacle_poses_affected",
+                   "not yet built (issue 20)"));
+  EXPECT_EQ(o->problem["obstacle_options"]["obstacle_poses_affected"], 30);
+  EXPECT_EQ(o->not_applied.size(), 12u);
   EXPECT_NE(RosParamsReport(*o).find("unknown: controller_frequency"),
             std::string::npos);
 }

@@ -96,6 +96,10 @@ inline constexpr double kParameterMagnitudeLimit = 1e9;
     "The command's look-ahead pose stays this many poses before the goal")     \
   X(trajectory, trajectory, int, feasibility_check_no_poses, 5, 0, 10000,      \
     false, "Poses checked for collision after each plan")                      \
+  X(trajectory, trajectory, double, feasibility_check_lookahead_distance,      \
+    -1.0, -1.0, kParameterMagnitudeLimit, false,                               \
+    "The feasibility check also stops at the first pose farther than this "    \
+    "from the start; <= 0: no bound [m]")                                      \
   /* A fresh band whose straight line, or a leg of its initial_path or via- */ \
   /* points, is blocked by a static obstacle starts along a grid A* path */    \
   /* around it (tebvs; teb/detour.h). */                                       \

@@ -38,7 +38,7 @@
   X(trajectory, force_reinit_new_goal_dist, kSame, "force_reinit_new_goal_dist", "") \
   X(trajectory, force_reinit_new_goal_angular, kSame, "force_reinit_new_goal_angular", "") \
   X(trajectory, feasibility_check_no_poses, kSame, "feasibility_check_no_poses", "") \
-  X(trajectory, feasibility_check_lookahead_distance, kNotYetBuilt, "", "a distance bound of the feasibility check") \
+  X(trajectory, feasibility_check_lookahead_distance, kSame, "feasibility_check_lookahead_distance", "the feasibility region (the poses whose collision is reported as the first poses colliding) ends before the first pose farther than this from the start; a collision anywhere on the band makes it infeasible either way") \
   X(trajectory, publish_feedback, kNotApplicable, "", "ROS plumbing (a feedback topic): the result JSON holds the trajectory, violations and stats") \
   X(trajectory, min_resolution_collision_check_angular, kReplaced, "", "the feasibility check measures the exact clearance of the footprint at the poses and between them (result min_clearance)") \
   X(trajectory, control_look_ahead_poses, kSame, "control_look_ahead_poses", "") \

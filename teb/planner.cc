@@ -489,11 +489,25 @@ void WarnIfBandTooCoarse(const Band& band, const TrajectoryOptions& tr,
 // Exact clearance over all poses and samples between them, and
 // teb_local_planner's feasibility check over the first
 // feasibility_check_no_poses poses, within `check_time` (0: unlimited).
+// teb_local_planner's feasibility_check_lookahead_distance bounds that region
+// further: it ends before the first pose farther from the start than that.
+int FeasibilityCheckPoses(const Band& band, const TrajectoryOptions& tr) {
+  int poses = tr.feasibility_check_no_poses;
+  if (tr.feasibility_check_lookahead_distance <= 0) return poses;
+  for (int i = 1; i < band.num_poses() && i < poses; ++i) {
+    if (std::hypot(band.pose(i).x() - band.pose(0).x(),
+                   band.pose(i).y() - band.pose(0).y()) >
+        tr.feasibility_check_lookahead_distance)
+      return i;
+  }
+  return poses;
+}
+
 void CheckClearance(const CollisionScene& scene, const Footprint& footprint,
                     const Band& band, const PlannerConfig& cfg,
                     double check_time, Result* result) {
   const BandClearance c = CheckBand(scene, footprint, band,
-                                    cfg.trajectory.feasibility_check_no_poses,
+                                    FeasibilityCheckPoses(band, cfg.trajectory),
                                     0.05, 0.1, check_time);
   if (!c.complete)
     result->warnings.push_back(

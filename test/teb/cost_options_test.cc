@@ -193,6 +193,28 @@ TEST(Command, PreventLookAheadPosesNearGoal) {
   EXPECT_NEAR(ExtractCommand(b, c).v, 0.1 / 0.5, 1e-12);  // at least pose 1
 }
 
+// feasibility_check_lookahead_distance: a band driven straight through a
+// circle 0.4-0.8 m ahead (obstacle weights 0) collides within its first 10
+// poses, but not within 0.3 m of the start.
+TEST(FeasibilityCheck, LookaheadDistanceBoundsTheCheckedRegion) {
+  Problem p = Parse(R"({
+    "start": {"x": 0, "y": 0, "theta": 0},
+    "goal": {"x": 2, "y": 0, "theta": 0},
+    "robot": {},
+    "obstacles": [{"type": "circle", "center": [0.6, 0], "radius": 0.2}],
+    "trajectory": {"feasibility_check_no_poses": 10, "detour_search": false},
+    "optimization": {"weight_obstacle": 0, "weight_inflation": 0}})",
+                    Method::kTeb);
+  const Result all = PlanOnce(p);
+  EXPECT_EQ(all.status, PlanStatus::kInfeasible);
+  EXPECT_EQ(all.message,
+            "the first poses of the band collide (feasibility check)");
+  p.config.trajectory.feasibility_check_lookahead_distance = 0.3;
+  const Result near = PlanOnce(p);
+  EXPECT_EQ(near.status, PlanStatus::kInfeasible);  // collides all the same
+  EXPECT_EQ(near.message, "the band collides with an obstacle");
+}
+
 INSTANTIATE_TEST_SUITE_P(Methods, CostOptions,
                          ::testing::Values(Method::kTeb, Method::kTebVs));
 

@@ -22,7 +22,8 @@ class TebLocalPlanner final : public LocalPlanner {
   TebLocalPlanner(const Problem& world, Method method)
       : planner_(MakePlanner()),
         problem_(world),
-        world_obstacles_(world.obstacles) {
+        world_obstacles_(world.obstacles),
+        prefer_rotdir_(world.config.optimization.prefer_rotdir) {
     problem_.method = method;
   }
   const char* name() const override { return MethodName(problem_.method); }
@@ -74,6 +75,12 @@ class TebLocalPlanner final : public LocalPlanner {
       return out;
     }
     if (prepared.fresh_band) planner_.Reset();
+    // The oscillation recovery's preferred turning direction through
+    // teb_local_planner's weight_prefer_rotdir term; otherwise the world's.
+    problem_.config.optimization.prefer_rotdir =
+        prepared.preferred_rotation > 0   ? RotDir::kLeft
+        : prepared.preferred_rotation < 0 ? RotDir::kRight
+                                          : prefer_rotdir_;
     StatusOr<Result> r = planner_.Plan(problem_);
     if (!r.ok()) return r.status();
     out.status = r->status;
@@ -97,6 +104,7 @@ class TebLocalPlanner final : public LocalPlanner {
   PlanSupervisor supervisor_;
   Problem problem_;  // the world with this cycle's start and goal
   std::vector<Obstacle> world_obstacles_;
+  RotDir prefer_rotdir_;  // the world's, when no recovery prefers a side
 };
 
 }  // namespace

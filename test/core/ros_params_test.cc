@@ -98,7 +98,10 @@ TEST(RosParams, TutorialFileMapsItsValues) {
   EXPECT_DOUBLE_EQ(c.recovery.oscillation_filter_duration, 10.0);
   EXPECT_EQ(w.find("free_goal_vel"), std::string::npos) << "applied: " << w;
   EXPECT_FALSE(c.trajectory.free_goal_vel);
-  EXPECT_NE(w.find("obstacle_cost_exponent"), std::string::npos);
+  // Built (issue 20's cost-side options): applied, not reported.
+  EXPECT_EQ(w.find("obstacle_cost_exponent"), std::string::npos) << w;
+  EXPECT_DOUBLE_EQ(c.optimization.obstacle_cost_exponent, 4.0);
+  EXPECT_EQ(w.find("exact_arc_length"), std::string::npos) << w;
   EXPECT_NE(
       w.find("homotopy classes (issue 19): enable_homotopy_class_planning"),
       std::string::npos)
@@ -128,6 +131,10 @@ TEST(RosParams, ReportListsEveryKeyNotAppliedAndTheUnknownOnes) {
   // global_plan_overwrite_orientation is applied since it is built.
   EXPECT_EQ(o->problem["trajectory"]["global_plan_overwrite_orientation"],
             true);
+  // Applied since issue 20's cost-side options: obstacle_poses_affected.
+  EXPECT_FALSE(Has(o->not_applied, "obstacle_poses_affected",
+                   "not yet built (issue 20)"));
+  EXPECT_EQ(o->problem["obstacle_options"]["obstacle_poses_affected"], 30);
   EXPECT_EQ(o->not_applied.size(), 12u);
   EXPECT_NE(RosParamsReport(*o).find("unknown: controller_frequency"),
             std::string::npos);

@@ -52,16 +52,19 @@ endif()
 
 set(TEBVS_WARNINGS -Wall -Wextra)
 
-# One library with the layers as folders: core/ costs/ collision/ teb/ admm/ sim/.
+# One library with the layers as folders: core/ costs/ collision/ teb/ admm/
+# homotopy/ sim/.
 # Cost terms are one translation unit each so the two cores compile autodiff in parallel.
 file(GLOB TEBVS_CORE_SOURCES CONFIGURE_DEPENDS core/*.cc)
 file(GLOB TEBVS_COSTS_SOURCES CONFIGURE_DEPENDS costs/*.cc)
 file(GLOB TEBVS_COLLISION_SOURCES CONFIGURE_DEPENDS collision/*.cc)
 file(GLOB TEBVS_TEB_SOURCES CONFIGURE_DEPENDS teb/*.cc)
 file(GLOB TEBVS_ADMM_SOURCES CONFIGURE_DEPENDS admm/*.cc)
+file(GLOB TEBVS_HOMOTOPY_SOURCES CONFIGURE_DEPENDS homotopy/*.cc)
 file(GLOB TEBVS_SIM_SOURCES CONFIGURE_DEPENDS sim/*.cc)
 add_library(tebvs SHARED ${TEBVS_CORE_SOURCES} ${TEBVS_COSTS_SOURCES} ${TEBVS_COLLISION_SOURCES}
-            ${TEBVS_TEB_SOURCES} ${TEBVS_ADMM_SOURCES} ${TEBVS_SIM_SOURCES})
+            ${TEBVS_TEB_SOURCES} ${TEBVS_ADMM_SOURCES} ${TEBVS_HOMOTOPY_SOURCES}
+            ${TEBVS_SIM_SOURCES})
 add_library(tebvs::tebvs ALIAS tebvs)
 target_compile_options(tebvs PRIVATE ${TEBVS_WARNINGS})
 # Public headers include each other as "tebvs/core/options.h", as installed
@@ -123,6 +126,7 @@ set(TEBVS_PUBLIC_HEADERS
   collision/association.h collision/occupancy_map.h collision/scene.h
   teb/command.h teb/planner.h teb/violations.h
   admm/admm.h
+  homotopy/class_planner.h homotopy/signature.h
   sim/costmap.h sim/laser.h sim/local_planner.h sim/localization.h
   sim/perception.h sim/report.h sim/robot_model.h sim/scenario.h sim/tracker.h
   sim/scenario_json.h sim/simulator.h sim/svg.h)

@@ -19,6 +19,8 @@
 #include "tebvs/core/status.h"
 #include "tebvs/core/trajectory.h"
 #include "tebvs/core/validate.h"
+#include "tebvs/homotopy/class_planner.h"
+#include "tebvs/homotopy/signature.h"
 #include "tebvs/sim/report.h"
 #include "tebvs/teb/planner.h"
 

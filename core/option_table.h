@@ -184,6 +184,83 @@ inline constexpr double kParameterMagnitudeLimit = 1e9;
     kParameterMagnitudeLimit, false,                                           \
     "Time budget of one plan; 0 means unlimited [s]")
 
+// Planning in distinctive topologies (homotopy/class_planner.h):
+// teb_local_planner's HomotopyClassPlanner parameters (its "hcp" group) with
+// its names and defaults, except enable_homotopy_class_planning (false here:
+// one band unless asked) and the rows marked tebvs's own.
+#define TEBVS_HOMOTOPY_OPTIONS(X)                                              \
+  X(homotopy, homotopy, bool, enable_homotopy_class_planning, false, 0, 1,     \
+    false,                                                                     \
+    "Plan one band per homotopy class and drive the best (tebvs default "     \
+    "false; teb_local_planner true)")                                          \
+  X(homotopy, homotopy, bool, enable_multithreading, true, 0, 1, false,        \
+    "Optimize the classes' bands in parallel threads")                         \
+  /* tebvs's own: teb_local_planner starts one thread per band. */             \
+  X(homotopy, homotopy, int, homotopy_threads, 0, 0, 256, false,               \
+    "Threads of the parallel bands; 0: one per band")                          \
+  X(homotopy, homotopy, bool, simple_exploration, false, 0, 1, false,          \
+    "Explore with left/right keypoints around the obstacles (false: a "        \
+    "sampled roadmap)")                                                        \
+  X(homotopy, homotopy, int, max_number_classes, 5, 1, 100, false,             \
+    "Most bands (homotopy classes) planned at once")                           \
+  X(homotopy, homotopy, double, selection_cost_hysteresis, 1.0, 0.0,           \
+    kParameterMagnitudeLimit, false,                                           \
+    "A new class is chosen only if its cost < the current's times this")       \
+  X(homotopy, homotopy, double, selection_prefer_initial_plan, 0.95, 0.0, 1.0, \
+    false, "Cost factor of the class of the initial plan (global path)")       \
+  X(homotopy, homotopy, double, selection_obst_cost_scale, 100.0, 0.0,         \
+    kParameterMagnitudeLimit, false,                                           \
+    "Extra scale of the obstacle costs when choosing the best band")           \
+  X(homotopy, homotopy, double, selection_viapoint_cost_scale, 1.0, 0.0,       \
+    kParameterMagnitudeLimit, false,                                           \
+    "Extra scale of the via-point cost when choosing the best band")           \
+  X(homotopy, homotopy, bool, selection_alternative_time_cost, false, 0, 1,    \
+    false,                                                                     \
+    "Choose with the band's duration in place of its time cost")               \
+  X(homotopy, homotopy, double, selection_dropping_probability, 0.0, 0.0, 1.0, \
+    false,                                                                     \
+    "Probability of dropping each band but the best every plan (seeded)")      \
+  X(homotopy, homotopy, double, switching_blocking_period, 0.0, 0.0,           \
+    kParameterMagnitudeLimit, false,                                           \
+    "Time after a class switch during which no other switch is made [s]")      \
+  X(homotopy, homotopy, int, roadmap_graph_no_samples, 15, 1, 1000, false,     \
+    "Samples of the roadmap between start and goal")                           \
+  X(homotopy, homotopy, double, roadmap_graph_area_width, 6.0, 0.0,            \
+    kParameterMagnitudeLimit, true,                                            \
+    "Width of the roadmap's sampling rectangle [m]")                           \
+  X(homotopy, homotopy, double, roadmap_graph_area_length_scale, 1.0, 0.0,     \
+    kParameterMagnitudeLimit, true,                                            \
+    "Length of the sampling rectangle over the start-goal distance")           \
+  /* tebvs's own: the roadmap's samples are drawn from this seed and the */    \
+  /* plan count, so a run is repeatable. */                                    \
+  X(homotopy, homotopy, int, roadmap_graph_seed, 0, 0, 2147483647, false,      \
+    "Seed of the roadmap samples")                                             \
+  X(homotopy, homotopy, double, h_signature_prescaler, 1.0, 0.1, 1.0, true,    \
+    "Scale of the H-signature's obstacle values, in (0.1, 1]")                 \
+  X(homotopy, homotopy, double, h_signature_threshold, 0.1, 0.0,               \
+    kParameterMagnitudeLimit, true,                                            \
+    "Two H-signatures are equal when both parts differ by less than this")    \
+  X(homotopy, homotopy, double, obstacle_keypoint_offset, 0.1, 0.0,            \
+    kParameterMagnitudeLimit, false,                                           \
+    "Keypoints this far beside each obstacle (simple_exploration) [m]")        \
+  X(homotopy, homotopy, double, obstacle_heading_threshold, 0.45, 0.0, 1.0,    \
+    false,                                                                     \
+    "Least normalized dot product of an edge with the start-goal direction")   \
+  X(homotopy, homotopy, bool, viapoints_all_candidates, true, 0, 1, false,     \
+    "Via-points for every band (false: only the initial plan's class)")        \
+  X(homotopy, homotopy, bool, delete_detours_backwards, true, 0, 1, false,     \
+    "Drop bands that start off backwards relative to the best")                \
+  X(homotopy, homotopy, double, detours_orientation_tolerance,                 \
+    1.5707963267948966, 0.0, 3.141592653589793, false,                         \
+    "A band whose start heading differs from the best's by more is a detour " \
+    "[rad]")                                                                   \
+  X(homotopy, homotopy, double, length_start_orientation_vector, 0.4, 0.0,     \
+    kParameterMagnitudeLimit, true,                                            \
+    "Length of the vector that measures a band's start heading [m]")           \
+  X(homotopy, homotopy, double, max_ratio_detours_duration_best_duration, 3.0, \
+    0.0, kParameterMagnitudeLimit, true,                                       \
+    "Bands longer than this times the best's duration are dropped")
+
 #define TEBVS_ADMM_OPTIONS(X)                                                  \
   X(admm, admm, double, rho, 10.0, 0.0, kParameterMagnitudeLimit, true,        \
     "ADMM penalty parameter of split inequalities")                            \

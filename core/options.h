@@ -75,6 +75,11 @@ struct OptimizationOptions {
   TEBVS_OPTIMIZATION_OPTIONS(TEBVS_OPTION_FIELD)
 };
 
+// Planning in distinctive topologies (homotopy/class_planner.h).
+struct HomotopyOptions {
+  TEBVS_HOMOTOPY_OPTIONS(TEBVS_OPTION_FIELD)
+};
+
 // The names admm.preset takes ("paper": split velocity only); "" is none.
 std::vector<std::string> AdmmPresetNames();
 
@@ -115,6 +120,7 @@ struct PlannerConfig {
   ObstacleOptions obstacles;
   OptimizationOptions optimization;
   AdmmOptions admm;
+  HomotopyOptions homotopy;
   DwaOptions dwa;
   SimulationOptions simulation;  // read from scenarios only
   SolverSettings solver;

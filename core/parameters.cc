@@ -42,6 +42,7 @@ std::vector<ParamInfo> MakeTable() {
                   TEBVS_OBSTACLE_OPTIONS(TEBVS_OPTION_ROW)
                       TEBVS_OPTIMIZATION_OPTIONS(TEBVS_OPTION_ROW)
                           TEBVS_ADMM_OPTIONS(TEBVS_OPTION_ROW)
+                              TEBVS_HOMOTOPY_OPTIONS(TEBVS_OPTION_ROW)
                               TEBVS_DWA_OPTIONS(TEBVS_OPTION_ROW)
                                   TEBVS_SIMULATION_OPTIONS(TEBVS_OPTION_ROW)
                                       TEBVS_SOLVER_OPTIONS(TEBVS_OPTION_ROW)};

@@ -221,7 +221,7 @@ Problem ReadProblem(const json& doc, const std::string& base_dir,
   CheckKeys(root, "",
             {"start", "goal", "initial_path", "via_points", "robot",
              "obstacles", "map", "method", "trajectory", "obstacle_options",
-             "optimization", "admm", "dwa", "solver"});
+             "optimization", "admm", "homotopy", "dwa", "solver"});
   Problem p;
   {
     const json& s = Object(Require(root, "start", ""), "/start");
@@ -260,6 +260,9 @@ Problem ReadProblem(const json& doc, const std::string& base_dir,
     ReadSection(*it, "optimization", "/optimization", {}, &p.config);
   }
   if (auto it = root.find("admm"); it != root.end()) ReadAdmm(*it, "/admm", &p);
+  if (auto it = root.find("homotopy"); it != root.end()) {
+    ReadSection(*it, "homotopy", "/homotopy", {}, &p.config);
+  }
   if (auto it = root.find("dwa"); it != root.end()) {
     ReadSection(*it, "dwa", "/dwa", {}, &p.config);
   }

@@ -125,6 +125,28 @@ struct SolverIteration {
   int admm_iteration = 0;
 };
 
+// One band of a plan in distinctive topologies (homotopy/class_planner.h):
+// its homotopy class, cost and outcome. Result::candidates lists every band
+// of that plan, the chosen one marked.
+struct CandidateBand {
+  // The class: the H-signature [re, im] in the complex plane, or with moving
+  // obstacles one value per obstacle of the space-time signature.
+  bool space_time = false;
+  std::vector<double> signature;
+  double cost = 0.0;  // selection cost (infinite when infeasible or failed)
+  bool feasible = false;
+  bool chosen = false;
+  bool initial_plan_class = false;  // the class of the initial path
+  bool warm = false;     // continued from the previous plan's band
+  bool planned = true;   // false: skipped, max_solve_time spent
+  // Why the band was not a choice and is not kept ("duplicate class",
+  // "detour backwards", "too long", "max_solve_time"); empty otherwise.
+  std::string dropped;
+  PlanStatus status = PlanStatus::kFailed;
+  double duration = 0.0;
+  std::vector<TrajectoryPoint> trajectory;
+};
+
 struct Result {
   PlanStatus status = PlanStatus::kFailed;
   std::string message;  // why, in words
@@ -142,6 +164,9 @@ struct Result {
   // x-steps), in order; the result JSON's "solver_history".
   std::vector<SolverIteration> solver_history;
   std::vector<std::string> warnings;
+  // Planning in distinctive topologies: every candidate band (empty for a
+  // single band).
+  std::vector<CandidateBand> candidates;
 };
 
 }  // namespace tebvs

@@ -1,6 +1,8 @@
 // The result writer (see core/result_json.h).
 #include "core/result_json.h"
 
+#include <cmath>
+
 #include <nlohmann/json.hpp>
 
 namespace tebvs {
@@ -100,6 +102,28 @@ std::string ResultToJson(const Result& r, int indent) {
   j["admm_history"] = std::move(hist);
   j["solver_history"] = SolverHistoryJson(r);
   if (!r.warnings.empty()) j["warnings"] = r.warnings;
+  if (!r.candidates.empty()) {
+    ojson bands = ojson::array();
+    for (const CandidateBand& c : r.candidates) {
+      ojson points = ojson::array();
+      for (const TrajectoryPoint& p : c.trajectory)
+        points.push_back({p.x, p.y, p.t});
+      bands.push_back(
+          {{"signature_type", c.space_time ? "space_time" : "complex"},
+           {"signature", c.signature},
+           {"cost", std::isfinite(c.cost) ? ojson(c.cost) : ojson(nullptr)},
+           {"feasible", c.feasible},
+           {"chosen", c.chosen},
+           {"initial_plan_class", c.initial_plan_class},
+           {"warm", c.warm},
+           {"planned", c.planned},
+           {"dropped", c.dropped},
+           {"status", PlanStatusName(c.status)},
+           {"duration", c.duration},
+           {"path", std::move(points)}});
+    }
+    j["candidates"] = std::move(bands);
+  }
   return j.dump(indent) + "\n";
 }
 

@@ -104,32 +104,32 @@
   X(optim, weight_prefer_rotdir, kNotYetBuilt, "", "the rotation-direction preference of the oscillation recovery") \
   X(optim, weight_adapt_factor, kSame, "weight_adapt_factor", "") \
   X(optim, obstacle_cost_exponent, kNotYetBuilt, "", "the obstacle cost exponent") \
-  X(hcp, enable_homotopy_class_planning, kHomotopy, "", "") \
-  X(hcp, enable_multithreading, kHomotopy, "", "the homotopy classes' plans in parallel") \
-  X(hcp, simple_exploration, kHomotopy, "", "") \
-  X(hcp, max_number_classes, kHomotopy, "", "") \
-  X(hcp, max_number_plans_in_current_class, kHomotopy, "", "") \
-  X(hcp, selection_cost_hysteresis, kHomotopy, "", "") \
-  X(hcp, selection_prefer_initial_plan, kHomotopy, "", "") \
-  X(hcp, selection_obst_cost_scale, kHomotopy, "", "") \
-  X(hcp, selection_viapoint_cost_scale, kHomotopy, "", "") \
-  X(hcp, selection_alternative_time_cost, kHomotopy, "", "") \
-  X(hcp, selection_dropping_probability, kHomotopy, "", "") \
-  X(hcp, switching_blocking_period, kHomotopy, "", "") \
-  X(hcp, roadmap_graph_no_samples, kHomotopy, "", "") \
-  X(hcp, roadmap_graph_area_width, kHomotopy, "", "") \
-  X(hcp, roadmap_graph_area_length_scale, kHomotopy, "", "") \
-  X(hcp, h_signature_prescaler, kHomotopy, "", "") \
-  X(hcp, h_signature_threshold, kHomotopy, "", "") \
-  X(hcp, obstacle_keypoint_offset, kHomotopy, "", "") \
-  X(hcp, obstacle_heading_threshold, kHomotopy, "", "") \
-  X(hcp, viapoints_all_candidates, kHomotopy, "", "") \
+  X(hcp, enable_homotopy_class_planning, kSame, "enable_homotopy_class_planning", "") \
+  X(hcp, enable_multithreading, kSame, "enable_multithreading", "") \
+  X(hcp, simple_exploration, kSame, "simple_exploration", "") \
+  X(hcp, max_number_classes, kSame, "max_number_classes", "") \
+  X(hcp, max_number_plans_in_current_class, kHomotopy, "", "not built: extra bands tried in the current class") \
+  X(hcp, selection_cost_hysteresis, kSame, "selection_cost_hysteresis", "") \
+  X(hcp, selection_prefer_initial_plan, kSame, "selection_prefer_initial_plan", "") \
+  X(hcp, selection_obst_cost_scale, kSame, "selection_obst_cost_scale", "") \
+  X(hcp, selection_viapoint_cost_scale, kSame, "selection_viapoint_cost_scale", "") \
+  X(hcp, selection_alternative_time_cost, kSame, "selection_alternative_time_cost", "") \
+  X(hcp, selection_dropping_probability, kSame, "selection_dropping_probability", "") \
+  X(hcp, switching_blocking_period, kSame, "switching_blocking_period", "") \
+  X(hcp, roadmap_graph_no_samples, kSame, "roadmap_graph_no_samples", "") \
+  X(hcp, roadmap_graph_area_width, kSame, "roadmap_graph_area_width", "") \
+  X(hcp, roadmap_graph_area_length_scale, kSame, "roadmap_graph_area_length_scale", "") \
+  X(hcp, h_signature_prescaler, kSame, "h_signature_prescaler", "") \
+  X(hcp, h_signature_threshold, kSame, "h_signature_threshold", "") \
+  X(hcp, obstacle_keypoint_offset, kSame, "obstacle_keypoint_offset", "") \
+  X(hcp, obstacle_heading_threshold, kSame, "obstacle_heading_threshold", "") \
+  X(hcp, viapoints_all_candidates, kSame, "viapoints_all_candidates", "") \
   X(hcp, visualize_hc_graph, kNotApplicable, "", "ROS visualization (rviz markers)") \
   X(hcp, visualize_with_time_as_z_axis_scale, kNotApplicable, "", "ROS visualization (rviz markers)") \
-  X(hcp, delete_detours_backwards, kHomotopy, "", "") \
-  X(hcp, detours_orientation_tolerance, kHomotopy, "", "") \
-  X(hcp, length_start_orientation_vector, kHomotopy, "", "") \
-  X(hcp, max_ratio_detours_duration_best_duration, kHomotopy, "", "") \
+  X(hcp, delete_detours_backwards, kSame, "delete_detours_backwards", "") \
+  X(hcp, detours_orientation_tolerance, kSame, "detours_orientation_tolerance", "") \
+  X(hcp, length_start_orientation_vector, kSame, "length_start_orientation_vector", "") \
+  X(hcp, max_ratio_detours_duration_best_duration, kSame, "max_ratio_detours_duration_best_duration", "") \
   X(recovery, shrink_horizon_backup, kNotYetBuilt, "", "the shrinking-horizon backup after infeasible plans") \
   X(recovery, shrink_horizon_min_duration, kNotYetBuilt, "", "the shrinking-horizon backup after infeasible plans") \
   X(recovery, oscillation_recovery, kNotYetBuilt, "", "oscillation detection and recovery") \

@@ -1,0 +1,412 @@
+// Planning in distinctive topologies (see homotopy/class_planner.h).
+#include "homotopy/class_planner.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <random>
+#include <thread>
+#include <utility>
+#include <vector>
+
+#include "admm/admm.h"
+#include "collision/scene.h"
+#include "core/validate.h"
+#include "homotopy/exploration.h"
+#include "homotopy/selection.h"
+#include "homotopy/signature.h"
+
+namespace tebvs {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double Seconds(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
+
+// One band: its planner, the class it was made for and the class it is in.
+struct BandSlot {
+  std::unique_ptr<Planner> planner;
+  uint64_t id = 0;
+  bool fresh = true;     // no band yet: initialize along `init_path`
+  bool initial = false;  // made from the problem's initial path
+  std::vector<Vec2> init_path;
+  HomotopySignature origin;     // the path it was made from
+  HomotopySignature signature;  // its band's, updated every plan
+};
+
+// The previous band from the pose nearest the new start (among its first
+// ten), the new start first: teb_local_planner's updateAndPruneTEB.
+void PrunedBand(const Band& band, const Pose2& start, std::vector<Vec2>* path,
+                std::vector<double>* times) {
+  path->clear();
+  times->clear();
+  const int n = band.num_poses();
+  if (n == 0) return;
+  int nearest = 0;
+  double best = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < std::min(n - 1, 10); ++i) {
+    const double d = std::hypot(band.pose(i).x() - start.x(),
+                                band.pose(i).y() - start.y());
+    if (d < best) {
+      best = d;
+      nearest = i;
+    }
+  }
+  path->push_back(start.position());
+  times->push_back(0.0);
+  double t = 0.0;
+  for (int i = nearest + 1; i < n; ++i) {
+    t += band.dt(i - 1);
+    path->push_back(band.pose(i).position());
+    times->push_back(t);
+  }
+}
+
+std::vector<Vec2> TrajectoryPath(const std::vector<TrajectoryPoint>& traj,
+                                 std::vector<double>* times) {
+  std::vector<Vec2> path;
+  times->clear();
+  for (const TrajectoryPoint& p : traj) {
+    path.push_back({p.x, p.y});
+    times->push_back(p.t - traj.front().t);
+  }
+  return path;
+}
+
+bool GoalMoved(const Band& band, const Problem& p) {
+  if (band.num_poses() < 2) return false;
+  const TrajectoryOptions& tr = p.config.trajectory;
+  const Pose2& g = band.poses().back();
+  return std::hypot(p.goal.pose.x() - g.x(), p.goal.pose.y() - g.y()) >=
+             tr.force_reinit_new_goal_dist ||
+         std::abs(NormalizeAngle(p.goal.pose.theta() - g.theta())) >=
+             tr.force_reinit_new_goal_angular;
+}
+
+}  // namespace
+
+struct ClassPlanner::Impl {
+  std::function<Planner()> make_planner;
+  std::unique_ptr<Planner> single;  // classes disabled
+  std::vector<BandSlot> bands;
+  uint64_t next_id = 1;
+  uint64_t last_best = 0;  // 0: none
+  SwitchState switching;
+  uint64_t plans = 0;
+  std::mt19937_64 drop_rng{0};
+  // The exploration's scene, kept while the obstacles and map stay the same.
+  std::shared_ptr<const CollisionScene> scene;
+  bool scene_valid = false;
+  std::vector<Obstacle> scene_obstacles;
+  std::optional<MapSpec> scene_map;
+  uint64_t scene_version = 0;
+
+  Status UpdateScene(const Problem& p) {
+    const bool same =
+        scene_valid &&
+        (p.scene_version != 0
+             ? p.scene_version == scene_version
+             : p.obstacles == scene_obstacles && p.map == scene_map);
+    if (same) return Status::Ok();
+    StatusOr<std::shared_ptr<const CollisionScene>> s =
+        CollisionScene::BuildIfAny(p);
+    if (!s.ok()) return s.status();
+    scene = std::move(s).value();
+    scene_valid = true;
+    scene_obstacles = p.obstacles;
+    scene_map = p.map;
+    scene_version = p.scene_version;
+    return Status::Ok();
+  }
+
+  BandSlot NewBand(bool initial, std::vector<Vec2> path,
+                   HomotopySignature origin) {
+    BandSlot b;
+    b.planner = std::make_unique<Planner>(make_planner());
+    b.id = next_id++;
+    b.initial = initial;
+    b.init_path = std::move(path);
+    b.origin = std::move(origin);
+    return b;
+  }
+
+  StatusOr<Result> Plan(const Problem& problem, double time);
+};
+
+namespace {
+
+// The problem band `b` plans.
+Problem BandProblem(const Problem& problem, const BandSlot& b,
+                    bool initial_class) {
+  Problem p = problem;
+  if (b.fresh && !b.initial) {
+    p.initial_path = b.init_path;  // already round the obstacles
+    p.config.trajectory.detour_search = false;
+  }
+  if (!problem.config.homotopy.viapoints_all_candidates && !initial_class)
+    p.via_points.clear();
+  return p;
+}
+
+}  // namespace
+
+StatusOr<Result> ClassPlanner::Impl::Plan(const Problem& problem,
+                                          double time) {
+  const Clock::time_point t0 = Clock::now();
+  const HomotopyOptions& ho = problem.config.homotopy;
+  if (!ho.enable_homotopy_class_planning) {
+    bands.clear();
+    last_best = 0;
+    if (!single) single = std::make_unique<Planner>(make_planner());
+    return single->Plan(problem);
+  }
+  single.reset();
+  if (Status s = ValidateProblem(problem); !s.ok()) return s;
+  if (Status s = UpdateScene(problem); !s.ok()) return s;
+  ++plans;
+  if (plans == 1)
+    drop_rng.seed(static_cast<uint64_t>(ho.roadmap_graph_seed) + 17);
+  const double speed = problem.config.robot.max_vel_x;
+  const double threshold = ho.h_signature_threshold;
+  const std::vector<ClassObstacle> obstacles =
+      ClassObstacles(problem, scene.get());
+
+  // Goal moved far: every band starts afresh (teb_local_planner clears them).
+  if (!bands.empty() && GoalMoved(bands.front().planner->band(), problem)) {
+    bands.clear();
+    last_best = 0;
+  }
+  // The last chosen band first, then the rest in their order; the kept bands'
+  // classes renewed, one band per class.
+  std::stable_partition(bands.begin(), bands.end(), [&](const BandSlot& b) {
+    return b.id == last_best;
+  });
+  {
+    std::vector<BandSlot> kept;
+    std::vector<Vec2> path;
+    std::vector<double> times;
+    for (BandSlot& b : bands) {
+      if (!b.fresh) {
+        PrunedBand(b.planner->band(), problem.start.pose, &path, &times);
+        path.back() = problem.goal.pose.position();
+        b.signature = PathSignature(path, times, obstacles, ho, speed);
+      } else {
+        b.signature = b.origin;
+      }
+      bool duplicate = !b.signature.Valid();
+      for (const BandSlot& k : kept)
+        duplicate = duplicate || SameClass(k.signature, b.signature, threshold);
+      if (!duplicate) kept.push_back(std::move(b));
+    }
+    bands = std::move(kept);
+    while (static_cast<int>(bands.size()) > ho.max_number_classes)
+      bands.pop_back();
+  }
+  // The initial path (or the straight line) as a band if its class is new.
+  std::vector<Vec2> initial_path;
+  if (problem.initial_path.size() >= 2) {
+    initial_path = problem.initial_path;
+    initial_path.front() = problem.start.pose.position();
+    initial_path.back() = problem.goal.pose.position();
+  } else {
+    initial_path = {problem.start.pose.position(),
+                    problem.goal.pose.position()};
+  }
+  const HomotopySignature initial_sig =
+      PathSignature(initial_path, {}, obstacles, ho, speed);
+  auto known_class = [&](const HomotopySignature& s) {
+    for (const BandSlot& b : bands)
+      if (SameClass(b.signature, s, threshold) ||
+          SameClass(b.origin, s, threshold))
+        return true;
+    return false;
+  };
+  if (static_cast<int>(bands.size()) < ho.max_number_classes &&
+      !known_class(initial_sig))
+    bands.push_back(NewBand(true, {}, initial_sig));
+  // Exploration of new classes.
+  if (static_cast<int>(bands.size()) < ho.max_number_classes) {
+    ExplorationInput in;
+    in.start = problem.start.pose;
+    in.goal = problem.goal.pose;
+    in.obstacles = &obstacles;
+    in.scene = scene.get();
+    in.min_obstacle_dist = problem.config.obstacles.min_obstacle_dist;
+    in.speed = speed;
+    in.options = &ho;
+    in.seed = static_cast<uint64_t>(ho.roadmap_graph_seed) * 1000003ULL + plans;
+    for (const BandSlot& b : bands) {
+      in.known.push_back(b.signature);
+      in.known.push_back(b.origin);
+    }
+    in.wanted = ho.max_number_classes - static_cast<int>(bands.size());
+    const ExplorationGraph graph = BuildExplorationGraph(in);
+    for (CandidatePath& c : SearchClasses(graph, in)) {
+      HomotopySignature sig = c.signature;
+      bands.push_back(NewBand(false, std::move(c.points), std::move(sig)));
+    }
+  }
+  // Bands dropped at random (selection_dropping_probability), never the
+  // last chosen.
+  if (ho.selection_dropping_probability > 0) {
+    std::bernoulli_distribution drop(ho.selection_dropping_probability);
+    std::vector<BandSlot> kept;
+    for (BandSlot& b : bands)
+      if (b.id == last_best || bands.size() == 1 || !drop(drop_rng))
+        kept.push_back(std::move(b));
+    bands = std::move(kept);
+  }
+
+  // Optimize every band, the first on this thread, under the budget.
+  const int k = static_cast<int>(bands.size());
+  std::vector<Problem> problems;
+  std::vector<bool> initial_class(k);
+  for (int i = 0; i < k; ++i) {
+    initial_class[i] = SameClass(bands[i].signature, initial_sig, threshold);
+    problems.push_back(BandProblem(problem, bands[i], initial_class[i]));
+  }
+  const double budget = problem.config.optimization.max_solve_time;
+  std::vector<std::optional<StatusOr<Result>>> results(k);
+  std::vector<bool> warm(k);
+  for (int i = 0; i < k; ++i) warm[i] = !bands[i].fresh;
+  std::atomic<int> next{0};
+  auto work = [&]() {
+    for (int i = next++; i < k; i = next++) {
+      if (budget > 0) {
+        const double left = budget - Seconds(t0, Clock::now());
+        if (left <= 0 && i > 0) continue;  // skipped: budget spent
+        problems[i].config.optimization.max_solve_time =
+            std::max(left, 0.1 * budget);
+      }
+      results[i] = bands[i].planner->Plan(problems[i]);
+    }
+  };
+  int threads = 1;
+  if (ho.enable_multithreading)
+    threads = ho.homotopy_threads > 0 ? std::min(ho.homotopy_threads, k) : k;
+  {
+    std::vector<std::thread> pool;
+    for (int t = 1; t < threads; ++t) pool.emplace_back(work);
+    work();
+    for (std::thread& t : pool) t.join();
+  }
+  for (int i = 0; i < k; ++i)
+    if (results[i] && !results[i]->ok()) return results[i]->status();
+
+  // Classes of the new bands, duplicates and detours dropped, the choice.
+  std::vector<CandidateBand> cands(k);
+  std::vector<std::string> dropped(k);
+  std::vector<SelectionEntry> entries(k);
+  for (int i = 0; i < k; ++i) {
+    CandidateBand& c = cands[i];
+    c.warm = warm[i];
+    c.initial_plan_class = initial_class[i];
+    if (!results[i]) {
+      c.planned = false;
+      c.cost = std::numeric_limits<double>::infinity();
+      dropped[i] = "max_solve_time";
+      entries[i].selectable = false;
+      continue;
+    }
+    const Result& r = **results[i];
+    bands[i].fresh = false;
+    std::vector<double> times;
+    const std::vector<Vec2> path = TrajectoryPath(r.trajectory, &times);
+    if (path.size() >= 2) {
+      bands[i].signature = PathSignature(path, times, obstacles, ho, speed);
+    }
+    c.space_time = bands[i].signature.space_time;
+    c.signature = bands[i].signature.AsVector();
+    c.status = r.status;
+    c.feasible = r.status != PlanStatus::kFailed && r.feasible;
+    c.cost = SelectionCost(r, ho);
+    c.duration = r.duration;
+    c.trajectory = r.trajectory;
+    c.initial_plan_class =
+        SameClass(bands[i].signature, initial_sig, threshold);
+    for (int j = 0; j < i && dropped[i].empty(); ++j)
+      if (results[j] && dropped[j].empty() &&
+          SameClass(bands[j].signature, bands[i].signature, threshold))
+        dropped[i] = "duplicate class";
+    entries[i].cost = c.cost;
+    entries[i].selectable = dropped[i].empty();
+    entries[i].last_best = bands[i].id == last_best;
+    entries[i].initial_class = c.initial_plan_class;
+  }
+  if (ho.delete_detours_backwards) {
+    // Relative to the last chosen band if it is still good, else the least
+    // cost.
+    int ref = -1;
+    for (int i = 0; i < k; ++i)
+      if (entries[i].selectable && std::isfinite(entries[i].cost) &&
+          (ref < 0 || entries[i].last_best ||
+           (!entries[ref].last_best && entries[i].cost < entries[ref].cost)))
+        ref = i;
+    for (int i = 0; ref >= 0 && i < k; ++i) {
+      if (i == ref || !entries[i].selectable) continue;
+      const std::string why =
+          DetourReason(cands[i].trajectory, cands[i].duration,
+                       cands[ref].trajectory, cands[ref].duration, ho);
+      if (!why.empty()) {
+        dropped[i] = why;
+        entries[i].selectable = false;
+      }
+    }
+  }
+  int chosen = SelectBand(entries, ho, time, &switching);
+  if (chosen < 0) {
+    // Nothing feasible: the last chosen band's plan if it ran, else the
+    // first band's (always planned); its status says what is wrong.
+    chosen = 0;
+    for (int i = 0; i < k; ++i)
+      if (results[i] && bands[i].id == last_best) chosen = i;
+  }
+  for (int i = 0; i < k; ++i) cands[i].dropped = dropped[i];
+  cands[chosen].chosen = true;
+  Result out = std::move(**results[chosen]);
+  last_best = bands[chosen].id;
+  // Bands kept for the next plan: planned, in a class of their own, feasible
+  // (teb_local_planner drops the others), and the chosen one.
+  std::vector<BandSlot> kept;
+  for (int i = 0; i < k; ++i) {
+    const bool keep =
+        i == chosen || (!results[i] && !bands[i].fresh) ||
+        (results[i] && dropped[i].empty() && cands[i].feasible);
+    if (keep) kept.push_back(std::move(bands[i]));
+  }
+  bands = std::move(kept);
+  out.candidates = std::move(cands);
+  out.stats.solve_time_ms = 1e3 * Seconds(t0, Clock::now());
+  return out;
+}
+
+ClassPlanner::ClassPlanner()
+    : ClassPlanner([] { return MakePlanner(); }) {}
+ClassPlanner::ClassPlanner(std::function<Planner()> make_planner)
+    : impl_(std::make_unique<Impl>()) {
+  impl_->make_planner = std::move(make_planner);
+}
+ClassPlanner::~ClassPlanner() = default;
+ClassPlanner::ClassPlanner(ClassPlanner&&) noexcept = default;
+ClassPlanner& ClassPlanner::operator=(ClassPlanner&&) noexcept = default;
+
+StatusOr<Result> ClassPlanner::Plan(const Problem& problem, double time) {
+  return impl_->Plan(problem, time);
+}
+
+void ClassPlanner::Reset() {
+  std::function<Planner()> make = std::move(impl_->make_planner);
+  impl_ = std::make_unique<Impl>();
+  impl_->make_planner = std::move(make);
+}
+
+int ClassPlanner::num_bands() const {
+  return impl_->single ? 1 : static_cast<int>(impl_->bands.size());
+}
+
+}  // namespace tebvs

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "admm/admm.h"
+#include "homotopy/class_planner.h"
 #include "apps/bench_command.h"
 #include "apps/demo_problem.h"
 #include "apps/flags.h"
@@ -77,7 +78,9 @@ int Solve(const ParsedArgs& args) {
                      outputs[b]);
     }
   }
-  Planner planner = MakePlanner();
+  // One band, or one per homotopy class with
+  // homotopy.enable_homotopy_class_planning (homotopy/class_planner.h).
+  ClassPlanner planner;
   StatusOr<Result> result = planner.Plan(problem);
   if (!result.ok()) {
     if (result.status().code() == StatusCode::kInvalidArgument ||

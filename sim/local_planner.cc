@@ -4,20 +4,22 @@
 
 #include "admm/admm.h"
 #include "collision/scene.h"
+#include "homotopy/class_planner.h"
 #include "sim/dwa.h"
 #include "teb/planner.h"
 
 namespace tebvs {
 namespace {
 
-// Classic TEB or TEB-VS through teb/planner.h. The band (and TEB-VS's
-// multipliers) persist in the Planner between cycles; a failed or infeasible
-// plan stops the robot and resets the band, as teb_local_planner does.
+// Classic TEB or TEB-VS through teb/planner.h, one band or with
+// homotopy.enable_homotopy_class_planning one per homotopy class
+// (homotopy/class_planner.h). The bands (and TEB-VS's multipliers) persist
+// between cycles; a failed or infeasible plan stops the robot and resets
+// them, as teb_local_planner does.
 class TebLocalPlanner final : public LocalPlanner {
  public:
   TebLocalPlanner(const Problem& world, Method method)
-      : planner_(MakePlanner()),
-        problem_(world),
+      : problem_(world),
         world_obstacles_(world.obstacles) {
     problem_.method = method;
   }
@@ -45,7 +47,7 @@ class TebLocalPlanner final : public LocalPlanner {
       for (size_t k = 0; k < o.vertices.size(); ++k)
         moved.vertices[k] = {o.vertices[k].x + d.x, o.vertices[k].y + d.y};
     }
-    StatusOr<Result> r = planner_.Plan(problem_);
+    StatusOr<Result> r = planner_.Plan(problem_, in.time);
     if (!r.ok()) return r.status();
     PlannerOutput out;
     out.status = r->status;
@@ -63,7 +65,7 @@ class TebLocalPlanner final : public LocalPlanner {
   }
 
  private:
-  Planner planner_;
+  ClassPlanner planner_;
   Problem problem_;  // the world with this cycle's start and goal
   std::vector<Obstacle> world_obstacles_;
 };

@@ -721,12 +721,16 @@ std::string VelocitySvg(const std::vector<std::string>& planners,
 
 namespace {
 
+constexpr const char* kCandidateColor = "#ff7f0e";
+
 // The trajectory over the world: footprints along it, pose arrows, the goal.
 SvgPlot SolutionMap(const Problem& problem, const Result& result) {
   const std::shared_ptr<const CollisionScene> world = WorldOf(problem);
   Bounds b;
   AddWorldBounds(problem, world.get(), &b);
   for (const TrajectoryPoint& p : result.trajectory) b.Add(p.x, p.y);
+  for (const CandidateBand& c : result.candidates)
+    for (const TrajectoryPoint& p : c.trajectory) b.Add(p.x, p.y);
   for (const Vec2& p : problem.via_points) b.Add(p);
   b.Pad(0.5);
   SvgPlot::Options opt;
@@ -748,6 +752,20 @@ SvgPlot SolutionMap(const Problem& problem, const Result& result) {
   }
   for (const Vec2& v : problem.via_points) plot.Dot(v, 4, "#9467bd");
   if (!problem.via_points.empty()) plot.Legend("via-points", "#9467bd");
+  // Planning in distinctive topologies: the bands not chosen, thin and
+  // dashed (dropped ones dotted); the chosen one is the trajectory below.
+  bool other_bands = false;
+  for (const CandidateBand& c : result.candidates) {
+    if (c.chosen || c.trajectory.empty()) continue;
+    std::vector<Vec2> band;
+    for (const TrajectoryPoint& p : c.trajectory) band.push_back({p.x, p.y});
+    plot.Polyline(band, kCandidateColor, 1.2, c.dropped.empty() ? "5,3" : "1,3",
+                  "class=\"candidate\"");
+    other_bands = true;
+  }
+  if (other_bands)
+    plot.Legend("other homotopy classes (dotted: dropped)", kCandidateColor,
+                "5,3");
   const Footprint fp = Footprint::From(problem.config.robot.footprint);
   std::vector<Vec2> pts;
   const size_t n = result.trajectory.size();

@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "admm/admm.h"
+#include "homotopy/class_planner.h"
 #include "apps/flags.h"
 #include "collision/occupancy_map.h"
 #include "core/file_io.h"
@@ -29,7 +30,8 @@ long MinorFaults() {
 
 // Plans `problem` with `planner` and returns the wall time of Plan() alone
 // and the page faults it took (counted outside the timed part).
-StatusOr<Result> TimedPlan(Planner* planner, const Problem& problem, double* ms,
+StatusOr<Result> TimedPlan(ClassPlanner* planner, const Problem& problem,
+                           double* ms,
                            long* faults) {
   const long f0 = MinorFaults();
   const auto t0 = std::chrono::steady_clock::now();
@@ -88,7 +90,8 @@ StatusOr<BenchRow> RunStage(const Problem& problem, const std::string& stage,
   std::vector<double> times;
   times.reserve(reps);
   for (int rep = 0; rep < reps; ++rep) {
-    Planner planner = MakePlanner();
+    // One band, or one per class with enable_homotopy_class_planning.
+    ClassPlanner planner;
     double ms = 0.0;
     long faults = 0;
     for (int call = 0; call < calls; ++call) {

@@ -90,10 +90,10 @@ TEST(RosParams, TutorialFileMapsItsValues) {
   EXPECT_EQ(w.find("free_goal_vel"), std::string::npos) << "applied: " << w;
   EXPECT_FALSE(c.trajectory.free_goal_vel);
   EXPECT_NE(w.find("obstacle_cost_exponent"), std::string::npos);
-  EXPECT_NE(
-      w.find("homotopy classes (issue 19): enable_homotopy_class_planning"),
-      std::string::npos)
-      << w;
+  // The homotopy-class parameters are read (homotopy section).
+  EXPECT_EQ(w.find("enable_homotopy_class_planning"), std::string::npos) << w;
+  EXPECT_TRUE(c.homotopy.enable_homotopy_class_planning);
+  EXPECT_EQ(c.homotopy.max_number_classes, 4);
   EXPECT_NE(w.find("replaced: include_costmap_obstacles"), std::string::npos)
       << w;
   EXPECT_EQ(w.find("max_vel_x"), std::string::npos) << "applied keys: " << w;
@@ -113,10 +113,12 @@ TEST(RosParams, ReportListsEveryKeyNotAppliedAndTheUnknownOnes) {
   EXPECT_FALSE(
       Has(o->not_applied, "free_goal_vel", "not yet built (issue 20)"));
   EXPECT_EQ(o->problem["trajectory"]["free_goal_vel"], false);
-  EXPECT_TRUE(
+  EXPECT_FALSE(
       Has(o->not_applied, "max_number_classes", "homotopy classes (issue 19)"));
+  EXPECT_EQ(o->problem["homotopy"]["max_number_classes"], 2);
+  EXPECT_EQ(o->problem["homotopy"]["enable_homotopy_class_planning"], false);
   EXPECT_EQ(o->unknown, std::vector<std::string>{"controller_frequency"});
-  EXPECT_EQ(o->not_applied.size(), 13u);
+  EXPECT_EQ(o->not_applied.size(), 10u);
   EXPECT_NE(RosParamsReport(*o).find("unknown: controller_frequency"),
             std::string::npos);
 }

@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "admm/admm.h"
+#include "core/result_json.h"
 #include "homotopy/signature.h"
 
 namespace tebvs {
@@ -182,6 +183,22 @@ TEST(ClassPlanner, UnderATinyBudgetStillReturnsAPlan) {
       EXPECT_FALSE(c.chosen);
     }
   EXPECT_GE(skipped, 1);  // the later bands found no time left
+}
+
+TEST(ClassPlanner, ResultJsonListsTheCandidates) {
+  ClassPlanner planner;
+  StatusOr<Result> r = planner.Plan(Ahead());
+  ASSERT_TRUE(r.ok());
+  const std::string json = ResultToJson(*r);
+  EXPECT_NE(json.find("\"candidates\""), std::string::npos);
+  EXPECT_NE(json.find("\"signature_type\": \"complex\""), std::string::npos);
+  EXPECT_NE(json.find("\"chosen\": true"), std::string::npos);
+  Problem off = Ahead();
+  off.config.homotopy.enable_homotopy_class_planning = false;
+  ClassPlanner single;
+  StatusOr<Result> s = single.Plan(off);
+  ASSERT_TRUE(s.ok());
+  EXPECT_EQ(ResultToJson(*s).find("\"candidates\""), std::string::npos);
 }
 
 TEST(ClassPlanner, InvalidInputIsAnError) {

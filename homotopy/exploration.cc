@@ -77,6 +77,9 @@ struct Search {
   std::vector<int> visited;
   std::vector<char> on_path;
   std::vector<CandidatePath> found;
+  // The complex signature's weights, the same for every path (empty: a
+  // space-time scene).
+  std::vector<std::complex<double>> weights;
 
   bool Done() const {
     return static_cast<int>(found.size()) >= wanted || paths >= in.max_paths;
@@ -86,8 +89,10 @@ struct Search {
     ++paths;
     CandidatePath c;
     for (int v : visited) c.points.push_back(g.vertices[v]);
-    c.signature = PathSignature(c.points, {}, *in.obstacles, *in.options,
-                                in.speed);
+    c.signature =
+        weights.empty()
+            ? PathSignature(c.points, {}, *in.obstacles, *in.options, in.speed)
+            : ComplexSignature(c.points, *in.obstacles, weights);
     if (!c.signature.Valid()) return;
     const double th = in.options->h_signature_threshold;
     for (const HomotopySignature& k : in.known)
@@ -133,11 +138,10 @@ bool SegmentClear(const CollisionScene& scene, const Vec2& a, const Vec2& b,
   ConvexShape segment;
   segment.vertices = {a, b};
   ConvexShape scratch;
+  const double origin[3] = {0.0, 0.0, 0.0};
   for (int i : near) {
     const ConvexShape& shape = scene.ShapeAt(i, 0.0, &scratch);
-    const DistanceResult d =
-        SignedDistanceWithWitness(Pose2(0, 0, 0), segment, shape);
-    if (d.distance < margin) return false;
+    if (SignedDistance(origin, segment, shape) < margin) return false;
   }
   return true;
 }
@@ -196,7 +200,13 @@ std::vector<CandidatePath> SearchClasses(const ExplorationGraph& graph,
                      : in.options->max_number_classes -
                            static_cast<int>(in.known.size());
   if (wanted <= 0 || graph.vertices.size() < 2) return {};
-  Search s{graph, in, wanted, 0, {}, {}, {}};
+  Search s{graph, in, wanted, 0, {}, {}, {}, {}};
+  const bool moving =
+      std::any_of(in.obstacles->begin(), in.obstacles->end(),
+                  [](const ClassObstacle& o) { return o.dynamic; });
+  if (!moving)
+    s.weights = ComplexWeights(graph.vertices.front(), graph.vertices.back(),
+                               *in.obstacles, in.options->h_signature_prescaler);
   s.visited = {0};
   s.on_path.assign(graph.vertices.size(), 0);
   s.on_path[0] = 1;

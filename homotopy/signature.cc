@@ -225,13 +225,13 @@ std::vector<double> HomotopySignature::AsVector() const {
   return {h.real(), h.imag()};
 }
 
-HomotopySignature ComplexSignature(const std::vector<Vec2>& path,
-                                   const std::vector<ClassObstacle>& obstacles,
-                                   double prescaler) {
+std::vector<std::complex<double>> ComplexWeights(
+    const Vec2& start_point, const Vec2& end_point,
+    const std::vector<ClassObstacle>& obstacles, double prescaler) {
   using cplx = std::complex<long double>;
-  HomotopySignature sig;
-  if (obstacles.empty() || path.size() < 2) return sig;
   const size_t n = obstacles.size();
+  std::vector<std::complex<double>> weights(n);
+  if (n == 0) return weights;
   // f0 = prescaler (z - bottom_left)^a (z - top_right)^b with a + b = N - 1,
   // |a - b| <= 1 (Bhattacharya et al.), and teb_local_planner's coarse map
   // box from the start-goal line. With the degree N - 1 the weights A_l sum
@@ -241,8 +241,8 @@ HomotopySignature ComplexSignature(const std::vector<Vec2>& path,
   const int degree = static_cast<int>(n) - 1;
   const int a = (degree + 1) / 2;
   const int b = degree - a;
-  const cplx start(path.front().x, path.front().y);
-  const cplx end(path.back().x, path.back().y);
+  const cplx start(start_point.x, start_point.y);
+  const cplx end(end_point.x, end_point.y);
   const cplx delta = end - start;
   const cplx normal(-delta.imag(), delta.real());
   cplx bottom_left, top_right;
@@ -253,7 +253,6 @@ HomotopySignature ComplexSignature(const std::vector<Vec2>& path,
     bottom_left = start - normal;
     top_right = start + delta + normal;
   }
-  cplx sum = 0;
   for (size_t l = 0; l < n; ++l) {
     const cplx ol(obstacles[l].position.x, obstacles[l].position.y);
     cplx al = static_cast<long double>(prescaler) *
@@ -265,11 +264,28 @@ HomotopySignature ComplexSignature(const std::vector<Vec2>& path,
       if (std::abs(diff) < 0.05L) continue;  // nearly the same point
       al /= diff;
     }
+    weights[l] = std::complex<double>(static_cast<double>(al.real()),
+                                      static_cast<double>(al.imag()));
+  }
+  return weights;
+}
+
+HomotopySignature ComplexSignature(
+    const std::vector<Vec2>& path, const std::vector<ClassObstacle>& obstacles,
+    const std::vector<std::complex<double>>& weights) {
+  using cplx = std::complex<long double>;
+  HomotopySignature sig;
+  if (obstacles.empty() || path.size() < 2) return sig;
+  const cplx start(path.front().x, path.front().y);
+  const cplx end(path.back().x, path.back().y);
+  cplx sum = 0;
+  for (size_t l = 0; l < obstacles.size(); ++l) {
+    const cplx ol(obstacles[l].position.x, obstacles[l].position.y);
     // The path's integral of dz / (z - o_l): the real part telescopes to
     // log|end - o| - log|start - o|; the imaginary part is the winding angle,
     // which differs from the start-end angle by a whole number of turns:
     // both taken exactly, so deformations of one path give the same number
-    // bit for bit.
+    // to rounding.
     const cplx ds = start - ol, de = end - ol;
     if (std::abs(ds) == 0 || std::abs(de) == 0) continue;
     long double winding = 0;
@@ -284,11 +300,20 @@ HomotopySignature ComplexSignature(const std::vector<Vec2>& path,
         std::round((winding - base) / (2 * static_cast<long double>(kPi)));
     const cplx log_value(std::log(std::abs(de)) - std::log(std::abs(ds)),
                          base + turns * 2 * static_cast<long double>(kPi));
-    sum += al * log_value;
+    sum += cplx(weights[l].real(), weights[l].imag()) * log_value;
   }
   sig.h = std::complex<double>(static_cast<double>(sum.real()),
                                static_cast<double>(sum.imag()));
   return sig;
+}
+
+HomotopySignature ComplexSignature(const std::vector<Vec2>& path,
+                                   const std::vector<ClassObstacle>& obstacles,
+                                   double prescaler) {
+  if (obstacles.empty() || path.size() < 2) return HomotopySignature{};
+  return ComplexSignature(
+      path, obstacles,
+      ComplexWeights(path.front(), path.back(), obstacles, prescaler));
 }
 
 HomotopySignature SpaceTimeSignature(

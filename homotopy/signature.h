@@ -61,6 +61,15 @@ HomotopySignature ComplexSignature(const std::vector<Vec2>& path,
                                    const std::vector<ClassObstacle>& obstacles,
                                    double prescaler);
 
+// ComplexSignature in two steps: the weights A_l of paths from `start` to
+// `end` (the same for every such path), then a path's signature with them.
+std::vector<std::complex<double>> ComplexWeights(
+    const Vec2& start, const Vec2& end,
+    const std::vector<ClassObstacle>& obstacles, double prescaler);
+HomotopySignature ComplexSignature(
+    const std::vector<Vec2>& path, const std::vector<ClassObstacle>& obstacles,
+    const std::vector<std::complex<double>>& weights);
+
 // Space-time signature: each obstacle is a line in (x, y, t) from its
 // position at t = 0 along its velocity (a vertical line when it stands
 // still); the path's value per obstacle is the normalized Biot-Savart

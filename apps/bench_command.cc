@@ -11,11 +11,11 @@
 #include <utility>
 
 #include "admm/admm.h"
-#include "homotopy/class_planner.h"
 #include "apps/flags.h"
 #include "collision/occupancy_map.h"
 #include "core/file_io.h"
 #include "core/problem_json.h"
+#include "homotopy/class_planner.h"
 
 namespace tebvs::app {
 namespace {
@@ -31,8 +31,7 @@ long MinorFaults() {
 // Plans `problem` with `planner` and returns the wall time of Plan() alone
 // and the page faults it took (counted outside the timed part).
 StatusOr<Result> TimedPlan(ClassPlanner* planner, const Problem& problem,
-                           double* ms,
-                           long* faults) {
+                           double* ms, long* faults) {
   const long f0 = MinorFaults();
   const auto t0 = std::chrono::steady_clock::now();
   StatusOr<Result> r = planner->Plan(problem);

@@ -13,7 +13,6 @@
 #include <vector>
 
 #include "admm/admm.h"
-#include "homotopy/class_planner.h"
 #include "apps/bench_command.h"
 #include "apps/demo_problem.h"
 #include "apps/flags.h"
@@ -23,6 +22,7 @@
 #include "core/file_io.h"
 #include "core/problem_json.h"
 #include "core/result_json.h"
+#include "homotopy/class_planner.h"
 #include "sim/report.h"
 
 namespace tebvs::app {

@@ -37,15 +37,14 @@ ParamInfo MakeRow(const char* section, const char* name, double, double, bool,
       +[](PlannerConfig& c) -> type* { return &c.member.name; }),
 
 std::vector<ParamInfo> MakeTable() {
-  return {TEBVS_ROBOT_OPTIONS(TEBVS_OPTION_ROW)
-              TEBVS_TRAJECTORY_OPTIONS(TEBVS_OPTION_ROW)
-                  TEBVS_OBSTACLE_OPTIONS(TEBVS_OPTION_ROW)
-                      TEBVS_OPTIMIZATION_OPTIONS(TEBVS_OPTION_ROW)
-                          TEBVS_ADMM_OPTIONS(TEBVS_OPTION_ROW)
-                              TEBVS_HOMOTOPY_OPTIONS(TEBVS_OPTION_ROW)
-                              TEBVS_DWA_OPTIONS(TEBVS_OPTION_ROW)
-                                  TEBVS_SIMULATION_OPTIONS(TEBVS_OPTION_ROW)
-                                      TEBVS_SOLVER_OPTIONS(TEBVS_OPTION_ROW)};
+  return {TEBVS_ROBOT_OPTIONS(TEBVS_OPTION_ROW) TEBVS_TRAJECTORY_OPTIONS(
+      TEBVS_OPTION_ROW) TEBVS_OBSTACLE_OPTIONS(TEBVS_OPTION_ROW)
+              TEBVS_OPTIMIZATION_OPTIONS(TEBVS_OPTION_ROW)
+                  TEBVS_ADMM_OPTIONS(TEBVS_OPTION_ROW)
+                      TEBVS_HOMOTOPY_OPTIONS(TEBVS_OPTION_ROW)
+                          TEBVS_DWA_OPTIONS(TEBVS_OPTION_ROW)
+                              TEBVS_SIMULATION_OPTIONS(TEBVS_OPTION_ROW)
+                                  TEBVS_SOLVER_OPTIONS(TEBVS_OPTION_ROW)};
 }
 
 #undef TEBVS_OPTION_ROW

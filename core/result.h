@@ -137,8 +137,8 @@ struct CandidateBand {
   bool feasible = false;
   bool chosen = false;
   bool initial_plan_class = false;  // the class of the initial path
-  bool warm = false;     // continued from the previous plan's band
-  bool planned = true;   // false: skipped, max_solve_time spent
+  bool warm = false;                // continued from the previous plan's band
+  bool planned = true;              // false: skipped, max_solve_time spent
   // Why the band was not a choice and is not kept ("duplicate class",
   // "detour backwards", "too long", "max_solve_time"); empty otherwise.
   std::string dropped;

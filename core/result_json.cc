@@ -2,7 +2,6 @@
 #include "core/result_json.h"
 
 #include <cmath>
-
 #include <nlohmann/json.hpp>
 
 namespace tebvs {

@@ -50,8 +50,8 @@ void PrunedBand(const Band& band, const Pose2& start, std::vector<Vec2>* path,
   int nearest = 0;
   double best = std::numeric_limits<double>::infinity();
   for (int i = 0; i < std::min(n - 1, 10); ++i) {
-    const double d = std::hypot(band.pose(i).x() - start.x(),
-                                band.pose(i).y() - start.y());
+    const double d =
+        std::hypot(band.pose(i).x() - start.x(), band.pose(i).y() - start.y());
     if (d < best) {
       best = d;
       nearest = i;
@@ -108,10 +108,9 @@ struct ClassPlanner::Impl {
 
   Status UpdateScene(const Problem& p) {
     const bool same =
-        scene_valid &&
-        (p.scene_version != 0
-             ? p.scene_version == scene_version
-             : p.obstacles == scene_obstacles && p.map == scene_map);
+        scene_valid && (p.scene_version != 0 ? p.scene_version == scene_version
+                                             : p.obstacles == scene_obstacles &&
+                                                   p.map == scene_map);
     if (same) return Status::Ok();
     StatusOr<std::shared_ptr<const CollisionScene>> s =
         CollisionScene::BuildIfAny(p);
@@ -155,8 +154,7 @@ Problem BandProblem(const Problem& problem, const BandSlot& b,
 
 }  // namespace
 
-StatusOr<Result> ClassPlanner::Impl::Plan(const Problem& problem,
-                                          double time) {
+StatusOr<Result> ClassPlanner::Impl::Plan(const Problem& problem, double time) {
   const Clock::time_point t0 = Clock::now();
   const HomotopyOptions& ho = problem.config.homotopy;
   if (!ho.enable_homotopy_class_planning) {
@@ -183,9 +181,8 @@ StatusOr<Result> ClassPlanner::Impl::Plan(const Problem& problem,
   }
   // The last chosen band first, then the rest in their order; the kept bands'
   // classes renewed, one band per class.
-  std::stable_partition(bands.begin(), bands.end(), [&](const BandSlot& b) {
-    return b.id == last_best;
-  });
+  std::stable_partition(bands.begin(), bands.end(),
+                        [&](const BandSlot& b) { return b.id == last_best; });
   {
     std::vector<BandSlot> kept;
     std::vector<Vec2> path;
@@ -374,9 +371,8 @@ StatusOr<Result> ClassPlanner::Impl::Plan(const Problem& problem,
   // (teb_local_planner drops the others), and the chosen one.
   std::vector<BandSlot> kept;
   for (int i = 0; i < k; ++i) {
-    const bool keep =
-        i == chosen || (!results[i] && !bands[i].fresh) ||
-        (results[i] && dropped[i].empty() && cands[i].feasible);
+    const bool keep = i == chosen || (!results[i] && !bands[i].fresh) ||
+                      (results[i] && dropped[i].empty() && cands[i].feasible);
     if (keep) kept.push_back(std::move(bands[i]));
   }
   bands = std::move(kept);
@@ -385,8 +381,7 @@ StatusOr<Result> ClassPlanner::Impl::Plan(const Problem& problem,
   return out;
 }
 
-ClassPlanner::ClassPlanner()
-    : ClassPlanner([] { return MakePlanner(); }) {}
+ClassPlanner::ClassPlanner() : ClassPlanner([] { return MakePlanner(); }) {}
 ClassPlanner::ClassPlanner(std::function<Planner()> make_planner)
     : impl_(std::make_unique<Impl>()) {
   impl_->make_planner = std::move(make_planner);

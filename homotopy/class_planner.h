@@ -31,12 +31,13 @@ class ClassPlanner {
   ClassPlanner(ClassPlanner&&) noexcept;
   ClassPlanner& operator=(ClassPlanner&&) noexcept;
 
-  // Plans `problem`. `time` is the caller's clock [s] (switching_blocking_period).
-  // Returns an error Status for invalid input; otherwise the chosen band's
-  // Result, with Result::candidates listing every band of this plan when
-  // classes are enabled. Under optimization.max_solve_time the whole plan
-  // keeps to the budget: bands are started in order (the last chosen first)
-  // while time is left, the first always; never no result.
+  // Plans `problem`. `time` is the caller's clock [s]
+  // (switching_blocking_period). Returns an error Status for invalid input;
+  // otherwise the chosen band's Result, with Result::candidates listing every
+  // band of this plan when classes are enabled. Under
+  // optimization.max_solve_time the whole plan keeps to the budget: bands are
+  // started in order (the last chosen first) while time is left, the first
+  // always; never no result.
   StatusOr<Result> Plan(const Problem& problem, double time = 0.0);
 
   // Forgets every band and the selection state.

@@ -51,8 +51,8 @@ void AddKeypoints(const ExplorationInput& in, const Vec2& dir,
   }
 }
 
-void AddSamples(const ExplorationInput& in, const Vec2& dir,
-                const Vec2& normal, double dist, ExplorationGraph* g) {
+void AddSamples(const ExplorationInput& in, const Vec2& dir, const Vec2& normal,
+                double dist, ExplorationGraph* g) {
   const HomotopyOptions& o = *in.options;
   const double length = dist * o.roadmap_graph_area_length_scale;
   const double width = o.roadmap_graph_area_width;
@@ -169,8 +169,8 @@ ExplorationGraph BuildExplorationGraph(const ExplorationInput& in) {
   g.vertices.push_back(e);
   const int n = static_cast<int>(g.vertices.size());
   g.edges.assign(n, {});
-  const double margin = o.simple_exploration ? 0.5 * in.min_obstacle_dist
-                                             : in.min_obstacle_dist;
+  const double margin =
+      o.simple_exploration ? 0.5 * in.min_obstacle_dist : in.min_obstacle_dist;
   const Vec2 heading{std::cos(in.start.theta()), std::sin(in.start.theta())};
   for (int i = 0; i + 1 < n; ++i) {
     for (int j = 0; j < n; ++j) {
@@ -195,18 +195,18 @@ ExplorationGraph BuildExplorationGraph(const ExplorationInput& in) {
 
 std::vector<CandidatePath> SearchClasses(const ExplorationGraph& graph,
                                          const ExplorationInput& in) {
-  const int wanted =
-      in.wanted >= 0 ? in.wanted
-                     : in.options->max_number_classes -
-                           static_cast<int>(in.known.size());
+  const int wanted = in.wanted >= 0 ? in.wanted
+                                    : in.options->max_number_classes -
+                                          static_cast<int>(in.known.size());
   if (wanted <= 0 || graph.vertices.size() < 2) return {};
   Search s{graph, in, wanted, 0, {}, {}, {}, {}};
   const bool moving =
       std::any_of(in.obstacles->begin(), in.obstacles->end(),
                   [](const ClassObstacle& o) { return o.dynamic; });
   if (!moving)
-    s.weights = ComplexWeights(graph.vertices.front(), graph.vertices.back(),
-                               *in.obstacles, in.options->h_signature_prescaler);
+    s.weights =
+        ComplexWeights(graph.vertices.front(), graph.vertices.back(),
+                       *in.obstacles, in.options->h_signature_prescaler);
   s.visited = {0};
   s.on_path.assign(graph.vertices.size(), 0);
   s.on_path[0] = 1;

@@ -45,8 +45,8 @@ struct CandidatePath {
 };
 
 struct ExplorationGraph {
-  std::vector<Vec2> vertices;             // 0: start, last: goal
-  std::vector<std::vector<int>> edges;    // forward, collision-free
+  std::vector<Vec2> vertices;           // 0: start, last: goal
+  std::vector<std::vector<int>> edges;  // forward, collision-free
 };
 
 // The keypoint graph (simple_exploration) or the roadmap.

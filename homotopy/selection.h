@@ -22,10 +22,10 @@ namespace tebvs {
 double SelectionCost(const Result& result, const HomotopyOptions& options);
 
 struct SelectionEntry {
-  double cost = 0.0;          // SelectionCost
-  bool selectable = true;     // planned, not pruned
-  bool last_best = false;     // the band chosen by the previous plan
-  bool initial_class = false; // in the class of the initial path
+  double cost = 0.0;           // SelectionCost
+  bool selectable = true;      // planned, not pruned
+  bool last_best = false;      // the band chosen by the previous plan
+  bool initial_class = false;  // in the class of the initial path
 };
 
 // The switching state carried from plan to plan.
@@ -39,13 +39,12 @@ struct SwitchState {
 // initial class's times selection_prefer_initial_plan; a switch away from the
 // last best is blocked within switching_blocking_period of the last switch.
 int SelectBand(const std::vector<SelectionEntry>& entries,
-               const HomotopyOptions& options, double time,
-               SwitchState* state);
+               const HomotopyOptions& options, double time, SwitchState* state);
 
 // Heading of a band's start: from the first pose towards the first one
 // farther than `length` from it; false if none is.
-bool StartHeading(const std::vector<TrajectoryPoint>& trajectory,
-                  double length, double* heading);
+bool StartHeading(const std::vector<TrajectoryPoint>& trajectory, double length,
+                  double* heading);
 
 // Why a band is a detour relative to the best band (empty: it is not):
 // "detour backwards" if its start heading differs from the best's by more

@@ -344,7 +344,8 @@ HomotopySignature SpaceTimeSignature(
       const double len = Norm(dir);
       if (len <= 0) continue;
       // Midpoint rule on steps of at most kSpaceTimeStep.
-      const int n = std::max(1, static_cast<int>(std::ceil(len / kSpaceTimeStep)));
+      const int n =
+          std::max(1, static_cast<int>(std::ceil(len / kSpaceTimeStep)));
       const V3 dl = Scale(dir, 1.0 / n);
       for (int i = 0; i < n; ++i) {
         const V3 r{p.x + (i + 0.5) * dl.x, p.y + (i + 0.5) * dl.y,

@@ -19,8 +19,7 @@ namespace {
 class TebLocalPlanner final : public LocalPlanner {
  public:
   TebLocalPlanner(const Problem& world, Method method)
-      : problem_(world),
-        world_obstacles_(world.obstacles) {
+      : problem_(world), world_obstacles_(world.obstacles) {
     problem_.method = method;
   }
   const char* name() const override { return MethodName(problem_.method); }

@@ -107,7 +107,7 @@ const BadFile kBadFiles[] = {
     {"unknown_top_level_key.json",
      "/planer: unknown key (expected one of: start, goal, initial_path, "
      "via_points, robot, obstacles, map, method, trajectory, obstacle_options, "
-     "optimization, admm, dwa, solver)"},
+     "optimization, admm, homotopy, dwa, solver)"},
     {"via_point_three_coordinates.json",
      "/via_points/0: expected [x, y], got an array"},
     {"x_is_a_string.json", "/start/x: expected a number, got string \"a\""},

@@ -52,8 +52,8 @@ TEST(Exploration, NoObstacleIsOneClass) {
 
 TEST(Exploration, OneObstacleAheadIsTwoClasses) {
   Scene s({{4.5, 0.0}});
-  EXPECT_EQ(s.Count(true), 2);            // left, right
-  EXPECT_EQ(s.Count(false, 40, 3), 2);   // the roadmap finds both too
+  EXPECT_EQ(s.Count(true), 2);          // left, right
+  EXPECT_EQ(s.Count(false, 40, 3), 2);  // the roadmap finds both too
 }
 
 TEST(Exploration, TwoObstaclesInARowAreFourClasses) {

@@ -80,7 +80,7 @@ TEST(SelectBand, PrefersTheInitialPlansClassAndSkipsUnselectable) {
   std::vector<SelectionEntry> e(3);
   e[0] = {10.0, true, false, true};
   e[1] = {9.6, true, false, false};
-  e[2] = {1.0, false, false, false};  // pruned
+  e[2] = {1.0, false, false, false};            // pruned
   EXPECT_EQ(SelectBand(e, o, 0.0, &state), 0);  // 9.5 < 9.6
   e[1].cost = 9.4;
   EXPECT_EQ(SelectBand(e, o, 0.0, &state), 1);

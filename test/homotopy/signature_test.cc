@@ -221,8 +221,10 @@ TEST(ClassObstacles, MapCellsCountOncePerConnectedComponent) {
       for (int dx = -1; dx <= 1; ++dx) {
         const int x = cx + dx, y = cy + dy;
         if (x >= 0 && y >= 0 && x < 20 && y < 10 && m.data[y * 20 + x] == 100 &&
-            o.position.x >= x * 0.1 - 1e-9 && o.position.x <= (x + 1) * 0.1 + 1e-9 &&
-            o.position.y >= y * 0.1 - 1e-9 && o.position.y <= (y + 1) * 0.1 + 1e-9)
+            o.position.x >= x * 0.1 - 1e-9 &&
+            o.position.x <= (x + 1) * 0.1 + 1e-9 &&
+            o.position.y >= y * 0.1 - 1e-9 &&
+            o.position.y <= (y + 1) * 0.1 + 1e-9)
           occupied = true;
       }
     EXPECT_TRUE(occupied) << o.position.x << ", " << o.position.y;

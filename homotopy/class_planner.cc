@@ -188,6 +188,8 @@ StatusOr<Result> ClassPlanner::Impl::Plan(const Problem& problem, double time) {
     std::vector<Vec2> path;
     std::vector<double> times;
     for (BandSlot& b : bands) {
+      // A planner that failed has dropped its band: it starts afresh.
+      if (!b.fresh && b.planner->band().num_poses() < 2) b.fresh = true;
       if (!b.fresh) {
         PrunedBand(b.planner->band(), problem.start.pose, &path, &times);
         path.back() = problem.goal.pose.position();

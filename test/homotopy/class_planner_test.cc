@@ -201,6 +201,23 @@ TEST(ClassPlanner, ResultJsonListsTheCandidates) {
   EXPECT_EQ(ResultToJson(*s).find("\"candidates\""), std::string::npos);
 }
 
+TEST(ClassPlanner, PlansAgainAfterInfeasibleBands) {
+  Problem p = Ahead();
+  Obstacle at_start;
+  at_start.type = Obstacle::Type::kCircle;
+  at_start.position = {0.1, 0.0};
+  at_start.radius = 0.4;
+  p.obstacles.push_back(at_start);  // the start is inside it
+  ClassPlanner planner;
+  for (int cycle = 0; cycle < 3; ++cycle) {
+    StatusOr<Result> r = planner.Plan(p, cycle);
+    ASSERT_TRUE(r.ok()) << r.status().message();
+    EXPECT_FALSE(r->feasible);
+    EXPECT_FALSE(r->command.safe);
+    EXPECT_EQ(Chosen(*r) >= 0, true);
+  }
+}
+
 TEST(ClassPlanner, InvalidInputIsAnError) {
   Problem p = Ahead();
   p.config.trajectory.dt_ref = -1;

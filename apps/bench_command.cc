@@ -15,6 +15,7 @@
 #include "collision/occupancy_map.h"
 #include "core/file_io.h"
 #include "core/problem_json.h"
+#include "homotopy/class_planner.h"
 
 namespace tebvs::app {
 namespace {
@@ -29,8 +30,8 @@ long MinorFaults() {
 
 // Plans `problem` with `planner` and returns the wall time of Plan() alone
 // and the page faults it took (counted outside the timed part).
-StatusOr<Result> TimedPlan(Planner* planner, const Problem& problem, double* ms,
-                           long* faults) {
+StatusOr<Result> TimedPlan(ClassPlanner* planner, const Problem& problem,
+                           double* ms, long* faults) {
   const long f0 = MinorFaults();
   const auto t0 = std::chrono::steady_clock::now();
   StatusOr<Result> r = planner->Plan(problem);
@@ -88,7 +89,8 @@ StatusOr<BenchRow> RunStage(const Problem& problem, const std::string& stage,
   std::vector<double> times;
   times.reserve(reps);
   for (int rep = 0; rep < reps; ++rep) {
-    Planner planner = MakePlanner();
+    // One band, or one per class with enable_homotopy_class_planning.
+    ClassPlanner planner;
     double ms = 0.0;
     long faults = 0;
     for (int call = 0; call < calls; ++call) {

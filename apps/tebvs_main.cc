@@ -22,6 +22,7 @@
 #include "core/file_io.h"
 #include "core/problem_json.h"
 #include "core/result_json.h"
+#include "homotopy/class_planner.h"
 #include "sim/report.h"
 
 namespace tebvs::app {
@@ -77,7 +78,9 @@ int Solve(const ParsedArgs& args) {
                      outputs[b]);
     }
   }
-  Planner planner = MakePlanner();
+  // One band, or one per homotopy class with
+  // homotopy.enable_homotopy_class_planning (homotopy/class_planner.h).
+  ClassPlanner planner;
   StatusOr<Result> result = planner.Plan(problem);
   if (!result.ok()) {
     if (result.status().code() == StatusCode::kInvalidArgument ||

@@ -4,6 +4,7 @@
 
 #include "admm/admm.h"
 #include "collision/scene.h"
+#include "homotopy/class_planner.h"
 #include "sim/dwa.h"
 #include "teb/planner.h"
 #include "teb/recovery.h"
@@ -11,17 +12,17 @@
 namespace tebvs {
 namespace {
 
-// Classic TEB or TEB-VS through teb/planner.h. The band (and TEB-VS's
-// multipliers) persist in the Planner between cycles; a failed or infeasible
-// plan stops the robot and resets the band, as teb_local_planner does. The
-// cycle's problem comes from the PlanSupervisor (teb/recovery.h): local goal
-// clear of obstacles, via-points, shrinking horizon, fresh band, back-off,
-// oscillation recovery.
+// Classic TEB or TEB-VS through teb/planner.h, one band or with
+// homotopy.enable_homotopy_class_planning one per homotopy class
+// (homotopy/class_planner.h). The bands (and TEB-VS's multipliers) persist
+// between cycles; a failed or infeasible plan stops the robot and resets
+// them, as teb_local_planner does. The cycle's problem comes from the
+// PlanSupervisor (teb/recovery.h): local goal clear of obstacles, via-points,
+// shrinking horizon, fresh band, back-off, oscillation recovery.
 class TebLocalPlanner final : public LocalPlanner {
  public:
   TebLocalPlanner(const Problem& world, Method method)
-      : planner_(MakePlanner()),
-        problem_(world),
+      : problem_(world),
         world_obstacles_(world.obstacles),
         prefer_rotdir_(world.config.optimization.prefer_rotdir) {
     problem_.method = method;
@@ -81,7 +82,7 @@ class TebLocalPlanner final : public LocalPlanner {
         prepared.preferred_rotation > 0   ? RotDir::kLeft
         : prepared.preferred_rotation < 0 ? RotDir::kRight
                                           : prefer_rotdir_;
-    StatusOr<Result> r = planner_.Plan(problem_);
+    StatusOr<Result> r = planner_.Plan(problem_, in.time);
     if (!r.ok()) return r.status();
     out.status = r->status;
     out.iterations = r->stats.ceres_iterations;
@@ -100,7 +101,7 @@ class TebLocalPlanner final : public LocalPlanner {
   }
 
  private:
-  Planner planner_;
+  ClassPlanner planner_;
   PlanSupervisor supervisor_;
   Problem problem_;  // the world with this cycle's start and goal
   std::vector<Obstacle> world_obstacles_;

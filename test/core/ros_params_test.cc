@@ -102,10 +102,10 @@ TEST(RosParams, TutorialFileMapsItsValues) {
   EXPECT_EQ(w.find("obstacle_cost_exponent"), std::string::npos) << w;
   EXPECT_DOUBLE_EQ(c.optimization.obstacle_cost_exponent, 4.0);
   EXPECT_EQ(w.find("exact_arc_length"), std::string::npos) << w;
-  EXPECT_NE(
-      w.find("homotopy classes (issue 19): enable_homotopy_class_planning"),
-      std::string::npos)
-      << w;
+  // The homotopy-class parameters are read (homotopy section).
+  EXPECT_EQ(w.find("enable_homotopy_class_planning"), std::string::npos) << w;
+  EXPECT_TRUE(c.homotopy.enable_homotopy_class_planning);
+  EXPECT_EQ(c.homotopy.max_number_classes, 4);
   EXPECT_NE(w.find("replaced: include_costmap_obstacles"), std::string::npos)
       << w;
   EXPECT_EQ(w.find("max_vel_x"), std::string::npos) << "applied keys: " << w;
@@ -125,8 +125,10 @@ TEST(RosParams, ReportListsEveryKeyNotAppliedAndTheUnknownOnes) {
   EXPECT_FALSE(
       Has(o->not_applied, "free_goal_vel", "not yet built (issue 20)"));
   EXPECT_EQ(o->problem["trajectory"]["free_goal_vel"], false);
-  EXPECT_TRUE(
+  EXPECT_FALSE(
       Has(o->not_applied, "max_number_classes", "homotopy classes (issue 19)"));
+  EXPECT_EQ(o->problem["homotopy"]["max_number_classes"], 2);
+  EXPECT_EQ(o->problem["homotopy"]["enable_homotopy_class_planning"], false);
   EXPECT_EQ(o->unknown, std::vector<std::string>{"controller_frequency"});
   // global_plan_overwrite_orientation is applied since it is built.
   EXPECT_EQ(o->problem["trajectory"]["global_plan_overwrite_orientation"],

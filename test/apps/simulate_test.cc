@@ -287,7 +287,7 @@ TEST(Simulate, PlotCyclesDrawTheScanInPathsSvg) {
   EXPECT_NE(svg.find("class=\"costmap-cell\""), std::string::npos);
   EXPECT_NE(svg.find("class=\"perceived-obstacle\""), std::string::npos);
   const std::string trace = Slurp(d + "/trace_teb_seed3.csv");
-  EXPECT_NE(trace.find(",latency,perception_ms\n"), std::string::npos);
+  EXPECT_NE(trace.find(",latency,perception_ms,recovery\n"), std::string::npos);
   EXPECT_NE(trace.find(",0.050000,"), std::string::npos);
   const std::string plain = FreshDir("plot_cycles_none");
   r = Tebvs(

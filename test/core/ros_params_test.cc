@@ -137,7 +137,8 @@ TEST(RosParams, ReportListsEveryKeyNotAppliedAndTheUnknownOnes) {
   EXPECT_FALSE(Has(o->not_applied, "obstacle_poses_affected",
                    "not yet built (issue 20)"));
   EXPECT_EQ(o->problem["obstacle_options"]["obstacle_poses_affected"], 30);
-  EXPECT_EQ(o->not_applied.size(), 12u);
+  // Ros-only keys (topics, frames, visualization) and what is not built.
+  EXPECT_EQ(o->not_applied.size(), 8u);
   EXPECT_NE(RosParamsReport(*o).find("unknown: controller_frequency"),
             std::string::npos);
 }

@@ -132,7 +132,7 @@
   X(hcp, max_ratio_detours_duration_best_duration, kSame, "max_ratio_detours_duration_best_duration", "") \
   X(recovery, shrink_horizon_backup, kSame, "shrink_horizon_backup", "closed loop (PlanSupervisor, teb/recovery.h)") \
   X(recovery, shrink_horizon_min_duration, kSame, "shrink_horizon_min_duration", "closed loop (PlanSupervisor, teb/recovery.h)") \
-  X(recovery, oscillation_recovery, kSame, "oscillation_recovery", "closed loop (PlanSupervisor, teb/recovery.h): the preferred direction starts a fresh band towards that side") \
+  X(recovery, oscillation_recovery, kSame, "oscillation_recovery", "closed loop (PlanSupervisor, teb/recovery.h): the preferred direction sets optimization.prefer_rotdir (the weight_prefer_rotdir term)") \
   X(recovery, oscillation_v_eps, kSame, "oscillation_v_eps", "closed loop (PlanSupervisor, teb/recovery.h)") \
   X(recovery, oscillation_omega_eps, kSame, "oscillation_omega_eps", "closed loop (PlanSupervisor, teb/recovery.h)") \
   X(recovery, oscillation_recovery_min_duration, kSame, "oscillation_recovery_min_duration", "closed loop (PlanSupervisor, teb/recovery.h)") \

@@ -14,5 +14,5 @@ cmake -S . -B build-asan "${common[@]}" -DTEBVS_SANITIZE=address,undefined >/dev
 cmake --build build-asan
 ctest --test-dir build-asan --output-on-failure --no-tests=error -j2
 cmake -S . -B build-tsan "${common[@]}" -DTEBVS_SANITIZE=thread >/dev/null
-cmake --build build-tsan --target collision_tests teb_tests admm_tests sim_tests
+cmake --build build-tsan --target collision_tests teb_tests admm_tests sim_tests homotopy_tests
 ctest --test-dir build-tsan --output-on-failure --no-tests=error -j2 -R 'Thread'

@@ -252,28 +252,15 @@ PlanSupervisor::Prepared PlanSupervisor::Prepare(const PlanWindow& window,
     out.fresh_band = true;
     out.actions |= kRecoveryFreshBand;
   }
-  // The oscillation recovery's preferred side: a fresh band whose path
-  // starts towards it, once per preference.
+  // The oscillation recovery's preferred side, applied as teb_local_planner
+  // does: through the weight_prefer_rotdir term on the first segments
+  // (the caller sets optimization.prefer_rotdir). Starting a fresh band
+  // towards that side as well turned a robot waiting for a crossing obstacle
+  // away from its path (examples/crossing_scenario.json: two of ten runs
+  // 27 s instead of 14.5).
   if (preferred_rotation_ != 0) {
     out.preferred_rotation = preferred_rotation_;
     out.actions |= kRecoveryOscillation;
-    if (!preference_applied_) {
-      preference_applied_ = true;
-      const Pose2& r = window.state.pose;
-      const double side = r.theta() + preferred_rotation_ * 0.5 * kPi;
-      const double reach = std::min(
-          0.5, 0.5 * std::hypot(path.back().x - r.x(), path.back().y - r.y()));
-      const Vec2 p{r.x() + reach * (std::cos(r.theta()) + std::cos(side)),
-                   r.y() + reach * (std::sin(r.theta()) + std::sin(side))};
-      const bool clear =
-          empty_scene ||
-          scene->Clearance(footprint, Pose2(p.x, p.y, side), window.time)
-                  .distance > 0.0;
-      if (clear && reach > 0) {
-        path.insert(path.begin() + 1, p);
-        out.fresh_band = true;
-      }
-    }
   }
   problem->via_points =
       ViaPointsAlong(path, cfg.trajectory.global_plan_viapoint_sep);
@@ -303,12 +290,10 @@ void PlanSupervisor::Record(bool usable, const VelocityCommand& sent,
       // teb_local_planner: the current turning direction (the measured
       // velocity), left when positive.
       preferred_rotation_ = measured_omega_ > 0 ? 1 : -1;
-      preference_applied_ = false;
     }
     last_oscillation_ = time;
   } else if (!recently && preferred_rotation_ != 0) {
     preferred_rotation_ = 0;
-    preference_applied_ = false;
   }
 }
 

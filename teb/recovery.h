@@ -95,9 +95,9 @@ class PlanSupervisor {
     // Set: do not plan this cycle, send this command (backing off).
     std::optional<VelocityCommand> command;
     // The turning direction preferred by the oscillation recovery: +1 left
-    // (counter-clockwise), -1 right, 0 none. A hook for a cost term
-    // (teb_local_planner's weight_prefer_rotdir); the fresh band started
-    // towards that side is how this class applies it.
+    // (counter-clockwise), -1 right, 0 none. The caller plans with
+    // optimization.prefer_rotdir set to it (teb_local_planner's
+    // weight_prefer_rotdir term; tebvs simulate does).
     int preferred_rotation = 0;
   };
 
@@ -124,7 +124,6 @@ class PlanSupervisor {
   OscillationDetector detector_;
   double last_oscillation_ = -std::numeric_limits<double>::infinity();
   int preferred_rotation_ = 0;
-  bool preference_applied_ = false;
   double measured_omega_ = 0.0;
 };
 

@@ -238,14 +238,12 @@ TEST(PlanSupervisorTest, OscillationPrefersTheTurningDirectionForAWhile) {
                p.config);
   }
   ASSERT_EQ(sup.preferred_rotation(), -1) << "detected after " << k;
-  // The next cycle starts a fresh band towards the right, once.
+  // The next cycles prefer the right (the caller's prefer_rotdir, the
+  // weight_prefer_rotdir term, as teb_local_planner); no fresh band.
   PlanSupervisor::Prepared r = sup.Prepare(Window(3.0, t), nullptr, &p);
   EXPECT_EQ(r.preferred_rotation, -1);
   EXPECT_NE(r.actions & kRecoveryOscillation, 0);
-  EXPECT_TRUE(r.fresh_band);
-  ASSERT_EQ(p.initial_path.size(), 3u);
-  EXPECT_LT(p.initial_path[1].y, -0.05);  // to the right of heading +x
-  EXPECT_FALSE(sup.Prepare(Window(3.0, t), nullptr, &p).fresh_band);
+  EXPECT_FALSE(r.fresh_band);
   // Steady commands: the preference holds for
   // oscillation_recovery_min_duration (10 s) after the last detection.
   const double detected = t - 0.1;

@@ -81,7 +81,7 @@
   X(obstacles, obstacle_proximity_upper_bound, kSame, "obstacle_proximity_upper_bound", "the velocity-dependent obstacle term (weight_velocity_obstacle_ratio)") \
   X(optim, no_inner_iterations, kSame, "no_inner_iterations", "") \
   X(optim, no_outer_iterations, kSame, "no_outer_iterations", "") \
-  X(optim, optimization_activate, kNotYetBuilt, "", "planning without optimizing (tebvs always optimizes)") \
+  X(optim, optimization_activate, kNotApplicable, "", "a debugging switch: off, teb_local_planner returns no plan at all; a tebvs user who wants none does not call Plan()") \
   X(optim, optimization_verbose, kNotApplicable, "", "solver logging: the result's solver_history records every step") \
   X(optim, penalty_epsilon, kSame, "penalty_epsilon", "") \
   X(optim, weight_max_vel_x, kSame, "weight_max_vel_x", "") \

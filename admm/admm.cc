@@ -140,7 +140,7 @@ void AdmmCoordinator::Attach(TebProblem* problem, const Band& band) {
     const SplitComponent& c = comps[k];
     const Pose2& a = band.pose(c.anchor_pose);
     const Saved* best = nullptr;
-    double best_d = kMatchRadius;
+    double best_d = kMatchRadius, best_place = 0.0;
     Vec2 where;
     const bool by_place = StaticReference(problem->scene(), c.obstacle, &where);
     const int key = by_place ? kStaticObstacle : c.obstacle;
@@ -152,13 +152,22 @@ void AdmmCoordinator::Attach(TebProblem* problem, const Band& band) {
         auto it = cells.find({c.term, c.component, key, x, y});
         if (it == cells.end()) continue;
         for (const Saved* s : it->second) {
-          if (by_place && std::hypot(s->where.x - where.x,
-                                     s->where.y - where.y) > kObstacleMatch)
-            continue;
+          // Static obstacles: the nearest in place first (cells and map
+          // boxes 0.05 m apart share the bucket), then the nearest anchor.
+          const double place =
+              by_place ? std::hypot(s->where.x - where.x, s->where.y - where.y)
+                       : 0.0;
+          if (place > kObstacleMatch) continue;
           const double d = std::hypot(
               std::hypot(s->anchor.x() - a.x(), s->anchor.y() - a.y()),
               heading_scale_ * NormalizeAngle(s->anchor.theta() - a.theta()));
-          if (d < best_d) best_d = d, best = s;
+          if (d >= kMatchRadius) continue;
+          if (best == nullptr || place < best_place - 1e-12 ||
+              (place <= best_place + 1e-12 && d < best_d)) {
+            best_place = place;
+            best_d = d;
+            best = s;
+          }
         }
       }
     }

@@ -105,12 +105,16 @@ struct ClassPlanner::Impl {
   std::vector<Obstacle> scene_obstacles;
   std::optional<MapSpec> scene_map;
   uint64_t scene_version = 0;
+  bool scene_dynamic = true, scene_unknown_occupied = false;
 
   Status UpdateScene(const Problem& p) {
+    const ObstacleOptions& oo = p.config.obstacles;
     const bool same =
-        scene_valid && (p.scene_version != 0 ? p.scene_version == scene_version
-                                             : p.obstacles == scene_obstacles &&
-                                                   p.map == scene_map);
+        scene_valid && scene_dynamic == oo.include_dynamic_obstacles &&
+        scene_unknown_occupied == oo.unknown_is_occupied &&
+        (p.scene_version != 0
+             ? p.scene_version == scene_version
+             : p.obstacles == scene_obstacles && p.map == scene_map);
     if (same) return Status::Ok();
     StatusOr<std::shared_ptr<const CollisionScene>> s =
         CollisionScene::BuildIfAny(p);
@@ -120,6 +124,8 @@ struct ClassPlanner::Impl {
     scene_obstacles = p.obstacles;
     scene_map = p.map;
     scene_version = p.scene_version;
+    scene_dynamic = oo.include_dynamic_obstacles;
+    scene_unknown_occupied = oo.unknown_is_occupied;
     return Status::Ok();
   }
 
@@ -251,13 +257,17 @@ StatusOr<Result> ClassPlanner::Impl::Plan(const Problem& problem, double time) {
     }
   }
   // Bands dropped at random (selection_dropping_probability), never the
-  // last chosen.
-  if (ho.selection_dropping_probability > 0) {
+  // last chosen, and never all: without the last chosen among them the first
+  // stays.
+  if (ho.selection_dropping_probability > 0 && bands.size() > 1) {
     std::bernoulli_distribution drop(ho.selection_dropping_probability);
+    bool has_last = false;
+    for (const BandSlot& b : bands) has_last = has_last || b.id == last_best;
     std::vector<BandSlot> kept;
-    for (BandSlot& b : bands)
-      if (b.id == last_best || bands.size() == 1 || !drop(drop_rng))
-        kept.push_back(std::move(b));
+    for (size_t i = 0; i < bands.size(); ++i) {
+      const bool keep = bands[i].id == last_best || (!has_last && i == 0);
+      if (keep || !drop(drop_rng)) kept.push_back(std::move(bands[i]));
+    }
     bands = std::move(kept);
   }
 
@@ -398,14 +408,32 @@ StatusOr<Result> ClassPlanner::Plan(const Problem& problem, double time) {
 
 StatusOr<std::shared_ptr<const CollisionScene>> ClassPlanner::SceneFor(
     const Problem& problem) {
-  if (Status s = impl_->UpdateScene(problem); !s.ok()) return s;
-  return impl_->scene;
+  Impl& im = *impl_;
+  // One band: the planner's own scene, which its next Plan() reuses.
+  if (!problem.config.homotopy.enable_homotopy_class_planning) {
+    if (!im.single) im.single = std::make_unique<Planner>(im.make_planner());
+    return im.single->SceneFor(problem);
+  }
+  if (Status s = im.UpdateScene(problem); !s.ok()) return s;
+  return im.scene;
 }
 
 void ClassPlanner::Reset() {
-  std::function<Planner()> make = std::move(impl_->make_planner);
-  impl_ = std::make_unique<Impl>();
-  impl_->make_planner = std::move(make);
+  // The bands and the selection state go; the single planner (its band
+  // reset) and the scenes stay: a map is not rebuilt after every failure.
+  auto fresh = std::make_unique<Impl>();
+  Impl& old = *impl_;
+  fresh->make_planner = std::move(old.make_planner);
+  fresh->single = std::move(old.single);
+  if (fresh->single) fresh->single->Reset();
+  fresh->scene = std::move(old.scene);
+  fresh->scene_valid = old.scene_valid;
+  fresh->scene_obstacles = std::move(old.scene_obstacles);
+  fresh->scene_map = std::move(old.scene_map);
+  fresh->scene_version = old.scene_version;
+  fresh->scene_dynamic = old.scene_dynamic;
+  fresh->scene_unknown_occupied = old.scene_unknown_occupied;
+  impl_ = std::move(fresh);
 }
 
 int ClassPlanner::num_bands() const {

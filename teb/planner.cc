@@ -575,11 +575,15 @@ StatusOr<Result> Planner::Plan(const Problem& p) {
                      .distance);
     if (result.violations.clearance_at_poses > start_excess + limit) {
       Result cold = im.Run(p, /*warm=*/false, t0);
-      cold.stats.warm_fallback = true;
-      cold.warnings.push_back(
+      const std::string why =
           "the warm plan ended " +
           FormatNumber(result.violations.clearance_at_poses) +
-          " m inside min_obstacle_dist: planned again from a fresh band");
+          " m inside min_obstacle_dist: planned again from a fresh band";
+      cold.stats.warm_fallback = true;
+      cold.warnings.push_back(why);
+      result.warnings.push_back(why + " (kept the warm plan)");
+      // Both plans' time (Run measures from t0).
+      result.stats.solve_time_ms = cold.stats.solve_time_ms;
       // The band is the fresh one's either way; its result is returned when
       // it is feasible where the warm one was not, or keeps farther off.
       if (cold.status == PlanStatus::kFailed) {

@@ -134,7 +134,10 @@ namespace {
 // `distance` metres backwards (heading kept), at `time`.
 bool BackClear(const CollisionScene& scene, const Footprint& footprint,
                const Pose2& from, double distance, double time) {
-  const int n = std::max(1, static_cast<int>(std::ceil(distance / 0.05)));
+  // At most 1e5 checks (a back_off_distance of up to 1e9 m would overflow
+  // the count).
+  const int n =
+      static_cast<int>(std::clamp(std::ceil(distance / 0.05), 1.0, 1e5));
   for (int k = 1; k <= n; ++k) {
     const double d = distance * k / n;
     const Pose2 p(from.x() - d * std::cos(from.theta()),

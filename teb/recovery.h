@@ -19,8 +19,9 @@
 //    max_vel_theta over oscillation_filter_duration below oscillation_v_eps
 //    and oscillation_omega_eps with omega changing sign more than once) and
 //    its recovery: a preferred turning direction for at least
-//    oscillation_recovery_min_duration (teb_local_planner's), here by a fresh
-//    band started towards that side.
+//    oscillation_recovery_min_duration (teb_local_planner's), which the
+//    caller applies through optimization.prefer_rotdir (the
+//    weight_prefer_rotdir term).
 // Each cycle's actions come back as a bit set (RecoveryAction) for the trace.
 // Part of teb/: it uses collision/ (clearance) and the detour search. One
 // object per robot, used from one thread.

@@ -224,9 +224,10 @@ TEST(TebVs, WarmStartCarriesTheMultipliers) {
 // A warm plan of a static scene keeps rho fixed and carries the prices: an
 // obstacle that appears on the band (a new scan) starts with no price, and
 // after warm_max_iterations the band is still well inside min_obstacle_dist.
-// admm.warm_fallback_clearance plans it again from a fresh band (classic
-// start, rho ramp), which clears it; admm.warm_escalation_clearance (off by
-// default) goes on with rho growth instead, which helps less.
+// admm.warm_escalation_clearance (default 5e-3 m) goes on with rho growth,
+// which helps in part; admm.warm_fallback_clearance (off by default: worse in
+// closed loop) plans it again from a fresh band (classic start, rho ramp),
+// which clears it.
 Problem StraightWithNewObstacle(Planner* planner, Result* first) {
   Problem p = Load("examples/straight.json");
   p.method = Method::kTebVs;
@@ -326,6 +327,33 @@ TEST(TebVs, CarriedPricesFollowReorderedObstacles) {
     EXPECT_NEAR(a->trajectory[i].x, r->trajectory[i].x, 1e-6);
     EXPECT_NEAR(a->trajectory[i].y, r->trajectory[i].y, 1e-6);
   }
+}
+
+// The same for costmap-like cells 0.05 m apart (within the place match of
+// one another): each carried price goes to the cell nearest in place, not to
+// whichever neighbour comes first.
+TEST(TebVs, CarriedPricesFollowReorderedCells) {
+  Problem p = Load("examples/straight.json");
+  p.method = Method::kTebVs;
+  for (int i = 0; i < 8; ++i) {
+    Obstacle o;
+    o.position = {1.8 + 0.05 * i, 0.55};
+    p.obstacles.push_back(o);
+  }
+  Planner same = MakePlanner(), reordered = MakePlanner();
+  ASSERT_TRUE(same.Plan(p).ok());
+  ASSERT_TRUE(reordered.Plan(p).ok());
+  p.start.pose = same.band().pose(2);
+  StatusOr<Result> a = same.Plan(p);
+  std::reverse(p.obstacles.begin(), p.obstacles.end());
+  StatusOr<Result> r = reordered.Plan(p);
+  ASSERT_TRUE(a.ok() && r.ok());
+  ASSERT_EQ(a->admm_history.size(), r->admm_history.size());
+  EXPECT_NEAR(a->admm_history.front().primal_residual,
+              r->admm_history.front().primal_residual, 1e-9);
+  ASSERT_EQ(a->trajectory.size(), r->trajectory.size());
+  for (size_t i = 0; i < a->trajectory.size(); ++i)
+    EXPECT_NEAR(a->trajectory[i].y, r->trajectory[i].y, 1e-6);
 }
 
 // With a moving obstacle the carried prices are stale (every prediction moves

@@ -82,6 +82,21 @@ TEST(ClassPlanner, OneBandPerSideTheCheapestChosen) {
   EXPECT_GE(planner.num_bands(), 2);
 }
 
+// selection_dropping_probability 1 drops every band it may: the last chosen
+// stays, and on the first plan (none chosen yet) the first band, so a plan
+// is always returned (it indexed an empty list before).
+TEST(ClassPlanner, DroppingEveryBandKeepsOne) {
+  Problem p = Ahead();
+  p.config.homotopy.selection_dropping_probability = 1.0;
+  ClassPlanner planner;
+  for (int k = 0; k < 3; ++k) {
+    StatusOr<Result> r = planner.Plan(p);
+    ASSERT_TRUE(r.ok()) << r.status().message();
+    EXPECT_FALSE(r->trajectory.empty());
+    EXPECT_EQ(Chosen(*r), 0);
+  }
+}
+
 TEST(ClassPlanner, DisabledIsOnePlanner) {
   Problem p = Ahead();
   p.config.homotopy.enable_homotopy_class_planning = false;

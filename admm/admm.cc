@@ -251,8 +251,9 @@ void AppendSteps(int round, int admm_iteration,
 // change (0 for equalities) for the dual residual.
 struct DualUpdate {
   double lagrangian, primal, primal_scale;
-  double excess;      // the largest limit excess max(g, 0), |c|
-  double slack_dual;  // rho max |v_k - v_{k-1}|
+  double excess;            // the largest limit excess max(g, 0), |c|
+  double clearance_excess;  // the same over the clearance families [m]
+  double slack_dual;        // rho max |v_k - v_{k-1}|
   std::vector<double> slack_change;
 };
 
@@ -261,8 +262,13 @@ struct DualUpdate {
 DualUpdate UpdateMultipliers(const std::vector<SplitComponent>& comps,
                              const std::vector<double>& g, double objective,
                              double gamma, double rho, double alpha) {
-  DualUpdate d{objective, 0.0, 0.0,
-               0.0,       0.0, std::vector<double>(comps.size(), 0.0)};
+  DualUpdate d{objective,
+               0.0,
+               0.0,
+               0.0,
+               0.0,
+               0.0,
+               std::vector<double>(comps.size(), 0.0)};
   for (size_t k = 0; k < comps.size(); ++k) {
     const SplitComponent& c = comps[k];
     // L at the new iterate (x, v, eta, zeta after their updates), the
@@ -288,6 +294,9 @@ DualUpdate UpdateMultipliers(const std::vector<SplitComponent>& comps,
       *c.multiplier = u.multiplier;
       d.primal = std::max(d.primal, u.primal);
       d.excess = std::max(d.excess, g[k]);
+      if (c.family == Family::kClearance ||
+          c.family == Family::kDynamicClearance)
+        d.clearance_excess = std::max(d.clearance_excess, g[k]);
       d.slack_dual = std::max(d.slack_dual, u.dual);
       d.primal_scale = std::max({d.primal_scale, std::abs(g[k]), u.slack});
     }
@@ -476,12 +485,7 @@ bool AdmmCoordinator::Iterate(const Round& round, double spent, Result* result,
   problem->EvaluateSplit(&g_, &objective);
   const DualUpdate d = UpdateMultipliers(comps, g_, objective, state_.gamma,
                                          state_.rho, options_.over_relaxation);
-  clearance_excess_ = 0.0;
-  for (size_t k = 0; k < comps.size(); ++k) {
-    if (comps[k].family == Family::kClearance ||
-        comps[k].family == Family::kDynamicClearance)
-      clearance_excess_ = std::max(clearance_excess_, g_[k]);
-  }
+  clearance_excess_ = d.clearance_excess;
   ++iterations_;
   double dual_scale = 0;
   const AdmmIteration rec =

@@ -301,20 +301,15 @@ TEST(TebVs, WarmPlanEscalationGrowsRho) {
 }
 
 // A perceived obstacle list is rebuilt and reordered every cycle: the carried
-// prices of static obstacles follow the obstacle, not its index. A warm plan
-// of examples/obstacles.json with the obstacle list reversed is the warm plan
-// of the list as it was (matched by index, the prices landed on other
-// obstacles).
-TEST(TebVs, CarriedPricesFollowReorderedObstacles) {
-  Problem p = Load("examples/obstacles.json");
+// prices of static obstacles follow the obstacle, not its index. Two
+// planners plan `p`, step along the band as in closed loop and plan again,
+// one with the obstacle list reversed: the same warm plan.
+void ExpectReorderedWarmPlanIsTheSame(Problem p) {
   p.method = Method::kTebVs;
-  ASSERT_GE(p.obstacles.size(), 3u);
   Planner same = MakePlanner(), reordered = MakePlanner();
   ASSERT_TRUE(same.Plan(p).ok());
   ASSERT_TRUE(reordered.Plan(p).ok());
-  // A step along the band, as in closed loop.
-  const Band& b = same.band();
-  p.start.pose = b.pose(2);
+  p.start.pose = same.band().pose(2);
   StatusOr<Result> a = same.Plan(p);
   std::reverse(p.obstacles.begin(), p.obstacles.end());
   StatusOr<Result> r = reordered.Plan(p);
@@ -329,31 +324,25 @@ TEST(TebVs, CarriedPricesFollowReorderedObstacles) {
   }
 }
 
-// The same for costmap-like cells 0.05 m apart (within the place match of
-// one another): each carried price goes to the cell nearest in place, not to
-// whichever neighbour comes first.
+// examples/obstacles.json (four obstacles of every kind; matched by index,
+// the prices landed on other obstacles).
+TEST(TebVs, CarriedPricesFollowReorderedObstacles) {
+  Problem p = Load("examples/obstacles.json");
+  ASSERT_GE(p.obstacles.size(), 3u);
+  ExpectReorderedWarmPlanIsTheSame(p);
+}
+
+// Costmap-like cells 0.05 m apart (within the place match of one another):
+// each carried price goes to the cell nearest in place, not to whichever
+// neighbour comes first.
 TEST(TebVs, CarriedPricesFollowReorderedCells) {
   Problem p = Load("examples/straight.json");
-  p.method = Method::kTebVs;
   for (int i = 0; i < 8; ++i) {
     Obstacle o;
     o.position = {1.8 + 0.05 * i, 0.55};
     p.obstacles.push_back(o);
   }
-  Planner same = MakePlanner(), reordered = MakePlanner();
-  ASSERT_TRUE(same.Plan(p).ok());
-  ASSERT_TRUE(reordered.Plan(p).ok());
-  p.start.pose = same.band().pose(2);
-  StatusOr<Result> a = same.Plan(p);
-  std::reverse(p.obstacles.begin(), p.obstacles.end());
-  StatusOr<Result> r = reordered.Plan(p);
-  ASSERT_TRUE(a.ok() && r.ok());
-  ASSERT_EQ(a->admm_history.size(), r->admm_history.size());
-  EXPECT_NEAR(a->admm_history.front().primal_residual,
-              r->admm_history.front().primal_residual, 1e-9);
-  ASSERT_EQ(a->trajectory.size(), r->trajectory.size());
-  for (size_t i = 0; i < a->trajectory.size(); ++i)
-    EXPECT_NEAR(a->trajectory[i].y, r->trajectory[i].y, 1e-6);
+  ExpectReorderedWarmPlanIsTheSame(p);
 }
 
 // With a moving obstacle the carried prices are stale (every prediction moves

@@ -537,6 +537,10 @@ inline constexpr double kParameterMagnitudeLimit = 1e9;
     kParameterMagnitudeLimit, false,                                           \
     "Simulation: ... and |omega| below this (free_goal_vel: not needed) "      \
     "[rad/s]")                                                                 \
+  X(simulation, simulation, bool, complete_global_plan, true, 0, 1, false,   \
+    "Simulation: the goal is reached only once no via-point of the global "    \
+    "path is left ahead (at most global_plan_viapoint_sep of it; off when "    \
+    "that is not positive)")                                                   \
   X(simulation, noise, double, v_std, 0.0, 0.0, 10.0, false,                   \
     "Simulation: noise std of the executed velocity [m/s]")                    \
   X(simulation, noise, double, omega_std, 0.0, 0.0, 10.0, false,               \

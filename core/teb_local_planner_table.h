@@ -62,7 +62,7 @@
   X(goal_tolerance, free_goal_vel, kSame, "free_goal_vel", "trajectory.free_goal_vel: no acceleration term to goal.v; the last point carries the band's end velocity") \
   X(goal_tolerance, trans_stopped_vel, kSame, "trans_stopped_vel", "tebvs simulate's goal test (simulation section)") \
   X(goal_tolerance, theta_stopped_vel, kSame, "theta_stopped_vel", "tebvs simulate's goal test (simulation section)") \
-  X(goal_tolerance, complete_global_plan, kNotYetBuilt, "", "goal reached only after the global plan's via-points (with global_plan_viapoint_sep)") \
+  X(goal_tolerance, complete_global_plan, kSame, "complete_global_plan", "tebvs simulate's goal test (simulation section): reached only once the global path ahead is no longer than global_plan_viapoint_sep") \
   X(obstacles, min_obstacle_dist, kSame, "min_obstacle_dist", "") \
   X(obstacles, inflation_dist, kSame, "inflation_dist", "") \
   X(obstacles, dynamic_obstacle_inflation_dist, kSame, "dynamic_obstacle_inflation_dist", "") \

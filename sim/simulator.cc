@@ -125,6 +125,10 @@ PathFollower::PathFollower(std::vector<Vec2> path, const GoalState& goal,
   }
 }
 
+double PathFollower::Remaining() const {
+  return path_.size() < 2 ? 0.0 : std::max(0.0, s_.back() - progress_);
+}
+
 void PathFollower::Target(const Pose2& p, PlannerInput* in) {
   const Vec2 here = p.position();
   if (path_.size() < 2) {
@@ -305,18 +309,26 @@ StatusOr<std::unique_ptr<Rig>> MakeRig(const Problem& world, int64_t seed,
   return rig;
 }
 
-// Within the goal tolerances of `goal` and, unless free_goal_vel,
-// stopped: |v|, |vy| below trans_stopped_vel and |omega| below
-// theta_stopped_vel (teb_local_planner's goal test).
+// Within the goal tolerances of `goal`; unless free_goal_vel, stopped:
+// |v|, |vy| below trans_stopped_vel and |omega| below theta_stopped_vel;
+// with complete_global_plan and via-points along the global path
+// (global_plan_viapoint_sep > 0), no via-point left ahead: at most that much
+// of the path remains after the robot's progress along it
+// (teb_local_planner's goal test, whose via-points are those of the pruned
+// plan). A path through the goal before its end (a loop) is driven to the
+// end.
 bool AtGoal(const TraceSample& s, const Pose2& goal,
-            const PlannerConfig& config) {
+            const PlannerConfig& config, const PathFollower& follower) {
   const SimulationOptions& sim = config.simulation;
   const Pose2& p = s.pose;
   const bool stopped = config.trajectory.free_goal_vel ||
                        (std::abs(s.v) < sim.trans_stopped_vel &&
                         std::abs(s.vy) < sim.trans_stopped_vel &&
                         std::abs(s.omega) < sim.theta_stopped_vel);
-  return stopped &&
+  const double sep = config.trajectory.global_plan_viapoint_sep;
+  const bool path_done =
+      !sim.complete_global_plan || !(sep > 0.0) || follower.Remaining() <= sep;
+  return stopped && path_done &&
          std::hypot(goal.x() - p.x(), goal.y() - p.y()) <=
              sim.xy_goal_tolerance &&
          std::abs(NormalizeAngle(goal.theta() - p.theta())) <=
@@ -526,7 +538,7 @@ StatusOr<RunResult> Simulate(const Scenario& scenario, LocalPlanner* planner,
     m.time = t;
     if (colliding && sim.stop_on_collision) {
       m.outcome = Outcome::kCollision;
-    } else if (AtGoal(s, goal, world.config)) {
+    } else if (AtGoal(s, goal, world.config, follower)) {
       m.outcome = Outcome::kReached;
       m.reached = m.collisions == 0;
       if (!m.reached) m.outcome = Outcome::kCollision;
@@ -601,7 +613,7 @@ StatusOr<LoopStats> SimulateLoop(
     const bool colliding = s.clearance < 0.0;
     if (colliding && !in_collision) ++stats.collisions;
     in_collision = colliding;
-    if (AtGoal(s, ends[stats.legs % 2].pose, world.config)) {
+    if (AtGoal(s, ends[stats.legs % 2].pose, world.config, *follower)) {
       ++stats.legs;
       follower = std::make_unique<PathFollower>(
           paths[stats.legs % 2], ends[stats.legs % 2], sim.lookahead,

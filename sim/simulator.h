@@ -45,6 +45,9 @@ class PathFollower {
                double prune_distance = 0.0, bool overwrite_orientation = false);
   // Sets input->goal, ->final_goal and ->path for a robot at `p`.
   void Target(const Pose2& p, PlannerInput* input);
+  // Arc length of the path from the robot's projection (the last Target) to
+  // its end [m]; 0 without a path.
+  double Remaining() const;
 
  private:
   std::vector<Vec2> path_;

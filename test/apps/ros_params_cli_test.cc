@@ -148,9 +148,10 @@ TEST(RosParamsCli, ParamsPrintsTheMappingTable) {
   EXPECT_EQ(r.out.rfind("field\tgroup\tkind\ttebvs\tnote\n", 0), 0u);
   EXPECT_NE(r.out.find("max_vel_x\trobot\tsame\tmax_vel_x\t"),
             std::string::npos);
-  EXPECT_NE(r.out.find("complete_global_plan\tgoal_tolerance\tnot yet built "
-                       "(issue 20)\t\t"),
+  EXPECT_NE(r.out.find("complete_global_plan\tgoal_tolerance\tsame\t"
+                       "complete_global_plan\t"),
             std::string::npos);
+  EXPECT_EQ(r.out.find("not yet built"), std::string::npos);
   EXPECT_NE(r.out.find("oscillation_recovery\trecovery\tsame\t"
                        "oscillation_recovery\t"),
             std::string::npos);

@@ -159,7 +159,7 @@ INSTANTIATE_TEST_SUITE_P(
                 "test/data/bad_scenarios/unknown_key.json: /simulation/"
                 "control_rate: unknown key (expected one of: control_period, "
                 "max_time, xy_goal_tolerance, yaw_goal_tolerance, lookahead, "
-                "trans_stopped_vel, theta_stopped_vel, "
+                "trans_stopped_vel, theta_stopped_vel, complete_global_plan, "
                 "actuator_time_constant, phase_radius, stop_on_collision, "
                 "command_latency, measured_latency, latency_scale, seed, "
                 "noise, perception)"},

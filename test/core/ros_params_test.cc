@@ -83,12 +83,13 @@ TEST(RosParams, TutorialFileMapsItsValues) {
   EXPECT_NE(w.find("not applicable: odom_topic, map_frame, publish_feedback"),
             std::string::npos)
       << w;
-  EXPECT_NE(w.find("complete_global_plan"), std::string::npos) << w;
-  // Built: the global-plan handling and the recovery group are applied.
+  // Built: the global-plan handling, the goal test and the recovery group
+  // are applied.
   for (const char* built :
-       {"global_plan_overwrite_orientation", "global_plan_viapoint_sep",
-        "global_plan_prune_distance", "shrink_horizon_backup",
-        "oscillation_recovery", "oscillation_filter_duration"})
+       {"complete_global_plan", "global_plan_overwrite_orientation",
+        "global_plan_viapoint_sep", "global_plan_prune_distance",
+        "shrink_horizon_backup", "oscillation_recovery",
+        "oscillation_filter_duration"})
     EXPECT_EQ(w.find(built), std::string::npos) << built << ": " << w;
   EXPECT_TRUE(c.trajectory.global_plan_overwrite_orientation);
   EXPECT_DOUBLE_EQ(c.trajectory.global_plan_viapoint_sep, -1.0);
@@ -98,6 +99,7 @@ TEST(RosParams, TutorialFileMapsItsValues) {
   EXPECT_DOUBLE_EQ(c.recovery.oscillation_filter_duration, 10.0);
   EXPECT_EQ(w.find("free_goal_vel"), std::string::npos) << "applied: " << w;
   EXPECT_FALSE(c.trajectory.free_goal_vel);
+  EXPECT_TRUE(c.simulation.complete_global_plan);
   // Built (issue 20's cost-side options): applied, not reported.
   EXPECT_EQ(w.find("obstacle_cost_exponent"), std::string::npos) << w;
   EXPECT_DOUBLE_EQ(c.optimization.obstacle_cost_exponent, 4.0);

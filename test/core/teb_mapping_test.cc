@@ -107,14 +107,20 @@ TEST(TebMapping, MapsEveryRegistryParameterOfTebLocalPlanner) {
   EXPECT_GE(checked, 40);  // robot, trajectory, obstacles, optimization, goal
 }
 
+// Issue 20: every behaviour of teb_local_planner's is built, mapped or
+// explained; none is left "not yet built".
+TEST(TebMapping, NothingIsLeftNotYetBuilt) {
+  for (const TebMappingRow& r : TebLocalPlannerMapping())
+    EXPECT_NE(r.kind, TebMappingKind::kNotYetBuilt) << r.field;
+}
+
 TEST(TebMapping, KindNamesSayWhichIssue) {
   EXPECT_STREQ(TebMappingKindName(TebMappingKind::kNotYetBuilt),
                "not yet built (issue 20)");
   EXPECT_STREQ(TebMappingKindName(TebMappingKind::kHomotopy),
                "homotopy classes (issue 19)");
   ASSERT_NE(FindTebField("complete_global_plan"), nullptr);
-  EXPECT_EQ(FindTebField("complete_global_plan")->kind,
-            TebMappingKind::kNotYetBuilt);
+  EXPECT_EQ(FindTebField("complete_global_plan")->kind, TebMappingKind::kSame);
   EXPECT_EQ(FindTebField("oscillation_recovery")->kind, TebMappingKind::kSame);
   EXPECT_EQ(FindTebField("free_goal_vel")->kind, TebMappingKind::kSame);
   EXPECT_EQ(FindTebField("odom_topic")->kind, TebMappingKind::kNotApplicable);

@@ -353,6 +353,40 @@ TEST(SimulateTest, GoalReachedOnlyOnceStopped) {
   EXPECT_EQ(Simulate(sc, &slow, 1).value().metrics.outcome, Outcome::kTimeout);
 }
 
+// complete_global_plan (teb_local_planner's): on a global path that starts
+// at the goal and loops back to it, the robot at the start is not at the
+// goal while via-points of the path are left ahead; it is once it has driven
+// the loop. A circle of radius 1 m at 0.5 m/s and 0.5 rad/s takes 4 pi s.
+TEST(SimulateTest, CompleteGlobalPlanDrivesALoopThroughTheGoal) {
+  Scenario sc = Corridor();
+  sc.problem.goal.pose = Pose2(0, 0, 0);
+  sc.problem.config.trajectory.free_goal_vel = true;
+  sc.problem.config.trajectory.global_plan_viapoint_sep = 0.5;
+  for (int k = 0; k <= 64; ++k) {
+    const double a = 2.0 * kPi * k / 64;
+    sc.global_path.push_back({std::sin(a), 1.0 - std::cos(a)});
+  }
+  FixedPlanner p({0.5, 0, 0.5, 0});
+  ASSERT_TRUE(sc.problem.config.simulation.complete_global_plan);  // default
+  const RunMetrics loop = Simulate(sc, &p, 1).value().metrics;
+  EXPECT_EQ(loop.outcome, Outcome::kReached);
+  // Within xy_goal_tolerance (0.06 m) of the start again: 0.06 rad of the
+  // circle before its end, on a 0.1 s control period.
+  EXPECT_NEAR(loop.time, 4.0 * kPi - 0.12, 0.1);
+  EXPECT_NEAR(loop.path_length, 2.0 * kPi - 0.06, 0.06);
+  // Without it (or without via-points) the start is the goal.
+  for (int variant = 0; variant < 2; ++variant) {
+    Scenario off = sc;
+    if (variant == 0)
+      off.problem.config.simulation.complete_global_plan = false;
+    if (variant == 1)
+      off.problem.config.trajectory.global_plan_viapoint_sep = -0.1;
+    const RunMetrics m = Simulate(off, &p, 1).value().metrics;
+    EXPECT_EQ(m.outcome, Outcome::kReached) << variant;
+    EXPECT_EQ(m.time, 0.0) << variant;
+  }
+}
+
 // global_plan_prune_distance: the robot's progress may move back this far
 // along the path (a robot that backed off finds itself again); 0 keeps it
 // monotonic.

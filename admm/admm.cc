@@ -50,7 +50,19 @@ void AdmmCoordinator::BeginPlan(const Problem& p, bool warm) {
     moving = moving || (o.dynamic && (o.velocity.x != 0 || o.velocity.y != 0));
   }
   const bool carried = warm && rho0_ == options_.rho && !saved_.empty();
-  fixed_rho_ = carried && !moving && !options_.warm_rho_growth;
+  // Moving obstacles move their constraints with every prediction, so carried
+  // prices of theirs are stale and such a plan ramps rho. A moving obstacle
+  // that the last plan did not price (its components' multipliers are 0) and
+  // that ended farther than the inflation distances beyond min_obstacle_dist
+  // from every pose has nothing stale to carry: the plan keeps rho fixed as in
+  // a static scene, and if the obstacle comes close, the warm escalation
+  // ramps rho. (Ramping every plan of a scene with a moving obstacle anywhere
+  // made TEB-VS shuffle at the goal of examples/crossing_scenario.json long
+  // after the obstacle had passed: docs/design.md.)
+  const bool stale = moving && (moving_priced_ || moving_near_);
+  near_margin_ = std::max(p.config.obstacles.dynamic_obstacle_inflation_dist,
+                          p.config.obstacles.inflation_dist);
+  fixed_rho_ = carried && !stale && !options_.warm_rho_growth;
   if (!warm || rho0_ != options_.rho) {
     saved_.clear();
   } else {
@@ -183,9 +195,23 @@ void AdmmCoordinator::Attach(TebProblem* problem, const Band& band) {
 
 void AdmmCoordinator::Save(const TebProblem& problem, const Band& band) {
   saved_.clear();
-  for (const SplitComponent& c : problem.split_components()) {
+  moving_priced_ = moving_near_ = false;
+  const CollisionScene* scene = problem.scene();
+  const auto& comps = problem.split_components();
+  for (size_t k = 0; k < comps.size(); ++k) {
+    const SplitComponent& c = comps[k];
     Vec2 where;
-    const bool by_place = StaticReference(problem.scene(), c.obstacle, &where);
+    const bool by_place = StaticReference(scene, c.obstacle, &where);
+    if (scene != nullptr && c.obstacle >= 0 && c.obstacle < scene->size() &&
+        scene->obstacle(c.obstacle).dynamic) {
+      // Priced: a multiplier that shifts the next x-step by more than
+      // round-off. Near: the last iteration's g (min_obstacle_dist minus the
+      // clearance) within near_margin_ of active (no iteration: near).
+      moving_priced_ =
+          moving_priced_ || std::abs(*c.multiplier) > 1e-9 * state_.rho;
+      moving_near_ =
+          moving_near_ || g_.size() != comps.size() || g_[k] > -near_margin_;
+    }
     saved_.push_back(
         {c.term, c.component, by_place ? kStaticObstacle : c.obstacle,
          band.pose(c.anchor_pose), *c.slack, *c.multiplier, where});

@@ -116,9 +116,16 @@ class AdmmCoordinator : public RoundSolver {
   double rho0_ = AdmmOptions().rho;
   double radius_ = 0.0;  // trust region carried from x-step to x-step; 0: none
   int iterations_ = 0;   // this plan
-  // A warm plan of a static scene without warm_rho_growth: rho fixed,
-  // multipliers carried unscaled (AdmmOptions::warm_rho_growth).
+  // A warm plan of a static scene (or one whose moving obstacles stayed clear
+  // and unpriced) without warm_rho_growth: rho fixed, multipliers carried
+  // unscaled (AdmmOptions::warm_rho_growth).
   bool fixed_rho_ = false;
+  // Whether Save found a moving obstacle's component with a multiplier, or
+  // one within near_margin_ (the inflation distances) of active: the next
+  // warm plan then ramps rho (BeginPlan).
+  bool moving_priced_ = false;
+  bool moving_near_ = false;
+  double near_margin_ = 0.0;
   double last_primal_ = 0.0;       // previous iteration's primal residual
   double clearance_excess_ = 0.0;  // the last iteration's, max(g, 0) [m]
   std::vector<Saved> saved_;

@@ -406,19 +406,19 @@ inline constexpr double kParameterMagnitudeLimit = 1e9;
   /* of warm_x_step_iterations Levenberg-Marquardt iterations each (0: */      \
   /* x_step_iterations). Measured in closed loop (docs/design.md, "In */       \
   /* closed loop"): paper experiment 22.5 -> 16.6 s to the goal (TEB 16.9), */ \
-  /* BARN 17.2 -> 11.5 s (TEB 11.6). With moving obstacles every prediction */ \
-  /* moves the constraints, the carried prices are stale, and the ramp */      \
-  /* stays (fixed rho left 82 of 1200 plans of crossing_scenario */            \
-  /* infeasible, against 4). */                                                \
+  /* BARN 17.2 -> 11.5 s (TEB 11.6). With a moving obstacle near the band */ \
+  /* (priced by the last plan, or within the inflation distances of */         \
+  /* min_obstacle_dist) every prediction moves the constraints, the carried */ \
+  /* prices are stale, and the ramp stays (fixed rho there left 82 of 1200 */  \
+  /* plans of crossing_scenario infeasible, against 4). */                     \
   X(admm, admm, bool, warm_rho_growth, false, 0, 1, false,                     \
-    "Warm plans without moving obstacles restart rho and grow it too (off: "   \
-    "rho fixed, prices carried)")                                              \
+    "Warm plans without moving obstacles near the band restart rho and grow "  \
+    "it too (off: rho fixed, prices carried)")                                 \
   X(admm, admm, int, warm_max_iterations, 12, 0, 1000, false,                  \
-    "ADMM iterations of a warm plan without moving obstacles; 0: "             \
-    "max_iterations")                                                          \
+    "ADMM iterations of a fixed-rho warm plan; 0: max_iterations")             \
   X(admm, admm, int, warm_x_step_iterations, 3, 0, 1000, false,                \
-    "Solver iterations per x-step of a warm plan without moving obstacles; "   \
-    "0: x_step_iterations")                                                    \
+    "Solver iterations per x-step of a fixed-rho warm plan; 0: "               \
+    "x_step_iterations")                                                       \
   /* A fixed-rho warm plan whose split clearance is still more than this */    \
   /* inside min_obstacle_dist after warm_max_iterations goes on as a cold */   \
   /* plan does: rho growth and extra iterations (docs/design.md, "Warm */      \

@@ -345,17 +345,34 @@ TEST(TebVs, CarriedPricesFollowReorderedCells) {
   ExpectReorderedWarmPlanIsTheSame(p);
 }
 
-// With a moving obstacle the carried prices are stale (every prediction moves
-// the constraints): warm plans keep restarting the rho ramp.
-TEST(TebVs, WarmPlansWithMovingObstaclesKeepTheRamp) {
-  Problem p = Load("examples/crossing_obstacle.json");
-  p.method = Method::kTebVs;
-  Planner planner = MakePlanner();
-  ASSERT_TRUE(planner.Plan(p).ok());
-  StatusOr<Result> warm = planner.Plan(p);
-  ASSERT_TRUE(warm.ok());
-  ASSERT_FALSE(warm->admm_history.empty());
-  EXPECT_GT(warm->admm_history.back().rho, p.config.admm.rho);
+// With a moving obstacle near the band the carried prices are stale (every
+// prediction moves the constraints): warm plans keep restarting the rho ramp.
+// One that stays clear of the band (here: the crossing circle 4 m farther
+// away and moving away) has nothing stale to carry: warm plans keep rho fixed,
+// as in a static scene, and run warm_max_iterations.
+TEST(TebVs, WarmPlansWithMovingObstaclesNearTheBandKeepTheRamp) {
+  for (bool far : {false, true}) {
+    Problem p = Load("examples/crossing_obstacle.json");
+    p.method = Method::kTebVs;
+    ASSERT_EQ(p.obstacles.size(), 1u);
+    if (far) {
+      p.obstacles[0].position.y -= 4.0;
+      p.obstacles[0].velocity.y = -p.obstacles[0].velocity.y;
+    }
+    Planner planner = MakePlanner();
+    ASSERT_TRUE(planner.Plan(p).ok());
+    p.start.pose = planner.band().pose(1);
+    StatusOr<Result> warm = planner.Plan(p);
+    ASSERT_TRUE(warm.ok());
+    ASSERT_FALSE(warm->admm_history.empty());
+    if (far) {
+      EXPECT_EQ(warm->admm_history.back().rho, p.config.admm.rho);
+      EXPECT_EQ(static_cast<int>(warm->admm_history.size()),
+                p.config.admm.warm_max_iterations);
+    } else {
+      EXPECT_GT(warm->admm_history.back().rho, p.config.admm.rho);
+    }
+  }
 }
 
 // Three ADMM iterations on one problem re-solved after each multiplier update,

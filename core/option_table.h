@@ -490,6 +490,11 @@ inline constexpr double kParameterMagnitudeLimit = 1e9;
   X(recovery, recovery, double, oscillation_recovery_min_duration, 10.0, 0.0,  \
     kParameterMagnitudeLimit, false,                                           \
     "Closed loop: a turning direction is preferred at least this long [s]")    \
+  /* tebvs: oscillating while the window is cut short by an obstacle, the */  \
+  /* window's farthest clear point is the local goal, routed round it. */     \
+  X(recovery, recovery, bool, oscillation_detour, true, 0, 1, false,           \
+    "Closed loop: while oscillating in front of a blockage, plan to the "      \
+    "window's farthest clear point along a detour round it")                   \
   X(recovery, recovery, double, oscillation_filter_duration, 10.0, 0.0,        \
     kParameterMagnitudeLimit, true,                                            \
     "Closed loop: the moving averages of v and omega span this [s]")           \

@@ -10,10 +10,11 @@
 namespace tebvs {
 
 std::string RecoveryActionsName(int actions) {
-  static constexpr const char* kNames[] = {
-      "clear_goal", "shrink_horizon", "fresh_band", "back_off", "oscillation"};
+  static constexpr const char* kNames[] = {"clear_goal",  "shrink_horizon",
+                                           "fresh_band",  "back_off",
+                                           "oscillation", "detour"};
   std::string out;
-  for (int i = 0; i < 5; ++i) {
+  for (int i = 0; i < 6; ++i) {
     if ((actions & (1 << i)) == 0) continue;
     if (!out.empty()) out += '+';
     out += kNames[i];
@@ -244,6 +245,42 @@ PlanSupervisor::Prepared PlanSupervisor::Prepare(const PlanWindow& window,
       out.actions |= kRecoveryClearGoal;
     }
   }
+  // Stuck in front of a blockage: oscillating while the window is cut short
+  // (the shrinking horizon, or a local goal moved back to the clear point in
+  // front of an obstacle), the robot dithers at that local goal for as long
+  // as the global path runs through the blockage (a gap narrower than the
+  // footprint: examples/blocked_gap_scenario.json). teb_local_planner leaves
+  // this to move_base's global planner. Here the whole window's farthest
+  // clear point becomes the local goal and the way to it is routed round the
+  // static obstacles by the detour search, with a fresh band along it when
+  // the oscillation is first detected.
+  if (rc.oscillation_detour && preferred_rotation_ != 0 && moved &&
+      !empty_scene) {
+    std::vector<Vec2> full = window.path;
+    if (full.size() < 2)
+      full = {window.state.pose.position(), window.goal.pose.position()};
+    full.front() = window.state.pose.position();
+    const double total = PathLength(full);
+    const double step = std::max(0.02, cfg.trajectory.detour_resolution);
+    std::optional<double> s =
+        FarthestClearPoint(*scene, cfg.robot.footprint, full,
+                           cfg.obstacles.min_obstacle_dist, window.time, step);
+    double far_heading = window.goal.pose.theta();
+    if (s && *s < total - 1e-9) full = CutPath(full, *s, &far_heading);
+    std::vector<Vec2> routed =
+        s ? ClearDetour(*scene, footprint, full, window.time, cfg) : full;
+    // Only when the detour search found a way round a blockage.
+    if (routed.size() > full.size()) {
+      path = std::move(routed);
+      heading = far_heading;
+      out.actions |= kRecoveryDetour;
+      if (!detour_started_) {
+        out.fresh_band = true;
+        out.actions |= kRecoveryFreshBand;
+        detour_started_ = true;
+      }
+    }
+  }
   if (moved) {
     problem->goal.pose = Pose2(path.back().x, path.back().y, heading);
     problem->goal.v = 0.0;
@@ -297,6 +334,7 @@ void PlanSupervisor::Record(bool usable, const VelocityCommand& sent,
     last_oscillation_ = time;
   } else if (!recently && preferred_rotation_ != 0) {
     preferred_rotation_ = 0;
+    detour_started_ = false;
   }
 }
 

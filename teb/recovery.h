@@ -21,7 +21,10 @@
 //    its recovery: a preferred turning direction for at least
 //    oscillation_recovery_min_duration (teb_local_planner's), which the
 //    caller applies through optimization.prefer_rotdir (the
-//    weight_prefer_rotdir term).
+//    weight_prefer_rotdir term); while it holds and the window is cut short
+//    by an obstacle, the window's farthest clear point is the local goal and
+//    the way there is routed round the blockage (recovery.oscillation_detour;
+//    tebvs).
 // Each cycle's actions come back as a bit set (RecoveryAction) for the trace.
 // Part of teb/: it uses collision/ (clearance) and the detour search. One
 // object per robot, used from one thread.
@@ -50,9 +53,10 @@ enum RecoveryAction : int {
   kRecoveryFreshBand = 1 << 2,      // a fresh band along a clear detour
   kRecoveryBackOff = 1 << 3,        // reversing instead of planning
   kRecoveryOscillation = 1 << 4,    // a turning direction preferred
+  kRecoveryDetour = 1 << 5,  // oscillating at a blockage: routed round it
 };
 // "clear_goal+shrink_horizon", ...; "" for none. The names, in bit order:
-// clear_goal, shrink_horizon, fresh_band, back_off, oscillation.
+// clear_goal, shrink_horizon, fresh_band, back_off, oscillation, detour.
 std::string RecoveryActionsName(int actions);
 
 // The window of the global path a cycle plans along.
@@ -125,6 +129,7 @@ class PlanSupervisor {
   OscillationDetector detector_;
   double last_oscillation_ = -std::numeric_limits<double>::infinity();
   int preferred_rotation_ = 0;
+  bool detour_started_ = false;  // this oscillation's fresh band is given
   double measured_omega_ = 0.0;
 };
 

@@ -438,6 +438,42 @@ void NoRecovery(Scenario* sc) {
   r.oscillation_recovery = false;
 }
 
+// examples/blocked_gap_scenario.json: the global path runs through a gap
+// narrower than the robot. The local goal moves back in front of the wall and
+// the robot dithers there (v and omega about 0, omega changing sign: an
+// oscillation). The oscillation recovery's detour (the window's farthest clear
+// point, routed round the wall) ends it and both planners reach the goal;
+// without the detour, or without the oscillation recovery, they dither until
+// the time-out.
+TEST(SimulateTest, OscillationInFrontOfABlockedGapEndsWithADetour) {
+  Scenario sc = Example("blocked_gap_scenario.json");
+  for (const RunResult& r : ReachedByTebAndTebVs(sc)) {
+    int oscillating = 0, detour = 0, fresh = 0;
+    for (const TraceSample& s : r.trace) {
+      oscillating += (s.recovery & kRecoveryOscillation) != 0;
+      detour += (s.recovery & kRecoveryDetour) != 0;
+      fresh += (s.recovery & kRecoveryDetour) != 0 &&
+               (s.recovery & kRecoveryFreshBand) != 0;
+    }
+    EXPECT_GT(oscillating, 0) << r.planner;
+    EXPECT_GT(detour, 0) << r.planner;
+    EXPECT_GE(fresh, 1) << r.planner;
+    // Round the wall: the path is longer than the straight 5 m.
+    EXPECT_GT(r.metrics.path_length, 6.0) << r.planner;
+  }
+  for (int variant = 0; variant < 2; ++variant) {
+    Scenario off = sc;
+    RecoveryOptions& rc = off.problem.config.recovery;
+    (variant == 0 ? rc.oscillation_detour : rc.oscillation_recovery) = false;
+    for (const char* planner : {"teb", "teb_vs"}) {
+      const RunResult stuck = Simulate(off, planner, off.seed).value();
+      EXPECT_EQ(stuck.metrics.outcome, Outcome::kTimeout)
+          << planner << " " << variant;
+      EXPECT_GT(stuck.metrics.end_position_error, 2.0) << planner;
+    }
+  }
+}
+
 // examples/blocked_path_scenario.json: the global path runs through a circle.
 // A cold band starts along the detour search's path round it (teb/detour.h);
 // with the search off the band stayed in front of the circle, every plan

@@ -56,6 +56,8 @@ TEST(RecoveryActions, Names) {
                                 kRecoveryOscillation),
             "shrink_horizon+back_off+oscillation");
   EXPECT_EQ(RecoveryActionsName(kRecoveryFreshBand), "fresh_band");
+  EXPECT_EQ(RecoveryActionsName(kRecoveryOscillation | kRecoveryDetour),
+            "oscillation+detour");
 }
 
 TEST(RecoveryPaths, CutAndViaPoints) {

@@ -24,3 +24,5 @@ if(LAPACK_FOUND)
   target_compile_definitions(banded_bench PRIVATE TEBVS_BENCH_LAPACK)
   target_link_libraries(banded_bench PRIVATE ${LAPACK_LIBRARIES})
 endif()
+# Per-call statistics of one planner planning a problem K times (cold, then warm).
+tebvs_add_bench(plan_calls plan_calls.cc)

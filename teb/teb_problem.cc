@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 
+#include "Eigen/Core"
 #include "ceres/cost_function.h"
 #include "teb/terms.h"
 
@@ -160,7 +161,8 @@ int TebProblem::OffsetOf(const double* block) const {
 
 void TebProblem::Add(const char* term, ceres::CostFunction* cost,
                      std::vector<double*> blocks) {
-  blocks_.emplace_back(term, problem_->AddResidualBlock(cost, nullptr, blocks));
+  costs_.emplace_back(cost);
+  terms_.push_back(term);
   BandResidualBlock b;
   b.cost = cost;
   b.num_blocks = static_cast<int>(blocks.size());
@@ -186,9 +188,6 @@ TebProblem::TebProblem(Band* band, const Problem& p,
                        const ObstacleTerms* obstacles, SplitState* split)
     : split_(split) {
   if (split_ != nullptr) split_->BeginProblem();
-  ceres::Problem::Options po;
-  po.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
-  problem_ = std::make_unique<ceres::Problem>(po);
   const double dt_min = p.config.trajectory.dt_min;
   const int n = band->num_intervals();
 
@@ -199,26 +198,16 @@ TebProblem::TebProblem(Band* band, const Problem& p,
   first_pose_ = poses[0].data();
   first_dt_ = dts.data();
   num_intervals_ = n;
-  auto pose = [&](int i) { return poses[i].data(); };
-  auto dt = [&](int i) { return &dts[i]; };
-
-  // Parameter blocks first, so that bounds and manifolds can be set.
-  for (int i = 0; i <= n; ++i) problem_->AddParameterBlock(pose(i), 3);
+  poses_ = &poses;
+  dts_ = &dts;
+  dt_min_ = dt_min;
   if (dt_lower_bound == DtLowerBound::kManifold) {
     dt_manifold_ = std::make_unique<DtLowerBoundManifold>(dt_min);
   }
+  // Start strictly inside: the manifold needs dt > dt_min.
   for (int i = 0; i < n; ++i) {
-    // Start strictly inside: the manifold needs dt > dt_min.
     dts[i] = std::max(dts[i], dt_min * (1.0 + 1e-9) + 1e-12);
-    problem_->AddParameterBlock(dt(i), 1);
-    if (dt_manifold_) {
-      problem_->SetManifold(dt(i), dt_manifold_.get());
-    } else {
-      problem_->SetParameterLowerBound(dt(i), 0, dt_min);
-    }
   }
-  problem_->SetParameterBlockConstant(pose(0));
-  problem_->SetParameterBlockConstant(pose(n));
 
   if (obstacles != nullptr) scene_ = obstacles->scene;
   TermBuilder terms(this, band, p, obstacles,
@@ -227,21 +216,60 @@ TebProblem::TebProblem(Band* band, const Problem& p,
   VisitTerms(terms);
 }
 
-std::map<std::string, double> TebProblem::CostPerTerm() {
-  std::map<std::string, double> out;
-  for (const auto& [term, id] : blocks_) {
-    double cost = 0.0;
-    if (problem_->EvaluateResidualBlock(id, /*apply_loss_function=*/true, &cost,
-                                        nullptr, nullptr)) {
-      out[term] += cost;
+ceres::Problem& TebProblem::problem() {
+  if (problem_) return *problem_;
+  ceres::Problem::Options po;
+  po.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  po.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  problem_ = std::make_unique<ceres::Problem>(po);
+  const int n = num_intervals_;
+  auto pose = [&](int i) { return (*poses_)[i].data(); };
+  auto dt = [&](int i) { return &(*dts_)[i]; };
+  // Parameter blocks first, so that bounds and manifolds can be set.
+  for (int i = 0; i <= n; ++i) problem_->AddParameterBlock(pose(i), 3);
+  for (int i = 0; i < n; ++i) {
+    problem_->AddParameterBlock(dt(i), 1);
+    if (dt_manifold_) {
+      problem_->SetManifold(dt(i), dt_manifold_.get());
+    } else {
+      problem_->SetParameterLowerBound(dt(i), 0, dt_min_);
     }
+  }
+  problem_->SetParameterBlockConstant(pose(0));
+  problem_->SetParameterBlockConstant(pose(n));
+  std::vector<double*> blocks;
+  for (const BandResidualBlock& b : band_blocks_) {
+    blocks.assign(b.values.begin(), b.values.begin() + b.num_blocks);
+    problem_->AddResidualBlock(const_cast<ceres::CostFunction*>(b.cost),
+                               nullptr, blocks);
+  }
+  return *problem_;
+}
+
+std::map<std::string, double> TebProblem::CostPerTerm() {
+  // As ceres::Problem::EvaluateResidualBlock (no loss function): a block
+  // whose evaluation fails or is not finite is left out, the cost is 1/2 the
+  // squared norm of its residuals, summed the way Ceres sums it (Eigen's
+  // squaredNorm), so stats.cost is the same to the last bit.
+  std::map<std::string, double> out;
+  std::vector<double> r;
+  for (size_t k = 0; k < band_blocks_.size(); ++k) {
+    const BandResidualBlock& b = band_blocks_[k];
+    const int m = b.cost->num_residuals();
+    r.resize(m);
+    if (!b.cost->Evaluate(b.values.data(), r.data(), nullptr)) continue;
+    if (!std::all_of(r.begin(), r.end(),
+                     [](double v) { return std::isfinite(v); }))
+      continue;
+    out[terms_[k]] +=
+        0.5 * Eigen::Map<const Eigen::VectorXd>(r.data(), m).squaredNorm();
   }
   return out;
 }
 
 double TebProblem::TotalCost() {
   double cost = 0.0;
-  problem_->Evaluate(ceres::Problem::EvaluateOptions(), &cost, nullptr, nullptr,
+  problem().Evaluate(ceres::Problem::EvaluateOptions(), &cost, nullptr, nullptr,
                      nullptr);
   return cost;
 }

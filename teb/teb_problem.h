@@ -14,6 +14,7 @@
 #include <utility>
 #include <vector>
 
+#include "ceres/cost_function.h"
 #include "ceres/problem.h"
 #include "collision/scene.h"
 #include "core/band.h"
@@ -60,14 +61,22 @@ class TebProblem {
              const ObstacleTerms* obstacles = nullptr,
              SplitState* split = nullptr);
 
-  ceres::Problem& problem() { return *problem_; }
+  // The same residual blocks as a ceres::Problem, for ceres::Solve (classic
+  // rounds with solver.banded_solver off) and tests. Built on first use: the
+  // banded solver, the ADMM coordinator and the final cost evaluate the blocks
+  // directly, so a plan on the banded solver never builds one (its parameter
+  // and residual block maps were about a tenth of a plan, docs/design.md
+  // "Speed (issue 17)").
+  ceres::Problem& problem();
   // Multiplier of the obstacle weights (weight_adapt_factor^round); read at
   // evaluation time.
   double* obstacle_weight_scale() { return &obstacle_weight_scale_; }
   // Final cost (Ceres 1/2 |r|^2) summed per term name.
   std::map<std::string, double> CostPerTerm();
   double TotalCost();
-  int num_residual_blocks() const { return static_cast<int>(blocks_.size()); }
+  int num_residual_blocks() const {
+    return static_cast<int>(band_blocks_.size());
+  }
 
   // TEB-VS: the split components (empty without a split state) and, at the
   // current state, g(x) of every split component with the cost F(x) of
@@ -120,9 +129,17 @@ class TebProblem {
   std::deque<Prediction> predictions_;
   const CollisionScene* scene_ = nullptr;
   double obstacle_weight_scale_ = 1.0;
-  std::unique_ptr<ceres::Problem> problem_;
-  std::vector<std::pair<const char*, ceres::ResidualBlockId>> blocks_;
+  // The cost functions, owned here (the ceres::Problem, if built, does not
+  // own them; declared before it, so it goes first).
+  std::vector<std::unique_ptr<ceres::CostFunction>> costs_;
+  std::unique_ptr<ceres::Problem> problem_;  // null until problem()
+  // Term name of each residual block, in the order of band_blocks_.
+  std::vector<const char*> terms_;
   std::vector<BandResidualBlock> band_blocks_;
+  // What problem() needs to set up the parameter blocks.
+  std::vector<Pose2>* poses_ = nullptr;
+  std::vector<double>* dts_ = nullptr;
+  double dt_min_ = 0.0;
   SplitState* split_ = nullptr;  // TEB-VS's state (admm/), not owned
   const double* first_pose_ =
       nullptr;  // poses and dts are contiguous in the band

@@ -100,9 +100,11 @@ bool StaticReference(const CollisionScene* scene, int k, Vec2* where) {
 // Saved components bucketed by (term, component, obstacle) and the 0.5 m cell
 // of their anchor, so that matching a band of n components against the
 // previous one is O(n), not O(n^2) (a 470-pose band with 1000 obstacles spent
-// tens of milliseconds in the pairwise search, past its time budget).
+// tens of milliseconds in the pairwise search, past its time budget). The
+// term's hash is computed once per term, not at every lookup (TermHash).
 struct CellKey {
   std::string_view term;
+  size_t term_hash;
   int component, obstacle;
   int64_t cx, cy;
   bool operator==(const CellKey& o) const {
@@ -112,7 +114,7 @@ struct CellKey {
 };
 struct CellKeyHash {
   size_t operator()(const CellKey& k) const {
-    size_t h = std::hash<std::string_view>()(k.term);
+    size_t h = k.term_hash;
     for (int64_t v : {int64_t{k.component}, int64_t{k.obstacle}, k.cx, k.cy})
       h = h * 1000003u ^ std::hash<int64_t>()(v);
     return h;
@@ -120,6 +122,32 @@ struct CellKeyHash {
 };
 int64_t Cell(double v) {
   return static_cast<int64_t>(std::floor(v / kMatchRadius));
+}
+
+// The term names are the term table's literals: consecutive components mostly
+// share one, so the last name's view and hash are kept.
+class TermHash {
+ public:
+  void Set(const char* term) {
+    if (term == last_) return;
+    last_ = term;
+    view_ = term;
+    hash_ = std::hash<std::string_view>()(view_);
+  }
+  std::string_view view() const { return view_; }
+  size_t hash() const { return hash_; }
+
+ private:
+  const char* last_ = nullptr;
+  std::string_view view_;
+  size_t hash_ = 0;
+};
+
+// Whether |(dx, dy)| (as std::hypot rounds it) is surely above `limit`: the
+// squared sum is tested with a margin far above its rounding error, so a pair
+// this rejects would fail the hypot test too, and one it passes gets it.
+bool SurelyBeyond(double dx, double dy, double limit) {
+  return dx * dx + dy * dy > limit * limit * (1.0 + 1e-9);
 }
 
 }  // namespace
@@ -130,11 +158,26 @@ void AdmmCoordinator::Attach(TebProblem* problem, const Band& band) {
   problem->EvaluateSplit(&g, &objective);
   std::unordered_map<CellKey, std::vector<const Saved*>, CellKeyHash> cells;
   cells.reserve(saved_.size());
+  TermHash th;
   for (const Saved& s : saved_) {
-    cells[{s.term, s.component, s.obstacle, Cell(s.anchor.x()),
+    th.Set(s.term);
+    cells[{th.view(), th.hash(), s.component, s.obstacle, Cell(s.anchor.x()),
            Cell(s.anchor.y())}]
         .push_back(&s);
   }
+  // Each scene obstacle's reference point, computed once (0: not yet, 1:
+  // static with `where`, -1: matched by index).
+  const CollisionScene* scene = problem->scene();
+  std::vector<signed char> ref_known(scene != nullptr ? scene->size() : 0, 0);
+  std::vector<Vec2> ref_where(ref_known.size());
+  auto static_reference = [&](int k, Vec2* where) {
+    if (k < 0 || k >= static_cast<int>(ref_known.size()))
+      return StaticReference(scene, k, where);
+    if (ref_known[k] == 0)
+      ref_known[k] = StaticReference(scene, k, &ref_where[k]) ? 1 : -1;
+    *where = ref_where[k];
+    return ref_known[k] > 0;
+  };
   const auto& comps = problem->split_components();
   for (size_t k = 0; k < comps.size(); ++k) {
     const SplitComponent& c = comps[k];
@@ -142,22 +185,30 @@ void AdmmCoordinator::Attach(TebProblem* problem, const Band& band) {
     const Saved* best = nullptr;
     double best_d = kMatchRadius, best_place = 0.0;
     Vec2 where;
-    const bool by_place = StaticReference(problem->scene(), c.obstacle, &where);
+    const bool by_place = static_reference(c.obstacle, &where);
     const int key = by_place ? kStaticObstacle : c.obstacle;
+    th.Set(c.term);
     // The distance is at least the planar one, so the 3 x 3 cells around the
     // anchor hold every candidate.
     const int64_t cx = Cell(a.x()), cy = Cell(a.y());
     for (int64_t x = cx - 1; x <= cx + 1; ++x) {
       for (int64_t y = cy - 1; y <= cy + 1; ++y) {
-        auto it = cells.find({c.term, c.component, key, x, y});
+        auto it = cells.find({th.view(), th.hash(), c.component, key, x, y});
         if (it == cells.end()) continue;
         for (const Saved* s : it->second) {
           // Static obstacles: the nearest in place first (cells and map
           // boxes 0.05 m apart share the bucket), then the nearest anchor.
+          if (by_place && SurelyBeyond(s->where.x - where.x,
+                                       s->where.y - where.y, kObstacleMatch))
+            continue;
           const double place =
               by_place ? std::hypot(s->where.x - where.x, s->where.y - where.y)
                        : 0.0;
           if (place > kObstacleMatch) continue;
+          // The full distance is at least the planar one.
+          if (SurelyBeyond(s->anchor.x() - a.x(), s->anchor.y() - a.y(),
+                           kMatchRadius))
+            continue;
           const double d = std::hypot(
               std::hypot(s->anchor.x() - a.x(), s->anchor.y() - a.y()),
               heading_scale_ * NormalizeAngle(s->anchor.theta() - a.theta()));

@@ -237,12 +237,20 @@ T SignedDistance(const T* pose, const ConvexShape& robot,
   using std::cos;
   using std::sin;
   using std::sqrt;
-  const T c = cos(pose[2]), s = sin(pose[2]);
   geometry_internal::CorePoints<T> a(robot.vertices.size()),
       b(obstacle.vertices.size());
-  for (size_t i = 0; i < a.size(); ++i) {
-    const Vec2& v = robot.vertices[i];
-    a[i] = {pose[0] + c * v.x - s * v.y, pose[1] + s * v.x + c * v.y};
+  if (a.size() == 1 && robot.vertices[0].x == 0.0 &&
+      robot.vertices[0].y == 0.0) {
+    // A point or circle centred on the pose: its core is the pose's position,
+    // the heading does not enter (no sin and cos: x + c 0 - s 0 is x, values
+    // and derivatives, for every finite heading and x other than -0).
+    a[0] = {pose[0], pose[1]};
+  } else {
+    const T c = cos(pose[2]), s = sin(pose[2]);
+    for (size_t i = 0; i < a.size(); ++i) {
+      const Vec2& v = robot.vertices[i];
+      a[i] = {pose[0] + c * v.x - s * v.y, pose[1] + s * v.x + c * v.y};
+    }
   }
   for (size_t i = 0; i < b.size(); ++i)
     b[i] = {T(obstacle.vertices[i].x), T(obstacle.vertices[i].y)};

@@ -68,6 +68,9 @@ class TebProblem {
   // and residual block maps were about a tenth of a plan, docs/design.md
   // "Speed (issue 17)").
   ceres::Problem& problem();
+  bool has_ceres_problem() const { return problem_ != nullptr; }
+  // The term name of residual block `b` (assembly order).
+  const char* block_term(int b) const { return terms_[b]; }
   // Multiplier of the obstacle weights (weight_adapt_factor^round); read at
   // evaluation time.
   double* obstacle_weight_scale() { return &obstacle_weight_scale_; }

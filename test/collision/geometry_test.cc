@@ -10,8 +10,10 @@
 #include <fcl/narrowphase/distance.h>
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <random>
 
+#include "ceres/jet.h"
 #include "costs/constraint_forms.h"
 #include "costs/obstacle.h"
 #include "test/costs/cost_test_util.h"
@@ -363,6 +365,48 @@ TEST(ObstacleConstraint, ValueIsTheSignedDistanceAndJacobianIsExact) {
       // derivative; such poses are a measure-zero set, a few in a thousand at
       // most.
       EXPECT_LE(bad, 3) << static_cast<int>(type);
+    }
+  }
+}
+
+// A point or circle robot centred on the pose skips the heading's sin and cos
+// (core/geometry.h). That is exact: the rotated offset of a vertex at the
+// origin adds +-0 to every value and derivative, and the distance at any
+// heading equals the distance at heading 0 to the bit, with a zero derivative
+// in the heading.
+TEST(SignedDistance, CentredRobotSkipsTheHeadingExactly) {
+  using J = ceres::Jet<double, 3>;
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> u(-5.0, 5.0);
+  auto same = [](const J& a, const J& b) {
+    if (std::memcmp(&a.a, &b.a, sizeof(double)) != 0) return false;
+    for (int k = 0; k < 3; ++k) {
+      if (std::memcmp(&a.v[k], &b.v[k], sizeof(double)) != 0) return false;
+    }
+    return true;
+  };
+  for (int trial = 0; trial < 500; ++trial) {
+    J pose[3] = {J(u(rng), 0), J(u(rng), 1), J(u(rng), 2)};
+    // The skipped arithmetic: x + c 0 - s 0 is x, values and derivatives.
+    const J c = cos(pose[2]), sn = sin(pose[2]);
+    EXPECT_TRUE(same(pose[0] + c * 0.0 - sn * 0.0, pose[0]));
+    EXPECT_TRUE(same(pose[1] + sn * 0.0 + c * 0.0, pose[1]));
+    J at_zero[3] = {pose[0], pose[1], J(0.0, 2)};
+    for (double radius : {0.0, 0.3}) {
+      const ConvexShape robot{{{0.0, 0.0}}, radius};
+      for (const ConvexShape* o : {&kPoint, &kCircle, &kSegment, &kSquare}) {
+        const J d = SignedDistance(pose, robot, *o);
+        EXPECT_TRUE(same(d, SignedDistance(at_zero, robot, *o)));
+        EXPECT_EQ(d.v[2], 0.0);
+      }
+      // And it is the distance: to the point (3, 4), |p - (3, 4)| - radius
+      // with the unit vector as its gradient.
+      const double dx = pose[0].a - 3, dy = pose[1].a - 4;
+      const double r = std::hypot(dx, dy);
+      const J d = SignedDistance(pose, robot, kPoint);
+      EXPECT_NEAR(d.a, r - radius, 1e-12);
+      EXPECT_NEAR(d.v[0], dx / r, 1e-12);
+      EXPECT_NEAR(d.v[1], dy / r, 1e-12);
     }
   }
 }

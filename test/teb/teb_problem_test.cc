@@ -81,6 +81,42 @@ TEST(TebProblem, CeresCostEqualsTebLocalPlannerChiSquare) {
   }
 }
 
+// The final cost per term is evaluated on the blocks directly, without a
+// ceres::Problem (TebProblem builds one only when asked): the same figure to
+// the bit as Ceres's EvaluateResidualBlock, summed per term in block order.
+TEST(TebProblem, CostPerTermIsCeresResidualBlockCostToTheBit) {
+  for (DtLowerBound mode :
+       {DtLowerBound::kManifold, DtLowerBound::kParameterBound}) {
+    for (unsigned seed = 1; seed <= 5; ++seed) {
+      Band band = NoisyBand(25, seed);
+      Problem p;
+      p.start.v = 0.1;
+      p.config.robot.max_vel_x = 0.3;
+      TebProblem teb(&band, p, {}, mode);
+      teb.MakeBandedSolver();
+      const std::map<std::string, double> direct = teb.CostPerTerm();
+      EXPECT_FALSE(teb.has_ceres_problem());
+      std::vector<ceres::ResidualBlockId> ids;
+      teb.problem().GetResidualBlocks(&ids);
+      EXPECT_TRUE(teb.has_ceres_problem());
+      ASSERT_EQ(static_cast<int>(ids.size()), teb.num_residual_blocks());
+      std::map<std::string, double> ceres_cost;
+      for (size_t b = 0; b < ids.size(); ++b) {
+        double c = 0;
+        ASSERT_TRUE(teb.problem().EvaluateResidualBlock(ids[b], true, &c,
+                                                        nullptr, nullptr));
+        ceres_cost[teb.block_term(static_cast<int>(b))] += c;
+      }
+      ASSERT_EQ(direct.size(), ceres_cost.size());
+      for (const auto& [term, c] : ceres_cost) {
+        ASSERT_EQ(direct.count(term), 1u) << term;
+        EXPECT_EQ(direct.at(term), c) << term << " seed " << seed;
+      }
+      EXPECT_GT(direct.at("velocity"), 0.0);
+    }
+  }
+}
+
 TEST(TebProblem, ZeroWeightTermsAreSkippedAndEndsHeldConstant) {
   Band band = NoisyBand(10, 3);
   Problem p;

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstring>
 
 namespace tebvs {
 
@@ -36,6 +37,39 @@ class Pose2 {
 };
 
 constexpr double kPi = 3.14159265358979323846;
+
+// sin and cos of one pose's heading, kept for the functors of one evaluation:
+// about six terms on a pose need them (velocity, acceleration, kinematics,
+// forward drive). The first to ask computes them, the others read them while
+// the heading keeps the same bits. A TebProblem owns one per pose (single
+// threaded, as its evaluation); null: computed every time.
+struct HeadingTrig {
+  double theta = 0, s = 0, c = 0;
+  bool valid = false;
+};
+
+inline void HeadingSinCos(double theta, HeadingTrig* trig, double* s,
+                          double* c) {
+  if (trig != nullptr && trig->valid &&
+      std::memcmp(&trig->theta, &theta, sizeof theta) == 0) {
+    *s = trig->s;
+    *c = trig->c;
+    return;
+  }
+  *s = std::sin(theta);
+  *c = std::cos(theta);
+  if (trig != nullptr) *trig = {theta, *s, *c, true};
+}
+
+// The same for a Jet, as ceres::sin and ceres::cos form it: sin = (s, c v),
+// cos = (c, -s v).
+template <typename T>
+inline void HeadingSinCos(const T& theta, HeadingTrig* trig, T* s, T* c) {
+  double sa, ca;
+  HeadingSinCos(theta.a, trig, &sa, &ca);
+  *s = T(sa, ca * theta.v);
+  *c = T(ca, -sa * theta.v);
+}
 
 // Wraps an angle to [-pi, pi). Differentiable everywhere except at the wrap
 // itself (derivative 1): floor() of a Jet carries no derivative.
@@ -104,14 +138,15 @@ inline T ArcLengthFactor(const T& turn) {
 // chord.
 template <typename T>
 inline void DiffDriveVelocity(const T* a, const T* b, const T& dt, T* v,
-                              T* omega, bool exact_arc_length = false) {
+                              T* omega, bool exact_arc_length = false,
+                              HeadingTrig* trig_a = nullptr) {
   const T dx = b[0] - a[0];
   const T dy = b[1] - a[1];
   // Only the sign of the forward component is used: computed on the values
   // (the same value a Jet's scalar part would hold), without derivatives.
-  const double theta = ScalarPart(a[2]);
-  const double forward =
-      std::cos(theta) * ScalarPart(dx) + std::sin(theta) * ScalarPart(dy);
+  double s, c;
+  HeadingSinCos(ScalarPart(a[2]), trig_a, &s, &c);
+  const double forward = c * ScalarPart(dx) + s * ScalarPart(dy);
   const T turn = NormalizeAngle(b[2] - a[2]);
   T speed = SafeNorm(dx, dy) / dt;
   if (exact_arc_length) speed = speed * ArcLengthFactor(turn);
@@ -148,21 +183,25 @@ inline T Acceleration(const T& v1, const T& v2, const T& dt1, const T& dt2) {
 // one arc of constant curvature,  (cos th_a + cos th_b) dy - (sin th_a + sin
 // th_b) dx.
 template <typename T>
-inline T NonholonomicResidual(const T* a, const T* b) {
-  using std::cos;
-  using std::sin;
+inline T NonholonomicResidual(const T* a, const T* b,
+                              HeadingTrig* trig_a = nullptr,
+                              HeadingTrig* trig_b = nullptr) {
   const T dx = b[0] - a[0];
   const T dy = b[1] - a[1];
-  return (cos(a[2]) + cos(b[2])) * dy - (sin(a[2]) + sin(b[2])) * dx;
+  T sa, ca, sb, cb;
+  HeadingSinCos(a[2], trig_a, &sa, &ca);
+  HeadingSinCos(b[2], trig_b, &sb, &cb);
+  return (ca + cb) * dy - (sa + sb) * dx;
 }
 
 // Signed progress of segment a -> b along the heading of a (negative: backwards
 // motion).
 template <typename T>
-inline T ForwardProgress(const T* a, const T* b) {
-  using std::cos;
-  using std::sin;
-  return cos(a[2]) * (b[0] - a[0]) + sin(a[2]) * (b[1] - a[1]);
+inline T ForwardProgress(const T* a, const T* b,
+                         HeadingTrig* trig_a = nullptr) {
+  T s, c;
+  HeadingSinCos(a[2], trig_a, &s, &c);
+  return c * (b[0] - a[0]) + s * (b[1] - a[1]);
 }
 
 // Turning radius of segment a -> b, |d| / |dtheta| (teb_local_planner's

@@ -36,13 +36,16 @@ struct AccelerationConstraint {
   double acc_lim_x;      // [m/s^2]
   double acc_lim_theta;  // [rad/s^2]
   bool exact_arc_length = false;
+  // Poses a's and b's sin / cos (core/se2.h), or none.
+  HeadingTrig* trig_a = nullptr;
+  HeadingTrig* trig_b = nullptr;
 
   template <typename T>
   bool operator()(const T* a, const T* b, const T* c, const T* dt1,
                   const T* dt2, T* g) const {
     T v1, w1, v2, w2;
-    DiffDriveVelocity(a, b, dt1[0], &v1, &w1, exact_arc_length);
-    DiffDriveVelocity(b, c, dt2[0], &v2, &w2, exact_arc_length);
+    DiffDriveVelocity(a, b, dt1[0], &v1, &w1, exact_arc_length, trig_a);
+    DiffDriveVelocity(b, c, dt2[0], &v2, &w2, exact_arc_length, trig_b);
     internal::AccelerationLimits(Acceleration(v1, v2, dt1[0], dt2[0]),
                                  Acceleration(w1, w2, dt1[0], dt2[0]),
                                  acc_lim_x, acc_lim_theta, g);
@@ -58,11 +61,12 @@ struct AccelerationStartConstraint {
   double start_v;      // measured linear velocity [m/s]
   double start_omega;  // measured angular velocity [rad/s]
   bool exact_arc_length = false;
+  HeadingTrig* trig_a = nullptr;  // pose a's sin / cos, or none
 
   template <typename T>
   bool operator()(const T* a, const T* b, const T* dt, T* g) const {
     T v, w;
-    DiffDriveVelocity(a, b, dt[0], &v, &w, exact_arc_length);
+    DiffDriveVelocity(a, b, dt[0], &v, &w, exact_arc_length, trig_a);
     internal::AccelerationLimits(Acceleration(T(start_v), v, dt[0], dt[0]),
                                  Acceleration(T(start_omega), w, dt[0], dt[0]),
                                  acc_lim_x, acc_lim_theta, g);
@@ -77,11 +81,12 @@ struct AccelerationGoalConstraint {
   double acc_lim_theta;
   double goal_v;  // linear velocity wanted at the goal [m/s]; angular: 0
   bool exact_arc_length = false;
+  HeadingTrig* trig_a = nullptr;  // pose a's sin / cos, or none
 
   template <typename T>
   bool operator()(const T* a, const T* b, const T* dt, T* g) const {
     T v, w;
-    DiffDriveVelocity(a, b, dt[0], &v, &w, exact_arc_length);
+    DiffDriveVelocity(a, b, dt[0], &v, &w, exact_arc_length, trig_a);
     internal::AccelerationLimits(Acceleration(v, T(goal_v), dt[0], dt[0]),
                                  Acceleration(w, T(0.0), dt[0], dt[0]),
                                  acc_lim_x, acc_lim_theta, g);

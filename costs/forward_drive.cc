@@ -5,6 +5,11 @@
 
 namespace tebvs {
 
+ceres::CostFunction* CreateForwardDrivePenalty(const ForwardDriveConstraint& c,
+                                               const PenaltySpec<1>& spec) {
+  return MakePenaltyCost<ForwardDriveConstraint, 3, 3>(c, spec);
+}
+
 ceres::CostFunction* CreateForwardDrivePenalty(const PenaltySpec<1>& spec) {
   return MakePenaltyCost<ForwardDriveConstraint, 3, 3>(ForwardDriveConstraint{},
                                                        spec);

@@ -13,16 +13,19 @@ namespace tebvs {
 struct ForwardDriveConstraint {
   static constexpr int kNumConstraints = 1;
   static constexpr bool kIsEquality = false;
+  HeadingTrig* trig_a = nullptr;  // pose a's sin / cos (core/se2.h), or none
 
   template <typename T>
   bool operator()(const T* a, const T* b, T* g) const {
-    g[0] = -ForwardProgress(a, b);
+    g[0] = -ForwardProgress(a, b, trig_a);
     return true;
   }
 };
 
 // Blocks: pose a, pose b (3 each).
 ceres::CostFunction* CreateForwardDrivePenalty(const PenaltySpec<1>& spec);
+ceres::CostFunction* CreateForwardDrivePenalty(const ForwardDriveConstraint& c,
+                                               const PenaltySpec<1>& spec);
 
 }  // namespace tebvs
 

@@ -5,6 +5,11 @@
 
 namespace tebvs {
 
+ceres::CostFunction* CreateKinematicsPenalty(const KinematicsConstraint& c,
+                                             const PenaltySpec<1>& spec) {
+  return MakePenaltyCost<KinematicsConstraint, 3, 3>(c, spec);
+}
+
 ceres::CostFunction* CreateKinematicsPenalty(const PenaltySpec<1>& spec) {
   return MakePenaltyCost<KinematicsConstraint, 3, 3>(KinematicsConstraint{},
                                                      spec);

@@ -14,16 +14,21 @@ namespace tebvs {
 struct KinematicsConstraint {
   static constexpr int kNumConstraints = 1;
   static constexpr bool kIsEquality = true;
+  // Poses a's and b's sin / cos (core/se2.h), or none.
+  HeadingTrig* trig_a = nullptr;
+  HeadingTrig* trig_b = nullptr;
 
   template <typename T>
   bool operator()(const T* a, const T* b, T* c) const {
-    c[0] = NonholonomicResidual(a, b);
+    c[0] = NonholonomicResidual(a, b, trig_a, trig_b);
     return true;
   }
 };
 
 // Blocks: pose a, pose b (3 each).
 ceres::CostFunction* CreateKinematicsPenalty(const PenaltySpec<1>& spec);
+ceres::CostFunction* CreateKinematicsPenalty(const KinematicsConstraint& c,
+                                             const PenaltySpec<1>& spec);
 
 }  // namespace tebvs
 

@@ -20,11 +20,12 @@ struct VelocityConstraint {
   double max_vel_x_backwards;  // [m/s], magnitude
   double max_vel_theta;        // [rad/s]
   bool exact_arc_length = false;
+  HeadingTrig* trig_a = nullptr;  // pose a's sin / cos (core/se2.h), or none
 
   template <typename T>
   bool operator()(const T* a, const T* b, const T* dt, T* g) const {
     T v, omega;
-    DiffDriveVelocity(a, b, dt[0], &v, &omega, exact_arc_length);
+    DiffDriveVelocity(a, b, dt[0], &v, &omega, exact_arc_length, trig_a);
     g[0] = v - T(max_vel_x);
     g[1] = -v - T(max_vel_x_backwards);
     g[2] = omega - T(max_vel_theta);

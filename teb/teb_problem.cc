@@ -209,6 +209,7 @@ TebProblem::TebProblem(Band* band, const Problem& p,
     dts[i] = std::max(dts[i], dt_min * (1.0 + 1e-9) + 1e-12);
   }
 
+  heading_trig_.assign(n + 1, HeadingTrig());
   if (obstacles != nullptr) scene_ = obstacles->scene;
   TermBuilder terms(this, band, p, obstacles,
                     split_ != nullptr ? &split_->families() : nullptr,

@@ -74,6 +74,8 @@ class TebProblem {
   // Multiplier of the obstacle weights (weight_adapt_factor^round); read at
   // evaluation time.
   double* obstacle_weight_scale() { return &obstacle_weight_scale_; }
+  // Pose i's sin / cos cache, read by the functors of its terms.
+  HeadingTrig* heading_trig(int i) { return &heading_trig_[i]; }
   // Final cost (Ceres 1/2 |r|^2) summed per term name.
   std::map<std::string, double> CostPerTerm();
   double TotalCost();
@@ -138,6 +140,8 @@ class TebProblem {
   std::unique_ptr<ceres::Problem> problem_;  // null until problem()
   // Term name of each residual block, in the order of band_blocks_.
   std::vector<const char*> terms_;
+  // One per pose (sized before the terms are added; never resized).
+  std::vector<HeadingTrig> heading_trig_;
   std::vector<BandResidualBlock> band_blocks_;
   // What problem() needs to set up the parameter blocks.
   std::vector<Pose2>* poses_ = nullptr;

@@ -53,6 +53,10 @@ double* TermBuilder::obstacle_weight_scale() {
   return teb_->obstacle_weight_scale();
 }
 
+HeadingTrig* TermBuilder::Trig(int i) {
+  return teb_ != nullptr ? teb_->heading_trig(i) : nullptr;
+}
+
 const ConvexShape* TermBuilder::Prediction(int i, int k, double t) {
   return teb_->AddPrediction(i, k, obstacles_->scene->ShapeAt(k, t));
 }
@@ -131,7 +135,7 @@ void VisitVelocity(TermBuilder& b) {
     } else {
       const VelocityConstraint c{
           r.max_vel_x, r.max_vel_x_backwards, r.max_vel_theta,
-          b.problem().config.trajectory.exact_arc_length};
+          b.problem().config.trajectory.exact_arc_length, b.Trig(i)};
       b.Constraint(
           "velocity", c,
           [&](const PenaltySpec<4>& s) { return CreateVelocityPenalty(c, s); },
@@ -186,16 +190,17 @@ void VisitDiffAcceleration(TermBuilder& b, const PenaltySpec<4>& spec) {
   const int n = b.num_intervals();
   const std::array<int, 4> fam = {kA, kA, kAA, kAA};
   const bool arc = p.config.trajectory.exact_arc_length;
-  const AccelerationStartConstraint start{r.acc_lim_x, r.acc_lim_theta,
-                                          p.start.v, p.start.omega, arc};
+  const AccelerationStartConstraint start{
+      r.acc_lim_x, r.acc_lim_theta, p.start.v, p.start.omega, arc, b.Trig(0)};
   b.Constraint(
       {"acceleration", "acceleration_start"}, start,
       [&](const PenaltySpec<4>& s) {
         return CreateAccelerationStartPenalty(start, s);
       },
       spec, fam, 0, -1, b.pose(0), b.pose(1), b.dt(0));
-  const AccelerationConstraint mid{r.acc_lim_x, r.acc_lim_theta, arc};
   for (int i = 0; i + 1 < n; ++i) {
+    const AccelerationConstraint mid{r.acc_lim_x, r.acc_lim_theta, arc,
+                                     b.Trig(i), b.Trig(i + 1)};
     b.Constraint(
         "acceleration", mid,
         [&](const PenaltySpec<4>& s) {
@@ -207,7 +212,7 @@ void VisitDiffAcceleration(TermBuilder& b, const PenaltySpec<4>& spec) {
   // teb_local_planner's free_goal_vel: no EdgeAccelerationGoal.
   if (p.config.trajectory.free_goal_vel) return;
   const AccelerationGoalConstraint goal{r.acc_lim_x, r.acc_lim_theta, p.goal.v,
-                                        arc};
+                                        arc, b.Trig(n - 1)};
   b.Constraint(
       {"acceleration", "acceleration_goal"}, goal,
       [&](const PenaltySpec<4>& s) {
@@ -241,11 +246,11 @@ void VisitKinematics(TermBuilder& b) {
   const OptimizationOptions& o = b.weights();
   if (Omni(b) || !b.On(o.weight_kinematics_nh > 0, {Family::kKinematics}))
     return;
-  const KinematicsConstraint c;
   for (int i = 0; i < b.num_intervals(); ++i) {
+    const KinematicsConstraint c{b.Trig(i), b.Trig(i + 1)};
     b.Constraint(
         "kinematics", c,
-        [](const PenaltySpec<1>& s) { return CreateKinematicsPenalty(s); },
+        [&](const PenaltySpec<1>& s) { return CreateKinematicsPenalty(c, s); },
         MakeSpec<1>({o.weight_kinematics_nh}, {0.0}), {kK}, i, -1, b.pose(i),
         b.pose(i + 1));
   }
@@ -258,11 +263,13 @@ void VisitForwardDrive(TermBuilder& b) {
   if (b.robot().kinematics != Kinematics::kDiffDrive ||
       !b.On(o.weight_kinematics_forward_drive > 0, {Family::kForwardDrive}))
     return;
-  const ForwardDriveConstraint c;
   for (int i = 0; i < b.num_intervals(); ++i) {
+    const ForwardDriveConstraint c{b.Trig(i)};
     b.Constraint(
         "forward_drive", c,
-        [](const PenaltySpec<1>& s) { return CreateForwardDrivePenalty(s); },
+        [&](const PenaltySpec<1>& s) {
+          return CreateForwardDrivePenalty(c, s);
+        },
         MakeSpec<1>({o.weight_kinematics_forward_drive}, {0.0}), {kFD}, i, -1,
         b.pose(i), b.pose(i + 1));
   }

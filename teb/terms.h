@@ -76,6 +76,9 @@ class TermBuilder {
   const ObstacleTerms* obstacles() const { return obstacles_; }
   const std::vector<int>& via_attachment() const { return *via_; }
   double* obstacle_weight_scale();
+  // Pose i's sin / cos cache for the functors (assembly only; null
+  // otherwise: violations compute them).
+  HeadingTrig* Trig(int i);
   // Storage for moving obstacle k's shape predicted at pose i's stamp `t`
   // (assembly only), updated by TebProblem::Repredict.
   const ConvexShape* Prediction(int i, int k, double t);

@@ -160,15 +160,15 @@ int TebProblem::OffsetOf(const double* block) const {
 }
 
 void TebProblem::Add(const char* term, ceres::CostFunction* cost,
-                     std::vector<double*> blocks) {
+                     std::initializer_list<double*> blocks) {
   costs_.emplace_back(cost);
   terms_.push_back(term);
   BandResidualBlock b;
   b.cost = cost;
   b.num_blocks = static_cast<int>(blocks.size());
   for (int k = 0; k < b.num_blocks; ++k) {
-    b.values[k] = blocks[k];
-    b.offset[k] = OffsetOf(blocks[k]);
+    b.values[k] = blocks.begin()[k];
+    b.offset[k] = OffsetOf(b.values[k]);
     b.size[k] = cost->parameter_block_sizes()[k];
   }
   band_blocks_.push_back(b);
@@ -210,6 +210,16 @@ TebProblem::TebProblem(Band* band, const Problem& p,
   }
 
   heading_trig_.assign(n + 1, HeadingTrig());
+  // About six blocks per interval and two per associated obstacle (the
+  // obstacle term and velocity_obstacle_ratio): reserved, not grown.
+  size_t expected = 6 * static_cast<size_t>(n) + 8 + p.via_points.size();
+  if (obstacles != nullptr && obstacles->association != nullptr) {
+    for (const std::vector<int>& a : *obstacles->association)
+      expected += 2 * a.size();
+  }
+  costs_.reserve(expected);
+  terms_.reserve(expected);
+  band_blocks_.reserve(expected);
   if (obstacles != nullptr) scene_ = obstacles->scene;
   TermBuilder terms(this, band, p, obstacles,
                     split_ != nullptr ? &split_->families() : nullptr,

@@ -8,6 +8,7 @@
 
 #include <array>
 #include <deque>
+#include <initializer_list>
 #include <map>
 #include <memory>
 #include <string>
@@ -109,7 +110,7 @@ class TebProblem {
  private:
   friend class TermBuilder;  // the term table adds the blocks (teb/terms.h)
   void Add(const char* term, ceres::CostFunction* cost,
-           std::vector<double*> blocks);
+           std::initializer_list<double*> blocks);
   // Binds the `n` components of the next residual block marked in `split` to
   // the split state; `family[i]` is component i's family.
   SplitBinding BindSplit(int n, const bool* split, const char* term,

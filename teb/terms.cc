@@ -62,8 +62,8 @@ const ConvexShape* TermBuilder::Prediction(int i, int k, double t) {
 }
 
 void TermBuilder::AddBlock(const char* term, ceres::CostFunction* cost,
-                           std::vector<double*> blocks) {
-  teb_->Add(term, cost, std::move(blocks));
+                           std::initializer_list<double*> blocks) {
+  teb_->Add(term, cost, blocks);
 }
 
 template <int N>

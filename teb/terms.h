@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <initializer_list>
 #include <vector>
 
 #include "core/band.h"
@@ -111,8 +112,9 @@ class TermBuilder {
   }
   // An objective block (assembly only; `make` is not called otherwise).
   template <class Make>
-  void Objective(const char* term, Make make, std::vector<double*> blocks) {
-    if (assembling()) AddBlock(term, make(), std::move(blocks));
+  void Objective(const char* term, Make make,
+                 std::initializer_list<double*> blocks) {
+    if (assembling()) AddBlock(term, make(), blocks);
   }
 
  private:
@@ -121,7 +123,7 @@ class TermBuilder {
                            bool equality, const std::array<int, N>& family,
                            int anchor, int obstacle);
   void AddBlock(const char* term, ceres::CostFunction* cost,
-                std::vector<double*> blocks);
+                std::initializer_list<double*> blocks);
 
   TebProblem* teb_ = nullptr;
   Band* band_;

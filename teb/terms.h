@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <initializer_list>
 #include <vector>
 
 #include "core/band.h"
@@ -76,6 +77,9 @@ class TermBuilder {
   const ObstacleTerms* obstacles() const { return obstacles_; }
   const std::vector<int>& via_attachment() const { return *via_; }
   double* obstacle_weight_scale();
+  // Pose i's sin / cos cache for the functors (assembly only; null
+  // otherwise: violations compute them).
+  HeadingTrig* Trig(int i);
   // Storage for moving obstacle k's shape predicted at pose i's stamp `t`
   // (assembly only), updated by TebProblem::Repredict.
   const ConvexShape* Prediction(int i, int k, double t);
@@ -108,8 +112,9 @@ class TermBuilder {
   }
   // An objective block (assembly only; `make` is not called otherwise).
   template <class Make>
-  void Objective(const char* term, Make make, std::vector<double*> blocks) {
-    if (assembling()) AddBlock(term, make(), std::move(blocks));
+  void Objective(const char* term, Make make,
+                 std::initializer_list<double*> blocks) {
+    if (assembling()) AddBlock(term, make(), blocks);
   }
 
  private:
@@ -118,7 +123,7 @@ class TermBuilder {
                            bool equality, const std::array<int, N>& family,
                            int anchor, int obstacle);
   void AddBlock(const char* term, ceres::CostFunction* cost,
-                std::vector<double*> blocks);
+                std::initializer_list<double*> blocks);
 
   TebProblem* teb_ = nullptr;
   Band* band_;

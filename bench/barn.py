@@ -2,7 +2,7 @@
 """Runs BARN worlds in closed loop with DWA, classic TEB and TEB-VS and prints the table.
 
 usage: python3 bench/barn.py [--build BUILD_DIR] [--out OUT_DIR] [--jobs N] [--seeds N]
-                             [--planners dwa,teb,teb_vs] [WORLD.json | K ...]
+                             [--planners dwa,teb,teb_vs] [--no_global_path] [WORLD.json | K ...]
 
 Without worlds: all of ../shared/datasets/barn/. A world is a scenario file or a BARN index K.
 Each world runs `tebvs simulate` into OUT_DIR/barn_K/ (report.json, report.md, traces, plots)
@@ -12,6 +12,10 @@ runs, mean and p95 planning time per cycle (pooled over every cycle of every wor
 score (success * t_opt / clip(t, 2 t_opt, 8 t_opt), t_opt = path length / 2 m/s, as in
 the-barn-challenge at bf5a226). Worlds run in parallel (--jobs, default 2), each planner in its
 own process, so planning times are measured on a loaded machine: compare them within one run.
+With --no_global_path each world runs without its A* global path (a copy of the scenario without
+`global_path`, written to OUT_DIR/scenarios/): every cycle the local goal is the world's goal
+itself (docs/simulation.md, "The local goal"), so a planner finds its own way through the
+obstacles; t_opt (the score) still comes from the world's global path.
 """
 import argparse
 import csv
@@ -37,18 +41,24 @@ def path_length(points):
 def run_world(args, path):
     name = os.path.splitext(os.path.basename(path))[0]
     out_dir = os.path.join(args.out, name)
+    scenario = json.load(open(path))
+    run_path = path
+    if args.no_global_path:
+        run_path = os.path.join(args.out, "scenarios", name + ".json")
+        stripped = {k: v for k, v in scenario.items() if k != "global_path"}
+        with open(run_path, "w") as f:
+            json.dump(stripped, f)
     # BARN counts a run as reached when the robot arrives within the tolerance, moving or
     # not (the-barn-challenge); tebvs simulate's goal test also asks it to be stopped
     # (teb_local_planner's trans_stopped_vel, theta_stopped_vel): lifted here, --extra may
     # set them again.
     arrival = ["--trans_stopped_vel=1e9", "--theta_stopped_vel=1e9"]
-    cmd = [os.path.join(args.build, "tebvs"), "simulate", path, "--out_dir", out_dir,
+    cmd = [os.path.join(args.build, "tebvs"), "simulate", run_path, "--out_dir", out_dir,
            f"--seeds={args.seeds}", f"--planners={args.planners}"] + arrival + args.extra
     p = subprocess.run(cmd, capture_output=True, text=True)
     if p.returncode != 0:
         sys.exit(f"barn.py: {' '.join(cmd)} failed ({p.returncode}): {p.stderr.strip()}")
     report = json.load(open(os.path.join(out_dir, "report.json")))
-    scenario = json.load(open(path))
     t_opt = path_length(scenario.get("global_path", [])) / 2.0
     rows = []
     for planner, entry in report["planners"].items():
@@ -88,12 +98,16 @@ def main():
     ap.add_argument("--planners", default="dwa,teb,teb_vs")
     ap.add_argument("--extra", action="append", default=[],
                     help="a further tebvs flag, e.g. --extra=--max_solve_time=0.005")
+    ap.add_argument("--no_global_path", action="store_true",
+                    help="run each world without its global path (local goal: the goal)")
     args = ap.parse_args()
     worlds = []
     for w in args.worlds or sorted(glob.glob(os.path.join(BARN, "barn_*.json")),
                                    key=lambda p: int(p.rsplit("_", 1)[1].split(".")[0])):
         worlds.append(os.path.join(BARN, f"barn_{w}.json") if w.isdigit() else w)
     os.makedirs(args.out, exist_ok=True)
+    if args.no_global_path:
+        os.makedirs(os.path.join(args.out, "scenarios"), exist_ok=True)
     with ThreadPoolExecutor(args.jobs) as pool:
         per_world = list(pool.map(lambda p: run_world(args, p), worlds))
     rows = [r for rs in per_world for r in rs]
@@ -102,7 +116,8 @@ def main():
         w.writeheader()
         w.writerows(rows)
 
-    print(f"{len(worlds)} BARN worlds x {args.seeds} seed(s), one run of bench/barn.py\n")
+    print(f"{len(worlds)} BARN worlds x {args.seeds} seed(s), one run of bench/barn.py"
+          + (", without their global path" if args.no_global_path else "") + "\n")
     print("| planner | success | collision | timeout | mean time to goal [s] | "
           "planning per cycle mean / p95 [ms] | score |")
     print("| --- | --- | --- | --- | --- | --- | --- |")

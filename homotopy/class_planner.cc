@@ -5,6 +5,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <complex>
 #include <limits>
 #include <optional>
 #include <random>
@@ -77,6 +78,45 @@ std::vector<Vec2> TrajectoryPath(const std::vector<TrajectoryPoint>& traj,
   }
   return path;
 }
+
+// PathSignature of paths among one plan's obstacles, the complex weights of
+// the paths from the start to the goal computed once (a band's path and its
+// trajectory run from the start to the goal: the weights depend only on the
+// ends, so the signatures are PathSignature's bit for bit).
+class PlanSignatures {
+ public:
+  PlanSignatures(const std::vector<ClassObstacle>& obstacles,
+                 const HomotopyOptions& options, double speed,
+                 const Vec2& start, const Vec2& goal)
+      : obstacles_(obstacles),
+        options_(options),
+        speed_(speed),
+        start_(start),
+        goal_(goal),
+        moving_(std::any_of(obstacles.begin(), obstacles.end(),
+                            [](const ClassObstacle& o) { return o.dynamic; })) {
+    if (!moving_ && !obstacles.empty())
+      weights_ =
+          ComplexWeights(start, goal, obstacles, options.h_signature_prescaler);
+  }
+  HomotopySignature operator()(const std::vector<Vec2>& path,
+                               const std::vector<double>& times) const {
+    const bool ends = path.size() >= 2 && path.front().x == start_.x &&
+                      path.front().y == start_.y && path.back().x == goal_.x &&
+                      path.back().y == goal_.y;
+    if (moving_ || obstacles_.empty() || !ends)
+      return PathSignature(path, times, obstacles_, options_, speed_);
+    return ComplexSignature(path, obstacles_, weights_);
+  }
+
+ private:
+  const std::vector<ClassObstacle>& obstacles_;
+  const HomotopyOptions& options_;
+  const double speed_;
+  const Vec2 start_, goal_;
+  const bool moving_;
+  std::vector<std::complex<double>> weights_;
+};
 
 bool GoalMoved(const Band& band, const Problem& p) {
   if (band.num_poses() < 2) return false;
@@ -179,6 +219,9 @@ StatusOr<Result> ClassPlanner::Impl::Plan(const Problem& problem, double time) {
   const double threshold = ho.h_signature_threshold;
   const std::vector<ClassObstacle> obstacles =
       ClassObstacles(problem, scene.get());
+  const PlanSignatures signature_of(obstacles, ho, speed,
+                                    problem.start.pose.position(),
+                                    problem.goal.pose.position());
 
   // Goal moved far: every band starts afresh (teb_local_planner clears them).
   if (!bands.empty() && GoalMoved(bands.front().planner->band(), problem)) {
@@ -199,7 +242,7 @@ StatusOr<Result> ClassPlanner::Impl::Plan(const Problem& problem, double time) {
       if (!b.fresh) {
         PrunedBand(b.planner->band(), problem.start.pose, &path, &times);
         path.back() = problem.goal.pose.position();
-        b.signature = PathSignature(path, times, obstacles, ho, speed);
+        b.signature = signature_of(path, times);
       } else {
         b.signature = b.origin;
       }
@@ -222,8 +265,7 @@ StatusOr<Result> ClassPlanner::Impl::Plan(const Problem& problem, double time) {
     initial_path = {problem.start.pose.position(),
                     problem.goal.pose.position()};
   }
-  const HomotopySignature initial_sig =
-      PathSignature(initial_path, {}, obstacles, ho, speed);
+  const HomotopySignature initial_sig = signature_of(initial_path, {});
   auto known_class = [&](const HomotopySignature& s) {
     for (const BandSlot& b : bands)
       if (SameClass(b.signature, s, threshold) ||
@@ -281,8 +323,15 @@ StatusOr<Result> ClassPlanner::Impl::Plan(const Problem& problem, double time) {
   }
   const double budget = problem.config.optimization.max_solve_time;
   std::vector<std::optional<StatusOr<Result>>> results(k);
+  // The signature of each band's new trajectory, computed by its thread.
+  std::vector<std::optional<HomotopySignature>> new_signatures(k);
   std::vector<bool> warm(k);
-  for (int i = 0; i < k; ++i) warm[i] = !bands[i].fresh;
+  for (int i = 0; i < k; ++i) {
+    warm[i] = !bands[i].fresh;
+    // One scene for every band (not one built per band).
+    if (bands[i].planner->scene() != scene)
+      bands[i].planner->ShareScene(problems[i], scene);
+  }
   std::atomic<int> next{0};
   auto work = [&]() {
     for (int i = next++; i < k; i = next++) {
@@ -293,6 +342,12 @@ StatusOr<Result> ClassPlanner::Impl::Plan(const Problem& problem, double time) {
             std::max(left, 0.1 * budget);
       }
       results[i] = bands[i].planner->Plan(problems[i]);
+      if (results[i]->ok()) {
+        std::vector<double> times;
+        const std::vector<Vec2> path =
+            TrajectoryPath((*results[i])->trajectory, &times);
+        if (path.size() >= 2) new_signatures[i] = signature_of(path, times);
+      }
     }
   };
   int threads = 1;
@@ -324,11 +379,7 @@ StatusOr<Result> ClassPlanner::Impl::Plan(const Problem& problem, double time) {
     }
     const Result& r = **results[i];
     bands[i].fresh = false;
-    std::vector<double> times;
-    const std::vector<Vec2> path = TrajectoryPath(r.trajectory, &times);
-    if (path.size() >= 2) {
-      bands[i].signature = PathSignature(path, times, obstacles, ho, speed);
-    }
+    if (new_signatures[i]) bands[i].signature = std::move(*new_signatures[i]);
     c.space_time = bands[i].signature.space_time;
     c.signature = bands[i].signature.AsVector();
     c.status = r.status;

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <random>
 
 #include "collision/scene.h"
@@ -77,29 +78,57 @@ struct Search {
   std::vector<int> visited;
   std::vector<char> on_path;
   std::vector<CandidatePath> found;
-  // The complex signature's weights, the same for every path (empty: a
-  // space-time scene).
-  std::vector<std::complex<double>> weights;
+  // The complex signature's table for the graph's vertices (null: a
+  // space-time scene), and the windings of the path so far about each
+  // obstacle, one row per vertex of `visited`.
+  const ComplexSignatureTable* table = nullptr;
+  std::vector<long double> windings;
 
   bool Done() const {
     return static_cast<int>(found.size()) >= wanted || paths >= in.max_paths;
   }
 
+  // Pushes `v` on the path (and its windings).
+  void Push(int v) {
+    if (table != nullptr) {
+      const int n = table->num_obstacles();
+      const int from = visited.back();
+      const size_t row = (visited.size() - 1) * n;
+      windings.resize(row + 2 * n);
+      for (int l = 0; l < n; ++l)
+        windings[row + n + l] =
+            windings[row + l] + table->SegmentWinding(from, v, l);
+    }
+    visited.push_back(v);
+  }
+  void Pop() {
+    visited.pop_back();
+    if (table != nullptr)
+      windings.resize(visited.size() * table->num_obstacles());
+  }
+
   void Offer() {
     ++paths;
-    CandidatePath c;
-    for (int v : visited) c.points.push_back(g.vertices[v]);
-    c.signature =
-        weights.empty()
-            ? PathSignature(c.points, {}, *in.obstacles, *in.options, in.speed)
-            : ComplexSignature(c.points, *in.obstacles, weights);
-    if (!c.signature.Valid()) return;
+    HomotopySignature sig;
+    std::vector<Vec2> points;
+    auto path_points = [&] {
+      for (int v : visited) points.push_back(g.vertices[v]);
+    };
+    if (table != nullptr) {
+      sig = table->Signature(windings.data() +
+                             (visited.size() - 1) * table->num_obstacles());
+    } else {
+      path_points();
+      sig = PathSignature(points, {}, *in.obstacles, *in.options, in.speed);
+    }
+    if (!sig.Valid()) return;
     const double th = in.options->h_signature_threshold;
     for (const HomotopySignature& k : in.known)
-      if (SameClass(k, c.signature, th)) return;
+      if (SameClass(k, sig, th)) return;
     for (const CandidatePath& f : found)
-      if (SameClass(f.signature, c.signature, th)) return;
-    found.push_back(std::move(c));
+      if (SameClass(f.signature, sig, th)) return;
+    if (points.empty()) path_points();
+    found.push_back({std::move(points), std::move(sig)});
   }
 
   // teb_local_planner's order: a path to the goal from here first, then the
@@ -110,19 +139,19 @@ struct Search {
     const int back = visited.back();
     for (int n : g.edges[back]) {
       if (n != goal) continue;
-      visited.push_back(n);
+      Push(n);
       Offer();
-      visited.pop_back();
+      Pop();
       break;
     }
     for (int n : g.edges[back]) {
       if (Done()) return;
       if (n == goal || on_path[n]) continue;
-      visited.push_back(n);
+      Push(n);
       on_path[n] = 1;
       Run();
       on_path[n] = 0;
-      visited.pop_back();
+      Pop();
     }
   }
 };
@@ -199,14 +228,20 @@ std::vector<CandidatePath> SearchClasses(const ExplorationGraph& graph,
                                     : in.options->max_number_classes -
                                           static_cast<int>(in.known.size());
   if (wanted <= 0 || graph.vertices.size() < 2) return {};
-  Search s{graph, in, wanted, 0, {}, {}, {}, {}};
+  Search s{graph, in, wanted, 0, {}, {}, {}, nullptr, {}};
   const bool moving =
       std::any_of(in.obstacles->begin(), in.obstacles->end(),
                   [](const ClassObstacle& o) { return o.dynamic; });
-  if (!moving)
-    s.weights =
+  std::optional<ComplexSignatureTable> table;
+  if (!moving && !in.obstacles->empty()) {
+    table.emplace(
+        graph.vertices, 0, static_cast<int>(graph.vertices.size()) - 1,
+        *in.obstacles,
         ComplexWeights(graph.vertices.front(), graph.vertices.back(),
-                       *in.obstacles, in.options->h_signature_prescaler);
+                       *in.obstacles, in.options->h_signature_prescaler));
+    s.table = &*table;
+    s.windings.assign(table->num_obstacles(), 0.0L);
+  }
   s.visited = {0};
   s.on_path.assign(graph.vertices.size(), 0);
   s.on_path[0] = 1;

@@ -145,10 +145,10 @@ void MapComponents(const CollisionScene& scene,
   }
 }
 
-// The imaginary part of log(z2 - o) - log(z1 - o) of least magnitude.
-double ArgDifference(std::complex<long double> d2,
-                     std::complex<long double> d1) {
-  double diff = static_cast<double>(std::arg(d2) - std::arg(d1));
+// The imaginary part of log(z2 - o) - log(z1 - o) of least magnitude, from
+// the two arguments.
+double ArgDifferenceOf(long double arg2, long double arg1) {
+  double diff = static_cast<double>(arg2 - arg1);
   while (diff > kPi) diff -= 2 * kPi;
   while (diff < -kPi) diff += 2 * kPi;
   return diff;
@@ -289,18 +289,80 @@ HomotopySignature ComplexSignature(
     const cplx ds = start - ol, de = end - ol;
     if (std::abs(ds) == 0 || std::abs(de) == 0) continue;
     long double winding = 0;
+    // Each point's argument once (it is the next segment's first).
+    cplx d1 = cplx(path[0].x, path[0].y) - ol;
+    bool zero1 = std::abs(d1) == 0;
+    long double arg1 = zero1 ? 0 : std::arg(d1);
     for (size_t k = 0; k + 1 < path.size(); ++k) {
-      const cplx d1 = cplx(path[k].x, path[k].y) - ol;
       const cplx d2 = cplx(path[k + 1].x, path[k + 1].y) - ol;
-      if (std::abs(d1) == 0 || std::abs(d2) == 0) continue;
-      winding += ArgDifference(d2, d1);
+      const bool zero2 = std::abs(d2) == 0;
+      const long double arg2 = zero2 ? 0 : std::arg(d2);
+      if (!zero1 && !zero2) winding += ArgDifferenceOf(arg2, arg1);
+      zero1 = zero2;
+      arg1 = arg2;
     }
-    const long double base = ArgDifference(de, ds);
+    const long double base = ArgDifferenceOf(std::arg(de), std::arg(ds));
     const long double turns =
         std::round((winding - base) / (2 * static_cast<long double>(kPi)));
     const cplx log_value(std::log(std::abs(de)) - std::log(std::abs(ds)),
                          base + turns * 2 * static_cast<long double>(kPi));
     sum += cplx(weights[l].real(), weights[l].imag()) * log_value;
+  }
+  sig.h = std::complex<double>(static_cast<double>(sum.real()),
+                               static_cast<double>(sum.imag()));
+  return sig;
+}
+
+ComplexSignatureTable::ComplexSignatureTable(
+    const std::vector<Vec2>& points, int start, int end,
+    const std::vector<ClassObstacle>& obstacles,
+    const std::vector<std::complex<double>>& weights)
+    : num_obstacles_(static_cast<int>(obstacles.size())), weights_(weights) {
+  using cplx = std::complex<long double>;
+  const size_t n = obstacles.size();
+  arg_.assign(points.size() * n, 0);
+  zero_.assign(points.size() * n, 0);
+  skip_.assign(n, 0);
+  log_abs_.assign(n, 0);
+  base_.assign(n, 0);
+  for (size_t l = 0; l < n; ++l) {
+    const cplx ol(obstacles[l].position.x, obstacles[l].position.y);
+    for (size_t v = 0; v < points.size(); ++v) {
+      const cplx d = cplx(points[v].x, points[v].y) - ol;
+      const bool zero = std::abs(d) == 0;
+      zero_[v * n + l] = zero;
+      arg_[v * n + l] = zero ? 0 : std::arg(d);
+    }
+    const cplx ds = cplx(points[start].x, points[start].y) - ol;
+    const cplx de = cplx(points[end].x, points[end].y) - ol;
+    skip_[l] = std::abs(ds) == 0 || std::abs(de) == 0;
+    if (skip_[l]) continue;
+    log_abs_[l] = std::log(std::abs(de)) - std::log(std::abs(ds));
+    base_[l] = ArgDifferenceOf(std::arg(de), std::arg(ds));
+  }
+}
+
+double ComplexSignatureTable::SegmentWinding(int a, int b, int l) const {
+  const size_t n = static_cast<size_t>(num_obstacles_);
+  const size_t ia = static_cast<size_t>(a) * n + l;
+  const size_t ib = static_cast<size_t>(b) * n + l;
+  if (zero_[ia] || zero_[ib]) return 0.0;
+  return ArgDifferenceOf(arg_[ib], arg_[ia]);
+}
+
+HomotopySignature ComplexSignatureTable::Signature(
+    const long double* winding) const {
+  using cplx = std::complex<long double>;
+  HomotopySignature sig;
+  if (num_obstacles_ == 0) return sig;
+  cplx sum = 0;
+  for (int l = 0; l < num_obstacles_; ++l) {
+    if (skip_[l]) continue;
+    const long double turns = std::round((winding[l] - base_[l]) /
+                                         (2 * static_cast<long double>(kPi)));
+    const cplx log_value(log_abs_[l],
+                         base_[l] + turns * 2 * static_cast<long double>(kPi));
+    sum += cplx(weights_[l].real(), weights_[l].imag()) * log_value;
   }
   sig.h = std::complex<double>(static_cast<double>(sum.real()),
                                static_cast<double>(sum.imag()));

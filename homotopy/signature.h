@@ -70,6 +70,35 @@ HomotopySignature ComplexSignature(
     const std::vector<Vec2>& path, const std::vector<ClassObstacle>& obstacles,
     const std::vector<std::complex<double>>& weights);
 
+// ComplexSignature of many paths through one set of points, all from
+// points[start] to points[end] (the exploration's depth-first search): the
+// angle of every point about every obstacle computed once, so a path's
+// signature costs a sum per obstacle and segment instead of two arc tangents.
+// Its signatures equal ComplexSignature's bit for bit: the same terms, added
+// in the same order.
+class ComplexSignatureTable {
+ public:
+  ComplexSignatureTable(const std::vector<Vec2>& points, int start, int end,
+                        const std::vector<ClassObstacle>& obstacles,
+                        const std::vector<std::complex<double>>& weights);
+  int num_obstacles() const { return num_obstacles_; }
+  // The winding of the segment points[a] -> points[b] about obstacle l as
+  // ComplexSignature adds it (0 through the obstacle's point).
+  double SegmentWinding(int a, int b, int l) const;
+  // The signature of a path from points[start] to points[end] whose windings
+  // about the obstacles (each the sum of its segments' SegmentWinding in path
+  // order, from 0) are winding[0..num_obstacles()).
+  HomotopySignature Signature(const long double* winding) const;
+
+ private:
+  int num_obstacles_ = 0;
+  std::vector<long double> arg_;  // [point * num_obstacles + l]
+  std::vector<char> zero_;        // the point is on the obstacle's point
+  std::vector<char> skip_;        // start or end on obstacle l: no term
+  std::vector<long double> log_abs_, base_;
+  std::vector<std::complex<double>> weights_;
+};
+
 // Space-time signature: each obstacle is a line in (x, y, t) from its
 // position at t = 0 along its velocity (a vertical line when it stands
 // still); the path's value per obstacle is the normalized Biot-Savart

@@ -47,6 +47,8 @@ struct Planner::Impl {
   bool scene_unknown_occupied = false;
 
   Status UpdateScene(const Problem& p);
+  // Keeps `built` as the scene of `p`'s data.
+  void KeepScene(const Problem& p, std::shared_ptr<const CollisionScene> built);
   // One plan from the current band (warm) or a fresh one, `t0` its start.
   Result Run(const Problem& p, bool warm,
              std::chrono::steady_clock::time_point t0);
@@ -159,7 +161,14 @@ Status Planner::Impl::UpdateScene(const Problem& p) {
   StatusOr<std::shared_ptr<const CollisionScene>> built =
       CollisionScene::Build(p);
   if (!built.ok()) return built.status();
-  scene = std::move(built).value();
+  KeepScene(p, std::move(built).value());
+  return Status::Ok();
+}
+
+void Planner::Impl::KeepScene(const Problem& p,
+                              std::shared_ptr<const CollisionScene> built) {
+  const ObstacleOptions& oo = p.config.obstacles;
+  scene = std::move(built);
   // With a version, the data need not be kept for comparison.
   scene_obstacles =
       p.scene_version != 0 ? std::vector<Obstacle>() : p.obstacles;
@@ -167,7 +176,11 @@ Status Planner::Impl::UpdateScene(const Problem& p) {
   scene_version = p.scene_version;
   scene_dynamic = oo.include_dynamic_obstacles;
   scene_unknown_occupied = oo.unknown_is_occupied;
-  return Status::Ok();
+}
+
+void Planner::ShareScene(const Problem& problem,
+                         std::shared_ptr<const CollisionScene> scene) {
+  impl_->KeepScene(problem, std::move(scene));
 }
 
 namespace {

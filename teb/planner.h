@@ -52,6 +52,12 @@ class Planner {
   // teb/recovery.h). Null without obstacles; an error for an invalid map.
   StatusOr<std::shared_ptr<const CollisionScene>> SceneFor(
       const Problem& problem);
+  // Takes `scene`, built by CollisionScene::BuildIfAny(`problem`) (null
+  // without obstacles), as the scene of `problem`'s obstacles and map: Plan()
+  // of a problem with the same data uses it as if it had built it (the class
+  // planner's bands share one scene instead of building one each).
+  void ShareScene(const Problem& problem,
+                  std::shared_ptr<const CollisionScene> scene);
 
  private:
   struct Impl;

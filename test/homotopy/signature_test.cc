@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "collision/scene.h"
 
@@ -53,6 +54,50 @@ TEST(ComplexSignature, EqualForDeformationsDifferentAcrossAnObstacle) {
   const HomotopySignature over = ComplexSignature(high, obst, 1.0);
   EXPECT_FALSE(SameClass(up, over, 0.1));
   EXPECT_FALSE(SameClass(down, over, 0.1));
+}
+
+TEST(ComplexSignatureTable, EqualsComplexSignatureBitForBit) {
+  // Random paths through random points (one on an obstacle's point) among
+  // random obstacles: the table's signature is ComplexSignature's exactly.
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-3.0, 3.0);
+  std::vector<ClassObstacle> obst;
+  for (int l = 0; l < 12; ++l) obst.push_back(Point(u(rng), u(rng)));
+  std::vector<Vec2> points = {{-4, 0}};
+  for (int i = 0; i < 10; ++i) points.push_back({u(rng), u(rng)});
+  points.push_back(obst[3].position);
+  points.push_back({4, 0.5});
+  const int end = static_cast<int>(points.size()) - 1;
+  const auto weights = ComplexWeights(points.front(), points.back(), obst, 0.8);
+  const ComplexSignatureTable table(points, 0, end, obst, weights);
+  ASSERT_EQ(table.num_obstacles(), 12);
+  std::uniform_int_distribution<int> pick(1, end - 1), len(0, 6);
+  int differ = 0;
+  HomotopySignature first;
+  for (int trial = 0; trial < 200; ++trial) {
+    std::vector<int> path = {0};
+    for (int k = len(rng); k > 0; --k) path.push_back(pick(rng));
+    path.push_back(end);
+    std::vector<Vec2> poly;
+    std::vector<long double> winding(12, 0.0L);
+    for (size_t k = 0; k < path.size(); ++k) {
+      poly.push_back(points[path[k]]);
+      if (k == 0) continue;
+      for (int l = 0; l < 12; ++l)
+        winding[l] += table.SegmentWinding(path[k - 1], path[k], l);
+    }
+    const HomotopySignature want = ComplexSignature(poly, obst, weights);
+    const HomotopySignature got = table.Signature(winding.data());
+    EXPECT_EQ(got.h.real(), want.h.real()) << trial;
+    EXPECT_EQ(got.h.imag(), want.h.imag()) << trial;
+    // ... and the one-step ComplexSignature with the prescaler as well.
+    const HomotopySignature again = ComplexSignature(poly, obst, 0.8);
+    EXPECT_EQ(again.h.real(), want.h.real()) << trial;
+    EXPECT_EQ(again.h.imag(), want.h.imag()) << trial;
+    if (trial == 0) first = want;
+    if (!SameClass(first, want, 0.1)) ++differ;
+  }
+  EXPECT_GT(differ, 20);  // the paths are in many classes
 }
 
 TEST(ComplexSignature, NoObstaclesIsZero) {

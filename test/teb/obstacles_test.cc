@@ -265,6 +265,33 @@ TEST(Obstacles, PlannerKeepsItsSceneWhileObstaclesAndMapStayTheSame) {
   EXPECT_EQ(planner.scene()->size(), first->size() + 1);
 }
 
+// A shared scene (the class planner's bands) is used as if the planner had
+// built it: kept while the data stay, the same plan as with its own scene,
+// and replaced by its own when the world changes.
+TEST(Obstacles, PlannerUsesASharedScene) {
+  Problem p = Load(std::string(TEBVS_SOURCE_DIR) + "/examples/map_room.json");
+  StatusOr<std::shared_ptr<const CollisionScene>> shared =
+      CollisionScene::BuildIfAny(p);
+  ASSERT_TRUE(shared.ok());
+  Planner planner;
+  planner.ShareScene(p, *shared);
+  StatusOr<Result> with_shared = planner.Plan(p);
+  ASSERT_TRUE(with_shared.ok());
+  EXPECT_EQ(planner.scene(), *shared);
+  StatusOr<Result> own = Planner().Plan(p);
+  ASSERT_TRUE(own.ok());
+  ASSERT_EQ(with_shared->trajectory.size(), own->trajectory.size());
+  for (size_t i = 0; i < own->trajectory.size(); ++i) {
+    EXPECT_EQ(with_shared->trajectory[i].x, own->trajectory[i].x);
+    EXPECT_EQ(with_shared->trajectory[i].y, own->trajectory[i].y);
+  }
+  Obstacle o;
+  o.position = {4.0, 1.0};
+  p.obstacles.push_back(o);  // the world changed
+  ASSERT_TRUE(planner.Plan(p).ok());
+  EXPECT_NE(planner.scene(), *shared);
+}
+
 // A plan reads no files: a map still named by its YAML file is refused with
 // the way to load it, before anything is planned.
 TEST(Obstacles, PlanRefusesAMapThatIsNotLoaded) {

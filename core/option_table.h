@@ -254,6 +254,10 @@ inline constexpr double kParameterMagnitudeLimit = 1e9;
     "sampled roadmap)")                                                        \
   X(homotopy, homotopy, int, max_number_classes, 5, 1, 100, false,             \
     "Most bands (homotopy classes) planned at once")                           \
+  X(homotopy, homotopy, int, max_number_plans_in_current_class, 1, 1, 100,     \
+    false,                                                                     \
+    "Most bands kept in the class of the band driven (more than 1: extra "     \
+    "bands there, from other starts, against its local minima)")               \
   X(homotopy, homotopy, double, selection_cost_hysteresis, 1.0, 0.0,           \
     kParameterMagnitudeLimit, false,                                           \
     "A new class is chosen only if its cost < the current's times this")       \

@@ -108,7 +108,7 @@
   X(hcp, enable_multithreading, kSame, "enable_multithreading", "") \
   X(hcp, simple_exploration, kSame, "simple_exploration", "") \
   X(hcp, max_number_classes, kSame, "max_number_classes", "") \
-  X(hcp, max_number_plans_in_current_class, kHomotopy, "", "not built: extra bands tried in the current class") \
+  X(hcp, max_number_plans_in_current_class, kSame, "max_number_plans_in_current_class", "") \
   X(hcp, selection_cost_hysteresis, kSame, "selection_cost_hysteresis", "") \
   X(hcp, selection_prefer_initial_plan, kSame, "selection_prefer_initial_plan", "") \
   X(hcp, selection_obst_cost_scale, kSame, "selection_obst_cost_scale", "") \

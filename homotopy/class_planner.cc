@@ -229,9 +229,21 @@ StatusOr<Result> ClassPlanner::Impl::Plan(const Problem& problem, double time) {
     last_best = 0;
   }
   // The last chosen band first, then the rest in their order; the kept bands'
-  // classes renewed, one band per class.
+  // classes renewed, one band per class but in the last chosen band's class
+  // (the best class) up to max_number_plans_in_current_class
+  // (teb_local_planner's addEquivalenceClassIfNew).
   std::stable_partition(bands.begin(), bands.end(),
                         [&](const BandSlot& b) { return b.id == last_best; });
+  const int per_best = std::max(1, ho.max_number_plans_in_current_class);
+  std::optional<HomotopySignature> best_class;
+  auto in_best_class = [&](const HomotopySignature& s) {
+    return best_class && SameClass(*best_class, s, threshold);
+  };
+  auto count_in_best = [&](const std::vector<BandSlot>& list) {
+    int n = 0;
+    for (const BandSlot& b : list) n += in_best_class(b.signature) ? 1 : 0;
+    return n;
+  };
   {
     std::vector<BandSlot> kept;
     std::vector<Vec2> path;
@@ -246,10 +258,15 @@ StatusOr<Result> ClassPlanner::Impl::Plan(const Problem& problem, double time) {
       } else {
         b.signature = b.origin;
       }
-      bool duplicate = !b.signature.Valid();
+      if (!b.signature.Valid()) continue;
+      if (kept.empty() && b.id == last_best) best_class = b.signature;
+      bool duplicate = false;
       for (const BandSlot& k : kept)
         duplicate = duplicate || SameClass(k.signature, b.signature, threshold);
-      if (!duplicate) kept.push_back(std::move(b));
+      if (duplicate &&
+          !(in_best_class(b.signature) && count_in_best(kept) < per_best))
+        continue;
+      kept.push_back(std::move(b));
     }
     bands = std::move(kept);
     while (static_cast<int>(bands.size()) > ho.max_number_classes)
@@ -273,8 +290,11 @@ StatusOr<Result> ClassPlanner::Impl::Plan(const Problem& problem, double time) {
         return true;
     return false;
   };
+  // (In the best class while it has room for another band: a second start
+  // there, as teb_local_planner adds the initial plan every plan.)
   if (static_cast<int>(bands.size()) < ho.max_number_classes &&
-      !known_class(initial_sig))
+      (!known_class(initial_sig) ||
+       (in_best_class(initial_sig) && count_in_best(bands) < per_best)))
     bands.push_back(NewBand(true, {}, initial_sig));
   // Exploration of new classes.
   if (static_cast<int>(bands.size()) < ho.max_number_classes) {
@@ -292,6 +312,10 @@ StatusOr<Result> ClassPlanner::Impl::Plan(const Problem& problem, double time) {
       in.known.push_back(b.origin);
     }
     in.wanted = ho.max_number_classes - static_cast<int>(bands.size());
+    if (best_class) {
+      in.extra_class = *best_class;
+      in.extra_wanted = std::max(0, per_best - count_in_best(bands));
+    }
     const ExplorationGraph graph = BuildExplorationGraph(in);
     for (CandidatePath& c : SearchClasses(graph, in)) {
       HomotopySignature sig = c.signature;
@@ -389,10 +413,20 @@ StatusOr<Result> ClassPlanner::Impl::Plan(const Problem& problem, double time) {
     c.trajectory = r.trajectory;
     c.initial_plan_class =
         SameClass(bands[i].signature, initial_sig, threshold);
-    for (int j = 0; j < i && dropped[i].empty(); ++j)
+    // One band per class, up to max_number_plans_in_current_class in the
+    // last chosen band's.
+    int same = 0;
+    for (int j = 0; j < i; ++j)
       if (results[j] && dropped[j].empty() &&
           SameClass(bands[j].signature, bands[i].signature, threshold))
-        dropped[i] = "duplicate class";
+        ++same;
+    if (same > 0) {
+      bool best = false;
+      for (int j = 0; j <= i && !best; ++j)
+        best = results[j] && bands[j].id == last_best &&
+               SameClass(bands[j].signature, bands[i].signature, threshold);
+      if (same >= (best ? per_best : 1)) dropped[i] = "duplicate class";
+    }
     entries[i].cost = c.cost;
     entries[i].selectable = dropped[i].empty();
     entries[i].last_best = bands[i].id == last_best;

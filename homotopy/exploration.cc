@@ -83,6 +83,7 @@ struct Search {
   // obstacle, one row per vertex of `visited`.
   const ComplexSignatureTable* table = nullptr;
   std::vector<long double> windings;
+  int extra_left = 0;  // paths still wanted in in.extra_class
 
   bool Done() const {
     return static_cast<int>(found.size()) >= wanted || paths >= in.max_paths;
@@ -123,10 +124,14 @@ struct Search {
     }
     if (!sig.Valid()) return;
     const double th = in.options->h_signature_threshold;
-    for (const HomotopySignature& k : in.known)
-      if (SameClass(k, sig, th)) return;
-    for (const CandidatePath& f : found)
-      if (SameClass(f.signature, sig, th)) return;
+    if (extra_left > 0 && SameClass(in.extra_class, sig, th)) {
+      --extra_left;
+    } else {
+      for (const HomotopySignature& k : in.known)
+        if (SameClass(k, sig, th)) return;
+      for (const CandidatePath& f : found)
+        if (SameClass(f.signature, sig, th)) return;
+    }
     if (points.empty()) path_points();
     found.push_back({std::move(points), std::move(sig)});
   }
@@ -228,7 +233,7 @@ std::vector<CandidatePath> SearchClasses(const ExplorationGraph& graph,
                                     : in.options->max_number_classes -
                                           static_cast<int>(in.known.size());
   if (wanted <= 0 || graph.vertices.size() < 2) return {};
-  Search s{graph, in, wanted, 0, {}, {}, {}, nullptr, {}};
+  Search s{graph, in, wanted, 0, {}, {}, {}, nullptr, {}, in.extra_wanted};
   const bool moving =
       std::any_of(in.obstacles->begin(), in.obstacles->end(),
                   [](const ClassObstacle& o) { return o.dynamic; });

@@ -35,6 +35,11 @@ struct ExplorationInput {
   std::vector<HomotopySignature> known;
   // How many new classes to find; -1: max_number_classes - known.size().
   int wanted = -1;
+  // Up to extra_wanted of the paths found may be in extra_class though it is
+  // known (max_number_plans_in_current_class: more bands in the class of the
+  // band driven); they count towards `wanted`.
+  HomotopySignature extra_class;
+  int extra_wanted = 0;
   // The depth-first search stops after examining this many start-goal paths.
   int max_paths = 20000;
 };

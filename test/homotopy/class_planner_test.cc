@@ -97,6 +97,58 @@ TEST(ClassPlanner, DroppingEveryBandKeepsOne) {
   }
 }
 
+// max_number_plans_in_current_class: with 1 (the default) every candidate
+// that is not dropped is in a class of its own; with 2 the class of the band
+// driven gets a second band (the initial plan's or an explored path's), both
+// planned and selectable, and kept for the next plan; the other classes
+// still one band each.
+TEST(ClassPlanner, PlansInCurrentClass) {
+  auto count_in_chosen_class = [](const Result& r) {
+    const int chosen = Chosen(r);
+    int n = 0;
+    for (const CandidateBand& c : r.candidates) {
+      if (!c.planned || !c.dropped.empty()) continue;
+      HomotopySignature a, b;
+      a.h = {c.signature[0], c.signature[1]};
+      b.h = {r.candidates[chosen].signature[0],
+             r.candidates[chosen].signature[1]};
+      n += SameClass(a, b, 0.1) ? 1 : 0;
+    }
+    return n;
+  };
+  auto distinct = [](const Result& r) {
+    std::vector<HomotopySignature> seen;
+    for (const CandidateBand& c : r.candidates) {
+      if (!c.planned || !c.dropped.empty()) continue;
+      HomotopySignature s;
+      s.h = {c.signature[0], c.signature[1]};
+      for (const HomotopySignature& t : seen)
+        if (SameClass(s, t, 0.1)) return false;
+      seen.push_back(s);
+    }
+    return true;
+  };
+  Problem p = Ahead();
+  p.config.homotopy.simple_exploration = false;  // the roadmap: many paths
+  p.config.homotopy.max_number_classes = 4;
+  ClassPlanner one;
+  for (int k = 0; k < 3; ++k) {
+    StatusOr<Result> r = one.Plan(p);
+    ASSERT_TRUE(r.ok()) << r.status().message();
+    EXPECT_TRUE(distinct(*r)) << k;
+    EXPECT_EQ(count_in_chosen_class(*r), 1) << k;
+  }
+  p.config.homotopy.max_number_plans_in_current_class = 2;
+  ClassPlanner two;
+  ASSERT_TRUE(two.Plan(p).ok());  // no class chosen yet: one band each
+  for (int k = 0; k < 3; ++k) {
+    StatusOr<Result> r = two.Plan(p);
+    ASSERT_TRUE(r.ok()) << r.status().message();
+    EXPECT_EQ(count_in_chosen_class(*r), 2) << k;
+  }
+  EXPECT_GE(two.num_bands(), 2);
+}
+
 TEST(ClassPlanner, DisabledIsOnePlanner) {
   Problem p = Ahead();
   p.config.homotopy.enable_homotopy_class_planning = false;

@@ -99,6 +99,35 @@ TEST(Exploration, StopsAtMaxNumberClassesMinusKnown) {
     EXPECT_FALSE(SameClass(c.signature, all[1].signature, 0.1));
 }
 
+// max_number_plans_in_current_class: a known class may be found once more
+// when it is the extra class, and that path counts towards `wanted`.
+TEST(Exploration, ExtraPathInTheCurrentClass) {
+  Scene s({{3.0, 0.0}, {6.0, 0.0}});
+  s.options.simple_exploration = true;
+  ExplorationInput in;
+  in.start = s.problem.start.pose;
+  in.goal = s.problem.goal.pose;
+  in.obstacles = &s.obstacles;
+  in.scene = s.scene.get();
+  in.min_obstacle_dist = 0.3;
+  in.options = &s.options;
+  const ExplorationGraph g = BuildExplorationGraph(in);
+  const std::vector<CandidatePath> all = SearchClasses(g, in);
+  ASSERT_EQ(all.size(), 4u);
+  in.known = {all[2].signature};
+  in.extra_class = all[2].signature;
+  in.extra_wanted = 1;
+  in.wanted = 10;
+  const std::vector<CandidatePath> found = SearchClasses(g, in);
+  ASSERT_EQ(found.size(), 4u);  // the 3 other classes and one in all[2]'s
+  int in_extra = 0;
+  for (const CandidatePath& c : found)
+    in_extra += SameClass(c.signature, all[2].signature, 0.1) ? 1 : 0;
+  EXPECT_EQ(in_extra, 1);
+  in.wanted = 2;  // the extra path counts
+  EXPECT_EQ(SearchClasses(g, in).size(), 2u);
+}
+
 TEST(Exploration, RoadmapIsSeeded) {
   Scene s({{3.0, 0.5}, {6.0, -0.5}});
   ExplorationInput in;

@@ -76,6 +76,10 @@ DEFINE_int32(warm, 10,
 DEFINE_string(dump_cycles, "",
               "simulate: with --dump_problems, the cycles to write: "
               "0-based indices (e.g. 0,41) or 'failed'; default: all");
+DEFINE_string(plot_candidates_cycles, "",
+              "simulate: with enable_homotopy_class_planning, draw every "
+              "candidate band of TEB and TEB-VS at these 0-based cycles of "
+              "the first seed (e.g. 10,50), one SVG per planner and cycle");
 DEFINE_string(plot_cycles, "",
               "simulate: draw what each planner's first seed saw at these "
               "0-based cycles (e.g. 10,50) in paths.svg: the laser scan, the "
@@ -471,6 +475,12 @@ constexpr CommandFlag kCommandFlags[] = {
     {"--dump_cycles (string) default all",
      "with --dump_problems, the cycles to write: 0-based indices (0,41) or "
      "'failed'",
+     "simulate"},
+    {"--plot_candidates_cycles (string) default \"\"",
+     "with enable_homotopy_class_planning, write "
+     "candidates_PLANNER_seedS_cycleC.svg in --out_dir at these 0-based "
+     "cycles (10,50) of the first seed: every candidate band of TEB and "
+     "TEB-VS, the chosen one bold",
      "simulate"},
     {"--plot_cycles (string) default \"\"",
      "draw in paths.svg, at these 0-based cycles (10,50) of each planner's "

@@ -91,29 +91,56 @@ StatusOr<DumpCycles> ParseDumpCycles(const std::string& text) {
   return d;
 }
 
-// --plot_cycles: 0-based indices, at most kMaxPlotCycles of them.
+// --plot_cycles, --plot_candidates_cycles (`flag`): 0-based indices, at most
+// kMaxPlotCycles of them.
 constexpr size_t kMaxPlotCycles = 50;
-StatusOr<std::vector<int>> ParsePlotCycles(const std::string& text) {
+StatusOr<std::vector<int>> ParsePlotCycles(const std::string& text,
+                                           const std::string& flag) {
   std::vector<int> out;
   for (const std::string& item : SplitComma(text)) {
     char* end = nullptr;
     const long v = std::strtol(item.c_str(), &end, 10);
     if (end == item.c_str() || *end != '\0' || v < 0 || v > 100000000)
       return InvalidArgumentError(
-          "--plot_cycles: expected cycle indices >= 0 separated by commas, "
-          "got '" +
+          flag + ": expected cycle indices >= 0 separated by commas, got '" +
           ClipForMessage(item) + "'");
     if (std::find(out.begin(), out.end(), v) == out.end())
       out.push_back(static_cast<int>(v));
   }
   if (out.size() > kMaxPlotCycles)
-    return InvalidArgumentError("--plot_cycles: at most " +
+    return InvalidArgumentError(flag + ": at most " +
                                 std::to_string(kMaxPlotCycles) +
                                 " cycles, got " + std::to_string(out.size()));
   if (!text.empty() && out.empty())
     return InvalidArgumentError(
-        "--plot_cycles: expected cycle indices >= 0 separated by commas");
+        flag + ": expected cycle indices >= 0 separated by commas");
   return out;
+}
+
+std::string CandidatesFileName(const std::string& planner, int64_t seed,
+                               int cycle) {
+  return "candidates_" + planner + "_seed" + std::to_string(seed) + "_cycle" +
+         std::to_string(cycle) + ".svg";
+}
+
+// The candidate bands of the cycle just planned as an SVG (empty: none).
+std::string CandidatesPlot(const LocalPlanner& lp, int cycle, double t) {
+  const Problem* p = lp.last_problem();
+  const std::vector<CandidateBand>& cands = lp.last_candidates();
+  if (p == nullptr || cands.empty()) return "";
+  Result r;
+  r.method = p->method;
+  r.candidates = cands;
+  for (const CandidateBand& c : cands)
+    if (c.chosen) {
+      r.trajectory = c.trajectory;
+      r.status = c.status;
+    }
+  char title[160];
+  std::snprintf(title, sizeof title,
+                "%s, cycle %d (t = %.2f s): %zu candidate bands", lp.name(),
+                cycle, t, cands.size());
+  return CandidatesSvg(*p, r, title);
 }
 
 std::string DumpFileName(const std::string& planner, int64_t seed, int cycle) {
@@ -123,24 +150,35 @@ std::string DumpFileName(const std::string& planner, int64_t seed, int cycle) {
 
 // One run; with a dump folder, the problems of the chosen cycles as {file
 // name, JSON} (DWA plans no problem).
-// The first seed's run keeps the snapshots of `plot_cycles` (paths.svg).
+// The first seed's run keeps the snapshots of `plot_cycles` (paths.svg) and
+// plots the candidates of `candidate_cycles` ({file name, SVG} in `plots`).
 StatusOr<RunResult> RunOne(
     const Scenario& scenario, const std::string& planner, int64_t seed,
     const DumpCycles* dump, const std::vector<int>& plot_cycles,
-    std::vector<std::pair<std::string, std::string>>* dumped) {
+    const std::vector<int>& candidate_cycles,
+    std::vector<std::pair<std::string, std::string>>* dumped,
+    std::vector<std::pair<std::string, std::string>>* plots) {
   StatusOr<std::unique_ptr<LocalPlanner>> made =
       MakeLocalPlanner(planner, scenario.problem);
   if (!made.ok()) return made.status();
   LocalPlanner* lp = made->get();
   SimulateOptions options;
-  if (seed == scenario.seed) options.snapshot_cycles = plot_cycles;
+  const bool first = seed == scenario.seed;
+  if (first) options.snapshot_cycles = plot_cycles;
   int cycle = 0;
-  if (dump != nullptr) {
+  if (dump != nullptr || (first && !candidate_cycles.empty())) {
     options.on_cycle = [&](const TraceSample& s) {
       const Problem* p = lp->last_problem();
-      if (p != nullptr && dump->Wants(cycle, s.plan_ok))
+      if (dump != nullptr && p != nullptr && dump->Wants(cycle, s.plan_ok))
         dumped->push_back(
             {DumpFileName(planner, seed, cycle), ProblemToJson(*p) + "\n"});
+      if (first && std::find(candidate_cycles.begin(), candidate_cycles.end(),
+                             cycle) != candidate_cycles.end()) {
+        std::string svg = CandidatesPlot(*lp, cycle, s.t);
+        if (!svg.empty())
+          plots->push_back(
+              {CandidatesFileName(planner, seed, cycle), std::move(svg)});
+      }
       ++cycle;
     };
   }
@@ -210,8 +248,17 @@ int RunSimulate(const std::vector<std::string>& inputs) {
       ParseDumpCycles(FlagString("dump_cycles"));
   if (!dump_cycles.ok()) return Usage(dump_cycles.status().message());
   const StatusOr<std::vector<int>> plot_cycles =
-      ParsePlotCycles(FlagString("plot_cycles"));
+      ParsePlotCycles(FlagString("plot_cycles"), "--plot_cycles");
   if (!plot_cycles.ok()) return Usage(plot_cycles.status().message());
+  const StatusOr<std::vector<int>> candidate_cycles = ParsePlotCycles(
+      FlagString("plot_candidates_cycles"), "--plot_candidates_cycles");
+  if (!candidate_cycles.ok()) return Usage(candidate_cycles.status().message());
+  if (!candidate_cycles->empty() &&
+      !scenario.problem.config.homotopy.enable_homotopy_class_planning)
+    return Usage(
+        "--plot_candidates_cycles: needs homotopy.enable_homotopy_class_"
+        "planning (--enable_homotopy_class_planning=true): one band has no "
+        "candidates");
   if (FlagWasSet("dump_cycles") && dump_dir.empty())
     return Usage("--dump_cycles needs --dump_problems DIR");
   if (!dump_dir.empty() && std::filesystem::exists(dump_dir, ec) &&
@@ -229,6 +276,8 @@ int RunSimulate(const std::vector<std::string>& inputs) {
   for (const std::string& p : planners) {
     for (int k = 0; k < seeds; ++k)
       names.push_back(TraceFileName(p, scenario.seed + k));
+    for (int c : *candidate_cycles)
+      names.push_back(CandidatesFileName(p, scenario.seed, c));
   }
   if (dir_existed) {
     for (const std::string& name : names) {
@@ -258,7 +307,8 @@ int RunSimulate(const std::vector<std::string>& inputs) {
   std::vector<StatusOr<RunResult>> results(
       jobs.size(), StatusOr<RunResult>(InternalError("not run")));
   std::vector<std::vector<std::pair<std::string, std::string>>> dumped(
-      jobs.size());
+      jobs.size()),
+      plots(jobs.size());
   const DumpCycles* dump = dump_dir.empty() ? nullptr : &*dump_cycles;
   std::atomic<size_t> next{0};
   std::mutex progress_mutex;
@@ -266,8 +316,9 @@ int RunSimulate(const std::vector<std::string>& inputs) {
   const bool tty = isatty(fileno(stderr));
   auto worker = [&] {
     for (size_t i = next++; i < jobs.size(); i = next++) {
-      results[i] = RunOne(scenario, jobs[i].planner, jobs[i].seed, dump,
-                          *plot_cycles, &dumped[i]);
+      results[i] =
+          RunOne(scenario, jobs[i].planner, jobs[i].seed, dump, *plot_cycles,
+                 *candidate_cycles, &dumped[i], &plots[i]);
       std::lock_guard<std::mutex> lock(progress_mutex);
       ++done;
       std::string line = "simulate: " + std::to_string(done) + "/" +
@@ -316,6 +367,8 @@ int RunSimulate(const std::vector<std::string>& inputs) {
   }
   for (const RunResult& r : runs)
     files.push_back({TraceFileName(r.planner, r.seed), TraceCsv(r)});
+  for (auto& run_plots : plots)
+    for (auto& plot : run_plots) files.push_back(std::move(plot));
   // The dumped problems go to their own folder, with the rest or not at all.
   std::vector<std::pair<std::string, std::string>> dump_files;
   for (auto& run_dumps : dumped) {

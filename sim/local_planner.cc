@@ -33,8 +33,12 @@ class TebLocalPlanner final : public LocalPlanner {
     supervisor_.Reset();
   }
   const Problem* last_problem() const override { return &problem_; }
+  const std::vector<CandidateBand>& last_candidates() const override {
+    return candidates_;
+  }
 
   StatusOr<PlannerOutput> Compute(const PlannerInput& in) override {
+    candidates_.clear();
     problem_.start = in.state;
     problem_.goal = in.goal;
     problem_.initial_path = in.path.size() >= 2 ? in.path : std::vector<Vec2>{};
@@ -87,6 +91,7 @@ class TebLocalPlanner final : public LocalPlanner {
     out.status = r->status;
     out.iterations = r->stats.ceres_iterations;
     out.clearance_excess_at_poses = r->violations.clearance_at_poses;
+    candidates_ = std::move(r->candidates);
     out.plan = std::move(r->trajectory);
     if (r->status == PlanStatus::kFailed || !r->feasible) {
       out.ok = false;
@@ -106,6 +111,7 @@ class TebLocalPlanner final : public LocalPlanner {
   Problem problem_;  // the world with this cycle's start and goal
   std::vector<Obstacle> world_obstacles_;
   RotDir prefer_rotdir_;  // the world's, when no recovery prefers a side
+  std::vector<CandidateBand> candidates_;  // of the last plan
 };
 
 }  // namespace

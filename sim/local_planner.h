@@ -58,6 +58,13 @@ class LocalPlanner {
   // DWA), for replay: ProblemToJson (core/problem_json.h), `tebvs simulate
   // --dump_problems`.
   virtual const Problem* last_problem() const { return nullptr; }
+  // The candidate bands of the last Compute() (TEB and TEB-VS with
+  // homotopy.enable_homotopy_class_planning: Result::candidates; empty with
+  // one band, and for DWA), for `tebvs simulate --plot_candidates_cycles`.
+  virtual const std::vector<CandidateBand>& last_candidates() const {
+    static const std::vector<CandidateBand> kNone;
+    return kNone;
+  }
 };
 
 // "dwa", "teb" or "teb_vs" over `world` (robot, obstacles at time 0, map,

@@ -863,7 +863,8 @@ namespace {
 constexpr const char* kCandidateColor = "#ff7f0e";
 
 // The trajectory over the world: footprints along it, pose arrows, the goal.
-SvgPlot SolutionMap(const Problem& problem, const Result& result) {
+SvgPlot SolutionMap(const Problem& problem, const Result& result,
+                    const std::string& title = "") {
   const std::shared_ptr<const CollisionScene> world = WorldOf(problem);
   Bounds b;
   AddWorldBounds(problem, world.get(), &b);
@@ -876,8 +877,10 @@ SvgPlot SolutionMap(const Problem& problem, const Result& result) {
   opt.width = 900;
   opt.height = 600;
   opt.equal_aspect = true;
-  opt.title = std::string("Solution (") + MethodName(result.method) + ", " +
-              PlanStatusName(result.status) + ")";
+  opt.title = !title.empty()
+                  ? title
+                  : std::string("Solution (") + MethodName(result.method) +
+                        ", " + PlanStatusName(result.status) + ")";
   opt.x_label = "x [m]";
   opt.y_label = "y [m]";
   SvgPlot plot(opt, b.x0, b.x1, b.y0, b.y1);
@@ -959,6 +962,12 @@ SvgPlot SeriesPlot(const std::string& title, const std::string& y_label,
 }
 
 }  // namespace
+
+std::string CandidatesSvg(const Problem& problem, const Result& result,
+                          const std::string& title) {
+  const SvgPlot map = SolutionMap(problem, result, title);
+  return SvgPlot::Document({&map});
+}
 
 std::string SolutionSvg(const Problem& problem, const Result& result) {
   const SvgPlot map = SolutionMap(problem, result);

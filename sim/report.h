@@ -76,6 +76,12 @@ std::string VelocitySvg(const std::vector<std::string>& planners,
 // footprint along it; then v (and vy for omni robots), omega and the
 // accelerations over time, each with its limits dashed.
 std::string SolutionSvg(const Problem& problem, const Result& result);
+// The map of SolutionSvg alone under `title`: the problem's obstacles, map
+// and initial path, the chosen trajectory with footprints, and every other
+// candidate band of Result::candidates thin and dashed (dropped ones dotted);
+// `tebvs simulate --plot_candidates_cycles`.
+std::string CandidatesSvg(const Problem& problem, const Result& result,
+                          const std::string& title);
 // A TEB-VS plan's ADMM history: log10 of the primal and dual residuals per
 // iteration with their tolerances (dashed), and log10 rho below. A plan
 // without ADMM iterations (classic TEB) gives the axes and a note.

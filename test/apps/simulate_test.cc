@@ -1,6 +1,7 @@
 // `tebvs simulate` and `tebvs solve --svg` end to end.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
@@ -189,6 +190,17 @@ INSTANTIATE_TEST_SUITE_P(
                 "test/data/scenarios/short.json --plot_cycles=1,x",
                 "--plot_cycles: expected cycle indices >= 0 separated by "
                 "commas, got 'x'"},
+        BadCase{"plot_candidates_cycles",
+                "test/data/scenarios/short.json "
+                "--enable_homotopy_class_planning=true "
+                "--plot_candidates_cycles=-1",
+                "--plot_candidates_cycles: expected cycle indices >= 0 "
+                "separated by commas, got '-1'"},
+        BadCase{"plot_candidates_one_band",
+                "test/data/scenarios/short.json --plot_candidates_cycles=3",
+                "--plot_candidates_cycles: needs homotopy.enable_homotopy_"
+                "class_planning (--enable_homotopy_class_planning=true): one "
+                "band has no candidates"},
         BadCase{"latency",
                 "test/data/scenarios/short.json --command_latency=-0.1",
                 "--command_latency: must be >= 0, got -0.1"},
@@ -298,6 +310,35 @@ TEST(Simulate, PlotCyclesDrawTheScanInPathsSvg) {
   const std::string none = Slurp(plain + "/paths.svg");
   EXPECT_EQ(none.find("What teb saw"), std::string::npos);
   EXPECT_EQ(none.find("scan-hit"), std::string::npos);
+}
+
+// --plot_candidates_cycles writes, inside --out_dir only, one SVG per TEB
+// planner and chosen cycle of the first seed with every candidate band (DWA
+// has none; a cycle the run does not reach gives no file).
+TEST(Simulate, PlotCandidatesCyclesWritesOneSvgPerPlannerAndCycle) {
+  const std::string d = FreshDir("plot_candidates");
+  const auto r = Tebvs(
+      "simulate examples/homotopy_side_scenario.json --planners=teb,teb_vs,dwa "
+      "--seeds=2 --max_time=0.8 --enable_homotopy_class_planning=true "
+      "--plot_candidates_cycles=2,5,100000 --out_dir " +
+      d);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::vector<std::string> svgs;
+  for (const auto& e : std::filesystem::directory_iterator(d)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind("candidates_", 0) == 0) svgs.push_back(name);
+  }
+  std::sort(svgs.begin(), svgs.end());
+  EXPECT_EQ(svgs,
+            (std::vector<std::string>{"candidates_teb_seed1_cycle2.svg",
+                                      "candidates_teb_seed1_cycle5.svg",
+                                      "candidates_teb_vs_seed1_cycle2.svg",
+                                      "candidates_teb_vs_seed1_cycle5.svg"}));
+  const std::string svg = Slurp(d + "/candidates_teb_seed1_cycle5.svg");
+  EXPECT_EQ(svg.rfind("<svg", 0), 0u);
+  EXPECT_NE(svg.find("teb, cycle 5 (t = 0.50 s)"), std::string::npos);
+  EXPECT_NE(svg.find("class=\"candidate\""), std::string::npos);
+  EXPECT_NE(svg.find(">trajectory (poses)<"), std::string::npos);
 }
 
 }  // namespace

@@ -43,11 +43,14 @@ void AdmmCoordinator::BeginPlan(const Problem& p, bool warm) {
   last_primal_ = std::numeric_limits<double>::infinity();
   clearance_excess_ = 0.0;
   bool moving = false;
-  for (const Obstacle& o : p.obstacles) {
+  source_moving_.assign(p.obstacles.size(), false);
+  for (size_t i = 0; i < p.obstacles.size(); ++i) {
+    const Obstacle& o = p.obstacles[i];
     // Moving whether the planner predicts it or not (without
     // include_dynamic_obstacles it is static within a plan, yet it moves from
     // one plan to the next all the same).
-    moving = moving || (o.dynamic && (o.velocity.x != 0 || o.velocity.y != 0));
+    source_moving_[i] = o.dynamic && (o.velocity.x != 0 || o.velocity.y != 0);
+    moving = moving || source_moving_[i];
   }
   const bool carried = warm && rho0_ == options_.rho && !saved_.empty();
   // Moving obstacles move their constraints with every prediction, so carried
@@ -244,20 +247,39 @@ void AdmmCoordinator::Attach(TebProblem* problem, const Band& band) {
   }
 }
 
-void AdmmCoordinator::Save(const TebProblem& problem, const Band& band) {
+// Whether scene obstacle k comes from a moving obstacle of the problem
+// (predicted or, without include_dynamic_obstacles, static in the scene).
+bool AdmmCoordinator::FromMovingObstacle(const CollisionScene* scene,
+                                         int k) const {
+  if (scene == nullptr || k < 0 || k >= scene->size()) return false;
+  const int source = scene->obstacle(k).source;
+  return source >= 0 && source < static_cast<int>(source_moving_.size()) &&
+         source_moving_[source];
+}
+
+void AdmmCoordinator::Save(TebProblem* problem, const Band& band) {
   saved_.clear();
   moving_priced_ = moving_near_ = false;
-  const CollisionScene* scene = problem.scene();
-  const auto& comps = problem.split_components();
+  const CollisionScene* scene = problem->scene();
+  const auto& comps = problem->split_components();
+  // g of the band being saved (the round may have ended without an
+  // iteration, or restored an earlier iterate): evaluated only when a
+  // moving obstacle has components, so static scenes pay nothing.
+  bool any_moving = false;
+  for (const SplitComponent& c : comps)
+    any_moving = any_moving || FromMovingObstacle(scene, c.obstacle);
+  if (any_moving) {
+    double objective = 0;
+    problem->EvaluateSplit(&g_, &objective);
+  }
   for (size_t k = 0; k < comps.size(); ++k) {
     const SplitComponent& c = comps[k];
     Vec2 where;
     const bool by_place = StaticReference(scene, c.obstacle, &where);
-    if (scene != nullptr && c.obstacle >= 0 && c.obstacle < scene->size() &&
-        scene->obstacle(c.obstacle).dynamic) {
+    if (FromMovingObstacle(scene, c.obstacle)) {
       // Priced: a multiplier that shifts the next x-step by more than
-      // round-off. Near: the last iteration's g (min_obstacle_dist minus the
-      // clearance) within near_margin_ of active (no iteration: near).
+      // round-off. Near: g (min_obstacle_dist minus the clearance) within
+      // near_margin_ of active.
       moving_priced_ =
           moving_priced_ || std::abs(*c.multiplier) > 1e-9 * state_.rho;
       moving_near_ =
@@ -523,7 +545,7 @@ RoundSummary AdmmCoordinator::SolveRound(const Round& round, Result* result) {
     if (options_.repredict_moving_obstacles)
       problem->Repredict(round.band->TimeStamps());
   }
-  Save(*problem, *round.band);
+  Save(problem, *round.band);
   return out;
 }
 

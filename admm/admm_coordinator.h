@@ -101,7 +101,8 @@ class AdmmCoordinator : public RoundSolver {
   void Attach(TebProblem* problem, const Band& band);
   bool Iterate(const Round& round, double spent, Result* result,
                RoundSummary* out, BestIterate* best);
-  void Save(const TebProblem& problem, const Band& band);
+  void Save(TebProblem* problem, const Band& band);
+  bool FromMovingObstacle(const CollisionScene* scene, int k) const;
 
   AdmmOptions options_;
   double heading_scale_ = 1.0;  // m/rad when matching anchor poses
@@ -126,8 +127,9 @@ class AdmmCoordinator : public RoundSolver {
   bool moving_priced_ = false;
   bool moving_near_ = false;
   double near_margin_ = 0.0;
-  double last_primal_ = 0.0;       // previous iteration's primal residual
-  double clearance_excess_ = 0.0;  // the last iteration's, max(g, 0) [m]
+  std::vector<bool> source_moving_;  // per Problem::obstacles: it moves
+  double last_primal_ = 0.0;         // previous iteration's primal residual
+  double clearance_excess_ = 0.0;    // the last iteration's, max(g, 0) [m]
   std::vector<Saved> saved_;
   std::vector<double> g_;  // scratch of Iterate: g(x) of the split components
   SplitJacobian jac_;

@@ -330,6 +330,7 @@ void PlanSupervisor::Record(bool usable, const VelocityCommand& sent,
       // teb_local_planner: the current turning direction (the measured
       // velocity), left when positive.
       preferred_rotation_ = measured_omega_ > 0 ? 1 : -1;
+      detour_started_ = false;  // a new oscillation gets its own fresh band
     }
     last_oscillation_ = time;
   } else if (!recently && preferred_rotation_ != 0) {

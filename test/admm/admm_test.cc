@@ -373,6 +373,20 @@ TEST(TebVs, WarmPlansWithMovingObstaclesNearTheBandKeepTheRamp) {
       EXPECT_GT(warm->admm_history.back().rho, p.config.admm.rho);
     }
   }
+  // Without include_dynamic_obstacles the moving circle is static in each
+  // plan's scene (where it is now), yet it moves from plan to plan: near the
+  // band, warm plans ramp all the same.
+  Problem p = Load("examples/crossing_obstacle.json");
+  p.method = Method::kTebVs;
+  p.config.obstacles.include_dynamic_obstacles = false;
+  p.obstacles[0].position = {2.5, 0.6};
+  Planner planner = MakePlanner();
+  ASSERT_TRUE(planner.Plan(p).ok());
+  p.start.pose = planner.band().pose(1);
+  StatusOr<Result> warm = planner.Plan(p);
+  ASSERT_TRUE(warm.ok());
+  ASSERT_FALSE(warm->admm_history.empty());
+  EXPECT_GT(warm->admm_history.back().rho, p.config.admm.rho);
 }
 
 // Three ADMM iterations on one problem re-solved after each multiplier update,

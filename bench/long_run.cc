@@ -12,24 +12,14 @@
 #include <string>
 #include <vector>
 
+#include "bench/bench_args.h"
 #include "core/json_io.h"
 #include "sim/local_planner.h"
 #include "sim/memory.h"
 #include "sim/scenario_json.h"
 #include "sim/simulator.h"
 
-namespace {
-
-std::string Arg(int argc, char** argv, const char* name, const char* dflt) {
-  const std::string prefix = std::string("--") + name + "=";
-  for (int i = 1; i < argc; ++i) {
-    if (std::strncmp(argv[i], prefix.c_str(), prefix.size()) == 0)
-      return argv[i] + prefix.size();
-  }
-  return dflt;
-}
-
-}  // namespace
+using tebvs_bench::Arg;
 
 int main(int argc, char** argv) {
   const std::string world = Arg(argc, argv, "world", "0");

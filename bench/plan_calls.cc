@@ -13,21 +13,11 @@
 #include <string>
 
 #include "admm/admm.h"
+#include "bench/bench_args.h"
 #include "core/json_io.h"
 #include "teb/planner.h"
 
-namespace {
-
-std::string Arg(int argc, char** argv, const char* name, const char* dflt) {
-  const std::string prefix = std::string("--") + name + "=";
-  for (int i = 1; i < argc; ++i) {
-    if (std::strncmp(argv[i], prefix.c_str(), prefix.size()) == 0)
-      return argv[i] + prefix.size();
-  }
-  return dflt;
-}
-
-}  // namespace
+using tebvs_bench::Arg;
 
 int main(int argc, char** argv) {
   if (argc < 2 || argv[1][0] == '-') {

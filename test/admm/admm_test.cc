@@ -350,6 +350,17 @@ TEST(TebVs, CarriedPricesFollowReorderedCells) {
 // One that stays clear of the band (here: the crossing circle 4 m farther
 // away and moving away) has nothing stale to carry: warm plans keep rho fixed,
 // as in a static scene, and run warm_max_iterations.
+// `p` planned cold, then warm from the band's second pose: the warm plan's
+// ADMM history.
+std::vector<AdmmIteration> WarmHistoryAfterOneStep(Problem p) {
+  Planner planner = MakePlanner();
+  EXPECT_TRUE(planner.Plan(p).ok());
+  p.start.pose = planner.band().pose(1);
+  StatusOr<Result> warm = planner.Plan(p);
+  EXPECT_TRUE(warm.ok());
+  return warm.ok() ? warm->admm_history : std::vector<AdmmIteration>{};
+}
+
 TEST(TebVs, WarmPlansWithMovingObstaclesNearTheBandKeepTheRamp) {
   for (bool far : {false, true}) {
     Problem p = Load("examples/crossing_obstacle.json");
@@ -359,18 +370,13 @@ TEST(TebVs, WarmPlansWithMovingObstaclesNearTheBandKeepTheRamp) {
       p.obstacles[0].position.y -= 4.0;
       p.obstacles[0].velocity.y = -p.obstacles[0].velocity.y;
     }
-    Planner planner = MakePlanner();
-    ASSERT_TRUE(planner.Plan(p).ok());
-    p.start.pose = planner.band().pose(1);
-    StatusOr<Result> warm = planner.Plan(p);
-    ASSERT_TRUE(warm.ok());
-    ASSERT_FALSE(warm->admm_history.empty());
+    const std::vector<AdmmIteration> h = WarmHistoryAfterOneStep(p);
+    ASSERT_FALSE(h.empty());
     if (far) {
-      EXPECT_EQ(warm->admm_history.back().rho, p.config.admm.rho);
-      EXPECT_EQ(static_cast<int>(warm->admm_history.size()),
-                p.config.admm.warm_max_iterations);
+      EXPECT_EQ(h.back().rho, p.config.admm.rho);
+      EXPECT_EQ(static_cast<int>(h.size()), p.config.admm.warm_max_iterations);
     } else {
-      EXPECT_GT(warm->admm_history.back().rho, p.config.admm.rho);
+      EXPECT_GT(h.back().rho, p.config.admm.rho);
     }
   }
   // Without include_dynamic_obstacles the moving circle is static in each
@@ -380,13 +386,9 @@ TEST(TebVs, WarmPlansWithMovingObstaclesNearTheBandKeepTheRamp) {
   p.method = Method::kTebVs;
   p.config.obstacles.include_dynamic_obstacles = false;
   p.obstacles[0].position = {2.5, 0.6};
-  Planner planner = MakePlanner();
-  ASSERT_TRUE(planner.Plan(p).ok());
-  p.start.pose = planner.band().pose(1);
-  StatusOr<Result> warm = planner.Plan(p);
-  ASSERT_TRUE(warm.ok());
-  ASSERT_FALSE(warm->admm_history.empty());
-  EXPECT_GT(warm->admm_history.back().rho, p.config.admm.rho);
+  const std::vector<AdmmIteration> h = WarmHistoryAfterOneStep(p);
+  ASSERT_FALSE(h.empty());
+  EXPECT_GT(h.back().rho, p.config.admm.rho);
 }
 
 // Three ADMM iterations on one problem re-solved after each multiplier update,

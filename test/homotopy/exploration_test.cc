@@ -28,9 +28,8 @@ struct Scene {
     options.max_number_classes = 20;
   }
 
-  int Count(bool simple, int samples = 15, uint64_t seed = 1) {
-    options.simple_exploration = simple;
-    options.roadmap_graph_no_samples = samples;
+  // The exploration's input for this scene (min_obstacle_dist 0.3).
+  ExplorationInput Input() const {
     ExplorationInput in;
     in.start = problem.start.pose;
     in.goal = problem.goal.pose;
@@ -38,6 +37,13 @@ struct Scene {
     in.scene = scene.get();
     in.min_obstacle_dist = 0.3;
     in.options = &options;
+    return in;
+  }
+
+  int Count(bool simple, int samples = 15, uint64_t seed = 1) {
+    options.simple_exploration = simple;
+    options.roadmap_graph_no_samples = samples;
+    ExplorationInput in = Input();
     in.seed = seed;
     const ExplorationGraph g = BuildExplorationGraph(in);
     return static_cast<int>(SearchClasses(g, in).size());
@@ -81,13 +87,7 @@ TEST(Exploration, StopsAtMaxNumberClassesMinusKnown) {
   s.options.max_number_classes = 20;
   // A known class is not found again.
   s.options.simple_exploration = true;
-  ExplorationInput in;
-  in.start = s.problem.start.pose;
-  in.goal = s.problem.goal.pose;
-  in.obstacles = &s.obstacles;
-  in.scene = s.scene.get();
-  in.min_obstacle_dist = 0.3;
-  in.options = &s.options;
+  ExplorationInput in = s.Input();
   const ExplorationGraph g = BuildExplorationGraph(in);
   const std::vector<CandidatePath> all = SearchClasses(g, in);
   ASSERT_EQ(all.size(), 4u);
@@ -104,13 +104,7 @@ TEST(Exploration, StopsAtMaxNumberClassesMinusKnown) {
 TEST(Exploration, ExtraPathInTheCurrentClass) {
   Scene s({{3.0, 0.0}, {6.0, 0.0}});
   s.options.simple_exploration = true;
-  ExplorationInput in;
-  in.start = s.problem.start.pose;
-  in.goal = s.problem.goal.pose;
-  in.obstacles = &s.obstacles;
-  in.scene = s.scene.get();
-  in.min_obstacle_dist = 0.3;
-  in.options = &s.options;
+  ExplorationInput in = s.Input();
   const ExplorationGraph g = BuildExplorationGraph(in);
   const std::vector<CandidatePath> all = SearchClasses(g, in);
   ASSERT_EQ(all.size(), 4u);
@@ -156,13 +150,7 @@ TEST(Exploration, RoadmapIsSeeded) {
 TEST(Exploration, EdgesKeepClearOfObstaclesAndGoForward) {
   Scene s({{4.5, 0.0}});
   s.options.simple_exploration = true;
-  ExplorationInput in;
-  in.start = s.problem.start.pose;
-  in.goal = s.problem.goal.pose;
-  in.obstacles = &s.obstacles;
-  in.scene = s.scene.get();
-  in.min_obstacle_dist = 0.3;
-  in.options = &s.options;
+  ExplorationInput in = s.Input();
   const ExplorationGraph g = BuildExplorationGraph(in);
   ASSERT_EQ(g.vertices.size(), 4u);  // start, two keypoints, goal
   // No straight edge start -> goal through the obstacle.

@@ -263,12 +263,10 @@ void AdmmCoordinator::Save(TebProblem* problem, const Band& band) {
   const CollisionScene* scene = problem->scene();
   const auto& comps = problem->split_components();
   // g of the band being saved (the round may have ended without an
-  // iteration, or restored an earlier iterate): evaluated only when a
-  // moving obstacle has components, so static scenes pay nothing.
-  bool any_moving = false;
-  for (const SplitComponent& c : comps)
-    any_moving = any_moving || FromMovingObstacle(scene, c.obstacle);
-  if (any_moving) {
+  // iteration, or restored an earlier iterate): evaluated only when the
+  // problem has a moving obstacle, so static scenes pay nothing.
+  if (std::find(source_moving_.begin(), source_moving_.end(), true) !=
+      source_moving_.end()) {
     double objective = 0;
     problem->EvaluateSplit(&g_, &objective);
   }

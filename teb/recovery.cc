@@ -190,6 +190,7 @@ PlanSupervisor::Prepared PlanSupervisor::Prepare(const PlanWindow& window,
   if (path.size() < 2)
     path = {window.state.pose.position(), window.goal.pose.position()};
   path.front() = window.state.pose.position();
+  const std::vector<Vec2> whole = path;  // the window before any cut
   const bool empty_scene = scene == nullptr || scene->empty();
   const Footprint footprint = Footprint::From(cfg.robot.footprint);
 
@@ -232,18 +233,25 @@ PlanSupervisor::Prepared PlanSupervisor::Prepare(const PlanWindow& window,
       out.actions |= kRecoveryShrinkHorizon;
     }
   }
-  // The local goal clear of obstacles.
-  if (rc.clear_local_goal && !window.final_goal && !empty_scene) {
-    const double total = PathLength(path);
+  // `p` cut at its farthest point the footprint clears (`heading_there`: the
+  // path's direction there): true when it was cut; `any` tells whether some
+  // point is clear (none: `p` unchanged).
+  auto cut_clear = [&](std::vector<Vec2>* p, double* heading_there, bool* any) {
     const double step = std::max(0.02, cfg.trajectory.detour_resolution);
     std::optional<double> s =
-        FarthestClearPoint(*scene, cfg.robot.footprint, path,
+        FarthestClearPoint(*scene, cfg.robot.footprint, *p,
                            cfg.obstacles.min_obstacle_dist, window.time, step);
-    if (s && *s < total - 1e-9) {
-      path = CutPath(path, *s, &heading);
-      moved = true;
-      out.actions |= kRecoveryClearGoal;
-    }
+    *any = s.has_value();
+    if (!s || *s >= PathLength(*p) - 1e-9) return false;
+    *p = CutPath(*p, *s, heading_there);
+    return true;
+  };
+  // The local goal clear of obstacles.
+  bool any_clear = false;
+  if (rc.clear_local_goal && !window.final_goal && !empty_scene &&
+      cut_clear(&path, &heading, &any_clear)) {
+    moved = true;
+    out.actions |= kRecoveryClearGoal;
   }
   // Stuck in front of a blockage: oscillating while the window is cut short
   // (the shrinking horizon, or a local goal moved back to the clear point in
@@ -256,19 +264,12 @@ PlanSupervisor::Prepared PlanSupervisor::Prepare(const PlanWindow& window,
   // the oscillation is first detected.
   if (rc.oscillation_detour && preferred_rotation_ != 0 && moved &&
       !empty_scene) {
-    std::vector<Vec2> full = window.path;
-    if (full.size() < 2)
-      full = {window.state.pose.position(), window.goal.pose.position()};
-    full.front() = window.state.pose.position();
-    const double total = PathLength(full);
-    const double step = std::max(0.02, cfg.trajectory.detour_resolution);
-    std::optional<double> s =
-        FarthestClearPoint(*scene, cfg.robot.footprint, full,
-                           cfg.obstacles.min_obstacle_dist, window.time, step);
+    std::vector<Vec2> full = whole;
     double far_heading = window.goal.pose.theta();
-    if (s && *s < total - 1e-9) full = CutPath(full, *s, &far_heading);
+    cut_clear(&full, &far_heading, &any_clear);
     std::vector<Vec2> routed =
-        s ? ClearDetour(*scene, footprint, full, window.time, cfg) : full;
+        any_clear ? ClearDetour(*scene, footprint, full, window.time, cfg)
+                  : full;
     // Only when the detour search found a way round a blockage.
     if (routed.size() > full.size()) {
       path = std::move(routed);

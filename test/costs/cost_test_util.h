@@ -90,6 +90,23 @@ inline Segment RandomSegment(std::mt19937* rng, bool backwards = false) {
   return s;
 }
 
+// Each of `costs` (blocks: pose a, pose b and, with `with_dt`, dt) matches
+// numeric differentiation at 200 random segments of `seed`, every second one
+// driven backwards.
+inline void ExpectJacobiansMatchNumericOnRandomSegments(
+    const std::vector<const ceres::CostFunction*>& costs, unsigned seed,
+    bool with_dt) {
+  std::mt19937 rng(seed);
+  for (int i = 0; i < 200; ++i) {
+    const Segment s = RandomSegment(&rng, i % 2 == 1);
+    for (const ceres::CostFunction* c : costs) {
+      EXPECT_TRUE(with_dt ? JacobiansMatchNumeric(*c, {s.a, s.b, s.dt})
+                          : JacobiansMatchNumeric(*c, {s.a, s.b}))
+          << "segment " << i;
+    }
+  }
+}
+
 }  // namespace tebvs::testing
 
 #endif  // TEBVS_TEST_COSTS_COST_TEST_UTIL_H_

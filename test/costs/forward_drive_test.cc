@@ -31,16 +31,12 @@ TEST(ForwardDrivePenalty, ZeroWhenDrivingForward) {
 }
 
 TEST(ForwardDriveConstraint, JacobianMatchesNumericDifferentiation) {
-  std::mt19937 rng(6);
   std::unique_ptr<ceres::CostFunction> value(
       MakeValueCost<ForwardDriveConstraint, 3, 3>({}));
   std::unique_ptr<ceres::CostFunction> penalty(
       CreateForwardDrivePenalty(MakeSpec<1>({1}, {0})));
-  for (int i = 0; i < 200; ++i) {
-    const auto s = testing::RandomSegment(&rng, i % 2 == 1);
-    EXPECT_TRUE(JacobiansMatchNumeric(*value, {s.a, s.b}));
-    EXPECT_TRUE(JacobiansMatchNumeric(*penalty, {s.a, s.b}));
-  }
+  testing::ExpectJacobiansMatchNumericOnRandomSegments(
+      {value.get(), penalty.get()}, 6, /*with_dt=*/false);
 }
 
 }  // namespace

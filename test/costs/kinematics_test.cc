@@ -41,16 +41,12 @@ TEST(KinematicsPenalty, ZeroOnAnyArcOfConstantCurvature) {
 }
 
 TEST(KinematicsConstraint, JacobianMatchesNumericDifferentiation) {
-  std::mt19937 rng(5);
   std::unique_ptr<ceres::CostFunction> value(
       MakeValueCost<KinematicsConstraint, 3, 3>({}));
   std::unique_ptr<ceres::CostFunction> penalty(
       CreateKinematicsPenalty(MakeSpec<1>({10}, {0})));
-  for (int i = 0; i < 200; ++i) {
-    const auto s = testing::RandomSegment(&rng, i % 2 == 1);
-    EXPECT_TRUE(JacobiansMatchNumeric(*value, {s.a, s.b}));
-    EXPECT_TRUE(JacobiansMatchNumeric(*penalty, {s.a, s.b}));
-  }
+  testing::ExpectJacobiansMatchNumericOnRandomSegments(
+      {value.get(), penalty.get()}, 5, /*with_dt=*/false);
 }
 
 }  // namespace

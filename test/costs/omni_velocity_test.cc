@@ -37,13 +37,10 @@ TEST(OmniVelocityPenalty, ValueAndZeroWhenSatisfied) {
 }
 
 TEST(OmniVelocityConstraint, JacobianMatchesNumericDifferentiation) {
-  std::mt19937 rng(2);
   std::unique_ptr<ceres::CostFunction> value(
       MakeValueCost<OmniVelocityConstraint, 3, 3, 1>(kLimits));
-  for (int i = 0; i < 200; ++i) {
-    const auto s = testing::RandomSegment(&rng, i % 2 == 1);
-    EXPECT_TRUE(JacobiansMatchNumeric(*value, {s.a, s.b, s.dt}));
-  }
+  testing::ExpectJacobiansMatchNumericOnRandomSegments({value.get()}, 2,
+                                                       /*with_dt=*/true);
 }
 
 }  // namespace

@@ -55,16 +55,12 @@ TEST(PreferRotDirPenalty, ZeroWhenSatisfied) {
 }
 
 TEST(PreferRotDirConstraint, JacobianMatchesNumericDifferentiation) {
-  std::mt19937 rng(7);
   std::unique_ptr<ceres::CostFunction> value(
       MakeValueCost<PreferRotDirConstraint, 3, 3>(kLeft));
   std::unique_ptr<ceres::CostFunction> penalty(
       CreatePreferRotDirPenalty(kRight, kSpec));
-  for (int i = 0; i < 200; ++i) {
-    const auto s = testing::RandomSegment(&rng, i % 2 == 1);
-    EXPECT_TRUE(JacobiansMatchNumeric(*value, {s.a, s.b}));
-    EXPECT_TRUE(JacobiansMatchNumeric(*penalty, {s.a, s.b}));
-  }
+  testing::ExpectJacobiansMatchNumericOnRandomSegments(
+      {value.get(), penalty.get()}, 7, /*with_dt=*/false);
 }
 
 }  // namespace

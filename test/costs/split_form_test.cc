@@ -89,11 +89,8 @@ TEST(SplitForm, JacobianMatchesNumericDifferentiation) {
   spec.rho = &rho;
   std::unique_ptr<ceres::CostFunction> cost(
       CreateVelocityPenalty({0.4, 0.2, 0.3}, spec));
-  std::mt19937 rng(31);
-  for (int i = 0; i < 200; ++i) {
-    const auto s = testing::RandomSegment(&rng, i % 2 == 1);
-    EXPECT_TRUE(JacobiansMatchNumeric(*cost, {s.a, s.b, s.dt}));
-  }
+  testing::ExpectJacobiansMatchNumericOnRandomSegments({cost.get()}, 31,
+                                                       /*with_dt=*/true);
 }
 
 }  // namespace

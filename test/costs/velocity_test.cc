@@ -56,17 +56,13 @@ TEST(VelocityPenalty, ZeroWhenSatisfied) {
 }
 
 TEST(VelocityConstraint, JacobianMatchesNumericDifferentiation) {
-  std::mt19937 rng(1);
   std::unique_ptr<ceres::CostFunction> value(
       MakeValueCost<VelocityConstraint, 3, 3, 1>(kLimits));
+  // The penalty's tiny limits keep it active.
   std::unique_ptr<ceres::CostFunction> penalty(
       CreateVelocityPenalty({0.01, 0.01, 0.01}, kSpec));
-  for (int i = 0; i < 200; ++i) {
-    const auto s = testing::RandomSegment(&rng, i % 2 == 1);
-    EXPECT_TRUE(JacobiansMatchNumeric(*value, {s.a, s.b, s.dt}));
-    EXPECT_TRUE(
-        JacobiansMatchNumeric(*penalty, {s.a, s.b, s.dt}));  // active limits
-  }
+  testing::ExpectJacobiansMatchNumericOnRandomSegments(
+      {value.get(), penalty.get()}, 1, /*with_dt=*/true);
 }
 
 }  // namespace

@@ -17,6 +17,7 @@
 #include "sim/scenario_json.h"
 #include "sim/simulator.h"
 #include "sim/tracker.h"
+#include "test/sim/sim_test_util.h"
 
 namespace tebvs {
 namespace {
@@ -31,6 +32,21 @@ Obstacle Circle(double x, double y, double r) {
   o.position = {x, y};
   o.radius = r;
   return o;
+}
+
+// Closed loop with perception along the x axis from the origin to (length,
+// 0), global path straight there: 0.5 m/s, 1 rad/s, goal tolerance 0.2 m.
+Scenario PerceivedLine(double length, double max_time) {
+  Scenario sc;
+  sc.problem.start.pose = Pose2(0.0, 0.0, 0.0);
+  sc.problem.goal.pose = Pose2(length, 0.0, 0.0);
+  sc.problem.config.robot.max_vel_x = 0.5;
+  sc.problem.config.robot.max_vel_theta = 1.0;
+  sc.problem.config.simulation.max_time = max_time;
+  sc.problem.config.simulation.xy_goal_tolerance = 0.2;
+  sc.problem.config.simulation.perception = true;
+  sc.global_path = {{0.0, 0.0}, {length, 0.0}};
+  return sc;
 }
 
 // A laser with one beam per quarter turn, centred on the heading: beams 0, 1,
@@ -405,15 +421,7 @@ TEST(ExtractionTest, CoverageOnRandomCells) {
 // Closed loop with the laser and the costmap: a wall of circles beside the
 // corridor; every planner sees it only through the costmap.
 TEST(PerceptionTest, ClosedLoopSeesThroughTheCostmap) {
-  Scenario sc;
-  sc.problem.start.pose = Pose2(0.0, 0.0, 0.0);
-  sc.problem.goal.pose = Pose2(4.0, 0.0, 0.0);
-  sc.problem.config.robot.max_vel_x = 0.5;
-  sc.problem.config.robot.max_vel_theta = 1.0;
-  sc.problem.config.simulation.max_time = 30.0;
-  sc.problem.config.simulation.xy_goal_tolerance = 0.2;
-  sc.problem.config.simulation.perception = true;
-  sc.global_path = {{0.0, 0.0}, {4.0, 0.0}};
+  Scenario sc = PerceivedLine(4.0, 30.0);
   for (int k = 0; k < 5; ++k)
     sc.problem.obstacles.push_back(Circle(1.0 + 0.5 * k, 0.8, 0.1));
   for (const char* planner : {"teb", "teb_vs", "dwa"}) {
@@ -516,17 +524,9 @@ TEST(PerceptionTest, ObstacleListsAreCutToTheTenThousandNearest) {
 // global planner would replan round it); given such a path round it, it
 // passes with clearance too.
 TEST(PerceptionTest, ClosedLoopAvoidsAnObstacleOnThePath) {
-  Scenario sc;
-  sc.problem.start.pose = Pose2(0.0, 0.0, 0.0);
-  sc.problem.goal.pose = Pose2(5.0, 0.0, 0.0);
-  sc.problem.config.robot.max_vel_x = 0.5;
-  sc.problem.config.robot.max_vel_theta = 1.0;
+  Scenario sc = PerceivedLine(5.0, 40.0);
   sc.problem.config.robot.footprint.type = FootprintSpec::Type::kCircle;
   sc.problem.config.robot.footprint.radius = 0.2;
-  sc.problem.config.simulation.max_time = 40.0;
-  sc.problem.config.simulation.xy_goal_tolerance = 0.2;
-  sc.problem.config.simulation.perception = true;
-  sc.global_path = {{0.0, 0.0}, {5.0, 0.0}};
   sc.problem.obstacles.push_back(Circle(2.5, 0.0, 0.25));
   // The widest lateral offset of the robot while passing the circle.
   auto widest = [](const RunResult& r) {
@@ -674,12 +674,7 @@ TEST(TrackerTest, CrossingScenarioIsPassedWithTracking) {
 // The perception and odometry options are read from the scenario's
 // simulation section; bad values name their JSON path.
 TEST(PerceptionTest, ScenarioOptionsAndTheirErrors) {
-  const std::string head =
-      R"({"problem": {"start": {"x": 0, "y": 0, "theta": 0},
-                      "goal": {"x": 2, "y": 0, "theta": 0},
-                      "robot": {"footprint": {"type": "circle",
-                                              "radius": 0.2}}},
-          "simulation": )";
+  const std::string head = testing::kScenarioHead;
   StatusOr<Scenario> ok =
       ParseScenario(head + R"({"noise": {"odometry": true, "odom_slip_time": 2},
                  "perception": {"perception": true, "laser_beams": 360}}})");

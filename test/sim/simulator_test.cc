@@ -9,6 +9,7 @@
 
 #include "sim/scenario_json.h"
 #include "teb/recovery.h"
+#include "test/sim/sim_test_util.h"
 
 namespace tebvs {
 namespace {
@@ -730,12 +731,7 @@ TEST(LatencyTest, AppliesToEveryPlanner) {
 }
 
 TEST(LatencyTest, TooLongALatencyIsRefused) {
-  const std::string head =
-      R"({"problem": {"start": {"x": 0, "y": 0, "theta": 0},
-                      "goal": {"x": 2, "y": 0, "theta": 0},
-                      "robot": {"footprint": {"type": "circle",
-                                              "radius": 0.2}}},
-          "simulation": )";
+  const std::string head = testing::kScenarioHead;
   StatusOr<Scenario> ok = ParseScenario(
       head + R"({"command_latency": 0.25, "measured_latency": true,
                  "latency_scale": 4}})");

@@ -38,6 +38,29 @@ def path_length(points):
     return sum(math.dist(a, b) for a, b in zip(points, points[1:]))
 
 
+def open_output(path):
+    """Opens an output file for writing; refuses a path that is a link or not a regular file
+    (barn.py writes only its own outputs, never through a link or onto a device)."""
+    if os.path.islink(path) or (os.path.lexists(path) and not os.path.isfile(path)):
+        sys.exit(f"barn.py: {path}: exists and is not a regular file; not written")
+    return open(path, "w", newline="")
+
+
+def absolute_refs(scenario, base):
+    """The scenario with its relative file references ("ros_params", "map": {"yaml"}) made
+    absolute against `base`, so that a copy elsewhere reads the same files."""
+    def fix(ref):
+        return ref if os.path.isabs(ref) else os.path.abspath(os.path.join(base, ref))
+    out = json.loads(json.dumps(scenario))
+    for doc in (out, out.get("problem", {})):
+        if isinstance(doc.get("ros_params"), str):
+            doc["ros_params"] = fix(doc["ros_params"])
+        m = doc.get("map")
+        if isinstance(m, dict) and isinstance(m.get("yaml"), str):
+            m["yaml"] = fix(m["yaml"])
+    return out
+
+
 def run_world(args, path):
     name = os.path.splitext(os.path.basename(path))[0]
     out_dir = os.path.join(args.out, name)
@@ -46,8 +69,8 @@ def run_world(args, path):
     if args.no_global_path:
         run_path = os.path.join(args.out, "scenarios", name + ".json")
         stripped = {k: v for k, v in scenario.items() if k != "global_path"}
-        with open(run_path, "w") as f:
-            json.dump(stripped, f)
+        with open_output(run_path) as f:
+            json.dump(absolute_refs(stripped, os.path.dirname(os.path.abspath(path))), f)
     # BARN counts a run as reached when the robot arrives within the tolerance, moving or
     # not (the-barn-challenge); tebvs simulate's goal test also asks it to be stopped
     # (teb_local_planner's trans_stopped_vel, theta_stopped_vel): lifted here, --extra may
@@ -78,7 +101,7 @@ def run_world(args, path):
             "plan_ms_mean": s["planning_ms"]["mean"], "plan_ms_p95": s["planning_ms"]["p95"],
             "plan_ms_max": s["planning_ms"]["max"], "cycles": s["cycles"],
             "failed_plans": s["failed_plans"], "score": sum(scores) / len(scores)})
-    with open(os.path.join(args.out, name + ".csv"), "w", newline="") as f:
+    with open_output(os.path.join(args.out, name + ".csv")) as f:
         w = csv.DictWriter(f, FIELDS)
         w.writeheader()
         w.writerows(rows)
@@ -105,13 +128,16 @@ def main():
     for w in args.worlds or sorted(glob.glob(os.path.join(BARN, "barn_*.json")),
                                    key=lambda p: int(p.rsplit("_", 1)[1].split(".")[0])):
         worlds.append(os.path.join(BARN, f"barn_{w}.json") if w.isdigit() else w)
+    names = [os.path.splitext(os.path.basename(w))[0] for w in worlds]
+    if len(set(names)) != len(names):
+        sys.exit("barn.py: two worlds share a file name; their outputs would collide")
     os.makedirs(args.out, exist_ok=True)
     if args.no_global_path:
         os.makedirs(os.path.join(args.out, "scenarios"), exist_ok=True)
     with ThreadPoolExecutor(args.jobs) as pool:
         per_world = list(pool.map(lambda p: run_world(args, p), worlds))
     rows = [r for rs in per_world for r in rs]
-    with open(os.path.join(args.out, "summary.csv"), "w", newline="") as f:
+    with open_output(os.path.join(args.out, "summary.csv")) as f:
         w = csv.DictWriter(f, FIELDS)
         w.writeheader()
         w.writerows(rows)

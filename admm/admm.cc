@@ -62,7 +62,7 @@ void AdmmCoordinator::BeginPlan(const Problem& p, bool warm) {
   // ramps rho. (Ramping every plan of a scene with a moving obstacle anywhere
   // made TEB-VS shuffle at the goal of examples/crossing_scenario.json long
   // after the obstacle had passed: docs/design.md.)
-  const bool stale = moving && (moving_priced_ || moving_near_);
+  const bool stale = moving && moving_engaged_;
   near_margin_ = std::max(p.config.obstacles.dynamic_obstacle_inflation_dist,
                           p.config.obstacles.inflation_dist);
   fixed_rho_ = carried && !stale && !options_.warm_rho_growth;
@@ -259,7 +259,7 @@ bool AdmmCoordinator::FromMovingObstacle(const CollisionScene* scene,
 
 void AdmmCoordinator::Save(TebProblem* problem, const Band& band) {
   saved_.clear();
-  moving_priced_ = moving_near_ = false;
+  moving_engaged_ = false;
   const CollisionScene* scene = problem->scene();
   const auto& comps = problem->split_components();
   // g of the band being saved (the round may have ended without an
@@ -275,13 +275,12 @@ void AdmmCoordinator::Save(TebProblem* problem, const Band& band) {
     Vec2 where;
     const bool by_place = StaticReference(scene, c.obstacle, &where);
     if (FromMovingObstacle(scene, c.obstacle)) {
-      // Priced: a multiplier that shifts the next x-step by more than
-      // round-off. Near: g (min_obstacle_dist minus the clearance) within
-      // near_margin_ of active.
-      moving_priced_ =
-          moving_priced_ || std::abs(*c.multiplier) > 1e-9 * state_.rho;
-      moving_near_ =
-          moving_near_ || g_.size() != comps.size() || g_[k] > -near_margin_;
+      // Priced (a multiplier that shifts the next x-step by more than
+      // round-off) or near (g, min_obstacle_dist minus the clearance, within
+      // near_margin_ of active).
+      moving_engaged_ = moving_engaged_ ||
+                        std::abs(*c.multiplier) > 1e-9 * state_.rho ||
+                        g_.size() != comps.size() || g_[k] > -near_margin_;
     }
     saved_.push_back(
         {c.term, c.component, by_place ? kStaticObstacle : c.obstacle,

@@ -124,8 +124,7 @@ class AdmmCoordinator : public RoundSolver {
   // Whether Save found a moving obstacle's component with a multiplier, or
   // one within near_margin_ (the inflation distances) of active: the next
   // warm plan then ramps rho (BeginPlan).
-  bool moving_priced_ = false;
-  bool moving_near_ = false;
+  bool moving_engaged_ = false;
   double near_margin_ = 0.0;
   std::vector<bool> source_moving_;  // per Problem::obstacles: it moves
   double last_primal_ = 0.0;         // previous iteration's primal residual

@@ -7,6 +7,7 @@
 #define TEBVS_TEB_TEB_PROBLEM_H_
 
 #include <array>
+#include <cstdint>
 #include <deque>
 #include <initializer_list>
 #include <map>
@@ -79,6 +80,13 @@ class TebProblem {
   HeadingTrig* heading_trig(int i) { return &heading_trig_[i]; }
   // Final cost (Ceres 1/2 |r|^2) summed per term name.
   std::map<std::string, double> CostPerTerm();
+  // The objective per term name (stats.cost): CostPerTerm() without the split
+  // components, the limits TEB-VS holds as constraints (how well it holds
+  // them is in the violations and the feasibility check). Neither rho nor
+  // the prices enter, so bands compare by their trajectories, however far
+  // their ADMM ramped rho (the class planner's selection). Classic TEB:
+  // CostPerTerm().
+  std::map<std::string, double> ObjectiveCostPerTerm();
   double TotalCost();
   int num_residual_blocks() const {
     return static_cast<int>(band_blocks_.size());
@@ -149,6 +157,10 @@ class TebProblem {
   std::vector<double>* dts_ = nullptr;
   double dt_min_ = 0.0;
   SplitState* split_ = nullptr;  // TEB-VS's state (admm/), not owned
+  // CostPerTerm(), the components marked in held[block] (bit i: residual i)
+  // left out; null: none.
+  std::map<std::string, double> CostPerTermWithout(
+      const std::vector<uint32_t>* held);
   const double* first_pose_ =
       nullptr;  // poses and dts are contiguous in the band
   const double* first_dt_ = nullptr;

@@ -266,6 +266,27 @@ TEST(SimulateTest, TebVsLeavesTheStartOfBarnWorld195) {
   EXPECT_LE(r.metrics.failed_plans, 5);
 }
 
+// BARN world 129 without its global path, TEB-VS with classes: at 7.2 s, at
+// 0.96 m/s, the class planner left the band it drove for the other class's,
+// which swings hard right, and the footprint met a cylinder half a second
+// later. The driven band was feasible; its selection cost was its
+// augmented-Lagrangian value, which TEB-VS's rho ramp had multiplied by 1e4.
+// The selection now prices every band as classic TEB does (stats.cost).
+TEST(SimulateTest, TebVsClassesKeepTheirBandThroughBarnWorld129) {
+  Scenario sc = LoadScenarioFile(std::string(TEBVS_SHARED_DIR) +
+                                 "/datasets/barn/barn_129.json")
+                    .value();
+  sc.global_path.clear();  // as bench/barn.py --no_global_path
+  sc.problem.config.simulation.trans_stopped_vel = 1e9;
+  sc.problem.config.simulation.theta_stopped_vel = 1e9;
+  sc.problem.config.homotopy.enable_homotopy_class_planning = true;
+  const RunResult r = Simulate(sc, "teb_vs", sc.seed).value();
+  EXPECT_EQ(r.metrics.outcome, Outcome::kReached);
+  EXPECT_EQ(r.metrics.collisions, 0);
+  ASSERT_TRUE(r.metrics.min_clearance.has_value());
+  EXPECT_GT(*r.metrics.min_clearance, 0.0);
+}
+
 // DWA drives at a wall that closes the corridor, the goal behind it: it stops
 // in front and never touches it (the run times out).
 TEST(SimulateTest, DwaStopsBeforeAWall) {

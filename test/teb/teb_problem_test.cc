@@ -228,6 +228,51 @@ TEST(TebProblem, SplitComponentsExposeTheirConstraintValues) {
   EXPECT_NE(teb.TotalCost(), objective + al_terms);
 }
 
+// stats.cost under TEB-VS: the objective, the split components left out
+// whatever rho and the prices are (so the class planner compares bands by
+// their trajectories, not by how far their ADMM ramped rho). With only the
+// linear velocity split, the velocity term keeps its angular components: the
+// classic cost of the same band with weight_max_vel_x 0.
+TEST(TebProblem, ObjectiveCostPerTermLeavesOutTheSplitComponents) {
+  Band band = NoisyBand(12, 8);
+  Problem p;
+  p.start.v = 0.1;
+  p.config.robot.max_vel_x = 0.3;  // make the velocity penalties bite
+  p.config.robot.max_vel_theta = 0.3;
+  p.config.admm.split = {"velocity"};
+  const std::map<std::string, double> classic =
+      TebProblem(&band, p, {}, DtLowerBound::kManifold).CostPerTerm();
+  Problem angular_only = p;
+  angular_only.config.optimization.weight_max_vel_x = 0;
+  const double angular =
+      TebProblem(&band, angular_only, {}, DtLowerBound::kManifold)
+          .CostPerTerm()
+          .at("velocity");
+  ASSERT_GT(angular, 0.0);
+  ASSERT_GT(classic.at("velocity"), angular + 0.1);  // linear excess too
+  SplitState state;
+  state.Configure(SplitFamilies(p.config.admm), p.config.admm);
+  TebProblem teb(&band, p, {}, DtLowerBound::kManifold, nullptr, &state);
+  ASSERT_EQ(teb.split_components().size(), 11u * 2);
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (const SplitComponent& c : teb.split_components()) {
+    *c.slack = u(rng);
+    *c.multiplier = 100 * u(rng);
+  }
+  for (const double rho : {10.0, 1e4}) {
+    state.rho = rho;
+    EXPECT_GT(teb.CostPerTerm().at("velocity"), 10 * classic.at("velocity"));
+    const std::map<std::string, double> objective = teb.ObjectiveCostPerTerm();
+    ASSERT_EQ(objective.size(), classic.size());
+    for (const auto& [term, c] : classic) {
+      const double expected = term == "velocity" ? angular : c;
+      EXPECT_NEAR(objective.at(term), expected, 1e-12 * (1 + expected))
+          << term << " " << rho;
+    }
+  }
+}
+
 // The constraint values from the split residuals, by hand: g = r / sqrt(rho)
 // - eta / rho - v, c = r / sqrt(gamma) - zeta / gamma, rows divided by the
 // same root; under joint_slack a zero residual reports its bound -eta / rho

@@ -86,6 +86,7 @@ class PenaltyForm {
   bool Apply(const T* g, T* r) const {
     const double scale = spec_.scale == nullptr ? 1.0 : std::sqrt(*spec_.scale);
     const bool split_active = spec_.active == nullptr || *spec_.active;
+    const bool no_margin = spec_.no_margin != nullptr && *spec_.no_margin;
     for (int i = 0; i < kNum; ++i) {
       if (spec_.split[i] && split_active) {  // augmented Lagrangian (TEB-VS)
         const double rho = *spec_.rho;
@@ -103,7 +104,8 @@ class PenaltyForm {
       if constexpr (Constraint::kIsEquality) {
         r[i] = s * g[i];
       } else {
-        const T shifted = g[i] + T(spec_.epsilon[i]);
+        const T shifted =
+            g[i] + T(spec_.split[i] && no_margin ? 0.0 : spec_.epsilon[i]);
         if constexpr (HasPenaltyShape<Constraint>::value) {
           r[i] = shifted > T(0.0) ? s * constraint_.PenaltyShape(i, shifted)
                                   : T(0.0);

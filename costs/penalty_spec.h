@@ -35,6 +35,9 @@ struct PenaltySpec {
   const double* multiplier = nullptr;  // eta (zeta for equalities)
   const double* rho = nullptr;         // rho (gamma for equalities)
   const bool* active = nullptr;        // null: always split
+  // While *active is false and *no_margin true, the split components' penalty
+  // drops its epsilon (prices only the excess beyond the bound).
+  const bool* no_margin = nullptr;
 };
 
 // Builds a spec whose components take weights in the pattern given (e.g. {w_v,

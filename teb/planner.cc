@@ -390,7 +390,7 @@ RoundLoop::Outcome RoundLoop::Run() {
     }
     AfterRound(round);
   }
-  if (teb_ && !out.failed) result_->stats.cost = teb_->ObjectiveCostPerTerm();
+  if (teb_ && !out.failed) result_->stats.cost = teb_->BandCostPerTerm();
   return out;
 }
 

@@ -61,6 +61,7 @@ SplitBinding SplitState::Bind(int n, const bool* split, const char* term,
   out.multiplier = multiplier;
   out.rho = equality ? &gamma : &rho;
   out.active = &active;
+  out.no_margin = &no_margin;
   return out;
 }
 

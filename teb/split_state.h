@@ -27,8 +27,9 @@ std::array<bool, kNumFamilies> SplitFamilies(const AdmmOptions& admm);
 struct SplitBinding {
   double* slack = nullptr;  // null: the slack is minimized with x
   double* multiplier = nullptr;
-  const double* rho = nullptr;   // rho, or gamma for an equality
-  const bool* active = nullptr;  // false: the block's penalty form
+  const double* rho = nullptr;      // rho, or gamma for an equality
+  const bool* active = nullptr;     // false: the block's penalty form
+  const bool* no_margin = nullptr;  // with active false: without epsilon
 };
 
 // One split constraint component and where its state lives.
@@ -72,6 +73,10 @@ class SplitState {
   // False: the split components evaluate their penalty form, as classic TEB
   // (TEB-VS's classic phase), so the switch to split rounds needs no rebuild.
   bool active = true;
+  // With active false: the split components' penalty form drops its
+  // penalty_epsilon margin, pricing only their excess beyond the bound (how
+  // TebProblem::BandCostPerTerm prices a TEB-VS band for stats.cost).
+  bool no_margin = false;
 
   // For TebProblem's constructor: forgets the previous problem's components
   // (their storage with them) and counts a new binding.

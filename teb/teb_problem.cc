@@ -257,22 +257,18 @@ ceres::Problem& TebProblem::problem() {
   return *problem_;
 }
 
-std::map<std::string, double> TebProblem::CostPerTerm() {
-  return CostPerTermWithout(nullptr);
-}
-
-std::map<std::string, double> TebProblem::ObjectiveCostPerTerm() {
+std::map<std::string, double> TebProblem::BandCostPerTerm() {
   if (split_ == nullptr) return CostPerTerm();
-  std::vector<uint32_t> held(band_blocks_.size(), 0);
-  for (const SplitComponent& c : split_->components())
-    if (c.block >= 0 && c.block < static_cast<int>(held.size()) &&
-        c.component < 32)
-      held[c.block] |= uint32_t{1} << c.component;
-  return CostPerTermWithout(&held);
+  const bool active = split_->active;  // read by the blocks at evaluation
+  split_->active = false;
+  split_->no_margin = true;
+  std::map<std::string, double> out = CostPerTerm();
+  split_->active = active;
+  split_->no_margin = false;
+  return out;
 }
 
-std::map<std::string, double> TebProblem::CostPerTermWithout(
-    const std::vector<uint32_t>* held) {
+std::map<std::string, double> TebProblem::CostPerTerm() {
   // As ceres::Problem::EvaluateResidualBlock (no loss function): a block
   // whose evaluation fails or is not finite is left out, the cost is 1/2 the
   // squared norm of its residuals, summed the way Ceres sums it (Eigen's
@@ -284,9 +280,6 @@ std::map<std::string, double> TebProblem::CostPerTermWithout(
     const int m = b.cost->num_residuals();
     r.resize(m);
     if (!b.cost->Evaluate(b.values.data(), r.data(), nullptr)) continue;
-    if (held != nullptr && (*held)[k] != 0)
-      for (int i = 0; i < m && i < 32; ++i)
-        if ((*held)[k] & (uint32_t{1} << i)) r[i] = 0.0;
     if (!std::all_of(r.begin(), r.end(),
                      [](double v) { return std::isfinite(v); }))
       continue;

@@ -7,7 +7,6 @@
 #define TEBVS_TEB_TEB_PROBLEM_H_
 
 #include <array>
-#include <cstdint>
 #include <deque>
 #include <initializer_list>
 #include <map>
@@ -80,13 +79,14 @@ class TebProblem {
   HeadingTrig* heading_trig(int i) { return &heading_trig_[i]; }
   // Final cost (Ceres 1/2 |r|^2) summed per term name.
   std::map<std::string, double> CostPerTerm();
-  // The objective per term name (stats.cost): CostPerTerm() without the split
-  // components, the limits TEB-VS holds as constraints (how well it holds
-  // them is in the violations and the feasibility check). Neither rho nor
-  // the prices enter, so bands compare by their trajectories, however far
-  // their ADMM ramped rho (the class planner's selection). Classic TEB:
-  // CostPerTerm().
-  std::map<std::string, double> ObjectiveCostPerTerm();
+  // The band's cost per term name (stats.cost), whatever TEB-VS's split
+  // state: every block in its penalty form (classic TEB's pricing), the split
+  // components without their penalty_epsilon margin. A band on a split
+  // bound costs nothing for it, one beyond it pays the penalty for its excess;
+  // neither rho nor the prices enter, so bands compare by their trajectories
+  // however far their ADMM ramped rho (the class planner's selection).
+  // Classic TEB: CostPerTerm().
+  std::map<std::string, double> BandCostPerTerm();
   double TotalCost();
   int num_residual_blocks() const {
     return static_cast<int>(band_blocks_.size());
@@ -157,10 +157,6 @@ class TebProblem {
   std::vector<double>* dts_ = nullptr;
   double dt_min_ = 0.0;
   SplitState* split_ = nullptr;  // TEB-VS's state (admm/), not owned
-  // CostPerTerm(), the components marked in held[block] (bit i: residual i)
-  // left out; null: none.
-  std::map<std::string, double> CostPerTermWithout(
-      const std::vector<uint32_t>* held);
   const double* first_pose_ =
       nullptr;  // poses and dts are contiguous in the band
   const double* first_dt_ = nullptr;

@@ -85,6 +85,7 @@ PenaltySpec<N> TermBuilder::BindSplit(const PenaltySpec<N>& spec,
   out.multiplier = bind.multiplier;
   out.rho = bind.rho;
   out.active = bind.active;
+  out.no_margin = bind.no_margin;
   return out;
 }
 

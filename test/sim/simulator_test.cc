@@ -271,7 +271,8 @@ TEST(SimulateTest, TebVsLeavesTheStartOfBarnWorld195) {
 // which swings hard right, and the footprint met a cylinder half a second
 // later. The driven band was feasible; its selection cost was its
 // augmented-Lagrangian value, which TEB-VS's rho ramp had multiplied by 1e4.
-// The selection now prices every band as classic TEB does (stats.cost).
+// stats.cost now prices every band by its trajectory: the penalty form, the
+// split limits without their penalty_epsilon margin.
 TEST(SimulateTest, TebVsClassesKeepTheirBandThroughBarnWorld129) {
   Scenario sc = LoadScenarioFile(std::string(TEBVS_SHARED_DIR) +
                                  "/datasets/barn/barn_129.json")

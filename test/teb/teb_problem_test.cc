@@ -228,49 +228,63 @@ TEST(TebProblem, SplitComponentsExposeTheirConstraintValues) {
   EXPECT_NE(teb.TotalCost(), objective + al_terms);
 }
 
-// stats.cost under TEB-VS: the objective, the split components left out
-// whatever rho and the prices are (so the class planner compares bands by
-// their trajectories, not by how far their ADMM ramped rho). With only the
-// linear velocity split, the velocity term keeps its angular components: the
-// classic cost of the same band with weight_max_vel_x 0.
-TEST(TebProblem, ObjectiveCostPerTermLeavesOutTheSplitComponents) {
+// stats.cost under TEB-VS: every block in its penalty form, the split
+// components without their penalty_epsilon margin, whatever rho, the slacks
+// and the prices are and whichever phase the plan ended in (so the class
+// planner compares bands by their trajectories, not by how far their ADMM
+// ramped rho). With every family split (the default but forward drive, whose
+// margin is 0), that is classic TEB's cost of the same band at
+// penalty_epsilon 0.
+TEST(TebProblem, BandCostPerTermPricesTheSplitLimitsWithoutTheirMargin) {
   Band band = NoisyBand(12, 8);
   Problem p;
   p.start.v = 0.1;
   p.config.robot.max_vel_x = 0.3;  // make the velocity penalties bite
   p.config.robot.max_vel_theta = 0.3;
-  p.config.admm.split = {"velocity"};
+  p.config.optimization.penalty_epsilon = 0.05;
   const std::map<std::string, double> classic =
       TebProblem(&band, p, {}, DtLowerBound::kManifold).CostPerTerm();
-  Problem angular_only = p;
-  angular_only.config.optimization.weight_max_vel_x = 0;
-  const double angular =
-      TebProblem(&band, angular_only, {}, DtLowerBound::kManifold)
-          .CostPerTerm()
-          .at("velocity");
-  ASSERT_GT(angular, 0.0);
-  ASSERT_GT(classic.at("velocity"), angular + 0.1);  // linear excess too
+  Problem no_margin = p;
+  no_margin.config.optimization.penalty_epsilon = 0;
+  const std::map<std::string, double> expected =
+      TebProblem(&band, no_margin, {}, DtLowerBound::kManifold).CostPerTerm();
+  ASSERT_GT(expected.at("velocity"), 0.0);
+  ASSERT_GT(classic.at("velocity"), expected.at("velocity") + 0.01);
   SplitState state;
   state.Configure(SplitFamilies(p.config.admm), p.config.admm);
   TebProblem teb(&band, p, {}, DtLowerBound::kManifold, nullptr, &state);
-  ASSERT_EQ(teb.split_components().size(), 11u * 2);
+  ASSERT_FALSE(teb.split_components().empty());
   std::mt19937 rng(9);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   for (const SplitComponent& c : teb.split_components()) {
     *c.slack = u(rng);
     *c.multiplier = 100 * u(rng);
   }
-  for (const double rho : {10.0, 1e4}) {
-    state.rho = rho;
-    EXPECT_GT(teb.CostPerTerm().at("velocity"), 10 * classic.at("velocity"));
-    const std::map<std::string, double> objective = teb.ObjectiveCostPerTerm();
-    ASSERT_EQ(objective.size(), classic.size());
-    for (const auto& [term, c] : classic) {
-      const double expected = term == "velocity" ? angular : c;
-      EXPECT_NEAR(objective.at(term), expected, 1e-12 * (1 + expected))
-          << term << " " << rho;
+  for (const bool active : {true, false}) {
+    for (const double rho : {10.0, 1e4}) {
+      state.rho = state.gamma = rho;
+      state.active = active;
+      if (active) {
+        EXPECT_GT(teb.CostPerTerm().at("velocity"),
+                  10 * classic.at("velocity"));
+      }
+      const std::map<std::string, double> priced = teb.BandCostPerTerm();
+      EXPECT_EQ(state.active, active);  // restored
+      EXPECT_FALSE(state.no_margin);
+      ASSERT_EQ(priced.size(), expected.size());
+      for (const auto& [term, c] : expected)
+        EXPECT_NEAR(priced.at(term), c, 1e-12 * (1 + c))
+            << term << " rho " << rho << " active " << active;
     }
   }
+  // The margin of the components not split stays: the angular velocity and
+  // acceleration split, the linear ones not.
+  p.config.admm.split = {"angular_velocity"};
+  state.Configure(SplitFamilies(p.config.admm), p.config.admm);
+  TebProblem partial(&band, p, {}, DtLowerBound::kManifold, nullptr, &state);
+  const double v = partial.BandCostPerTerm().at("velocity");
+  EXPECT_LT(v, classic.at("velocity") - 1e-6);
+  EXPECT_GT(v, expected.at("velocity") + 1e-6);
 }
 
 // The constraint values from the split residuals, by hand: g = r / sqrt(rho)

@@ -66,8 +66,20 @@ void AdmmCoordinator::BeginPlan(const Problem& p, bool warm) {
   near_margin_ = std::max(p.config.obstacles.dynamic_obstacle_inflation_dist,
                           p.config.obstacles.inflation_dist);
   fixed_rho_ = carried && !stale && !options_.warm_rho_growth;
+  // The rho this plan starts at (and keeps, if it is fixed).
+  double start_rho = options_.rho;
   if (!warm || rho0_ != options_.rho) {
     saved_.clear();
+  } else if (fixed_rho_ && options_.warm_rho_decay > 0) {
+    // warm_rho_decay: the prices eta pass unscaled, with the rho that
+    // produced them decayed by warm_rho_decay (never below the initial rho).
+    // After a ramped or escalated plan the next fixed-rho plan keeps the
+    // price (J^T eta, what balances the cost's gradient at the limits) and
+    // most of the stiffness; in a static scene rho falls back to its initial
+    // value within a few cycles (a fixed-rho plan does not grow it, so it
+    // cannot ratchet).
+    start_rho = std::clamp(options_.warm_rho_decay * state_.rho, options_.rho,
+                           options_.rho * options_.max_rho_factor);
   } else {
     // Every warm plan starts at the initial penalties and carries the *scaled*
     // multipliers eta / rho: the residual shift eta / rho the next x-step sees
@@ -85,6 +97,10 @@ void AdmmCoordinator::BeginPlan(const Problem& p, bool warm) {
   // builds the plan's problem on this state; split residuals evaluate their
   // penalty form until the first split round (the classic phase).
   state_.Configure(SplitFamiliesFor(p), options_);
+  if (start_rho != state_.rho) {
+    state_.gamma *= start_rho / state_.rho;
+    state_.rho = start_rho;
+  }
   state_.active = false;
   attached_generation_ = -1;
 }

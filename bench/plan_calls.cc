@@ -7,6 +7,9 @@
 //
 //   build/bench/plan_calls PROBLEM.json [--calls=10] [--method=teb_vs]
 //                          [--warm_escalation_clearance=X]
+//                          [--warm_rho_decay=X] [--history=1]
+// --history=1 also prints each call's ADMM iterations (rho, primal residual).
+// The last line: how many warm calls escalated, ADMM iterations per warm call.
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -24,7 +27,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr,
                  "usage: plan_calls PROBLEM.json [--calls=K] "
                  "[--method=teb|teb_vs] "
-                 "[--warm_escalation_clearance=X]\n");
+                 "[--warm_escalation_clearance=X] [--warm_rho_decay=X] "
+                 "[--history=1]\n");
     return 2;
   }
   tebvs::StatusOr<tebvs::Problem> p = tebvs::LoadProblemFile(argv[1]);
@@ -37,6 +41,9 @@ int main(int argc, char** argv) {
   const std::string esc = Arg(argc, argv, "warm_escalation_clearance", "");
   if (!esc.empty())
     p->config.admm.warm_escalation_clearance = std::atof(esc.c_str());
+  const std::string decay = Arg(argc, argv, "warm_rho_decay", "");
+  if (!decay.empty()) p->config.admm.warm_rho_decay = std::atof(decay.c_str());
+  const bool history = Arg(argc, argv, "history", "0") == "1";
   const int calls = std::atoi(Arg(argc, argv, "calls", "10").c_str());
   tebvs::Planner planner = tebvs::MakePlanner();
   std::printf(
@@ -45,6 +52,7 @@ int main(int argc, char** argv) {
       "status |\n"
       "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | "
       "--- | --- | --- | --- |\n");
+  int warm_escalated = 0, warm_iterations = 0;
   for (int c = 1; c <= calls; ++c) {
     tebvs::StatusOr<tebvs::Result> r = planner.Plan(*p);
     if (!r.ok()) {
@@ -62,6 +70,22 @@ int main(int argc, char** argv) {
         r->admm_history.empty() ? 0.0 : r->admm_history.back().primal_residual,
         r->admm_history.empty() ? 0.0 : r->admm_history.back().rho,
         tebvs::PlanStatusName(r->status));
+    if (c > 1) {
+      warm_escalated += s.admm_escalated ? 1 : 0;
+      warm_iterations += s.admm_iterations;
+    }
+    if (history) {
+      for (const tebvs::AdmmIteration& a : r->admm_history)
+        std::printf("|   | iteration %d | rho %.3g | primal %.2e |\n",
+                    a.iteration, a.rho, a.primal_residual);
+    }
+  }
+  if (calls > 1) {
+    std::printf(
+        "\nwarm calls: %d, escalated: %d, ADMM iterations per warm "
+        "call: %.1f\n",
+        calls - 1, warm_escalated,
+        static_cast<double>(warm_iterations) / (calls - 1));
   }
   return 0;
 }

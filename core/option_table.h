@@ -423,6 +423,15 @@ inline constexpr double kParameterMagnitudeLimit = 1e9;
   X(admm, admm, int, warm_x_step_iterations, 3, 0, 1000, false,                \
     "Solver iterations per x-step of a fixed-rho warm plan; 0: "               \
     "x_step_iterations")                                                       \
+  /* A fixed-rho warm plan starts at rho = max(rho, warm_rho_decay times */    \
+  /* the rho the last plan ended at), gamma alike, and carries the */          \
+  /* multipliers unscaled: the prices survive a ramped or escalated plan */    \
+  /* and rho decays back to its initial value over the next cycles. 0: */      \
+  /* every warm plan at the initial rho with the multipliers scaled to it */   \
+  /* (docs/design.md, "How many a warm plan takes"). */                        \
+  X(admm, admm, double, warm_rho_decay, 0.0, 0.0, 1.0, false,                  \
+    "Fixed-rho warm plan: start at max(rho, this times the last plan's rho) "  \
+    "with the multipliers unscaled; 0: at rho, multipliers scaled")            \
   /* A fixed-rho warm plan whose split clearance is still more than this */    \
   /* inside min_obstacle_dist after warm_max_iterations goes on as a cold */   \
   /* plan does: rho growth and extra iterations (docs/design.md, "Warm */      \

@@ -300,6 +300,51 @@ TEST(TebVs, WarmPlanEscalationGrowsRho) {
   EXPECT_LT(excess[1], 0.5 * excess[0]);
 }
 
+// admm.warm_rho_decay: after a ramped plan (cold, rho 10 -> 10^4) a fixed-rho
+// warm plan starts at max(rho, decay * the last plan's rho) with the
+// multipliers unscaled. Repeated plans of examples/obstacles.json from one
+// start: with the old rule (0: rho back at 10, multipliers scaled to it) the
+// first warm plan leaves the split clearance more than 5e-3 m inside
+// min_obstacle_dist and escalates (35 iterations, rho grown again); with 0.5
+// it starts at 5000, needs no escalation (warm_max_iterations), holds the
+// clearance, and the next plan starts at 2500 (rho decays, it does not
+// ratchet).
+TEST(TebVs, WarmRhoDecayCarriesThePricesOfARampedPlan) {
+  for (double decay : {0.0, 0.5}) {
+    Problem p = Load("examples/obstacles.json");
+    p.method = Method::kTebVs;
+    p.config.admm.warm_rho_decay = decay;
+    const AdmmOptions& o = p.config.admm;
+    Planner planner = MakePlanner();
+    StatusOr<Result> cold = planner.Plan(p);
+    ASSERT_TRUE(cold.ok());
+    const double ramped = cold->admm_history.back().rho;
+    ASSERT_EQ(ramped, o.rho * o.max_rho_factor);
+    StatusOr<Result> warm = planner.Plan(p);
+    ASSERT_TRUE(warm.ok());
+    if (decay == 0.0) {
+      EXPECT_TRUE(warm->stats.admm_escalated);
+      EXPECT_EQ(warm->admm_history.front().rho, o.rho);
+      EXPECT_GT(static_cast<int>(warm->admm_history.size()),
+                o.warm_max_iterations);
+      continue;
+    }
+    EXPECT_FALSE(warm->stats.admm_escalated);
+    EXPECT_EQ(static_cast<int>(warm->admm_history.size()),
+              o.warm_max_iterations);
+    for (const AdmmIteration& h : warm->admm_history)
+      EXPECT_EQ(h.rho, decay * ramped);  // fixed within the plan
+    EXPECT_LT(warm->violations.clearance_at_poses, 1e-3);
+    EXPECT_LT(warm->violations.velocity, 1e-3);
+    EXPECT_LT(warm->violations.acceleration, 1e-3);
+    StatusOr<Result> next = planner.Plan(p);
+    ASSERT_TRUE(next.ok());
+    EXPECT_FALSE(next->stats.admm_escalated);
+    EXPECT_EQ(next->admm_history.front().rho, decay * decay * ramped);
+    EXPECT_LT(next->violations.clearance_at_poses, 1e-3);
+  }
+}
+
 // A perceived obstacle list is rebuilt and reordered every cycle: the carried
 // prices of static obstacles follow the obstacle, not its index. Two
 // planners plan `p`, step along the band as in closed loop and plan again,

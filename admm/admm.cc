@@ -66,6 +66,14 @@ void AdmmCoordinator::BeginPlan(const Problem& p, bool warm) {
   near_margin_ = std::max(p.config.obstacles.dynamic_obstacle_inflation_dist,
                           p.config.obstacles.inflation_dist);
   fixed_rho_ = carried && !stale && !options_.warm_rho_growth;
+  // The rho the last escalated plan of this band ended at
+  // (warm_escalation_rho_carry); a fresh band forgets it.
+  if (!carried) {
+    escalated_rho_ = 0.0;
+  } else if (escalated_) {
+    escalated_rho_ = state_.rho;
+  }
+  escalated_ = false;
   // The rho this plan starts at (and keeps, if it is fixed).
   double start_rho = options_.rho;
   if (!warm || rho0_ != options_.rho) {
@@ -536,6 +544,17 @@ RoundSummary AdmmCoordinator::SolveRound(const Round& round, Result* result) {
         break;
       fixed_rho_ = false;
       result->stats.admm_escalated = true;
+      escalated_ = true;
+      // Straight to (a fraction of) the rho the last escalation needed
+      // instead of ~9 doublings from rho: 34.4 -> 27.1 ADMM iterations per
+      // warm call of reference_B, BARN unchanged (docs/design.md).
+      const double jump =
+          options_.warm_escalation_rho_carry *
+          std::min(escalated_rho_, rho0_ * options_.max_rho_factor);
+      if (jump > state_.rho) {
+        state_.gamma *= jump / state_.rho;
+        state_.rho = jump;
+      }
       if (!MoreIterations(options_, round.last, fixed_rho_, it, iterations_,
                           last_primal_))
         break;

@@ -121,6 +121,10 @@ class AdmmCoordinator : public RoundSolver {
   // and unpriced) without warm_rho_growth: rho fixed, multipliers carried
   // unscaled (AdmmOptions::warm_rho_growth).
   bool fixed_rho_ = false;
+  // This plan escalated; the rho the last escalated plan of the band ended at
+  // (0: none), where the next escalation starts (warm_escalation_rho_carry).
+  bool escalated_ = false;
+  double escalated_rho_ = 0.0;
   // Whether Save found a moving obstacle's component with a multiplier, or
   // one within near_margin_ (the inflation distances) of active: the next
   // warm plan then ramps rho (BeginPlan).

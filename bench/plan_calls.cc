@@ -7,7 +7,8 @@
 //
 //   build/bench/plan_calls PROBLEM.json [--calls=10] [--method=teb_vs]
 //                          [--warm_escalation_clearance=X]
-//                          [--warm_rho_decay=X] [--history=1]
+//                          [--warm_rho_decay=X]
+//                          [--warm_escalation_rho_carry=X] [--history=1]
 // --history=1 also prints each call's ADMM iterations (rho, primal residual).
 // The last line: how many warm calls escalated, ADMM iterations per warm call.
 #include <cstdio>
@@ -28,7 +29,7 @@ int main(int argc, char** argv) {
                  "usage: plan_calls PROBLEM.json [--calls=K] "
                  "[--method=teb|teb_vs] "
                  "[--warm_escalation_clearance=X] [--warm_rho_decay=X] "
-                 "[--history=1]\n");
+                 "[--warm_escalation_rho_carry=X] [--history=1]\n");
     return 2;
   }
   tebvs::StatusOr<tebvs::Problem> p = tebvs::LoadProblemFile(argv[1]);
@@ -43,6 +44,9 @@ int main(int argc, char** argv) {
     p->config.admm.warm_escalation_clearance = std::atof(esc.c_str());
   const std::string decay = Arg(argc, argv, "warm_rho_decay", "");
   if (!decay.empty()) p->config.admm.warm_rho_decay = std::atof(decay.c_str());
+  const std::string jump = Arg(argc, argv, "warm_escalation_rho_carry", "");
+  if (!jump.empty())
+    p->config.admm.warm_escalation_rho_carry = std::atof(jump.c_str());
   const bool history = Arg(argc, argv, "history", "0") == "1";
   const int calls = std::atoi(Arg(argc, argv, "calls", "10").c_str());
   tebvs::Planner planner = tebvs::MakePlanner();

@@ -440,6 +440,14 @@ inline constexpr double kParameterMagnitudeLimit = 1e9;
     kParameterMagnitudeLimit, false,                                           \
     "A warm plan still this far inside min_obstacle_dist after "               \
     "warm_max_iterations continues with rho growth [m]; 0: never")             \
+  /* An escalating warm plan jumps to this times the rho the last escalated */ \
+  /* plan of the band ended at (when that is higher), instead of doubling */   \
+  /* from rho again: reference_B's repeated warm plans 34.4 -> 27.1 ADMM */    \
+  /* iterations, BARN unchanged (docs/design.md, "Warm escalation"). 0: the */ \
+  /* ramp from the plan's rho. */                                              \
+  X(admm, admm, double, warm_escalation_rho_carry, 0.5, 0.0, 1.0, false,       \
+    "An escalating warm plan jumps to this times the rho the last escalated "  \
+    "plan ended at; 0: rho grows from its initial value")                      \
   /* A warm plan whose returned band is more than this inside */               \
   /* min_obstacle_dist at its poses is planned again cold in the same call */  \
   /* (a fresh band, the classic start, the rho ramp). Off: measured worse */   \

@@ -345,6 +345,46 @@ TEST(TebVs, WarmRhoDecayCarriesThePricesOfARampedPlan) {
   }
 }
 
+// admm.warm_escalation_rho_carry: an escalating warm plan starts its ramp at
+// that fraction of the rho the band's last escalated plan ended at, instead of
+// doubling from rho. Repeated plans of examples/narrow_gap.json from one
+// start: the third and the fourth escalate; the fourth's first escalated
+// iteration runs at 5000 with 0.5 (at 10 with 0, then 20, 40, ...), it needs
+// fewer iterations (26 against 34), and both hold the clearance.
+TEST(TebVs, WarmEscalationStartsAtTheLastEscalationsRho) {
+  int iterations[2] = {0, 0};
+  for (int carry : {0, 1}) {
+    Problem p = Load("examples/narrow_gap.json");
+    p.method = Method::kTebVs;
+    p.config.admm.warm_escalation_rho_carry = carry ? 0.5 : 0.0;
+    const AdmmOptions& o = p.config.admm;
+    Planner planner = MakePlanner();
+    std::vector<Result> escalated;
+    for (int call = 0; call < 4; ++call) {
+      StatusOr<Result> r = planner.Plan(p);
+      ASSERT_TRUE(r.ok());
+      if (r->stats.admm_escalated) escalated.push_back(*r);
+    }
+    ASSERT_EQ(escalated.size(), 2u);
+    const Result& second = escalated[1];
+    ASSERT_GT(static_cast<int>(second.admm_history.size()),
+              o.warm_max_iterations);
+    // The iterations before the escalation keep rho fixed at its initial
+    // value; the first escalated one runs at the carried or the initial rho.
+    EXPECT_EQ(second.admm_history[o.warm_max_iterations - 1].rho, o.rho);
+    const double first_escalated =
+        second.admm_history[o.warm_max_iterations].rho;
+    if (carry) {
+      EXPECT_EQ(first_escalated, 0.5 * escalated[0].admm_history.back().rho);
+    } else {
+      EXPECT_LE(first_escalated, 2 * o.rho);
+    }
+    EXPECT_LT(second.violations.clearance_at_poses, 1e-3);
+    iterations[carry] = static_cast<int>(second.admm_history.size());
+  }
+  EXPECT_LT(iterations[1], iterations[0] - 4);
+}
+
 // A perceived obstacle list is rebuilt and reordered every cycle: the carried
 // prices of static obstacles follow the obstacle, not its index. Two
 // planners plan `p`, step along the band as in closed loop and plan again,

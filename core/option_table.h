@@ -427,8 +427,9 @@ inline constexpr double kParameterMagnitudeLimit = 1e9;
   /* the rho the last plan ended at), gamma alike, and carries the */          \
   /* multipliers unscaled: the prices survive a ramped or escalated plan */    \
   /* and rho decays back to its initial value over the next cycles. 0: */      \
-  /* every warm plan at the initial rho with the multipliers scaled to it */   \
-  /* (docs/design.md, "How many a warm plan takes"). */                        \
+  /* every warm plan at the initial rho with the multipliers scaled to it. */  \
+  /* Off: BARN 0.6-0.9 s slower at 0.1-0.5, the paper experiment 18.99 s at */ \
+  /* 0.5 against 17.80 (docs/design.md, "How many a warm plan takes"). */      \
   X(admm, admm, double, warm_rho_decay, 0.0, 0.0, 1.0, false,                  \
     "Fixed-rho warm plan: start at max(rho, this times the last plan's rho) "  \
     "with the multipliers unscaled; 0: at rho, multipliers scaled")            \

@@ -423,6 +423,16 @@ inline constexpr double kParameterMagnitudeLimit = 1e9;
   X(admm, admm, int, warm_x_step_iterations, 3, 0, 1000, false,                \
     "Solver iterations per x-step of a fixed-rho warm plan; 0: "               \
     "x_step_iterations")                                                       \
+  /* A fixed-rho warm plan starts at rho = max(rho, warm_rho_decay times */    \
+  /* the rho the last plan ended at), gamma alike, and carries the */          \
+  /* multipliers unscaled: the prices survive a ramped or escalated plan */    \
+  /* and rho decays back to its initial value over the next cycles. 0: */      \
+  /* every warm plan at the initial rho with the multipliers scaled to it. */  \
+  /* Off: BARN 0.6-0.9 s slower at 0.1-0.5, the paper experiment 18.99 s at */ \
+  /* 0.5 against 17.80 (docs/design.md, "How many a warm plan takes"). */      \
+  X(admm, admm, double, warm_rho_decay, 0.0, 0.0, 1.0, false,                  \
+    "Fixed-rho warm plan: start at max(rho, this times the last plan's rho) "  \
+    "with the multipliers unscaled; 0: at rho, multipliers scaled")            \
   /* A fixed-rho warm plan whose split clearance is still more than this */    \
   /* inside min_obstacle_dist after warm_max_iterations goes on as a cold */   \
   /* plan does: rho growth and extra iterations (docs/design.md, "Warm */      \
@@ -431,6 +441,14 @@ inline constexpr double kParameterMagnitudeLimit = 1e9;
     kParameterMagnitudeLimit, false,                                           \
     "A warm plan still this far inside min_obstacle_dist after "               \
     "warm_max_iterations continues with rho growth [m]; 0: never")             \
+  /* An escalating warm plan jumps to this times the rho the last escalated */ \
+  /* plan of the band ended at (when that is higher), instead of doubling */   \
+  /* from rho again: reference_B's repeated warm plans 34.4 -> 27.1 ADMM */    \
+  /* iterations, BARN unchanged (docs/design.md, "Warm escalation"). 0: the */ \
+  /* ramp from the plan's rho. */                                              \
+  X(admm, admm, double, warm_escalation_rho_carry, 0.5, 0.0, 1.0, false,       \
+    "An escalating warm plan jumps to this times the rho the last escalated "  \
+    "plan ended at; 0: rho grows from its initial value")                      \
   /* A warm plan whose returned band is more than this inside */               \
   /* min_obstacle_dist at its poses is planned again cold in the same call */  \
   /* (a fresh band, the classic start, the rho ramp). Off: measured worse */   \

@@ -300,6 +300,91 @@ TEST(TebVs, WarmPlanEscalationGrowsRho) {
   EXPECT_LT(excess[1], 0.5 * excess[0]);
 }
 
+// admm.warm_rho_decay: after a ramped plan (cold, rho 10 -> 10^4) a fixed-rho
+// warm plan starts at max(rho, decay * the last plan's rho) with the
+// multipliers unscaled. Repeated plans of examples/obstacles.json from one
+// start: with the old rule (0: rho back at 10, multipliers scaled to it) the
+// first warm plan leaves the split clearance more than 5e-3 m inside
+// min_obstacle_dist and escalates (35 iterations, rho grown again); with 0.5
+// it starts at 5000, needs no escalation (warm_max_iterations), holds the
+// clearance, and the next plan starts at 2500 (rho decays, it does not
+// ratchet).
+TEST(TebVs, WarmRhoDecayCarriesThePricesOfARampedPlan) {
+  for (double decay : {0.0, 0.5}) {
+    Problem p = Load("examples/obstacles.json");
+    p.method = Method::kTebVs;
+    p.config.admm.warm_rho_decay = decay;
+    const AdmmOptions& o = p.config.admm;
+    Planner planner = MakePlanner();
+    StatusOr<Result> cold = planner.Plan(p);
+    ASSERT_TRUE(cold.ok());
+    const double ramped = cold->admm_history.back().rho;
+    ASSERT_EQ(ramped, o.rho * o.max_rho_factor);
+    StatusOr<Result> warm = planner.Plan(p);
+    ASSERT_TRUE(warm.ok());
+    if (decay == 0.0) {
+      EXPECT_TRUE(warm->stats.admm_escalated);
+      EXPECT_EQ(warm->admm_history.front().rho, o.rho);
+      EXPECT_GT(static_cast<int>(warm->admm_history.size()),
+                o.warm_max_iterations);
+      continue;
+    }
+    EXPECT_FALSE(warm->stats.admm_escalated);
+    EXPECT_EQ(static_cast<int>(warm->admm_history.size()),
+              o.warm_max_iterations);
+    for (const AdmmIteration& h : warm->admm_history)
+      EXPECT_EQ(h.rho, decay * ramped);  // fixed within the plan
+    EXPECT_LT(warm->violations.clearance_at_poses, 1e-3);
+    EXPECT_LT(warm->violations.velocity, 1e-3);
+    EXPECT_LT(warm->violations.acceleration, 1e-3);
+    StatusOr<Result> next = planner.Plan(p);
+    ASSERT_TRUE(next.ok());
+    EXPECT_FALSE(next->stats.admm_escalated);
+    EXPECT_EQ(next->admm_history.front().rho, decay * decay * ramped);
+    EXPECT_LT(next->violations.clearance_at_poses, 1e-3);
+  }
+}
+
+// admm.warm_escalation_rho_carry: an escalating warm plan starts its ramp at
+// that fraction of the rho the band's last escalated plan ended at, instead of
+// doubling from rho. Repeated plans of examples/narrow_gap.json from one
+// start: the third and the fourth escalate; the fourth's first escalated
+// iteration runs at 5000 with 0.5 (at 10 with 0, then 20, 40, ...), it needs
+// fewer iterations (26 against 34), and both hold the clearance.
+TEST(TebVs, WarmEscalationStartsAtTheLastEscalationsRho) {
+  int iterations[2] = {0, 0};
+  for (int carry : {0, 1}) {
+    Problem p = Load("examples/narrow_gap.json");
+    p.method = Method::kTebVs;
+    p.config.admm.warm_escalation_rho_carry = carry ? 0.5 : 0.0;
+    const AdmmOptions& o = p.config.admm;
+    Planner planner = MakePlanner();
+    std::vector<Result> escalated;
+    for (int call = 0; call < 4; ++call) {
+      StatusOr<Result> r = planner.Plan(p);
+      ASSERT_TRUE(r.ok());
+      if (r->stats.admm_escalated) escalated.push_back(*r);
+    }
+    ASSERT_EQ(escalated.size(), 2u);
+    const Result& second = escalated[1];
+    ASSERT_GT(static_cast<int>(second.admm_history.size()),
+              o.warm_max_iterations);
+    // The iterations before the escalation keep rho fixed at its initial
+    // value; the first escalated one runs at the carried or the initial rho.
+    EXPECT_EQ(second.admm_history[o.warm_max_iterations - 1].rho, o.rho);
+    const double first_escalated =
+        second.admm_history[o.warm_max_iterations].rho;
+    if (carry) {
+      EXPECT_EQ(first_escalated, 0.5 * escalated[0].admm_history.back().rho);
+    } else {
+      EXPECT_LE(first_escalated, 2 * o.rho);
+    }
+    EXPECT_LT(second.violations.clearance_at_poses, 1e-3);
+    iterations[carry] = static_cast<int>(second.admm_history.size());
+  }
+  EXPECT_LT(iterations[1], iterations[0] - 4);
+}
+
 // A perceived obstacle list is rebuilt and reordered every cycle: the carried
 // prices of static obstacles follow the obstacle, not its index. Two
 // planners plan `p`, step along the band as in closed loop and plan again,

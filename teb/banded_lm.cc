@@ -4,6 +4,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
+#include <iterator>
+#include <utility>
 
 #include "ceres/cost_function.h"
 #include "teb/dt_manifold.h"
@@ -18,9 +21,9 @@ namespace {
 // sum_k L(i,k) L(j,k) in increasing k), so the factor is bit for bit the
 // same, but the updates are independent instead of one chain of dependent
 // subtractions per entry.
-bool FactorBand(int n, int w, double* a, double* l) {
+bool FactorBand(int n, int w, double* a, double* l, int from = 0) {
   const int w1 = w + 1;
-  for (int j = 0; j < n; ++j) {
+  for (int j = from; j < n; ++j) {
     double* rj = a + static_cast<size_t>(j) * w1;
     const double s = rj[0];
     if (!(s > 0.0)) return false;
@@ -43,6 +46,99 @@ bool FactorBand(int n, int w, double* a, double* l) {
       for (int e = 0; e < t; ++e) ri[e] -= li * lt[e];
     }
   }
+  return true;
+}
+
+// Elementwise vectors of doubles (GCC / Clang vector extensions): each lane
+// is the IEEE operation a scalar loop does on it, so results are bit for bit
+// those of the scalar code; without AVX the compiler splits a V4 in two.
+using V2 = double __attribute__((vector_size(16)));
+using V4 = double __attribute__((vector_size(32)));
+template <class V>
+inline V Load(const double* p) {
+  V v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+template <class V>
+inline void Store(double* p, const V& v) {
+  std::memcpy(p, &v, sizeof v);
+}
+
+// A block layout known at compile time: M residuals, parameter blocks of
+// `size` unknowns starting at window column `rel`, no gaps and no overlap.
+struct Shape {
+  int m, span, num_blocks;
+  int rel[BandResidualBlock::kMaxBlocks];
+  int size[BandResidualBlock::kMaxBlocks];
+};
+// An acceleration block (pose i, i + 1, i + 2, dt i, dt i + 1), a velocity
+// block (pose i, i + 1, dt i) and an obstacle block (pose i) away from the
+// held start and goal poses.
+constexpr Shape kShapes[] = {
+    {4, 11, 5, {0, 4, 8, 3, 7}, {3, 3, 3, 1, 1}},
+    {4, 7, 3, {0, 4, 3, 0, 0}, {3, 3, 1, 0, 0}},
+    {2, 3, 1, {0, 0, 0, 0, 0}, {3, 0, 0, 0, 0}},
+};
+
+// x[e] -= s * y[e] for e < N.
+template <int N>
+inline void SubScaled(double* x, double s, const double* y) {
+  int e = 0;
+  for (; e + 2 <= N; e += 2)
+    Store(x + e, Load<V2>(x + e) - s * Load<V2>(y + e));
+  if constexpr (N % 2 == 1) x[e] -= s * y[e];
+}
+
+// x[e] /= d for e < N.
+template <int N>
+inline void DivideAll(double* x, double d) {
+  int e = 0;
+  for (; e + 2 <= N; e += 2) Store(x + e, Load<V2>(x + e) / d);
+  if constexpr (N % 2 == 1) x[e] /= d;
+}
+
+// Row j + T of the trailing triangle less L(j + T, j) times column j's
+// entries (FactorBand's update of one row).
+template <int W, int T>
+inline void UpdateRow(double* rj, const double* l) {
+  SubScaled<T>(rj + T * (W + 1), l[W - T], l + (W - T));
+}
+template <int W, int... T>
+inline void UpdateRows(double* rj, const double* l,
+                       std::integer_sequence<int, T...>) {
+  (UpdateRow<W, T + 1>(rj, l), ...);
+}
+
+// FactorBand for a half-bandwidth W known at compile time, on the columns
+// whose full W entries below the diagonal lie inside the matrix (the last W
+// go through FactorBand): the same operations in the same order, the
+// independent divisions and row updates side by side. The columns done are
+// returned through `done`.
+template <int W>
+bool FactorBandFixed(int n, double* a, int* done) {
+  constexpr int kW1 = W + 1;
+  double l[W];
+  int j = 0;
+  for (; j + W < n; ++j) {
+    double* rj = a + static_cast<size_t>(j) * kW1;
+    const double s = rj[0];
+    if (!(s > 0.0)) {
+      *done = j;
+      return false;
+    }
+    const double d = std::sqrt(s);
+    rj[0] = d;
+    // L(j + t, j) sits at rj[t * kW1 + t] = rj[t * (W + 2)]: gathered, divided
+    // side by side, put back.
+#pragma GCC unroll 16
+    for (int t = 1; t <= W; ++t) l[W - t] = rj[t * (W + 2)];
+    DivideAll<W>(l, d);
+#pragma GCC unroll 16
+    for (int t = 1; t <= W; ++t) rj[t * (W + 2)] = l[W - t];
+    UpdateRows<W>(rj, l, std::make_integer_sequence<int, W>());
+  }
+  *done = j;
   return true;
 }
 
@@ -78,7 +174,12 @@ bool SolveBandedCholesky(int n, int w, double* band, double* b) {
     large.resize(w);
     l = large.data();
   }
-  if (!FactorBand(n, w, band, l)) return false;
+  int from = 0;
+  if (w == 10) {
+    // The band's half-bandwidth (an acceleration block spans 11 unknowns).
+    if (!FactorBandFixed<10>(n, band, &from)) return false;
+  }
+  if (!FactorBand(n, w, band, l, from)) return false;
   SolveFactored(n, w, band, b);
   return true;
 }
@@ -153,7 +254,21 @@ void BandedLevenbergMarquardt::MakeWindows() {
     }
     for (int c = 0; c < w.span; ++c) w.gaps = w.gaps || !seen[c];
     max_span = std::max(max_span, w.span);
+    for (int sh = 0; sh < static_cast<int>(std::size(kShapes)); ++sh) {
+      const Shape& S = kShapes[sh];
+      bool match = !w.overlap && !w.gaps && S.m == blk.cost->num_residuals() &&
+                   S.span == w.span && S.num_blocks == blk.num_blocks;
+      for (int k = 0; match && k < blk.num_blocks; ++k) {
+        match = blk.offset[k] >= 0 && blk.offset[k] - w.lo == S.rel[k] &&
+                blk.size[k] == S.size[k];
+      }
+      if (match) {
+        w.shape = sh;
+        break;
+      }
+    }
   }
+  window_stride_ = max_span;
   window_jac_.assign(static_cast<size_t>(max_span) * max_residuals_, 0.0);
 }
 
@@ -210,6 +325,60 @@ void AccumulateWindow(const double* jt, const double* r, const char* used,
   }
 }
 
+// AccumulateWindow without gaps, on the Jacobian by reversed window column
+// (rv[i * stride + span - 1 - c] = dr_i / dx_{lo + c}): row lo + c of the band
+// holds columns lo + c - k at h[.. + k] for k = c .. 0, so the entries of a
+// row and the Jacobian columns they pair with both run forward in memory and
+// two of a row's sums are formed side by side. Each sum starts at 0 and adds
+// the products in increasing i, as AccumulateWindow's do: bit for bit the
+// same band.
+// kSpan > 0: span is kSpan (the loops unrolled for the common blocks).
+template <int M, int kSpan = 0>
+void AccumulateReversed(const double* rv, int stride, const double* r,
+                        int span_arg, int lo, int w1, double* h, double* g) {
+  const int span = kSpan > 0 ? kSpan : span_arg;
+#pragma GCC unroll 12
+  for (int c = 0; c < span; ++c) {
+    const int cr = span - 1 - c;  // column c in the reversed layout
+    double jc[M];
+    for (int i = 0; i < M; ++i) jc[i] = rv[i * stride + cr];
+    double gr = 0.0;
+    for (int i = 0; i < M; ++i) gr += jc[i] * r[i];
+    g[lo + c] += gr;
+    // row[k], k = 0 .. c, is column lo + c - k: reversed index cr + k.
+    double* row = h + static_cast<size_t>(lo + c) * w1;
+    int k = 0;
+    for (; k + 2 <= c + 1; k += 2) {
+      V2 sum = {0.0, 0.0};
+      for (int i = 0; i < M; ++i)
+        sum += jc[i] * Load<V2>(rv + i * stride + cr + k);
+      Store(row + k, Load<V2>(row + k) + sum);
+    }
+    if (k <= c) {
+      double sum = 0.0;
+      for (int i = 0; i < M; ++i) sum += jc[i] * rv[i * stride + cr + k];
+      row[k] += sum;
+    }
+  }
+}
+
+// The block's Jacobian by reversed window column (as AccumulateReversed
+// reads it), its copy unrolled for shape kShapes[S].
+template <int S>
+void ReverseFixed(double* const* jac, double* rv, int stride) {
+  constexpr Shape kS = kShapes[S];
+#pragma GCC unroll 8
+  for (int k = 0; k < kS.num_blocks; ++k) {
+    const int size = kS.size[k];
+    const int first = kS.span - 1 - kS.rel[k];
+#pragma GCC unroll 8
+    for (int i = 0; i < kS.m; ++i)
+#pragma GCC unroll 4
+      for (int a = 0; a < size; ++a)
+        rv[i * stride + first - a] = jac[k][i * size + a];
+  }
+}
+
 template <int M>
 void AccumulateWindow(bool gaps, const double* jt, const double* r,
                       const char* used, int span, int lo, int w1, double* h,
@@ -259,6 +428,52 @@ void BandedLevenbergMarquardt::Accumulate(size_t b, double* const* jac) {
     AccumulateGeneral(blk, jac);
     return;
   }
+  const int w1 = bandwidth_ + 1;
+  const double* r = residuals_.data();
+  if (w.shape >= 0) {
+    double* rv = window_jac_.data();
+    const int stride = window_stride_;
+    double* h = h_.data();
+    double* g = g_.data();
+    switch (w.shape) {
+      case 0:
+        ReverseFixed<0>(jac, rv, stride);
+        return AccumulateReversed<4, 11>(rv, stride, r, 11, w.lo, w1, h, g);
+      case 1:
+        ReverseFixed<1>(jac, rv, stride);
+        return AccumulateReversed<4, 7>(rv, stride, r, 7, w.lo, w1, h, g);
+      default:
+        ReverseFixed<2>(jac, rv, stride);
+        return AccumulateReversed<2, 3>(rv, stride, r, 3, w.lo, w1, h, g);
+    }
+  }
+  if (!w.gaps) {
+    // By reversed window column, rows of window_stride_.
+    double* rv = window_jac_.data();
+    const int stride = window_stride_;
+    for (int k = 0; k < blk.num_blocks; ++k) {
+      if (blk.offset[k] < 0) continue;
+      const int size = blk.size[k];
+      const int first = w.span - 1 - (blk.offset[k] - w.lo);  // its column 0
+      for (int i = 0; i < m; ++i)
+        for (int a = 0; a < size; ++a)
+          rv[i * stride + first - a] = jac[k][i * size + a];
+    }
+    switch (m) {
+      case 1:
+        return AccumulateReversed<1>(rv, stride, r, w.span, w.lo, w1, h_.data(),
+                                     g_.data());
+      case 2:
+        return AccumulateReversed<2>(rv, stride, r, w.span, w.lo, w1, h_.data(),
+                                     g_.data());
+      case 3:
+        return AccumulateReversed<3>(rv, stride, r, w.span, w.lo, w1, h_.data(),
+                                     g_.data());
+      default:
+        return AccumulateReversed<4>(rv, stride, r, w.span, w.lo, w1, h_.data(),
+                                     g_.data());
+    }
+  }
   // The Jacobian by window column: jt[c * m + i].
   double* jt = window_jac_.data();
   if (w.gaps) std::fill(jt, jt + static_cast<size_t>(w.span) * m, 0.0);
@@ -270,8 +485,6 @@ void BandedLevenbergMarquardt::Accumulate(size_t b, double* const* jac) {
       for (int a = 0; a < size; ++a) dst[a * m + i] = jac[k][i * size + a];
   }
   const char* used = window_used_.data() + w.used;
-  const int w1 = bandwidth_ + 1;
-  const double* r = residuals_.data();
   switch (m) {
     case 1:
       return AccumulateWindow<1>(w.gaps, jt, r, used, w.span, w.lo, w1,

@@ -110,6 +110,9 @@ class BandedLevenbergMarquardt {
     int used = 0;  // offset into window_used_
     bool gaps = false;
     bool overlap = false;  // two blocks on one unknown: the general path
+    // The band's common block layouts (teb/banded_lm.cc, kShapes): an
+    // acceleration, velocity or obstacle block inside the band; -1: none.
+    int shape = -1;
   };
   // The steps of Solve (teb/banded_lm.cc).
   struct StepModel;
@@ -148,9 +151,12 @@ class BandedLevenbergMarquardt {
       h_;  // lower band of J^T J: h_[i * (w + 1) + (i - j)], j in [i - w, i]
   std::vector<double> g_;  // J^T r
   std::vector<double> residuals_, jacobian_storage_;
-  std::vector<Window> windows_;     // one per block
-  std::vector<char> window_used_;   // the windows' used[] flags
-  std::vector<double> window_jac_;  // a block's Jacobian by window column
+  std::vector<Window> windows_;    // one per block
+  std::vector<char> window_used_;  // the windows' used[] flags
+  // A block's Jacobian by window column, or (no gaps) by reversed window
+  // column in rows of window_stride_ (teb/banded_lm.cc).
+  std::vector<double> window_jac_;
+  int window_stride_ = 0;
   LmState state_;
 };
 

@@ -523,6 +523,15 @@ bool BandedLevenbergMarquardt::Linearize(double* cost) {
   return std::isfinite(*cost);
 }
 
+bool BandedLevenbergMarquardt::LinearizeAt(std::vector<double>* band,
+                                           std::vector<double>* gradient) {
+  double cost = 0.0;
+  const bool ok = Linearize(&cost);
+  *band = h_;
+  *gradient = g_;
+  return ok;
+}
+
 // The Gauss-Newton model along a step: g^T d, d^T H d, |d|^2 and |x|^2.
 struct BandedLevenbergMarquardt::StepModel {
   double gd = 0.0, dhd = 0.0, step_norm = 0.0, x_norm = 0.0;

@@ -85,6 +85,9 @@ class BandedLevenbergMarquardt {
   int bandwidth() const { return bandwidth_; }
   // Cost 1/2 |r|^2 at the current values.
   double Cost();
+  // J^T J (lower band: band[i * (bandwidth() + 1) + (i - j)], j <= i) and
+  // J^T r at the current values, as an iteration forms them (tests).
+  bool LinearizeAt(std::vector<double>* band, std::vector<double>* gradient);
 
  private:
   bool Linearize(double* cost);  // fills h_ (band), g_, cost

@@ -181,6 +181,124 @@ TEST(BandedLevenbergMarquardt, AccumulatesGapsRepeatedBlocksAndWideBlocks) {
   EXPECT_NEAR(lm.Cost(), 0.5 * (a * expected - b).squaredNorm(), 1e-12);
 }
 
+// Nonlinear residuals on the band's block layouts: an acceleration block
+// (3 poses, 2 intervals), a velocity block (2 poses, 1 interval), an obstacle
+// block (1 pose).
+struct AccelerationLike {
+  template <typename T>
+  bool operator()(const T* p0, const T* p1, const T* p2, const T* d0,
+                  const T* d1, T* r) const {
+    for (int i = 0; i < 4; ++i) {
+      r[i] = sin(T(0.3 + i) * p0[i % 3] + p1[(i + 1) % 3]) * d0[0] +
+             cos(p2[(i + 2) % 3] - T(0.7 * i) * p1[i % 3]) * d1[0] +
+             T(0.1) * p0[(i + 1) % 3] * p2[i % 3];
+    }
+    return true;
+  }
+};
+struct VelocityLike {
+  template <typename T>
+  bool operator()(const T* p0, const T* p1, const T* d0, T* r) const {
+    for (int i = 0; i < 4; ++i)
+      r[i] = (p1[i % 3] - p0[(i + 2) % 3]) / d0[0] + sin(p0[i % 3] * T(i + 1));
+    return true;
+  }
+};
+struct ObstacleLike {
+  template <typename T>
+  bool operator()(const T* p, T* r) const {
+    r[0] = sin(p[0]) * p[1] + cos(p[2]);
+    r[1] = p[0] * p[0] - T(0.5) * p[1] * p[2];
+    return true;
+  }
+};
+
+// The accumulation of acceleration, velocity and obstacle blocks (kernels
+// for their layouts) gives the band and gradient of the plain definition:
+// per block, each entry's sum over the residuals (i increasing, from 0) added
+// to the entry, blocks in order. Bit for bit.
+TEST(BandedLevenbergMarquardt, LayoutKernelsAccumulateTheDefinitionBitForBit) {
+  // Poses 0 .. 5 (0 and 5 held), intervals 0 .. 4: dt k at 4k, pose i at
+  // 4i - 3 .. 4i - 1, 17 unknowns.
+  const int n = 17;
+  std::vector<double> x(n), held(6);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(0.2, 1.0);
+  for (double& v : x) v = u(rng);
+  for (double& v : held) v = u(rng);
+  ceres::AutoDiffCostFunction<AccelerationLike, 4, 3, 3, 3, 1, 1> acc(
+      new AccelerationLike);
+  ceres::AutoDiffCostFunction<VelocityLike, 4, 3, 3, 1> vel(new VelocityLike);
+  ceres::AutoDiffCostFunction<ObstacleLike, 2, 3> obs(new ObstacleLike);
+  auto pose = [&](int i) { return 4 * i - 3; };
+  auto dt = [&](int k) { return 4 * k; };
+  // offset -1: a held pose (values from `held`).
+  auto block = [&](const ceres::CostFunction* cost, std::vector<int> offsets) {
+    BandResidualBlock b;
+    b.cost = cost;
+    b.num_blocks = static_cast<int>(offsets.size());
+    for (int k = 0; k < b.num_blocks; ++k) {
+      b.offset[k] = offsets[k];
+      b.values[k] =
+          offsets[k] < 0 ? held.data() + 3 * (k % 2) : x.data() + offsets[k];
+      b.size[k] = cost->parameter_block_sizes()[k];
+    }
+    return b;
+  };
+  std::vector<BandResidualBlock> blocks = {
+      block(&acc, {-1, pose(1), pose(2), dt(0), dt(1)}),  // at the start
+      block(&acc, {pose(1), pose(2), pose(3), dt(1), dt(2)}),
+      block(&acc, {pose(2), pose(3), pose(4), dt(2), dt(3)}),
+      block(&vel, {pose(2), pose(3), dt(2)}),
+      block(&vel, {pose(4), -1, dt(4)}),  // at the goal
+      block(&obs, {pose(3)}),
+      block(&obs, {pose(3)}),
+      block(&vel, {pose(3), pose(4), dt(3)}),
+  };
+  BandedLevenbergMarquardt lm(blocks, n, std::vector<bool>(n, false), nullptr);
+  ASSERT_EQ(lm.bandwidth(), 10);
+  std::vector<double> band, grad;
+  ASSERT_TRUE(lm.LinearizeAt(&band, &grad));
+  // The definition, dense.
+  const int w1 = lm.bandwidth() + 1;
+  std::vector<double> h(n * n, 0.0), g(n, 0.0);
+  for (const BandResidualBlock& b : blocks) {
+    const int m = b.cost->num_residuals();
+    std::vector<double> r(m);
+    std::vector<std::vector<double>> jac(b.num_blocks);
+    std::vector<double*> rows(b.num_blocks);
+    for (int k = 0; k < b.num_blocks; ++k) {
+      jac[k].resize(m * b.size[k]);
+      rows[k] = jac[k].data();
+    }
+    ASSERT_TRUE(b.cost->Evaluate(b.values.data(), r.data(), rows.data()));
+    // Unknown -> (block, column) of the block's Jacobian.
+    std::vector<std::pair<int, int>> cols;
+    for (int k = 0; k < b.num_blocks; ++k)
+      for (int a = 0; b.offset[k] >= 0 && a < b.size[k]; ++a)
+        cols.emplace_back(k, a);
+    for (auto [kp, ap] : cols) {
+      const int row = b.offset[kp] + ap;
+      double gr = 0.0;
+      for (int i = 0; i < m; ++i) gr += jac[kp][i * b.size[kp] + ap] * r[i];
+      g[row] += gr;
+      for (auto [kq, aq] : cols) {
+        const int col = b.offset[kq] + aq;
+        if (col > row) continue;
+        double s = 0.0;
+        for (int i = 0; i < m; ++i)
+          s += jac[kp][i * b.size[kp] + ap] * jac[kq][i * b.size[kq] + aq];
+        h[row * n + col] += s;
+      }
+    }
+  }
+  for (int i = 0; i < n; ++i) {
+    EXPECT_EQ(grad[i], g[i]) << i;
+    for (int j = std::max(0, i - 10); j <= i; ++j)
+      EXPECT_EQ(band[i * w1 + (i - j)], h[i * n + j]) << i << " " << j;
+  }
+}
+
 Problem PaperCase() {
   StatusOr<Problem> p = LoadProblemFile(std::string(TEBVS_SOURCE_DIR) +
                                         "/examples/paper_case.json");

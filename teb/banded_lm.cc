@@ -2,6 +2,7 @@
 #include "teb/banded_lm.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -66,20 +67,39 @@ inline void Store(double* p, const V& v) {
 }
 
 // A block layout known at compile time: M residuals, parameter blocks of
-// `size` unknowns starting at window column `rel`, no gaps and no overlap.
+// `size` unknowns starting at window column `rel`, no overlap.
 struct Shape {
   int m, span, num_blocks;
   int rel[BandResidualBlock::kMaxBlocks];
   int size[BandResidualBlock::kMaxBlocks];
 };
 // An acceleration block (pose i, i + 1, i + 2, dt i, dt i + 1), a velocity
-// block (pose i, i + 1, dt i) and an obstacle block (pose i) away from the
-// held start and goal poses.
+// block (pose i, i + 1, dt i), an obstacle block (pose i) and a kinematics or
+// forward-drive block (pose i, i + 1: dt i is a gap) away from the held start
+// and goal poses.
 constexpr Shape kShapes[] = {
     {4, 11, 5, {0, 4, 8, 3, 7}, {3, 3, 3, 1, 1}},
     {4, 7, 3, {0, 4, 3, 0, 0}, {3, 3, 1, 0, 0}},
     {2, 3, 1, {0, 0, 0, 0, 0}, {3, 0, 0, 0, 0}},
+    {1, 7, 2, {0, 4, 0, 0, 0}, {3, 3, 0, 0, 0}},
 };
+
+// Window column c of shape S: its parameter block (-1: a gap) and the
+// column within it.
+struct ShapeColumn {
+  int block = -1, a = 0;
+};
+template <int S>
+constexpr std::array<ShapeColumn, 16> ShapeColumns() {
+  std::array<ShapeColumn, 16> out{};
+  for (int k = 0; k < kShapes[S].num_blocks; ++k) {
+    for (int a = 0; a < kShapes[S].size[k]; ++a) {
+      out[kShapes[S].rel[k] + a].block = k;
+      out[kShapes[S].rel[k] + a].a = a;
+    }
+  }
+  return out;
+}
 
 // x[e] -= s * y[e] for e < N.
 template <int N>
@@ -163,6 +183,41 @@ void SolveFactored(int n, int w, const double* a, double* x) {
   }
 }
 
+// SolveFactored for a half-bandwidth W known at compile time: the rows with
+// W entries beyond them unrolled, the same operations in the same order.
+template <int W>
+void SolveFactoredFixed(int n, const double* a, double* x) {
+  constexpr int kW1 = W + 1;
+  const int full = std::max(0, n - W);  // rows i with i + W <= n - 1
+  int i = 0;
+  for (; i < full; ++i) {
+    x[i] = x[i] / a[static_cast<size_t>(i) * kW1];
+    const double xi = x[i];
+    const double* col = a + static_cast<size_t>(i) * kW1;
+#pragma GCC unroll 16
+    for (int t = 1; t <= W; ++t) x[i + t] -= col[t * (W + 2)] * xi;
+  }
+  for (; i < n; ++i) {
+    x[i] = x[i] / a[static_cast<size_t>(i) * kW1];
+    const double xi = x[i];
+    for (int t = 1; i + t < n; ++t)
+      x[i + t] -= a[static_cast<size_t>(i + t) * kW1 + t] * xi;
+  }
+  for (i = n - 1; i >= full; --i) {
+    double s = x[i];
+    for (int k = i + 1; k < n; ++k)
+      s -= a[static_cast<size_t>(k) * kW1 + (k - i)] * x[k];
+    x[i] = s / a[static_cast<size_t>(i) * kW1];
+  }
+  for (; i >= 0; --i) {
+    const double* col = a + static_cast<size_t>(i) * kW1;
+    double s = x[i];
+#pragma GCC unroll 16
+    for (int t = 1; t <= W; ++t) s -= col[t * (W + 2)] * x[i + t];
+    x[i] = s / col[0];
+  }
+}
+
 }  // namespace
 
 bool SolveBandedCholesky(int n, int w, double* band, double* b) {
@@ -180,7 +235,11 @@ bool SolveBandedCholesky(int n, int w, double* band, double* b) {
     if (!FactorBandFixed<10>(n, band, &from)) return false;
   }
   if (!FactorBand(n, w, band, l, from)) return false;
-  SolveFactored(n, w, band, b);
+  if (w == 10) {
+    SolveFactoredFixed<10>(n, band, b);
+  } else {
+    SolveFactored(n, w, band, b);
+  }
   return true;
 }
 
@@ -256,7 +315,7 @@ void BandedLevenbergMarquardt::MakeWindows() {
     max_span = std::max(max_span, w.span);
     for (int sh = 0; sh < static_cast<int>(std::size(kShapes)); ++sh) {
       const Shape& S = kShapes[sh];
-      bool match = !w.overlap && !w.gaps && S.m == blk.cost->num_residuals() &&
+      bool match = !w.overlap && S.m == blk.cost->num_residuals() &&
                    S.span == w.span && S.num_blocks == blk.num_blocks;
       for (int k = 0; match && k < blk.num_blocks; ++k) {
         match = blk.offset[k] >= 0 && blk.offset[k] - w.lo == S.rel[k] &&
@@ -379,6 +438,35 @@ void ReverseFixed(double* const* jac, double* rv, int stride) {
   }
 }
 
+// AccumulateWindow for shape kShapes[S] (with gaps), reading the block's
+// Jacobian in place: the same sums in the same order.
+template <int S>
+void AccumulateShape(double* const* jac, const double* r, int lo, int w1,
+                     double* h, double* g) {
+  constexpr Shape kS = kShapes[S];
+  constexpr int M = kS.m;
+  constexpr std::array<ShapeColumn, 16> kCols = ShapeColumns<S>();
+#pragma GCC unroll 16
+  for (int c = 0; c < kS.span; ++c) {
+    if (kCols[c].block < 0) continue;
+    const double* jc = jac[kCols[c].block] + kCols[c].a;
+    const int sc = kS.size[kCols[c].block];
+    double gr = 0.0;
+    for (int i = 0; i < M; ++i) gr += jc[i * sc] * r[i];
+    g[lo + c] += gr;
+    double* row = h + static_cast<size_t>(lo + c) * w1 + c;  // row[-e]
+#pragma GCC unroll 16
+    for (int e = 0; e <= c; ++e) {
+      if (kCols[e].block < 0) continue;
+      const double* je = jac[kCols[e].block] + kCols[e].a;
+      const int se = kS.size[kCols[e].block];
+      double sum = 0.0;
+      for (int i = 0; i < M; ++i) sum += jc[i * sc] * je[i * se];
+      row[-e] += sum;
+    }
+  }
+}
+
 template <int M>
 void AccumulateWindow(bool gaps, const double* jt, const double* r,
                       const char* used, int span, int lo, int w1, double* h,
@@ -442,9 +530,11 @@ void BandedLevenbergMarquardt::Accumulate(size_t b, double* const* jac) {
       case 1:
         ReverseFixed<1>(jac, rv, stride);
         return AccumulateReversed<4, 7>(rv, stride, r, 7, w.lo, w1, h, g);
-      default:
+      case 2:
         ReverseFixed<2>(jac, rv, stride);
         return AccumulateReversed<2, 3>(rv, stride, r, 3, w.lo, w1, h, g);
+      default:
+        return AccumulateShape<3>(jac, r, w.lo, w1, h, g);
     }
   }
   if (!w.gaps) {
@@ -637,10 +727,23 @@ BandedLevenbergMarquardt::StepModel BandedLevenbergMarquardt::ModelStep(
   const int w1 = bandwidth_ + 1;
   const std::vector<double>& step = s.step;
   StepModel m;
+  // The band's w = 10: rows with 10 entries on both sides unrolled.
+  constexpr int kW = 10;
+  const bool fixed = bandwidth_ == kW;
   for (int i = 0; i < n_; ++i) {
     m.gd += g_[i] * step[i];
     m.step_norm += step[i] * step[i];
     m.x_norm += s.x[i] * s.x[i];
+    if (fixed && i >= kW && i + kW < n_) {
+      const double* hi = h_.data() + static_cast<size_t>(i) * (kW + 1);
+      double hd = hi[0] * step[i];
+#pragma GCC unroll 16
+      for (int j = i - kW; j < i; ++j) hd += hi[i - j] * step[j];
+#pragma GCC unroll 16
+      for (int t = 1; t <= kW; ++t) hd += hi[t * (kW + 2)] * step[i + t];
+      m.dhd += step[i] * hd;
+      continue;
+    }
     double hd = h_[i * w1] * step[i];
     for (int j = std::max(0, i - bandwidth_); j < i; ++j)
       hd += h_[i * w1 + (i - j)] * step[j];

@@ -182,8 +182,8 @@ TEST(BandedLevenbergMarquardt, AccumulatesGapsRepeatedBlocksAndWideBlocks) {
 }
 
 // Nonlinear residuals on the band's block layouts: an acceleration block
-// (3 poses, 2 intervals), a velocity block (2 poses, 1 interval), an obstacle
-// block (1 pose).
+// (3 poses, 2 intervals), a velocity block (2 poses, 1 interval), a
+// kinematics block (2 poses), an obstacle block (1 pose).
 struct AccelerationLike {
   template <typename T>
   bool operator()(const T* p0, const T* p1, const T* p2, const T* d0,
@@ -204,6 +204,13 @@ struct VelocityLike {
     return true;
   }
 };
+struct KinematicsLike {  // on two poses: the interval between is a gap
+  template <typename T>
+  bool operator()(const T* p0, const T* p1, T* r) const {
+    r[0] = (p0[0] - p1[1]) * cos(p0[2]) + sin(p1[2]) * p1[0];
+    return true;
+  }
+};
 struct ObstacleLike {
   template <typename T>
   bool operator()(const T* p, T* r) const {
@@ -213,10 +220,10 @@ struct ObstacleLike {
   }
 };
 
-// The accumulation of acceleration, velocity and obstacle blocks (kernels
-// for their layouts) gives the band and gradient of the plain definition:
-// per block, each entry's sum over the residuals (i increasing, from 0) added
-// to the entry, blocks in order. Bit for bit.
+// The accumulation of acceleration, velocity, obstacle and kinematics blocks
+// (kernels for their layouts) gives the band and gradient of the plain
+// definition: per block, each entry's sum over the residuals (i increasing,
+// from 0) added to the entry, blocks in order. Bit for bit.
 TEST(BandedLevenbergMarquardt, LayoutKernelsAccumulateTheDefinitionBitForBit) {
   // Poses 0 .. 5 (0 and 5 held), intervals 0 .. 4: dt k at 4k, pose i at
   // 4i - 3 .. 4i - 1, 17 unknowns.
@@ -230,6 +237,7 @@ TEST(BandedLevenbergMarquardt, LayoutKernelsAccumulateTheDefinitionBitForBit) {
       new AccelerationLike);
   ceres::AutoDiffCostFunction<VelocityLike, 4, 3, 3, 1> vel(new VelocityLike);
   ceres::AutoDiffCostFunction<ObstacleLike, 2, 3> obs(new ObstacleLike);
+  ceres::AutoDiffCostFunction<KinematicsLike, 1, 3, 3> kin(new KinematicsLike);
   auto pose = [&](int i) { return 4 * i - 3; };
   auto dt = [&](int k) { return 4 * k; };
   // offset -1: a held pose (values from `held`).
@@ -254,6 +262,9 @@ TEST(BandedLevenbergMarquardt, LayoutKernelsAccumulateTheDefinitionBitForBit) {
       block(&obs, {pose(3)}),
       block(&obs, {pose(3)}),
       block(&vel, {pose(3), pose(4), dt(3)}),
+      block(&kin, {pose(1), pose(2)}),
+      block(&kin, {pose(2), pose(3)}),
+      block(&kin, {-1, pose(1)}),  // at the start
   };
   BandedLevenbergMarquardt lm(blocks, n, std::vector<bool>(n, false), nullptr);
   ASSERT_EQ(lm.bandwidth(), 10);

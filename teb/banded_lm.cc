@@ -289,6 +289,8 @@ void BandedLevenbergMarquardt::MakeWindows() {
   windows_.resize(blocks_.size());
   std::vector<int> seen;
   int max_span = 0;
+  // The windows first: their total span sizes window_used_ once.
+  size_t total = 0;
   for (size_t b = 0; b < blocks_.size(); ++b) {
     const BandResidualBlock& blk = blocks_[b];
     Window& w = windows_[b];
@@ -300,9 +302,16 @@ void BandedLevenbergMarquardt::MakeWindows() {
     }
     w.lo = hi >= lo ? lo : 0;
     w.span = hi >= lo ? hi - lo + 1 : 0;
-    w.used = static_cast<int>(window_used_.size());
-    window_used_.resize(window_used_.size() + w.span, 0);
-    seen.assign(w.span, 0);
+    w.used = static_cast<int>(total);
+    total += w.span;
+    max_span = std::max(max_span, w.span);
+  }
+  window_used_.assign(total, 0);
+  seen.resize(max_span);
+  for (size_t b = 0; b < blocks_.size(); ++b) {
+    const BandResidualBlock& blk = blocks_[b];
+    Window& w = windows_[b];
+    std::fill(seen.begin(), seen.begin() + w.span, 0);
     for (int k = 0; k < blk.num_blocks; ++k) {
       if (blk.offset[k] < 0) continue;
       for (int a = 0; a < blk.size[k]; ++a) {
@@ -312,11 +321,12 @@ void BandedLevenbergMarquardt::MakeWindows() {
       }
     }
     for (int c = 0; c < w.span; ++c) w.gaps = w.gaps || !seen[c];
-    max_span = std::max(max_span, w.span);
+    if (w.overlap) continue;
+    const int m = blk.cost->num_residuals();
     for (int sh = 0; sh < static_cast<int>(std::size(kShapes)); ++sh) {
       const Shape& S = kShapes[sh];
-      bool match = !w.overlap && S.m == blk.cost->num_residuals() &&
-                   S.span == w.span && S.num_blocks == blk.num_blocks;
+      bool match =
+          S.m == m && S.span == w.span && S.num_blocks == blk.num_blocks;
       for (int k = 0; match && k < blk.num_blocks; ++k) {
         match = blk.offset[k] >= 0 && blk.offset[k] - w.lo == S.rel[k] &&
                 blk.size[k] == S.size[k];

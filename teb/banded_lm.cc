@@ -477,6 +477,66 @@ void AccumulateShape(double* const* jac, const double* r, int lo, int w1,
   }
 }
 
+// Whether residual i of a shape-S block has a zero Jacobian row.
+template <int S>
+bool ZeroRow(double* const* jac, int i) {
+  constexpr Shape kS = kShapes[S];
+  bool zero = true;
+#pragma GCC unroll 8
+  for (int k = 0; k < kS.num_blocks; ++k)
+#pragma GCC unroll 4
+    for (int a = 0; a < kS.size[k]; ++a)
+      zero = zero && jac[k][i * kS.size[k] + a] == 0.0;
+  return zero;
+}
+
+// A shape-S block (no gaps) through AccumulateReversed on its active
+// residuals only: a residual that is 0 with a zero Jacobian row (a penalty
+// whose constraint holds) adds a product of zeros, +-0, to every sum of the
+// block, and a sum starts at +0, so it is +0 with or without them; the band
+// and gradient entries it is added to are never -0 (they start at +0 and
+// gain such sums), so adding +0 leaves them as they are. Leaving those
+// residuals out (and the block, when none is left) is exact.
+template <int S>
+void AccumulateActive(double* const* jac, double* rv, int stride,
+                      const double* r, int lo, int w1, double* h, double* g) {
+  constexpr Shape kS = kShapes[S];
+  int active[kS.m];
+  double ra[kS.m];
+  int na = 0;
+  for (int i = 0; i < kS.m; ++i) {
+    if (r[i] == 0.0 && ZeroRow<S>(jac, i)) continue;
+    active[na] = i;
+    ra[na++] = r[i];
+  }
+  if (na == 0) return;
+    // The active rows' Jacobian by reversed window column, rows 0 .. na - 1.
+#pragma GCC unroll 8
+  for (int k = 0; k < kS.num_blocks; ++k) {
+    const int size = kS.size[k];
+    const int first = kS.span - 1 - kS.rel[k];
+    for (int q = 0; q < na; ++q) {
+      const double* src = jac[k] + active[q] * size;
+#pragma GCC unroll 4
+      for (int a = 0; a < size; ++a) rv[q * stride + first - a] = src[a];
+    }
+  }
+  switch (na) {
+    case 1:
+      return AccumulateReversed<1, kS.span>(rv, stride, ra, kS.span, lo, w1, h,
+                                            g);
+    case 2:
+      return AccumulateReversed<2, kS.span>(rv, stride, ra, kS.span, lo, w1, h,
+                                            g);
+    case 3:
+      return AccumulateReversed<3, kS.span>(rv, stride, ra, kS.span, lo, w1, h,
+                                            g);
+    default:
+      return AccumulateReversed<4, kS.span>(rv, stride, ra, kS.span, lo, w1, h,
+                                            g);
+  }
+}
+
 template <int M>
 void AccumulateWindow(bool gaps, const double* jt, const double* r,
                       const char* used, int span, int lo, int w1, double* h,
@@ -535,15 +595,13 @@ void BandedLevenbergMarquardt::Accumulate(size_t b, double* const* jac) {
     double* g = g_.data();
     switch (w.shape) {
       case 0:
-        ReverseFixed<0>(jac, rv, stride);
-        return AccumulateReversed<4, 11>(rv, stride, r, 11, w.lo, w1, h, g);
+        return AccumulateActive<0>(jac, rv, stride, r, w.lo, w1, h, g);
       case 1:
-        ReverseFixed<1>(jac, rv, stride);
-        return AccumulateReversed<4, 7>(rv, stride, r, 7, w.lo, w1, h, g);
+        return AccumulateActive<1>(jac, rv, stride, r, w.lo, w1, h, g);
       case 2:
-        ReverseFixed<2>(jac, rv, stride);
-        return AccumulateReversed<2, 3>(rv, stride, r, 3, w.lo, w1, h, g);
+        return AccumulateActive<2>(jac, rv, stride, r, w.lo, w1, h, g);
       default:
+        if (r[0] == 0.0 && ZeroRow<3>(jac, 0)) return;  // see AccumulateActive
         return AccumulateShape<3>(jac, r, w.lo, w1, h, g);
     }
   }

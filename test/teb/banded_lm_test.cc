@@ -204,6 +204,28 @@ struct VelocityLike {
     return true;
   }
 };
+// A penalty-like acceleration block: residuals 1 and 3 inactive (0, zero
+// Jacobian rows), residual 2 zero at `at` with a nonzero Jacobian row (active
+// at its boundary), residual 0 nonzero.
+struct PartlyInactive {
+  double at = 0.0;
+  template <typename T>
+  bool operator()(const T* p0, const T* p1, const T* p2, const T* d0,
+                  const T* d1, T* r) const {
+    r[0] = p0[1] * d0[0] - p2[2] * d1[0] + p1[0];
+    r[1] = T(0.0);
+    r[2] = p0[0] - T(at);
+    r[3] = T(0.0);
+    return true;
+  }
+};
+struct AllInactive {  // velocity layout, every residual inactive
+  template <typename T>
+  bool operator()(const T*, const T*, const T*, T* r) const {
+    for (int i = 0; i < 4; ++i) r[i] = T(0.0);
+    return true;
+  }
+};
 struct KinematicsLike {  // on two poses: the interval between is a gap
   template <typename T>
   bool operator()(const T* p0, const T* p1, T* r) const {
@@ -238,6 +260,9 @@ TEST(BandedLevenbergMarquardt, LayoutKernelsAccumulateTheDefinitionBitForBit) {
   ceres::AutoDiffCostFunction<VelocityLike, 4, 3, 3, 1> vel(new VelocityLike);
   ceres::AutoDiffCostFunction<ObstacleLike, 2, 3> obs(new ObstacleLike);
   ceres::AutoDiffCostFunction<KinematicsLike, 1, 3, 3> kin(new KinematicsLike);
+  ceres::AutoDiffCostFunction<PartlyInactive, 4, 3, 3, 3, 1, 1> partly(
+      new PartlyInactive{x[4 * 2 - 3]});  // residual 2 is 0 at pose 2's x
+  ceres::AutoDiffCostFunction<AllInactive, 4, 3, 3, 1> none(new AllInactive);
   auto pose = [&](int i) { return 4 * i - 3; };
   auto dt = [&](int k) { return 4 * k; };
   // offset -1: a held pose (values from `held`).
@@ -265,6 +290,8 @@ TEST(BandedLevenbergMarquardt, LayoutKernelsAccumulateTheDefinitionBitForBit) {
       block(&kin, {pose(1), pose(2)}),
       block(&kin, {pose(2), pose(3)}),
       block(&kin, {-1, pose(1)}),  // at the start
+      block(&partly, {pose(2), pose(3), pose(4), dt(2), dt(3)}),
+      block(&none, {pose(1), pose(2), dt(1)}),
   };
   BandedLevenbergMarquardt lm(blocks, n, std::vector<bool>(n, false), nullptr);
   ASSERT_EQ(lm.bandwidth(), 10);

@@ -25,6 +25,7 @@
 #include <array>
 #include <cmath>
 #include <type_traits>
+#include <utility>
 
 #include "ceres/autodiff_cost_function.h"
 #include "costs/penalty_spec.h"
@@ -53,6 +54,30 @@ class PenaltyForm {
       : constraint_(constraint), spec_(spec) {
     for (int i = 0; i < kNum; ++i)
       sqrt_2w_[i] = std::sqrt(2.0 * spec.weight[i]);
+  }
+
+  // Whether, at the parameter values `p` (kBlocks parameter blocks), every
+  // residual is the penalty's inactive 0: no split component is active and
+  // each component is an inequality with g_i + eps_i not above 0. The
+  // autodiff evaluation then yields residuals T(0.0), whose value and
+  // derivatives are +0 (PenaltyCost skips it). g is the same on doubles as
+  // the value part of the Jets (the same operations on the same values).
+  template <size_t... I>
+  bool Inactive(double const* const* p, std::index_sequence<I...>) const {
+    if constexpr (Constraint::kIsEquality) {
+      return false;
+    } else {
+      const bool split_active = spec_.active == nullptr || *spec_.active;
+      for (int i = 0; i < kNum; ++i) {
+        if (spec_.split[i] && split_active) return false;
+      }
+      double g[kNum];
+      if (!constraint_(p[I]..., g)) return false;
+      for (int i = 0; i < kNum; ++i) {
+        if (g[i] + spec_.epsilon[i] > 0.0) return false;
+      }
+      return true;
+    }
   }
 
   template <typename T>
@@ -150,14 +175,46 @@ class ValueForm {
   const Constraint constraint_;
 };
 
+// The autodiff cost function of a constraint in the penalty form, which
+// skips the autodiff evaluation when every residual is inactive
+// (PenaltyForm::Inactive): residuals and Jacobian are then +0, as the Jets
+// would give them, after one evaluation of g on doubles instead of on Jets
+// (docs/design.md, "Speed (issue 17)").
+template <class Constraint, int... Blocks>
+class PenaltyCost final
+    : public ceres::SizedCostFunction<Constraint::kNumConstraints, Blocks...> {
+ public:
+  static constexpr int kNum = Constraint::kNumConstraints;
+  PenaltyCost(const Constraint& c, const PenaltySpec<kNum>& spec)
+      : form_(c, spec), autodiff_(&form_, ceres::DO_NOT_TAKE_OWNERSHIP) {}
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override {
+    if (jacobians != nullptr &&
+        form_.Inactive(parameters,
+                       std::make_index_sequence<sizeof...(Blocks)>())) {
+      for (int i = 0; i < kNum; ++i) residuals[i] = 0.0;
+      constexpr int kSizes[] = {Blocks...};
+      for (size_t k = 0; k < sizeof...(Blocks); ++k) {
+        if (jacobians[k] == nullptr) continue;
+        for (int j = 0; j < kNum * kSizes[k]; ++j) jacobians[k][j] = 0.0;
+      }
+      return true;
+    }
+    return autodiff_.Evaluate(parameters, residuals, jacobians);
+  }
+
+ private:
+  PenaltyForm<Constraint> form_;  // before autodiff_, which points to it
+  ceres::AutoDiffCostFunction<PenaltyForm<Constraint>, kNum, Blocks...>
+      autodiff_;
+};
+
 // Autodiff cost function of a constraint in the penalty form; Blocks are the
 // parameter block sizes in the order the functor takes them.
 template <class Constraint, int... Blocks>
 ceres::CostFunction* MakePenaltyCost(
     const Constraint& c, const PenaltySpec<Constraint::kNumConstraints>& spec) {
-  return new ceres::AutoDiffCostFunction<
-      PenaltyForm<Constraint>, Constraint::kNumConstraints, Blocks...>(
-      new PenaltyForm<Constraint>(c, spec));
+  return new PenaltyCost<Constraint, Blocks...>(c, spec);
 }
 
 template <class Constraint, int... Blocks>

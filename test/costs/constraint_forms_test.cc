@@ -6,6 +6,7 @@
 
 #include <random>
 
+#include "costs/acceleration.h"
 #include "costs/velocity.h"
 
 namespace tebvs {
@@ -55,6 +56,97 @@ TEST(PenaltyForm, ScaleMultipliesTheWeightAtEvaluationTime) {
   scale = 4.0;
   ASSERT_TRUE(form(a, b, &dt, r));
   EXPECT_NEAR(r[0], 2.0 * r1, 1e-12);
+}
+
+// PenaltyCost (the cost function MakePenaltyCost returns) gives the residuals
+// and Jacobians of the plain autodiff cost function bit for bit, whether it
+// skips the autodiff evaluation (every component inactive) or not, also with a
+// split component (never skipped while the split is active).
+template <class C, int... Blocks>
+void ExpectPenaltyCostIsAutodiff(const C& c, const PenaltySpec<4>& spec,
+                                 int* skipped, int* evaluated) {
+  std::unique_ptr<ceres::CostFunction> cost(
+      MakePenaltyCost<C, Blocks...>(c, spec));
+  ceres::AutoDiffCostFunction<PenaltyForm<C>, 4, Blocks...> plain(
+      new PenaltyForm<C>(c, spec));
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> u(-0.3, 0.3);
+  constexpr int kSizes[] = {Blocks...};
+  constexpr int kN = sizeof...(Blocks);
+  for (int trial = 0; trial < 400; ++trial) {
+    // Poses along x with small perturbations and intervals near 1 s: most
+    // trials inside the limits (skipped), some outside.
+    std::vector<std::vector<double>> values(kN);
+    std::vector<const double*> params(kN);
+    double along = 0.0;
+    for (int k = 0; k < kN; ++k) {
+      values[k].resize(kSizes[k]);
+      if (kSizes[k] == 3) {
+        along += 0.3 + u(rng);
+        values[k] = {along, 0.2 * u(rng), u(rng)};
+      } else {
+        values[k] = {1.0 + u(rng)};
+      }
+      params[k] = values[k].data();
+    }
+    double r[4], r_plain[4];
+    std::vector<std::vector<double>> jac(kN), jac_plain(kN);
+    std::vector<double*> rows(kN), rows_plain(kN);
+    for (int k = 0; k < kN; ++k) {
+      jac[k].assign(4 * kSizes[k], -1.0);
+      jac_plain[k].assign(4 * kSizes[k], -2.0);
+      rows[k] = jac[k].data();
+      rows_plain[k] = jac_plain[k].data();
+    }
+    ASSERT_TRUE(cost->Evaluate(params.data(), r, rows.data()));
+    ASSERT_TRUE(plain.Evaluate(params.data(), r_plain, rows_plain.data()));
+    bool all_zero = true;
+    for (int i = 0; i < 4; ++i) {
+      EXPECT_EQ(std::signbit(r[i]), std::signbit(r_plain[i]));
+      EXPECT_EQ(r[i], r_plain[i]);
+      all_zero = all_zero && r[i] == 0.0;
+    }
+    for (int k = 0; k < kN; ++k) {
+      for (size_t j = 0; j < jac[k].size(); ++j) {
+        EXPECT_EQ(jac[k][j], jac_plain[k][j]) << trial << " " << k << " " << j;
+        EXPECT_EQ(std::signbit(jac[k][j]), std::signbit(jac_plain[k][j]));
+      }
+    }
+    ++*(all_zero ? skipped : evaluated);
+  }
+}
+
+TEST(PenaltyCost, EqualsThePlainAutodiffCostToTheBit) {
+  const VelocityConstraint vel{0.4, 0.2, 0.3};
+  const AccelerationConstraint acc{0.5, 0.5};
+  const PenaltySpec<4> spec =
+      MakeSpec<4>({1.0, 1.0, 2.0, 2.0}, {0.05, 0.05, 0.05, 0.05});
+  int skipped = 0, evaluated = 0;
+  ExpectPenaltyCostIsAutodiff<VelocityConstraint, 3, 3, 1>(vel, spec, &skipped,
+                                                           &evaluated);
+  ExpectPenaltyCostIsAutodiff<AccelerationConstraint, 3, 3, 3, 1, 1>(
+      acc, spec, &skipped, &evaluated);
+  EXPECT_GT(skipped, 50);    // inactive blocks were seen ...
+  EXPECT_GT(evaluated, 50);  // ... and active ones
+  // A split component (TEB-VS's split velocity): evaluated, also when g is
+  // inside its limit; its penalty siblings as before.
+  PenaltySpec<4> split = spec;
+  double multiplier[4] = {0.1, 0.0, 0.0, 0.0}, rho = 10.0, slack[4] = {};
+  bool active = true;
+  split.split = {true, false, false, false};
+  split.multiplier = multiplier;
+  split.rho = &rho;
+  split.slack = slack;
+  split.active = &active;
+  int split_skipped = 0, split_evaluated = 0;
+  ExpectPenaltyCostIsAutodiff<VelocityConstraint, 3, 3, 1>(
+      vel, split, &split_skipped, &split_evaluated);
+  EXPECT_EQ(split_skipped, 0);
+  active = false;  // the classic phase: the penalty form again
+  split_skipped = split_evaluated = 0;
+  ExpectPenaltyCostIsAutodiff<VelocityConstraint, 3, 3, 1>(
+      vel, split, &split_skipped, &split_evaluated);
+  EXPECT_GT(split_skipped, 0);
 }
 
 }  // namespace

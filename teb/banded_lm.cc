@@ -136,7 +136,7 @@ inline void UpdateRows(double* rj, const double* l,
 // independent divisions and row updates side by side. The columns done are
 // returned through `done`.
 template <int W>
-bool FactorBandFixed(int n, double* a, int* done) {
+bool FactorBandFixed(int n, double* a, double* x, int* done) {
   constexpr int kW1 = W + 1;
   double l[W];
   int j = 0;
@@ -157,6 +157,12 @@ bool FactorBandFixed(int n, double* a, int* done) {
 #pragma GCC unroll 16
     for (int t = 1; t <= W; ++t) rj[t * (W + 2)] = l[W - t];
     UpdateRows<W>(rj, l, std::make_integer_sequence<int, W>());
+    // Column j of the forward substitution L y = b (SolveFactored's first
+    // loop, the same operations), while the next column is factored.
+    const double xj = x[j] / d;
+    x[j] = xj;
+#pragma GCC unroll 16
+    for (int t = 1; t <= W; ++t) x[j + t] -= l[W - t] * xj;
   }
   *done = j;
   return true;
@@ -183,20 +189,15 @@ void SolveFactored(int n, int w, const double* a, double* x) {
   }
 }
 
-// SolveFactored for a half-bandwidth W known at compile time: the rows with
-// W entries beyond them unrolled, the same operations in the same order.
+// SolveFactored for a half-bandwidth W known at compile time after
+// FactorBandFixed, which did the forward substitution's first `full` = n - W
+// columns: its last columns, then the back substitution with the rows with W
+// entries beyond them unrolled; the same operations in the same order.
 template <int W>
 void SolveFactoredFixed(int n, const double* a, double* x) {
   constexpr int kW1 = W + 1;
   const int full = std::max(0, n - W);  // rows i with i + W <= n - 1
-  int i = 0;
-  for (; i < full; ++i) {
-    x[i] = x[i] / a[static_cast<size_t>(i) * kW1];
-    const double xi = x[i];
-    const double* col = a + static_cast<size_t>(i) * kW1;
-#pragma GCC unroll 16
-    for (int t = 1; t <= W; ++t) x[i + t] -= col[t * (W + 2)] * xi;
-  }
+  int i = full;
   for (; i < n; ++i) {
     x[i] = x[i] / a[static_cast<size_t>(i) * kW1];
     const double xi = x[i];
@@ -232,7 +233,7 @@ bool SolveBandedCholesky(int n, int w, double* band, double* b) {
   int from = 0;
   if (w == 10) {
     // The band's half-bandwidth (an acceleration block spans 11 unknowns).
-    if (!FactorBandFixed<10>(n, band, &from)) return false;
+    if (!FactorBandFixed<10>(n, band, b, &from)) return false;
   }
   if (!FactorBand(n, w, band, l, from)) return false;
   if (w == 10) {

@@ -165,7 +165,8 @@ class BandedLevenbergMarquardt {
 
 // Cholesky of a symmetric positive definite band matrix (lower band as above,
 // half-bandwidth w) and solve of A x = b in place. Returns false if A is not
-// positive definite. Allocates nothing for w <= 64. Hand-written: faster than
+// positive definite (b is then left part-solved). Allocates nothing for w <=
+// 64. Hand-written: faster than
 // LAPACK's dpbtrf/dpbtrs at the band's w = 10 (docs/design.md, "Speed").
 bool SolveBandedCholesky(int n, int w, double* band, double* b);
 bool SolveBandedCholesky(int n, int w, std::vector<double>* band,

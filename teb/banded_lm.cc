@@ -50,11 +50,11 @@ bool FactorBand(int n, int w, double* a, double* l, int from = 0) {
   return true;
 }
 
-// Elementwise vectors of doubles (GCC / Clang vector extensions): each lane
-// is the IEEE operation a scalar loop does on it, so results are bit for bit
-// those of the scalar code; without AVX the compiler splits a V4 in two.
+// Two doubles side by side (GCC / Clang vector extensions; SSE2 on x86-64):
+// each lane is the IEEE operation a scalar loop does on it, so results are bit
+// for bit those of the scalar code. (Four-wide vectors without AVX were split
+// into slower code with spills.)
 using V2 = double __attribute__((vector_size(16)));
-using V4 = double __attribute__((vector_size(32)));
 template <class V>
 inline V Load(const double* p) {
   V v;

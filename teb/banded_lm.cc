@@ -432,23 +432,6 @@ void AccumulateReversed(const double* rv, int stride, const double* r,
   }
 }
 
-// The block's Jacobian by reversed window column (as AccumulateReversed
-// reads it), its copy unrolled for shape kShapes[S].
-template <int S>
-void ReverseFixed(double* const* jac, double* rv, int stride) {
-  constexpr Shape kS = kShapes[S];
-#pragma GCC unroll 8
-  for (int k = 0; k < kS.num_blocks; ++k) {
-    const int size = kS.size[k];
-    const int first = kS.span - 1 - kS.rel[k];
-#pragma GCC unroll 8
-    for (int i = 0; i < kS.m; ++i)
-#pragma GCC unroll 4
-      for (int a = 0; a < size; ++a)
-        rv[i * stride + first - a] = jac[k][i * size + a];
-  }
-}
-
 // AccumulateWindow for shape kShapes[S] (with gaps), reading the block's
 // Jacobian in place: the same sums in the same order.
 template <int S>
@@ -511,9 +494,10 @@ void AccumulateActive(double* const* jac, double* rv, int stride,
     ra[na++] = r[i];
   }
   if (na == 0) return;
-    // The active rows' Jacobian by reversed window column, rows 0 .. na - 1.
 #pragma GCC unroll 8
   for (int k = 0; k < kS.num_blocks; ++k) {
+    // The active rows' Jacobian by reversed window column (as
+    // AccumulateReversed reads it), rows 0 .. na - 1.
     const int size = kS.size[k];
     const int first = kS.span - 1 - kS.rel[k];
     for (int q = 0; q < na; ++q) {

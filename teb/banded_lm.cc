@@ -2,8 +2,12 @@
 #include "teb/banded_lm.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
+#include <cstring>
+#include <iterator>
+#include <utility>
 
 #include "ceres/cost_function.h"
 #include "teb/dt_manifold.h"
@@ -18,9 +22,9 @@ namespace {
 // sum_k L(i,k) L(j,k) in increasing k), so the factor is bit for bit the
 // same, but the updates are independent instead of one chain of dependent
 // subtractions per entry.
-bool FactorBand(int n, int w, double* a, double* l) {
+bool FactorBand(int n, int w, double* a, double* l, int from = 0) {
   const int w1 = w + 1;
-  for (int j = 0; j < n; ++j) {
+  for (int j = from; j < n; ++j) {
     double* rj = a + static_cast<size_t>(j) * w1;
     const double s = rj[0];
     if (!(s > 0.0)) return false;
@@ -46,6 +50,124 @@ bool FactorBand(int n, int w, double* a, double* l) {
   return true;
 }
 
+// Two doubles side by side (GCC / Clang vector extensions; SSE2 on x86-64):
+// each lane is the IEEE operation a scalar loop does on it, so results are bit
+// for bit those of the scalar code. (Four-wide vectors without AVX were split
+// into slower code with spills.)
+using V2 = double __attribute__((vector_size(16)));
+template <class V>
+inline V Load(const double* p) {
+  V v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+template <class V>
+inline void Store(double* p, const V& v) {
+  std::memcpy(p, &v, sizeof v);
+}
+
+// A block layout known at compile time: M residuals, parameter blocks of
+// `size` unknowns starting at window column `rel`, no overlap.
+struct Shape {
+  int m, span, num_blocks;
+  int rel[BandResidualBlock::kMaxBlocks];
+  int size[BandResidualBlock::kMaxBlocks];
+};
+// An acceleration block (pose i, i + 1, i + 2, dt i, dt i + 1), a velocity
+// block (pose i, i + 1, dt i), an obstacle block (pose i) and a kinematics or
+// forward-drive block (pose i, i + 1: dt i is a gap) away from the held start
+// and goal poses.
+constexpr Shape kShapes[] = {
+    {4, 11, 5, {0, 4, 8, 3, 7}, {3, 3, 3, 1, 1}},
+    {4, 7, 3, {0, 4, 3, 0, 0}, {3, 3, 1, 0, 0}},
+    {2, 3, 1, {0, 0, 0, 0, 0}, {3, 0, 0, 0, 0}},
+    {1, 7, 2, {0, 4, 0, 0, 0}, {3, 3, 0, 0, 0}},
+};
+
+// Window column c of shape S: its parameter block (-1: a gap) and the
+// column within it.
+struct ShapeColumn {
+  int block = -1, a = 0;
+};
+template <int S>
+constexpr std::array<ShapeColumn, 16> ShapeColumns() {
+  std::array<ShapeColumn, 16> out{};
+  for (int k = 0; k < kShapes[S].num_blocks; ++k) {
+    for (int a = 0; a < kShapes[S].size[k]; ++a) {
+      out[kShapes[S].rel[k] + a].block = k;
+      out[kShapes[S].rel[k] + a].a = a;
+    }
+  }
+  return out;
+}
+
+// x[e] -= s * y[e] for e < N.
+template <int N>
+inline void SubScaled(double* x, double s, const double* y) {
+  int e = 0;
+  for (; e + 2 <= N; e += 2)
+    Store(x + e, Load<V2>(x + e) - s * Load<V2>(y + e));
+  if constexpr (N % 2 == 1) x[e] -= s * y[e];
+}
+
+// x[e] /= d for e < N.
+template <int N>
+inline void DivideAll(double* x, double d) {
+  int e = 0;
+  for (; e + 2 <= N; e += 2) Store(x + e, Load<V2>(x + e) / d);
+  if constexpr (N % 2 == 1) x[e] /= d;
+}
+
+// Row j + T of the trailing triangle less L(j + T, j) times column j's
+// entries (FactorBand's update of one row).
+template <int W, int T>
+inline void UpdateRow(double* rj, const double* l) {
+  SubScaled<T>(rj + T * (W + 1), l[W - T], l + (W - T));
+}
+template <int W, int... T>
+inline void UpdateRows(double* rj, const double* l,
+                       std::integer_sequence<int, T...>) {
+  (UpdateRow<W, T + 1>(rj, l), ...);
+}
+
+// FactorBand for a half-bandwidth W known at compile time, on the columns
+// whose full W entries below the diagonal lie inside the matrix (the last W
+// go through FactorBand): the same operations in the same order, the
+// independent divisions and row updates side by side. The columns done are
+// returned through `done`.
+template <int W>
+bool FactorBandFixed(int n, double* a, double* x, int* done) {
+  constexpr int kW1 = W + 1;
+  double l[W];
+  int j = 0;
+  for (; j + W < n; ++j) {
+    double* rj = a + static_cast<size_t>(j) * kW1;
+    const double s = rj[0];
+    if (!(s > 0.0)) {
+      *done = j;
+      return false;
+    }
+    const double d = std::sqrt(s);
+    rj[0] = d;
+    // L(j + t, j) sits at rj[t * kW1 + t] = rj[t * (W + 2)]: gathered, divided
+    // side by side, put back.
+#pragma GCC unroll 16
+    for (int t = 1; t <= W; ++t) l[W - t] = rj[t * (W + 2)];
+    DivideAll<W>(l, d);
+#pragma GCC unroll 16
+    for (int t = 1; t <= W; ++t) rj[t * (W + 2)] = l[W - t];
+    UpdateRows<W>(rj, l, std::make_integer_sequence<int, W>());
+    // Column j of the forward substitution L y = b (SolveFactored's first
+    // loop, the same operations), while the next column is factored.
+    const double xj = x[j] / d;
+    x[j] = xj;
+#pragma GCC unroll 16
+    for (int t = 1; t <= W; ++t) x[j + t] -= l[W - t] * xj;
+  }
+  *done = j;
+  return true;
+}
+
 // L y = b by columns (each y_i taken off the next w entries as soon as it is
 // final: the same subtractions in the same order as row by row), then L^T x =
 // y by rows.
@@ -67,6 +189,36 @@ void SolveFactored(int n, int w, const double* a, double* x) {
   }
 }
 
+// SolveFactored for a half-bandwidth W known at compile time after
+// FactorBandFixed, which did the forward substitution's first `full` = n - W
+// columns: its last columns, then the back substitution with the rows with W
+// entries beyond them unrolled; the same operations in the same order.
+template <int W>
+void SolveFactoredFixed(int n, const double* a, double* x) {
+  constexpr int kW1 = W + 1;
+  const int full = std::max(0, n - W);  // rows i with i + W <= n - 1
+  int i = full;
+  for (; i < n; ++i) {
+    x[i] = x[i] / a[static_cast<size_t>(i) * kW1];
+    const double xi = x[i];
+    for (int t = 1; i + t < n; ++t)
+      x[i + t] -= a[static_cast<size_t>(i + t) * kW1 + t] * xi;
+  }
+  for (i = n - 1; i >= full; --i) {
+    double s = x[i];
+    for (int k = i + 1; k < n; ++k)
+      s -= a[static_cast<size_t>(k) * kW1 + (k - i)] * x[k];
+    x[i] = s / a[static_cast<size_t>(i) * kW1];
+  }
+  for (; i >= 0; --i) {
+    const double* col = a + static_cast<size_t>(i) * kW1;
+    double s = x[i];
+#pragma GCC unroll 16
+    for (int t = 1; t <= W; ++t) s -= col[t * (W + 2)] * x[i + t];
+    x[i] = s / col[0];
+  }
+}
+
 }  // namespace
 
 bool SolveBandedCholesky(int n, int w, double* band, double* b) {
@@ -78,8 +230,17 @@ bool SolveBandedCholesky(int n, int w, double* band, double* b) {
     large.resize(w);
     l = large.data();
   }
-  if (!FactorBand(n, w, band, l)) return false;
-  SolveFactored(n, w, band, b);
+  int from = 0;
+  if (w == 10) {
+    // The band's half-bandwidth (an acceleration block spans 11 unknowns).
+    if (!FactorBandFixed<10>(n, band, b, &from)) return false;
+  }
+  if (!FactorBand(n, w, band, l, from)) return false;
+  if (w == 10) {
+    SolveFactoredFixed<10>(n, band, b);
+  } else {
+    SolveFactored(n, w, band, b);
+  }
   return true;
 }
 
@@ -129,6 +290,8 @@ void BandedLevenbergMarquardt::MakeWindows() {
   windows_.resize(blocks_.size());
   std::vector<int> seen;
   int max_span = 0;
+  // The windows first: their total span sizes window_used_ once.
+  size_t total = 0;
   for (size_t b = 0; b < blocks_.size(); ++b) {
     const BandResidualBlock& blk = blocks_[b];
     Window& w = windows_[b];
@@ -140,9 +303,16 @@ void BandedLevenbergMarquardt::MakeWindows() {
     }
     w.lo = hi >= lo ? lo : 0;
     w.span = hi >= lo ? hi - lo + 1 : 0;
-    w.used = static_cast<int>(window_used_.size());
-    window_used_.resize(window_used_.size() + w.span, 0);
-    seen.assign(w.span, 0);
+    w.used = static_cast<int>(total);
+    total += w.span;
+    max_span = std::max(max_span, w.span);
+  }
+  window_used_.assign(total, 0);
+  seen.resize(max_span);
+  for (size_t b = 0; b < blocks_.size(); ++b) {
+    const BandResidualBlock& blk = blocks_[b];
+    Window& w = windows_[b];
+    std::fill(seen.begin(), seen.begin() + w.span, 0);
     for (int k = 0; k < blk.num_blocks; ++k) {
       if (blk.offset[k] < 0) continue;
       for (int a = 0; a < blk.size[k]; ++a) {
@@ -152,8 +322,23 @@ void BandedLevenbergMarquardt::MakeWindows() {
       }
     }
     for (int c = 0; c < w.span; ++c) w.gaps = w.gaps || !seen[c];
-    max_span = std::max(max_span, w.span);
+    if (w.overlap) continue;
+    const int m = blk.cost->num_residuals();
+    for (int sh = 0; sh < static_cast<int>(std::size(kShapes)); ++sh) {
+      const Shape& S = kShapes[sh];
+      bool match =
+          S.m == m && S.span == w.span && S.num_blocks == blk.num_blocks;
+      for (int k = 0; match && k < blk.num_blocks; ++k) {
+        match = blk.offset[k] >= 0 && blk.offset[k] - w.lo == S.rel[k] &&
+                blk.size[k] == S.size[k];
+      }
+      if (match) {
+        w.shape = sh;
+        break;
+      }
+    }
   }
+  window_stride_ = max_span;
   window_jac_.assign(static_cast<size_t>(max_span) * max_residuals_, 0.0);
 }
 
@@ -210,6 +395,133 @@ void AccumulateWindow(const double* jt, const double* r, const char* used,
   }
 }
 
+// AccumulateWindow without gaps, on the Jacobian by reversed window column
+// (rv[i * stride + span - 1 - c] = dr_i / dx_{lo + c}): row lo + c of the band
+// holds columns lo + c - k at h[.. + k] for k = c .. 0, so the entries of a
+// row and the Jacobian columns they pair with both run forward in memory and
+// two of a row's sums are formed side by side. Each sum starts at 0 and adds
+// the products in increasing i, as AccumulateWindow's do: bit for bit the
+// same band.
+// kSpan > 0: span is kSpan (the loops unrolled for the common blocks).
+template <int M, int kSpan = 0>
+void AccumulateReversed(const double* rv, int stride, const double* r,
+                        int span_arg, int lo, int w1, double* h, double* g) {
+  const int span = kSpan > 0 ? kSpan : span_arg;
+#pragma GCC unroll 12
+  for (int c = 0; c < span; ++c) {
+    const int cr = span - 1 - c;  // column c in the reversed layout
+    double jc[M];
+    for (int i = 0; i < M; ++i) jc[i] = rv[i * stride + cr];
+    double gr = 0.0;
+    for (int i = 0; i < M; ++i) gr += jc[i] * r[i];
+    g[lo + c] += gr;
+    // row[k], k = 0 .. c, is column lo + c - k: reversed index cr + k.
+    double* row = h + static_cast<size_t>(lo + c) * w1;
+    int k = 0;
+    for (; k + 2 <= c + 1; k += 2) {
+      V2 sum = {0.0, 0.0};
+      for (int i = 0; i < M; ++i)
+        sum += jc[i] * Load<V2>(rv + i * stride + cr + k);
+      Store(row + k, Load<V2>(row + k) + sum);
+    }
+    if (k <= c) {
+      double sum = 0.0;
+      for (int i = 0; i < M; ++i) sum += jc[i] * rv[i * stride + cr + k];
+      row[k] += sum;
+    }
+  }
+}
+
+// AccumulateWindow for shape kShapes[S] (with gaps), reading the block's
+// Jacobian in place: the same sums in the same order.
+template <int S>
+void AccumulateShape(double* const* jac, const double* r, int lo, int w1,
+                     double* h, double* g) {
+  constexpr Shape kS = kShapes[S];
+  constexpr int M = kS.m;
+  constexpr std::array<ShapeColumn, 16> kCols = ShapeColumns<S>();
+#pragma GCC unroll 16
+  for (int c = 0; c < kS.span; ++c) {
+    if (kCols[c].block < 0) continue;
+    const double* jc = jac[kCols[c].block] + kCols[c].a;
+    const int sc = kS.size[kCols[c].block];
+    double gr = 0.0;
+    for (int i = 0; i < M; ++i) gr += jc[i * sc] * r[i];
+    g[lo + c] += gr;
+    double* row = h + static_cast<size_t>(lo + c) * w1 + c;  // row[-e]
+#pragma GCC unroll 16
+    for (int e = 0; e <= c; ++e) {
+      if (kCols[e].block < 0) continue;
+      const double* je = jac[kCols[e].block] + kCols[e].a;
+      const int se = kS.size[kCols[e].block];
+      double sum = 0.0;
+      for (int i = 0; i < M; ++i) sum += jc[i * sc] * je[i * se];
+      row[-e] += sum;
+    }
+  }
+}
+
+// Whether residual i of a shape-S block has a zero Jacobian row.
+template <int S>
+bool ZeroRow(double* const* jac, int i) {
+  constexpr Shape kS = kShapes[S];
+  bool zero = true;
+#pragma GCC unroll 8
+  for (int k = 0; k < kS.num_blocks; ++k)
+#pragma GCC unroll 4
+    for (int a = 0; a < kS.size[k]; ++a)
+      zero = zero && jac[k][i * kS.size[k] + a] == 0.0;
+  return zero;
+}
+
+// A shape-S block (no gaps) through AccumulateReversed on its active
+// residuals only: a residual that is 0 with a zero Jacobian row (a penalty
+// whose constraint holds) adds a product of zeros, +-0, to every sum of the
+// block, and a sum starts at +0, so it is +0 with or without them; the band
+// and gradient entries it is added to are never -0 (they start at +0 and
+// gain such sums), so adding +0 leaves them as they are. Leaving those
+// residuals out (and the block, when none is left) is exact.
+template <int S>
+void AccumulateActive(double* const* jac, double* rv, int stride,
+                      const double* r, int lo, int w1, double* h, double* g) {
+  constexpr Shape kS = kShapes[S];
+  int active[kS.m];
+  double ra[kS.m];
+  int na = 0;
+  for (int i = 0; i < kS.m; ++i) {
+    if (r[i] == 0.0 && ZeroRow<S>(jac, i)) continue;
+    active[na] = i;
+    ra[na++] = r[i];
+  }
+  if (na == 0) return;
+#pragma GCC unroll 8
+  for (int k = 0; k < kS.num_blocks; ++k) {
+    // The active rows' Jacobian by reversed window column (as
+    // AccumulateReversed reads it), rows 0 .. na - 1.
+    const int size = kS.size[k];
+    const int first = kS.span - 1 - kS.rel[k];
+    for (int q = 0; q < na; ++q) {
+      const double* src = jac[k] + active[q] * size;
+#pragma GCC unroll 4
+      for (int a = 0; a < size; ++a) rv[q * stride + first - a] = src[a];
+    }
+  }
+  switch (na) {
+    case 1:
+      return AccumulateReversed<1, kS.span>(rv, stride, ra, kS.span, lo, w1, h,
+                                            g);
+    case 2:
+      return AccumulateReversed<2, kS.span>(rv, stride, ra, kS.span, lo, w1, h,
+                                            g);
+    case 3:
+      return AccumulateReversed<3, kS.span>(rv, stride, ra, kS.span, lo, w1, h,
+                                            g);
+    default:
+      return AccumulateReversed<4, kS.span>(rv, stride, ra, kS.span, lo, w1, h,
+                                            g);
+  }
+}
+
 template <int M>
 void AccumulateWindow(bool gaps, const double* jt, const double* r,
                       const char* used, int span, int lo, int w1, double* h,
@@ -259,6 +571,52 @@ void BandedLevenbergMarquardt::Accumulate(size_t b, double* const* jac) {
     AccumulateGeneral(blk, jac);
     return;
   }
+  const int w1 = bandwidth_ + 1;
+  const double* r = residuals_.data();
+  if (w.shape >= 0) {
+    double* rv = window_jac_.data();
+    const int stride = window_stride_;
+    double* h = h_.data();
+    double* g = g_.data();
+    switch (w.shape) {
+      case 0:
+        return AccumulateActive<0>(jac, rv, stride, r, w.lo, w1, h, g);
+      case 1:
+        return AccumulateActive<1>(jac, rv, stride, r, w.lo, w1, h, g);
+      case 2:
+        return AccumulateActive<2>(jac, rv, stride, r, w.lo, w1, h, g);
+      default:
+        if (r[0] == 0.0 && ZeroRow<3>(jac, 0)) return;  // see AccumulateActive
+        return AccumulateShape<3>(jac, r, w.lo, w1, h, g);
+    }
+  }
+  if (!w.gaps) {
+    // By reversed window column, rows of window_stride_.
+    double* rv = window_jac_.data();
+    const int stride = window_stride_;
+    for (int k = 0; k < blk.num_blocks; ++k) {
+      if (blk.offset[k] < 0) continue;
+      const int size = blk.size[k];
+      const int first = w.span - 1 - (blk.offset[k] - w.lo);  // its column 0
+      for (int i = 0; i < m; ++i)
+        for (int a = 0; a < size; ++a)
+          rv[i * stride + first - a] = jac[k][i * size + a];
+    }
+    switch (m) {
+      case 1:
+        return AccumulateReversed<1>(rv, stride, r, w.span, w.lo, w1, h_.data(),
+                                     g_.data());
+      case 2:
+        return AccumulateReversed<2>(rv, stride, r, w.span, w.lo, w1, h_.data(),
+                                     g_.data());
+      case 3:
+        return AccumulateReversed<3>(rv, stride, r, w.span, w.lo, w1, h_.data(),
+                                     g_.data());
+      default:
+        return AccumulateReversed<4>(rv, stride, r, w.span, w.lo, w1, h_.data(),
+                                     g_.data());
+    }
+  }
   // The Jacobian by window column: jt[c * m + i].
   double* jt = window_jac_.data();
   if (w.gaps) std::fill(jt, jt + static_cast<size_t>(w.span) * m, 0.0);
@@ -270,8 +628,6 @@ void BandedLevenbergMarquardt::Accumulate(size_t b, double* const* jac) {
       for (int a = 0; a < size; ++a) dst[a * m + i] = jac[k][i * size + a];
   }
   const char* used = window_used_.data() + w.used;
-  const int w1 = bandwidth_ + 1;
-  const double* r = residuals_.data();
   switch (m) {
     case 1:
       return AccumulateWindow<1>(w.gaps, jt, r, used, w.span, w.lo, w1,
@@ -308,6 +664,15 @@ bool BandedLevenbergMarquardt::Linearize(double* cost) {
   }
   *cost = 0.5 * c;
   return std::isfinite(*cost);
+}
+
+bool BandedLevenbergMarquardt::LinearizeAt(std::vector<double>* band,
+                                           std::vector<double>* gradient) {
+  double cost = 0.0;
+  const bool ok = Linearize(&cost);
+  *band = h_;
+  *gradient = g_;
+  return ok;
 }
 
 // The Gauss-Newton model along a step: g^T d, d^T H d, |d|^2 and |x|^2.
@@ -415,10 +780,23 @@ BandedLevenbergMarquardt::StepModel BandedLevenbergMarquardt::ModelStep(
   const int w1 = bandwidth_ + 1;
   const std::vector<double>& step = s.step;
   StepModel m;
+  // The band's w = 10: rows with 10 entries on both sides unrolled.
+  constexpr int kW = 10;
+  const bool fixed = bandwidth_ == kW;
   for (int i = 0; i < n_; ++i) {
     m.gd += g_[i] * step[i];
     m.step_norm += step[i] * step[i];
     m.x_norm += s.x[i] * s.x[i];
+    if (fixed && i >= kW && i + kW < n_) {
+      const double* hi = h_.data() + static_cast<size_t>(i) * (kW + 1);
+      double hd = hi[0] * step[i];
+#pragma GCC unroll 16
+      for (int j = i - kW; j < i; ++j) hd += hi[i - j] * step[j];
+#pragma GCC unroll 16
+      for (int t = 1; t <= kW; ++t) hd += hi[t * (kW + 2)] * step[i + t];
+      m.dhd += step[i] * hd;
+      continue;
+    }
     double hd = h_[i * w1] * step[i];
     for (int j = std::max(0, i - bandwidth_); j < i; ++j)
       hd += h_[i * w1 + (i - j)] * step[j];

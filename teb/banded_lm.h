@@ -85,6 +85,9 @@ class BandedLevenbergMarquardt {
   int bandwidth() const { return bandwidth_; }
   // Cost 1/2 |r|^2 at the current values.
   double Cost();
+  // J^T J (lower band: band[i * (bandwidth() + 1) + (i - j)], j <= i) and
+  // J^T r at the current values, as an iteration forms them (tests).
+  bool LinearizeAt(std::vector<double>* band, std::vector<double>* gradient);
 
  private:
   bool Linearize(double* cost);  // fills h_ (band), g_, cost
@@ -110,6 +113,9 @@ class BandedLevenbergMarquardt {
     int used = 0;  // offset into window_used_
     bool gaps = false;
     bool overlap = false;  // two blocks on one unknown: the general path
+    // The band's common block layouts (teb/banded_lm.cc, kShapes): an
+    // acceleration, velocity or obstacle block inside the band; -1: none.
+    int shape = -1;
   };
   // The steps of Solve (teb/banded_lm.cc).
   struct StepModel;
@@ -148,15 +154,19 @@ class BandedLevenbergMarquardt {
       h_;  // lower band of J^T J: h_[i * (w + 1) + (i - j)], j in [i - w, i]
   std::vector<double> g_;  // J^T r
   std::vector<double> residuals_, jacobian_storage_;
-  std::vector<Window> windows_;     // one per block
-  std::vector<char> window_used_;   // the windows' used[] flags
-  std::vector<double> window_jac_;  // a block's Jacobian by window column
+  std::vector<Window> windows_;    // one per block
+  std::vector<char> window_used_;  // the windows' used[] flags
+  // A block's Jacobian by window column, or (no gaps) by reversed window
+  // column in rows of window_stride_ (teb/banded_lm.cc).
+  std::vector<double> window_jac_;
+  int window_stride_ = 0;
   LmState state_;
 };
 
 // Cholesky of a symmetric positive definite band matrix (lower band as above,
 // half-bandwidth w) and solve of A x = b in place. Returns false if A is not
-// positive definite. Allocates nothing for w <= 64. Hand-written: faster than
+// positive definite (b is then left part-solved). Allocates nothing for w <=
+// 64. Hand-written: faster than
 // LAPACK's dpbtrf/dpbtrs at the band's w = 10 (docs/design.md, "Speed").
 bool SolveBandedCholesky(int n, int w, double* band, double* b);
 bool SolveBandedCholesky(int n, int w, std::vector<double>* band,

@@ -58,7 +58,8 @@ class PenaltyForm {
 
   // Whether, at the parameter values `p` (kBlocks parameter blocks), every
   // residual is the penalty's inactive 0: no split component is active and
-  // each component is an inequality with g_i + eps_i not above 0. The
+  // each component is an inequality with g_i + eps_i not above 0 (eps_i 0
+  // for a split component under no_margin, as in Apply). The
   // autodiff evaluation then yields residuals T(0.0), whose value and
   // derivatives are +0 (PenaltyCost skips it). g is the same on doubles as
   // the value part of the Jets (the same operations on the same values).
@@ -71,10 +72,13 @@ class PenaltyForm {
       for (int i = 0; i < kNum; ++i) {
         if (spec_.split[i] && split_active) return false;
       }
+      const bool no_margin = spec_.no_margin != nullptr && *spec_.no_margin;
       double g[kNum];
       if (!constraint_(p[I]..., g)) return false;
       for (int i = 0; i < kNum; ++i) {
-        if (g[i] + spec_.epsilon[i] > 0.0) return false;
+        // The margin Apply uses (none for a split component under no_margin).
+        if (g[i] + (spec_.split[i] && no_margin ? 0.0 : spec_.epsilon[i]) > 0.0)
+          return false;
       }
       return true;
     }

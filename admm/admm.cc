@@ -98,6 +98,23 @@ void AdmmCoordinator::BeginPlan(const Problem& p, bool warm) {
     // 2.4 MB larger band in test/sim/long_run_test.cc). After a fixed-rho plan
     // rho_ is the initial rho and the multipliers pass unchanged.
     for (Saved& sv : saved_) sv.multiplier *= options_.rho / state_.rho;
+    // Within the braking distance of the goal the last plan's prices of the
+    // motion limits belong to a deceleration whose active limits move along
+    // the few poses left every cycle: the plan starts without them (rho and
+    // the slacks as above). Obstacle prices stay: they follow their obstacle
+    // (a local goal cut short in front of one is near too). Not while a
+    // moving obstacle is engaged (`stale`): the plan ramps rho, and the
+    // motion prices it carries let the band wait or dodge (in
+    // homotopy_closing's seed 1 forgetting them there left the robot standing
+    // in the moving circle's way). docs/design.md, "Prices near the goal".
+    const RobotOptions& robot = p.config.robot;
+    if (options_.forget_prices_near_goal && !stale && robot.acc_lim_x > 0 &&
+        std::hypot(p.goal.pose.x() - p.start.pose.x(),
+                   p.goal.pose.y() - p.start.pose.y()) <
+            robot.max_vel_x * robot.max_vel_x / (2.0 * robot.acc_lim_x)) {
+      for (Saved& sv : saved_)
+        if (sv.obstacle == -1) sv.multiplier = 0.0;
+    }
   }
   rho0_ = options_.rho;
   solver_.reset();  // it points into the last plan's problem
@@ -543,11 +560,17 @@ RoundSummary AdmmCoordinator::SolveRound(const Round& round, Result* result) {
             clearance_excess_ > options_.warm_escalation_clearance))
         break;
       fixed_rho_ = false;
+      if (!MoreIterations(options_, round.last, fixed_rho_, it, iterations_,
+                          last_primal_)) {
+        fixed_rho_ = true;  // no iteration left to escalate with
+        break;
+      }
       result->stats.admm_escalated = true;
       escalated_ = true;
       // Straight to (a fraction of) the rho the last escalation needed
       // instead of ~9 doublings from rho: 34.4 -> 27.1 ADMM iterations per
-      // warm call of reference_B, BARN unchanged (docs/design.md).
+      // warm call of reference_B, BARN unchanged (docs/design.md). Only once
+      // an iteration will run at it: the carried prices are scaled by it.
       const double jump =
           options_.warm_escalation_rho_carry *
           std::min(escalated_rho_, rho0_ * options_.max_rho_factor);
@@ -555,9 +578,6 @@ RoundSummary AdmmCoordinator::SolveRound(const Round& round, Result* result) {
         state_.gamma *= jump / state_.rho;
         state_.rho = jump;
       }
-      if (!MoreIterations(options_, round.last, fixed_rho_, it, iterations_,
-                          last_primal_))
-        break;
     }
     const double spent =
         std::chrono::duration<double>(Clock::now() - t0).count();

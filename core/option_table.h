@@ -226,8 +226,7 @@ inline constexpr double kParameterMagnitudeLimit = 1e9;
     kParameterMagnitudeLimit, false,                                           \
     "Weight of the preferred turning direction (with prefer_rotdir)")          \
   X(optimization, optimization, double, obstacle_cost_exponent, 1.0, 0.01,     \
-    100.0, false,                                                              \
-    "Exponent of the obstacle clearance penalty (1: linear)")                  \
+    100.0, false, "Exponent of the obstacle clearance penalty (1: linear)")    \
   X(optimization, optimization, double, weight_adapt_factor, 2.0, 1.0,         \
     kParameterMagnitudeLimit, false,                                           \
     "Obstacle weights are multiplied by this each outer round")                \
@@ -242,7 +241,7 @@ inline constexpr double kParameterMagnitudeLimit = 1e9;
 #define TEBVS_HOMOTOPY_OPTIONS(X)                                              \
   X(homotopy, homotopy, bool, enable_homotopy_class_planning, false, 0, 1,     \
     false,                                                                     \
-    "Plan one band per homotopy class and drive the best (tebvs default "     \
+    "Plan one band per homotopy class and drive the best (tebvs default "      \
     "false; teb_local_planner true)")                                          \
   X(homotopy, homotopy, bool, enable_multithreading, true, 0, 1, false,        \
     "Optimize the classes' bands in parallel threads")                         \
@@ -270,8 +269,7 @@ inline constexpr double kParameterMagnitudeLimit = 1e9;
     kParameterMagnitudeLimit, false,                                           \
     "Extra scale of the via-point cost when choosing the best band")           \
   X(homotopy, homotopy, bool, selection_alternative_time_cost, false, 0, 1,    \
-    false,                                                                     \
-    "Choose with the band's duration in place of its time cost")               \
+    false, "Choose with the band's duration in place of its time cost")        \
   X(homotopy, homotopy, double, selection_dropping_probability, 0.0, 0.0, 1.0, \
     false,                                                                     \
     "Probability of dropping each band but the best every plan (seeded)")      \
@@ -294,7 +292,7 @@ inline constexpr double kParameterMagnitudeLimit = 1e9;
     "Scale of the H-signature's obstacle values, in (0.1, 1]")                 \
   X(homotopy, homotopy, double, h_signature_threshold, 0.1, 0.0,               \
     kParameterMagnitudeLimit, true,                                            \
-    "Two H-signatures are equal when both parts differ by less than this")    \
+    "Two H-signatures are equal when both parts differ by less than this")     \
   X(homotopy, homotopy, double, obstacle_keypoint_offset, 0.1, 0.0,            \
     kParameterMagnitudeLimit, false,                                           \
     "Keypoints this far beside each obstacle (simple_exploration) [m]")        \
@@ -307,7 +305,7 @@ inline constexpr double kParameterMagnitudeLimit = 1e9;
     "Drop bands that start off backwards relative to the best")                \
   X(homotopy, homotopy, double, detours_orientation_tolerance,                 \
     1.5707963267948966, 0.0, 3.141592653589793, false,                         \
-    "A band whose start heading differs from the best's by more is a detour " \
+    "A band whose start heading differs from the best's by more is a detour "  \
     "[rad]")                                                                   \
   X(homotopy, homotopy, double, length_start_orientation_vector, 0.4, 0.0,     \
     kParameterMagnitudeLimit, true,                                            \
@@ -410,7 +408,7 @@ inline constexpr double kParameterMagnitudeLimit = 1e9;
   /* of warm_x_step_iterations Levenberg-Marquardt iterations each (0: */      \
   /* x_step_iterations). Measured in closed loop (docs/design.md, "In */       \
   /* closed loop"): paper experiment 22.5 -> 16.6 s to the goal (TEB 16.9), */ \
-  /* BARN 17.2 -> 11.5 s (TEB 11.6). With a moving obstacle near the band */ \
+  /* BARN 17.2 -> 11.5 s (TEB 11.6). With a moving obstacle near the band */   \
   /* (priced by the last plan, or within the inflation distances of */         \
   /* min_obstacle_dist) every prediction moves the constraints, the carried */ \
   /* prices are stale, and the ramp stays (fixed rho there left 82 of 1200 */  \
@@ -449,6 +447,15 @@ inline constexpr double kParameterMagnitudeLimit = 1e9;
   X(admm, admm, double, warm_escalation_rho_carry, 0.5, 0.0, 1.0, false,       \
     "An escalating warm plan jumps to this times the rho the last escalated "  \
     "plan ended at; 0: rho grows from its initial value")                      \
+  /* Near the goal the carried prices of the motion limits are stale: the */   \
+  /* final deceleration's active limits move along the few poses left every */ \
+  /* cycle. On: crossing_scenario, 20 seeds, 14.29 -> 13.82 s, paper */        \
+  /* experiment 17.80 -> 17.16 s, BARN unchanged; but homotopy_closing's */    \
+  /* seed 1 (one band) then collides with the moving circle, so it is off */   \
+  /* (docs/design.md, "Prices near the goal"). */                              \
+  X(admm, admm, bool, forget_prices_near_goal, false, 0, 1, false,             \
+    "A warm plan starting within the braking distance max_vel_x^2 / "          \
+    "(2 acc_lim_x) of its goal carries no prices of the motion limits")        \
   /* A warm plan whose returned band is more than this inside */               \
   /* min_obstacle_dist at its poses is planned again cold in the same call */  \
   /* (a fresh band, the classic start, the rho ramp). Off: measured worse */   \
@@ -512,8 +519,8 @@ inline constexpr double kParameterMagnitudeLimit = 1e9;
   X(recovery, recovery, double, oscillation_recovery_min_duration, 10.0, 0.0,  \
     kParameterMagnitudeLimit, false,                                           \
     "Closed loop: a turning direction is preferred at least this long [s]")    \
-  /* tebvs: oscillating while the window is cut short by an obstacle, the */  \
-  /* window's farthest clear point is the local goal, routed round it. */     \
+  /* tebvs: oscillating while the window is cut short by an obstacle, the */   \
+  /* window's farthest clear point is the local goal, routed round it. */      \
   X(recovery, recovery, bool, oscillation_detour, true, 0, 1, false,           \
     "Closed loop: while oscillating in front of a blockage, plan to the "      \
     "window's farthest clear point along a detour round it")                   \
@@ -564,7 +571,7 @@ inline constexpr double kParameterMagnitudeLimit = 1e9;
     kParameterMagnitudeLimit, false,                                           \
     "Simulation: ... and |omega| below this (free_goal_vel: not needed) "      \
     "[rad/s]")                                                                 \
-  X(simulation, simulation, bool, complete_global_plan, true, 0, 1, false,   \
+  X(simulation, simulation, bool, complete_global_plan, true, 0, 1, false,     \
     "Simulation: the goal is reached only once no via-point of the global "    \
     "path is left ahead (at most global_plan_viapoint_sep of it; off when "    \
     "that is not positive)")                                                   \

@@ -28,6 +28,7 @@
 #include <utility>
 
 #include "ceres/autodiff_cost_function.h"
+#include "ceres/jet.h"
 #include "costs/penalty_spec.h"
 
 namespace tebvs {
@@ -56,15 +57,18 @@ class PenaltyForm {
       sqrt_2w_[i] = std::sqrt(2.0 * spec.weight[i]);
   }
 
-  // Whether, at the parameter values `p` (kBlocks parameter blocks), every
-  // residual is the penalty's inactive 0: no split component is active and
-  // each component is an inequality with g_i + eps_i not above 0 (eps_i 0
-  // for a split component under no_margin, as in Apply). The
-  // autodiff evaluation then yields residuals T(0.0), whose value and
-  // derivatives are +0 (PenaltyCost skips it). g is the same on doubles as
-  // the value part of the Jets (the same operations on the same values).
-  template <size_t... I>
-  bool Inactive(double const* const* p, std::index_sequence<I...>) const {
+  // Whether, at the parameter values `p` (one pointer per parameter block),
+  // every residual is the penalty's inactive 0: no split component is active
+  // and each component is an inequality with g_i + eps_i not above 0 (eps_i
+  // 0 for a split component under no_margin, as in Apply). The autodiff
+  // evaluation then yields residuals T(0.0), whose value and derivatives are
+  // +0 (PenaltyCost skips it). `p` holds Jets without derivatives
+  // (ceres::Jet<double, 0>): their value parts go through the same operations
+  // as the autodiff Jets' (Ceres divides a Jet by one reciprocal and a
+  // product, not as doubles divide: on doubles g + eps came out -4e-17 where
+  // the Jets gave +1e-17, and the block's Jacobian row was lost).
+  template <typename T, size_t... I>
+  bool Inactive(T const* const* p, std::index_sequence<I...>) const {
     if constexpr (Constraint::kIsEquality) {
       return false;
     } else {
@@ -73,12 +77,13 @@ class PenaltyForm {
         if (spec_.split[i] && split_active) return false;
       }
       const bool no_margin = spec_.no_margin != nullptr && *spec_.no_margin;
-      double g[kNum];
+      T g[kNum];
       if (!constraint_(p[I]..., g)) return false;
       for (int i = 0; i < kNum; ++i) {
         // The margin Apply uses (none for a split component under no_margin).
-        if (g[i] + (spec_.split[i] && no_margin ? 0.0 : spec_.epsilon[i]) > 0.0)
-          return false;
+        const T shifted =
+            g[i] + T(spec_.split[i] && no_margin ? 0.0 : spec_.epsilon[i]);
+        if (shifted > T(0.0)) return false;
       }
       return true;
     }
@@ -195,11 +200,9 @@ class PenaltyCost final
       : form_(c, spec), autodiff_(&form_, ceres::DO_NOT_TAKE_OWNERSHIP) {}
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override {
-    if (jacobians != nullptr &&
-        form_.Inactive(parameters,
-                       std::make_index_sequence<sizeof...(Blocks)>())) {
+    constexpr int kSizes[] = {Blocks...};
+    if (jacobians != nullptr && Inactive(parameters)) {
       for (int i = 0; i < kNum; ++i) residuals[i] = 0.0;
-      constexpr int kSizes[] = {Blocks...};
       for (size_t k = 0; k < sizeof...(Blocks); ++k) {
         if (jacobians[k] == nullptr) continue;
         for (int j = 0; j < kNum * kSizes[k]; ++j) jacobians[k][j] = 0.0;
@@ -210,6 +213,21 @@ class PenaltyCost final
   }
 
  private:
+  // PenaltyForm::Inactive on Jets without derivatives holding the values.
+  bool Inactive(double const* const* parameters) const {
+    using J = ceres::Jet<double, 0>;
+    constexpr int kSizes[] = {Blocks...};
+    J values[(Blocks + ...)];
+    const J* blocks[sizeof...(Blocks)];
+    int at = 0;
+    for (size_t k = 0; k < sizeof...(Blocks); ++k) {
+      blocks[k] = values + at;
+      for (int j = 0; j < kSizes[k]; ++j) values[at++] = J(parameters[k][j]);
+    }
+    return form_.Inactive(blocks,
+                          std::make_index_sequence<sizeof...(Blocks)>());
+  }
+
   PenaltyForm<Constraint> form_;  // before autodiff_, which points to it
   ceres::AutoDiffCostFunction<PenaltyForm<Constraint>, kNum, Blocks...>
       autodiff_;

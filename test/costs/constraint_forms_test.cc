@@ -147,6 +147,46 @@ TEST(PenaltyCost, EqualsThePlainAutodiffCostToTheBit) {
   ExpectPenaltyCostIsAutodiff<VelocityConstraint, 3, 3, 1>(
       vel, split, &split_skipped, &split_evaluated);
   EXPECT_GT(split_skipped, 0);
+  // no_margin (the class planner's price, TebProblem::BandCostPerTerm): the
+  // split component's margin goes, its siblings keep theirs; skipped or not,
+  // the same as the plain cost.
+  bool no_margin = true;
+  split.no_margin = &no_margin;
+  split_skipped = split_evaluated = 0;
+  ExpectPenaltyCostIsAutodiff<VelocityConstraint, 3, 3, 1>(
+      vel, split, &split_skipped, &split_evaluated);
+  EXPECT_GT(split_skipped, 0);
+  EXPECT_GT(split_evaluated, 0);
+}
+
+// g + eps within an ulp of 0: Ceres divides Jets by a reciprocal and a
+// product, so on doubles v / dt - max_vel_x + eps came out -4.2e-17 (inactive)
+// where the Jets give +1.4e-17 and a Jacobian entry of 0.9966. The skip test
+// runs on Jets without derivatives and agrees with the autodiff cost.
+TEST(PenaltyCost, SkipTestRoundsAsTheJetsDo) {
+  const VelocityConstraint vel{0.4, 0.2, 0.3};
+  const PenaltySpec<4> spec =
+      MakeSpec<4>({1.0, 1.0, 2.0, 2.0}, {0.05, 0.05, 0.05, 0.05});
+  std::unique_ptr<ceres::CostFunction> cost(
+      MakePenaltyCost<VelocityConstraint, 3, 3, 1>(vel, spec));
+  ceres::AutoDiffCostFunction<PenaltyForm<VelocityConstraint>, 4, 3, 3, 1>
+      plain(new PenaltyForm<VelocityConstraint>(vel, spec));
+  const double a[3] = {0, 0, 0}, b[3] = {0.49667409177462946, 0, 0};
+  const double dt[1] = {1.4190688336417985};
+  const double* params[3] = {a, b, dt};
+  double r[4], r_plain[4], ja[12], jb[12], jt[4], pa[12], pb[12], pt[4];
+  double* jac[3] = {ja, jb, jt};
+  double* jac_plain[3] = {pa, pb, pt};
+  ASSERT_TRUE(cost->Evaluate(params, r, jac));
+  ASSERT_TRUE(plain.Evaluate(params, r_plain, jac_plain));
+  ASSERT_GT(r_plain[0], 0.0);  // the case: active on the Jets, by an ulp
+  EXPECT_GT(std::abs(pb[0]), 0.5);
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(r[i], r_plain[i]) << i;
+  for (int j = 0; j < 12; ++j) {
+    EXPECT_EQ(ja[j], pa[j]) << j;
+    EXPECT_EQ(jb[j], pb[j]) << j;
+  }
+  for (int j = 0; j < 4; ++j) EXPECT_EQ(jt[j], pt[j]) << j;
 }
 
 }  // namespace

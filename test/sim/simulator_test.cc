@@ -356,6 +356,29 @@ TEST(SimulateTest, CrossingMovingObstacleNoCollision) {
   }
 }
 
+// admm.forget_prices_near_goal: in seeds 5 and 8 of the crossing scenario
+// TEB-VS reaches the braking distance at full speed; the warm plans there
+// carried the last plans' deceleration prices, one commanded a curve (0.21
+// m/s, omega 0.30) instead of braking, the band grew into a loop and the robot
+// took 3-4 s to settle (16.6 and 17.0 s). Without those prices it stops as
+// TEB does (13.0-13.5 s).
+TEST(SimulateTest, TebVsBrakesAtTheGoalWithoutCarriedPrices) {
+  for (const bool forget : {true, false}) {
+    Scenario sc = Example("crossing_scenario.json");
+    sc.problem.config.admm.forget_prices_near_goal = forget;
+    for (const uint64_t seed : {5u, 8u}) {
+      const RunResult r = Simulate(sc, "teb_vs", seed).value();
+      ASSERT_EQ(r.metrics.outcome, Outcome::kReached) << seed;
+      EXPECT_EQ(r.metrics.collisions, 0) << seed;
+      if (forget) {
+        EXPECT_LT(r.metrics.time, 14.0) << seed;
+      } else {
+        EXPECT_GT(r.metrics.time, 15.5) << seed;
+      }
+    }
+  }
+}
+
 // teb_local_planner's goal test: within the tolerances and stopped (|v| <
 // trans_stopped_vel, |omega| < theta_stopped_vel), unless free_goal_vel.
 TEST(SimulateTest, GoalReachedOnlyOnceStopped) {

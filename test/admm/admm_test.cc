@@ -381,6 +381,20 @@ TEST(TebVs, WarmEscalationStartsAtTheLastEscalationsRho) {
     }
     EXPECT_LT(second.violations.clearance_at_poses, 1e-3);
     iterations[carry] = static_cast<int>(second.admm_history.size());
+    if (!carry) continue;
+    // A fresh band forgets the carried rho: after Reset() the first
+    // escalation ramps from the initial rho again.
+    planner.Reset();
+    std::vector<Result> again;
+    for (int call = 0; call < 4; ++call) {
+      StatusOr<Result> r = planner.Plan(p);
+      ASSERT_TRUE(r.ok());
+      if (r->stats.admm_escalated) again.push_back(*r);
+    }
+    ASSERT_FALSE(again.empty());
+    ASSERT_GT(static_cast<int>(again[0].admm_history.size()),
+              o.warm_max_iterations);
+    EXPECT_LE(again[0].admm_history[o.warm_max_iterations].rho, 2 * o.rho);
   }
   EXPECT_LT(iterations[1], iterations[0] - 4);
 }

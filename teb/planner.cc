@@ -287,7 +287,6 @@ class RoundLoop {
   void AfterRound(int round);
 
   const Problem& p_;
-  const bool warm_;
   const SolverSettings& settings_;
   RoundSolver* const classic_;
   RoundSolver* const split_solver_;
@@ -332,7 +331,6 @@ RoundLoop::RoundLoop(const Problem& p, bool warm,
                      const Footprint& footprint, Band* band,
                      Clock::time_point t0, Result* result)
     : p_(p),
-      warm_(warm),
       settings_(settings),
       classic_(classic),
       split_solver_(split),

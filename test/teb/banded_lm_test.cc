@@ -97,6 +97,24 @@ TEST(SolveBandedCholesky, RejectsAnIndefiniteMatrix) {
   EXPECT_FALSE(SolveBandedCholesky(2, 1, &band, &x));
 }
 
+// w = 10 takes the unrolled columns where all 10 entries below the diagonal
+// lie inside the matrix: a matrix that stops being positive definite at a
+// column in that range, at one near the end (the general code) or at the
+// first, is refused there too.
+TEST(SolveBandedCholesky, RejectsAnIndefiniteMatrixInTheUnrolledColumns) {
+  const int n = 41, w = 10;
+  for (int bad : {0, 5, 20, 35, 40}) {
+    std::vector<double> band(n * (w + 1), 0.0), x(n, 1.0);
+    for (int i = 0; i < n; ++i) {
+      band[i * (w + 1)] = 2.0 * (w + 1);  // diagonally dominant ...
+      for (int j = std::max(0, i - w); j < i; ++j)
+        band[i * (w + 1) + (i - j)] = 0.5;
+    }
+    band[bad * (w + 1)] = -1.0;  // ... but for one negative pivot
+    EXPECT_FALSE(SolveBandedCholesky(n, w, &band, &x)) << bad;
+  }
+}
+
 // Residuals of a linear least-squares problem on three 2-vectors x, y, z
 // (band unknowns 0-1, 2-3, 4-5) that take every path of the Jacobian
 // accumulation: a block on x and z (a gap in its window), a block on y twice

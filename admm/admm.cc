@@ -62,6 +62,7 @@ void AdmmCoordinator::BeginPlan(const Problem& p, bool warm) {
   // ramps rho. (Ramping every plan of a scene with a moving obstacle anywhere
   // made TEB-VS shuffle at the goal of examples/crossing_scenario.json long
   // after the obstacle had passed: docs/design.md.)
+  any_moving_ = moving;
   const bool stale = moving && moving_engaged_;
   near_margin_ = std::max(p.config.obstacles.dynamic_obstacle_inflation_dist,
                           p.config.obstacles.inflation_dist);
@@ -306,8 +307,7 @@ void AdmmCoordinator::Save(TebProblem* problem, const Band& band) {
   // g of the band being saved (the round may have ended without an
   // iteration, or restored an earlier iterate): evaluated only when the
   // problem has a moving obstacle, so static scenes pay nothing.
-  if (std::find(source_moving_.begin(), source_moving_.end(), true) !=
-      source_moving_.end()) {
+  if (any_moving_) {
     double objective = 0;
     problem->EvaluateSplit(&g_, &objective);
   }

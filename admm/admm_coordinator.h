@@ -131,6 +131,7 @@ class AdmmCoordinator : public RoundSolver {
   bool moving_engaged_ = false;
   double near_margin_ = 0.0;
   std::vector<bool> source_moving_;  // per Problem::obstacles: it moves
+  bool any_moving_ = false;          // one of them does
   double last_primal_ = 0.0;         // previous iteration's primal residual
   double clearance_excess_ = 0.0;    // the last iteration's, max(g, 0) [m]
   std::vector<Saved> saved_;

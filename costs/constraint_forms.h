@@ -76,14 +76,10 @@ class PenaltyForm {
       for (int i = 0; i < kNum; ++i) {
         if (spec_.split[i] && split_active) return false;
       }
-      const bool no_margin = spec_.no_margin != nullptr && *spec_.no_margin;
       T g[kNum];
       if (!constraint_(p[I]..., g)) return false;
       for (int i = 0; i < kNum; ++i) {
-        // The margin Apply uses (none for a split component under no_margin).
-        const T shifted =
-            g[i] + T(spec_.split[i] && no_margin ? 0.0 : spec_.epsilon[i]);
-        if (shifted > T(0.0)) return false;
+        if (g[i] + T(Margin(i)) > T(0.0)) return false;  // as Apply shifts
       }
       return true;
     }
@@ -120,7 +116,6 @@ class PenaltyForm {
   bool Apply(const T* g, T* r) const {
     const double scale = spec_.scale == nullptr ? 1.0 : std::sqrt(*spec_.scale);
     const bool split_active = spec_.active == nullptr || *spec_.active;
-    const bool no_margin = spec_.no_margin != nullptr && *spec_.no_margin;
     for (int i = 0; i < kNum; ++i) {
       if (spec_.split[i] && split_active) {  // augmented Lagrangian (TEB-VS)
         const double rho = *spec_.rho;
@@ -138,8 +133,7 @@ class PenaltyForm {
       if constexpr (Constraint::kIsEquality) {
         r[i] = s * g[i];
       } else {
-        const T shifted =
-            g[i] + T(spec_.split[i] && no_margin ? 0.0 : spec_.epsilon[i]);
+        const T shifted = g[i] + T(Margin(i));
         if constexpr (HasPenaltyShape<Constraint>::value) {
           r[i] = shifted > T(0.0) ? s * constraint_.PenaltyShape(i, shifted)
                                   : T(0.0);
@@ -149,6 +143,14 @@ class PenaltyForm {
       }
     }
     return true;
+  }
+
+  // Component i's penalty margin eps_i: none for a split component under
+  // no_margin (the class planner's price, TebProblem::BandCostPerTerm).
+  double Margin(int i) const {
+    return spec_.split[i] && spec_.no_margin != nullptr && *spec_.no_margin
+               ? 0.0
+               : spec_.epsilon[i];
   }
 
   const Constraint constraint_;
@@ -189,8 +191,8 @@ class ValueForm {
 // The autodiff cost function of a constraint in the penalty form, which
 // skips the autodiff evaluation when every residual is inactive
 // (PenaltyForm::Inactive): residuals and Jacobian are then +0, as the Jets
-// would give them, after one evaluation of g on doubles instead of on Jets
-// (docs/design.md, "Speed (issue 17)").
+// would give them, after one evaluation of g on Jets without derivatives
+// instead of on the autodiff Jets (docs/design.md, "Speed (issue 17)").
 template <class Constraint, int... Blocks>
 class PenaltyCost final
     : public ceres::SizedCostFunction<Constraint::kNumConstraints, Blocks...> {

@@ -12,6 +12,22 @@
 
 namespace tebvs {
 
+bool ApproachesStart(const Obstacle& o, const Pose2& start) {
+  Vec2 ref = o.position;  // point, circle
+  if (o.type == Obstacle::Type::kSegment) {
+    ref = {0.5 * (o.start.x + o.end.x), 0.5 * (o.start.y + o.end.y)};
+  } else if (o.type == Obstacle::Type::kPolygon && !o.vertices.empty()) {
+    ref = {0.0, 0.0};
+    for (const Vec2& v : o.vertices) {
+      ref.x += v.x / o.vertices.size();
+      ref.y += v.y / o.vertices.size();
+    }
+  }
+  return o.velocity.x * (start.x() - ref.x) +
+             o.velocity.y * (start.y() - ref.y) >
+         0.0;
+}
+
 InequalityUpdate UpdateInequality(double g, double slack, double multiplier,
                                   double rho) {
   InequalityUpdate u;
@@ -43,6 +59,7 @@ void AdmmCoordinator::BeginPlan(const Problem& p, bool warm) {
   last_primal_ = std::numeric_limits<double>::infinity();
   clearance_excess_ = 0.0;
   bool moving = false;
+  bool approaching = false;
   source_moving_.assign(p.obstacles.size(), false);
   for (size_t i = 0; i < p.obstacles.size(); ++i) {
     const Obstacle& o = p.obstacles[i];
@@ -51,6 +68,8 @@ void AdmmCoordinator::BeginPlan(const Problem& p, bool warm) {
     // one plan to the next all the same).
     source_moving_[i] = o.dynamic && (o.velocity.x != 0 || o.velocity.y != 0);
     moving = moving || source_moving_[i];
+    approaching =
+        approaching || (source_moving_[i] && ApproachesStart(o, p.start.pose));
   }
   const bool carried = warm && rho0_ == options_.rho && !saved_.empty();
   // Moving obstacles move their constraints with every prediction, so carried
@@ -107,9 +126,14 @@ void AdmmCoordinator::BeginPlan(const Problem& p, bool warm) {
     // moving obstacle is engaged (`stale`): the plan ramps rho, and the
     // motion prices it carries let the band wait or dodge (in
     // homotopy_closing's seed 1 forgetting them there left the robot standing
-    // in the moving circle's way). docs/design.md, "Prices near the goal".
+    // in the moving circle's way). Nor while a moving obstacle comes towards
+    // the robot (`approaching`): the scene is about to change, and the goal
+    // may be a local one cut short by a recovery (homotopy_closing's seed 1
+    // brakes for such a goal at 1.1 m with the circle 2 m off and closing,
+    // and later stands in its lane). docs/design.md, "Prices near the goal".
     const RobotOptions& robot = p.config.robot;
-    if (options_.forget_prices_near_goal && !stale && robot.acc_lim_x > 0 &&
+    if (options_.forget_prices_near_goal && !stale && !approaching &&
+        robot.acc_lim_x > 0 &&
         std::hypot(p.goal.pose.x() - p.start.pose.x(),
                    p.goal.pose.y() - p.start.pose.y()) <
             robot.max_vel_x * robot.max_vel_x / (2.0 * robot.acc_lim_x)) {

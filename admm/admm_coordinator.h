@@ -26,6 +26,12 @@ DualResiduals MeasureDual(const std::vector<SplitComponent>& comps,
                           const SplitJacobian& jac,
                           const std::vector<double>& slack_change, double rho);
 
+// Whether moving obstacle `o` comes towards `start`: its velocity has a
+// positive component along the line from its reference point (a circle's or
+// point's position, a segment's midpoint, a polygon's vertex mean) to the
+// start. forget_prices_near_goal does not forget while one does.
+bool ApproachesStart(const Obstacle& o, const Pose2& start);
+
 // The best iterate of a round (least limit excess beyond the primal
 // tolerance, then least objective) with its split state, returned when the
 // time budget cuts the round short. A round that ran its iterations returns

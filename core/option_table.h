@@ -449,13 +449,14 @@ inline constexpr double kParameterMagnitudeLimit = 1e9;
     "plan ended at; 0: rho grows from its initial value")                      \
   /* Near the goal the carried prices of the motion limits are stale: the */   \
   /* final deceleration's active limits move along the few poses left every */ \
-  /* cycle. On: crossing_scenario, 20 seeds, 14.29 -> 13.82 s, paper */        \
-  /* experiment 17.80 -> 17.16 s, BARN unchanged; but homotopy_closing's */    \
-  /* seed 1 (one band) then collides with the moving circle, so it is off */   \
-  /* (docs/design.md, "Prices near the goal"). */                              \
-  X(admm, admm, bool, forget_prices_near_goal, false, 0, 1, false,             \
+  /* cycle. Not while a moving obstacle is engaged or comes towards the */     \
+  /* robot. On: crossing_scenario, 20 seeds, 14.29 -> 13.82 s, paper */        \
+  /* experiment 17.80 -> 17.16 s, BARN unchanged, homotopy_closing no */       \
+  /* collision (docs/design.md, "Prices near the goal"). */                    \
+  X(admm, admm, bool, forget_prices_near_goal, true, 0, 1, false,              \
     "A warm plan starting within the braking distance max_vel_x^2 / "          \
-    "(2 acc_lim_x) of its goal carries no prices of the motion limits")        \
+    "(2 acc_lim_x) of its goal carries no prices of the motion limits, "       \
+    "unless a moving obstacle is near or comes towards the robot")             \
   /* A warm plan whose returned band is more than this inside */               \
   /* min_obstacle_dist at its poses is planned again cold in the same call */  \
   /* (a fresh band, the classic start, the rho ramp). Off: measured worse */   \

@@ -40,6 +40,44 @@ TEST(UpdateInequality, HandComputedValues) {
   EXPECT_DOUBLE_EQ(u.multiplier, 1.5);
 }
 
+// forget_prices_near_goal's guard: a moving obstacle comes towards the start
+// when its velocity has a positive component along the line from its
+// reference point to the start.
+TEST(ApproachesStart, ReadsTheVelocityAgainstTheLineToTheStart) {
+  const Pose2 start(1.0, 0.0, 0.0);
+  Obstacle circle;
+  circle.type = Obstacle::Type::kCircle;
+  circle.position = {4.5, 0.6};
+  circle.radius = 0.25;
+  circle.dynamic = true;
+  circle.velocity = {-0.35, 0.0};  // homotopy_closing's circle: closing
+  EXPECT_TRUE(ApproachesStart(circle, start));
+  circle.velocity = {0.35, 0.0};  // moving away
+  EXPECT_FALSE(ApproachesStart(circle, start));
+  circle.velocity = {0.0, 0.45};  // crossing_scenario's circle, passed: away
+  circle.position = {2.5, 2.0};
+  EXPECT_FALSE(ApproachesStart(circle, start));
+  circle.position = {2.5, -2.0};  // not yet at the line: towards
+  EXPECT_TRUE(ApproachesStart(circle, start));
+  Obstacle segment;  // reference: the midpoint (3, 0)
+  segment.type = Obstacle::Type::kSegment;
+  segment.start = {3.0, -1.0};
+  segment.end = {3.0, 1.0};
+  segment.dynamic = true;
+  segment.velocity = {-0.1, 0.0};
+  EXPECT_TRUE(ApproachesStart(segment, start));
+  segment.velocity = {0.0, 0.1};  // perpendicular: not towards
+  EXPECT_FALSE(ApproachesStart(segment, start));
+  Obstacle polygon;  // reference: the vertex mean (0, 3)
+  polygon.type = Obstacle::Type::kPolygon;
+  polygon.vertices = {{-1.0, 2.0}, {1.0, 2.0}, {1.0, 4.0}, {-1.0, 4.0}};
+  polygon.dynamic = true;
+  polygon.velocity = {0.0, -0.2};
+  EXPECT_TRUE(ApproachesStart(polygon, start));
+  polygon.velocity = {-0.2, 0.0};  // start is to its +x: away
+  EXPECT_FALSE(ApproachesStart(polygon, start));
+}
+
 TEST(UpdateInequality, MultipliersStayNonNegative) {
   std::mt19937 rng(41);
   std::uniform_real_distribution<double> u(-2.0, 2.0);

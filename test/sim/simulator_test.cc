@@ -379,6 +379,22 @@ TEST(SimulateTest, TebVsBrakesAtTheGoalWithoutCarriedPrices) {
   }
 }
 
+// forget_prices_near_goal does not forget while a moving obstacle comes
+// towards the robot. In homotopy_closing's seed 1 a recovery cuts the local
+// goal short at x = 1.33 m in front of the static circle while the moving
+// circle closes from 2 m off; forgetting the prices there made the robot
+// brake, turn left into the moving circle's lane at 7-8 s and stand there,
+// every plan infeasible, until it was hit at 8.8 s.
+TEST(SimulateTest, TebVsKeepsItsPricesWhileAMovingObstacleCloses) {
+  Scenario sc = Example("homotopy_closing_scenario.json");
+  sc.problem.config.admm.forget_prices_near_goal = true;
+  const RunResult r = Simulate(sc, "teb_vs", 1).value();
+  EXPECT_EQ(r.metrics.outcome, Outcome::kReached);
+  EXPECT_EQ(r.metrics.collisions, 0);
+  ASSERT_TRUE(r.metrics.min_clearance.has_value());
+  EXPECT_GT(*r.metrics.min_clearance, 0.1);
+}
+
 // teb_local_planner's goal test: within the tolerances and stopped (|v| <
 // trans_stopped_vel, |omega| < theta_stopped_vel), unless free_goal_vel.
 TEST(SimulateTest, GoalReachedOnlyOnceStopped) {

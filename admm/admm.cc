@@ -86,6 +86,27 @@ void AdmmCoordinator::BeginPlan(const Problem& p, bool warm) {
   near_margin_ = std::max(p.config.obstacles.dynamic_obstacle_inflation_dist,
                           p.config.obstacles.inflation_dist);
   fixed_rho_ = carried && !stale && !options_.warm_rho_growth;
+  // The start's distance to the goal in braking distances max_vel_x^2 / (2
+  // acc_lim_x) (infinite without an acceleration limit), and whether no
+  // moving obstacle is engaged or comes towards the robot: where both
+  // near-goal rules below may act.
+  const RobotOptions& robot = p.config.robot;
+  const double brake = robot.acc_lim_x > 0 ? robot.max_vel_x * robot.max_vel_x /
+                                                 (2.0 * robot.acc_lim_x)
+                                           : 0.0;
+  const double goal_dist = std::hypot(p.goal.pose.x() - p.start.pose.x(),
+                                      p.goal.pose.y() - p.start.pose.y());
+  const double goal_brakes =
+      brake > 0 ? goal_dist / brake : std::numeric_limits<double>::infinity();
+  const bool settled = !stale && !approaching;
+  // soft_kinematics_near_goal: near the goal a hard kinematics equality turns
+  // a few centimetres of lateral offset (the localization's noise) into an
+  // S-curve within the last half metre, which the robot overshoots under its
+  // acceleration limits and lag and corrects for seconds; classic TEB's
+  // penalty lets the band slide instead. A warm plan there keeps the
+  // kinematics a penalty (docs/design.md, "Soft kinematics near the goal").
+  const bool soft_kinematics =
+      warm && settled && goal_brakes < options_.soft_kinematics_near_goal;
   // The rho the last escalated plan of this band ended at
   // (warm_escalation_rho_carry); a fresh band forgets it.
   if (!carried) {
@@ -131,12 +152,7 @@ void AdmmCoordinator::BeginPlan(const Problem& p, bool warm) {
     // may be a local one cut short by a recovery (homotopy_closing's seed 1
     // brakes for such a goal at 1.1 m with the circle 2 m off and closing,
     // and later stands in its lane). docs/design.md, "Prices near the goal".
-    const RobotOptions& robot = p.config.robot;
-    if (options_.forget_prices_near_goal && !stale && !approaching &&
-        robot.acc_lim_x > 0 &&
-        std::hypot(p.goal.pose.x() - p.start.pose.x(),
-                   p.goal.pose.y() - p.start.pose.y()) <
-            robot.max_vel_x * robot.max_vel_x / (2.0 * robot.acc_lim_x)) {
+    if (options_.forget_prices_near_goal && settled && goal_brakes < 1.0) {
       for (Saved& sv : saved_)
         if (sv.obstacle == -1) sv.multiplier = 0.0;
     }
@@ -146,7 +162,9 @@ void AdmmCoordinator::BeginPlan(const Problem& p, bool warm) {
   // Penalties back at their initial values, no components until the planner
   // builds the plan's problem on this state; split residuals evaluate their
   // penalty form until the first split round (the classic phase).
-  state_.Configure(SplitFamiliesFor(p), options_);
+  std::array<bool, kNumFamilies> families = SplitFamiliesFor(p);
+  if (soft_kinematics) families[static_cast<int>(Family::kKinematics)] = false;
+  state_.Configure(families, options_);
   if (start_rho != state_.rho) {
     state_.gamma *= start_rho / state_.rho;
     state_.rho = start_rho;

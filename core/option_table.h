@@ -450,13 +450,23 @@ inline constexpr double kParameterMagnitudeLimit = 1e9;
   /* Near the goal the carried prices of the motion limits are stale: the */   \
   /* final deceleration's active limits move along the few poses left every */ \
   /* cycle. Not while a moving obstacle is engaged or comes towards the */     \
-  /* robot. On: crossing_scenario, 20 seeds, 14.29 -> 13.82 s, paper */        \
-  /* experiment 17.80 -> 17.16 s, BARN unchanged, homotopy_closing no */       \
-  /* collision (docs/design.md, "Prices near the goal"). */                    \
-  X(admm, admm, bool, forget_prices_near_goal, true, 0, 1, false,              \
+  /* robot. Off: soft_kinematics_near_goal fixed the slow arrivals it was */   \
+  /* built for (docs/design.md, "Prices near the goal"). */                    \
+  X(admm, admm, bool, forget_prices_near_goal, false, 0, 1, false,             \
     "A warm plan starting within the braking distance max_vel_x^2 / "          \
     "(2 acc_lim_x) of its goal carries no prices of the motion limits, "       \
     "unless a moving obstacle is near or comes towards the robot")             \
+  /* Near the goal a hard kinematics equality turns a few centimetres of */    \
+  /* lateral offset (localization noise) into an S-curve the robot */          \
+  /* overshoots and corrects for seconds; classic TEB's penalty slides. */     \
+  /* Measured 0, 1, 2, 4 (docs/design.md, "Soft kinematics near the */         \
+  /* goal"): paper experiment with odometry 18.84 -> 17.29 s at 2. */          \
+  X(admm, admm, double, soft_kinematics_near_goal, 2.0, 0.0,                   \
+    kParameterMagnitudeLimit, false,                                           \
+    "A warm plan starting within this many braking distances max_vel_x^2 / "   \
+    "(2 acc_lim_x) of its goal keeps the kinematics a penalty, as classic "    \
+    "TEB, unless a moving obstacle is near or comes towards the robot; 0: "    \
+    "never")                                                                   \
   /* A warm plan whose returned band is more than this inside */               \
   /* min_obstacle_dist at its poses is planned again cold in the same call */  \
   /* (a fresh band, the classic start, the rho ramp). Off: measured worse */   \

@@ -356,43 +356,83 @@ TEST(SimulateTest, CrossingMovingObstacleNoCollision) {
   }
 }
 
-// admm.forget_prices_near_goal: in seeds 5 and 8 of the crossing scenario
-// TEB-VS reaches the braking distance at full speed; the warm plans there
-// carried the last plans' deceleration prices, one commanded a curve (0.21
-// m/s, omega 0.30) instead of braking, the band grew into a loop and the robot
-// took 3-4 s to settle (16.6 and 17.0 s). Without those prices it stops as
-// TEB does (13.0-13.5 s).
-TEST(SimulateTest, TebVsBrakesAtTheGoalWithoutCarriedPrices) {
-  for (const bool forget : {true, false}) {
+// In seeds 5 and 8 of the crossing scenario TEB-VS reaches the braking
+// distance at full speed. With the kinematics split up to the goal
+// (soft_kinematics_near_goal 0) and the last plans' deceleration prices
+// carried, one warm plan commanded a curve (0.21 m/s, omega 0.30) instead of
+// braking, the band grew into a loop and the robot took 3-4 s to settle
+// (16.6 and 17.0 s); admm.forget_prices_near_goal stops it there as TEB does
+// (13.0-13.5 s). With the defaults (kinematics a penalty within two braking
+// distances, prices kept) it stops as well.
+TEST(SimulateTest, TebVsBrakesAtTheGoal) {
+  struct Case {
+    double soft;
+    bool forget, fast;
+  };
+  for (const Case c : {Case{0.0, true, true}, Case{0.0, false, false},
+                       Case{2.0, false, true}}) {
     Scenario sc = Example("crossing_scenario.json");
-    sc.problem.config.admm.forget_prices_near_goal = forget;
+    sc.problem.config.admm.soft_kinematics_near_goal = c.soft;
+    sc.problem.config.admm.forget_prices_near_goal = c.forget;
     for (const uint64_t seed : {5u, 8u}) {
       const RunResult r = Simulate(sc, "teb_vs", seed).value();
       ASSERT_EQ(r.metrics.outcome, Outcome::kReached) << seed;
       EXPECT_EQ(r.metrics.collisions, 0) << seed;
-      if (forget) {
-        EXPECT_LT(r.metrics.time, 14.0) << seed;
+      if (c.fast) {
+        EXPECT_LT(r.metrics.time, 14.0) << seed << " " << c.soft;
       } else {
-        EXPECT_GT(r.metrics.time, 15.5) << seed;
+        EXPECT_GT(r.metrics.time, 15.5) << seed << " " << c.soft;
       }
     }
   }
 }
 
-// forget_prices_near_goal does not forget while a moving obstacle comes
-// towards the robot. In homotopy_closing's seed 1 a recovery cuts the local
-// goal short at x = 1.33 m in front of the static circle while the moving
-// circle closes from 2 m off; forgetting the prices there made the robot
-// brake, turn left into the moving circle's lane at 7-8 s and stand there,
-// every plan infeasible, until it was hit at 8.8 s.
-TEST(SimulateTest, TebVsKeepsItsPricesWhileAMovingObstacleCloses) {
-  Scenario sc = Example("homotopy_closing_scenario.json");
-  sc.problem.config.admm.forget_prices_near_goal = true;
-  const RunResult r = Simulate(sc, "teb_vs", 1).value();
-  EXPECT_EQ(r.metrics.outcome, Outcome::kReached);
-  EXPECT_EQ(r.metrics.collisions, 0);
-  ASSERT_TRUE(r.metrics.min_clearance.has_value());
-  EXPECT_GT(*r.metrics.min_clearance, 0.1);
+// The near-goal rules (forget_prices_near_goal, soft_kinematics_near_goal)
+// do not act while a moving obstacle comes towards the robot. In
+// homotopy_closing's seed 1 a recovery cuts the local goal short at x = 1.33
+// m in front of the static circle while the moving circle closes from 2 m
+// off; forgetting the prices there made the robot brake, turn left into the
+// moving circle's lane at 7-8 s and stand there, every plan infeasible, until
+// it was hit at 8.8 s (this test's first case fails without the guard,
+// checked). The soft kinematics reaches the goal there without the guard too;
+// it keeps the guard for the same reason, and the second case checks that it
+// does not collide.
+TEST(SimulateTest, TebVsNearGoalRulesWaitWhileAMovingObstacleCloses) {
+  for (const bool forget : {true, false}) {
+    Scenario sc = Example("homotopy_closing_scenario.json");
+    sc.problem.config.admm.forget_prices_near_goal = forget;
+    sc.problem.config.admm.soft_kinematics_near_goal = forget ? 0.0 : 2.0;
+    const RunResult r = Simulate(sc, "teb_vs", 1).value();
+    EXPECT_EQ(r.metrics.outcome, Outcome::kReached) << forget;
+    EXPECT_EQ(r.metrics.collisions, 0) << forget;
+    ASSERT_TRUE(r.metrics.min_clearance.has_value());
+    EXPECT_GT(*r.metrics.min_clearance, 0.1) << forget;
+  }
+}
+
+// admm.soft_kinematics_near_goal: with odometry the robot believes itself a
+// few centimetres to the side of its path when it reaches the goal. With the
+// kinematics split (0) the last plans reach the goal pose through an S-curve
+// within half a metre, the robot turns 0.3 rad, overshoots and shuffles for
+// seconds (paper experiment with odometry, seeds 5 and 18: 23.0 and 22.6 s);
+// kept a penalty within two braking distances of the goal (the default) it
+// slides the offset as classic TEB does and stops (17.7 and 16.9 s).
+TEST(SimulateTest, TebVsStopsAtTheGoalWithSoftKinematicsNearIt) {
+  for (const double soft : {2.0, 0.0}) {
+    Scenario sc = Example("paper_experiment.json");
+    sc.problem.config.simulation.odometry = true;
+    sc.problem.config.admm.soft_kinematics_near_goal = soft;
+    for (const uint64_t seed : {5u, 18u}) {
+      const RunResult r = Simulate(sc, "teb_vs", seed).value();
+      ASSERT_EQ(r.metrics.outcome, Outcome::kReached) << seed;
+      EXPECT_EQ(r.metrics.collisions, 0) << seed;
+      if (soft > 0) {
+        EXPECT_LT(r.metrics.time, 18.5) << seed;
+      } else {
+        EXPECT_GT(r.metrics.time, 21.0) << seed;
+      }
+    }
+  }
 }
 
 // teb_local_planner's goal test: within the tolerances and stopped (|v| <

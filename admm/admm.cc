@@ -606,8 +606,11 @@ RoundSummary AdmmCoordinator::SolveRound(const Round& round, Result* result) {
 bool AdmmCoordinator::Iterate(const Round& round, double spent, Result* result,
                               RoundSummary* out, BestIterate* best) {
   TebProblem* const problem = round.problem;
-  if (!solver_ || solver_for_ != state_.generation()) {
+  if (!solver_) {
     solver_.emplace(problem->MakeBandedSolver());
+    solver_for_ = state_.generation();
+  } else if (solver_for_ != state_.generation()) {
+    problem->ResetBandedSolver(&*solver_);  // its buffers kept
     solver_for_ = state_.generation();
   }
   BandedLmSummary s = solver_->Solve(XStepOptions(

@@ -121,13 +121,20 @@ const ParamInfo* FindParameter(std::string_view section,
 }
 
 namespace {
+bool Below(const ParamInfo& param, double value) {
+  return param.min_exclusive ? !(value > param.min) : !(value >= param.min);
+}
+
+bool InRange(const ParamInfo& param, double value) {
+  if (param.type == ParamType::kBool) return true;
+  return std::isfinite(value) && !Below(param, value) && !(value > param.max) &&
+         !(param.type == ParamType::kInt && value != std::floor(value));
+}
+
 Status CheckValue(const ParamInfo& param, double value,
                   const std::string& where) {
-  if (param.type == ParamType::kBool) return Status::Ok();
-  const bool below =
-      param.min_exclusive ? !(value > param.min) : !(value >= param.min);
-  if (!std::isfinite(value) || below || value > param.max ||
-      (param.type == ParamType::kInt && value != std::floor(value))) {
+  if (!InRange(param, value)) {
+    const bool below = Below(param, value);
     const char* what = param.type == ParamType::kInt ? "an integer " : "";
     if (std::isfinite(value) && !below && value > param.max &&
         param.max >= kParameterMagnitudeLimit)
@@ -163,7 +170,12 @@ Status SetParameter(const ParamInfo& param, double value,
 }
 
 Status CheckParameter(const ParamInfo& param, const PlannerConfig& config) {
-  return CheckValue(param, param.Get(config), param.Path());
+  // The path is only formed for the message: ValidateConfig checks every
+  // parameter at every plan, and forming the path strings was 2-3% of a plan
+  // (docs/design.md, "Speed (issue 17)").
+  const double value = param.Get(config);
+  if (InRange(param, value)) return Status::Ok();
+  return CheckValue(param, value, param.Path());
 }
 
 namespace {

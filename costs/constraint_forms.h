@@ -199,11 +199,23 @@ class PenaltyCost final
  public:
   static constexpr int kNum = Constraint::kNumConstraints;
   PenaltyCost(const Constraint& c, const PenaltySpec<kNum>& spec)
-      : form_(c, spec), autodiff_(&form_, ceres::DO_NOT_TAKE_OWNERSHIP) {}
+      : form_(c, spec) {}
+  // The body of ceres::AutoDiffCostFunction<PenaltyForm<Constraint>, kNum,
+  // Blocks...>::Evaluate (Ceres 2.1's header), called on the form held here:
+  // the same Jets, one allocation fewer per block than an AutoDiffCostFunction
+  // member (its SizedCostFunction base holds a std::vector of the block
+  // sizes). PenaltyCost.EqualsThePlainAutodiffCostToTheBit compares it with
+  // AutoDiffCostFunction.
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override {
+    using Dims = typename ceres::SizedCostFunction<kNum,
+                                                   Blocks...>::ParameterDims;
+    if (jacobians == nullptr) {
+      return ceres::internal::VariadicEvaluate<Dims>(form_, parameters,
+                                                     residuals);
+    }
     constexpr int kSizes[] = {Blocks...};
-    if (jacobians != nullptr && Inactive(parameters)) {
+    if (Inactive(parameters)) {
       for (int i = 0; i < kNum; ++i) residuals[i] = 0.0;
       for (size_t k = 0; k < sizeof...(Blocks); ++k) {
         if (jacobians[k] == nullptr) continue;
@@ -211,7 +223,8 @@ class PenaltyCost final
       }
       return true;
     }
-    return autodiff_.Evaluate(parameters, residuals, jacobians);
+    return ceres::internal::AutoDifferentiate<kNum, Dims>(
+        form_, parameters, kNum, residuals, jacobians);
   }
 
  private:
@@ -230,9 +243,7 @@ class PenaltyCost final
                           std::make_index_sequence<sizeof...(Blocks)>());
   }
 
-  PenaltyForm<Constraint> form_;  // before autodiff_, which points to it
-  ceres::AutoDiffCostFunction<PenaltyForm<Constraint>, kNum, Blocks...>
-      autodiff_;
+  PenaltyForm<Constraint> form_;
 };
 
 // Autodiff cost function of a constraint in the penalty form; Blocks are the

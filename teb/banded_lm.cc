@@ -84,6 +84,45 @@ constexpr Shape kShapes[] = {
     {1, 7, 2, {0, 4, 0, 0, 0}, {3, 3, 0, 0, 0}},
 };
 
+// Whether shape S leaves a column of its window unused (kinematics and
+// forward drive: dt i lies between their poses).
+constexpr bool ShapeHasGaps(const Shape& S) {
+  bool used[16] = {};
+  for (int k = 0; k < S.num_blocks; ++k) {
+    for (int a = 0; a < S.size[k]; ++a) used[S.rel[k] + a] = true;
+  }
+  for (int c = 0; c < S.span; ++c) {
+    if (!used[c]) return true;
+  }
+  return false;
+}
+constexpr bool kShapeGaps[] = {ShapeHasGaps(kShapes[0]),
+                               ShapeHasGaps(kShapes[1]),
+                               ShapeHasGaps(kShapes[2]),
+                               ShapeHasGaps(kShapes[3])};
+static_assert(std::size(kShapeGaps) == std::size(kShapes));
+static_assert(!kShapeGaps[0] && !kShapeGaps[1] && !kShapeGaps[2] &&
+              kShapeGaps[3]);
+
+// The shape of kShapes block `blk` has in its window [lo, lo + span), or
+// -1. Every parameter block must be solved for and sit at the shape's
+// column; the shapes' parameter blocks are disjoint, so a match never
+// overlaps.
+int MatchShape(const BandResidualBlock& blk, int lo, int span) {
+  const int m = blk.cost->num_residuals();
+  for (int sh = 0; sh < static_cast<int>(std::size(kShapes)); ++sh) {
+    const Shape& S = kShapes[sh];
+    bool match =
+        S.m == m && S.span == span && S.num_blocks == blk.num_blocks;
+    for (int k = 0; match && k < blk.num_blocks; ++k) {
+      match = blk.offset[k] >= 0 && blk.offset[k] - lo == S.rel[k] &&
+              blk.size[k] == S.size[k];
+    }
+    if (match) return sh;
+  }
+  return -1;
+}
+
 // Window column c of shape S: its parameter block (-1: a gap) and the
 // column within it.
 struct ShapeColumn {
@@ -251,12 +290,29 @@ bool SolveBandedCholesky(int n, int w, std::vector<double>* band,
 
 BandedLevenbergMarquardt::BandedLevenbergMarquardt(
     std::vector<BandResidualBlock> blocks, int num_unknowns,
-    std::vector<bool> is_dt, const DtLowerBoundManifold* dt_manifold)
-    : blocks_(std::move(blocks)),
-      n_(num_unknowns),
-      is_dt_(std::move(is_dt)),
-      value_of_(num_unknowns, nullptr),
-      dt_manifold_(dt_manifold) {
+    std::vector<bool> is_dt, const DtLowerBoundManifold* dt_manifold) {
+  blocks_ = std::move(blocks);
+  Setup(num_unknowns, is_dt, dt_manifold);
+}
+
+void BandedLevenbergMarquardt::Reset(
+    const std::vector<BandResidualBlock>& blocks, int num_unknowns,
+    const std::vector<bool>& is_dt, const DtLowerBoundManifold* dt_manifold) {
+  blocks_.assign(blocks.begin(), blocks.end());
+  Setup(num_unknowns, is_dt, dt_manifold);
+}
+
+// Everything but the blocks, as a new solver has it: each buffer assigned
+// (or cleared) whole, so a reset solver keeps only its buffers' capacity.
+void BandedLevenbergMarquardt::Setup(int num_unknowns,
+                                     const std::vector<bool>& is_dt,
+                                     const DtLowerBoundManifold* dt_manifold) {
+  n_ = num_unknowns;
+  is_dt_.assign(is_dt.begin(), is_dt.end());
+  value_of_.assign(num_unknowns, nullptr);
+  dt_manifold_ = dt_manifold;
+  bandwidth_ = 0;
+  max_residuals_ = 0;
   int max_jac = 0;
   for (const BandResidualBlock& b : blocks_) {
     int lo = n_, hi = -1, cols = 0;
@@ -278,16 +334,23 @@ BandedLevenbergMarquardt::BandedLevenbergMarquardt(
   }
   h_.assign(static_cast<size_t>(n_) * (bandwidth_ + 1), 0.0);
   g_.assign(n_, 0.0);
-  residuals_.resize(max_residuals_);
-  jacobian_storage_.resize(max_jac);
+  residuals_.assign(max_residuals_, 0.0);
+  jacobian_storage_.assign(max_jac, 0.0);
   MakeWindows();
+  state_.radius = 0.0;
+  state_.nu = 2.0;
+  state_.cost = 0.0;
+  state_.need_linearize = false;
+  state_.trials = 0;
   for (std::vector<double>* v :
-       {&state_.x, &state_.x_new, &state_.step, &state_.band, &state_.rhs})
+       {&state_.x, &state_.x_new, &state_.step, &state_.band, &state_.rhs}) {
+    v->clear();
     v->reserve(h_.size());
+  }
 }
 
 void BandedLevenbergMarquardt::MakeWindows() {
-  windows_.resize(blocks_.size());
+  windows_.assign(blocks_.size(), Window());
   std::vector<int> seen;
   int max_span = 0;
   // The windows first: their total span sizes window_used_ once.
@@ -312,6 +375,20 @@ void BandedLevenbergMarquardt::MakeWindows() {
   for (size_t b = 0; b < blocks_.size(); ++b) {
     const BandResidualBlock& blk = blocks_[b];
     Window& w = windows_[b];
+    // The band's layouts first: a block of one of kShapes has disjoint
+    // parameter blocks (no overlap), and its gaps are the shape's, so the
+    // general pass below would find the same flags.
+    const int shape = MatchShape(blk, w.lo, w.span);
+    if (shape >= 0) {
+      const Shape& S = kShapes[shape];
+      for (int k = 0; k < S.num_blocks; ++k) {
+        for (int a = 0; a < S.size[k]; ++a)
+          window_used_[w.used + S.rel[k] + a] = 1;
+      }
+      w.gaps = kShapeGaps[shape];
+      w.shape = shape;
+      continue;
+    }
     std::fill(seen.begin(), seen.begin() + w.span, 0);
     for (int k = 0; k < blk.num_blocks; ++k) {
       if (blk.offset[k] < 0) continue;
@@ -322,21 +399,6 @@ void BandedLevenbergMarquardt::MakeWindows() {
       }
     }
     for (int c = 0; c < w.span; ++c) w.gaps = w.gaps || !seen[c];
-    if (w.overlap) continue;
-    const int m = blk.cost->num_residuals();
-    for (int sh = 0; sh < static_cast<int>(std::size(kShapes)); ++sh) {
-      const Shape& S = kShapes[sh];
-      bool match =
-          S.m == m && S.span == w.span && S.num_blocks == blk.num_blocks;
-      for (int k = 0; match && k < blk.num_blocks; ++k) {
-        match = blk.offset[k] >= 0 && blk.offset[k] - w.lo == S.rel[k] &&
-                blk.size[k] == S.size[k];
-      }
-      if (match) {
-        w.shape = sh;
-        break;
-      }
-    }
   }
   window_stride_ = max_span;
   window_jac_.assign(static_cast<size_t>(max_span) * max_residuals_, 0.0);

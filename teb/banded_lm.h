@@ -80,6 +80,12 @@ class BandedLevenbergMarquardt {
                            int num_unknowns, std::vector<bool> is_dt,
                            const DtLowerBoundManifold* dt_manifold);
 
+  // Makes this the solver a new one of these arguments would be, keeping the
+  // capacity of its buffers (a plan rebuilds its problem at every resize).
+  void Reset(const std::vector<BandResidualBlock>& blocks, int num_unknowns,
+             const std::vector<bool>& is_dt,
+             const DtLowerBoundManifold* dt_manifold);
+
   BandedLmSummary Solve(const BandedLmOptions& options);
   // Half-bandwidth of J^T J in this ordering.
   int bandwidth() const { return bandwidth_; }
@@ -119,6 +125,8 @@ class BandedLevenbergMarquardt {
   };
   // The steps of Solve (teb/banded_lm.cc).
   struct StepModel;
+  void Setup(int num_unknowns, const std::vector<bool>& is_dt,
+             const DtLowerBoundManifold* dt_manifold);
   void MakeWindows();
   // Adds block b's J^T J (lower band) and J^T r from its Jacobian `jac`.
   void Accumulate(size_t b, double* const* jac);
@@ -141,13 +149,13 @@ class BandedLevenbergMarquardt {
                       BandedLmSummary* summary);
 
   std::vector<BandResidualBlock> blocks_;
-  int n_;
+  int n_ = 0;
   std::vector<bool> is_dt_;
   std::vector<double*> value_of_;  // unknown -> its storage
   // Storage for unknowns no residual block reads (e.g. a dT when every term on
   // it has weight 0): they have no gradient and stay where they are.
   std::vector<double> unread_;
-  const DtLowerBoundManifold* dt_manifold_;
+  const DtLowerBoundManifold* dt_manifold_ = nullptr;
   int bandwidth_ = 0;
   int max_residuals_ = 0;
   std::vector<double>

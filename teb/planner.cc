@@ -301,6 +301,8 @@ class RoundLoop {
   std::vector<std::vector<int>> association_;
   ObstacleTerms obstacle_terms_;
   bool moving_obstacles_ = false;
+  // Declared before teb_, which gives them back when it goes.
+  TebProblemBuffers teb_buffers_;
   std::unique_ptr<TebProblem> teb_;
   bool rebuilt_ = false;
   std::vector<int> via_;
@@ -431,7 +433,7 @@ void RoundLoop::Prepare(int round) {
   if (!teb_) {
     teb_ = std::make_unique<TebProblem>(
         band_, p_, via_, dt_mode_, scene_ ? &obstacle_terms_ : nullptr,
-        split_ ? split_solver_->split_state() : nullptr);
+        split_ ? split_solver_->split_state() : nullptr, &teb_buffers_);
     ++result_->stats.problem_builds;
     rebuilt_ = true;
   }

@@ -26,9 +26,12 @@ RoundSummary BandedLmRoundSolver::SolveRound(const Round& round,
   BandedLmOptions lm = round.lm;
   lm.max_time_seconds = std::max(round.time_left, 0.0);
   // One solver per problem: a round on the problem of the round before reuses
-  // it (and its buffers); a rebuilt problem gets its own.
-  if (round.rebuilt || !solver_ || solver_problem_ != round.problem) {
+  // it; a rebuilt problem resets it (a new solver in the old one's buffers).
+  if (!solver_) {
     solver_.emplace(round.problem->MakeBandedSolver());
+    solver_problem_ = round.problem;
+  } else if (round.rebuilt || solver_problem_ != round.problem) {
+    round.problem->ResetBandedSolver(&*solver_);
     solver_problem_ = round.problem;
   }
   BandedLmSummary s = solver_->Solve(lm);

@@ -182,11 +182,29 @@ BandedLevenbergMarquardt TebProblem::MakeBandedSolver() const {
                                   dt_manifold_.get());
 }
 
+void TebProblem::ResetBandedSolver(BandedLevenbergMarquardt* solver) const {
+  const int unknowns = std::max(0, 4 * num_intervals_ - 3);
+  std::vector<bool> is_dt(unknowns, false);
+  for (int k = 0; k < num_intervals_; ++k) is_dt[4 * k] = true;
+  solver->Reset(band_blocks_, unknowns, is_dt, dt_manifold_.get());
+}
+
 TebProblem::TebProblem(Band* band, const Problem& p,
                        const std::vector<int>& via_attachment,
                        DtLowerBound dt_lower_bound,
-                       const ObstacleTerms* obstacles, SplitState* split)
-    : split_(split) {
+                       const ObstacleTerms* obstacles, SplitState* split,
+                       TebProblemBuffers* buffers)
+    : split_(split), buffers_(buffers) {
+  if (buffers_ != nullptr) {
+    costs_.swap(buffers_->costs);
+    terms_.swap(buffers_->terms);
+    heading_trig_.swap(buffers_->heading_trig);
+    band_blocks_.swap(buffers_->band_blocks);
+    costs_.clear();
+    terms_.clear();
+    heading_trig_.clear();
+    band_blocks_.clear();
+  }
   if (split_ != nullptr) split_->BeginProblem();
   const double dt_min = p.config.trajectory.dt_min;
   const int n = band->num_intervals();
@@ -225,6 +243,19 @@ TebProblem::TebProblem(Band* band, const Problem& p,
                     split_ != nullptr ? &split_->families() : nullptr,
                     &via_attachment);
   VisitTerms(terms);
+}
+
+TebProblem::~TebProblem() {
+  if (buffers_ == nullptr) return;
+  problem_.reset();  // before the cost functions it points to
+  costs_.clear();
+  terms_.clear();
+  heading_trig_.clear();
+  band_blocks_.clear();
+  buffers_->costs.swap(costs_);
+  buffers_->terms.swap(terms_);
+  buffers_->heading_trig.swap(heading_trig_);
+  buffers_->band_blocks.swap(band_blocks_);
 }
 
 ceres::Problem& TebProblem::problem() {

@@ -49,6 +49,17 @@ struct ObstacleTerms {
   std::vector<double> stamps;
 };
 
+// The storage a TebProblem's block lists live in, handed from a dropped
+// problem to the next one (a plan rebuilds its problem 2-4 times): a problem
+// built with it takes the vectors over (empty, their capacity kept) and gives
+// them back, emptied, when it is destroyed.
+struct TebProblemBuffers {
+  std::vector<std::unique_ptr<ceres::CostFunction>> costs;
+  std::vector<const char*> terms;
+  std::vector<HeadingTrig> heading_trig;
+  std::vector<BandResidualBlock> band_blocks;
+};
+
 class TebProblem {
  public:
   // Builds the problem on `band`, whose pose and dt storage the problem points
@@ -60,7 +71,11 @@ class TebProblem {
              const std::vector<int>& via_attachment,
              DtLowerBound dt_lower_bound,
              const ObstacleTerms* obstacles = nullptr,
-             SplitState* split = nullptr);
+             SplitState* split = nullptr,
+             TebProblemBuffers* buffers = nullptr);
+  ~TebProblem();
+  TebProblem(const TebProblem&) = delete;
+  TebProblem& operator=(const TebProblem&) = delete;
 
   // The same residual blocks as a ceres::Problem, for ceres::Solve (classic
   // rounds with solver.banded_solver off) and tests. Built on first use: the
@@ -109,6 +124,8 @@ class TebProblem {
   // along the band: dt_k at 4k, pose i (1 <= i < n) at 4i - 3 .. 4i - 1; start
   // and goal held constant. Requires the manifold form of dt (kManifold).
   BandedLevenbergMarquardt MakeBandedSolver() const;
+  // Makes `solver` what MakeBandedSolver() returns, in its own buffers.
+  void ResetBandedSolver(BandedLevenbergMarquardt* solver) const;
 
   // Predicts every moving obstacle's shape at `stamps` (the band's time
   // stamps, one per pose) in place: the obstacle terms read the new shapes at
@@ -157,6 +174,7 @@ class TebProblem {
   std::vector<double>* dts_ = nullptr;
   double dt_min_ = 0.0;
   SplitState* split_ = nullptr;  // TEB-VS's state (admm/), not owned
+  TebProblemBuffers* buffers_ = nullptr;  // given back on destruction
   const double* first_pose_ =
       nullptr;  // poses and dts are contiguous in the band
   const double* first_dt_ = nullptr;

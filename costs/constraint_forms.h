@@ -246,6 +246,32 @@ class PenaltyCost final
   PenaltyForm<Constraint> form_;
 };
 
+// A Ceres autodiff cost function holding its functor by value: the body of
+// ceres::AutoDiffCostFunction<Functor, kNumResiduals, Ns...>::Evaluate (Ceres
+// 2.1's header) on the functor held here, so the same Jets, one allocation
+// fewer per block than AutoDiffCostFunction, which owns its functor through a
+// pointer (docs/design.md, "Speed (issue 17)").
+template <class Functor, int kNumResiduals, int... Ns>
+class InlineAutoDiffCost final
+    : public ceres::SizedCostFunction<kNumResiduals, Ns...> {
+ public:
+  explicit InlineAutoDiffCost(const Functor& functor) : functor_(functor) {}
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override {
+    using Dims =
+        typename ceres::SizedCostFunction<kNumResiduals, Ns...>::ParameterDims;
+    if (jacobians == nullptr) {
+      return ceres::internal::VariadicEvaluate<Dims>(functor_, parameters,
+                                                     residuals);
+    }
+    return ceres::internal::AutoDifferentiate<kNumResiduals, Dims>(
+        functor_, parameters, kNumResiduals, residuals, jacobians);
+  }
+
+ private:
+  const Functor functor_;
+};
+
 // Autodiff cost function of a constraint in the penalty form; Blocks are the
 // parameter block sizes in the order the functor takes them.
 template <class Constraint, int... Blocks>

@@ -31,13 +31,16 @@ namespace tebvs {
 struct ObstacleConstraint {
   static constexpr int kNumConstraints = 2;
   static constexpr bool kIsEquality = false;
-  Footprint footprint;   // robot frame
-  ConvexShape obstacle;  // world frame (predicted at the pose's time if moving)
+  // Both read at every evaluation, neither copied (a copy of each was four
+  // allocations per obstacle block, docs/design.md "Speed (issue 17)"): they
+  // must outlive the constraint.
+  const Footprint* footprint;  // robot frame
+  // World frame: the scene's shape of a static obstacle; a moving obstacle's
+  // prediction at the pose's time (its owner, TebProblem, re-predicts it in
+  // place without a rebuild).
+  const ConvexShape* obstacle;
   double min_obstacle_dist;  // [m]
   double inflation_dist;     // [m]
-  // A moving obstacle's prediction, read at every evaluation in place of
-  // `obstacle` (its owner, TebProblem, re-predicts it without a rebuild).
-  const ConvexShape* predicted = nullptr;
   double cost_exponent = 1.0;  // of the clearance component's penalty
 
   static constexpr bool kHasPenaltyShape = true;
@@ -52,8 +55,7 @@ struct ObstacleConstraint {
 
   template <typename T>
   bool operator()(const T* pose, T* g) const {
-    const T d = footprint.SignedDistanceTo(
-        pose, predicted != nullptr ? *predicted : obstacle);
+    const T d = footprint->SignedDistanceTo(pose, *obstacle);
     g[0] = T(min_obstacle_dist) - d;
     g[1] = T(inflation_dist) - d;
     return true;

@@ -329,11 +329,14 @@ void VisitObstacles(TermBuilder& b) {
       const Family family =
           moving ? Family::kDynamicClearance : Family::kClearance;
       if (!b.On(w0 > 0 || w1 > 0, {family})) continue;
+      // A static obstacle's shape is the scene's (ShapeAt returns it for a
+      // static obstacle), a moving one's its prediction at the pose's stamp.
       const ObstacleConstraint c{
-          *obs->footprint, obs->scene->ShapeAt(k, obs->stamps[i]),
+          obs->footprint,
+          moving ? b.Prediction(i, k, obs->stamps[i])
+                 : &obs->scene->obstacle(k).shape,
           oo.min_obstacle_dist,
           moving ? oo.dynamic_obstacle_inflation_dist : oo.inflation_dist,
-          moving ? b.Prediction(i, k, obs->stamps[i]) : nullptr,
           // teb_local_planner's moving-obstacle edge has no exponent.
           moving ? 1.0 : o.obstacle_cost_exponent};
       PenaltySpec<2> spec =

@@ -349,7 +349,7 @@ TEST(ObstacleConstraint, ValueIsTheSignedDistanceAndJacobianIsExact) {
     for (const ConvexShape& obs : obstacles) {
       std::mt19937 rng(23);
       std::uniform_real_distribution<double> u(-1.0, 1.0);
-      const ObstacleConstraint c{fp, obs, 0.4, 0.6};
+      const ObstacleConstraint c{&fp, &obs, 0.4, 0.6};
       std::unique_ptr<ceres::CostFunction> cost(
           MakeValueCost<ObstacleConstraint, 3>(c));
       int bad = 0;

@@ -44,8 +44,8 @@ std::vector<ParamInfo> MakeTable() {
                       TEBVS_HOMOTOPY_OPTIONS(TEBVS_OPTION_ROW)
                           TEBVS_DWA_OPTIONS(TEBVS_OPTION_ROW)
                               TEBVS_RECOVERY_OPTIONS(TEBVS_OPTION_ROW)
-                              TEBVS_SIMULATION_OPTIONS(TEBVS_OPTION_ROW)
-                                  TEBVS_SOLVER_OPTIONS(TEBVS_OPTION_ROW)};
+                                  TEBVS_SIMULATION_OPTIONS(TEBVS_OPTION_ROW)
+                                      TEBVS_SOLVER_OPTIONS(TEBVS_OPTION_ROW)};
 }
 
 #undef TEBVS_OPTION_ROW

@@ -208,8 +208,8 @@ class PenaltyCost final
   // AutoDiffCostFunction.
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override {
-    using Dims = typename ceres::SizedCostFunction<kNum,
-                                                   Blocks...>::ParameterDims;
+    using Dims =
+        typename ceres::SizedCostFunction<kNum, Blocks...>::ParameterDims;
     if (jacobians == nullptr) {
       return ceres::internal::VariadicEvaluate<Dims>(form_, parameters,
                                                      residuals);

@@ -39,8 +39,8 @@ struct ObstacleConstraint {
   // prediction at the pose's time (its owner, TebProblem, re-predicts it in
   // place without a rebuild).
   const ConvexShape* obstacle;
-  double min_obstacle_dist;  // [m]
-  double inflation_dist;     // [m]
+  double min_obstacle_dist;    // [m]
+  double inflation_dist;       // [m]
   double cost_exponent = 1.0;  // of the clearance component's penalty
 
   static constexpr bool kHasPenaltyShape = true;

@@ -12,6 +12,10 @@
 #include "ceres/cost_function.h"
 #include "teb/dt_manifold.h"
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace tebvs {
 
 namespace {
@@ -96,10 +100,9 @@ constexpr bool ShapeHasGaps(const Shape& S) {
   }
   return false;
 }
-constexpr bool kShapeGaps[] = {ShapeHasGaps(kShapes[0]),
-                               ShapeHasGaps(kShapes[1]),
-                               ShapeHasGaps(kShapes[2]),
-                               ShapeHasGaps(kShapes[3])};
+constexpr bool kShapeGaps[] = {
+    ShapeHasGaps(kShapes[0]), ShapeHasGaps(kShapes[1]),
+    ShapeHasGaps(kShapes[2]), ShapeHasGaps(kShapes[3])};
 static_assert(std::size(kShapeGaps) == std::size(kShapes));
 static_assert(!kShapeGaps[0] && !kShapeGaps[1] && !kShapeGaps[2] &&
               kShapeGaps[3]);
@@ -112,8 +115,7 @@ int MatchShape(const BandResidualBlock& blk, int lo, int span) {
   const int m = blk.cost->num_residuals();
   for (int sh = 0; sh < static_cast<int>(std::size(kShapes)); ++sh) {
     const Shape& S = kShapes[sh];
-    bool match =
-        S.m == m && S.span == span && S.num_blocks == blk.num_blocks;
+    bool match = S.m == m && S.span == span && S.num_blocks == blk.num_blocks;
     for (int k = 0; match && k < blk.num_blocks; ++k) {
       match = blk.offset[k] >= 0 && blk.offset[k] - lo == S.rel[k] &&
               blk.size[k] == S.size[k];
@@ -828,7 +830,33 @@ void BandedLevenbergMarquardt::BuildDampedSystem(double min_lm_diagonal,
   const int w1 = bandwidth_ + 1;
   s->band = h_;
   s->rhs.resize(n_);
-  for (int j = 0; j < n_; ++j) {
+  int j = 0;
+#if defined(__SSE2__)
+  // Two unknowns at a time: sqrt, max, min and the divisions are each lane's
+  // IEEE operation, and max / min pick as std::max / std::clamp do (MAXPD
+  // returns its second operand unless the first is greater, NaN included), so
+  // every entry is bit for bit the scalar loop's.
+  const __m128d one = _mm_set1_pd(1.0), zero = _mm_setzero_pd();
+  const __m128d lo = _mm_set1_pd(min_lm_diagonal), hi = _mm_set1_pd(1e32);
+  const __m128d radius = _mm_set1_pd(s->radius);
+  for (; j + 2 <= n_; j += 2) {
+    const __m128d hjj = _mm_set_pd(h_[(j + 1) * w1], h_[j * w1]);
+    const __m128d sj =
+        _mm_div_pd(one, _mm_add_pd(one, _mm_sqrt_pd(_mm_max_pd(zero, hjj))));
+    // std::clamp(v, lo, hi): v < lo ? lo : (hi < v ? hi : v).
+    const __m128d scaled =
+        _mm_min_pd(hi, _mm_max_pd(lo, _mm_mul_pd(_mm_mul_pd(hjj, sj), sj)));
+    const __m128d add =
+        _mm_div_pd(_mm_div_pd(scaled, _mm_mul_pd(sj, sj)), radius);
+    double lanes[2];
+    _mm_storeu_pd(lanes, add);
+    s->band[j * w1] += lanes[0];
+    s->band[(j + 1) * w1] += lanes[1];
+    s->rhs[j] = -g_[j];
+    s->rhs[j + 1] = -g_[j + 1];
+  }
+#endif
+  for (; j < n_; ++j) {
     const double hjj = h_[j * w1];
     const double sj = 1.0 / (1.0 + std::sqrt(std::max(hjj, 0.0)));
     const double scaled = std::clamp(hjj * sj * sj, min_lm_diagonal, 1e32);

@@ -71,8 +71,7 @@ class TebProblem {
              const std::vector<int>& via_attachment,
              DtLowerBound dt_lower_bound,
              const ObstacleTerms* obstacles = nullptr,
-             SplitState* split = nullptr,
-             TebProblemBuffers* buffers = nullptr);
+             SplitState* split = nullptr, TebProblemBuffers* buffers = nullptr);
   ~TebProblem();
   TebProblem(const TebProblem&) = delete;
   TebProblem& operator=(const TebProblem&) = delete;
@@ -173,7 +172,7 @@ class TebProblem {
   std::vector<Pose2>* poses_ = nullptr;
   std::vector<double>* dts_ = nullptr;
   double dt_min_ = 0.0;
-  SplitState* split_ = nullptr;  // TEB-VS's state (admm/), not owned
+  SplitState* split_ = nullptr;           // TEB-VS's state (admm/), not owned
   TebProblemBuffers* buffers_ = nullptr;  // given back on destruction
   const double* first_pose_ =
       nullptr;  // poses and dts are contiguous in the band

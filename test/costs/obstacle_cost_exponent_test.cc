@@ -19,9 +19,11 @@ using testing::Evaluate;
 using testing::JacobiansMatchNumeric;
 
 const ConvexShape kPointAt2{{{2, 0}}, 0};  // a point obstacle at (2, 0)
+// The constraint points to its footprint and obstacle: both outlive it.
+const Footprint kPointRobot = Footprint::From(FootprintSpec{});
 
 ObstacleConstraint Constraint(double exponent) {
-  ObstacleConstraint c{Footprint::From(FootprintSpec{}), kPointAt2, 0.5, 0.8};
+  ObstacleConstraint c{&kPointRobot, &kPointAt2, 0.5, 0.8};
   c.cost_exponent = exponent;
   return c;
 }
@@ -70,7 +72,7 @@ TEST(ObstacleCostExponent, ExponentOneIsBitForBitTheLinearPenalty) {
     const std::vector<double> pose = {2 + u(rng), u(rng), 3 * u(rng)};
     const auto r = Evaluate(*a, {pose});
     // The linear penalty's arithmetic: (min_obstacle_dist - d) + eps.
-    const double d = c.footprint.SignedDistanceTo(pose.data(), kPointAt2);
+    const double d = c.footprint->SignedDistanceTo(pose.data(), kPointAt2);
     const double e = (0.5 - d) + 0.05;
     EXPECT_EQ(r[0], e > 0 ? std::sqrt(2 * 50.0) * e : 0.0);
   }

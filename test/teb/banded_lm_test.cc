@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <optional>
 #include <random>
 
 #include "ceres/autodiff_cost_function.h"
@@ -458,6 +459,53 @@ TEST(BandedLevenbergMarquardt, ContinuesFromTheFinalTrustRegionRadius) {
     EXPECT_NEAR(a.pose(i).x(), b.pose(i).x(), 1e-12);
     EXPECT_NEAR(a.pose(i).theta(), b.pose(i).theta(), 1e-12);
   }
+}
+
+// A solver reset for another problem (BandedLevenbergMarquardt::Reset, kept
+// by the round solvers across rebuilds) solves it exactly as a new solver
+// does, after it served a problem of another size and other blocks; likewise
+// a problem built in the buffers a larger one gave back (TebProblemBuffers).
+TEST(BandedLevenbergMarquardt, AResetSolverAndRecycledBuffersSolveAsNewOnes) {
+  const Problem p = PaperCase();
+  Problem fine = p;
+  fine.config.trajectory.dt_ref = 0.1;  // about three times the poses
+  fine.config.trajectory.dt_hysteresis = 0.02;
+  fine.config.optimization.weight_kinematics_forward_drive = 0.0;
+  TebProblemBuffers buffers;
+  BandedLmOptions lm;
+  lm.function_tolerance = 0;  // only the iteration limit stops
+  lm.max_iterations = 6;
+  Band other = TwoCopies::Straight(fine);
+  std::optional<BandedLevenbergMarquardt> solver;
+  {
+    TebProblem big(&other, fine, {}, DtLowerBound::kManifold, nullptr, nullptr,
+                   &buffers);
+    ASSERT_GT(big.num_residual_blocks(), 0);
+    solver.emplace(big.MakeBandedSolver());
+    solver->Solve(lm);
+  }
+  EXPECT_GT(buffers.band_blocks.capacity(), 0u);
+  EXPECT_TRUE(buffers.band_blocks.empty());
+  Band a = TwoCopies::Straight(p), b = a;
+  ASSERT_LT(a.num_poses(), other.num_poses());
+  TebProblem fresh(&a, p, {}, DtLowerBound::kManifold);
+  TebProblem recycled(&b, p, {}, DtLowerBound::kManifold, nullptr, nullptr,
+                      &buffers);
+  ASSERT_EQ(fresh.num_residual_blocks(), recycled.num_residual_blocks());
+  recycled.ResetBandedSolver(&*solver);
+  const BandedLmSummary want = fresh.MakeBandedSolver().Solve(lm);
+  const BandedLmSummary got = solver->Solve(lm);
+  EXPECT_EQ(solver->bandwidth(), 10);
+  EXPECT_EQ(got.iterations, want.iterations);
+  EXPECT_EQ(got.successful_steps, want.successful_steps);
+  EXPECT_EQ(got.final_cost, want.final_cost);
+  EXPECT_EQ(got.final_trust_region_radius, want.final_trust_region_radius);
+  for (int i = 0; i < a.num_poses(); ++i) {
+    EXPECT_EQ(a.pose(i).x(), b.pose(i).x());
+    EXPECT_EQ(a.pose(i).y(), b.pose(i).y());
+    EXPECT_EQ(a.pose(i).theta(), b.pose(i).theta());
+  }
+  for (int i = 0; i < a.num_intervals(); ++i) EXPECT_EQ(a.dt(i), b.dt(i));
 }
 
 }  // namespace

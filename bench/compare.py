@@ -2,12 +2,14 @@
 """Runs bench/teb_bench and prints tebvs against teb_local_planner (../shared/bench/README.md).
 
 usage: python3 bench/compare.py [BUILD_DIR] [--min_time SECONDS]
-       python3 bench/compare.py [BUILD_DIR] --reference [--reps N] [--warm K]
+       python3 bench/compare.py [BUILD_DIR] --reference [--reps N] [--warm K] [--baseline OLD_DIR]
 All ratios come from one run on one machine; the machine is shared, so rerun before quoting.
 
 --reference: issue 17's table from one run. Runs ../shared/bench/teb_local_planner_bench and
 `tebvs bench` (both methods) on ../shared/bench/reference_{A,B,C}.json in the same minutes, cold
 and warm medians, and prints the ratios tebvs / teb_local_planner with the worst excesses.
+--baseline OLD_DIR (a copy of an earlier build folder, `cp -a build OLD_DIR`): old and new builds
+interleaved with teb_local_planner in one run, side by side in the table.
 """
 import csv
 import json
@@ -22,38 +24,67 @@ def read_csv(path):
         return list(csv.DictReader(f))
 
 
-def reference_table(build, reps, warm):
-    """Runs both instruments in turn and prints the comparison of their medians."""
+def reference_table(build, reps, warm, baseline=None):
+    """Runs both instruments in turn and prints the comparison of their medians.
+
+    With `baseline` (another build folder, e.g. a `cp -a` copy of the build before a change), the
+    run is interleaved: teb_local_planner, then per method baseline and build, teb_local_planner
+    again, then per method build and baseline; each median is the mean of its two runs."""
     shared = "../shared/bench"
     tlp = os.path.join(shared, "teb_local_planner_bench")
+    builds = [("", build)] if baseline is None else [("old ", baseline), ("new ", build)]
+    runs = {}
     with tempfile.TemporaryDirectory(prefix="tebvs_compare_") as tmp:
-        subprocess.run([tlp, "--reps", str(reps), "--warm", str(warm), "--scenarios", "ABC",
-                        "--out", os.path.join(tmp, "ref")], check=True, capture_output=True)
-        ref = {(r["scenario"], r["stage"]): r for r in read_csv(os.path.join(tmp, "ref", "summary.csv"))}
-        ours = {}
-        for method in ("teb", "teb_vs"):
-            out = os.path.join(tmp, f"{method}.csv")
-            subprocess.run([f"{build}/tebvs", "bench"] +
+        def run_reference(k):
+            out = os.path.join(tmp, f"ref{k}")
+            subprocess.run([tlp, "--reps", str(reps), "--warm", str(warm), "--scenarios", "ABC",
+                            "--out", out], check=True, capture_output=True)
+            for r in read_csv(os.path.join(out, "summary.csv")):
+                runs.setdefault(("tlp", r["scenario"], r["stage"]), []).append(r)
+
+        def run_tebvs(tag, folder, method, k):
+            out = os.path.join(tmp, f"{tag.strip() or 'x'}{method}{k}.csv")
+            # A copied build folder's binary must load its own library: its RUNPATH names the
+            # folder it was built in.
+            env = dict(os.environ, LD_LIBRARY_PATH=os.path.abspath(folder))
+            subprocess.run([f"{folder}/tebvs", "bench"] +
                            [os.path.join(shared, f"reference_{x}.json") for x in "ABC"] +
                            [f"--method={method}", f"--reps={reps}", f"--warm={warm}", f"--out={out}"],
-                           check=True, capture_output=True)
+                           check=True, capture_output=True, env=env)
             for r in read_csv(out):
-                ours[(r["scenario"][-1], r["stage"], method)] = r
-    f = lambda row: float(row["t_median_ms"])
-    excess = lambda row: max(float(row[k]) for k in ("max_vel_viol", "max_vel_back_viol", "max_theta_viol",
-                                                     "max_acc_viol", "max_theta_acc_viol"))
-    print(f"Medians of {reps} plans (warm: the {warm}th call of a fresh planner), one run, in-process:")
-    print("| problem | teb_local_planner cold / warm [ms] | tebvs TEB cold / warm | ratio | "
-          "tebvs TEB-VS cold / warm | ratio | worst excess teb_local_planner / TEB / TEB-VS (cold) |")
-    print("| --- | --- | --- | --- | --- | --- | --- |")
-    for x in "ABC":
-        rc, rw = ref[(x, "cold")], ref[(x, "warm")]
-        cells = [f"reference_{x}", f"{f(rc):.2f} / {f(rw):.2f}"]
+                runs.setdefault((tag + method, r["scenario"][-1], r["stage"]), []).append(r)
+
+        run_reference(0)
         for method in ("teb", "teb_vs"):
-            oc, ow = ours[(x, "cold", method)], ours[(x, "warm", method)]
-            cells += [f"{f(oc):.2f} / {f(ow):.2f}", f"{f(oc) / f(rc):.2f} / {f(ow) / f(rw):.2f}"]
-        cells.append(f"{excess(rc):.3f} / {excess(ours[(x, 'cold', 'teb')]):.3f} / "
-                     f"{excess(ours[(x, 'cold', 'teb_vs')]):.3f}")
+            for tag, folder in builds:
+                run_tebvs(tag, folder, method, 0)
+        if baseline is not None:
+            run_reference(1)
+            for method in ("teb", "teb_vs"):
+                for tag, folder in reversed(builds):
+                    run_tebvs(tag, folder, method, 1)
+    f = lambda key: sum(float(r["t_median_ms"]) for r in runs[key]) / len(runs[key])
+    excess = lambda key: max(float(runs[key][0][k]) for k in (
+        "max_vel_viol", "max_vel_back_viol", "max_theta_viol", "max_acc_viol", "max_theta_acc_viol"))
+    print(f"Medians of {reps} plans (warm: the {warm}th call of a fresh planner), one run, in-process"
+          + (" (old and new interleaved; each the mean of two runs):" if baseline else ":"))
+    head = ["problem", "teb_local_planner cold / warm [ms]"]
+    for method in ("TEB", "TEB-VS"):
+        for tag, _ in builds:
+            head += [f"tebvs {tag}{method} cold / warm", "ratio"]
+    head.append("worst excess teb_local_planner / TEB / TEB-VS (cold)")
+    print("| " + " | ".join(head) + " |")
+    print("|" + " --- |" * len(head))
+    for x in "ABC":
+        rc, rw = f(("tlp", x, "cold")), f(("tlp", x, "warm"))
+        cells = [f"reference_{x}", f"{rc:.2f} / {rw:.2f}"]
+        for method in ("teb", "teb_vs"):
+            for tag, _ in builds:
+                oc, ow = f((tag + method, x, "cold")), f((tag + method, x, "warm"))
+                cells += [f"{oc:.2f} / {ow:.2f}", f"{oc / rc:.2f} / {ow / rw:.2f}"]
+        last = builds[-1][0]
+        cells.append(f"{excess(('tlp', x, 'cold')):.3f} / {excess((last + 'teb', x, 'cold')):.3f} / "
+                     f"{excess((last + 'teb_vs', x, 'cold')):.3f}")
         print("| " + " | ".join(cells) + " |")
     print("(issue 17's goal: ratio <= 0.2 for TEB, <= 0.5 for TEB-VS)")
 
@@ -67,7 +98,8 @@ if "--min_time" in args:
     min_time = args[args.index("--min_time") + 1]
 if "--reference" in args:
     value = lambda flag, default: args[args.index(flag) + 1] if flag in args else default
-    reference_table(build, int(value("--reps", 100)), int(value("--warm", 10)))
+    reference_table(build, int(value("--reps", 100)), int(value("--warm", 10)),
+                    value("--baseline", None))
     sys.exit(0)
 
 out = subprocess.run([f"{build}/bench/teb_bench", f"--benchmark_min_time={min_time}",

@@ -2,18 +2,19 @@
 """Runs bench/teb_bench and prints tebvs against teb_local_planner (../shared/bench/README.md).
 
 usage: python3 bench/compare.py [BUILD_DIR] [--min_time SECONDS]
-       python3 bench/compare.py [BUILD_DIR] --reference [--reps N] [--warm K] [--baseline OLD_DIR]
+       python3 bench/compare.py [BUILD_DIR] --reference [--reps N] [--warm K] [--baseline OLD_DIR [--rounds R]]
 All ratios come from one run on one machine; the machine is shared, so rerun before quoting.
 
 --reference: issue 17's table from one run. Runs ../shared/bench/teb_local_planner_bench and
 `tebvs bench` (both methods) on ../shared/bench/reference_{A,B,C}.json in the same minutes, cold
 and warm medians, and prints the ratios tebvs / teb_local_planner with the worst excesses.
 --baseline OLD_DIR (a copy of an earlier build folder, `cp -a build OLD_DIR`): old and new builds
-interleaved with teb_local_planner in one run, side by side in the table.
+interleaved with teb_local_planner in one run of R rounds (default 2), side by side in the table.
 """
 import csv
 import json
 import os
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -24,12 +25,12 @@ def read_csv(path):
         return list(csv.DictReader(f))
 
 
-def reference_table(build, reps, warm, baseline=None):
+def reference_table(build, reps, warm, baseline=None, rounds=2):
     """Runs both instruments in turn and prints the comparison of their medians.
 
     With `baseline` (another build folder, e.g. a `cp -a` copy of the build before a change), the
-    run is interleaved: teb_local_planner, then per method baseline and build, teb_local_planner
-    again, then per method build and baseline; each median is the mean of its two runs."""
+    run is interleaved in `rounds` rounds: teb_local_planner, then per method baseline and build
+    (build first in every other round); each figure is the median of the rounds' medians."""
     shared = "../shared/bench"
     tlp = os.path.join(shared, "teb_local_planner_bench")
     builds = [("", build)] if baseline is None else [("old ", baseline), ("new ", build)]
@@ -54,20 +55,17 @@ def reference_table(build, reps, warm, baseline=None):
             for r in read_csv(out):
                 runs.setdefault((tag + method, r["scenario"][-1], r["stage"]), []).append(r)
 
-        run_reference(0)
-        for method in ("teb", "teb_vs"):
-            for tag, folder in builds:
-                run_tebvs(tag, folder, method, 0)
-        if baseline is not None:
-            run_reference(1)
+        for k in range(rounds if baseline is not None else 1):
+            run_reference(k)
             for method in ("teb", "teb_vs"):
-                for tag, folder in reversed(builds):
-                    run_tebvs(tag, folder, method, 1)
-    f = lambda key: sum(float(r["t_median_ms"]) for r in runs[key]) / len(runs[key])
+                for tag, folder in (builds if k % 2 == 0 else reversed(builds)):
+                    run_tebvs(tag, folder, method, k)
+    f = lambda key: statistics.median(float(r["t_median_ms"]) for r in runs[key])
     excess = lambda key: max(float(runs[key][0][k]) for k in (
         "max_vel_viol", "max_vel_back_viol", "max_theta_viol", "max_acc_viol", "max_theta_acc_viol"))
     print(f"Medians of {reps} plans (warm: the {warm}th call of a fresh planner), one run, in-process"
-          + (" (old and new interleaved; each the mean of two runs):" if baseline else ":"))
+          + (f" (old and new interleaved in {rounds} rounds; each the median of the rounds' medians):"
+             if baseline else ":"))
     head = ["problem", "teb_local_planner cold / warm [ms]"]
     for method in ("TEB", "TEB-VS"):
         for tag, _ in builds:
@@ -99,7 +97,7 @@ if "--min_time" in args:
 if "--reference" in args:
     value = lambda flag, default: args[args.index(flag) + 1] if flag in args else default
     reference_table(build, int(value("--reps", 100)), int(value("--warm", 10)),
-                    value("--baseline", None))
+                    value("--baseline", None), int(value("--rounds", 2)))
     sys.exit(0)
 
 out = subprocess.run([f"{build}/bench/teb_bench", f"--benchmark_min_time={min_time}",

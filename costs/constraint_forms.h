@@ -24,11 +24,14 @@
 
 #include <array>
 #include <cmath>
+#include <cstddef>
+#include <new>
 #include <type_traits>
 #include <utility>
 
 #include "ceres/autodiff_cost_function.h"
 #include "ceres/jet.h"
+#include "costs/cost_arena.h"
 #include "costs/penalty_spec.h"
 
 namespace tebvs {
@@ -274,10 +277,15 @@ class InlineAutoDiffCost final
 
 // Autodiff cost function of a constraint in the penalty form; Blocks are the
 // parameter block sizes in the order the functor takes them.
+// Placed in spec.arena when it is given (its owner destroys it in place,
+// teb/teb_problem.cc), on the heap otherwise.
 template <class Constraint, int... Blocks>
 ceres::CostFunction* MakePenaltyCost(
     const Constraint& c, const PenaltySpec<Constraint::kNumConstraints>& spec) {
-  return new PenaltyCost<Constraint, Blocks...>(c, spec);
+  using Cost = PenaltyCost<Constraint, Blocks...>;
+  static_assert(alignof(Cost) <= alignof(std::max_align_t));
+  if (spec.arena == nullptr) return new Cost(c, spec);
+  return new (spec.arena->Allocate(sizeof(Cost), alignof(Cost))) Cost(c, spec);
 }
 
 template <class Constraint, int... Blocks>

@@ -13,6 +13,8 @@ class CostFunction;
 
 namespace tebvs {
 
+class CostArena;
+
 template <int N>
 struct PenaltySpec {
   std::array<double, N> weight{};  // w_i >= 0
@@ -38,6 +40,9 @@ struct PenaltySpec {
   // While *active is false and *no_margin true, the split components' penalty
   // drops its epsilon (prices only the excess beyond the bound).
   const bool* no_margin = nullptr;
+  // Where the cost function is placed (costs/cost_arena.h; the assembly's
+  // TebProblem owns it); null: the heap.
+  CostArena* arena = nullptr;
 };
 
 // Builds a spec whose components take weights in the pattern given (e.g. {w_v,

@@ -159,9 +159,18 @@ int TebProblem::OffsetOf(const double* block) const {
   return pose == 0 || pose == num_intervals_ ? -1 : 4 * pose - 3;
 }
 
+void CostDeleter::operator()(ceres::CostFunction* cost) const {
+  if (in_place) {
+    cost->~CostFunction();  // virtual: the cost function's own destructor
+  } else {
+    delete cost;
+  }
+}
+
 void TebProblem::Add(const char* term, ceres::CostFunction* cost,
                      std::initializer_list<double*> blocks) {
-  costs_.emplace_back(cost);
+  const CostArena* arena = cost_arena();
+  costs_.emplace_back(cost, CostDeleter{arena != nullptr && arena->Owns(cost)});
   terms_.push_back(term);
   BandResidualBlock b;
   b.cost = cost;
@@ -249,6 +258,7 @@ TebProblem::~TebProblem() {
   if (buffers_ == nullptr) return;
   problem_.reset();  // before the cost functions it points to
   costs_.clear();
+  buffers_->arena.Rewind();  // its cost functions are gone
   terms_.clear();
   heading_trig_.clear();
   band_blocks_.clear();

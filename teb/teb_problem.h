@@ -22,6 +22,7 @@
 #include "core/families.h"
 #include "core/footprint.h"
 #include "core/problem.h"
+#include "costs/cost_arena.h"
 #include "costs/penalty_spec.h"
 #include "teb/banded_lm.h"
 #include "teb/dt_manifold.h"
@@ -53,8 +54,18 @@ struct ObstacleTerms {
 // problem to the next one (a plan rebuilds its problem 2-4 times): a problem
 // built with it takes the vectors over (empty, their capacity kept) and gives
 // them back, emptied, when it is destroyed.
+// Deletes a cost function, or only destroys it when it lives in a CostArena.
+struct CostDeleter {
+  bool in_place = false;
+  void operator()(ceres::CostFunction* cost) const;
+};
+using CostPtr = std::unique_ptr<ceres::CostFunction, CostDeleter>;
+
 struct TebProblemBuffers {
-  std::vector<std::unique_ptr<ceres::CostFunction>> costs;
+  // The constraint blocks' cost functions (PenaltySpec::arena), rewound when
+  // the problem that placed them is destroyed.
+  CostArena arena;
+  std::vector<CostPtr> costs;
   std::vector<const char*> terms;
   std::vector<HeadingTrig> heading_trig;
   std::vector<BandResidualBlock> band_blocks;
@@ -89,6 +100,10 @@ class TebProblem {
   // Multiplier of the obstacle weights (weight_adapt_factor^round); read at
   // evaluation time.
   double* obstacle_weight_scale() { return &obstacle_weight_scale_; }
+  // Where the constraint blocks' cost functions go (null: the heap).
+  CostArena* cost_arena() const {
+    return buffers_ != nullptr ? &buffers_->arena : nullptr;
+  }
   // Pose i's sin / cos cache, read by the functors of its terms.
   HeadingTrig* heading_trig(int i) { return &heading_trig_[i]; }
   // Final cost (Ceres 1/2 |r|^2) summed per term name.
@@ -161,7 +176,7 @@ class TebProblem {
   double obstacle_weight_scale_ = 1.0;
   // The cost functions, owned here (the ceres::Problem, if built, does not
   // own them; declared before it, so it goes first).
-  std::vector<std::unique_ptr<ceres::CostFunction>> costs_;
+  std::vector<CostPtr> costs_;
   std::unique_ptr<ceres::Problem> problem_;  // null until problem()
   // Term name of each residual block, in the order of band_blocks_.
   std::vector<const char*> terms_;

@@ -72,6 +72,7 @@ PenaltySpec<N> TermBuilder::BindSplit(const PenaltySpec<N>& spec,
                                       const std::array<int, N>& family,
                                       int anchor, int obstacle) {
   PenaltySpec<N> out = spec;
+  out.arena = teb_->cost_arena();
   if (split_ == nullptr) return out;
   bool any = false;
   for (int i = 0; i < N; ++i) {

@@ -203,8 +203,10 @@ TebProblem::TebProblem(Band* band, const Problem& p,
                        DtLowerBound dt_lower_bound,
                        const ObstacleTerms* obstacles, SplitState* split,
                        TebProblemBuffers* buffers)
-    : split_(split), buffers_(buffers) {
+    : split_(split),
+      buffers_(buffers != nullptr && !buffers->in_use ? buffers : nullptr) {
   if (buffers_ != nullptr) {
+    buffers_->in_use = true;
     costs_.swap(buffers_->costs);
     terms_.swap(buffers_->terms);
     heading_trig_.swap(buffers_->heading_trig);
@@ -266,6 +268,7 @@ TebProblem::~TebProblem() {
   buffers_->terms.swap(terms_);
   buffers_->heading_trig.swap(heading_trig_);
   buffers_->band_blocks.swap(band_blocks_);
+  buffers_->in_use = false;
 }
 
 ceres::Problem& TebProblem::problem() {

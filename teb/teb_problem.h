@@ -66,6 +66,9 @@ struct TebProblemBuffers {
   // the problem that placed them is destroyed.
   CostArena arena;
   std::vector<CostPtr> costs;
+  // Taken by a living problem: a second problem built while it lives uses
+  // the heap and vectors of its own (the arena is rewound when its user goes).
+  bool in_use = false;
   std::vector<const char*> terms;
   std::vector<HeadingTrig> heading_trig;
   std::vector<BandResidualBlock> band_blocks;

@@ -486,12 +486,24 @@ TEST(BandedLevenbergMarquardt, AResetSolverAndRecycledBuffersSolveAsNewOnes) {
   }
   EXPECT_GT(buffers.band_blocks.capacity(), 0u);
   EXPECT_TRUE(buffers.band_blocks.empty());
+  EXPECT_FALSE(buffers.in_use);
   Band a = TwoCopies::Straight(p), b = a;
   ASSERT_LT(a.num_poses(), other.num_poses());
   TebProblem fresh(&a, p, {}, DtLowerBound::kManifold);
   TebProblem recycled(&b, p, {}, DtLowerBound::kManifold, nullptr, nullptr,
                       &buffers);
   ASSERT_EQ(fresh.num_residual_blocks(), recycled.num_residual_blocks());
+  EXPECT_TRUE(buffers.in_use);
+  {
+    // A second problem on the same buffers while the first lives takes the
+    // heap: the first's cost functions stay where they are.
+    Band c = a;
+    TebProblem second(&c, p, {}, DtLowerBound::kManifold, nullptr, nullptr,
+                      &buffers);
+    EXPECT_EQ(second.cost_arena(), nullptr);
+    EXPECT_NE(recycled.cost_arena(), nullptr);
+  }
+  EXPECT_TRUE(buffers.in_use);
   recycled.ResetBandedSolver(&*solver);
   const BandedLmSummary want = fresh.MakeBandedSolver().Solve(lm);
   const BandedLmSummary got = solver->Solve(lm);

@@ -24,11 +24,14 @@
 
 #include <array>
 #include <cmath>
+#include <cstddef>
+#include <new>
 #include <type_traits>
 #include <utility>
 
 #include "ceres/autodiff_cost_function.h"
 #include "ceres/jet.h"
+#include "costs/cost_arena.h"
 #include "costs/penalty_spec.h"
 
 namespace tebvs {
@@ -199,11 +202,23 @@ class PenaltyCost final
  public:
   static constexpr int kNum = Constraint::kNumConstraints;
   PenaltyCost(const Constraint& c, const PenaltySpec<kNum>& spec)
-      : form_(c, spec), autodiff_(&form_, ceres::DO_NOT_TAKE_OWNERSHIP) {}
+      : form_(c, spec) {}
+  // The body of ceres::AutoDiffCostFunction<PenaltyForm<Constraint>, kNum,
+  // Blocks...>::Evaluate (Ceres 2.1's header), called on the form held here:
+  // the same Jets, one allocation fewer per block than an AutoDiffCostFunction
+  // member (its SizedCostFunction base holds a std::vector of the block
+  // sizes). PenaltyCost.EqualsThePlainAutodiffCostToTheBit compares it with
+  // AutoDiffCostFunction.
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override {
+    using Dims =
+        typename ceres::SizedCostFunction<kNum, Blocks...>::ParameterDims;
+    if (jacobians == nullptr) {
+      return ceres::internal::VariadicEvaluate<Dims>(form_, parameters,
+                                                     residuals);
+    }
     constexpr int kSizes[] = {Blocks...};
-    if (jacobians != nullptr && Inactive(parameters)) {
+    if (Inactive(parameters)) {
       for (int i = 0; i < kNum; ++i) residuals[i] = 0.0;
       for (size_t k = 0; k < sizeof...(Blocks); ++k) {
         if (jacobians[k] == nullptr) continue;
@@ -211,7 +226,8 @@ class PenaltyCost final
       }
       return true;
     }
-    return autodiff_.Evaluate(parameters, residuals, jacobians);
+    return ceres::internal::AutoDifferentiate<kNum, Dims>(
+        form_, parameters, kNum, residuals, jacobians);
   }
 
  private:
@@ -230,17 +246,46 @@ class PenaltyCost final
                           std::make_index_sequence<sizeof...(Blocks)>());
   }
 
-  PenaltyForm<Constraint> form_;  // before autodiff_, which points to it
-  ceres::AutoDiffCostFunction<PenaltyForm<Constraint>, kNum, Blocks...>
-      autodiff_;
+  PenaltyForm<Constraint> form_;
+};
+
+// A Ceres autodiff cost function holding its functor by value: the body of
+// ceres::AutoDiffCostFunction<Functor, kNumResiduals, Ns...>::Evaluate (Ceres
+// 2.1's header) on the functor held here, so the same Jets, one allocation
+// fewer per block than AutoDiffCostFunction, which owns its functor through a
+// pointer (docs/design.md, "Speed (issue 17)").
+template <class Functor, int kNumResiduals, int... Ns>
+class InlineAutoDiffCost final
+    : public ceres::SizedCostFunction<kNumResiduals, Ns...> {
+ public:
+  explicit InlineAutoDiffCost(const Functor& functor) : functor_(functor) {}
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override {
+    using Dims =
+        typename ceres::SizedCostFunction<kNumResiduals, Ns...>::ParameterDims;
+    if (jacobians == nullptr) {
+      return ceres::internal::VariadicEvaluate<Dims>(functor_, parameters,
+                                                     residuals);
+    }
+    return ceres::internal::AutoDifferentiate<kNumResiduals, Dims>(
+        functor_, parameters, kNumResiduals, residuals, jacobians);
+  }
+
+ private:
+  const Functor functor_;
 };
 
 // Autodiff cost function of a constraint in the penalty form; Blocks are the
 // parameter block sizes in the order the functor takes them.
+// Placed in spec.arena when it is given (its owner destroys it in place,
+// teb/teb_problem.cc), on the heap otherwise.
 template <class Constraint, int... Blocks>
 ceres::CostFunction* MakePenaltyCost(
     const Constraint& c, const PenaltySpec<Constraint::kNumConstraints>& spec) {
-  return new PenaltyCost<Constraint, Blocks...>(c, spec);
+  using Cost = PenaltyCost<Constraint, Blocks...>;
+  static_assert(alignof(Cost) <= alignof(std::max_align_t));
+  if (spec.arena == nullptr) return new Cost(c, spec);
+  return new (spec.arena->Allocate(sizeof(Cost), alignof(Cost))) Cost(c, spec);
 }
 
 template <class Constraint, int... Blocks>

@@ -159,9 +159,18 @@ int TebProblem::OffsetOf(const double* block) const {
   return pose == 0 || pose == num_intervals_ ? -1 : 4 * pose - 3;
 }
 
+void CostDeleter::operator()(ceres::CostFunction* cost) const {
+  if (in_place) {
+    cost->~CostFunction();  // virtual: the cost function's own destructor
+  } else {
+    delete cost;
+  }
+}
+
 void TebProblem::Add(const char* term, ceres::CostFunction* cost,
                      std::initializer_list<double*> blocks) {
-  costs_.emplace_back(cost);
+  const CostArena* arena = cost_arena();
+  costs_.emplace_back(cost, CostDeleter{arena != nullptr && arena->Owns(cost)});
   terms_.push_back(term);
   BandResidualBlock b;
   b.cost = cost;
@@ -182,11 +191,31 @@ BandedLevenbergMarquardt TebProblem::MakeBandedSolver() const {
                                   dt_manifold_.get());
 }
 
+void TebProblem::ResetBandedSolver(BandedLevenbergMarquardt* solver) const {
+  const int unknowns = std::max(0, 4 * num_intervals_ - 3);
+  std::vector<bool> is_dt(unknowns, false);
+  for (int k = 0; k < num_intervals_; ++k) is_dt[4 * k] = true;
+  solver->Reset(band_blocks_, unknowns, is_dt, dt_manifold_.get());
+}
+
 TebProblem::TebProblem(Band* band, const Problem& p,
                        const std::vector<int>& via_attachment,
                        DtLowerBound dt_lower_bound,
-                       const ObstacleTerms* obstacles, SplitState* split)
-    : split_(split) {
+                       const ObstacleTerms* obstacles, SplitState* split,
+                       TebProblemBuffers* buffers)
+    : split_(split),
+      buffers_(buffers != nullptr && !buffers->in_use ? buffers : nullptr) {
+  if (buffers_ != nullptr) {
+    buffers_->in_use = true;
+    costs_.swap(buffers_->costs);
+    terms_.swap(buffers_->terms);
+    heading_trig_.swap(buffers_->heading_trig);
+    band_blocks_.swap(buffers_->band_blocks);
+    costs_.clear();
+    terms_.clear();
+    heading_trig_.clear();
+    band_blocks_.clear();
+  }
   if (split_ != nullptr) split_->BeginProblem();
   const double dt_min = p.config.trajectory.dt_min;
   const int n = band->num_intervals();
@@ -225,6 +254,21 @@ TebProblem::TebProblem(Band* band, const Problem& p,
                     split_ != nullptr ? &split_->families() : nullptr,
                     &via_attachment);
   VisitTerms(terms);
+}
+
+TebProblem::~TebProblem() {
+  if (buffers_ == nullptr) return;
+  problem_.reset();  // before the cost functions it points to
+  costs_.clear();
+  buffers_->arena.Rewind();  // its cost functions are gone
+  terms_.clear();
+  heading_trig_.clear();
+  band_blocks_.clear();
+  buffers_->costs.swap(costs_);
+  buffers_->terms.swap(terms_);
+  buffers_->heading_trig.swap(heading_trig_);
+  buffers_->band_blocks.swap(band_blocks_);
+  buffers_->in_use = false;
 }
 
 ceres::Problem& TebProblem::problem() {

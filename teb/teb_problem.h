@@ -22,6 +22,7 @@
 #include "core/families.h"
 #include "core/footprint.h"
 #include "core/problem.h"
+#include "costs/cost_arena.h"
 #include "costs/penalty_spec.h"
 #include "teb/banded_lm.h"
 #include "teb/dt_manifold.h"
@@ -49,6 +50,30 @@ struct ObstacleTerms {
   std::vector<double> stamps;
 };
 
+// The storage a TebProblem's block lists live in, handed from a dropped
+// problem to the next one (a plan rebuilds its problem 2-4 times): a problem
+// built with it takes the vectors over (empty, their capacity kept) and gives
+// them back, emptied, when it is destroyed.
+// Deletes a cost function, or only destroys it when it lives in a CostArena.
+struct CostDeleter {
+  bool in_place = false;
+  void operator()(ceres::CostFunction* cost) const;
+};
+using CostPtr = std::unique_ptr<ceres::CostFunction, CostDeleter>;
+
+struct TebProblemBuffers {
+  // The constraint blocks' cost functions (PenaltySpec::arena), rewound when
+  // the problem that placed them is destroyed.
+  CostArena arena;
+  std::vector<CostPtr> costs;
+  // Taken by a living problem: a second problem built while it lives uses
+  // the heap and vectors of its own (the arena is rewound when its user goes).
+  bool in_use = false;
+  std::vector<const char*> terms;
+  std::vector<HeadingTrig> heading_trig;
+  std::vector<BandResidualBlock> band_blocks;
+};
+
 class TebProblem {
  public:
   // Builds the problem on `band`, whose pose and dt storage the problem points
@@ -60,7 +85,10 @@ class TebProblem {
              const std::vector<int>& via_attachment,
              DtLowerBound dt_lower_bound,
              const ObstacleTerms* obstacles = nullptr,
-             SplitState* split = nullptr);
+             SplitState* split = nullptr, TebProblemBuffers* buffers = nullptr);
+  ~TebProblem();
+  TebProblem(const TebProblem&) = delete;
+  TebProblem& operator=(const TebProblem&) = delete;
 
   // The same residual blocks as a ceres::Problem, for ceres::Solve (classic
   // rounds with solver.banded_solver off) and tests. Built on first use: the
@@ -75,6 +103,10 @@ class TebProblem {
   // Multiplier of the obstacle weights (weight_adapt_factor^round); read at
   // evaluation time.
   double* obstacle_weight_scale() { return &obstacle_weight_scale_; }
+  // Where the constraint blocks' cost functions go (null: the heap).
+  CostArena* cost_arena() const {
+    return buffers_ != nullptr ? &buffers_->arena : nullptr;
+  }
   // Pose i's sin / cos cache, read by the functors of its terms.
   HeadingTrig* heading_trig(int i) { return &heading_trig_[i]; }
   // Final cost (Ceres 1/2 |r|^2) summed per term name.
@@ -109,6 +141,8 @@ class TebProblem {
   // along the band: dt_k at 4k, pose i (1 <= i < n) at 4i - 3 .. 4i - 1; start
   // and goal held constant. Requires the manifold form of dt (kManifold).
   BandedLevenbergMarquardt MakeBandedSolver() const;
+  // Makes `solver` what MakeBandedSolver() returns, in its own buffers.
+  void ResetBandedSolver(BandedLevenbergMarquardt* solver) const;
 
   // Predicts every moving obstacle's shape at `stamps` (the band's time
   // stamps, one per pose) in place: the obstacle terms read the new shapes at
@@ -145,7 +179,7 @@ class TebProblem {
   double obstacle_weight_scale_ = 1.0;
   // The cost functions, owned here (the ceres::Problem, if built, does not
   // own them; declared before it, so it goes first).
-  std::vector<std::unique_ptr<ceres::CostFunction>> costs_;
+  std::vector<CostPtr> costs_;
   std::unique_ptr<ceres::Problem> problem_;  // null until problem()
   // Term name of each residual block, in the order of band_blocks_.
   std::vector<const char*> terms_;
@@ -156,7 +190,8 @@ class TebProblem {
   std::vector<Pose2>* poses_ = nullptr;
   std::vector<double>* dts_ = nullptr;
   double dt_min_ = 0.0;
-  SplitState* split_ = nullptr;  // TEB-VS's state (admm/), not owned
+  SplitState* split_ = nullptr;           // TEB-VS's state (admm/), not owned
+  TebProblemBuffers* buffers_ = nullptr;  // given back on destruction
   const double* first_pose_ =
       nullptr;  // poses and dts are contiguous in the band
   const double* first_dt_ = nullptr;

@@ -12,20 +12,29 @@
 
 namespace tebvs {
 
-bool ApproachesStart(const Obstacle& o, const Pose2& start) {
+bool ApproachesStart(const Obstacle& o, const Pose2& start, double distance,
+                     double horizon) {
   Vec2 ref = o.position;  // point, circle
   if (o.type == Obstacle::Type::kSegment) {
     ref = {0.5 * (o.start.x + o.end.x), 0.5 * (o.start.y + o.end.y)};
   } else if (o.type == Obstacle::Type::kPolygon && !o.vertices.empty()) {
     ref = {0.0, 0.0};
     for (const Vec2& v : o.vertices) {
-      ref.x += v.x / o.vertices.size();
-      ref.y += v.y / o.vertices.size();
+      ref.x += v.x;
+      ref.y += v.y;
     }
+    ref.x /= o.vertices.size();
+    ref.y /= o.vertices.size();
   }
-  return o.velocity.x * (start.x() - ref.x) +
-             o.velocity.y * (start.y() - ref.y) >
-         0.0;
+  // Closest approach of ref + velocity t (t >= 0) to the start.
+  const double rx = ref.x - start.x(), ry = ref.y - start.y();
+  const double vx = o.velocity.x, vy = o.velocity.y;
+  const double vv = vx * vx + vy * vy;
+  const double towards = -(rx * vx + ry * vy);  // > 0: coming closer
+  if (vv <= 0.0 || towards <= 0.0) return false;
+  const double t = towards / vv;
+  return t <= horizon &&
+         std::hypot(rx + vx * t, ry + vy * t) <= distance + o.radius;
 }
 
 InequalityUpdate UpdateInequality(double g, double slack, double multiplier,
@@ -69,7 +78,9 @@ void AdmmCoordinator::BeginPlan(const Problem& p, bool warm) {
     source_moving_[i] = o.dynamic && (o.velocity.x != 0 || o.velocity.y != 0);
     moving = moving || source_moving_[i];
     approaching =
-        approaching || (source_moving_[i] && ApproachesStart(o, p.start.pose));
+        approaching ||
+        (source_moving_[i] &&
+         ApproachesStart(o, p.start.pose, kApproachDistance, kApproachHorizon));
   }
   const bool carried = warm && rho0_ == options_.rho && !saved_.empty();
   // Moving obstacles move their constraints with every prediction, so carried
@@ -105,8 +116,14 @@ void AdmmCoordinator::BeginPlan(const Problem& p, bool warm) {
   // acceleration limits and lag and corrects for seconds; classic TEB's
   // penalty lets the band slide instead. A warm plan there keeps the
   // kinematics a penalty (docs/design.md, "Soft kinematics near the goal").
-  const bool soft_kinematics =
-      warm && settled && goal_brakes < options_.soft_kinematics_near_goal;
+  // Not for a goal passed at speed (free_goal_vel, a goal velocity): no
+  // stop to make there. Not without a kinematics weight: the penalty would be
+  // no term at all.
+  const bool stop_at_goal =
+      !p.config.trajectory.free_goal_vel && p.goal.v == 0.0;
+  const bool soft_kinematics = warm && settled && stop_at_goal &&
+                               p.config.optimization.weight_kinematics_nh > 0 &&
+                               goal_brakes < options_.soft_kinematics_near_goal;
   // The rho the last escalated plan of this band ended at
   // (warm_escalation_rho_carry); a fresh band forgets it.
   if (!carried) {

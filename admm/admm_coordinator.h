@@ -26,11 +26,18 @@ DualResiduals MeasureDual(const std::vector<SplitComponent>& comps,
                           const SplitJacobian& jac,
                           const std::vector<double>& slack_change, double rho);
 
-// Whether moving obstacle `o` comes towards `start`: its velocity has a
-// positive component along the line from its reference point (a circle's or
-// point's position, a segment's midpoint, a polygon's vertex mean) to the
-// start. forget_prices_near_goal does not forget while one does.
-bool ApproachesStart(const Obstacle& o, const Pose2& start);
+// Whether moving obstacle `o` comes towards `start`: its reference point (a
+// circle's or point's position, a segment's midpoint, a polygon's vertex
+// mean), moving on with its velocity, passes within `distance` (plus a
+// circle's radius) of the start within `horizon` seconds from now. The
+// near-goal rules (forget_prices_near_goal, soft_kinematics_near_goal) do not
+// act while one does, with kApproachDistance and kApproachHorizon: 1.5 m, 10
+// s (homotopy_closing's circle, 2 m off and closing at 0.35 m/s, passes 0.6
+// m from the robot 5.7 s later; one 35 m away at 2 cm/s is not engaged).
+inline constexpr double kApproachDistance = 1.5;  // m
+inline constexpr double kApproachHorizon = 10.0;  // s
+bool ApproachesStart(const Obstacle& o, const Pose2& start, double distance,
+                     double horizon);
 
 // The best iterate of a round (least limit excess beyond the primal
 // tolerance, then least objective) with its split state, returned when the

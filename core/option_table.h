@@ -460,7 +460,7 @@ inline constexpr double kParameterMagnitudeLimit = 1e9;
   /* lateral offset (localization noise) into an S-curve the robot */          \
   /* overshoots and corrects for seconds; classic TEB's penalty slides. */     \
   /* Measured 0, 1, 2, 4 (docs/design.md, "Soft kinematics near the */         \
-  /* goal"): paper experiment with odometry 18.84 -> 17.29 s at 2. */          \
+  /* goal"): paper experiment with odometry 18.84 -> 17.31 s at 2. */          \
   X(admm, admm, double, soft_kinematics_near_goal, 2.0, 0.0,                   \
     kParameterMagnitudeLimit, false,                                           \
     "A warm plan starting within this many braking distances max_vel_x^2 / "   \

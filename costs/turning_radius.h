@@ -2,7 +2,15 @@
 // EdgeKinematicsCarlike second component, epsilon 0): with R = |d| / |wrap(th_b
 // - th_a)| (TurningRadius, core/se2.h),
 //   g = min_turning_radius - R <= 0              Family "turning_radius".
-// A segment that does not turn has R = 1e9 m and g far below zero.
+// R enters capped at kTurningRadiusCap * min_turning_radius: the bound and
+// the penalty (zero for R above min_turning_radius) are unchanged, but an
+// inactive component's g stays within [-(cap - 1) * min_turning_radius, 0]
+// instead of reaching -1e9 for a straight segment, so TEB-VS's slack of it
+// (v = -g) stays bounded and its derivative (R^2 / d per radian) stays
+// moderate. Uncapped, a warm TEB-VS plan of a car-like robot whose band first
+// drove backwards diverged to max_samples poses and a duration of 13055 s
+// (docs/design.md, "Turning radius of a car-like robot in closed loop").
+inline constexpr double kTurningRadiusCap = 1.5;
 #ifndef TEBVS_COSTS_TURNING_RADIUS_H_
 #define TEBVS_COSTS_TURNING_RADIUS_H_
 
@@ -18,7 +26,9 @@ struct TurningRadiusConstraint {
 
   template <typename T>
   bool operator()(const T* a, const T* b, T* g) const {
-    g[0] = T(min_turning_radius) - TurningRadius(a, b);
+    const T radius = TurningRadius(a, b);
+    const T cap = T(kTurningRadiusCap * min_turning_radius);
+    g[0] = T(min_turning_radius) - (radius < cap ? radius : cap);
     return true;
   }
 };

@@ -40,42 +40,55 @@ TEST(UpdateInequality, HandComputedValues) {
   EXPECT_DOUBLE_EQ(u.multiplier, 1.5);
 }
 
-// forget_prices_near_goal's guard: a moving obstacle comes towards the start
-// when its velocity has a positive component along the line from its
-// reference point to the start.
-TEST(ApproachesStart, ReadsTheVelocityAgainstTheLineToTheStart) {
-  const Pose2 start(1.0, 0.0, 0.0);
+// The near-goal rules' guard: a moving obstacle comes towards the start when,
+// moving on, its reference point passes within kApproachDistance (plus its
+// radius) of the start within kApproachHorizon.
+TEST(ApproachesStart, ClosestApproachWithinDistanceAndHorizon) {
+  const Pose2 start(1.2, 0.0, 0.0);
+  auto approaches = [&](const Obstacle& o) {
+    return ApproachesStart(o, start, kApproachDistance, kApproachHorizon);
+  };
   Obstacle circle;
   circle.type = Obstacle::Type::kCircle;
   circle.position = {4.5, 0.6};
   circle.radius = 0.25;
   circle.dynamic = true;
-  circle.velocity = {-0.35, 0.0};  // homotopy_closing's circle: closing
-  EXPECT_TRUE(ApproachesStart(circle, start));
+  circle.velocity = {-0.35, 0.0};  // homotopy_closing's: 0.6 m off in 9.4 s
+  EXPECT_TRUE(approaches(circle));
   circle.velocity = {0.35, 0.0};  // moving away
-  EXPECT_FALSE(ApproachesStart(circle, start));
-  circle.velocity = {0.0, 0.45};  // crossing_scenario's circle, passed: away
-  circle.position = {2.5, 2.0};
-  EXPECT_FALSE(ApproachesStart(circle, start));
-  circle.position = {2.5, -2.0};  // not yet at the line: towards
-  EXPECT_TRUE(ApproachesStart(circle, start));
+  EXPECT_FALSE(approaches(circle));
+  circle.velocity = {-0.35, 0.0};
+  circle.position = {4.5, 2.0};  // passes 2 m off: beyond 1.5 + 0.25
+  EXPECT_FALSE(approaches(circle));
+  circle.position = {9.0, 40.0};  // 35 m away at 2 cm/s: after 2000 s
+  circle.velocity = {0.0, -0.02};
+  EXPECT_FALSE(approaches(circle));
+  circle.velocity = {0.0, 0.45};  // crossing_scenario's circle ...
+  circle.position = {2.5, 2.0};   // ... passed: away
+  EXPECT_FALSE(approaches(circle));
+  circle.position = {2.5, -2.0};  // not yet: 1.3 m off in 4.4 s
+  EXPECT_TRUE(approaches(circle));
+  circle.position = {6.0, -2.0};  // crosses 4.8 m ahead
+  EXPECT_FALSE(approaches(circle));
   Obstacle segment;  // reference: the midpoint (3, 0)
   segment.type = Obstacle::Type::kSegment;
   segment.start = {3.0, -1.0};
   segment.end = {3.0, 1.0};
   segment.dynamic = true;
-  segment.velocity = {-0.1, 0.0};
-  EXPECT_TRUE(ApproachesStart(segment, start));
+  segment.velocity = {-0.5, 0.0};  // at the start in 3.6 s
+  EXPECT_TRUE(approaches(segment));
+  segment.velocity = {-0.1, 0.0};  // in 18 s: beyond the horizon
+  EXPECT_FALSE(approaches(segment));
   segment.velocity = {0.0, 0.1};  // perpendicular: not towards
-  EXPECT_FALSE(ApproachesStart(segment, start));
+  EXPECT_FALSE(approaches(segment));
   Obstacle polygon;  // reference: the vertex mean (0, 3)
   polygon.type = Obstacle::Type::kPolygon;
   polygon.vertices = {{-1.0, 2.0}, {1.0, 2.0}, {1.0, 4.0}, {-1.0, 4.0}};
   polygon.dynamic = true;
-  polygon.velocity = {0.0, -0.2};
-  EXPECT_TRUE(ApproachesStart(polygon, start));
-  polygon.velocity = {-0.2, 0.0};  // start is to its +x: away
-  EXPECT_FALSE(ApproachesStart(polygon, start));
+  polygon.velocity = {0.0, -0.5};  // passes (0, 0), 1.2 m off, in 6 s
+  EXPECT_TRUE(approaches(polygon));
+  polygon.velocity = {-0.2, 0.0};  // the start is to its +x: away
+  EXPECT_FALSE(approaches(polygon));
 }
 
 TEST(UpdateInequality, MultipliersStayNonNegative) {

@@ -435,6 +435,22 @@ TEST(SimulateTest, TebVsStopsAtTheGoalWithSoftKinematicsNearIt) {
   }
 }
 
+// A car-like robot in closed loop (examples/car_like_scenario.json, no
+// global path): the first plans drive backwards before the turn. With the
+// turning radius entering its constraint uncapped, TEB-VS's first warm plan
+// diverged (a straight segment's slack near 1e9), the band grew to
+// max_samples poses and the robot reversed for 60 s in every seed; with the
+// cap (kTurningRadiusCap) it turns to the goal.
+TEST(SimulateTest, CarLikeTebVsReachesTheGoal) {
+  const Scenario sc = Example("car_like_scenario.json");
+  for (const uint64_t seed : {1u, 2u}) {
+    const RunResult r = Simulate(sc, "teb_vs", seed).value();
+    EXPECT_EQ(r.metrics.outcome, Outcome::kReached) << seed;
+    EXPECT_EQ(r.metrics.collisions, 0) << seed;
+    EXPECT_LT(r.metrics.time, 14.0) << seed;
+  }
+}
+
 // teb_local_planner's goal test: within the tolerances and stopped (|v| <
 // trans_stopped_vel, |omega| < theta_stopped_vel), unless free_goal_vel.
 TEST(SimulateTest, GoalReachedOnlyOnceStopped) {

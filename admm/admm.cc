@@ -14,9 +14,11 @@ namespace tebvs {
 
 bool ApproachesStart(const Obstacle& o, const Pose2& start, double distance,
                      double horizon) {
-  Vec2 ref = o.position;  // point, circle
+  Vec2 ref = o.position;     // point, circle
+  std::vector<Vec2> extent;  // what its size is measured to
   if (o.type == Obstacle::Type::kSegment) {
     ref = {0.5 * (o.start.x + o.end.x), 0.5 * (o.start.y + o.end.y)};
+    extent = {o.start, o.end};
   } else if (o.type == Obstacle::Type::kPolygon && !o.vertices.empty()) {
     ref = {0.0, 0.0};
     for (const Vec2& v : o.vertices) {
@@ -25,16 +27,19 @@ bool ApproachesStart(const Obstacle& o, const Pose2& start, double distance,
     }
     ref.x /= o.vertices.size();
     ref.y /= o.vertices.size();
+    extent = o.vertices;
   }
-  // Closest approach of ref + velocity t (t >= 0) to the start.
+  double size = o.type == Obstacle::Type::kCircle ? o.radius : 0.0;
+  for (const Vec2& v : extent)
+    size = std::max(size, std::hypot(v.x - ref.x, v.y - ref.y));
+  // Closest approach of ref + velocity t to the start over t in [0, horizon].
   const double rx = ref.x - start.x(), ry = ref.y - start.y();
   const double vx = o.velocity.x, vy = o.velocity.y;
   const double vv = vx * vx + vy * vy;
   const double towards = -(rx * vx + ry * vy);  // > 0: coming closer
-  if (vv <= 0.0 || towards <= 0.0) return false;
-  const double t = towards / vv;
-  return t <= horizon &&
-         std::hypot(rx + vx * t, ry + vy * t) <= distance + o.radius;
+  if (!(vv > 0.0) || !(towards > 0.0)) return false;
+  const double t = std::min(towards / vv, horizon);
+  return std::hypot(rx + vx * t, ry + vy * t) <= distance + size;
 }
 
 InequalityUpdate UpdateInequality(double g, double slack, double multiplier,

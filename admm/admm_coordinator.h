@@ -28,12 +28,14 @@ DualResiduals MeasureDual(const std::vector<SplitComponent>& comps,
 
 // Whether moving obstacle `o` comes towards `start`: its reference point (a
 // circle's or point's position, a segment's midpoint, a polygon's vertex
-// mean), moving on with its velocity, passes within `distance` (plus a
-// circle's radius) of the start within `horizon` seconds from now. The
-// near-goal rules (forget_prices_near_goal, soft_kinematics_near_goal) do not
-// act while one does, with kApproachDistance and kApproachHorizon: 1.5 m, 10
-// s (homotopy_closing's circle, 2 m off and closing at 0.35 m/s, passes 0.6
-// m from the robot 5.7 s later; one 35 m away at 2 cm/s is not engaged).
+// mean), moving on with its velocity, comes within `distance` plus its size
+// (a circle's radius, the farthest endpoint or vertex from the reference
+// point) of the start at some time within `horizon` seconds from now, while
+// closing. The near-goal rules (forget_prices_near_goal,
+// soft_kinematics_near_goal) do not act while one does, with
+// kApproachDistance and kApproachHorizon: 1.5 m, 10 s (homotopy_closing's
+// circle, 2 m off and closing at 0.35 m/s, passes 0.6 m from the robot 5.7 s
+// later; one 40 m away at 2 cm/s is not engaged).
 inline constexpr double kApproachDistance = 1.5;  // m
 inline constexpr double kApproachHorizon = 10.0;  // s
 bool ApproachesStart(const Obstacle& o, const Pose2& start, double distance,

@@ -465,8 +465,8 @@ inline constexpr double kParameterMagnitudeLimit = 1e9;
     kParameterMagnitudeLimit, false,                                           \
     "A warm plan starting within this many braking distances max_vel_x^2 / "   \
     "(2 acc_lim_x) of its goal keeps the kinematics a penalty, as classic "    \
-    "TEB, unless a moving obstacle is near or comes towards the robot; 0: "    \
-    "never")                                                                   \
+    "TEB (not while a moving obstacle is near or comes towards the robot, "    \
+    "for a goal passed at speed, or with weight_kinematics_nh 0); 0: never")   \
   /* A warm plan whose returned band is more than this inside */               \
   /* min_obstacle_dist at its poses is planned again cold in the same call */  \
   /* (a fresh band, the classic start, the rho ramp). Off: measured worse */   \

@@ -10,7 +10,8 @@
 // moderate. Uncapped, a warm TEB-VS plan of a car-like robot whose band first
 // drove backwards diverged to max_samples poses and a duration of 13055 s
 // (docs/design.md, "Turning radius of a car-like robot in closed loop").
-inline constexpr double kTurningRadiusCap = 1.5;
+// The penalty's margin must stay 0 (teb/terms.cc): a margin above (cap - 1) *
+// min_turning_radius would price capped straight segments.
 #ifndef TEBVS_COSTS_TURNING_RADIUS_H_
 #define TEBVS_COSTS_TURNING_RADIUS_H_
 
@@ -18,6 +19,8 @@ inline constexpr double kTurningRadiusCap = 1.5;
 #include "costs/penalty_spec.h"
 
 namespace tebvs {
+
+inline constexpr double kTurningRadiusCap = 1.5;
 
 struct TurningRadiusConstraint {
   static constexpr int kNumConstraints = 1;

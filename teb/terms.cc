@@ -284,6 +284,8 @@ void VisitTurningRadius(TermBuilder& b) {
       !b.On(o.weight_kinematics_turning_radius > 0, {Family::kTurningRadius}))
     return;
   const TurningRadiusConstraint c{b.robot().min_turning_radius};
+  // Margin 0, as teb_local_planner's: the constraint caps R at
+  // kTurningRadiusCap * min_turning_radius, which a margin would price.
   for (int i = 0; i < b.num_intervals(); ++i) {
     b.Constraint(
         "turning_radius", c,

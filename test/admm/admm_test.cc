@@ -60,7 +60,7 @@ TEST(ApproachesStart, ClosestApproachWithinDistanceAndHorizon) {
   circle.velocity = {-0.35, 0.0};
   circle.position = {4.5, 2.0};  // passes 2 m off: beyond 1.5 + 0.25
   EXPECT_FALSE(approaches(circle));
-  circle.position = {9.0, 40.0};  // 35 m away at 2 cm/s: after 2000 s
+  circle.position = {9.0, 40.0};  // 40 m away at 2 cm/s: after 2000 s
   circle.velocity = {0.0, -0.02};
   EXPECT_FALSE(approaches(circle));
   circle.velocity = {0.0, 0.45};  // crossing_scenario's circle ...
@@ -77,9 +77,16 @@ TEST(ApproachesStart, ClosestApproachWithinDistanceAndHorizon) {
   segment.dynamic = true;
   segment.velocity = {-0.5, 0.0};  // at the start in 3.6 s
   EXPECT_TRUE(approaches(segment));
-  segment.velocity = {-0.1, 0.0};  // in 18 s: beyond the horizon
+  segment.velocity = {-0.1, 0.0};  // at the start in 18 s, 0.8 m off in 10
+  EXPECT_TRUE(approaches(segment));
+  segment.velocity = {-0.02, 0.0};  // 1.6 m off after 10 s: beyond 1.5 + 1
+  segment.start = {3.0, -0.05};     // (a short segment: size 0.05)
+  segment.end = {3.0, 0.05};
   EXPECT_FALSE(approaches(segment));
-  segment.velocity = {0.0, 0.1};  // perpendicular: not towards
+  segment.start = {3.0, -1.0};  // long: size 1, so 1.6 m is within reach
+  segment.end = {3.0, 1.0};
+  EXPECT_TRUE(approaches(segment));
+  segment.velocity = {0.0, 0.1};  // perpendicular: not closing
   EXPECT_FALSE(approaches(segment));
   Obstacle polygon;  // reference: the vertex mean (0, 3)
   polygon.type = Obstacle::Type::kPolygon;

@@ -14,11 +14,18 @@ namespace tebvs {
 
 bool ApproachesStart(const Obstacle& o, const Pose2& start, double distance,
                      double horizon) {
-  Vec2 ref = o.position;     // point, circle
-  std::vector<Vec2> extent;  // what its size is measured to
+  // The reference point and the size around it (a circle's radius, the
+  // farthest endpoint or vertex), without copying the shape: this runs per
+  // moving obstacle in every plan.
+  Vec2 ref = o.position;  // point, circle
+  double size = o.type == Obstacle::Type::kCircle ? o.radius : 0.0;
+  auto farthest = [&](const Vec2& v) {
+    size = std::max(size, std::hypot(v.x - ref.x, v.y - ref.y));
+  };
   if (o.type == Obstacle::Type::kSegment) {
     ref = {0.5 * (o.start.x + o.end.x), 0.5 * (o.start.y + o.end.y)};
-    extent = {o.start, o.end};
+    farthest(o.start);
+    farthest(o.end);
   } else if (o.type == Obstacle::Type::kPolygon && !o.vertices.empty()) {
     ref = {0.0, 0.0};
     for (const Vec2& v : o.vertices) {
@@ -27,11 +34,8 @@ bool ApproachesStart(const Obstacle& o, const Pose2& start, double distance,
     }
     ref.x /= o.vertices.size();
     ref.y /= o.vertices.size();
-    extent = o.vertices;
+    for (const Vec2& v : o.vertices) farthest(v);
   }
-  double size = o.type == Obstacle::Type::kCircle ? o.radius : 0.0;
-  for (const Vec2& v : extent)
-    size = std::max(size, std::hypot(v.x - ref.x, v.y - ref.y));
   // Closest approach of ref + velocity t to the start over t in [0, horizon].
   const double rx = ref.x - start.x(), ry = ref.y - start.y();
   const double vx = o.velocity.x, vy = o.velocity.y;

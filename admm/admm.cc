@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <limits>
 #include <string_view>
-#include <unordered_map>
+#include <tuple>
 #include <vector>
 
 #include "admm/admm_coordinator.h"
@@ -222,32 +222,37 @@ bool StaticReference(const CollisionScene* scene, int k, Vec2* where) {
   return true;
 }
 
-// Saved components bucketed by (term, component, obstacle) and the 0.5 m cell
-// of their anchor, so that matching a band of n components against the
-// previous one is O(n), not O(n^2) (a 470-pose band with 1000 obstacles spent
-// tens of milliseconds in the pairwise search, past its time budget). The
-// term's hash is computed once per term, not at every lookup (TermHash).
-struct CellKey {
-  std::string_view term;
-  size_t term_hash;
-  int component, obstacle;
-  int64_t cx, cy;
-  bool operator==(const CellKey& o) const {
-    return component == o.component && obstacle == o.obstacle && cx == o.cx &&
-           cy == o.cy && term == o.term;
-  }
-};
-struct CellKeyHash {
-  size_t operator()(const CellKey& k) const {
-    size_t h = k.term_hash;
-    for (int64_t v : {int64_t{k.component}, int64_t{k.obstacle}, k.cx, k.cy})
-      h = h * 1000003u ^ std::hash<int64_t>()(v);
-    return h;
-  }
-};
+// Saved components sorted by (term, component, obstacle, place, 0.5 m cell of
+// their anchor, order), so that matching a band of n components against the
+// previous one is O(n log n), not O(n^2) (a 470-pose band with 1000
+// obstacles spent tens of milliseconds in the pairwise search, past its time
+// budget), with no allocation once the buffers have grown. A static
+// obstacle's components are filed under its reference point (`place`): a
+// component looks only among those of the saved places within
+// kObstacleMatch of its own obstacle's, nearest first (filed together, every
+// static obstacle near the band was a candidate of every component: 2800
+// distance evaluations per plan in the paper experiment).
 int64_t Cell(double v) {
   return static_cast<int64_t>(std::floor(v / kMatchRadius));
 }
+int64_t PlaceCell(double v) {
+  return static_cast<int64_t>(std::floor(v / kObstacleMatch));
+}
+// (Function objects, not functions: std::sort inlines them.)
+struct ByKey {
+  bool operator()(const AdmmCoordinator::CellEntry& a,
+                  const AdmmCoordinator::CellEntry& b) const {
+    return std::tie(a.term_hash, a.component, a.obstacle, a.place, a.cx, a.cy,
+                    a.index) < std::tie(b.term_hash, b.component, b.obstacle,
+                                        b.place, b.cx, b.cy, b.index);
+  }
+};
+struct ByPlaceCell {
+  bool operator()(const AdmmCoordinator::CellEntry& a,
+                  const AdmmCoordinator::CellEntry& b) const {
+    return std::tie(a.cx, a.cy, a.place) < std::tie(b.cx, b.cy, b.place);
+  }
+};
 
 // The term names are the term table's literals: consecutive components mostly
 // share one, so the last name's view and hash are kept.
@@ -278,82 +283,143 @@ bool SurelyBeyond(double dx, double dy, double limit) {
 }  // namespace
 
 void AdmmCoordinator::Attach(TebProblem* problem, const Band& band) {
-  std::vector<double> g;
-  double objective = 0;
-  problem->EvaluateSplit(&g, &objective);
-  std::unordered_map<CellKey, std::vector<const Saved*>, CellKeyHash> cells;
-  cells.reserve(saved_.size());
+  // The saved components in key order (the places' grid likewise).
+  cells_.clear();
   TermHash th;
-  for (const Saved& s : saved_) {
+  for (size_t i = 0; i < saved_.size(); ++i) {
+    const Saved& s = saved_[i];
     th.Set(s.term);
-    cells[{th.view(), th.hash(), s.component, s.obstacle, Cell(s.anchor.x()),
-           Cell(s.anchor.y())}]
-        .push_back(&s);
+    cells_.push_back({th.hash(), s.component, s.obstacle, s.place,
+                      Cell(s.anchor.x()), Cell(s.anchor.y()),
+                      static_cast<int>(i)});
   }
-  // Each scene obstacle's reference point, computed once (0: not yet, 1:
-  // static with `where`, -1: matched by index).
+  std::sort(cells_.begin(), cells_.end(), ByKey());
+  place_cells_.clear();
+  for (size_t p = 0; p < saved_places_.size(); ++p) {
+    place_cells_.push_back({0, 0, 0, static_cast<int>(p),
+                            PlaceCell(saved_places_[p].x),
+                            PlaceCell(saved_places_[p].y), 0});
+  }
+  std::sort(place_cells_.begin(), place_cells_.end(), ByPlaceCell());
+  // Each scene obstacle's saved places within kObstacleMatch, nearest first,
+  // computed once: (place distance, place id) in near_places_[begin, end).
   const CollisionScene* scene = problem->scene();
-  std::vector<signed char> ref_known(scene != nullptr ? scene->size() : 0, 0);
-  std::vector<Vec2> ref_where(ref_known.size());
-  auto static_reference = [&](int k, Vec2* where) {
-    if (k < 0 || k >= static_cast<int>(ref_known.size()))
-      return StaticReference(scene, k, where);
-    if (ref_known[k] == 0)
-      ref_known[k] = StaticReference(scene, k, &ref_where[k]) ? 1 : -1;
-    *where = ref_where[k];
-    return ref_known[k] > 0;
+  const int num_obstacles = scene != nullptr ? scene->size() : 0;
+  // (-1, -1): not yet; (-2, -2): not static (matched by index).
+  near_range_.assign(num_obstacles, {-1, -1});
+  near_places_.clear();
+  auto places_near = [&](int k) -> std::pair<int, int> {
+    if (near_range_[k].first != -1) return near_range_[k];
+    Vec2 where;
+    const int begin = static_cast<int>(near_places_.size());
+    if (!StaticReference(scene, k, &where)) {
+      near_range_[k] = {-2, -2};
+    } else {
+      const int64_t px = PlaceCell(where.x), py = PlaceCell(where.y);
+      for (int64_t x = px - 1; x <= px + 1; ++x) {
+        CellEntry probe{};
+        probe.cx = x;
+        probe.cy = py - 1;
+        probe.place = -1;
+        auto it = std::lower_bound(place_cells_.begin(), place_cells_.end(),
+                                   probe, ByPlaceCell());
+        for (; it != place_cells_.end() && it->cx == x && it->cy <= py + 1;
+             ++it) {
+          const Vec2& s = saved_places_[it->place];
+          if (SurelyBeyond(s.x - where.x, s.y - where.y, kObstacleMatch))
+            continue;
+          const double place = std::hypot(s.x - where.x, s.y - where.y);
+          if (place > kObstacleMatch) continue;
+          near_places_.push_back({place, it->place});
+        }
+      }
+      std::sort(near_places_.begin() + begin, near_places_.end());
+      near_range_[k] = {begin, static_cast<int>(near_places_.size())};
+    }
+    return near_range_[k];
   };
   const auto& comps = problem->split_components();
+  matched_.assign(comps.size(), nullptr);
+  bool needs_g = options_.refresh_slacks;
   for (size_t k = 0; k < comps.size(); ++k) {
     const SplitComponent& c = comps[k];
     const Pose2& a = band.pose(c.anchor_pose);
     const Saved* best = nullptr;
     double best_d = kMatchRadius, best_place = 0.0;
-    Vec2 where;
-    const bool by_place = static_reference(c.obstacle, &where);
-    const int key = by_place ? kStaticObstacle : c.obstacle;
+    std::tuple<int64_t, int64_t, int> best_order;
     th.Set(c.term);
+    // Static obstacles: by place, the nearest place first (cells and map
+    // boxes 0.05 m apart are both near), then the nearest anchor; moving
+    // ones and the other terms' components by index (place -1).
+    std::pair<int, int> range{0, 1};  // one pass, place -1
+    const bool by_place = c.obstacle >= 0 && c.obstacle < num_obstacles &&
+                          places_near(c.obstacle).first != -2;
+    if (by_place) range = places_near(c.obstacle);
+    const int key = by_place ? kStaticObstacle : c.obstacle;
     // The distance is at least the planar one, so the 3 x 3 cells around the
     // anchor hold every candidate.
     const int64_t cx = Cell(a.x()), cy = Cell(a.y());
-    for (int64_t x = cx - 1; x <= cx + 1; ++x) {
-      for (int64_t y = cy - 1; y <= cy + 1; ++y) {
-        auto it = cells.find({th.view(), th.hash(), c.component, key, x, y});
-        if (it == cells.end()) continue;
-        for (const Saved* s : it->second) {
-          // Static obstacles: the nearest in place first (cells and map
-          // boxes 0.05 m apart share the bucket), then the nearest anchor.
-          if (by_place && SurelyBeyond(s->where.x - where.x,
-                                       s->where.y - where.y, kObstacleMatch))
+    for (int r = range.first; r < range.second; ++r) {
+      const double place = by_place ? near_places_[r].first : 0.0;
+      const int pid = by_place ? near_places_[r].second : -1;
+      for (int64_t x = cx - 1; x <= cx + 1; ++x) {
+        const CellEntry probe{th.hash(), c.component, key, pid, x, cy - 1, -1};
+        auto it =
+            std::lower_bound(cells_.begin(), cells_.end(), probe, ByKey());
+        for (; it != cells_.end() && it->term_hash == th.hash() &&
+               it->component == c.component && it->obstacle == key &&
+               it->place == pid && it->cx == x && it->cy <= cy + 1;
+             ++it) {
+          const Saved* s = &saved_[it->index];
+          if (s->term != c.term && std::string_view(s->term) != th.view())
             continue;
-          const double place =
-              by_place ? std::hypot(s->where.x - where.x, s->where.y - where.y)
-                       : 0.0;
-          if (place > kObstacleMatch) continue;
-          // The full distance is at least the planar one.
-          if (SurelyBeyond(s->anchor.x() - a.x(), s->anchor.y() - a.y(),
-                           kMatchRadius))
+          // The full distance is at least the planar one: beyond the match
+          // radius, or beyond the best so far when this place is no nearer
+          // (such a candidate cannot win below).
+          const double dx = s->anchor.x() - a.x(), dy = s->anchor.y() - a.y();
+          if (SurelyBeyond(dx, dy, kMatchRadius)) continue;
+          if (best != nullptr && place >= best_place - 1e-12 &&
+              SurelyBeyond(dx, dy, best_d))
             continue;
           const double d = std::hypot(
-              std::hypot(s->anchor.x() - a.x(), s->anchor.y() - a.y()),
+              std::hypot(dx, dy),
               heading_scale_ * NormalizeAngle(s->anchor.theta() - a.theta()));
           if (d >= kMatchRadius) continue;
+          // Equal places and distances (costmap cells on a grid, seen from
+          // one anchor; poses repeated in the band): the first in the order
+          // of a scan by anchor cell and then saved order, whatever the place.
+          const bool same_place = place <= best_place + 1e-12;
           if (best == nullptr || place < best_place - 1e-12 ||
-              (place <= best_place + 1e-12 && d < best_d)) {
+              (same_place && d < best_d) ||
+              (same_place && d == best_d &&
+               std::tie(it->cx, it->cy, it->index) < best_order)) {
             best_place = place;
             best_d = d;
             best = s;
+            best_order = {it->cx, it->cy, it->index};
           }
         }
       }
     }
+    matched_[k] = best;
+    if (best == nullptr && !c.equality) needs_g = true;
+  }
+  // g on this band, only where a slack is made from it: a new inequality's
+  // feasible slack, or every slack with refresh_slacks.
+  if (needs_g) {
+    double objective = 0;
+    problem->EvaluateSplit(&g_, &objective);
+  }
+  for (size_t k = 0; k < comps.size(); ++k) {
+    const SplitComponent& c = comps[k];
+    const Saved* best = matched_[k];
     // The carried price (none for a new component), and a v-step on this
     // band: the slack the carried one would be after the band moved.
     *c.multiplier = best != nullptr ? best->multiplier : 0.0;
     *c.slack = c.equality || !options_.refresh_slacks
                    ? (best != nullptr ? best->slack : 0.0)
-                   : std::max(0.0, -g[k] - *c.multiplier / state_.rho);
-    if (best == nullptr && !c.equality) *c.slack = std::max(0.0, -g[k]);
+                   : std::max(0.0, -g_[k] - *c.multiplier / state_.rho);
+    if (best == nullptr && !c.equality) *c.slack = std::max(0.0, -g_[k]);
   }
 }
 
@@ -369,6 +435,7 @@ bool AdmmCoordinator::FromMovingObstacle(const CollisionScene* scene,
 
 void AdmmCoordinator::Save(TebProblem* problem, const Band& band) {
   saved_.clear();
+  saved_places_.clear();
   moving_engaged_ = false;
   const CollisionScene* scene = problem->scene();
   const auto& comps = problem->split_components();
@@ -379,10 +446,23 @@ void AdmmCoordinator::Save(TebProblem* problem, const Band& band) {
     double objective = 0;
     problem->EvaluateSplit(&g_, &objective);
   }
+  // Each static obstacle's place, computed once (-2: not yet, -1: none).
+  place_of_.assign(scene != nullptr ? scene->size() : 0, -2);
   for (size_t k = 0; k < comps.size(); ++k) {
     const SplitComponent& c = comps[k];
-    Vec2 where;
-    const bool by_place = StaticReference(scene, c.obstacle, &where);
+    int place = -1;
+    if (c.obstacle >= 0 && c.obstacle < static_cast<int>(place_of_.size())) {
+      int& p = place_of_[c.obstacle];
+      if (p == -2) {
+        Vec2 where;
+        p = -1;
+        if (StaticReference(scene, c.obstacle, &where)) {
+          p = static_cast<int>(saved_places_.size());
+          saved_places_.push_back(where);
+        }
+      }
+      place = p;
+    }
     if (FromMovingObstacle(scene, c.obstacle)) {
       // Priced (a multiplier that shifts the next x-step by more than
       // round-off) or near (g, min_obstacle_dist minus the clearance, within
@@ -391,9 +471,9 @@ void AdmmCoordinator::Save(TebProblem* problem, const Band& band) {
                         std::abs(*c.multiplier) > 1e-9 * state_.rho ||
                         g_.size() != comps.size() || g_[k] > -near_margin_;
     }
-    saved_.push_back(
-        {c.term, c.component, by_place ? kStaticObstacle : c.obstacle,
-         band.pose(c.anchor_pose), *c.slack, *c.multiplier, where});
+    saved_.push_back({c.term, c.component,
+                      place >= 0 ? kStaticObstacle : c.obstacle, place,
+                      band.pose(c.anchor_pose), *c.slack, *c.multiplier});
   }
 }
 

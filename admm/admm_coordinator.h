@@ -104,14 +104,22 @@ class AdmmCoordinator : public RoundSolver {
   void BeginPlan(const Problem& problem, bool warm) override;
   RoundSummary SolveRound(const Round& round, Result* result) override;
 
+  // A saved component's place in Attach's sorted index (admm.cc).
+  struct CellEntry {
+    size_t term_hash;
+    int component, obstacle, place;
+    int64_t cx, cy;  // the anchor's cell (places: the place's cell)
+    int index;       // into saved_ (places: unused)
+  };
+
  private:
   struct Saved {
     const char* term;
     int component;
-    int obstacle;  // scene index, or kStaticObstacle (matched by `where`)
+    int obstacle;  // scene index, or kStaticObstacle (matched by `place`)
+    int place;     // a static obstacle's reference point: saved_places_
     Pose2 anchor;
     double slack, multiplier;
-    Vec2 where;  // a static obstacle's reference point
   };
   void Attach(TebProblem* problem, const Band& band);
   bool Iterate(const Round& round, double spent, Result* result,
@@ -150,6 +158,16 @@ class AdmmCoordinator : public RoundSolver {
   double last_primal_ = 0.0;         // previous iteration's primal residual
   double clearance_excess_ = 0.0;    // the last iteration's, max(g, 0) [m]
   std::vector<Saved> saved_;
+  std::vector<Vec2> saved_places_;  // static obstacles' reference points
+  // Scratch of Save and Attach, kept for their buffers: each scene
+  // obstacle's place (Save); the saved components and places in key order,
+  // each scene obstacle's range in near_places_ (place distance, place), the
+  // component each new one takes its state from (Attach).
+  std::vector<int> place_of_;
+  std::vector<CellEntry> cells_, place_cells_;
+  std::vector<std::pair<int, int>> near_range_;
+  std::vector<std::pair<double, int>> near_places_;
+  std::vector<const Saved*> matched_;
   std::vector<double> g_;  // scratch of Iterate: g(x) of the split components
   SplitJacobian jac_;
 };

@@ -784,7 +784,16 @@ bool AdmmCoordinator::Iterate(const Round& round, double spent, Result* result,
   }
   const auto& comps = problem->split_components();
   double objective = 0;
-  problem->EvaluateSplit(&g_, &objective);
+  // g at the new x: from the residuals the x-step left, unless the moving
+  // obstacles were just predicted anew (the same values: the blocks are not
+  // evaluated twice; EvaluateSplit.ResidualsOfTheXStepGiveTheSameG).
+  const double* at_x = solver_->residuals_at_x();
+  if (at_x != nullptr &&
+      !(options_.repredict_moving_obstacles && any_moving_)) {
+    problem->SplitFromResiduals(at_x, &g_, &objective);
+  } else {
+    problem->EvaluateSplit(&g_, &objective);
+  }
   const DualUpdate d = UpdateMultipliers(comps, g_, objective, state_.gamma,
                                          state_.rho, options_.over_relaxation);
   clearance_excess_ = d.clearance_excess;

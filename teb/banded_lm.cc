@@ -316,7 +316,11 @@ void BandedLevenbergMarquardt::Setup(int num_unknowns,
   bandwidth_ = 0;
   max_residuals_ = 0;
   int max_jac = 0;
+  res_offset_.clear();
+  int total_residuals = 0;
   for (const BandResidualBlock& b : blocks_) {
+    res_offset_.push_back(total_residuals);
+    total_residuals += b.cost->num_residuals();
     int lo = n_, hi = -1, cols = 0;
     for (int k = 0; k < b.num_blocks; ++k) {
       cols += b.size[k];
@@ -337,6 +341,9 @@ void BandedLevenbergMarquardt::Setup(int num_unknowns,
   h_.assign(static_cast<size_t>(n_) * (bandwidth_ + 1), 0.0);
   g_.assign(n_, 0.0);
   residuals_.assign(max_residuals_, 0.0);
+  at_x_.assign(total_residuals, 0.0);
+  at_new_.assign(total_residuals, 0.0);
+  at_x_valid_ = false;
   jacobian_storage_.assign(max_jac, 0.0);
   MakeWindows();
   state_.radius = 0.0;
@@ -417,11 +424,11 @@ void BandedLevenbergMarquardt::Scatter(const std::vector<double>& x) {
 
 bool BandedLevenbergMarquardt::EvaluateCost(double* cost) {
   double c = 0.0;
-  for (const BandResidualBlock& b : blocks_) {
-    if (!b.cost->Evaluate(b.values.data(), residuals_.data(), nullptr))
-      return false;
-    for (int i = 0; i < b.cost->num_residuals(); ++i)
-      c += residuals_[i] * residuals_[i];
+  for (size_t k = 0; k < blocks_.size(); ++k) {
+    const BandResidualBlock& b = blocks_[k];
+    double* r = at_new_.data() + res_offset_[k];
+    if (!b.cost->Evaluate(b.values.data(), r, nullptr)) return false;
+    for (int i = 0; i < b.cost->num_residuals(); ++i) c += r[i] * r[i];
   }
   *cost = 0.5 * c;
   return std::isfinite(*cost);
@@ -756,6 +763,10 @@ BandedLmSummary BandedLevenbergMarquardt::Solve(const BandedLmOptions& o) {
   s.cost = 0.0;
   s.need_linearize = false;
   s.trials = 0;
+  // Residuals at x only from an accepted step's cost evaluation: the plain
+  // evaluation of the blocks, as TebProblem::EvaluateSplit does it (the
+  // linearization's autodiff values may differ in the last bits).
+  at_x_valid_ = false;
   if (!Linearize(&s.cost)) {
     sum.termination = BandedLmSummary::Termination::kFailure;
     return sum;
@@ -924,6 +935,8 @@ bool BandedLevenbergMarquardt::AcceptOrReject(const BandedLmOptions& o,
     s->trials = 0;
     const double change = s->cost - new_cost;
     s->x.swap(s->x_new);
+    at_x_.swap(at_new_);  // the residuals at the new x
+    at_x_valid_ = true;
     s->cost = new_cost;
     sum->final_cost = s->cost;
     record->cost = s->cost;

@@ -94,6 +94,14 @@ class BandedLevenbergMarquardt {
   // J^T J (lower band: band[i * (bandwidth() + 1) + (i - j)], j <= i) and
   // J^T r at the current values, as an iteration forms them (tests).
   bool LinearizeAt(std::vector<double>* band, std::vector<double>* gradient);
+  // The residuals at the current values, block after block (each block's
+  // num_residuals() in the order of the blocks given), as the last Solve's
+  // last accepted step evaluated them. Null when that Solve accepted no step,
+  // before a Solve and after Reset. TEB-VS reads g(x) from them instead of
+  // evaluating the blocks again.
+  const double* residuals_at_x() const {
+    return at_x_valid_ ? at_x_.data() : nullptr;
+  }
 
  private:
   bool Linearize(double* cost);  // fills h_ (band), g_, cost
@@ -162,6 +170,11 @@ class BandedLevenbergMarquardt {
       h_;  // lower band of J^T J: h_[i * (w + 1) + (i - j)], j in [i - w, i]
   std::vector<double> g_;  // J^T r
   std::vector<double> residuals_, jacobian_storage_;
+  // Every block's residuals at x (at_x_) and at the trial point (at_new_),
+  // block b's at res_offset_[b]; swapped when a step is accepted.
+  std::vector<double> at_x_, at_new_;
+  std::vector<int> res_offset_;
+  bool at_x_valid_ = false;
   std::vector<Window> windows_;    // one per block
   std::vector<char> window_used_;  // the windows' used[] flags
   // A block's Jacobian by window column, or (no gaps) by reversed window

@@ -105,6 +105,33 @@ void TebProblem::EvaluateSplit(std::vector<double>* g, double* objective,
   *objective = f;
 }
 
+void TebProblem::SplitFromResiduals(const double* residuals,
+                                    std::vector<double>* g,
+                                    double* objective) const {
+  const std::vector<SplitComponent>& split = split_components();
+  g->assign(split.size(), 0.0);
+  double f = 0.0;
+  size_t next = 0;  // split_ is ordered by block
+  for (int b = 0; b < static_cast<int>(band_blocks_.size()); ++b) {
+    const int m = band_blocks_[b].cost->num_residuals();
+    const double* r = residuals;
+    residuals += m;
+    // The split components' residuals into g, F from the others (in the
+    // order EvaluateSplit sums them).
+    const size_t first = next;
+    for (; next < split.size() && split[next].block == b; ++next)
+      (*g)[next] = r[split[next].component];
+    for (int i = 0; i < m; ++i) {
+      bool is_split = false;
+      for (size_t c = first; c < next; ++c)
+        is_split = is_split || split[c].component == i;
+      if (!is_split) f += 0.5 * r[i] * r[i];
+    }
+  }
+  if (split_ != nullptr) split_->ToConstraintValues(g, nullptr);
+  *objective = f;
+}
+
 void TebProblem::AccumulateJacobian(const BandResidualBlock& blk,
                                     const std::vector<double>& r,
                                     const std::vector<double>& jac,

@@ -1114,6 +1114,50 @@ TEST(EvaluateSplit, JacobianMatchesNumericDifferences) {
   }
 }
 
+// The residuals an x-step leaves (BandedLevenbergMarquardt::residuals_at_x)
+// give g and F exactly as evaluating the blocks again does, whether its last
+// trial was accepted or not; a reset solver has none.
+TEST(EvaluateSplit, ResidualsOfTheXStepGiveTheSameG) {
+  Problem p = Load("examples/obstacles.json");
+  p.method = Method::kTebVs;
+  Planner planner = MakePlanner();
+  ASSERT_TRUE(planner.Plan(p).ok());
+  Band band = planner.band();
+  SplitState split;
+  ConfigureSplit(p, &split);
+  TebProblem problem(&band, p, AttachViaPoints(band, p.via_points, true),
+                     DtLowerBound::kManifold, nullptr, &split);
+  ASSERT_TRUE(split.active);
+  ASSERT_FALSE(problem.split_components().empty());
+  int k = 0;
+  for (const SplitComponent& c : problem.split_components()) {
+    *c.slack = c.equality ? 0.0 : 0.01 * (k % 5);
+    *c.multiplier = 0.3 * (k % 3);
+    ++k;
+  }
+  BandedLevenbergMarquardt solver = problem.MakeBandedSolver();
+  EXPECT_EQ(solver.residuals_at_x(), nullptr);
+  for (int iterations : {1, 3, 8}) {
+    BandedLmOptions o;
+    o.max_iterations = iterations;
+    const BandedLmSummary s = solver.Solve(o);
+    ASSERT_NE(s.termination, BandedLmSummary::Termination::kFailure);
+    ASSERT_GT(s.successful_steps, 0);
+    ASSERT_NE(solver.residuals_at_x(), nullptr);
+    std::vector<double> g, g_from;
+    double f = 0, f_from = -1;
+    problem.EvaluateSplit(&g, &f);
+    problem.SplitFromResiduals(solver.residuals_at_x(), &g_from, &f_from);
+    ASSERT_EQ(g.size(), g_from.size());
+    for (size_t i = 0; i < g.size(); ++i)
+      EXPECT_EQ(g[i], g_from[i]) << "component " << i << ", " << iterations;
+    EXPECT_EQ(f, f_from);
+    EXPECT_GT(f, 0.0);
+  }
+  problem.ResetBandedSolver(&solver);
+  EXPECT_EQ(solver.residuals_at_x(), nullptr);
+}
+
 // The best iterate: least excess beyond the tolerance, then least objective;
 // restored with its split state unless it is the last one.
 TEST(BestIterate, KeepsLeastExcessThenLeastCost) {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include "Eigen/Core"
@@ -118,14 +119,18 @@ void TebProblem::SplitFromResiduals(const double* residuals,
     residuals += m;
     // The split components' residuals into g, F from the others (in the
     // order EvaluateSplit sums them).
+    uint64_t is_split = 0;  // bit i: component i (blocks have few)
     const size_t first = next;
-    for (; next < split.size() && split[next].block == b; ++next)
+    for (; next < split.size() && split[next].block == b; ++next) {
       (*g)[next] = r[split[next].component];
+      if (split[next].component < 64)
+        is_split |= uint64_t{1} << split[next].component;
+    }
     for (int i = 0; i < m; ++i) {
-      bool is_split = false;
-      for (size_t c = first; c < next; ++c)
-        is_split = is_split || split[c].component == i;
-      if (!is_split) f += 0.5 * r[i] * r[i];
+      bool split_i = i < 64 && (is_split >> i & 1);
+      for (size_t c = first; i >= 64 && c < next; ++c)
+        split_i = split_i || split[c].component == i;
+      if (!split_i) f += 0.5 * r[i] * r[i];
     }
   }
   if (split_ != nullptr) split_->ToConstraintValues(g, nullptr);

@@ -316,10 +316,8 @@ void BandedLevenbergMarquardt::Setup(int num_unknowns,
   bandwidth_ = 0;
   max_residuals_ = 0;
   int max_jac = 0;
-  res_offset_.clear();
   int total_residuals = 0;
   for (const BandResidualBlock& b : blocks_) {
-    res_offset_.push_back(total_residuals);
     total_residuals += b.cost->num_residuals();
     int lo = n_, hi = -1, cols = 0;
     for (int k = 0; k < b.num_blocks; ++k) {
@@ -424,11 +422,12 @@ void BandedLevenbergMarquardt::Scatter(const std::vector<double>& x) {
 
 bool BandedLevenbergMarquardt::EvaluateCost(double* cost) {
   double c = 0.0;
-  for (size_t k = 0; k < blocks_.size(); ++k) {
-    const BandResidualBlock& b = blocks_[k];
-    double* r = at_new_.data() + res_offset_[k];
+  double* r = at_new_.data();  // block after block
+  for (const BandResidualBlock& b : blocks_) {
     if (!b.cost->Evaluate(b.values.data(), r, nullptr)) return false;
-    for (int i = 0; i < b.cost->num_residuals(); ++i) c += r[i] * r[i];
+    const int m = b.cost->num_residuals();
+    for (int i = 0; i < m; ++i) c += r[i] * r[i];
+    r += m;
   }
   *cost = 0.5 * c;
   return std::isfinite(*cost);

@@ -171,9 +171,8 @@ class BandedLevenbergMarquardt {
   std::vector<double> g_;  // J^T r
   std::vector<double> residuals_, jacobian_storage_;
   // Every block's residuals at x (at_x_) and at the trial point (at_new_),
-  // block b's at res_offset_[b]; swapped when a step is accepted.
+  // block after block; swapped when a step is accepted.
   std::vector<double> at_x_, at_new_;
-  std::vector<int> res_offset_;
   bool at_x_valid_ = false;
   std::vector<Window> windows_;    // one per block
   std::vector<char> window_used_;  // the windows' used[] flags

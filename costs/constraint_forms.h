@@ -191,6 +191,24 @@ class ValueForm {
   const Constraint constraint_;
 };
 
+// The body of ceres::AutoDiffCostFunction<Functor, kNumResiduals,
+// Blocks...>::Evaluate (Ceres 2.1's header) on a functor the caller holds:
+// plain evaluation without Jacobians, autodiff Jets with them. The one place
+// tebvs calls Ceres's internal autodiff functions (VariadicEvaluate,
+// AutoDifferentiate; a Ceres upgrade that moves them breaks only this).
+template <int kNumResiduals, int... Blocks, class Functor>
+bool EvaluateAutoDiff(const Functor& functor, double const* const* parameters,
+                      double* residuals, double** jacobians) {
+  using Dims = typename ceres::SizedCostFunction<kNumResiduals,
+                                                 Blocks...>::ParameterDims;
+  if (jacobians == nullptr) {
+    return ceres::internal::VariadicEvaluate<Dims>(functor, parameters,
+                                                   residuals);
+  }
+  return ceres::internal::AutoDifferentiate<kNumResiduals, Dims>(
+      functor, parameters, kNumResiduals, residuals, jacobians);
+}
+
 // The autodiff cost function of a constraint in the penalty form, which
 // skips the autodiff evaluation when every residual is inactive
 // (PenaltyForm::Inactive): residuals and Jacobian are then +0, as the Jets
@@ -203,22 +221,15 @@ class PenaltyCost final
   static constexpr int kNum = Constraint::kNumConstraints;
   PenaltyCost(const Constraint& c, const PenaltySpec<kNum>& spec)
       : form_(c, spec) {}
-  // The body of ceres::AutoDiffCostFunction<PenaltyForm<Constraint>, kNum,
-  // Blocks...>::Evaluate (Ceres 2.1's header), called on the form held here:
-  // the same Jets, one allocation fewer per block than an AutoDiffCostFunction
-  // member (its SizedCostFunction base holds a std::vector of the block
-  // sizes). PenaltyCost.EqualsThePlainAutodiffCostToTheBit compares it with
+  // EvaluateAutoDiff on the form held here: the same Jets as an
+  // AutoDiffCostFunction member, one allocation fewer per block (its
+  // SizedCostFunction base holds a std::vector of the block sizes).
+  // PenaltyCost.EqualsThePlainAutodiffCostToTheBit compares it with
   // AutoDiffCostFunction.
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override {
-    using Dims =
-        typename ceres::SizedCostFunction<kNum, Blocks...>::ParameterDims;
-    if (jacobians == nullptr) {
-      return ceres::internal::VariadicEvaluate<Dims>(form_, parameters,
-                                                     residuals);
-    }
-    constexpr int kSizes[] = {Blocks...};
-    if (Inactive(parameters)) {
+    if (jacobians != nullptr && Inactive(parameters)) {
+      constexpr int kSizes[] = {Blocks...};
       for (int i = 0; i < kNum; ++i) residuals[i] = 0.0;
       for (size_t k = 0; k < sizeof...(Blocks); ++k) {
         if (jacobians[k] == nullptr) continue;
@@ -226,8 +237,8 @@ class PenaltyCost final
       }
       return true;
     }
-    return ceres::internal::AutoDifferentiate<kNum, Dims>(
-        form_, parameters, kNum, residuals, jacobians);
+    return EvaluateAutoDiff<kNum, Blocks...>(form_, parameters, residuals,
+                                             jacobians);
   }
 
  private:
@@ -249,9 +260,8 @@ class PenaltyCost final
   PenaltyForm<Constraint> form_;
 };
 
-// A Ceres autodiff cost function holding its functor by value: the body of
-// ceres::AutoDiffCostFunction<Functor, kNumResiduals, Ns...>::Evaluate (Ceres
-// 2.1's header) on the functor held here, so the same Jets, one allocation
+// A Ceres autodiff cost function holding its functor by value:
+// EvaluateAutoDiff on the functor held here, so the same Jets, one allocation
 // fewer per block than AutoDiffCostFunction, which owns its functor through a
 // pointer (docs/design.md, "Speed (issue 17)").
 template <class Functor, int kNumResiduals, int... Ns>
@@ -261,14 +271,8 @@ class InlineAutoDiffCost final
   explicit InlineAutoDiffCost(const Functor& functor) : functor_(functor) {}
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override {
-    using Dims =
-        typename ceres::SizedCostFunction<kNumResiduals, Ns...>::ParameterDims;
-    if (jacobians == nullptr) {
-      return ceres::internal::VariadicEvaluate<Dims>(functor_, parameters,
-                                                     residuals);
-    }
-    return ceres::internal::AutoDifferentiate<kNumResiduals, Dims>(
-        functor_, parameters, kNumResiduals, residuals, jacobians);
+    return EvaluateAutoDiff<kNumResiduals, Ns...>(functor_, parameters,
+                                                  residuals, jacobians);
   }
 
  private:

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <memory>
 #include <random>
 #include <thread>
 #include <vector>
@@ -1066,18 +1067,32 @@ TEST(MeasureDual, HandComputedValues) {
   EXPECT_DOUBLE_EQ(d.stationarity, 3.4);
 }
 
+// A split problem (no obstacle terms) on the band TEB-VS plans for `file`.
+struct SplitProblemOf {
+  explicit SplitProblemOf(const char* file) : p(Load(file)) {
+    p.method = Method::kTebVs;
+    Planner planner = MakePlanner();
+    planned = planner.Plan(p).ok();
+    band = planner.band();
+    ConfigureSplit(p, &split);
+    problem = std::make_unique<TebProblem>(
+        &band, p, AttachViaPoints(band, p.via_points, true),
+        DtLowerBound::kManifold, nullptr, &split);
+  }
+  Problem p;
+  bool planned = false;
+  Band band;
+  SplitState split;
+  std::unique_ptr<TebProblem> problem;
+};
+
 // The Jacobian rows EvaluateSplit returns are dg/dx: checked against central
 // differences of g on a split problem of paper_case's band.
 TEST(EvaluateSplit, JacobianMatchesNumericDifferences) {
-  Problem p = Load("examples/paper_case.json");
-  p.method = Method::kTebVs;
-  Planner planner = MakePlanner();
-  ASSERT_TRUE(planner.Plan(p).ok());
-  Band band = planner.band();
-  SplitState split;
-  ConfigureSplit(p, &split);
-  TebProblem problem(&band, p, AttachViaPoints(band, p.via_points, true),
-                     DtLowerBound::kManifold, nullptr, &split);
+  SplitProblemOf s("examples/paper_case.json");
+  ASSERT_TRUE(s.planned);
+  Band& band = s.band;
+  TebProblem& problem = *s.problem;
   std::vector<double> g, gp, gm;
   double f = 0, fp = 0, fm = 0;
   SplitJacobian jac;
@@ -1118,16 +1133,10 @@ TEST(EvaluateSplit, JacobianMatchesNumericDifferences) {
 // give g and F exactly as evaluating the blocks again does, whether its last
 // trial was accepted or not; a reset solver has none.
 TEST(EvaluateSplit, ResidualsOfTheXStepGiveTheSameG) {
-  Problem p = Load("examples/obstacles.json");
-  p.method = Method::kTebVs;
-  Planner planner = MakePlanner();
-  ASSERT_TRUE(planner.Plan(p).ok());
-  Band band = planner.band();
-  SplitState split;
-  ConfigureSplit(p, &split);
-  TebProblem problem(&band, p, AttachViaPoints(band, p.via_points, true),
-                     DtLowerBound::kManifold, nullptr, &split);
-  ASSERT_TRUE(split.active);
+  SplitProblemOf s("examples/obstacles.json");
+  ASSERT_TRUE(s.planned);
+  TebProblem& problem = *s.problem;
+  ASSERT_TRUE(s.split.active);
   ASSERT_FALSE(problem.split_components().empty());
   int k = 0;
   for (const SplitComponent& c : problem.split_components()) {

@@ -49,6 +49,21 @@ template <class C>
 struct HasPenaltyShape<C, std::void_t<decltype(C::kHasPenaltyShape)>>
     : std::bool_constant<C::kHasPenaltyShape> {};
 
+// A constraint may give its split (TEB-VS) components other values than its
+// penalty: with `static constexpr bool kHasSplitForm = true` and a member
+//   template <typename T> bool SplitForm(const T* p0, ..., T* g) const
+// (the blocks operator() takes), an active split component's residual is
+// formed from SplitForm's g_i, the penalty components (and the penalty form
+// while *active is false) from operator()'s. The two must describe the same
+// feasible set g <= 0; ComputeViolations reports operator()'s values
+// (costs/turning_radius.h: the radius form for classic TEB, the angle form
+// for TEB-VS).
+template <class C, class = void>
+struct HasSplitForm : std::false_type {};
+template <class C>
+struct HasSplitForm<C, std::void_t<decltype(C::kHasSplitForm)>>
+    : std::bool_constant<C::kHasSplitForm> {};
+
 template <class Constraint>
 class PenaltyForm {
  public:
@@ -90,39 +105,55 @@ class PenaltyForm {
 
   template <typename T>
   bool operator()(const T* p0, T* r) const {
-    T g[kNum];
-    if (!constraint_(p0, g)) return false;
-    return Apply(g, r);
+    return Eval(r, p0);
   }
   template <typename T>
   bool operator()(const T* p0, const T* p1, T* r) const {
-    T g[kNum];
-    if (!constraint_(p0, p1, g)) return false;
-    return Apply(g, r);
+    return Eval(r, p0, p1);
   }
   template <typename T>
   bool operator()(const T* p0, const T* p1, const T* p2, T* r) const {
-    T g[kNum];
-    if (!constraint_(p0, p1, p2, g)) return false;
-    return Apply(g, r);
+    return Eval(r, p0, p1, p2);
   }
   template <typename T>
   bool operator()(const T* p0, const T* p1, const T* p2, const T* p3,
                   const T* p4, T* r) const {
-    T g[kNum];
-    if (!constraint_(p0, p1, p2, p3, p4, g)) return false;
-    return Apply(g, r);
+    return Eval(r, p0, p1, p2, p3, p4);
   }
 
  private:
+  template <typename T, typename... P>
+  bool Eval(T* r, const P*... p) const {
+    T g[kNum];
+    if (!constraint_(p..., g)) return false;
+    if constexpr (HasSplitForm<Constraint>::value) {
+      if (AnySplitActive()) {
+        T gs[kNum];
+        if (!constraint_.SplitForm(p..., gs)) return false;
+        return Apply(g, gs, r);
+      }
+    }
+    return Apply(g, g, r);
+  }
+
+  bool AnySplitActive() const {
+    if (spec_.active != nullptr && !*spec_.active) return false;
+    for (int i = 0; i < kNum; ++i) {
+      if (spec_.split[i]) return true;
+    }
+    return false;
+  }
+
+  // g: the penalty's values; gs: the split components' (g itself unless the
+  // constraint has a split form).
   template <typename T>
-  bool Apply(const T* g, T* r) const {
+  bool Apply(const T* g, const T* gs, T* r) const {
     const double scale = spec_.scale == nullptr ? 1.0 : std::sqrt(*spec_.scale);
     const bool split_active = spec_.active == nullptr || *spec_.active;
     for (int i = 0; i < kNum; ++i) {
       if (spec_.split[i] && split_active) {  // augmented Lagrangian (TEB-VS)
         const double rho = *spec_.rho;
-        const T shifted = g[i] + T(spec_.multiplier[i] / rho);
+        const T shifted = gs[i] + T(spec_.multiplier[i] / rho);
         if (Constraint::kIsEquality) {
           r[i] = std::sqrt(rho) * shifted;
         } else if (spec_.slack != nullptr) {

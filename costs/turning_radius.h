@@ -2,18 +2,36 @@
 // EdgeKinematicsCarlike second component, epsilon 0): with R = |d| / |wrap(th_b
 // - th_a)| (TurningRadius, core/se2.h),
 //   g = min_turning_radius - R <= 0              Family "turning_radius".
-// R enters capped at kTurningRadiusCap * min_turning_radius: the bound and
-// the penalty (zero for R above min_turning_radius) are unchanged, but an
-// inactive component's g stays within [-(cap - 1) * min_turning_radius, 0]
-// instead of reaching -1e9 for a straight segment, so TEB-VS's slack of it
-// (v = -g) stays bounded and its derivative (R^2 / d per radian) stays
-// moderate. Uncapped, a warm TEB-VS plan of a car-like robot whose band first
-// drove backwards diverged to max_samples poses and a duration of 13055 s
-// (docs/design.md, "Turning radius of a car-like robot in closed loop").
+// This radius form is classic TEB's penalty (and TEB-VS's classic phase) and
+// the reported violation. R enters capped at kTurningRadiusCap *
+// min_turning_radius: the bound and the penalty (zero for R above
+// min_turning_radius) are unchanged, but an inactive component's g stays
+// within [-(cap - 1) * min_turning_radius, 0] instead of reaching -1e9 for a
+// straight segment.
 // The penalty's margin must stay 0 (teb/terms.cc): a margin above (cap - 1) *
 // min_turning_radius would price capped straight segments.
+//
+// TEB-VS's split components (SplitForm, constraint_forms.h's kHasSplitForm)
+// take the same bound in angle form, without the 1 / dtheta:
+//   g = (|wrap(th_b - th_a)| * min_turning_radius - |d|) / split_length <= 0,
+// split_length the length of a reference segment (teb/terms.cc: dt_ref at
+// max_vel_x), so g is the segment's turn in units of the largest turn a
+// reference segment may make minus its length in units of that segment's.
+// It is feasible exactly where the radius form is (R >= min_turning_radius,
+// or a segment that does not turn), its derivative is bounded
+// (min_turning_radius / split_length per radian, 1 / split_length per metre)
+// and an inactive component's g lies in [-|d| / split_length, 0] without a
+// cap. The radius form's derivative is 1 / |dtheta| per metre of length and
+// R^2 / |d| per radian: near the goal, where the remaining turn needs a
+// radius just below min_turning_radius, TEB-VS's warm plans ended at primal
+// residuals of 0.5 to 3 and grew the band to max_samples poses (planning
+// 70-190 ms per cycle, a 33.8 s run; docs/design.md, "Turning radius of a
+// car-like robot in closed loop"). Uncapped, a warm TEB-VS plan whose band
+// first drove backwards diverged to max_samples poses and 13055 s.
 #ifndef TEBVS_COSTS_TURNING_RADIUS_H_
 #define TEBVS_COSTS_TURNING_RADIUS_H_
+
+#include <cmath>
 
 #include "core/se2.h"
 #include "costs/penalty_spec.h"
@@ -25,13 +43,26 @@ inline constexpr double kTurningRadiusCap = 1.5;
 struct TurningRadiusConstraint {
   static constexpr int kNumConstraints = 1;
   static constexpr bool kIsEquality = false;
+  static constexpr bool kHasSplitForm = true;
   double min_turning_radius;  // [m]
+  double split_length = 1.0;  // [m], > 0: the split form's unit of length
 
+  // The radius form (classic TEB, violations).
   template <typename T>
   bool operator()(const T* a, const T* b, T* g) const {
     const T radius = TurningRadius(a, b);
     const T cap = T(kTurningRadiusCap * min_turning_radius);
     g[0] = T(min_turning_radius) - (radius < cap ? radius : cap);
+    return true;
+  }
+
+  // The angle form (TEB-VS's split components), dimensionless.
+  template <typename T>
+  bool SplitForm(const T* a, const T* b, T* g) const {
+    using std::abs;
+    const T turn = abs(NormalizeAngle(b[2] - a[2]));
+    g[0] = (turn * T(min_turning_radius) - SafeNorm(b[0] - a[0], b[1] - a[1])) /
+           T(split_length);
     return true;
   }
 };

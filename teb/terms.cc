@@ -283,7 +283,12 @@ void VisitTurningRadius(TermBuilder& b) {
   if (b.robot().kinematics != Kinematics::kCarLike ||
       !b.On(o.weight_kinematics_turning_radius > 0, {Family::kTurningRadius}))
     return;
-  const TurningRadiusConstraint c{b.robot().min_turning_radius};
+  // TEB-VS's split form in units of a reference segment (dt_ref at
+  // max_vel_x; costs/turning_radius.h).
+  const double reference =
+      b.problem().config.trajectory.dt_ref * b.robot().max_vel_x;
+  const TurningRadiusConstraint c{b.robot().min_turning_radius,
+                                  reference > 0.0 ? reference : 1.0};
   // Margin 0, as teb_local_planner's: the constraint caps R at
   // kTurningRadiusCap * min_turning_radius, which a margin would price.
   for (int i = 0; i < b.num_intervals(); ++i) {

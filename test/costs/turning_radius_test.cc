@@ -69,7 +69,6 @@ TEST(TurningRadiusConstraint, JacobianMatchesNumericDifferentiation) {
 // (the angle form, costs/turning_radius.h), evaluated bare.
 struct SplitValue {
   static constexpr int kNumConstraints = 1;
-  static constexpr bool kIsEquality = false;
   TurningRadiusConstraint c;
   template <typename T>
   bool operator()(const T* a, const T* b, T* g) const {

@@ -451,6 +451,24 @@ TEST(SimulateTest, CarLikeTebVsReachesTheGoal) {
   }
 }
 
+// Near the goal of examples/car_like_scenario.json the remaining turn needs a
+// radius just below min_turning_radius. With the radius form R = |d| /
+// |dtheta| in TEB-VS's split constraint, warm plans of seeds 9, 12 and 18
+// grew the band to max_samples (500) poses and planned 70-190 ms per cycle
+// (seed 9 reached the goal after 33.8 s); with the angle form
+// (TurningRadiusConstraint::SplitForm) the band stays below 70 poses.
+TEST(SimulateTest, CarLikeTebVsBandStaysShortNearTheGoal) {
+  const Scenario sc = Example("car_like_scenario.json");
+  for (const uint64_t seed : {9u, 12u, 18u}) {
+    const RunResult r = Simulate(sc, "teb_vs", seed).value();
+    EXPECT_EQ(r.metrics.outcome, Outcome::kReached) << seed;
+    EXPECT_LT(r.metrics.time, 14.0) << seed;
+    int most = 0;
+    for (const TraceSample& c : r.trace) most = std::max(most, c.plan_poses);
+    EXPECT_LT(most, 100) << seed;
+  }
+}
+
 // teb_local_planner's goal test: within the tolerances and stopped (|v| <
 // trans_stopped_vel, |omega| < theta_stopped_vel), unless free_goal_vel.
 TEST(SimulateTest, GoalReachedOnlyOnceStopped) {

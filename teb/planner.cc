@@ -142,54 +142,6 @@ std::vector<Vec2> ViaPointPath(const Problem& p) {
   return path;
 }
 
-// A warm TEB-VS plan's resize inserts the mean of two poses. Where a point
-// obstacle passes between them (the obstacle terms act at the poses only),
-// that pose lies well inside min_obstacle_dist, its split components carry no
-// price, and the fixed-rho iterations do not push it out: the warm escalation
-// fired in 9 of 9 repeated warm plans of ../shared/bench/reference_B, 1 of 9
-// with this (docs/design.md, "Speed (issue 17)"). Each pose the resize
-// inserted (not among `before`, whose survivors AutoResize keeps in order)
-// whose nearest obstacle at its time stamp is a static point inside
-// min_obstacle_dist is moved out along the witness normal to
-// min_obstacle_dist (up to three steps, each kept only if the clearance grew);
-// its heading stays the mean. Points only: placed off boxes and polygons as
-// well, BARN's map cells took 11.30 s instead of 11.20 with 8 failed plans
-// instead of 3, and examples/obstacles.json's warm plans escalated more.
-void PlaceInsertedPoses(const std::vector<Pose2>& before,
-                        const CollisionScene& scene, const Footprint& footprint,
-                        double min_dist, Band* band) {
-  auto same = [](const Pose2& a, const Pose2& b) {
-    return a.x() == b.x() && a.y() == b.y() && a.theta() == b.theta();
-  };
-  const std::vector<double> stamps = band->TimeStamps();
-  std::vector<Pose2>& poses = band->poses();
-  size_t j = 0;
-  for (size_t i = 0; i < poses.size(); ++i) {
-    size_t k = j;
-    while (k < before.size() && !same(before[k], poses[i])) ++k;
-    if (k < before.size()) {  // a pose of the band before the resize
-      j = k + 1;
-      continue;
-    }
-    Pose2& q = poses[i];
-    ClearanceQuery c = scene.Clearance(footprint, q, stamps[i], true);
-    for (int step = 0; step < 3; ++step) {
-      if (c.obstacle < 0 || !(c.distance < min_dist)) break;
-      const SceneObstacle& o = scene.obstacle(c.obstacle);
-      if (o.dynamic || o.shape.vertices.size() != 1 || o.shape.radius != 0.0)
-        break;  // static points only
-      const double by = min_dist - c.distance;
-      const Pose2 moved(q.x() + by * c.witness.normal.x,
-                        q.y() + by * c.witness.normal.y, q.theta());
-      const ClearanceQuery m =
-          scene.Clearance(footprint, moved, stamps[i], true);
-      if (!(m.distance > c.distance)) break;
-      q = moved;
-      c = m;
-    }
-  }
-}
-
 }  // namespace
 
 Status Planner::Impl::UpdateScene(const Problem& p) {
@@ -339,7 +291,6 @@ class RoundLoop {
   RoundSolver* const classic_;
   RoundSolver* const split_solver_;
   const bool split_;
-  const bool warm_;
   const CollisionScene* const scene_;
   const Footprint& footprint_;
   Band* const band_;
@@ -386,7 +337,6 @@ RoundLoop::RoundLoop(const Problem& p, bool warm,
       classic_(classic),
       split_solver_(split),
       split_(p.method == Method::kTebVs),
-      warm_(warm),
       scene_(scene),
       footprint_(footprint),
       band_(band),
@@ -454,16 +404,8 @@ void RoundLoop::Prepare(int round) {
   if (tr.teb_autosize && band_->NeedsResize(tr.dt_ref, tr.dt_hysteresis,
                                             tr.min_samples, tr.max_samples)) {
     teb_.reset();  // it points into the band's storage
-    // Warm TEB-VS plans only: cold plans ramp rho anyway (placed there too,
-    // reference_B's cold plan took 40 ADMM iterations instead of 38).
-    const bool place = split_ && warm_ && scene_ != nullptr;
-    std::vector<Pose2> before;
-    if (place) before = band_->poses();
     band_->AutoResize(tr.dt_ref, tr.dt_hysteresis, tr.min_samples,
                       tr.max_samples);
-    if (place)
-      PlaceInsertedPoses(before, *scene_, footprint_,
-                         p_.config.obstacles.min_obstacle_dist, band_);
   }
   std::vector<int> via =
       AttachViaPoints(*band_, p_.via_points, tr.via_points_ordered);

@@ -458,53 +458,6 @@ TEST(TebVs, WarmEscalationStartsAtTheLastEscalationsRho) {
   EXPECT_LT(iterations[1], iterations[0] - 4);
 }
 
-// Repeated plans of one start past five points 0.1 m off the line (the
-// problem of ../shared/bench/reference_B): the band passes a point between two
-// poses 0.41 m apart, and every warm plan's resize inserted a pose 0.06 m from
-// it, 0.14 m inside min_obstacle_dist, which the fixed-rho iterations did not
-// push out: the warm escalation fired in 9 of 9 warm plans. The resize now
-// places such a pose at min_obstacle_dist (teb/planner.cc,
-// PlaceInsertedPoses): 1 of 9 escalate, and the clearance at the poses holds
-// to the escalation's threshold in every plan.
-TEST(TebVs, WarmResizePlacesInsertedPosesOffPoints) {
-  StatusOr<Problem> parsed = ParseProblem(
-      R"({"start": {"x": 2.0, "y": 5.0, "theta": 3.141592653589793},
-          "goal": {"x": 9.0, "y": 5.0, "theta": 0.0},
-          "robot": {"kinematics": "diff_drive", "footprint": {"type": "point"},
-                    "max_vel_x": 0.5, "max_vel_x_backwards": 0.2,
-                    "max_vel_theta": 1.0, "acc_lim_x": 0.5, "acc_lim_theta": 1.0},
-          "obstacle_options": {"min_obstacle_dist": 0.2},
-          "obstacles": [{"type": "point", "position": [3.5, 5.1]},
-                        {"type": "point", "position": [4.7, 4.9]},
-                        {"type": "point", "position": [5.9, 5.1]},
-                        {"type": "point", "position": [7.1, 4.9]},
-                        {"type": "point", "position": [8.2, 5.05]}],
-          "method": "teb_vs"})");
-  ASSERT_TRUE(parsed.ok()) << parsed.status().message();
-  const Problem& p = *parsed;
-  Planner planner = MakePlanner();
-  StatusOr<Result> cold = planner.Plan(p);
-  ASSERT_TRUE(cold.ok());
-  EXPECT_FALSE(cold->stats.admm_escalated);
-  int escalated = 0;
-  for (int call = 0; call < 9; ++call) {
-    StatusOr<Result> warm = planner.Plan(p);
-    ASSERT_TRUE(warm.ok());
-    EXPECT_TRUE(warm->feasible) << call;
-    EXPECT_LT(warm->violations.clearance_at_poses,
-              p.config.admm.warm_escalation_clearance)
-        << call;
-    if (warm->stats.admm_escalated) {
-      ++escalated;
-    } else {
-      EXPECT_EQ(static_cast<int>(warm->admm_history.size()),
-                p.config.admm.warm_max_iterations)
-          << call;
-    }
-  }
-  EXPECT_LE(escalated, 2);
-}
-
 // A perceived obstacle list is rebuilt and reordered every cycle: the carried
 // prices of static obstacles follow the obstacle, not its index. Two
 // planners plan `p`, step along the band as in closed loop and plan again,

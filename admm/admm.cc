@@ -145,6 +145,7 @@ void AdmmCoordinator::BeginPlan(const Problem& p, bool warm) {
   double start_rho = options_.rho;
   if (!warm || rho0_ != options_.rho) {
     saved_.clear();
+    saved_places_.clear();
   } else if (fixed_rho_ && options_.warm_rho_decay > 0) {
     // warm_rho_decay: the prices eta pass unscaled, with the rho that
     // produced them decayed by warm_rho_decay (never below the initial rho).
@@ -235,8 +236,11 @@ bool StaticReference(const CollisionScene* scene, int k, Vec2* where) {
 int64_t Cell(double v) {
   return static_cast<int64_t>(std::floor(v / kMatchRadius));
 }
+// Cells a little wider than kObstacleMatch, so that two places within it are
+// surely in neighbouring cells (at exactly kObstacleMatch, -7e-18 and 0.1
+// fell two cells apart).
 int64_t PlaceCell(double v) {
-  return static_cast<int64_t>(std::floor(v / kObstacleMatch));
+  return static_cast<int64_t>(std::floor(v / (kObstacleMatch * (1 + 1e-9))));
 }
 // (Function objects, not functions: std::sort inlines them.)
 struct ByKey {
@@ -787,11 +791,9 @@ bool AdmmCoordinator::Iterate(const Round& round, double spent, Result* result,
   // g at the new x: from the residuals the x-step left, unless the moving
   // obstacles were just predicted anew (the same values: the blocks are not
   // evaluated twice; EvaluateSplit.ResidualsOfTheXStepGiveTheSameG).
-  const double* at_x = solver_->residuals_at_x();
-  if (at_x != nullptr &&
-      !(options_.repredict_moving_obstacles && any_moving_)) {
-    problem->SplitFromResiduals(at_x, &g_, &objective);
-  } else {
+  const std::vector<double>* at_x = solver_->residuals_at_x();
+  if (at_x == nullptr || (options_.repredict_moving_obstacles && any_moving_) ||
+      !problem->SplitFromResiduals(*at_x, &g_, &objective)) {
     problem->EvaluateSplit(&g_, &objective);
   }
   const DualUpdate d = UpdateMultipliers(comps, g_, objective, state_.gamma,

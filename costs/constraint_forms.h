@@ -124,24 +124,28 @@ class PenaltyForm {
  private:
   template <typename T, typename... P>
   bool Eval(T* r, const P*... p) const {
-    T g[kNum];
-    if (!constraint_(p..., g)) return false;
     if constexpr (HasSplitForm<Constraint>::value) {
-      if (AnySplitActive()) {
+      const int split = SplitActiveCount();
+      if (split > 0) {
         T gs[kNum];
         if (!constraint_.SplitForm(p..., gs)) return false;
+        if (split == kNum) return Apply(gs, gs, r);  // no penalty component
+        T g[kNum];
+        if (!constraint_(p..., g)) return false;
         return Apply(g, gs, r);
       }
     }
+    T g[kNum];
+    if (!constraint_(p..., g)) return false;
     return Apply(g, g, r);
   }
 
-  bool AnySplitActive() const {
-    if (spec_.active != nullptr && !*spec_.active) return false;
-    for (int i = 0; i < kNum; ++i) {
-      if (spec_.split[i]) return true;
-    }
-    return false;
+  // How many components take the split form now (0 while *active is false).
+  int SplitActiveCount() const {
+    if (spec_.active != nullptr && !*spec_.active) return 0;
+    int n = 0;
+    for (int i = 0; i < kNum; ++i) n += spec_.split[i] ? 1 : 0;
+    return n;
   }
 
   // g: the penalty's values; gs: the split components' (g itself unless the

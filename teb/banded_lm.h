@@ -97,10 +97,12 @@ class BandedLevenbergMarquardt {
   // The residuals at the current values, block after block (each block's
   // num_residuals() in the order of the blocks given), as the last Solve's
   // last accepted step evaluated them. Null when that Solve accepted no step,
-  // before a Solve and after Reset. TEB-VS reads g(x) from them instead of
-  // evaluating the blocks again.
-  const double* residuals_at_x() const {
-    return at_x_valid_ ? at_x_.data() : nullptr;
+  // before a Solve and after Reset. Valid until anything the blocks read
+  // changes (the values, a multiplier, a slack, a prediction): TEB-VS reads
+  // g(x) from them right after an x-step instead of evaluating the blocks
+  // again.
+  const std::vector<double>* residuals_at_x() const {
+    return at_x_valid_ ? &at_x_ : nullptr;
   }
 
  private:

@@ -106,9 +106,14 @@ void TebProblem::EvaluateSplit(std::vector<double>* g, double* objective,
   *objective = f;
 }
 
-void TebProblem::SplitFromResiduals(const double* residuals,
+bool TebProblem::SplitFromResiduals(const std::vector<double>& all,
                                     std::vector<double>* g,
                                     double* objective) const {
+  size_t total = 0;
+  for (const BandResidualBlock& blk : band_blocks_)
+    total += blk.cost->num_residuals();
+  if (total != all.size()) return false;
+  const double* residuals = all.data();
   const std::vector<SplitComponent>& split = split_components();
   g->assign(split.size(), 0.0);
   double f = 0.0;
@@ -135,6 +140,7 @@ void TebProblem::SplitFromResiduals(const double* residuals,
   }
   if (split_ != nullptr) split_->ToConstraintValues(g, nullptr);
   *objective = f;
+  return true;
 }
 
 void TebProblem::AccumulateJacobian(const BandResidualBlock& blk,

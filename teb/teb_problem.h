@@ -138,9 +138,10 @@ class TebProblem {
                      SplitJacobian* jacobian = nullptr);
   // The same g and F from residuals already evaluated at the current state,
   // block after block in the order of the residual blocks (what
-  // BandedLevenbergMarquardt::residuals_at_x() holds after a Solve).
-  void SplitFromResiduals(const double* residuals, std::vector<double>* g,
-                          double* objective) const;
+  // BandedLevenbergMarquardt::residuals_at_x() holds after a Solve). False,
+  // and nothing written, when their count is not the blocks'.
+  bool SplitFromResiduals(const std::vector<double>& residuals,
+                          std::vector<double>* g, double* objective) const;
 
   // The same residual blocks for BandedLevenbergMarquardt, unknowns ordered
   // along the band: dt_k at 4k, pose i (1 <= i < n) at 4i - 3 .. 4i - 1; start

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -1067,22 +1068,37 @@ TEST(MeasureDual, HandComputedValues) {
   EXPECT_DOUBLE_EQ(d.stationarity, 3.4);
 }
 
-// A split problem (no obstacle terms) on the band TEB-VS plans for `file`.
+// A split problem on the band TEB-VS plans for `file`, with its obstacle
+// terms when `with_obstacles`.
 struct SplitProblemOf {
-  explicit SplitProblemOf(const char* file) : p(Load(file)) {
+  explicit SplitProblemOf(const char* file, bool with_obstacles = false)
+      : p(Load(file)) {
     p.method = Method::kTebVs;
     Planner planner = MakePlanner();
     planned = planner.Plan(p).ok();
     band = planner.band();
     ConfigureSplit(p, &split);
+    if (with_obstacles) {
+      scene = CollisionScene::Build(p).value();
+      footprint = Footprint::From(p.config.robot.footprint);
+      assoc = AssociateObstacles(*scene, footprint, band, p.config.obstacles);
+      terms.scene = scene.get();
+      terms.footprint = &footprint;
+      terms.association = &assoc;
+      terms.stamps = band.TimeStamps();
+    }
     problem = std::make_unique<TebProblem>(
         &band, p, AttachViaPoints(band, p.via_points, true),
-        DtLowerBound::kManifold, nullptr, &split);
+        DtLowerBound::kManifold, with_obstacles ? &terms : nullptr, &split);
   }
   Problem p;
   bool planned = false;
   Band band;
   SplitState split;
+  std::shared_ptr<const CollisionScene> scene;
+  Footprint footprint;
+  std::vector<std::vector<int>> assoc;
+  ObstacleTerms terms;
   std::unique_ptr<TebProblem> problem;
 };
 
@@ -1131,40 +1147,74 @@ TEST(EvaluateSplit, JacobianMatchesNumericDifferences) {
 
 // The residuals an x-step leaves (BandedLevenbergMarquardt::residuals_at_x)
 // give g and F exactly as evaluating the blocks again does, whether its last
-// trial was accepted or not; a reset solver has none.
+// trial was accepted or not (a huge trust region makes the first trials
+// fail): on obstacles.json with its obstacle terms (several split components
+// per block) and on car_like_turn (the turning radius's split form); a reset
+// solver has none.
 TEST(EvaluateSplit, ResidualsOfTheXStepGiveTheSameG) {
-  SplitProblemOf s("examples/obstacles.json");
-  ASSERT_TRUE(s.planned);
-  TebProblem& problem = *s.problem;
-  ASSERT_TRUE(s.split.active);
-  ASSERT_FALSE(problem.split_components().empty());
-  int k = 0;
-  for (const SplitComponent& c : problem.split_components()) {
-    *c.slack = c.equality ? 0.0 : 0.01 * (k % 5);
-    *c.multiplier = 0.3 * (k % 3);
-    ++k;
+  bool last_rejected = false;  // in some Solve (obstacles.json has them)
+  for (const char* file :
+       {"examples/obstacles.json", "examples/car_like_turn.json"}) {
+    SCOPED_TRACE(file);
+    SplitProblemOf s(file, /*with_obstacles=*/true);
+    ASSERT_TRUE(s.planned);
+    TebProblem& problem = *s.problem;
+    ASSERT_TRUE(s.split.active);
+    ASSERT_FALSE(problem.split_components().empty());
+    int k = 0;
+    for (const SplitComponent& c : problem.split_components()) {
+      *c.slack = c.equality ? 0.0 : 0.01 * (k % 5);
+      *c.multiplier = 0.3 * (k % 3);
+      ++k;
+    }
+    BandedLevenbergMarquardt solver = problem.MakeBandedSolver();
+    EXPECT_EQ(solver.residuals_at_x(), nullptr);
+    // 1, 3 and 8 iterations; a huge trust region (the first trials fail);
+    // and no tolerance with one trial per iteration, which runs until a step
+    // is rejected after accepted ones.
+    for (int run = 0; run < 5; ++run) {
+      {
+        const int iterations = run < 3 ? std::array<int, 3>{1, 3, 8}[run] : 100;
+        BandedLmOptions o;
+        o.max_iterations = iterations;
+        if (run == 3) o.initial_trust_region_radius = 1e12;
+        if (run == 4) {
+          o.max_trials_per_iteration = 1;
+          o.function_tolerance = 0;
+          o.gradient_tolerance = 0;
+          o.parameter_tolerance = 0;
+        }
+        const BandedLmSummary sum = solver.Solve(o);
+        ASSERT_NE(sum.termination, BandedLmSummary::Termination::kFailure);
+        if (sum.successful_steps == 0) {
+          // No accepted step: nothing to read (the caller evaluates).
+          EXPECT_EQ(solver.residuals_at_x(), nullptr);
+          continue;
+        }
+        ASSERT_FALSE(sum.history.empty());
+        last_rejected = last_rejected || !sum.history.back().step_is_successful;
+        ASSERT_NE(solver.residuals_at_x(), nullptr);
+        std::vector<double> g, g_from;
+        double f = 0, f_from = -1;
+        problem.EvaluateSplit(&g, &f);
+        ASSERT_TRUE(problem.SplitFromResiduals(*solver.residuals_at_x(),
+                                               &g_from, &f_from));
+        ASSERT_EQ(g.size(), g_from.size());
+        for (size_t i = 0; i < g.size(); ++i)
+          EXPECT_EQ(g[i], g_from[i]) << "component " << i << ", " << iterations;
+        EXPECT_EQ(f, f_from);
+        EXPECT_GT(f, 0.0);
+      }
+    }
+    // A residual vector of another layout is refused.
+    std::vector<double> g;
+    double f = 0;
+    EXPECT_FALSE(
+        problem.SplitFromResiduals(std::vector<double>(3, 0.0), &g, &f));
+    problem.ResetBandedSolver(&solver);
+    EXPECT_EQ(solver.residuals_at_x(), nullptr);
   }
-  BandedLevenbergMarquardt solver = problem.MakeBandedSolver();
-  EXPECT_EQ(solver.residuals_at_x(), nullptr);
-  for (int iterations : {1, 3, 8}) {
-    BandedLmOptions o;
-    o.max_iterations = iterations;
-    const BandedLmSummary s = solver.Solve(o);
-    ASSERT_NE(s.termination, BandedLmSummary::Termination::kFailure);
-    ASSERT_GT(s.successful_steps, 0);
-    ASSERT_NE(solver.residuals_at_x(), nullptr);
-    std::vector<double> g, g_from;
-    double f = 0, f_from = -1;
-    problem.EvaluateSplit(&g, &f);
-    problem.SplitFromResiduals(solver.residuals_at_x(), &g_from, &f_from);
-    ASSERT_EQ(g.size(), g_from.size());
-    for (size_t i = 0; i < g.size(); ++i)
-      EXPECT_EQ(g[i], g_from[i]) << "component " << i << ", " << iterations;
-    EXPECT_EQ(f, f_from);
-    EXPECT_GT(f, 0.0);
-  }
-  problem.ResetBandedSolver(&solver);
-  EXPECT_EQ(solver.residuals_at_x(), nullptr);
+  EXPECT_TRUE(last_rejected);
 }
 
 // The best iterate: least excess beyond the tolerance, then least objective;

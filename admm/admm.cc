@@ -11,6 +11,17 @@
 #include "admm/admm_coordinator.h"
 
 namespace tebvs {
+namespace {
+
+// The mean of a shape's vertices (at least one): a polygon's reference point.
+Vec2 VertexMean(const std::vector<Vec2>& vertices) {
+  double x = 0, y = 0;
+  for (const Vec2& v : vertices) x += v.x, y += v.y;
+  const double n = static_cast<double>(vertices.size());
+  return {x / n, y / n};
+}
+
+}  // namespace
 
 bool ApproachesStart(const Obstacle& o, const Pose2& start, double distance,
                      double horizon) {
@@ -27,13 +38,7 @@ bool ApproachesStart(const Obstacle& o, const Pose2& start, double distance,
     farthest(o.start);
     farthest(o.end);
   } else if (o.type == Obstacle::Type::kPolygon && !o.vertices.empty()) {
-    ref = {0.0, 0.0};
-    for (const Vec2& v : o.vertices) {
-      ref.x += v.x;
-      ref.y += v.y;
-    }
-    ref.x /= o.vertices.size();
-    ref.y /= o.vertices.size();
+    ref = VertexMean(o.vertices);
     for (const Vec2& v : o.vertices) farthest(v);
   }
   // Closest approach of ref + velocity t to the start over t in [0, horizon].
@@ -216,10 +221,7 @@ bool StaticReference(const CollisionScene* scene, int k, Vec2* where) {
   if (scene == nullptr || k < 0 || k >= scene->size()) return false;
   const SceneObstacle& o = scene->obstacle(k);
   if (o.dynamic || o.shape.vertices.empty()) return false;
-  double x = 0, y = 0;
-  for (const Vec2& v : o.shape.vertices) x += v.x, y += v.y;
-  const double n = static_cast<double>(o.shape.vertices.size());
-  *where = {x / n, y / n};
+  *where = VertexMean(o.shape.vertices);
   return true;
 }
 
@@ -252,8 +254,8 @@ struct ByKey {
   }
 };
 struct ByPlaceCell {
-  bool operator()(const AdmmCoordinator::CellEntry& a,
-                  const AdmmCoordinator::CellEntry& b) const {
+  bool operator()(const AdmmCoordinator::PlaceEntry& a,
+                  const AdmmCoordinator::PlaceEntry& b) const {
     return std::tie(a.cx, a.cy, a.place) < std::tie(b.cx, b.cy, b.place);
   }
 };
@@ -300,9 +302,9 @@ void AdmmCoordinator::Attach(TebProblem* problem, const Band& band) {
   std::sort(cells_.begin(), cells_.end(), ByKey());
   place_cells_.clear();
   for (size_t p = 0; p < saved_places_.size(); ++p) {
-    place_cells_.push_back({0, 0, 0, static_cast<int>(p),
-                            PlaceCell(saved_places_[p].x),
-                            PlaceCell(saved_places_[p].y), 0});
+    place_cells_.push_back({PlaceCell(saved_places_[p].x),
+                            PlaceCell(saved_places_[p].y),
+                            static_cast<int>(p)});
   }
   std::sort(place_cells_.begin(), place_cells_.end(), ByPlaceCell());
   // Each scene obstacle's saved places within kObstacleMatch, nearest first,
@@ -321,10 +323,7 @@ void AdmmCoordinator::Attach(TebProblem* problem, const Band& band) {
     } else {
       const int64_t px = PlaceCell(where.x), py = PlaceCell(where.y);
       for (int64_t x = px - 1; x <= px + 1; ++x) {
-        CellEntry probe{};
-        probe.cx = x;
-        probe.cy = py - 1;
-        probe.place = -1;
+        const PlaceEntry probe{x, py - 1, -1};
         auto it = std::lower_bound(place_cells_.begin(), place_cells_.end(),
                                    probe, ByPlaceCell());
         for (; it != place_cells_.end() && it->cx == x && it->cy <= py + 1;
@@ -356,9 +355,12 @@ void AdmmCoordinator::Attach(TebProblem* problem, const Band& band) {
     // boxes 0.05 m apart are both near), then the nearest anchor; moving
     // ones and the other terms' components by index (place -1).
     std::pair<int, int> range{0, 1};  // one pass, place -1
-    const bool by_place = c.obstacle >= 0 && c.obstacle < num_obstacles &&
-                          places_near(c.obstacle).first != -2;
-    if (by_place) range = places_near(c.obstacle);
+    bool by_place = false;
+    if (c.obstacle >= 0 && c.obstacle < num_obstacles) {
+      const std::pair<int, int> near = places_near(c.obstacle);
+      by_place = near.first != -2;
+      if (by_place) range = near;
+    }
     const int key = by_place ? kStaticObstacle : c.obstacle;
     // The distance is at least the planar one, so the 3 x 3 cells around the
     // anchor hold every candidate.

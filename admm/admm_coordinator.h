@@ -104,12 +104,17 @@ class AdmmCoordinator : public RoundSolver {
   void BeginPlan(const Problem& problem, bool warm) override;
   RoundSummary SolveRound(const Round& round, Result* result) override;
 
-  // A saved component's place in Attach's sorted index (admm.cc).
+  // A saved component's entry in Attach's sorted index (admm.cc), and a
+  // saved place's in its grid.
   struct CellEntry {
     size_t term_hash;
     int component, obstacle, place;
-    int64_t cx, cy;  // the anchor's cell (places: the place's cell)
-    int index;       // into saved_ (places: unused)
+    int64_t cx, cy;  // the anchor's cell
+    int index;       // into saved_
+  };
+  struct PlaceEntry {
+    int64_t cx, cy;  // the place's cell
+    int place;       // into saved_places_
   };
 
  private:
@@ -164,7 +169,8 @@ class AdmmCoordinator : public RoundSolver {
   // each scene obstacle's range in near_places_ (place distance, place), the
   // component each new one takes its state from (Attach).
   std::vector<int> place_of_;
-  std::vector<CellEntry> cells_, place_cells_;
+  std::vector<CellEntry> cells_;
+  std::vector<PlaceEntry> place_cells_;
   std::vector<std::pair<int, int>> near_range_;
   std::vector<std::pair<double, int>> near_places_;
   std::vector<const Saved*> matched_;

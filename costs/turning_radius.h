@@ -3,13 +3,8 @@
 // - th_a)| (TurningRadius, core/se2.h),
 //   g = min_turning_radius - R <= 0              Family "turning_radius".
 // This radius form is classic TEB's penalty (and TEB-VS's classic phase) and
-// the reported violation. R enters capped at kTurningRadiusCap *
-// min_turning_radius: the bound and the penalty (zero for R above
-// min_turning_radius) are unchanged, but an inactive component's g stays
-// within [-(cap - 1) * min_turning_radius, 0] instead of reaching -1e9 for a
-// straight segment.
-// The penalty's margin must stay 0 (teb/terms.cc): a margin above (cap - 1) *
-// min_turning_radius would price capped straight segments.
+// the reported violation; a straight segment has R = 1e9 m and g far below
+// zero, which only the split form below would have carried in a slack.
 //
 // TEB-VS's split components (SplitForm, constraint_forms.h's kHasSplitForm)
 // take the same bound in angle form, without the 1 / dtheta:
@@ -26,8 +21,11 @@
 // radius just below min_turning_radius, TEB-VS's warm plans ended at primal
 // residuals of 0.5 to 3 and grew the band to max_samples poses (planning
 // 70-190 ms per cycle, a 33.8 s run; docs/design.md, "Turning radius of a
-// car-like robot in closed loop"). Uncapped, a warm TEB-VS plan whose band
-// first drove backwards diverged to max_samples poses and 13055 s.
+// car-like robot in closed loop"). The radius form split (before the angle
+// form, and without the cap of R at 1.5 min_turning_radius that this form
+// made unneeded) made a warm TEB-VS plan whose band first drove backwards
+// diverge to max_samples poses and 13055 s: a straight segment's slack was
+// 1e9.
 #ifndef TEBVS_COSTS_TURNING_RADIUS_H_
 #define TEBVS_COSTS_TURNING_RADIUS_H_
 
@@ -37,8 +35,6 @@
 #include "costs/penalty_spec.h"
 
 namespace tebvs {
-
-inline constexpr double kTurningRadiusCap = 1.5;
 
 struct TurningRadiusConstraint {
   static constexpr int kNumConstraints = 1;
@@ -50,9 +46,7 @@ struct TurningRadiusConstraint {
   // The radius form (classic TEB, violations).
   template <typename T>
   bool operator()(const T* a, const T* b, T* g) const {
-    const T radius = TurningRadius(a, b);
-    const T cap = T(kTurningRadiusCap * min_turning_radius);
-    g[0] = T(min_turning_radius) - (radius < cap ? radius : cap);
+    g[0] = T(min_turning_radius) - TurningRadius(a, b);
     return true;
   }
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cassert>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -69,12 +70,26 @@ bool EvaluateBlock(const BandResidualBlock& blk, double* r,
 
 }  // namespace
 
+uint64_t TebProblem::SplitBlock(const std::vector<SplitComponent>& split, int b,
+                                const double* r, int m, size_t* next,
+                                std::vector<double>* g, double* f) {
+  uint64_t is_split = 0;
+  for (; *next < split.size() && split[*next].block == b; ++*next) {
+    const SplitComponent& c = split[*next];
+    (*g)[*next] = r[c.component];  // its residual; g below
+    is_split |= uint64_t{1} << c.component;
+  }
+  for (int i = 0; i < m; ++i) {
+    if (!(is_split >> i & 1)) *f += 0.5 * r[i] * r[i];
+  }
+  return is_split;
+}
+
 void TebProblem::EvaluateSplit(std::vector<double>* g, double* objective,
                                SplitJacobian* jacobian) {
   const std::vector<SplitComponent>& split = split_components();
   g->assign(split.size(), 0.0);
   std::vector<double> r, jac;
-  std::vector<char> is_split;
   if (jacobian != nullptr) {
     jacobian->objective_gradient.assign(std::max(0, 4 * num_intervals_ - 3),
                                         0.0);
@@ -85,19 +100,11 @@ void TebProblem::EvaluateSplit(std::vector<double>* g, double* objective,
   size_t next = 0;  // split_ is ordered by block
   for (int b = 0; b < static_cast<int>(band_blocks_.size()); ++b) {
     const BandResidualBlock& blk = band_blocks_[b];
-    const int m = blk.cost->num_residuals();
-    r.resize(m);
-    is_split.assign(m, 0);
+    r.resize(blk.cost->num_residuals());
     EvaluateBlock(blk, r.data(), jacobian ? &jac : nullptr);
     const size_t first = next;
-    for (; next < split.size() && split[next].block == b; ++next) {
-      const SplitComponent& c = split[next];
-      (*g)[next] = r[c.component];  // its residual; g below
-      is_split[c.component] = 1;
-    }
-    for (int i = 0; i < m; ++i) {
-      if (!is_split[i]) f += 0.5 * r[i] * r[i];
-    }
+    const uint64_t is_split = SplitBlock(
+        split, b, r.data(), static_cast<int>(r.size()), &next, g, &f);
     if (jacobian != nullptr) {
       AccumulateJacobian(blk, r, jac, is_split, first, next, jacobian);
     }
@@ -113,30 +120,14 @@ bool TebProblem::SplitFromResiduals(const std::vector<double>& all,
   for (const BandResidualBlock& blk : band_blocks_)
     total += blk.cost->num_residuals();
   if (total != all.size()) return false;
-  const double* residuals = all.data();
   const std::vector<SplitComponent>& split = split_components();
   g->assign(split.size(), 0.0);
   double f = 0.0;
-  size_t next = 0;  // split_ is ordered by block
+  size_t next = 0, at = 0;
   for (int b = 0; b < static_cast<int>(band_blocks_.size()); ++b) {
     const int m = band_blocks_[b].cost->num_residuals();
-    const double* r = residuals;
-    residuals += m;
-    // The split components' residuals into g, F from the others (in the
-    // order EvaluateSplit sums them).
-    uint64_t is_split = 0;  // bit i: component i (blocks have few)
-    const size_t first = next;
-    for (; next < split.size() && split[next].block == b; ++next) {
-      (*g)[next] = r[split[next].component];
-      if (split[next].component < 64)
-        is_split |= uint64_t{1} << split[next].component;
-    }
-    for (int i = 0; i < m; ++i) {
-      bool split_i = i < 64 && (is_split >> i & 1);
-      for (size_t c = first; i >= 64 && c < next; ++c)
-        split_i = split_i || split[c].component == i;
-      if (!split_i) f += 0.5 * r[i] * r[i];
-    }
+    SplitBlock(split, b, all.data() + at, m, &next, g, &f);
+    at += m;
   }
   if (split_ != nullptr) split_->ToConstraintValues(g, nullptr);
   *objective = f;
@@ -146,14 +137,13 @@ bool TebProblem::SplitFromResiduals(const std::vector<double>& all,
 void TebProblem::AccumulateJacobian(const BandResidualBlock& blk,
                                     const std::vector<double>& r,
                                     const std::vector<double>& jac,
-                                    const std::vector<char>& is_split,
-                                    size_t first, size_t end,
+                                    uint64_t is_split, size_t first, size_t end,
                                     SplitJacobian* out) const {
   const int m = blk.cost->num_residuals();
   for (int k = 0, at = 0; k < blk.num_blocks; at += m * blk.size[k], ++k) {
     if (blk.offset[k] < 0) continue;
     for (int i = 0; i < m; ++i) {
-      if (is_split[i]) continue;
+      if (is_split >> i & 1) continue;
       for (int j = 0; j < blk.size[k]; ++j) {
         out->objective_gradient[blk.offset[k] + j] +=
             r[i] * jac[at + i * blk.size[k] + j];
@@ -212,6 +202,9 @@ void TebProblem::Add(const char* term, ceres::CostFunction* cost,
   terms_.push_back(term);
   BandResidualBlock b;
   b.cost = cost;
+  // The term table's blocks (code, not input) stay within the bound the
+  // split bookkeeping relies on.
+  assert(cost->num_residuals() <= kMaxBlockResiduals);
   b.num_blocks = static_cast<int>(blocks.size());
   for (int k = 0; k < b.num_blocks; ++k) {
     b.values[k] = blocks.begin()[k];

@@ -7,6 +7,7 @@
 #define TEBVS_TEB_TEB_PROBLEM_H_
 
 #include <array>
+#include <cstdint>
 #include <deque>
 #include <initializer_list>
 #include <map>
@@ -50,10 +51,6 @@ struct ObstacleTerms {
   std::vector<double> stamps;
 };
 
-// The storage a TebProblem's block lists live in, handed from a dropped
-// problem to the next one (a plan rebuilds its problem 2-4 times): a problem
-// built with it takes the vectors over (empty, their capacity kept) and gives
-// them back, emptied, when it is destroyed.
 // Deletes a cost function, or only destroys it when it lives in a CostArena.
 struct CostDeleter {
   bool in_place = false;
@@ -61,6 +58,10 @@ struct CostDeleter {
 };
 using CostPtr = std::unique_ptr<ceres::CostFunction, CostDeleter>;
 
+// The storage a TebProblem's block lists live in, handed from a dropped
+// problem to the next one (a plan rebuilds its problem 2-4 times): a problem
+// built with it takes the vectors over (empty, their capacity kept) and gives
+// them back, emptied, when it is destroyed.
 struct TebProblemBuffers {
   // The constraint blocks' cost functions (PenaltySpec::arena), rewound when
   // the problem that placed them is destroyed.
@@ -76,6 +77,9 @@ struct TebProblemBuffers {
 
 class TebProblem {
  public:
+  // The most residuals one block may have (the term table's constraints have
+  // at most 7): a block's split components are marked in 64 bits.
+  static constexpr int kMaxBlockResiduals = 64;
   // Builds the problem on `band`, whose pose and dt storage the problem points
   // into: the band must not be resized while the problem lives.
   // `via_attachment` from AttachViaPoints. With `split` (TEB-VS), the
@@ -166,13 +170,20 @@ class TebProblem {
                          int obstacle);
   int OffsetOf(const double* block) const;
   ConvexShape* AddPrediction(int pose, int obstacle, const ConvexShape& shape);
+  // Block b's m residuals r, the split components `split` from *next on:
+  // theirs into g (*next advanced past them), 1/2 r_i^2 of the others added
+  // to *f, in residual order (EvaluateSplit and SplitFromResiduals alike).
+  // Returns the split residuals as bits (bit i: residual i; a block has at
+  // most kMaxBlockResiduals).
+  static uint64_t SplitBlock(const std::vector<SplitComponent>& split, int b,
+                             const double* r, int m, size_t* next,
+                             std::vector<double>* g, double* f);
   // Adds block `blk`'s share to `out`: J^T r of its unsplit components to the
   // objective gradient, the rows of split components first .. end - 1.
   void AccumulateJacobian(const BandResidualBlock& blk,
                           const std::vector<double>& r,
-                          const std::vector<double>& jac,
-                          const std::vector<char>& is_split, size_t first,
-                          size_t end, SplitJacobian* out) const;
+                          const std::vector<double>& jac, uint64_t is_split,
+                          size_t first, size_t end, SplitJacobian* out) const;
 
   std::unique_ptr<DtLowerBoundManifold> dt_manifold_;  // outlives problem_
   // Moving obstacles' predictions the obstacle terms read (stable addresses).

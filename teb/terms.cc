@@ -289,8 +289,7 @@ void VisitTurningRadius(TermBuilder& b) {
       b.problem().config.trajectory.dt_ref * b.robot().max_vel_x;
   const TurningRadiusConstraint c{b.robot().min_turning_radius,
                                   reference > 0.0 ? reference : 1.0};
-  // Margin 0, as teb_local_planner's: the constraint caps R at
-  // kTurningRadiusCap * min_turning_radius, which a margin would price.
+  // Margin 0, as teb_local_planner's.
   for (int i = 0; i < b.num_intervals(); ++i) {
     b.Constraint(
         "turning_radius", c,

@@ -29,28 +29,18 @@ TEST(TurningRadiusPenalty, ZeroForWideTurnsAndStraightLines) {
   EXPECT_EQ(Evaluate(*cost, {{0, 0, 0}, {0.5, 0, 0.0}})[0], 0.0);  // straight
 }
 
-// g = min_turning_radius - min(R, kTurningRadiusCap * min_turning_radius):
-// below the cap g is the plain bound, above it (and for a straight segment,
-// R = 1e9) it stays at -(cap - 1) * min_turning_radius = -1 m with a zero
-// derivative, so a TEB-VS slack of an inactive component stays bounded.
-TEST(TurningRadiusConstraint, RadiusEntersCapped) {
+// The radius form (classic TEB, violations): g = min_turning_radius - R, a
+// straight segment's R = 1e9 m.
+TEST(TurningRadiusConstraint, RadiusFormIsThePlainBound) {
   std::unique_ptr<ceres::CostFunction> value(
       MakeValueCost<TurningRadiusConstraint, 3, 3>({2.0}));
   EXPECT_NEAR(Evaluate(*value, {{0, 0, 0}, {0.5, 0, 0.2}})[0], 2.0 - 2.5,
-              1e-12);  // R = 2.5 m, below the 3 m cap
-  EXPECT_NEAR(Evaluate(*value, {{0, 0, 0}, {0.5, 0, 0.1}})[0], -1.0,
-              1e-12);  // R = 5 m: capped
-  EXPECT_NEAR(Evaluate(*value, {{0, 0, 0}, {0.5, 0, 0.0}})[0], -1.0,
-              1e-12);  // straight: capped
-  double a[3] = {0, 0, 0}, b[3] = {0.5, 0, 0.1};
-  const double* params[2] = {a, b};
-  double r[1], ja[3], jb[3];
-  double* jac[2] = {ja, jb};
-  ASSERT_TRUE(value->Evaluate(params, r, jac));
-  for (int k = 0; k < 3; ++k) {
-    EXPECT_EQ(ja[k], 0.0);
-    EXPECT_EQ(jb[k], 0.0);
-  }
+              1e-12);  // R = 2.5 m
+  EXPECT_NEAR(Evaluate(*value, {{0, 0, 0}, {0.5, 0, 0.1}})[0], 2.0 - 5.0,
+              1e-12);  // R = 5 m
+  EXPECT_NEAR(Evaluate(*value, {{0, 0, 0}, {0.5, 0, 0.5}})[0], 2.0 - 1.0,
+              1e-12);  // R = 1 m: violated by 1 m
+  EXPECT_LT(Evaluate(*value, {{0, 0, 0}, {0.5, 0, 0.0}})[0], -1e8);  // straight
 }
 
 TEST(TurningRadiusConstraint, JacobianMatchesNumericDifferentiation) {

@@ -437,10 +437,10 @@ TEST(SimulateTest, TebVsStopsAtTheGoalWithSoftKinematicsNearIt) {
 
 // A car-like robot in closed loop (examples/car_like_scenario.json, no
 // global path): the first plans drive backwards before the turn. With the
-// turning radius entering its constraint uncapped, TEB-VS's first warm plan
+// turning radius split in its radius form, uncapped, TEB-VS's first warm plan
 // diverged (a straight segment's slack near 1e9), the band grew to
 // max_samples poses and the robot reversed for 60 s in every seed; with the
-// cap (kTurningRadiusCap) it turns to the goal.
+// angle form (costs/turning_radius.h) it turns to the goal.
 TEST(SimulateTest, CarLikeTebVsReachesTheGoal) {
   const Scenario sc = Example("car_like_scenario.json");
   for (const uint64_t seed : {1u, 2u}) {

@@ -80,6 +80,8 @@ void AdmmCoordinator::BeginPlan(const Problem& p, bool warm) {
   iterations_ = 0;
   radius_ = 0.0;
   last_primal_ = std::numeric_limits<double>::infinity();
+  last_excess_ = std::numeric_limits<double>::infinity();
+  cold_ = !warm;
   clearance_excess_ = 0.0;
   bool moving = false;
   bool approaching = false;
@@ -492,9 +494,13 @@ namespace {
 // examples/obstacles.json off its obstacles either: docs/design.md, Known
 // failures.) The last round also continues past max_iterations, up to
 // max_extra_iterations more, while the primal residual is above its
-// tolerance.
+// tolerance (a cold plan with extra_iterations_on_excess: while a limit is
+// exceeded by more than it, `last_excess`; the primal residual also counts a
+// satisfied limit whose too high price still drains, |g + v| = |g| with v =
+// 0).
 bool MoreIterations(const AdmmOptions& options, bool last_round, bool fixed_rho,
-                    int it, int iterations, double last_primal) {
+                    int it, int iterations, double last_primal,
+                    double last_excess, bool cold) {
   const int max_iterations = fixed_rho && options.warm_max_iterations > 0
                                  ? options.warm_max_iterations
                                  : options.max_iterations;
@@ -502,8 +508,10 @@ bool MoreIterations(const AdmmOptions& options, bool last_round, bool fixed_rho,
   // The extra iterations serve the rho ramp; a fixed-rho warm plan stops
   // at max_iterations (more of them did not bring its primal residual under
   // the tolerance and doubled its time: docs/design.md, "In closed loop").
+  const double behind =
+      options.extra_iterations_on_excess && cold ? last_excess : last_primal;
   return iterations < max_iterations ||
-         (!fixed_rho && last_primal > options.primal_tolerance &&
+         (!fixed_rho && behind > options.primal_tolerance &&
           iterations < options.max_iterations + options.max_extra_iterations);
 }
 
@@ -705,7 +713,7 @@ RoundSummary AdmmCoordinator::SolveRound(const Round& round, Result* result) {
   best.tolerance = options_.primal_tolerance;
   for (int it = 0;; ++it) {
     if (!MoreIterations(options_, round.last, fixed_rho_, it, iterations_,
-                        last_primal_)) {
+                        last_primal_, last_excess_, cold_)) {
       // A fixed-rho warm plan that left its split clearance well inside
       // min_obstacle_dist (new obstacles, whose price starts at zero) goes on
       // as a cold plan does: rho growth and the extra iterations.
@@ -715,7 +723,7 @@ RoundSummary AdmmCoordinator::SolveRound(const Round& round, Result* result) {
         break;
       fixed_rho_ = false;
       if (!MoreIterations(options_, round.last, fixed_rho_, it, iterations_,
-                          last_primal_)) {
+                          last_primal_, last_excess_, cold_)) {
         fixed_rho_ = true;  // no iteration left to escalate with
         break;
       }
@@ -808,7 +816,9 @@ bool AdmmCoordinator::Iterate(const Round& round, double spent, Result* result,
              objective, s.iterations, &jac_, &dual_scale);
   result->admm_history.push_back(rec);
   result->stats.admm_iterations = iterations_;
-  best->Offer(d.excess, objective, iterations_, *round.band, comps);
+  // The best iterate is restored only when a budget runs out.
+  if (round.time_left > 0)
+    best->Offer(d.excess, objective, iterations_, *round.band, comps);
   if (Converged(options_, rec)) {
     out->termination = RoundTermination::kConverged;
     return false;
@@ -819,6 +829,7 @@ bool AdmmCoordinator::Iterate(const Round& round, double spent, Result* result,
                           dual_scale};
   UpdatePenalty(options_, fixed_rho_, pin, rho0_, &state_.rho, &state_.gamma);
   last_primal_ = d.primal;
+  last_excess_ = d.excess;
   return true;
 }
 

@@ -161,7 +161,9 @@ class AdmmCoordinator : public RoundSolver {
   std::vector<bool> source_moving_;  // per Problem::obstacles: it moves
   bool any_moving_ = false;          // one of them does
   double last_primal_ = 0.0;         // previous iteration's primal residual
-  double clearance_excess_ = 0.0;    // the last iteration's, max(g, 0) [m]
+  double last_excess_ = 0.0;       // previous iteration's largest limit excess
+  bool cold_ = true;               // this plan started from a fresh band
+  double clearance_excess_ = 0.0;  // the last iteration's, max(g, 0) [m]
   std::vector<Saved> saved_;
   std::vector<Vec2> saved_places_;  // static obstacles' reference points
   // Scratch of Save and Attach, kept for their buffers: each scene

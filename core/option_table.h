@@ -334,6 +334,15 @@ inline constexpr double kParameterMagnitudeLimit = 1e9;
   X(admm, admm, int, max_extra_iterations, 20, 0, 100000, false,               \
     "ADMM iterations added after max_iterations while the primal residual is " \
     "above primal_tolerance")                                                  \
+  /* What a cold plan's extra iterations wait for: the limits (the largest */  \
+  /* excess max(g, 0), |c| within primal_tolerance), or (off) the primal */    \
+  /* residual |g + v|, which stays up while a satisfied limit's too high */    \
+  /* price drains. On: cold reference_B 38 -> 20 ADMM iterations, but BARN */  \
+  /* 0.07 s slower with 6 failed plans against 3 (docs/design.md, "Extra */    \
+  /* iterations that wait for the limits"). */                                 \
+  X(admm, admm, bool, extra_iterations_on_excess, false, 0, 1, false,          \
+    "A cold plan's extra iterations run while a split limit is exceeded by "   \
+    "more than primal_tolerance (off: while the primal residual is above it)") \
   X(admm, admm, double, primal_tolerance, 1e-4, 0.0, kParameterMagnitudeLimit, \
     true, "ADMM primal residual tolerance")                                    \
   X(admm, admm, double, dual_tolerance, 1e-4, 0.0, kParameterMagnitudeLimit,   \

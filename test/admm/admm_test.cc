@@ -966,6 +966,76 @@ INSTANTIATE_TEST_SUITE_P(Examples, TebVsExtraIterationsTest,
                          ::testing::Values("car_like_turn.json",
                                            "obstacles.json"));
 
+// admm.extra_iterations_on_excess: a cold plan's extra iterations wait for
+// the limits themselves, not for the primal residual |g + v|. On
+// examples/obstacles.json every split family is within 1e-4 after
+// max_iterations, while the primal residual is still above its tolerance
+// (an inactive limit's price draining, docs/design.md "Extra iterations"):
+// the old rule runs 5 more iterations, the excess rule stops at
+// max_iterations with the limits held all the same. Warm plans (an escalated
+// one goes on with rho growth and extra iterations too) keep the old rule.
+TEST(TebVs, ExtraIterationsOnExcessStopOnceTheLimitsHold) {
+  int iterations[2] = {0, 0};
+  std::vector<AdmmIteration> warm_history[2];
+  for (int on_excess : {0, 1}) {
+    Problem p = Load("examples/obstacles.json");
+    p.method = Method::kTebVs;
+    p.config.admm.extra_iterations_on_excess = on_excess == 1;
+    const Result r = MakePlanner().Plan(p).value();
+    const Violations& v = r.violations;
+    EXPECT_LE(v.velocity, 1e-4);
+    EXPECT_LE(v.angular_velocity, 1e-4);
+    EXPECT_LE(v.acceleration, 1e-4);
+    EXPECT_LE(v.angular_acceleration, 1e-4);
+    EXPECT_LE(v.kinematics, 1e-4);
+    EXPECT_LE(v.clearance_at_poses, 1e-4);
+    iterations[on_excess] = static_cast<int>(r.admm_history.size());
+    if (on_excess) {
+      // Stopped with the primal residual still above its tolerance.
+      EXPECT_GT(r.admm_history.back().primal_residual,
+                p.config.admm.primal_tolerance);
+    } else {
+      EXPECT_LE(r.admm_history.back().primal_residual,
+                p.config.admm.primal_tolerance);
+    }
+    // Escalated warm plans keep the old rule: reference_B's third plan from
+    // one start (its warm plans escalate, docs/design.md "Speed"), after the
+    // same two plans. With the excess rule it would stop at max_iterations.
+    StatusOr<Problem> b = ParseProblem(
+        R"({"start": {"x": 2, "y": 5, "theta": 3.141592653589793},
+            "goal": {"x": 9, "y": 5, "theta": 0},
+            "robot": {"footprint": {"type": "point"}, "max_vel_x": 0.5,
+                      "max_vel_x_backwards": 0.2, "max_vel_theta": 1.0,
+                      "acc_lim_x": 0.5, "acc_lim_theta": 1.0},
+            "obstacle_options": {"min_obstacle_dist": 0.2},
+            "obstacles": [{"type": "point", "position": [3.5, 5.1]},
+                          {"type": "point", "position": [4.7, 4.9]},
+                          {"type": "point", "position": [5.9, 5.1]},
+                          {"type": "point", "position": [7.1, 4.9]},
+                          {"type": "point", "position": [8.2, 5.05]}],
+            "method": "teb_vs"})");
+    ASSERT_TRUE(b.ok()) << b.status().message();
+    Planner planner = MakePlanner();
+    (void)planner.Plan(*b).value();
+    (void)planner.Plan(*b).value();
+    b->config.admm.extra_iterations_on_excess = on_excess == 1;
+    const Result warm = planner.Plan(*b).value();
+    EXPECT_TRUE(warm.stats.admm_escalated);
+    warm_history[on_excess] = warm.admm_history;
+  }
+  EXPECT_GT(static_cast<int>(warm_history[0].size()), 20);
+  EXPECT_EQ(iterations[1], 20);  // max_iterations
+  EXPECT_GT(iterations[0], 20);
+  EXPECT_LT(iterations[0], 40);
+  ASSERT_EQ(warm_history[0].size(), warm_history[1].size());
+  ASSERT_FALSE(warm_history[0].empty());
+  for (size_t i = 0; i < warm_history[0].size(); ++i) {
+    EXPECT_EQ(warm_history[0][i].primal_residual,
+              warm_history[1][i].primal_residual);
+    EXPECT_EQ(warm_history[0][i].rho, warm_history[1][i].rho);
+  }
+}
+
 // The stopping rules: max_iterations without extra iterations; converged at
 // the first iteration where both residuals are below their tolerances;
 // time_limit under a budget.

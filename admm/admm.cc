@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
-#include <string_view>
 #include <tuple>
 #include <vector>
 
@@ -207,7 +206,6 @@ void AdmmCoordinator::BeginPlan(const Problem& p, bool warm) {
 
 namespace {
 
-constexpr double kMatchRadius = 0.5;  // m: farther anchors never match
 // A static obstacle's carried price follows the obstacle, not its index: a
 // perceived obstacle list (costmap cells, extracted shapes) is rebuilt and
 // reordered every cycle. Reference points farther apart than this are
@@ -225,19 +223,16 @@ bool StaticReference(const CollisionScene* scene, int k, Vec2* where) {
   return true;
 }
 
-// Saved components sorted by (term, component, obstacle, place, 0.5 m cell of
-// their anchor, order), so that matching a band of n components against the
-// previous one is O(n log n), not O(n^2) (a 470-pose band with 1000
-// obstacles spent tens of milliseconds in the pairwise search, past its time
-// budget), with no allocation once the buffers have grown. A static
-// obstacle's components are filed under its reference point (`place`): a
-// component looks only among those of the saved places within
-// kObstacleMatch of its own obstacle's, nearest first (filed together, every
-// static obstacle near the band was a candidate of every component: 2800
-// distance evaluations per plan in the paper experiment).
-int64_t Cell(double v) {
-  return static_cast<int64_t>(std::floor(v / kMatchRadius));
-}
+// The saved components are filed by (term, component, obstacle, place, 0.5 m
+// cell of their anchor) in a hash table (AnchorMatcher), so that matching a
+// band of n components against the previous one is O(n), not O(n^2) (a
+// 470-pose band with 1000 obstacles spent tens of milliseconds in the
+// pairwise search, past its time budget), with no allocation once the
+// buffers have grown. A static obstacle's components are filed under its
+// reference point (`place`): a component looks only among those of the saved
+// places within kObstacleMatch of its own obstacle's, nearest first (filed
+// together, every static obstacle near the band was a candidate of every
+// component: 2800 distance evaluations per plan in the paper experiment).
 // Cells a little wider than kObstacleMatch, so that two places within it are
 // surely in neighbouring cells (at exactly kObstacleMatch, -7e-18 and 0.1
 // fell two cells apart).
@@ -245,38 +240,11 @@ int64_t PlaceCell(double v) {
   return static_cast<int64_t>(std::floor(v / (kObstacleMatch * (1 + 1e-9))));
 }
 // (Function objects, not functions: std::sort inlines them.)
-struct ByKey {
-  bool operator()(const AdmmCoordinator::CellEntry& a,
-                  const AdmmCoordinator::CellEntry& b) const {
-    return std::tie(a.term_hash, a.component, a.obstacle, a.place, a.cx, a.cy,
-                    a.index) < std::tie(b.term_hash, b.component, b.obstacle,
-                                        b.place, b.cx, b.cy, b.index);
-  }
-};
 struct ByPlaceCell {
   bool operator()(const AdmmCoordinator::PlaceEntry& a,
                   const AdmmCoordinator::PlaceEntry& b) const {
     return std::tie(a.cx, a.cy, a.place) < std::tie(b.cx, b.cy, b.place);
   }
-};
-
-// The term names are the term table's literals: consecutive components mostly
-// share one, so the last name's view and hash are kept.
-class TermHash {
- public:
-  void Set(const char* term) {
-    if (term == last_) return;
-    last_ = term;
-    view_ = term;
-    hash_ = std::hash<std::string_view>()(view_);
-  }
-  std::string_view view() const { return view_; }
-  size_t hash() const { return hash_; }
-
- private:
-  const char* last_ = nullptr;
-  std::string_view view_;
-  size_t hash_ = 0;
 };
 
 // Whether |(dx, dy)| (as std::hypot rounds it) is surely above `limit`: the
@@ -289,17 +257,12 @@ bool SurelyBeyond(double dx, double dy, double limit) {
 }  // namespace
 
 void AdmmCoordinator::Attach(TebProblem* problem, const Band& band) {
-  // The saved components in key order (the places' grid likewise).
-  cells_.clear();
-  TermHash th;
-  for (size_t i = 0; i < saved_.size(); ++i) {
-    const Saved& s = saved_[i];
-    th.Set(s.term);
-    cells_.push_back({th.hash(), s.component, s.obstacle, s.place,
-                      Cell(s.anchor.x()), Cell(s.anchor.y()),
-                      static_cast<int>(i)});
-  }
-  std::sort(cells_.begin(), cells_.end(), ByKey());
+  // The saved components filed by key and anchor cell (the places' grid in
+  // key order).
+  matcher_.Clear();
+  for (const Saved& s : saved_)
+    matcher_.Add(s.term, s.component, s.obstacle, s.place, s.anchor);
+  matcher_.Finish();
   place_cells_.clear();
   for (size_t p = 0; p < saved_places_.size(); ++p) {
     place_cells_.push_back({PlaceCell(saved_places_[p].x),
@@ -346,15 +309,10 @@ void AdmmCoordinator::Attach(TebProblem* problem, const Band& band) {
   bool needs_g = options_.refresh_slacks;
   for (size_t k = 0; k < comps.size(); ++k) {
     const SplitComponent& c = comps[k];
-    const Pose2& a = band.pose(c.anchor_pose);
-    const Saved* best = nullptr;
-    double best_d = kMatchRadius, best_place = 0.0;
-    std::tuple<int64_t, int64_t, int> best_order;
-    th.Set(c.term);
     // Static obstacles: by place, the nearest place first (cells and map
     // boxes 0.05 m apart are both near), then the nearest anchor; moving
     // ones and the other terms' components by index (place -1).
-    std::pair<int, int> range{0, 1};  // one pass, place -1
+    std::pair<int, int> range{0, 0};
     bool by_place = false;
     if (c.obstacle >= 0 && c.obstacle < num_obstacles) {
       const std::pair<int, int> near = places_near(c.obstacle);
@@ -362,53 +320,11 @@ void AdmmCoordinator::Attach(TebProblem* problem, const Band& band) {
       if (by_place) range = near;
     }
     const int key = by_place ? kStaticObstacle : c.obstacle;
-    // The distance is at least the planar one, so the 3 x 3 cells around the
-    // anchor hold every candidate.
-    const int64_t cx = Cell(a.x()), cy = Cell(a.y());
-    for (int r = range.first; r < range.second; ++r) {
-      const double place = by_place ? near_places_[r].first : 0.0;
-      const int pid = by_place ? near_places_[r].second : -1;
-      for (int64_t x = cx - 1; x <= cx + 1; ++x) {
-        const CellEntry probe{th.hash(), c.component, key, pid, x, cy - 1, -1};
-        auto it =
-            std::lower_bound(cells_.begin(), cells_.end(), probe, ByKey());
-        for (; it != cells_.end() && it->term_hash == th.hash() &&
-               it->component == c.component && it->obstacle == key &&
-               it->place == pid && it->cx == x && it->cy <= cy + 1;
-             ++it) {
-          const Saved* s = &saved_[it->index];
-          if (s->term != c.term && std::string_view(s->term) != th.view())
-            continue;
-          // The full distance is at least the planar one: beyond the match
-          // radius, or beyond the best so far when this place is no nearer
-          // (such a candidate cannot win below).
-          const double dx = s->anchor.x() - a.x(), dy = s->anchor.y() - a.y();
-          if (SurelyBeyond(dx, dy, kMatchRadius)) continue;
-          if (best != nullptr && place >= best_place - 1e-12 &&
-              SurelyBeyond(dx, dy, best_d))
-            continue;
-          const double d = std::hypot(
-              std::hypot(dx, dy),
-              heading_scale_ * NormalizeAngle(s->anchor.theta() - a.theta()));
-          if (d >= kMatchRadius) continue;
-          // Equal places and distances (costmap cells on a grid, seen from
-          // one anchor; poses repeated in the band): the first in the order
-          // of a scan by anchor cell and then saved order, whatever the place.
-          const bool same_place = place <= best_place + 1e-12;
-          if (best == nullptr || place < best_place - 1e-12 ||
-              (same_place && d < best_d) ||
-              (same_place && d == best_d &&
-               std::tie(it->cx, it->cy, it->index) < best_order)) {
-            best_place = place;
-            best_d = d;
-            best = s;
-            best_order = {it->cx, it->cy, it->index};
-          }
-        }
-      }
-    }
-    matched_[k] = best;
-    if (best == nullptr && !c.equality) needs_g = true;
+    const int best = matcher_.Match(
+        c.term, c.component, key, by_place, near_places_.data() + range.first,
+        range.second - range.first, band.pose(c.anchor_pose), heading_scale_);
+    matched_[k] = best >= 0 ? &saved_[best] : nullptr;
+    if (best < 0 && !c.equality) needs_g = true;
   }
   // g on this band, only where a slack is made from it: a new inequality's
   // feasible slack, or every slack with refresh_slacks.

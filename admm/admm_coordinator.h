@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "admm/admm.h"
+#include "admm/anchor_match.h"
 #include "teb/round_solver.h"
 
 namespace tebvs {
@@ -104,14 +105,7 @@ class AdmmCoordinator : public RoundSolver {
   void BeginPlan(const Problem& problem, bool warm) override;
   RoundSummary SolveRound(const Round& round, Result* result) override;
 
-  // A saved component's entry in Attach's sorted index (admm.cc), and a
-  // saved place's in its grid.
-  struct CellEntry {
-    size_t term_hash;
-    int component, obstacle, place;
-    int64_t cx, cy;  // the anchor's cell
-    int index;       // into saved_
-  };
+  // A saved place's entry in Attach's grid (admm.cc).
   struct PlaceEntry {
     int64_t cx, cy;  // the place's cell
     int place;       // into saved_places_
@@ -165,11 +159,11 @@ class AdmmCoordinator : public RoundSolver {
   std::vector<Saved> saved_;
   std::vector<Vec2> saved_places_;  // static obstacles' reference points
   // Scratch of Save and Attach, kept for their buffers: each scene
-  // obstacle's place (Save); the saved components and places in key order,
-  // each scene obstacle's range in near_places_ (place distance, place), the
-  // component each new one takes its state from (Attach).
+  // obstacle's place (Save); the saved components' index, the saved places
+  // in key order, each scene obstacle's range in near_places_ (place distance,
+  // place), the component each new one takes its state from (Attach).
   std::vector<int> place_of_;
-  std::vector<CellEntry> cells_;
+  AnchorMatcher matcher_;
   std::vector<PlaceEntry> place_cells_;
   std::vector<std::pair<int, int>> near_range_;
   std::vector<std::pair<double, int>> near_places_;

@@ -1,0 +1,227 @@
+// The anchor matching of AdmmCoordinator::Attach (admm/anchor_match.h).
+#include "admm/anchor_match.h"
+
+#include <algorithm>
+#include <limits>
+#include <tuple>
+
+namespace tebvs {
+namespace {
+
+// Whether |(dx, dy)| (as std::hypot rounds it) is surely above `limit`: the
+// squared sum is tested with a margin far above its rounding error, so a pair
+// this rejects would fail the hypot test too, and one it passes gets it.
+bool SurelyBeyond(double dx, double dy, double limit) {
+  return dx * dx + dy * dy > limit * limit * (1.0 + 1e-9);
+}
+
+// v + d, wrapping around (a NaN coordinate's cell is the least int64_t).
+int64_t Offset(int64_t v, int d) {
+  return static_cast<int64_t>(static_cast<uint64_t>(v) +
+                              static_cast<uint64_t>(static_cast<int64_t>(d)));
+}
+
+}  // namespace
+
+void AnchorMatcher::Clear() { items_.clear(); }
+
+void AnchorMatcher::Add(const char* term, int component, int obstacle,
+                        int place, const Pose2& anchor) {
+  items_.push_back({term, anchor,
+                    ColumnKey{TermHashOf(term), component, obstacle, place,
+                              Cell(anchor.x())},
+                    Cell(anchor.y())});
+}
+
+void AnchorMatcher::Finish() {
+  // A hash table of the columns at most half full, then the items grouped by
+  // column (a counting sort: ascending within each), each column sorted by
+  // (cell y, item).
+  const size_t n = items_.size();
+  size_t capacity = 16;
+  while (capacity < 2 * n) capacity *= 2;
+  mask_ = capacity - 1;
+  slots_.assign(capacity, -1);
+  columns_.clear();
+  item_column_.resize(n);
+  uint64_t group = 0;
+  for (size_t i = 0; i < n; ++i) {
+    const ColumnKey& k = items_[i].key;
+    // Consecutive items mostly share a group (term, component, key, place).
+    if (i == 0 || k.term_hash != items_[i - 1].key.term_hash ||
+        k.component != items_[i - 1].key.component ||
+        k.obstacle != items_[i - 1].key.obstacle ||
+        k.place != items_[i - 1].key.place) {
+      group = GroupHash(k.term_hash, k.component, k.obstacle, k.place);
+    }
+    const uint64_t h = ColumnHash(group, k.cx);
+    uint64_t s = h & mask_;
+    while (slots_[s] >= 0 &&
+           !(columns_[slots_[s]].hash == h && columns_[slots_[s]].key == k)) {
+      s = (s + 1) & mask_;
+    }
+    if (slots_[s] < 0) {
+      slots_[s] = static_cast<int>(columns_.size());
+      columns_.push_back({h, k, 0, 0});
+    }
+    const int id = slots_[s];
+    item_column_[i] = id;
+    ++columns_[id].end;  // the count, for now
+  }
+  int begin = 0;
+  for (Column& c : columns_) {
+    const int count = c.end;
+    c.begin = c.end = begin;
+    begin += count;
+  }
+  entries_.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    const Item& it = items_[i];
+    entries_[columns_[item_column_[i]].end++] = {
+        it.cy,         static_cast<int>(i), it.term,
+        it.anchor.x(), it.anchor.y(),       it.anchor.theta()};
+  }
+  auto by_cell = [](const Entry& a, const Entry& b) {
+    return a.cy < b.cy || (a.cy == b.cy && a.index < b.index);
+  };
+  for (const Column& c : columns_) {
+    Entry* first = entries_.data() + c.begin;
+    Entry* last = entries_.data() + c.end;
+    if (std::is_sorted(first, last, by_cell)) continue;
+    if (last - first <= 16) {
+      // Insertion sort (the items are ascending: stable by cell y).
+      for (Entry* i = first + 1; i < last; ++i) {
+        const Entry e = *i;
+        Entry* j = i;
+        for (; j > first && by_cell(e, *(j - 1)); --j) *j = *(j - 1);
+        *j = e;
+      }
+    } else {
+      std::sort(first, last, by_cell);
+    }
+  }
+  candidates_.resize(n);
+}
+
+bool AnchorMatcher::Gather(uint64_t group, const ColumnKey& key,
+                           const char* term, const Pose2& a, int64_t cy,
+                           double heading_scale, bool prune, double* least) {
+  num_candidates_ = 0;
+  *least = std::numeric_limits<double>::infinity();
+  double cut = *least;
+  const double radius2 = kRadius * kRadius * (1.0 + 1e-9);
+  ColumnKey k = key;
+  const int64_t y_low = Offset(cy, -1), y_high = Offset(cy, 1);
+  for (int i = -1; i <= 1; ++i) {
+    const int64_t x = Offset(key.cx, i);
+    k.cx = x;
+    const Column* column = Find(ColumnHash(group, x), k);
+    if (column == nullptr) continue;
+    const Entry* e = entries_.data() + column->begin;
+    const Entry* const end = entries_.data() + column->end;
+    if (end - e > 8) {
+      e = std::lower_bound(e, end, y_low, [](const Entry& entry, int64_t y) {
+        return entry.cy < y;
+      });
+    } else {
+      while (e < end && e->cy < y_low) ++e;
+    }
+    for (; e < end && e->cy <= y_high; ++e) {
+      if (e->term != term && std::string_view(e->term) != term) continue;
+      const double dx = e->x - a.x(), dy = e->y - a.y();
+      const double planar = dx * dx + dy * dy;
+      if (planar > radius2) continue;  // surely at or beyond kRadius
+      const double turn = e->theta - a.theta();
+      if (prune) {
+        if (std::isnan(planar) || !std::isfinite(turn)) return false;
+        // The full squared distance is at least the planar one.
+        if (planar > cut && planar > 1e-200) continue;
+      }
+      const double dh = heading_scale * NormalizeAngle(turn);
+      const double squared = planar + dh * dh;
+      // Surely at or beyond kRadius (NaN passes, as in the hypot test).
+      if (squared > radius2) continue;
+      if (prune) {
+        if (squared > cut && squared > 1e-200) continue;
+        if (squared < *least) {
+          *least = squared;
+          cut = squared * (1.0 + 1e-9);
+        }
+      }
+      candidates_[num_candidates_++] = {e->index, x,  e->cy,  dx,
+                                        dy,       dh, squared};
+    }
+  }
+  return true;
+}
+
+int AnchorMatcher::Match(const char* term, int component, int obstacle,
+                         bool by_place, const std::pair<double, int>* places,
+                         int num_places, const Pose2& a, double heading_scale) {
+  if (slots_.empty()) return -1;  // not built
+  const size_t term_hash = TermHashOf(term);
+  int best = -1;
+  double best_d = kRadius, best_place = 0.0;
+  std::tuple<int64_t, int64_t, int> best_order;
+  const int passes = by_place ? num_places : 1;
+  // Places come in ascending order unless one is NaN.
+  bool ordered = true;
+  for (int r = 0; r < passes && by_place; ++r)
+    ordered = ordered && !std::isnan(places[r].first);
+  // The distance is at least the planar one, so the 3 x 3 cells around the
+  // anchor hold every candidate.
+  const int64_t cx = Cell(a.x()), cy = Cell(a.y());
+  for (int r = 0; r < passes; ++r) {
+    const double place = by_place ? places[r].first : 0.0;
+    const int pid = by_place ? places[r].second : -1;
+    // best_place is a place already passed, so at most this one: once it is
+    // nearer by more than 1e-12, no candidate of this or a later place wins.
+    if (best >= 0 && ordered && place > best_place + 1e-12) break;
+    // Within one place the outcome is the least (distance, cell x, y, item)
+    // of its candidates within kRadius (with the incoming best if that is of
+    // an equal place), whatever their order: a candidate whose squared
+    // distance (positions and heading) is above an earlier or the least
+    // one's by a margin far beyond the rounding of both (and not in the
+    // underflow range) is surely farther than that one and cannot be the
+    // least, so it is left out before its hypot. With a NaN among the
+    // candidates (a NaN distance never compares, so the outcome depends on
+    // their order) or a heading scale that is not finite, every one is kept.
+    const uint64_t group = GroupHash(term_hash, component, obstacle, pid);
+    const ColumnKey key{term_hash, component, obstacle, pid, cx};
+    double least = 0;
+    bool prune = std::isfinite(heading_scale);
+    if (!(prune &&
+          Gather(group, key, term, a, cy, heading_scale, true, &least))) {
+      prune = false;
+      Gather(group, key, term, a, cy, heading_scale, false, &least);
+    }
+    const double cut = least * (1.0 + 1e-9);
+    for (int i = 0; i < num_candidates_; ++i) {
+      const Candidate& c = candidates_[i];
+      if (prune && c.squared > cut && c.squared > 1e-200) continue;
+      // The full distance is at least the planar one: beyond the best so far
+      // when this place is no nearer (such a candidate cannot win below).
+      if (best >= 0 && place >= best_place - 1e-12 &&
+          SurelyBeyond(c.dx, c.dy, best_d))
+        continue;
+      const double d = std::hypot(std::hypot(c.dx, c.dy), c.dh);
+      if (d >= kRadius) continue;
+      // Equal places and distances (costmap cells on a grid, seen from one
+      // anchor; poses repeated in the band): the first in the order of a
+      // scan by anchor cell and then item, whatever the place.
+      const bool same_place = place <= best_place + 1e-12;
+      if (best < 0 || place < best_place - 1e-12 ||
+          (same_place && d < best_d) ||
+          (same_place && d == best_d &&
+           std::tie(c.cx, c.cy, c.index) < best_order)) {
+        best_place = place;
+        best_d = d;
+        best = c.index;
+        best_order = {c.cx, c.cy, c.index};
+      }
+    }
+  }
+  return best;
+}
+
+}  // namespace tebvs

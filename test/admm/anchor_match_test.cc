@@ -159,7 +159,9 @@ void CompareRandom(unsigned seed, bool with_nan, double heading_scale,
   for (const SavedItem& s : saved)
     matcher.Add(s.term, s.component, s.obstacle, s.place, s.anchor);
   matcher.Finish();
-  const double place_values[] = {0.0, 0.03, 0.03 + 1e-13, 0.05, 0.05 - 5e-13};
+  // Equal within 1e-12, and a chain equal step by step but not end to end.
+  const double place_values[] = {0.0,  0.03,    0.03 + 1e-13,
+                                 0.05, 0.8e-12, 1.6e-12};
   for (int q = 0; q < 300; ++q) {
     const char* term = terms[pick(3)];
     const int component = pick(2);
@@ -170,7 +172,7 @@ void CompareRandom(unsigned seed, bool with_nan, double heading_scale,
     if (by_place) {
       const int m = pick(kPlaces + 1);
       for (int p = 0; p < m; ++p)
-        places.push_back({place_values[pick(5)], pick(kPlaces)});
+        places.push_back({place_values[pick(6)], pick(kPlaces)});
       std::sort(places.begin(), places.end());
     }
     // Near a saved anchor (equal distances on the grid) or anywhere.

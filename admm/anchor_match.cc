@@ -101,7 +101,40 @@ void AnchorMatcher::Finish() {
     }
   }
   candidates_.resize(n);
+  for (ColumnsCache& c : columns_cache_) c.valid = false;
 }
+
+const AnchorMatcher::Column* const* AnchorMatcher::ColumnsAround(
+    uint64_t group, const ColumnKey& key) {
+  // A component's group recurs every few components, its anchor cell x
+  // changes slowly along the band: a small cache per group.
+  ColumnsCache& c = columns_cache_[group & (kColumnsCache - 1)];
+  if (c.valid && c.key == key) return c.columns;
+  ColumnKey k = key;
+  for (int i = -1; i <= 1; ++i) {
+    k.cx = Offset(key.cx, i);
+    c.columns[i + 1] = Find(ColumnHash(group, k.cx), k);
+  }
+  c.key = key;
+  c.valid = true;
+  return c.columns;
+}
+
+namespace {
+
+// The first of the entries [e, end) (ascending in cell y) at cell y `y` or
+// above.
+template <typename Entry>
+const Entry* FirstAtLeast(const Entry* e, const Entry* end, int64_t y) {
+  if (end - e > 8) {
+    return std::lower_bound(
+        e, end, y, [](const Entry& entry, int64_t v) { return entry.cy < v; });
+  }
+  while (e < end && e->cy < y) ++e;
+  return e;
+}
+
+}  // namespace
 
 bool AnchorMatcher::Gather(uint64_t group, const ColumnKey& key,
                            const char* term, const Pose2& a, int64_t cy,
@@ -110,23 +143,45 @@ bool AnchorMatcher::Gather(uint64_t group, const ColumnKey& key,
   *least = std::numeric_limits<double>::infinity();
   double cut = *least;
   const double radius2 = kRadius * kRadius * (1.0 + 1e-9);
-  ColumnKey k = key;
   const int64_t y_low = Offset(cy, -1), y_high = Offset(cy, 1);
-  for (int i = -1; i <= 1; ++i) {
-    const int64_t x = Offset(key.cx, i);
-    k.cx = x;
-    const Column* column = Find(ColumnHash(group, x), k);
-    if (column == nullptr) continue;
-    const Entry* e = entries_.data() + column->begin;
-    const Entry* const end = entries_.data() + column->end;
-    if (end - e > 8) {
-      e = std::lower_bound(e, end, y_low, [](const Entry& entry, int64_t y) {
-        return entry.cy < y;
-      });
+  const Column* const* columns = ColumnsAround(group, key);
+  // The entries to visit as (first, stop): each column's from cell y y_low
+  // to y_high. The order is the old scan's (cell x, then cell y and item);
+  // when pruning, where it does not change the outcome, the anchor's own
+  // cells come first (the nearest is most likely there, and every later
+  // candidate then meets a tight cut).
+  struct Segment {
+    const Entry *first, *stop;
+    int64_t cx;
+  };
+  Segment segments[4];
+  int num_segments = 0;
+  const bool own_first = prune && y_low < cy && cy < y_high;
+  auto add = [&](int i, bool own_part) {
+    const Column* column = columns[i];
+    if (column == nullptr) return;
+    const Entry* begin = entries_.data() + column->begin;
+    const Entry* end = entries_.data() + column->end;
+    const Entry* low = FirstAtLeast(begin, end, y_low);
+    if (own_part) {
+      const Entry* own = FirstAtLeast(low, end, cy);
+      segments[num_segments++] = {own, end, column->key.cx};
+      segments[num_segments++] = {low, own, column->key.cx};
     } else {
-      while (e < end && e->cy < y_low) ++e;
+      segments[num_segments++] = {low, end, column->key.cx};
     }
-    for (; e < end && e->cy <= y_high; ++e) {
+  };
+  if (own_first) {
+    add(1, true);
+    add(0, false);
+    add(2, false);
+  } else {
+    for (int i = 0; i < 3; ++i) add(i, false);
+  }
+  for (int g = 0; g < num_segments; ++g) {
+    const int64_t x = segments[g].cx;
+    for (const Entry* e = segments[g].first;
+         e < segments[g].stop && e->cy <= y_high; ++e) {
       if (e->term != term && std::string_view(e->term) != term) continue;
       const double dx = e->x - a.x(), dy = e->y - a.y();
       const double planar = dx * dx + dy * dy;

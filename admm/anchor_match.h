@@ -115,6 +115,9 @@ class AnchorMatcher {
       if (c.hash == hash && c.key == key) return &c;
     }
   }
+  // The columns of cell x - 1, x, x + 1 of `key`'s group (hash `group`;
+  // nullptr: none).
+  const Column* const* ColumnsAround(uint64_t group, const ColumnKey& key);
   // The candidates of one place for a component of `term` at `a` (cells
   // `cx`, `cy`) in scan order into candidates_, and the least squared
   // distance among them. With `prune`, one surely farther than an earlier
@@ -139,6 +142,13 @@ class AnchorMatcher {
   std::vector<Entry> entries_;
   std::vector<Candidate> candidates_;  // as many as items (no growth)
   int num_candidates_ = 0;
+  struct ColumnsCache {
+    ColumnKey key;
+    const Column* columns[3];
+    bool valid = false;
+  };
+  static constexpr int kColumnsCache = 16;
+  ColumnsCache columns_cache_[kColumnsCache];
   const char* last_term_ = nullptr;
   size_t last_hash_ = 0;
 };

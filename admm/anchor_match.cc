@@ -104,8 +104,7 @@ void AnchorMatcher::Finish() {
   for (ColumnsCache& c : columns_cache_) c.valid = false;
 }
 
-const AnchorMatcher::Column* const* AnchorMatcher::ColumnsAround(
-    uint64_t group, const ColumnKey& key) {
+const int* AnchorMatcher::ColumnsAround(uint64_t group, const ColumnKey& key) {
   // A component's group recurs every few components, its anchor cell x
   // changes slowly along the band: a small cache per group.
   ColumnsCache& c = columns_cache_[group & (kColumnsCache - 1)];
@@ -113,7 +112,9 @@ const AnchorMatcher::Column* const* AnchorMatcher::ColumnsAround(
   ColumnKey k = key;
   for (int i = -1; i <= 1; ++i) {
     k.cx = Offset(key.cx, i);
-    c.columns[i + 1] = Find(ColumnHash(group, k.cx), k);
+    const Column* column = Find(ColumnHash(group, k.cx), k);
+    c.columns[i + 1] =
+        column != nullptr ? static_cast<int>(column - columns_.data()) : -1;
   }
   c.key = key;
   c.valid = true;
@@ -144,7 +145,7 @@ bool AnchorMatcher::Gather(uint64_t group, const ColumnKey& key,
   double cut = *least;
   const double radius2 = kRadius * kRadius * (1.0 + 1e-9);
   const int64_t y_low = Offset(cy, -1), y_high = Offset(cy, 1);
-  const Column* const* columns = ColumnsAround(group, key);
+  const int* columns = ColumnsAround(group, key);
   // The entries to visit as (first, stop): each column's from cell y y_low
   // to y_high. The order is the old scan's (cell x, then cell y and item);
   // when pruning, where it does not change the outcome, the anchor's own
@@ -158,8 +159,8 @@ bool AnchorMatcher::Gather(uint64_t group, const ColumnKey& key,
   int num_segments = 0;
   const bool own_first = prune && y_low < cy && cy < y_high;
   auto add = [&](int i, bool own_part) {
-    const Column* column = columns[i];
-    if (column == nullptr) return;
+    if (columns[i] < 0) return;
+    const Column* column = &columns_[columns[i]];
     const Entry* begin = entries_.data() + column->begin;
     const Entry* end = entries_.data() + column->end;
     const Entry* low = FirstAtLeast(begin, end, y_low);

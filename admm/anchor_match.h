@@ -117,7 +117,7 @@ class AnchorMatcher {
   }
   // The columns of cell x - 1, x, x + 1 of `key`'s group (hash `group`;
   // nullptr: none).
-  const Column* const* ColumnsAround(uint64_t group, const ColumnKey& key);
+  const int* ColumnsAround(uint64_t group, const ColumnKey& key);
   // The candidates of one place for a component of `term` at `a` (cells
   // `cx`, `cy`) in scan order into candidates_, and the least squared
   // distance among them. With `prune`, one surely farther than an earlier
@@ -144,7 +144,7 @@ class AnchorMatcher {
   int num_candidates_ = 0;
   struct ColumnsCache {
     ColumnKey key;
-    const Column* columns[3];
+    int columns[3];  // ids into columns_, -1: none
     bool valid = false;
   };
   static constexpr int kColumnsCache = 16;

@@ -85,15 +85,26 @@ class PenaltyForm {
   // as the autodiff Jets' (Ceres divides a Jet by one reciprocal and a
   // product, not as doubles divide: on doubles g + eps came out -4e-17 where
   // the Jets gave +1e-17, and the block's Jacobian row was lost).
+  // Whether Inactive is false whatever the values: an equality, or a split
+  // component active (its augmented-Lagrangian residual is never left out).
+  bool NeverInactive() const {
+    if constexpr (Constraint::kIsEquality) {
+      return true;
+    } else {
+      const bool split_active = spec_.active == nullptr || *spec_.active;
+      for (int i = 0; i < kNum; ++i) {
+        if (spec_.split[i] && split_active) return true;
+      }
+      return false;
+    }
+  }
+
   template <typename T, size_t... I>
   bool Inactive(T const* const* p, std::index_sequence<I...>) const {
     if constexpr (Constraint::kIsEquality) {
       return false;
     } else {
-      const bool split_active = spec_.active == nullptr || *spec_.active;
-      for (int i = 0; i < kNum; ++i) {
-        if (spec_.split[i] && split_active) return false;
-      }
+      if (NeverInactive()) return false;
       T g[kNum];
       if (!constraint_(p[I]..., g)) return false;
       for (int i = 0; i < kNum; ++i) {
@@ -279,6 +290,7 @@ class PenaltyCost final
  private:
   // PenaltyForm::Inactive on Jets without derivatives holding the values.
   bool Inactive(double const* const* parameters) const {
+    if (form_.NeverInactive()) return false;  // before the copies below
     using J = ceres::Jet<double, 0>;
     constexpr int kSizes[] = {Blocks...};
     J values[(Blocks + ...)];

@@ -67,6 +67,14 @@ add_library(tebvs SHARED ${TEBVS_CORE_SOURCES} ${TEBVS_COSTS_SOURCES} ${TEBVS_CO
             ${TEBVS_SIM_SOURCES})
 add_library(tebvs::tebvs ALIAS tebvs)
 target_compile_options(tebvs PRIVATE ${TEBVS_WARNINGS})
+# GCC compiles a shared library's exported functions as if another library
+# could replace them at load time, so calls between them are never inlined
+# (UpdateInequality from the ADMM loop, 717 K calls in two paper runs). No one
+# interposes tebvs's symbols; clang assumes this already (docs/design.md,
+# "Speed (issue 17)").
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(tebvs PRIVATE -fno-semantic-interposition)
+endif()
 # Public headers include each other as "tebvs/core/options.h", as installed
 # (${CMAKE_INSTALL_INCLUDEDIR}/tebvs/...). In the build tree include/tebvs is a
 # symbolic link to the source root, so the same names resolve there; the

@@ -59,6 +59,13 @@ bool FactorBand(int n, int w, double* a, double* l, int from = 0) {
 // for bit those of the scalar code. (Four-wide vectors without AVX were split
 // into slower code with spills.)
 using V2 = double __attribute__((vector_size(16)));
+#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
+#define TEBVS_WIDE_KERNELS 1
+// Four doubles side by side, only inside functions compiled for AVX (the
+// four-wide branch of AccumulateReversedBody).
+using V4 = double __attribute__((vector_size(32)));
+#endif
+
 template <class V>
 inline V Load(const double* p) {
   V v;
@@ -310,6 +317,10 @@ void BandedLevenbergMarquardt::Setup(int num_unknowns,
                                      const std::vector<bool>& is_dt,
                                      const DtLowerBoundManifold* dt_manifold) {
   n_ = num_unknowns;
+#ifdef TEBVS_WIDE_KERNELS
+  wide_available_ = __builtin_cpu_supports("avx");
+#endif
+  wide_ = wide_available_;
   is_dt_.assign(is_dt.begin(), is_dt.end());
   value_of_.assign(num_unknowns, nullptr);
   dt_manifold_ = dt_manifold;
@@ -473,9 +484,13 @@ void AccumulateWindow(const double* jt, const double* r, const char* used,
 // the products in increasing i, as AccumulateWindow's do: bit for bit the
 // same band.
 // kSpan > 0: span is kSpan (the loops unrolled for the common blocks).
-template <int M, int kSpan = 0>
-void AccumulateReversed(const double* rv, int stride, const double* r,
-                        int span_arg, int lo, int w1, double* h, double* g) {
+// kWide: four entries of a row at a time, then two, then one (AVX); each
+// entry the same sum in the same order as two at a time, so the band is bit
+// for bit the same either way (no FMA: AVX alone has none).
+template <int M, int kSpan, bool kWide>
+__attribute__((always_inline)) inline void AccumulateReversedBody(
+    const double* rv, int stride, const double* r, int span_arg, int lo, int w1,
+    double* h, double* g) {
   const int span = kSpan > 0 ? kSpan : span_arg;
 #pragma GCC unroll 12
   for (int c = 0; c < span; ++c) {
@@ -488,6 +503,22 @@ void AccumulateReversed(const double* rv, int stride, const double* r,
     // row[k], k = 0 .. c, is column lo + c - k: reversed index cr + k.
     double* row = h + static_cast<size_t>(lo + c) * w1;
     int k = 0;
+#ifdef TEBVS_WIDE_KERNELS
+    if constexpr (kWide) {
+      for (; k + 4 <= c + 1; k += 4) {
+        V4 sum = {0.0, 0.0, 0.0, 0.0};
+        for (int i = 0; i < M; ++i) {
+          V4 x;
+          std::memcpy(&x, rv + i * stride + cr + k, sizeof x);
+          sum += jc[i] * x;
+        }
+        V4 y;
+        std::memcpy(&y, row + k, sizeof y);
+        y += sum;
+        std::memcpy(row + k, &y, sizeof y);
+      }
+    }
+#endif
     for (; k + 2 <= c + 1; k += 2) {
       V2 sum = {0.0, 0.0};
       for (int i = 0; i < M; ++i)
@@ -500,6 +531,38 @@ void AccumulateReversed(const double* rv, int stride, const double* r,
       row[k] += sum;
     }
   }
+}
+
+template <int M, int kSpan = 0>
+void AccumulateReversed(const double* rv, int stride, const double* r,
+                        int span_arg, int lo, int w1, double* h, double* g) {
+  AccumulateReversedBody<M, kSpan, false>(rv, stride, r, span_arg, lo, w1, h,
+                                          g);
+}
+
+#ifdef TEBVS_WIDE_KERNELS
+template <int M, int kSpan = 0>
+__attribute__((target("avx"))) void AccumulateReversedWide(
+    const double* rv, int stride, const double* r, int span_arg, int lo, int w1,
+    double* h, double* g) {
+  AccumulateReversedBody<M, kSpan, true>(rv, stride, r, span_arg, lo, w1, h, g);
+}
+#endif
+
+// AccumulateReversed or, with `wide` (the CPU has AVX), its four-wide twin.
+template <int M, int kSpan = 0>
+void AccumulateReversedOn(bool wide, const double* rv, int stride,
+                          const double* r, int span_arg, int lo, int w1,
+                          double* h, double* g) {
+#ifdef TEBVS_WIDE_KERNELS
+  if (wide) {
+    return AccumulateReversedWide<M, kSpan>(rv, stride, r, span_arg, lo, w1, h,
+                                            g);
+  }
+#else
+  (void)wide;
+#endif
+  AccumulateReversed<M, kSpan>(rv, stride, r, span_arg, lo, w1, h, g);
 }
 
 // AccumulateWindow for shape kShapes[S] (with gaps), reading the block's
@@ -552,7 +615,7 @@ bool ZeroRow(double* const* jac, int i) {
 // gain such sums), so adding +0 leaves them as they are. Leaving those
 // residuals out (and the block, when none is left) is exact.
 template <int S>
-void AccumulateActive(double* const* jac, double* rv, int stride,
+void AccumulateActive(bool wide, double* const* jac, double* rv, int stride,
                       const double* r, int lo, int w1, double* h, double* g) {
   constexpr Shape kS = kShapes[S];
   int active[kS.m];
@@ -578,17 +641,17 @@ void AccumulateActive(double* const* jac, double* rv, int stride,
   }
   switch (na) {
     case 1:
-      return AccumulateReversed<1, kS.span>(rv, stride, ra, kS.span, lo, w1, h,
-                                            g);
+      return AccumulateReversedOn<1, kS.span>(wide, rv, stride, ra, kS.span, lo,
+                                              w1, h, g);
     case 2:
-      return AccumulateReversed<2, kS.span>(rv, stride, ra, kS.span, lo, w1, h,
-                                            g);
+      return AccumulateReversedOn<2, kS.span>(wide, rv, stride, ra, kS.span, lo,
+                                              w1, h, g);
     case 3:
-      return AccumulateReversed<3, kS.span>(rv, stride, ra, kS.span, lo, w1, h,
-                                            g);
+      return AccumulateReversedOn<3, kS.span>(wide, rv, stride, ra, kS.span, lo,
+                                              w1, h, g);
     default:
-      return AccumulateReversed<4, kS.span>(rv, stride, ra, kS.span, lo, w1, h,
-                                            g);
+      return AccumulateReversedOn<4, kS.span>(wide, rv, stride, ra, kS.span, lo,
+                                              w1, h, g);
   }
 }
 
@@ -650,11 +713,11 @@ void BandedLevenbergMarquardt::Accumulate(size_t b, double* const* jac) {
     double* g = g_.data();
     switch (w.shape) {
       case 0:
-        return AccumulateActive<0>(jac, rv, stride, r, w.lo, w1, h, g);
+        return AccumulateActive<0>(wide_, jac, rv, stride, r, w.lo, w1, h, g);
       case 1:
-        return AccumulateActive<1>(jac, rv, stride, r, w.lo, w1, h, g);
+        return AccumulateActive<1>(wide_, jac, rv, stride, r, w.lo, w1, h, g);
       case 2:
-        return AccumulateActive<2>(jac, rv, stride, r, w.lo, w1, h, g);
+        return AccumulateActive<2>(wide_, jac, rv, stride, r, w.lo, w1, h, g);
       default:
         if (r[0] == 0.0 && ZeroRow<3>(jac, 0)) return;  // see AccumulateActive
         return AccumulateShape<3>(jac, r, w.lo, w1, h, g);
@@ -674,17 +737,17 @@ void BandedLevenbergMarquardt::Accumulate(size_t b, double* const* jac) {
     }
     switch (m) {
       case 1:
-        return AccumulateReversed<1>(rv, stride, r, w.span, w.lo, w1, h_.data(),
-                                     g_.data());
+        return AccumulateReversedOn<1>(wide_, rv, stride, r, w.span, w.lo, w1,
+                                       h_.data(), g_.data());
       case 2:
-        return AccumulateReversed<2>(rv, stride, r, w.span, w.lo, w1, h_.data(),
-                                     g_.data());
+        return AccumulateReversedOn<2>(wide_, rv, stride, r, w.span, w.lo, w1,
+                                       h_.data(), g_.data());
       case 3:
-        return AccumulateReversed<3>(rv, stride, r, w.span, w.lo, w1, h_.data(),
-                                     g_.data());
+        return AccumulateReversedOn<3>(wide_, rv, stride, r, w.span, w.lo, w1,
+                                       h_.data(), g_.data());
       default:
-        return AccumulateReversed<4>(rv, stride, r, w.span, w.lo, w1, h_.data(),
-                                     g_.data());
+        return AccumulateReversedOn<4>(wide_, rv, stride, r, w.span, w.lo, w1,
+                                       h_.data(), g_.data());
     }
   }
   // The Jacobian by window column: jt[c * m + i].

@@ -104,6 +104,10 @@ class BandedLevenbergMarquardt {
   const std::vector<double>* residuals_at_x() const {
     return at_x_valid_ ? &at_x_ : nullptr;
   }
+  // Whether J^T J is summed four entries at a time (AVX; the same band bit
+  // for bit). On by default where the CPU has AVX; tests turn it off.
+  bool wide_kernels() const { return wide_; }
+  void set_wide_kernels(bool on) { wide_ = on && wide_available_; }
 
  private:
   bool Linearize(double* cost);  // fills h_ (band), g_, cost
@@ -176,6 +180,8 @@ class BandedLevenbergMarquardt {
   // block after block; swapped when a step is accepted.
   std::vector<double> at_x_, at_new_;
   bool at_x_valid_ = false;
+  bool wide_ = false;              // see wide_kernels()
+  bool wide_available_ = false;    // the CPU has AVX
   std::vector<Window> windows_;    // one per block
   std::vector<char> window_used_;  // the windows' used[] flags
   // A block's Jacobian by window column, or (no gaps) by reversed window

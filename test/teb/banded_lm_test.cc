@@ -316,6 +316,22 @@ TEST(BandedLevenbergMarquardt, LayoutKernelsAccumulateTheDefinitionBitForBit) {
   ASSERT_EQ(lm.bandwidth(), 10);
   std::vector<double> band, grad;
   ASSERT_TRUE(lm.LinearizeAt(&band, &grad));
+  // The two-wide kernels give the same band as the four-wide ones (where the
+  // CPU has AVX: on by default there).
+  {
+    const bool wide = lm.wide_kernels();
+    lm.set_wide_kernels(false);
+    std::vector<double> narrow_band, narrow_grad;
+    ASSERT_TRUE(lm.LinearizeAt(&narrow_band, &narrow_grad));
+    EXPECT_EQ(narrow_band, band);
+    EXPECT_EQ(narrow_grad, grad);
+    lm.set_wide_kernels(wide);
+#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
+    if (__builtin_cpu_supports("avx")) {
+      EXPECT_TRUE(wide);
+    }
+#endif
+  }
   // The definition, dense.
   const int w1 = lm.bandwidth() + 1;
   std::vector<double> h(n * n, 0.0), g(n, 0.0);

@@ -627,16 +627,23 @@ RoundSummary AdmmCoordinator::SolveRound(const Round& round, Result* result) {
   }
   BestIterate best;
   best.tolerance = options_.primal_tolerance;
+  // A fixed-rho warm plan that left its split clearance well inside
+  // min_obstacle_dist (new obstacles, whose price starts at zero) goes on as
+  // a cold plan does: rho growth and the extra iterations. Checked once its
+  // iterations are spent, and with warm_escalation_iteration already once
+  // that many have run (in the last round; the earlier rounds run one each).
+  const auto wants_escalation = [&] {
+    return round.last && fixed_rho_ && options_.warm_escalation_clearance > 0 &&
+           clearance_excess_ > options_.warm_escalation_clearance;
+  };
   for (int it = 0;; ++it) {
-    if (!MoreIterations(options_, round.last, fixed_rho_, it, iterations_,
-                        last_primal_, last_excess_, cold_)) {
-      // A fixed-rho warm plan that left its split clearance well inside
-      // min_obstacle_dist (new obstacles, whose price starts at zero) goes on
-      // as a cold plan does: rho growth and the extra iterations.
-      if (!(round.last && fixed_rho_ &&
-            options_.warm_escalation_clearance > 0 &&
-            clearance_excess_ > options_.warm_escalation_clearance))
-        break;
+    const bool more =
+        MoreIterations(options_, round.last, fixed_rho_, it, iterations_,
+                       last_primal_, last_excess_, cold_);
+    const bool early = more && options_.warm_escalation_iteration > 0 &&
+                       iterations_ >= options_.warm_escalation_iteration;
+    if (!more || (early && wants_escalation())) {
+      if (!wants_escalation()) break;
       fixed_rho_ = false;
       if (!MoreIterations(options_, round.last, fixed_rho_, it, iterations_,
                           last_primal_, last_excess_, cold_)) {

@@ -448,6 +448,15 @@ inline constexpr double kParameterMagnitudeLimit = 1e9;
     kParameterMagnitudeLimit, false,                                           \
     "A warm plan still this far inside min_obstacle_dist after "               \
     "warm_max_iterations continues with rho growth [m]; 0: never")             \
+  /* A fixed-rho warm plan checks its split clearance for the escalation */    \
+  /* already once this many ADMM iterations have run (in its last round), */   \
+  /* so that a plan that will escalate does not first spend */                 \
+  /* warm_max_iterations at the initial rho (docs/design.md, "Warm */          \
+  /* escalation"). 0: only after warm_max_iterations. */                       \
+  X(admm, admm, int, warm_escalation_iteration, 0, 0, 1000, false,             \
+    "A warm plan still warm_escalation_clearance inside min_obstacle_dist "    \
+    "after this many ADMM iterations escalates then; 0: after "                \
+    "warm_max_iterations")                                                     \
   /* An escalating warm plan jumps to this times the rho the last escalated */ \
   /* plan of the band ended at (when that is higher), instead of doubling */   \
   /* from rho again: reference_B's repeated warm plans 34.4 -> 27.1 ADMM */    \

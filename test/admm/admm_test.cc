@@ -360,6 +360,29 @@ TEST(TebVs, WarmPlanEscalationGrowsRho) {
   EXPECT_LT(excess[1], 0.5 * excess[0]);
 }
 
+// admm.warm_escalation_iteration: the escalation's clearance check once that
+// many ADMM iterations have run, not only after warm_max_iterations. The
+// fixed-rho iterations end there, and rho grows from the next one on.
+TEST(TebVs, WarmEscalationIterationEscalatesEarly) {
+  for (int k : {0, 6}) {
+    Planner planner = MakePlanner();
+    Result first;
+    Problem p = StraightWithNewObstacle(&planner, &first);
+    p.config.admm.warm_fallback_clearance = 0.0;
+    p.config.admm.warm_escalation_iteration = k;
+    const Result warm = planner.Plan(p).value();
+    EXPECT_TRUE(warm.stats.admm_escalated) << k;
+    const int fixed = k > 0 ? k : p.config.admm.warm_max_iterations;
+    ASSERT_GT(static_cast<int>(warm.admm_history.size()), fixed + 1) << k;
+    for (int i = 0; i < fixed; ++i) {
+      EXPECT_EQ(warm.admm_history[i].rho, p.config.admm.rho) << k << " " << i;
+    }
+    // The first escalated iteration runs at rho or the carried jump (none
+    // here: the band's first escalation), the next at a grown rho.
+    EXPECT_GT(warm.admm_history[fixed + 1].rho, p.config.admm.rho) << k;
+  }
+}
+
 // admm.warm_rho_decay: after a ramped plan (cold, rho 10 -> 10^4) a fixed-rho
 // warm plan starts at max(rho, decay * the last plan's rho) with the
 // multipliers unscaled. Repeated plans of examples/obstacles.json from one

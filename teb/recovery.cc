@@ -177,6 +177,13 @@ std::vector<Vec2> ClearDetour(const CollisionScene& scene,
 
 }  // namespace
 
+// The scene holds the moving obstacles where they are at window.time (the
+// caller moves them there, and the band predicts them from there): its
+// time 0. Queried at window.time instead, they were predicted a second
+// window.time ahead (examples/crossing_scenario.json at 2.5 s: the crossing
+// circle where it would be at 5 s cut the local goal short).
+constexpr double kSceneNow = 0.0;
+
 PlanSupervisor::Prepared PlanSupervisor::Prepare(const PlanWindow& window,
                                                  const CollisionScene* scene,
                                                  Problem* problem) {
@@ -208,7 +215,7 @@ PlanSupervisor::Prepared PlanSupervisor::Prepare(const PlanWindow& window,
     infeasible_in_row_ = 0;
     if (speed > 0 && rc.back_off_distance > 0 &&
         BackClear(*scene, footprint, window.state.pose, rc.back_off_distance,
-                  window.time)) {
+                  kSceneNow)) {
       back_off_command_ = VelocityCommand(-speed, 0.0, 0.0);
       back_off_until_ = window.time + rc.back_off_distance / speed;
       out.actions |= kRecoveryBackOff;
@@ -240,7 +247,7 @@ PlanSupervisor::Prepared PlanSupervisor::Prepare(const PlanWindow& window,
     const double step = std::max(0.02, cfg.trajectory.detour_resolution);
     std::optional<double> s =
         FarthestClearPoint(*scene, cfg.robot.footprint, *p,
-                           cfg.obstacles.min_obstacle_dist, window.time, step);
+                           cfg.obstacles.min_obstacle_dist, kSceneNow, step);
     *any = s.has_value();
     if (!s || *s >= PathLength(*p) - 1e-9) return false;
     *p = CutPath(*p, *s, heading_there);
@@ -268,8 +275,7 @@ PlanSupervisor::Prepared PlanSupervisor::Prepare(const PlanWindow& window,
     double far_heading = window.goal.pose.theta();
     cut_clear(&full, &far_heading, &any_clear);
     std::vector<Vec2> routed =
-        any_clear ? ClearDetour(*scene, footprint, full, window.time, cfg)
-                  : full;
+        any_clear ? ClearDetour(*scene, footprint, full, kSceneNow, cfg) : full;
     // Only when the detour search found a way round a blockage.
     if (routed.size() > full.size()) {
       path = std::move(routed);
@@ -289,7 +295,7 @@ PlanSupervisor::Prepared PlanSupervisor::Prepare(const PlanWindow& window,
   // A fresh band along a clear detour.
   if (rc.fresh_band_after > 0 && infeasible_in_row_ > 0 &&
       infeasible_in_row_ % rc.fresh_band_after == 0 && !empty_scene) {
-    path = ClearDetour(*scene, footprint, path, window.time, cfg);
+    path = ClearDetour(*scene, footprint, path, kSceneNow, cfg);
     out.fresh_band = true;
     out.actions |= kRecoveryFreshBand;
   }

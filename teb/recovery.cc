@@ -66,11 +66,35 @@ std::vector<Vec2> ViaPointsAlong(const std::vector<Vec2>& path,
   return out;
 }
 
+namespace {
+// FarthestClearPoint's sampling of the sweep: a circle at 0.45 m/s moves
+// 4.5 cm between two samples.
+constexpr double kSweepStep = 0.1;  // s
+constexpr double kMaxSweepSteps = 1000;
+
+// Whether `footprint` at `pose` clears `scene` by `min_dist` at `time` and,
+// with `sweep` > 0, at every kSweepStep (at most kMaxSweepSteps) until
+// time + sweep.
+bool ClearThroughout(const CollisionScene& scene, const Footprint& footprint,
+                     const Pose2& pose, double min_dist, double time,
+                     double sweep) {
+  const int times = sweep > 0.0
+                        ? static_cast<int>(std::min(
+                              std::ceil(sweep / kSweepStep), kMaxSweepSteps))
+                        : 0;
+  for (int j = 0; j <= times; ++j) {
+    const double at = times > 0 ? time + sweep * j / times : time;
+    if (scene.Clearance(footprint, pose, at).distance < min_dist) return false;
+  }
+  return true;
+}
+}  // namespace
+
 std::optional<double> FarthestClearPoint(const CollisionScene& scene,
                                          const FootprintSpec& footprint_spec,
                                          const std::vector<Vec2>& path,
                                          double min_dist, double time,
-                                         double step) {
+                                         double step, double sweep) {
   const double total = PathLength(path);
   if (path.size() < 2 || !(total > 0.0) || !(step > 0.0)) return std::nullopt;
   const Footprint footprint = Footprint::From(footprint_spec);
@@ -79,8 +103,8 @@ std::optional<double> FarthestClearPoint(const CollisionScene& scene,
     const double s = std::min(total, k * step);
     double heading = 0.0;
     const Vec2 p = CutPath(path, s, &heading).back();
-    if (scene.Clearance(footprint, Pose2(p.x, p.y, heading), time).distance >=
-        min_dist)
+    if (ClearThroughout(scene, footprint, Pose2(p.x, p.y, heading), min_dist,
+                        time, sweep))
       return s;
   }
   return std::nullopt;
@@ -184,6 +208,16 @@ std::vector<Vec2> ClearDetour(const CollisionScene& scene,
 // circle where it would be at 5 s cut the local goal short).
 constexpr double kSceneNow = 0.0;
 
+namespace {
+// Whether `scene` has a moving obstacle.
+bool AnyMoving(const CollisionScene& scene) {
+  for (int k = 0; k < scene.size(); ++k) {
+    if (scene.obstacle(k).dynamic) return true;
+  }
+  return false;
+}
+}  // namespace
+
 PlanSupervisor::Prepared PlanSupervisor::Prepare(const PlanWindow& window,
                                                  const CollisionScene* scene,
                                                  Problem* problem) {
@@ -240,14 +274,37 @@ PlanSupervisor::Prepared PlanSupervisor::Prepare(const PlanWindow& window,
       out.actions |= kRecoveryShrinkHorizon;
     }
   }
+  // A shrunk horizon's local goal is where the robot is to stop and wait, and
+  // no obstacle term acts on a band's goal pose (nor are the stamps
+  // differentiated): with moving obstacles it must stay clear of where they
+  // will be, not only of where they are. So the cut point is checked from
+  // now until the robot could have driven the whole window at max_vel_x.
+  // Checked only now, a crossing circle's lane held the shrunk goal of
+  // examples/crossing_scenario.json (seed 10 at 1.4-1.9 s: 0.07-0.29 m inside
+  // min_obstacle_dist when the band got there, three plans infeasible).
+  // Sweeping every local goal, not only a shrunk one, left more TEB-VS plans
+  // inside there (34 of 20 seeds' 2700 instead of 8; docs/design.md).
+  double sweep =
+      moved && !empty_scene && cfg.robot.max_vel_x > 0 && AnyMoving(*scene)
+          ? PathLength(whole) / cfg.robot.max_vel_x
+          : 0.0;
+  // Waiting is a way out only when the robot's own place is out of the
+  // obstacles' way too: one that comes at the robot (head-on,
+  // examples/homotopy_closing_scenario.json) reaches every stop point, and
+  // cutting the goal short in front of it left TEB-VS 0.124 m from it instead
+  // of 0.188 (10 seeds). The band has to dodge it, with the goal checked now.
+  if (sweep > 0 &&
+      !ClearThroughout(*scene, footprint, window.state.pose,
+                       cfg.obstacles.min_obstacle_dist, kSceneNow, sweep))
+    sweep = 0.0;
   // `p` cut at its farthest point the footprint clears (`heading_there`: the
   // path's direction there): true when it was cut; `any` tells whether some
   // point is clear (none: `p` unchanged).
   auto cut_clear = [&](std::vector<Vec2>* p, double* heading_there, bool* any) {
     const double step = std::max(0.02, cfg.trajectory.detour_resolution);
-    std::optional<double> s =
-        FarthestClearPoint(*scene, cfg.robot.footprint, *p,
-                           cfg.obstacles.min_obstacle_dist, kSceneNow, step);
+    std::optional<double> s = FarthestClearPoint(
+        *scene, cfg.robot.footprint, *p, cfg.obstacles.min_obstacle_dist,
+        kSceneNow, step, sweep);
     *any = s.has_value();
     if (!s || *s >= PathLength(*p) - 1e-9) return false;
     *p = CutPath(*p, *s, heading_there);

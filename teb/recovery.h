@@ -148,13 +148,15 @@ std::vector<Vec2> ViaPointsAlong(const std::vector<Vec2>& path,
                                  double separation);
 // The arc length of the farthest point of `path` (sampled every `step`,
 // its end included) where `footprint_spec` headed along the path clears
-// `scene` by `min_dist` at `time`; nullopt when no sampled point after the
-// start does.
+// `scene` by `min_dist` at `time`, and with `sweep` > 0 at every time up to
+// time + sweep (sampled every 0.1 s, at most 1000 times: moving obstacles
+// along their prediction); nullopt when no sampled point after the start
+// does.
 std::optional<double> FarthestClearPoint(const CollisionScene& scene,
                                          const FootprintSpec& footprint_spec,
                                          const std::vector<Vec2>& path,
                                          double min_dist, double time,
-                                         double step);
+                                         double step, double sweep = 0.0);
 
 // A plan whose objective (chi-squared: the sum of squared residuals at the
 // end) exceeds divergence_detection_max_chi_squared is diverged

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "collision/scene.h"
 #include "core/geometry.h"
@@ -118,6 +119,117 @@ TEST(PlanSupervisorTest, MovesAnUnclearLocalGoalBack) {
   r = sup.Prepare(w, scene.get(), &p);
   EXPECT_EQ(r.actions, kRecoveryNone);
   EXPECT_DOUBLE_EQ(p.goal.pose.x(), 2.1);
+}
+
+// The circle robot of BoxWorld and a circle of radius 0.3 at (`x0`, `y0`)
+// moving at (`vx`, `vy`). CrossingWorld: crossing y = 0 at x = 2.5, from
+// (2.5, `y0`) going up at 0.45 m/s (examples/crossing_scenario.json at y0 =
+// -2.5); a centre on y = 0 keeps min_obstacle_dist from it at all times only
+// at x <= 1.8 or x >= 3.2.
+Problem MovingCircleWorld(double x0, double y0, double vx, double vy) {
+  StatusOr<Problem> p = ParseProblem(
+      R"({"start": {"x": 0, "y": 0, "theta": 0},
+          "goal": {"x": 5, "y": 0, "theta": 0},
+          "robot": {"footprint": {"type": "circle", "radius": 0.2}},
+          "obstacles": [{"type": "circle", "center": [)" +
+      std::to_string(x0) + ", " + std::to_string(y0) +
+      R"(], "radius": 0.3, "velocity": [)" + std::to_string(vx) + ", " +
+      std::to_string(vy) + R"(]}],
+          "obstacle_options": {"min_obstacle_dist": 0.2}})");
+  EXPECT_TRUE(p.ok()) << p.status().message();
+  return *p;
+}
+
+Problem CrossingWorld(double y0) {
+  return MovingCircleWorld(2.5, y0, 0.0, 0.45);
+}
+
+PlanWindow CrossingWindow(double end, double time) {
+  PlanWindow w;
+  w.state.pose = Pose2(0, 0, 0);
+  w.goal.pose = Pose2(end, 0, 0);
+  w.final_goal = false;
+  w.path = {{0, 0}, {end, 0}};
+  w.time = time;
+  return w;
+}
+
+TEST(RecoveryGoal, SweepKeepsThePointOutOfAMovingObstaclesWay) {
+  const Problem p = CrossingWorld(-2.5);
+  const auto scene = SceneOf(p);
+  const std::vector<Vec2> path = {{0, 0}, {3, 0}};
+  const FootprintSpec& fp = p.config.robot.footprint;
+  // Now the circle is 2.5 m away: the whole window is clear.
+  EXPECT_DOUBLE_EQ(*FarthestClearPoint(*scene, fp, path, 0.2, 0.0, 0.01), 3.0);
+  // Within 2 s it comes no nearer than 1.6 m to the line.
+  EXPECT_DOUBLE_EQ(*FarthestClearPoint(*scene, fp, path, 0.2, 0.0, 0.01, 2.0),
+                   3.0);
+  // Within 10 s it crosses (4.0-7.1 s at x = 2.5): in front of its lane.
+  const std::optional<double> s =
+      FarthestClearPoint(*scene, fp, path, 0.2, 0.0, 0.01, 10.0);
+  ASSERT_TRUE(s.has_value());
+  EXPECT_LE(*s, 1.8 + 1e-9);
+  EXPECT_GT(*s, 1.78);
+}
+
+TEST(PlanSupervisorTest, MovingObstaclesAreWhereTheyAreAtTheWindowsTime) {
+  // The scene holds the circle where it is at window.time: 4.5 m below the
+  // line. Predicted another 10 s ahead, as before, it would sit on the
+  // window's end (2.5, 0) and cut the goal short.
+  Problem p = CrossingWorld(-4.5);
+  const auto scene = SceneOf(p);
+  PlanSupervisor sup;
+  const PlanSupervisor::Prepared r =
+      sup.Prepare(CrossingWindow(2.5, 10.0), scene.get(), &p);
+  EXPECT_EQ(r.actions, kRecoveryNone);
+  EXPECT_DOUBLE_EQ(p.goal.pose.x(), 2.5);
+}
+
+TEST(PlanSupervisorTest, ShrunkGoalStaysOutOfAMovingObstaclesWay) {
+  // After an infeasible plan the window (0, 0) -> (4, 0) is halved to x = 2,
+  // clear of the circle now but in its lane within 10 s (the window at the
+  // default max_vel_x 0.4): the goal goes back to the lane's edge.
+  Problem p = CrossingWorld(-2.5);
+  const auto scene = SceneOf(p);
+  PlanSupervisor sup;
+  sup.Record(false, VelocityCommand(), 1.0, p.config);
+  PlanSupervisor::Prepared r =
+      sup.Prepare(CrossingWindow(4.0, 1.1), scene.get(), &p);
+  EXPECT_EQ(r.actions, kRecoveryShrinkHorizon | kRecoveryClearGoal);
+  EXPECT_LE(p.goal.pose.x(), 1.8 + 1e-9);
+  EXPECT_GT(p.goal.pose.x(), 1.7);
+  // A window not shrunk keeps its end: its goal moves on with the robot.
+  PlanSupervisor fresh;
+  r = fresh.Prepare(CrossingWindow(4.0, 1.1), scene.get(), &p);
+  EXPECT_EQ(r.actions, kRecoveryNone);
+  EXPECT_DOUBLE_EQ(p.goal.pose.x(), 4.0);
+}
+
+TEST(PlanSupervisorTest, ShrunkGoalCheckedNowWhenTheObstacleComesAtTheRobot) {
+  // A circle coming head-on along y = 0.6 from x = 3 at 0.35 m/s reaches the
+  // robot's place within the window's 20 s (8 m at 0.4 m/s): waiting cannot
+  // keep out of its way, so the halved goal (4, 0) is checked now only. It
+  // lies in a static circle at (4, 0) and goes back to where both clear it
+  // now, x <= 3 - 0.36. (Swept, no point of the halved window would clear
+  // the moving circle, and the goal would stay inside the static one.)
+  StatusOr<Problem> parsed = ParseProblem(
+      R"({"start": {"x": 0, "y": 0, "theta": 0},
+          "goal": {"x": 8, "y": 0, "theta": 0},
+          "robot": {"footprint": {"type": "circle", "radius": 0.2}},
+          "obstacles": [{"type": "circle", "center": [4, 0], "radius": 0.25},
+                        {"type": "circle", "center": [3, 0.6], "radius": 0.3,
+                         "velocity": [-0.35, 0]}],
+          "obstacle_options": {"min_obstacle_dist": 0.2}})");
+  ASSERT_TRUE(parsed.ok()) << parsed.status().message();
+  Problem p = *parsed;
+  const auto scene = SceneOf(p);
+  PlanSupervisor sup;
+  sup.Record(false, VelocityCommand(), 1.0, p.config);
+  const PlanSupervisor::Prepared r =
+      sup.Prepare(CrossingWindow(8.0, 1.1), scene.get(), &p);
+  EXPECT_EQ(r.actions, kRecoveryShrinkHorizon | kRecoveryClearGoal);
+  EXPECT_LE(p.goal.pose.x(), 3.0 - 0.36);
+  EXPECT_GT(p.goal.pose.x(), 2.55);
 }
 
 TEST(PlanSupervisorTest, ShrinkingHorizonForItsMinimumDuration) {

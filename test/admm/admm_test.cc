@@ -953,6 +953,18 @@ TEST(TebVs, ObstacleOnTheLinePassedWithoutInitialPath) {
 // (20; car_like_turn's kinematics 1.4e-3, obstacles' acceleration 3.9e-4 with
 // gamma 2000) meet every limit with the default max_extra_iterations: the
 // last round goes on while the primal residual is above its tolerance.
+// Every split family (and the clearance at the poses, the case with
+// obstacles) within `tol` of its bound.
+void ExpectSplitFamiliesWithin(const Violations& v, double tol) {
+  EXPECT_LE(v.velocity, tol);
+  EXPECT_LE(v.angular_velocity, tol);
+  EXPECT_LE(v.acceleration, tol);
+  EXPECT_LE(v.angular_acceleration, tol);
+  EXPECT_LE(v.turning_radius, tol);
+  EXPECT_LE(v.kinematics, tol);
+  EXPECT_LE(v.clearance_at_poses, tol);
+}
+
 class TebVsExtraIterationsTest : public ::testing::TestWithParam<const char*> {
 };
 
@@ -960,14 +972,7 @@ TEST_P(TebVsExtraIterationsTest, EverySplitFamilyWithin1e4) {
   Problem p = Load(std::string("examples/") + GetParam());
   p.method = Method::kTebVs;
   const Result r = MakePlanner().Plan(p).value();
-  const Violations& v = r.violations;
-  EXPECT_LE(v.velocity, 1e-4);
-  EXPECT_LE(v.angular_velocity, 1e-4);
-  EXPECT_LE(v.acceleration, 1e-4);
-  EXPECT_LE(v.angular_acceleration, 1e-4);
-  EXPECT_LE(v.turning_radius, 1e-4);
-  EXPECT_LE(v.kinematics, 1e-4);
-  EXPECT_LE(v.clearance_at_poses, 1e-4);  // the clearance case with obstacles
+  ExpectSplitFamiliesWithin(r.violations, 1e-4);
   EXPECT_TRUE(r.feasible);
   EXPECT_EQ(r.trajectory.front().x, p.start.pose.x());
   EXPECT_EQ(r.trajectory.back().x, p.goal.pose.x());
@@ -1005,13 +1010,7 @@ TEST(TebVs, ExtraIterationsOnExcessStopOnceTheLimitsHold) {
     p.method = Method::kTebVs;
     p.config.admm.extra_iterations_on_excess = on_excess == 1;
     const Result r = MakePlanner().Plan(p).value();
-    const Violations& v = r.violations;
-    EXPECT_LE(v.velocity, 1e-4);
-    EXPECT_LE(v.angular_velocity, 1e-4);
-    EXPECT_LE(v.acceleration, 1e-4);
-    EXPECT_LE(v.angular_acceleration, 1e-4);
-    EXPECT_LE(v.kinematics, 1e-4);
-    EXPECT_LE(v.clearance_at_poses, 1e-4);
+    ExpectSplitFamiliesWithin(r.violations, 1e-4);
     iterations[on_excess] = static_cast<int>(r.admm_history.size());
     if (on_excess) {
       // Stopped with the primal residual still above its tolerance.

@@ -51,6 +51,11 @@ if(TEBVS_SHARED_CERES)
 endif()
 
 set(TEBVS_WARNINGS -Wall -Wextra)
+# No floating-point contraction into FMA, whatever -march a user passes: the
+# banded LM's kernels are bit for bit the definition's sums in their order,
+# two or four entries wide (docs/design.md, "Three more exact steps"); in GNU
+# mode GCC would contract by default on an FMA target.
+add_compile_options(-ffp-contract=off)
 
 # One library with the layers as folders: core/ costs/ collision/ teb/ admm/
 # homotopy/ sim/.

@@ -245,7 +245,9 @@ int AnchorMatcher::Match(const char* term, int component, int obstacle,
     const uint64_t group = GroupHash(term_hash, component, obstacle, pid);
     const ColumnKey key{term_hash, component, obstacle, pid, cx};
     double least = 0;
-    bool prune = std::isfinite(heading_scale);
+    // (A NaN place never compares either: with one, the old scan's order
+    // decides, so nothing is pruned.)
+    bool prune = std::isfinite(heading_scale) && !std::isnan(place);
     if (!(prune &&
           Gather(group, key, term, a, cy, heading_scale, true, &least))) {
       prune = false;

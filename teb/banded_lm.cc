@@ -486,7 +486,8 @@ void AccumulateWindow(const double* jt, const double* r, const char* used,
 // kSpan > 0: span is kSpan (the loops unrolled for the common blocks).
 // kWide: four entries of a row at a time, then two, then one (AVX); each
 // entry the same sum in the same order as two at a time, so the band is bit
-// for bit the same either way (no FMA: AVX alone has none).
+// for bit the same either way (no FMA: AVX alone has none, and every target
+// is built with -ffp-contract=off for a user's -march=native).
 template <int M, int kSpan, bool kWide>
 __attribute__((always_inline)) inline void AccumulateReversedBody(
     const double* rv, int stride, const double* r, int span_arg, int lo, int w1,

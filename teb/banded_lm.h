@@ -105,7 +105,8 @@ class BandedLevenbergMarquardt {
     return at_x_valid_ ? &at_x_ : nullptr;
   }
   // Whether J^T J is summed four entries at a time (AVX; the same band bit
-  // for bit). On by default where the CPU has AVX; tests turn it off.
+  // for bit). On where the CPU has AVX; tests turn it off. Reset (and
+  // construction) set it back to that default.
   bool wide_kernels() const { return wide_; }
   void set_wide_kernels(bool on) { wide_ = on && wide_available_; }
 

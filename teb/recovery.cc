@@ -293,18 +293,36 @@ PlanSupervisor::Prepared PlanSupervisor::Prepare(const PlanWindow& window,
   // examples/homotopy_closing_scenario.json) reaches every stop point, and
   // cutting the goal short in front of it left TEB-VS 0.124 m from it instead
   // of 0.188 (10 seeds). The band has to dodge it, with the goal checked now.
-  if (sweep > 0 &&
-      !ClearThroughout(*scene, footprint, window.state.pose,
-                       cfg.obstacles.min_obstacle_dist, kSceneNow, sweep))
-    sweep = 0.0;
+  // (Against the robot's clearance now where that is less: a static wall
+  // close by, or a start already inside, does not turn the sweep off.)
+  if (sweep > 0) {
+    const double here =
+        scene->Clearance(footprint, window.state.pose, kSceneNow).distance;
+    if (!ClearThroughout(*scene, footprint, window.state.pose,
+                         std::min(cfg.obstacles.min_obstacle_dist, here),
+                         kSceneNow, sweep))
+      sweep = 0.0;
+  }
   // `p` cut at its farthest point the footprint clears (`heading_there`: the
   // path's direction there): true when it was cut; `any` tells whether some
   // point is clear (none: `p` unchanged).
-  auto cut_clear = [&](std::vector<Vec2>* p, double* heading_there, bool* any) {
+  // With `swept`, the farthest point clear throughout the sweep, or if none
+  // is, the farthest clear now (a goal inside a static obstacle is never
+  // kept for want of a point that stays clear of a moving one).
+  auto cut_clear = [&](std::vector<Vec2>* p, double* heading_there, bool* any,
+                       bool swept) {
     const double step = std::max(0.02, cfg.trajectory.detour_resolution);
-    std::optional<double> s = FarthestClearPoint(
-        *scene, cfg.robot.footprint, *p, cfg.obstacles.min_obstacle_dist,
-        kSceneNow, step, sweep);
+    std::optional<double> s;
+    if (swept && sweep > 0) {
+      s = FarthestClearPoint(*scene, cfg.robot.footprint, *p,
+                             cfg.obstacles.min_obstacle_dist, kSceneNow, step,
+                             sweep);
+    }
+    if (!s) {
+      s = FarthestClearPoint(*scene, cfg.robot.footprint, *p,
+                             cfg.obstacles.min_obstacle_dist, kSceneNow, step,
+                             0.0);
+    }
     *any = s.has_value();
     if (!s || *s >= PathLength(*p) - 1e-9) return false;
     *p = CutPath(*p, *s, heading_there);
@@ -313,7 +331,7 @@ PlanSupervisor::Prepared PlanSupervisor::Prepare(const PlanWindow& window,
   // The local goal clear of obstacles.
   bool any_clear = false;
   if (rc.clear_local_goal && !window.final_goal && !empty_scene &&
-      cut_clear(&path, &heading, &any_clear)) {
+      cut_clear(&path, &heading, &any_clear, true)) {
     moved = true;
     out.actions |= kRecoveryClearGoal;
   }
@@ -330,7 +348,7 @@ PlanSupervisor::Prepared PlanSupervisor::Prepare(const PlanWindow& window,
       !empty_scene) {
     std::vector<Vec2> full = whole;
     double far_heading = window.goal.pose.theta();
-    cut_clear(&full, &far_heading, &any_clear);
+    cut_clear(&full, &far_heading, &any_clear, false);
     std::vector<Vec2> routed =
         any_clear ? ClearDetour(*scene, footprint, full, kSceneNow, cfg) : full;
     // Only when the detour search found a way round a blockage.

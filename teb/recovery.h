@@ -108,8 +108,10 @@ class PlanSupervisor {
 
   // Fills problem->start, goal, initial_path and via_points from `window`
   // and the recovery state; `scene` (the problem's obstacles; null: none)
-  // is what the goal and the detour must clear. The rest of `problem`
-  // (robot, options) is the caller's and is read, not changed.
+  // is what the goal and the detour must clear, with its moving obstacles
+  // where they are at window.time (the scene's time 0, as the band predicts
+  // them; tebvs simulate moves them there). The rest of `problem` (robot,
+  // options) is the caller's and is read, not changed.
   Prepared Prepare(const PlanWindow& window, const CollisionScene* scene,
                    Problem* problem);
   // The cycle's outcome: `usable` a plan whose command was sent (false:

@@ -230,6 +230,26 @@ TEST(AnchorMatcher, SameItemWithAnInfiniteHeadingScale) {
 
 // Hand-made: the nearer place wins over a nearer anchor; equal places (within
 // 1e-12) go by distance; equal distances by (cell x, y, item).
+// A NaN place distance never compares: the old scan's order decides (the
+// first candidate met), so the matcher prunes nothing there (review: it took
+// the nearest).
+TEST(AnchorMatcher, SameItemWithANanPlace) {
+  const std::vector<SavedItem> saved = {
+      {kTermB, 0, -2, 0, Pose2(0.30, 0.0, 0.0)},
+      {kTermB, 0, -2, 0, Pose2(0.01, 0.0, 0.0)},
+  };
+  AnchorMatcher m;
+  m.Clear();
+  for (const SavedItem& s : saved)
+    m.Add(s.term, s.component, s.obstacle, s.place, s.anchor);
+  m.Finish();
+  const std::vector<std::pair<double, int>> places = {{std::nan(""), 0}};
+  const Pose2 a(0.0, 0.0, 0.0);
+  const int want = ReferenceMatch(saved, kTermB, 0, -2, true, places, a, 1.0);
+  EXPECT_EQ(want, 0);
+  EXPECT_EQ(m.Match(kTermB, 0, -2, true, places.data(), 1, a, 1.0), want);
+}
+
 TEST(AnchorMatcher, PlaceFirstThenDistanceThenOrder) {
   AnchorMatcher m;
   m.Clear();

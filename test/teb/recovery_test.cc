@@ -205,6 +205,44 @@ TEST(PlanSupervisorTest, ShrunkGoalStaysOutOfAMovingObstaclesWay) {
   EXPECT_DOUBLE_EQ(p.goal.pose.x(), 4.0);
 }
 
+TEST(PlanSupervisorTest, ShrunkGoalClearsAStaticObstacleWhenNoPointStaysClear) {
+  // The halved window ends at (2, 0), inside a static circle. A segment 3 m
+  // off crosses the whole window within the sweep, so no point of it stays
+  // clear throughout (the robot's own place does): the goal still goes back
+  // to the farthest point clear now, as without the moving obstacle
+  // (review: it stayed inside the static circle).
+  for (int moving : {0, 1}) {
+    std::string obstacles =
+        R"({"type": "circle", "center": [2, 0], "radius": 0.25})";
+    if (moving) {
+      obstacles += R"(, {"type": "segment", "start": [0.42, -3],
+                         "end": [2.6, -3], "velocity": [0, 0.5]})";
+    }
+    StatusOr<Problem> parsed = ParseProblem(
+        std::string(R"({"start": {"x": 0, "y": 0, "theta": 0},
+            "goal": {"x": 8, "y": 0, "theta": 0},
+            "robot": {"footprint": {"type": "circle", "radius": 0.2}},
+            "obstacles": [)") +
+        obstacles + R"(], "obstacle_options": {"min_obstacle_dist": 0.2}})");
+    ASSERT_TRUE(parsed.ok()) << parsed.status().message();
+    Problem p = *parsed;
+    const auto scene = SceneOf(p);
+    PlanSupervisor sup;
+    sup.Record(false, VelocityCommand(), 1.0, p.config);
+    const PlanSupervisor::Prepared r =
+        sup.Prepare(CrossingWindow(4.0, 1.1), scene.get(), &p);
+    EXPECT_EQ(r.actions, kRecoveryShrinkHorizon | kRecoveryClearGoal)
+        << moving;
+    EXPECT_NEAR(p.goal.pose.x(), 1.30, 0.03) << moving;
+    EXPECT_GE(scene
+                  ->Clearance(Footprint::From(p.config.robot.footprint),
+                              p.goal.pose, 0.0)
+                  .distance,
+              0.2)
+        << moving;
+  }
+}
+
 TEST(PlanSupervisorTest, ShrunkGoalCheckedNowWhenTheObstacleComesAtTheRobot) {
   // A circle coming head-on along y = 0.6 from x = 3 at 0.35 m/s reaches the
   // robot's place within the window's 20 s (8 m at 0.4 m/s): waiting cannot

@@ -231,8 +231,7 @@ TEST(PlanSupervisorTest, ShrunkGoalClearsAStaticObstacleWhenNoPointStaysClear) {
     sup.Record(false, VelocityCommand(), 1.0, p.config);
     const PlanSupervisor::Prepared r =
         sup.Prepare(CrossingWindow(4.0, 1.1), scene.get(), &p);
-    EXPECT_EQ(r.actions, kRecoveryShrinkHorizon | kRecoveryClearGoal)
-        << moving;
+    EXPECT_EQ(r.actions, kRecoveryShrinkHorizon | kRecoveryClearGoal) << moving;
     EXPECT_NEAR(p.goal.pose.x(), 1.30, 0.03) << moving;
     EXPECT_GE(scene
                   ->Clearance(Footprint::From(p.config.robot.footprint),

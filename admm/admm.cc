@@ -249,13 +249,6 @@ struct ByPlaceCell {
   }
 };
 
-// Whether |(dx, dy)| (as std::hypot rounds it) is surely above `limit`: the
-// squared sum is tested with a margin far above its rounding error, so a pair
-// this rejects would fail the hypot test too, and one it passes gets it.
-bool SurelyBeyond(double dx, double dy, double limit) {
-  return dx * dx + dy * dy > limit * limit * (1.0 + 1e-9);
-}
-
 }  // namespace
 
 void AdmmCoordinator::Attach(TebProblem* problem, const Band& band) {
@@ -294,7 +287,8 @@ void AdmmCoordinator::Attach(TebProblem* problem, const Band& band) {
         for (; it != place_cells_.end() && it->cx == x && it->cy <= py + 1;
              ++it) {
           const Vec2& s = saved_places_[it->place];
-          if (SurelyBeyond(s.x - where.x, s.y - where.y, kObstacleMatch))
+          if (AnchorMatcher::SurelyBeyond(s.x - where.x, s.y - where.y,
+                                          kObstacleMatch))
             continue;
           const double place = std::hypot(s.x - where.x, s.y - where.y);
           if (place > kObstacleMatch) continue;

@@ -8,13 +8,6 @@
 namespace tebvs {
 namespace {
 
-// Whether |(dx, dy)| (as std::hypot rounds it) is surely above `limit`: the
-// squared sum is tested with a margin far above its rounding error, so a pair
-// this rejects would fail the hypot test too, and one it passes gets it.
-bool SurelyBeyond(double dx, double dy, double limit) {
-  return dx * dx + dy * dy > limit * limit * (1.0 + 1e-9);
-}
-
 // v + d, wrapping around (a NaN coordinate's cell is the least int64_t).
 int64_t Offset(int64_t v, int d) {
   return static_cast<int64_t>(static_cast<uint64_t>(v) +

@@ -22,6 +22,14 @@ class AnchorMatcher {
  public:
   static constexpr double kRadius = 0.5;  // m: farther anchors never match
 
+  // Whether |(dx, dy)| (as std::hypot rounds it) is surely above `limit`: the
+  // squared sum is tested with a margin far above its rounding error, so a
+  // pair this rejects would fail the hypot test too, and one it passes gets
+  // it.
+  static bool SurelyBeyond(double dx, double dy, double limit) {
+    return dx * dx + dy * dy > limit * limit * (1.0 + 1e-9);
+  }
+
   // The kRadius cell of a coordinate.
   static int64_t Cell(double v) {
     return static_cast<int64_t>(std::floor(v / kRadius));

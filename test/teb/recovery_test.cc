@@ -205,6 +205,39 @@ TEST(PlanSupervisorTest, ShrunkGoalStaysOutOfAMovingObstaclesWay) {
   EXPECT_DOUBLE_EQ(p.goal.pose.x(), 4.0);
 }
 
+// A 0.2 m circle robot among `obstacles` (a JSON list's items), its window
+// (0, 0) -> (end, 0) prepared at 1.1 s after one infeasible plan (so the
+// horizon shrinks): the problem, what Prepare did, and the local goal's
+// clearance now.
+struct ShrunkWindow {
+  Problem problem;
+  PlanSupervisor::Prepared prepared;
+  double goal_clearance = 0.0;
+};
+ShrunkWindow PrepareShrunk(const std::string& obstacles, double end) {
+  StatusOr<Problem> parsed = ParseProblem(
+      std::string(R"({"start": {"x": 0, "y": 0, "theta": 0},
+          "goal": {"x": 8, "y": 0, "theta": 0},
+          "robot": {"footprint": {"type": "circle", "radius": 0.2}},
+          "obstacles": [)") +
+      obstacles + R"(], "obstacle_options": {"min_obstacle_dist": 0.2}})");
+  EXPECT_TRUE(parsed.ok()) << parsed.status().message();
+  ShrunkWindow out;
+  if (!parsed.ok()) return out;
+  out.problem = *parsed;
+  const auto scene = SceneOf(out.problem);
+  PlanSupervisor sup;
+  sup.Record(false, VelocityCommand(), 1.0, out.problem.config);
+  out.prepared =
+      sup.Prepare(CrossingWindow(end, 1.1), scene.get(), &out.problem);
+  out.goal_clearance =
+      scene
+          ->Clearance(Footprint::From(out.problem.config.robot.footprint),
+                      out.problem.goal.pose, 0.0)
+          .distance;
+  return out;
+}
+
 TEST(PlanSupervisorTest, ShrunkGoalClearsAStaticObstacleWhenNoPointStaysClear) {
   // The halved window ends at (2, 0), inside a static circle. A segment 3 m
   // off crosses the whole window within the sweep, so no point of it stays
@@ -218,27 +251,11 @@ TEST(PlanSupervisorTest, ShrunkGoalClearsAStaticObstacleWhenNoPointStaysClear) {
       obstacles += R"(, {"type": "segment", "start": [0.42, -3],
                          "end": [2.6, -3], "velocity": [0, 0.5]})";
     }
-    StatusOr<Problem> parsed = ParseProblem(
-        std::string(R"({"start": {"x": 0, "y": 0, "theta": 0},
-            "goal": {"x": 8, "y": 0, "theta": 0},
-            "robot": {"footprint": {"type": "circle", "radius": 0.2}},
-            "obstacles": [)") +
-        obstacles + R"(], "obstacle_options": {"min_obstacle_dist": 0.2}})");
-    ASSERT_TRUE(parsed.ok()) << parsed.status().message();
-    Problem p = *parsed;
-    const auto scene = SceneOf(p);
-    PlanSupervisor sup;
-    sup.Record(false, VelocityCommand(), 1.0, p.config);
-    const PlanSupervisor::Prepared r =
-        sup.Prepare(CrossingWindow(4.0, 1.1), scene.get(), &p);
-    EXPECT_EQ(r.actions, kRecoveryShrinkHorizon | kRecoveryClearGoal) << moving;
-    EXPECT_NEAR(p.goal.pose.x(), 1.30, 0.03) << moving;
-    EXPECT_GE(scene
-                  ->Clearance(Footprint::From(p.config.robot.footprint),
-                              p.goal.pose, 0.0)
-                  .distance,
-              0.2)
+    const ShrunkWindow w = PrepareShrunk(obstacles, 4.0);
+    EXPECT_EQ(w.prepared.actions, kRecoveryShrinkHorizon | kRecoveryClearGoal)
         << moving;
+    EXPECT_NEAR(w.problem.goal.pose.x(), 1.30, 0.03) << moving;
+    EXPECT_GE(w.goal_clearance, 0.2) << moving;
   }
 }
 
@@ -249,24 +266,14 @@ TEST(PlanSupervisorTest, ShrunkGoalCheckedNowWhenTheObstacleComesAtTheRobot) {
   // lies in a static circle at (4, 0) and goes back to where both clear it
   // now, x <= 3 - 0.36. (Swept, no point of the halved window would clear
   // the moving circle, and the goal would stay inside the static one.)
-  StatusOr<Problem> parsed = ParseProblem(
-      R"({"start": {"x": 0, "y": 0, "theta": 0},
-          "goal": {"x": 8, "y": 0, "theta": 0},
-          "robot": {"footprint": {"type": "circle", "radius": 0.2}},
-          "obstacles": [{"type": "circle", "center": [4, 0], "radius": 0.25},
-                        {"type": "circle", "center": [3, 0.6], "radius": 0.3,
-                         "velocity": [-0.35, 0]}],
-          "obstacle_options": {"min_obstacle_dist": 0.2}})");
-  ASSERT_TRUE(parsed.ok()) << parsed.status().message();
-  Problem p = *parsed;
-  const auto scene = SceneOf(p);
-  PlanSupervisor sup;
-  sup.Record(false, VelocityCommand(), 1.0, p.config);
-  const PlanSupervisor::Prepared r =
-      sup.Prepare(CrossingWindow(8.0, 1.1), scene.get(), &p);
-  EXPECT_EQ(r.actions, kRecoveryShrinkHorizon | kRecoveryClearGoal);
-  EXPECT_LE(p.goal.pose.x(), 3.0 - 0.36);
-  EXPECT_GT(p.goal.pose.x(), 2.55);
+  const ShrunkWindow w = PrepareShrunk(
+      R"({"type": "circle", "center": [4, 0], "radius": 0.25},
+         {"type": "circle", "center": [3, 0.6], "radius": 0.3,
+          "velocity": [-0.35, 0]})",
+      8.0);
+  EXPECT_EQ(w.prepared.actions, kRecoveryShrinkHorizon | kRecoveryClearGoal);
+  EXPECT_LE(w.problem.goal.pose.x(), 3.0 - 0.36);
+  EXPECT_GT(w.problem.goal.pose.x(), 2.55);
 }
 
 TEST(PlanSupervisorTest, ShrinkingHorizonForItsMinimumDuration) {

@@ -153,6 +153,12 @@ inline constexpr double kParameterMagnitudeLimit = 1e9;
     "obstacles")                                                               \
   X(obstacles, obstacles, int, obstacle_poses_affected, 25, 0, 10000, false,   \
     "Legacy association: poses around the nearest one an obstacle acts on")    \
+  /* tebvs: the obstacle terms act at the poses, so a band may pass a point */ \
+  /* between two poses closer than min_obstacle_dist (docs/design.md, */        \
+  /* "Clearance between poses"). */                                            \
+  X(obstacles, obstacles, bool, segment_clearance, false, 0, 1, false,         \
+    "Also keep min_obstacle_dist between poses from static points and "        \
+    "circles associated with either end of a segment")                         \
   X(obstacles, obstacles, double, obstacle_association_force_inclusion_factor, \
     1.5, 0.0, kParameterMagnitudeLimit, false,                                 \
     "Obstacles within factor * min_obstacle_dist always count")                \

@@ -1,6 +1,8 @@
 // The term table: one Visit function per term, in assembly order.
 #include "teb/terms.h"
 
+#include <algorithm>
+#include <iterator>
 #include <utility>
 
 #include "collision/association.h"
@@ -12,6 +14,7 @@
 #include "costs/omni_acceleration.h"
 #include "costs/omni_velocity.h"
 #include "costs/prefer_rotdir.h"
+#include "costs/segment_obstacle.h"
 #include "costs/shortest_path.h"
 #include "costs/time_optimal.h"
 #include "costs/turning_radius.h"
@@ -358,6 +361,49 @@ void VisitObstacles(TermBuilder& b) {
   }
 }
 
+// Clearance between poses (obstacles.segment_clearance): one block per
+// segment i -> i + 1 and static point or circle associated with either end
+// whose nearest place on the segment is within the association's inclusion
+// distance of the footprint there (as the band moves in the round, that place
+// may move between the poses). The static clearance's weight, epsilon and
+// weight_adapt_factor. Assembly only.
+void VisitSegmentObstacles(TermBuilder& b) {
+  const ObstacleTerms* obs = b.obstacles();
+  const ObstacleOptions& oo = b.problem().config.obstacles;
+  if (!b.assembling() || !oo.segment_clearance || obs == nullptr ||
+      obs->scene == nullptr)
+    return;
+  const OptimizationOptions& o = b.weights();
+  if (!b.On(o.weight_obstacle > 0, {Family::kClearance})) return;
+  const double near =
+      oo.min_obstacle_dist *
+      std::max(1.0, oo.obstacle_association_force_inclusion_factor);
+  const std::vector<std::vector<int>>& at = *obs->association;
+  std::vector<int> both;
+  for (int i = 0; i < b.num_intervals(); ++i) {
+    both.clear();
+    std::set_union(at[i].begin(), at[i].end(), at[i + 1].begin(),
+                   at[i + 1].end(), std::back_inserter(both));
+    for (int k : both) {
+      const SceneObstacle& ob = obs->scene->obstacle(k);
+      if (ob.dynamic || ob.shape.vertices.size() != 1) continue;
+      const SegmentObstacleConstraint c{obs->footprint, &ob.shape,
+                                        oo.min_obstacle_dist};
+      double g;
+      c(b.pose(i), b.pose(i + 1), &g);
+      if (!(oo.min_obstacle_dist - g < near)) continue;
+      b.Constraint(
+          "segment_obstacle", c,
+          [&](const PenaltySpec<1>& sp) {
+            return CreateSegmentObstaclePenalty(c, sp);
+          },
+          MakeSpec<1>({o.weight_obstacle}, {b.eps()},
+                      b.obstacle_weight_scale()),
+          {kC}, i, k, b.pose(i), b.pose(i + 1));
+    }
+  }
+}
+
 void VisitViaPoints(TermBuilder& b) {
   const double w = b.weights().weight_viapoint;
   const std::vector<Vec2>& vias = b.problem().via_points;
@@ -444,6 +490,7 @@ const std::vector<TermRow>& TermTable() {
       {"time_optimal", VisitTimeOptimal},
       {"shortest_path", VisitShortestPath},
       {"obstacle", VisitObstacles},
+      {"segment_obstacle", VisitSegmentObstacles},
       {"via_points", VisitViaPoints},
       {"prefer_rotdir", VisitPreferRotDir},
       {"velocity_obstacle_ratio", VisitVelocityObstacleRatio},

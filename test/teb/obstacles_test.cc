@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "admm/admm.h"
 #include "collision/occupancy_map.h"
 #include "collision/scene.h"
 #include "core/json_io.h"
@@ -103,6 +104,51 @@ INSTANTIATE_TEST_SUITE_P(
         R"({"type": "circle", "center": [2.0, -0.55], "radius": 0.2})",
         R"({"type": "segment", "start": [2.0, 0.35], "end": [2.0, 1.35]})",
         R"({"type": "polygon", "vertices": [[1.8, 0.35], [2.2, 0.35], [2.2, 0.85], [1.8, 0.85]]})"));
+
+// reference_B's slalom (points 0.1 m off the straight line): the obstacle
+// terms act at the poses, so a segment may pass a point closer than
+// min_obstacle_dist; obstacles.segment_clearance keeps it between the poses
+// too, for both methods.
+Problem Slalom(bool segments, Method method) {
+  StatusOr<Problem> p = ParseProblem(
+      R"({"start": {"x": 2, "y": 5, "theta": 0}, "goal": {"x": 9, "y": 5, "theta": 0},
+    "robot": {"footprint": {"type": "point"}, "max_vel_x": 0.5, "max_vel_theta": 1.0,
+              "acc_lim_x": 0.5, "acc_lim_theta": 1.0},
+    "obstacles": [{"type": "point", "position": [3.5, 5.1]}, {"type": "point", "position": [4.7, 4.9]},
+                  {"type": "point", "position": [5.9, 5.1]}, {"type": "point", "position": [7.1, 4.9]},
+                  {"type": "point", "position": [8.2, 5.05]}],
+    "obstacle_options": {"min_obstacle_dist": 0.2}})");
+  EXPECT_TRUE(p.ok()) << p.status().message();
+  p->config.obstacles.segment_clearance = segments;
+  p->method = method;
+  return *p;
+}
+
+TEST(Obstacles, SegmentClearanceKeepsTheDistanceBetweenPoses) {
+  for (Method m : {Method::kTeb, Method::kTebVs}) {
+    SCOPED_TRACE(MethodName(m));
+    const Problem off = Slalom(false, m);
+    const Problem on = Slalom(true, m);
+    StatusOr<Result> a = MakePlanner().Plan(off);
+    StatusOr<Result> b = MakePlanner().Plan(on);
+    ASSERT_TRUE(a.ok()) << a.status().message();
+    ASSERT_TRUE(b.ok()) << b.status().message();
+    const double without = RecomputedClearance(*a, off);
+    const double with = RecomputedClearance(*b, on);
+    // Without: a segment passes a point at about a third of min_obstacle_dist
+    // (0.070 m classic, 0.064 m TEB-VS); with: 0.100 and 0.176 m.
+    EXPECT_LT(without, 0.08);
+    EXPECT_GT(with, without + 0.025);
+    if (m == Method::kTebVs) {
+      EXPECT_GT(with, on.config.obstacles.min_obstacle_dist -
+                          on.config.optimization.penalty_epsilon);
+    }
+    ASSERT_TRUE(b->min_clearance.has_value());
+    EXPECT_NEAR(*b->min_clearance, with, 2e-3);
+    EXPECT_GT(b->stats.cost.count("segment_obstacle"), 0u);
+    EXPECT_EQ(a->stats.cost.count("segment_obstacle"), 0u);
+  }
+}
 
 TEST(Obstacles, MovingObstacleIsAvoidedWhereItWillBe) {
   // On the path at t = 0, gone (2.25 m up) when the robot arrives after ~4.5 s:

@@ -361,7 +361,7 @@ void VisitObstacles(TermBuilder& b) {
   }
 }
 
-// Clearance between poses (obstacles.segment_clearance): one block per
+// Clearance between poses (obstacle_options.segment_clearance): one block per
 // segment i -> i + 1 and static point or circle associated with either end
 // whose nearest place on the segment is within the association's inclusion
 // distance of the footprint there (as the band moves in the round, that place

@@ -1,4 +1,4 @@
-// The clearance between two poses (obstacles.segment_clearance): g =
+// The clearance between two poses (obstacle_options.segment_clearance): g =
 // min_obstacle_dist - d(p(s)), p(s) the pose on the segment nearest the
 // obstacle's vertex.
 #include "costs/segment_obstacle.h"

@@ -168,11 +168,20 @@ class PenaltyForm {
     for (int i = 0; i < kNum; ++i) {
       if (spec_.split[i] && split_active) {  // augmented Lagrangian (TEB-VS)
         const double rho = *spec_.rho;
-        const T shifted = gs[i] + T(spec_.multiplier[i] / rho);
-        if (Constraint::kIsEquality) {
-          r[i] = std::sqrt(rho) * shifted;
-        } else if (spec_.slack != nullptr) {
-          r[i] = std::sqrt(rho) * (shifted + T(spec_.slack[i]));
+        if constexpr (Constraint::kIsEquality) {
+          r[i] = std::sqrt(rho) * (gs[i] + T(spec_.multiplier[i] / rho));
+          continue;
+        }
+        // An inequality's shifts are added as scalars (to a Jet's value part
+        // only): the values are the same sums; the derivative parts skip the
+        // addition of T(shift)'s zeros, which changed nothing but turned a
+        // -0 derivative into +0 (the band's and the split Jacobian's sums
+        // start at +0, so they are bit for bit the same; docs/design.md,
+        // "Speed"). (The equalities' one Jet addition stays: without it the
+        // kinematics functor was inlined differently and cost more.)
+        const T shifted = gs[i] + spec_.multiplier[i] / rho;
+        if (spec_.slack != nullptr) {
+          r[i] = std::sqrt(rho) * (shifted + spec_.slack[i]);
         } else {  // slack minimized with x
           r[i] = shifted > T(0.0) ? std::sqrt(rho) * shifted : T(0.0);
         }

@@ -191,7 +191,9 @@ void AdmmCoordinator::BeginPlan(const Problem& p, bool warm) {
     }
   }
   rho0_ = options_.rho;
-  solver_.reset();  // it points into the last plan's problem
+  // The solver points into the last plan's problem: the first x-step resets
+  // it (a reset solver is the one a new one would be, in the old buffers).
+  solver_for_ = -1;
   // Penalties back at their initial values, no components until the planner
   // builds the plan's problem on this state; split residuals evaluate their
   // penalty form until the first split round (the classic phase).

@@ -1,6 +1,7 @@
 // TEB-VS's split state: storage, binding, constraint values from residuals.
 #include "teb/split_state.h"
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <string>
@@ -39,7 +40,8 @@ void SplitState::Configure(const std::array<bool, kNumFamilies>& families,
 }
 
 void SplitState::BeginProblem() {
-  storage_.clear();
+  chunk_ = 0;
+  used_ = 0;
   components_.clear();
   ++generation_;
 }
@@ -47,8 +49,19 @@ void SplitState::BeginProblem() {
 SplitBinding SplitState::Bind(int n, const bool* split, const char* term,
                               bool equality, const int* family, int anchor_pose,
                               int obstacle, int block) {
-  storage_.push_back(std::make_unique<double[]>(2 * n));  // zeros
-  double* slack = storage_.back().get();
+  const size_t need = 2 * static_cast<size_t>(std::max(n, 0));
+  while (chunk_ < storage_.size() && used_ + need > storage_[chunk_].size) {
+    ++chunk_;
+    used_ = 0;
+  }
+  if (chunk_ == storage_.size()) {
+    const size_t size = std::max(kChunkSize, need);
+    storage_.push_back({std::make_unique<double[]>(size), size});
+    used_ = 0;
+  }
+  double* slack = storage_[chunk_].data.get() + used_;
+  used_ += need;
+  std::fill(slack, slack + need, 0.0);  // slacks and multipliers 0
   double* multiplier = slack + n;
   for (int i = 0; i < n; ++i) {
     if (!split[i]) continue;

@@ -106,8 +106,17 @@ class SplitState {
   std::array<bool, kNumFamilies> families_{};
   bool joint_slack_ = false;
   int64_t generation_ = 0;
-  std::vector<std::unique_ptr<double[]>> storage_;  // per block: slacks,
-                                                    // multipliers
+  // Per block: its slacks and multipliers, 2 n doubles in a chunk of
+  // storage_ (never moved: the blocks point into it). The chunks are kept
+  // across problems (BeginProblem rewinds them): no allocation per block.
+  struct Chunk {
+    std::unique_ptr<double[]> data;
+    size_t size = 0;
+  };
+  static constexpr size_t kChunkSize = 1024;  // doubles
+  std::vector<Chunk> storage_;
+  size_t chunk_ = 0;  // the chunk in use
+  size_t used_ = 0;   // doubles of it handed out
   std::vector<SplitComponent> components_;
 };
 

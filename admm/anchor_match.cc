@@ -2,6 +2,7 @@
 #include "admm/anchor_match.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <tuple>
 
@@ -55,7 +56,7 @@ void AnchorMatcher::Finish() {
     }
     if (slots_[s] < 0) {
       slots_[s] = static_cast<int>(columns_.size());
-      columns_.push_back({h, k, 0, 0});
+      columns_.push_back({h, k, 0, 0, true});
     }
     const int id = slots_[s];
     item_column_[i] = id;
@@ -70,9 +71,13 @@ void AnchorMatcher::Finish() {
   entries_.resize(n);
   for (size_t i = 0; i < n; ++i) {
     const Item& it = items_[i];
-    entries_[columns_[item_column_[i]].end++] = {
-        it.cy,         static_cast<int>(i), it.term,
-        it.anchor.x(), it.anchor.y(),       it.anchor.theta()};
+    Column& column = columns_[item_column_[i]];
+    column.moderate = column.moderate && std::abs(it.anchor.x()) < 1e300 &&
+                      std::abs(it.anchor.y()) < 1e300 &&
+                      std::abs(it.anchor.theta()) < 1e300;
+    entries_[column.end++] = {it.cy,         static_cast<int>(i),
+                              it.term,       it.anchor.x(),
+                              it.anchor.y(), it.anchor.theta()};
   }
   auto by_cell = [](const Entry& a, const Entry& b) {
     return a.cy < b.cy || (a.cy == b.cy && a.index < b.index);
@@ -128,6 +133,21 @@ const Entry* FirstAtLeast(const Entry* e, const Entry* end, int64_t y) {
   return e;
 }
 
+// The offset from `v` to the nearest edge of the anchor cells [lo, hi]
+// (their coordinates c with lo <= Cell(c) <= hi: lo kRadius <= c < (hi + 1)
+// kRadius, exactly for cells below 2^52), 0 inside, rounded as Gather
+// rounds an entry's offset. Rounding is monotonic: an entry c at or beyond
+// the lower edge e > v has c - v >= e - v, so its rounded offset and square
+// are at least these; likewise below the upper edge. Its planar distance is
+// therefore at least the sum of two such squares.
+double EdgeOffset(int64_t lo, int64_t hi, double v) {
+  const double low = static_cast<double>(lo) * AnchorMatcher::kRadius;
+  const double high = static_cast<double>(hi + 1) * AnchorMatcher::kRadius;
+  if (low > v) return low - v;
+  if (high <= v) return high - v;
+  return 0.0;
+}
+
 }  // namespace
 
 bool AnchorMatcher::Gather(uint64_t group, const ColumnKey& key,
@@ -144,25 +164,44 @@ bool AnchorMatcher::Gather(uint64_t group, const ColumnKey& key,
   // when pruning, where it does not change the outcome, the anchor's own
   // cells come first (the nearest is most likely there, and every later
   // candidate then meets a tight cut).
+  // When pruning, each segment but the anchor's own cell also has a lower
+  // bound of its entries' planar distances: a segment whose bound is above
+  // the cut holds no candidate (each of its entries would be pruned as
+  // `planar > cut` below), so it is left out whole.
   struct Segment {
     const Entry *first, *stop;
     int64_t cx;
+    double bound;  // <= every entry's planar (0: none known)
   };
-  Segment segments[4];
+  Segment segments[5];
   int num_segments = 0;
   const bool own_first = prune && y_low < cy && cy < y_high;
+  // Bounds only where no entry left out could have turned up a NaN planar
+  // distance or a heading difference that is not finite (which must reach
+  // the fallback): a column whose values are all below 1e300 in magnitude,
+  // an anchor too, its position well inside the range where the cells'
+  // edges k kRadius are exact.
+  const bool bounded = own_first && std::abs(a.x()) < 1e12 &&
+                       std::abs(a.y()) < 1e12 && std::abs(a.theta()) < 1e300;
   auto add = [&](int i, bool own_part) {
     if (columns[i] < 0) return;
     const Column* column = &columns_[columns[i]];
     const Entry* begin = entries_.data() + column->begin;
     const Entry* end = entries_.data() + column->end;
     const Entry* low = FirstAtLeast(begin, end, y_low);
+    const int64_t x = column->key.cx;
+    const bool known = bounded && column->moderate;
     if (own_part) {
       const Entry* own = FirstAtLeast(low, end, cy);
-      segments[num_segments++] = {own, end, column->key.cx};
-      segments[num_segments++] = {low, own, column->key.cx};
+      const Entry* high = FirstAtLeast(own, end, y_high);
+      segments[num_segments++] = {own, high, x, 0.0};
+      const double above = known ? EdgeOffset(y_high, y_high, a.y()) : 0.0;
+      const double below = known ? EdgeOffset(y_low, y_low, a.y()) : 0.0;
+      segments[num_segments++] = {high, end, x, above * above};
+      segments[num_segments++] = {low, own, x, below * below};
     } else {
-      segments[num_segments++] = {low, end, column->key.cx};
+      const double side = known ? EdgeOffset(x, x, a.x()) : 0.0;
+      segments[num_segments++] = {low, end, x, side * side};
     }
   };
   if (own_first) {
@@ -173,6 +212,7 @@ bool AnchorMatcher::Gather(uint64_t group, const ColumnKey& key,
     for (int i = 0; i < 3; ++i) add(i, false);
   }
   for (int g = 0; g < num_segments; ++g) {
+    if (segments[g].bound > cut && segments[g].bound > 1e-200) continue;
     const int64_t x = segments[g].cx;
     for (const Entry* e = segments[g].first;
          e < segments[g].stop && e->cy <= y_high; ++e) {

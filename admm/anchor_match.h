@@ -80,6 +80,7 @@ class AnchorMatcher {
     uint64_t hash;
     ColumnKey key;
     int begin, end;
+    bool moderate;  // every entry's |x|, |y|, |theta| below 1e300
   };
   struct Item {
     const char* term;

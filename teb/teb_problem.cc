@@ -116,19 +116,35 @@ void TebProblem::EvaluateSplit(std::vector<double>* g, double* objective,
 bool TebProblem::SplitFromResiduals(const std::vector<double>& all,
                                     std::vector<double>* g,
                                     double* objective) const {
-  size_t total = 0;
-  for (const BandResidualBlock& blk : band_blocks_)
-    total += blk.cost->num_residuals();
-  if (total != all.size()) return false;
   const std::vector<SplitComponent>& split = split_components();
-  g->assign(split.size(), 0.0);
-  double f = 0.0;
-  size_t next = 0, at = 0;
-  for (int b = 0; b < static_cast<int>(band_blocks_.size()); ++b) {
-    const int m = band_blocks_[b].cost->num_residuals();
-    SplitBlock(split, b, all.data() + at, m, &next, g, &f);
-    at += m;
+  // Where SplitBlock finds the components' residuals and the objective's,
+  // once per problem: then g and F are the same copies and the same sum in
+  // the same order as block after block through SplitBlock.
+  const int64_t generation = split_ != nullptr ? split_->generation() : -2;
+  if (split_layout_for_ != generation) {
+    split_at_.clear();
+    objective_at_.clear();
+    size_t next = 0, at = 0;
+    for (int b = 0; b < static_cast<int>(band_blocks_.size()); ++b) {
+      const int m = band_blocks_[b].cost->num_residuals();
+      uint64_t is_split = 0;
+      for (; next < split.size() && split[next].block == b; ++next) {
+        split_at_.push_back(at + split[next].component);
+        is_split |= uint64_t{1} << split[next].component;
+      }
+      for (int i = 0; i < m; ++i) {
+        if (!(is_split >> i & 1)) objective_at_.push_back(at + i);
+      }
+      at += m;
+    }
+    split_layout_total_ = at;
+    split_layout_for_ = generation;
   }
+  if (split_layout_total_ != all.size()) return false;
+  g->assign(split.size(), 0.0);
+  for (size_t k = 0; k < split_at_.size(); ++k) (*g)[k] = all[split_at_[k]];
+  double f = 0.0;
+  for (const size_t i : objective_at_) f += 0.5 * all[i] * all[i];
   if (split_ != nullptr) split_->ToConstraintValues(g, nullptr);
   *objective = f;
   return true;

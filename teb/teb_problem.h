@@ -207,7 +207,14 @@ class TebProblem {
   std::vector<Pose2>* poses_ = nullptr;
   std::vector<double>* dts_ = nullptr;
   double dt_min_ = 0.0;
-  SplitState* split_ = nullptr;           // TEB-VS's state (admm/), not owned
+  SplitState* split_ = nullptr;  // TEB-VS's state (admm/), not owned
+  // SplitFromResiduals's view of the residual vector, made at its first call
+  // on this problem's components (split_->generation()): the residual count,
+  // each split component's index in it (those its blocks' residuals give g
+  // to), the other residuals' indices in order (the objective's terms).
+  mutable int64_t split_layout_for_ = -1;
+  mutable size_t split_layout_total_ = 0;
+  mutable std::vector<size_t> split_at_, objective_at_;
   TebProblemBuffers* buffers_ = nullptr;  // given back on destruction
   const double* first_pose_ =
       nullptr;  // poses and dts are contiguous in the band

@@ -207,7 +207,12 @@ class TebProblem {
   std::vector<Pose2>* poses_ = nullptr;
   std::vector<double>* dts_ = nullptr;
   double dt_min_ = 0.0;
-  SplitState* split_ = nullptr;  // TEB-VS's state (admm/), not owned
+  SplitState* split_ = nullptr;           // TEB-VS's state (admm/), not owned
+  TebProblemBuffers* buffers_ = nullptr;  // given back on destruction
+  const double* first_pose_ =
+      nullptr;  // poses and dts are contiguous in the band
+  const double* first_dt_ = nullptr;
+  int num_intervals_ = 0;
   // SplitFromResiduals's view of the residual vector, made at its first call
   // on this problem's components (split_->generation()): the residual count,
   // each split component's index in it (those its blocks' residuals give g
@@ -215,11 +220,6 @@ class TebProblem {
   mutable int64_t split_layout_for_ = -1;
   mutable size_t split_layout_total_ = 0;
   mutable std::vector<size_t> split_at_, objective_at_;
-  TebProblemBuffers* buffers_ = nullptr;  // given back on destruction
-  const double* first_pose_ =
-      nullptr;  // poses and dts are contiguous in the band
-  const double* first_dt_ = nullptr;
-  int num_intervals_ = 0;
 };
 
 }  // namespace tebvs

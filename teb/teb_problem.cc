@@ -122,8 +122,13 @@ bool TebProblem::SplitFromResiduals(const std::vector<double>& all,
   // the same order as block after block through SplitBlock.
   const int64_t generation = split_ != nullptr ? split_->generation() : -2;
   if (split_layout_for_ != generation) {
+    size_t total = 0;
+    for (const BandResidualBlock& blk : band_blocks_)
+      total += blk.cost->num_residuals();
     split_at_.clear();
     objective_at_.clear();
+    split_at_.reserve(split.size());
+    objective_at_.reserve(total - std::min(total, split.size()));
     size_t next = 0, at = 0;
     for (int b = 0; b < static_cast<int>(band_blocks_.size()); ++b) {
       const int m = band_blocks_[b].cost->num_residuals();

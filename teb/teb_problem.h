@@ -213,6 +213,13 @@ class TebProblem {
       nullptr;  // poses and dts are contiguous in the band
   const double* first_dt_ = nullptr;
   int num_intervals_ = 0;
+  // SplitFromResiduals's view of the residual vector, made at its first call
+  // on this problem's components (split_->generation()): the residual count,
+  // each split component's index in it (those its blocks' residuals give g
+  // to), the other residuals' indices in order (the objective's terms).
+  mutable int64_t split_layout_for_ = -1;
+  mutable size_t split_layout_total_ = 0;
+  mutable std::vector<size_t> split_at_, objective_at_;
 };
 
 }  // namespace tebvs

@@ -565,10 +565,16 @@ struct IterationContext {
 // residual and tolerance; the dual residual, its tolerance and the
 // stationarity where the Jacobian was evaluated (-1 elsewhere), with the dual
 // scale into `dual_scale`.
+//
+// The Jacobian comes from `solver`'s linearization at x, which the solver
+// keeps for the next x-step: that x-step's first linearization evaluates the
+// same blocks at the same x, slacks, multipliers and penalties (the caller
+// drops it if rho or gamma change first); without a solver (no x-step
+// follows), from EvaluateSplit.
 AdmmIteration Record(const IterationContext& at, TebProblem* problem,
-                     const DualUpdate& d, double objective,
-                     int x_step_iterations, SplitJacobian* jac,
-                     double* dual_scale) {
+                     BandedLevenbergMarquardt* solver, const DualUpdate& d,
+                     double objective, int x_step_iterations,
+                     SplitJacobian* jac, double* dual_scale) {
   const AdmmOptions& options = at.options;
   AdmmIteration rec{at.iteration, d.lagrangian, objective,        d.primal,
                     d.slack_dual, at.rho,       x_step_iterations};
@@ -581,7 +587,11 @@ AdmmIteration Record(const IterationContext& at, TebProblem* problem,
   if (d.primal > rec.primal_tolerance && !penalty_reads) return rec;
   std::vector<double> g;
   double f = 0;
-  problem->EvaluateSplit(&g, &f, jac);
+  if (solver != nullptr) {
+    problem->EvaluateSplitKeeping(solver, &g, &f, jac);
+  } else {
+    problem->EvaluateSplit(&g, &f, jac);
+  }
   const DualResiduals dr =
       MeasureDual(problem->split_components(), *jac, d.slack_change, at.rho);
   rec.jt_dual_residual = dr.dual;
@@ -612,6 +622,10 @@ RoundSummary AdmmCoordinator::SolveRound(const Round& round, Result* result) {
   TebProblem* const problem = round.problem;
   RoundSummary out;
   out.termination = RoundTermination::kIterationLimit;
+  // A linearization kept at the end of the last round is stale: the planner
+  // changes the obstacle weights (and may re-predict) between rounds.
+  if (solver_) solver_->DropLinearization();
+  last_objective_ = std::numeric_limits<double>::quiet_NaN();
   // The split form from here on; a problem new to the state (built this
   // round, or in the classic phase) gets the carried state.
   state_.active = true;
@@ -666,7 +680,7 @@ RoundSummary AdmmCoordinator::SolveRound(const Round& round, Result* result) {
       out.termination = RoundTermination::kTimeLimit;
       break;
     }
-    if (!Iterate(round, spent, result, &out, &best)) break;
+    if (!Iterate(round, it, spent, result, &out, &best)) break;
   }
   if (out.termination == RoundTermination::kTimeLimit &&
       best.Restore(iterations_, round.band, problem->split_components())) {
@@ -682,8 +696,9 @@ RoundSummary AdmmCoordinator::SolveRound(const Round& round, Result* result) {
 
 // One ADMM iteration, `spent` seconds into the round: false when the round
 // ends here (`out->termination` says why).
-bool AdmmCoordinator::Iterate(const Round& round, double spent, Result* result,
-                              RoundSummary* out, BestIterate* best) {
+bool AdmmCoordinator::Iterate(const Round& round, int it, double spent,
+                              Result* result, RoundSummary* out,
+                              BestIterate* best) {
   TebProblem* const problem = round.problem;
   if (!solver_) {
     solver_.emplace(problem->MakeBandedSolver());
@@ -692,6 +707,10 @@ bool AdmmCoordinator::Iterate(const Round& round, double spent, Result* result,
     problem->ResetBandedSolver(&*solver_);  // its buffers kept
     solver_for_ = state_.generation();
   }
+  // The dual test's linearization (Record) serves this x-step unless the
+  // penalties changed since (the penalty rule, a warm escalation's jump).
+  if (state_.rho != kept_rho_ || state_.gamma != kept_gamma_)
+    solver_->DropLinearization();
   BandedLmSummary s = solver_->Solve(XStepOptions(
       round.lm, options_, fixed_rho_, radius_, round.time_left, spent));
   out->trials += s.iterations;
@@ -727,10 +746,30 @@ bool AdmmCoordinator::Iterate(const Round& round, double spent, Result* result,
                                          state_.rho, options_.over_relaxation);
   clearance_excess_ = d.clearance_excess;
   ++iterations_;
+  // admm.cold_primal_stop: a cold plan's last round ends once the primal
+  // test passes and the objective has all but stopped moving (not at the
+  // round's first iteration, which has no previous objective of this band).
+  const double moved = std::abs(objective - last_objective_);
+  last_objective_ = objective;
+  const bool primal_stop =
+      cold_ && round.last && options_.cold_primal_stop > 0 &&
+      d.primal <= options_.primal_tolerance +
+                      options_.primal_relative_tolerance * d.primal_scale &&
+      moved <= options_.cold_primal_stop * std::abs(objective);
+  // Whether another x-step follows (unless the dual test passes, a budget
+  // ends the round or a warm escalation begins): only then is the dual
+  // test's linearization kept for it; otherwise it would be work for
+  // nothing (the J^T J of a last linearization).
+  const bool x_step_follows =
+      !primal_stop && MoreIterations(options_, round.last, fixed_rho_, it + 1,
+                                     iterations_, d.primal, d.excess, cold_);
   double dual_scale = 0;
   const AdmmIteration rec =
-      Record({options_, iterations_, state_.rho, fixed_rho_}, problem, d,
-             objective, s.iterations, &jac_, &dual_scale);
+      Record({options_, iterations_, state_.rho, fixed_rho_}, problem,
+             x_step_follows ? &*solver_ : nullptr, d, objective, s.iterations,
+             &jac_, &dual_scale);
+  kept_rho_ = state_.rho;
+  kept_gamma_ = state_.gamma;
   result->admm_history.push_back(rec);
   result->stats.admm_iterations = iterations_;
   // The best iterate is restored only when a budget runs out.
@@ -740,6 +779,7 @@ bool AdmmCoordinator::Iterate(const Round& round, double spent, Result* result,
     out->termination = RoundTermination::kConverged;
     return false;
   }
+  if (primal_stop) return false;  // iteration_limit, as max_iterations end
   const PenaltyInputs pin{iterations_,    d.primal,
                           d.primal_scale, rec.primal_tolerance,
                           last_primal_,   rec.jt_dual_residual,

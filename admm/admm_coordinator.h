@@ -121,7 +121,8 @@ class AdmmCoordinator : public RoundSolver {
     double slack, multiplier;
   };
   void Attach(TebProblem* problem, const Band& band);
-  bool Iterate(const Round& round, double spent, Result* result,
+  // ADMM iteration `it` (0-based) of the round.
+  bool Iterate(const Round& round, int it, double spent, Result* result,
                RoundSummary* out, BestIterate* best);
   void Save(TebProblem* problem, const Band& band);
   bool FromMovingObstacle(const CollisionScene* scene, int k) const;
@@ -138,7 +139,10 @@ class AdmmCoordinator : public RoundSolver {
   int64_t solver_for_ = -1;
   double rho0_ = AdmmOptions().rho;
   double radius_ = 0.0;  // trust region carried from x-step to x-step; 0: none
-  int iterations_ = 0;   // this plan
+  // The penalties of the linearization solver_ may keep from the last
+  // iteration's dual test (Record), valid for the next x-step if unchanged.
+  double kept_rho_ = 0.0, kept_gamma_ = 0.0;
+  int iterations_ = 0;  // this plan
   // A warm plan of a static scene (or one whose moving obstacles stayed clear
   // and unpriced) without warm_rho_growth: rho fixed, multipliers carried
   // unscaled (AdmmOptions::warm_rho_growth).
@@ -155,8 +159,9 @@ class AdmmCoordinator : public RoundSolver {
   std::vector<bool> source_moving_;  // per Problem::obstacles: it moves
   bool any_moving_ = false;          // one of them does
   double last_primal_ = 0.0;         // previous iteration's primal residual
-  double last_excess_ = 0.0;       // previous iteration's largest limit excess
-  bool cold_ = true;               // this plan started from a fresh band
+  double last_excess_ = 0.0;     // previous iteration's largest limit excess
+  double last_objective_ = 0.0;  // this round's previous objective (NaN: none)
+  bool cold_ = true;             // this plan started from a fresh band
   double clearance_excess_ = 0.0;  // the last iteration's, max(g, 0) [m]
   std::vector<Saved> saved_;
   std::vector<Vec2> saved_places_;  // static obstacles' reference points

@@ -353,6 +353,8 @@ void BandedLevenbergMarquardt::Setup(int num_unknowns,
   at_x_.assign(total_residuals, 0.0);
   at_new_.assign(total_residuals, 0.0);
   at_x_valid_ = false;
+  kept_ = false;
+  kept_cost_ = 0.0;
   jacobian_storage_.assign(max_jac, 0.0);
   MakeWindows();
   state_.radius = 0.0;
@@ -778,7 +780,7 @@ void BandedLevenbergMarquardt::Accumulate(size_t b, double* const* jac) {
   }
 }
 
-bool BandedLevenbergMarquardt::Linearize(double* cost) {
+bool BandedLevenbergMarquardt::Linearize(double* cost, BlockSink* sink) {
   std::fill(h_.begin(), h_.end(), 0.0);
   std::fill(g_.begin(), g_.end(), 0.0);
   double c = 0.0;
@@ -794,15 +796,23 @@ bool BandedLevenbergMarquardt::Linearize(double* cost) {
     if (!blk.cost->Evaluate(blk.values.data(), residuals_.data(), jac.data()))
       return false;
     for (int i = 0; i < m; ++i) c += residuals_[i] * residuals_[i];
+    if (sink != nullptr)
+      sink->Block(b, residuals_.data(), jacobian_storage_.data());
     Accumulate(b, jac.data());
   }
   *cost = 0.5 * c;
   return std::isfinite(*cost);
 }
 
+bool BandedLevenbergMarquardt::LinearizeAndKeep(BlockSink* sink) {
+  kept_ = Linearize(&kept_cost_, sink);
+  return kept_;
+}
+
 bool BandedLevenbergMarquardt::LinearizeAt(std::vector<double>* band,
                                            std::vector<double>* gradient) {
   double cost = 0.0;
+  kept_ = false;
   const bool ok = Linearize(&cost);
   *band = h_;
   *gradient = g_;
@@ -830,7 +840,12 @@ BandedLmSummary BandedLevenbergMarquardt::Solve(const BandedLmOptions& o) {
   // evaluation of the blocks, as TebProblem::EvaluateSplit does it (the
   // linearization's autodiff values may differ in the last bits).
   at_x_valid_ = false;
-  if (!Linearize(&s.cost)) {
+  // A kept linearization (LinearizeAndKeep) is the one this would compute:
+  // the same blocks evaluated at the same values and state.
+  if (kept_) {
+    kept_ = false;
+    s.cost = kept_cost_;
+  } else if (!Linearize(&s.cost)) {
     sum.termination = BandedLmSummary::Termination::kFailure;
     return sum;
   }

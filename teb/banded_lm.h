@@ -110,8 +110,33 @@ class BandedLevenbergMarquardt {
   bool wide_kernels() const { return wide_; }
   void set_wide_kernels(bool on) { wide_ = on && wide_available_; }
 
+  // Receives each residual block's residuals and Jacobian as a linearization
+  // evaluates them: block b (in the order of the blocks given), its
+  // num_residuals() residuals r and its Jacobian, parameter block after
+  // parameter block (num_residuals() x size rows each, row-major; a held
+  // block's rows are left as they were).
+  class BlockSink {
+   public:
+    virtual void Block(size_t b, const double* r, const double* jacobian) = 0;
+
+   protected:
+    ~BlockSink() = default;
+  };
+  // Linearizes at the current values, passing every block to `sink`, and
+  // keeps the linearization for the next Solve, which then starts from it
+  // instead of evaluating the blocks again (TEB-VS: the dual test's Jacobian
+  // at x and the next x-step's first linearization evaluate the same blocks
+  // at the same state). The caller drops it (DropLinearization) when
+  // anything the blocks read changes before that Solve; Reset and any Solve
+  // drop it too. False (nothing kept) when a block fails to evaluate or the
+  // cost is not finite; the sink has then seen only part of the blocks.
+  bool LinearizeAndKeep(BlockSink* sink);
+  void DropLinearization() { kept_ = false; }
+  bool has_kept_linearization() const { return kept_; }
+
  private:
-  bool Linearize(double* cost);  // fills h_ (band), g_, cost
+  // Fills h_ (band), g_, cost; passes each block to `sink` if not null.
+  bool Linearize(double* cost, BlockSink* sink = nullptr);
   bool EvaluateCost(double* cost);
   void Gather(std::vector<double>* x) const;
   void Scatter(const std::vector<double>& x);
@@ -181,6 +206,10 @@ class BandedLevenbergMarquardt {
   // block after block; swapped when a step is accepted.
   std::vector<double> at_x_, at_new_;
   bool at_x_valid_ = false;
+  // LinearizeAndKeep's linearization (h_, g_ and its cost) is valid for the
+  // next Solve.
+  bool kept_ = false;
+  double kept_cost_ = 0.0;
   bool wide_ = false;              // see wide_kernels()
   bool wide_available_ = false;    // the CPU has AVX
   std::vector<Window> windows_;    // one per block

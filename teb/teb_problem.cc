@@ -106,11 +106,48 @@ void TebProblem::EvaluateSplit(std::vector<double>* g, double* objective,
     const uint64_t is_split = SplitBlock(
         split, b, r.data(), static_cast<int>(r.size()), &next, g, &f);
     if (jacobian != nullptr) {
-      AccumulateJacobian(blk, r, jac, is_split, first, next, jacobian);
+      AccumulateJacobian(blk, r.data(), jac.data(), is_split, first, next,
+                         jacobian);
     }
   }
   if (split_ != nullptr) split_->ToConstraintValues(g, jacobian);
   *objective = f;
+}
+
+void TebProblem::EvaluateSplitKeeping(BandedLevenbergMarquardt* solver,
+                                      std::vector<double>* g, double* objective,
+                                      SplitJacobian* jacobian) {
+  // EvaluateSplit's loop body, on the blocks as the linearization evaluates
+  // them (with their Jacobians, as EvaluateSplit with `jacobian` does).
+  struct Sink : BandedLevenbergMarquardt::BlockSink {
+    TebProblem* problem;
+    std::vector<double>* g;
+    SplitJacobian* jacobian;
+    double f = 0.0;
+    size_t next = 0;
+    void Block(size_t b, const double* r, const double* jac) override {
+      const BandResidualBlock& blk = problem->band_blocks_[b];
+      const std::vector<SplitComponent>& split = problem->split_components();
+      const size_t first = next;
+      const uint64_t is_split =
+          SplitBlock(split, static_cast<int>(b), r, blk.cost->num_residuals(),
+                     &next, g, &f);
+      problem->AccumulateJacobian(blk, r, jac, is_split, first, next, jacobian);
+    }
+  } sink;
+  sink.problem = this;
+  sink.g = g;
+  sink.jacobian = jacobian;
+  g->assign(split_components().size(), 0.0);
+  jacobian->objective_gradient.assign(std::max(0, 4 * num_intervals_ - 3), 0.0);
+  jacobian->row_start.assign(1, 0);
+  jacobian->entries.clear();
+  if (!solver->LinearizeAndKeep(&sink)) {
+    EvaluateSplit(g, objective, jacobian);
+    return;
+  }
+  if (split_ != nullptr) split_->ToConstraintValues(g, jacobian);
+  *objective = sink.f;
 }
 
 bool TebProblem::SplitFromResiduals(const std::vector<double>& all,
@@ -135,8 +172,7 @@ bool TebProblem::SplitFromResiduals(const std::vector<double>& all,
 }
 
 void TebProblem::AccumulateJacobian(const BandResidualBlock& blk,
-                                    const std::vector<double>& r,
-                                    const std::vector<double>& jac,
+                                    const double* r, const double* jac,
                                     uint64_t is_split, size_t first, size_t end,
                                     SplitJacobian* out) const {
   const int m = blk.cost->num_residuals();

@@ -140,6 +140,16 @@ class TebProblem {
   const CollisionScene* scene() const { return scene_; }
   void EvaluateSplit(std::vector<double>* g, double* objective,
                      SplitJacobian* jacobian = nullptr);
+  // EvaluateSplit with `jacobian`, the blocks evaluated by `solver`'s
+  // linearization (a solver of this problem, MakeBandedSolver or
+  // ResetBandedSolver), which keeps it for its next Solve
+  // (BandedLevenbergMarquardt::LinearizeAndKeep): the same g, F and Jacobian
+  // bit for bit, and the next x-step's first linearization is not evaluated
+  // again. When the solver cannot linearize (a block fails, a cost that is
+  // not finite) it keeps nothing and this is EvaluateSplit.
+  void EvaluateSplitKeeping(BandedLevenbergMarquardt* solver,
+                            std::vector<double>* g, double* objective,
+                            SplitJacobian* jacobian);
   // The same g and F from residuals already evaluated at the current state,
   // block after block in the order of the residual blocks (what
   // BandedLevenbergMarquardt::residuals_at_x() holds after a Solve). False,
@@ -180,10 +190,11 @@ class TebProblem {
                              std::vector<double>* g, double* f);
   // Adds block `blk`'s share to `out`: J^T r of its unsplit components to the
   // objective gradient, the rows of split components first .. end - 1.
-  void AccumulateJacobian(const BandResidualBlock& blk,
-                          const std::vector<double>& r,
-                          const std::vector<double>& jac, uint64_t is_split,
-                          size_t first, size_t end, SplitJacobian* out) const;
+  // `jac` holds the block's Jacobian parameter block after parameter block
+  // (m x size rows each, held blocks' rows unread).
+  void AccumulateJacobian(const BandResidualBlock& blk, const double* r,
+                          const double* jac, uint64_t is_split, size_t first,
+                          size_t end, SplitJacobian* out) const;
 
   std::unique_ptr<DtLowerBoundManifold> dt_manifold_;  // outlives problem_
   // Moving obstacles' predictions the obstacle terms read (stable addresses).

@@ -1160,6 +1160,50 @@ TEST(MeasureDual, HandComputedValues) {
   EXPECT_DOUBLE_EQ(d.stationarity, 3.4);
 }
 
+// admm.cold_primal_stop: a cold plan's last round ends at the first
+// iteration whose primal test passes with the objective (nearly) still. On
+// examples/straight.json that is iteration 12 (20 without: the primal test
+// passes from iteration 12 on, the dual test never), with every split family
+// within 1e-4 and the band's duration within 1e-3 of the 20-iteration one. A
+// warm plan is not cold: with the option it runs as without.
+TEST(TebVs, ColdPrimalStopEndsAtThePrimalTest) {
+  Result cold[2];
+  std::vector<AdmmIteration> warm[2];
+  for (int on : {0, 1}) {
+    Problem p = Load("examples/straight.json");
+    p.method = Method::kTebVs;
+    p.config.admm.cold_primal_stop = on ? 1e-3 : 0.0;
+    Planner planner = MakePlanner();
+    cold[on] = planner.Plan(p).value();
+    ExpectSplitFamiliesWithin(cold[on].violations, 1e-4);
+    EXPECT_EQ(cold[on].status, PlanStatus::kIterationLimit);
+    ASSERT_FALSE(cold[on].admm_history.empty());
+    const AdmmIteration& last = cold[on].admm_history.back();
+    EXPECT_LE(last.primal_residual, last.primal_tolerance);
+    // The same warm plan from the same band (the cold plan without it).
+    Planner again = MakePlanner();
+    p.config.admm.cold_primal_stop = 0.0;
+    (void)again.Plan(p).value();
+    p.config.admm.cold_primal_stop = on ? 1e-3 : 0.0;
+    warm[on] = again.Plan(p).value().admm_history;
+  }
+  EXPECT_EQ(cold[0].admm_history.size(), 20u);  // max_iterations
+  EXPECT_EQ(cold[1].admm_history.size(), 12u);
+  // Up to the stop both are the same iterations.
+  for (size_t i = 0; i < cold[1].admm_history.size(); ++i) {
+    EXPECT_EQ(cold[0].admm_history[i].primal_residual,
+              cold[1].admm_history[i].primal_residual);
+  }
+  EXPECT_NEAR(cold[1].duration, cold[0].duration, 1e-3 * cold[0].duration);
+  EXPECT_NE(cold[1].duration, cold[0].duration);
+  ASSERT_EQ(warm[0].size(), warm[1].size());
+  ASSERT_FALSE(warm[0].empty());
+  for (size_t i = 0; i < warm[0].size(); ++i) {
+    EXPECT_EQ(warm[0][i].primal_residual, warm[1][i].primal_residual);
+    EXPECT_EQ(warm[0][i].objective, warm[1][i].objective);
+  }
+}
+
 // A split problem on the band TEB-VS plans for `file`, with its obstacle
 // terms when `with_obstacles`.
 struct SplitProblemOf {
@@ -1307,6 +1351,83 @@ TEST(EvaluateSplit, ResidualsOfTheXStepGiveTheSameG) {
     EXPECT_EQ(solver.residuals_at_x(), nullptr);
   }
   EXPECT_TRUE(last_rejected);
+}
+
+// EvaluateSplitKeeping (the dual test's Jacobian from the solver's
+// linearization, kept for the next x-step) gives EvaluateSplit's g, F and
+// Jacobian bit for bit, and the x-step that starts from the kept
+// linearization takes the same step as one that linearizes itself: on
+// obstacles.json with its obstacle terms and on car_like_turn, after x-steps
+// of 1 and 3 iterations.
+TEST(EvaluateSplit, KeptLinearizationGivesTheSameJacobianAndXStep) {
+  for (const char* file :
+       {"examples/obstacles.json", "examples/car_like_turn.json"}) {
+    SCOPED_TRACE(file);
+    SplitProblemOf s(file, /*with_obstacles=*/true);
+    ASSERT_TRUE(s.planned);
+    TebProblem& problem = *s.problem;
+    ASSERT_FALSE(problem.split_components().empty());
+    int k = 0;
+    for (const SplitComponent& c : problem.split_components()) {
+      *c.slack = c.equality ? 0.0 : 0.01 * (k % 5);
+      *c.multiplier = 0.3 * (k % 3);
+      ++k;
+    }
+    BandedLevenbergMarquardt kept = problem.MakeBandedSolver();
+    BandedLevenbergMarquardt fresh = problem.MakeBandedSolver();
+    EXPECT_FALSE(kept.has_kept_linearization());
+    for (int iterations : {1, 3, 1}) {
+      std::vector<double> g, g_kept;
+      double f = 0, f_kept = -1;
+      SplitJacobian jac, jac_kept;
+      problem.EvaluateSplit(&g, &f, &jac);
+      problem.EvaluateSplitKeeping(&kept, &g_kept, &f_kept, &jac_kept);
+      ASSERT_TRUE(kept.has_kept_linearization());
+      ASSERT_EQ(g.size(), g_kept.size());
+      for (size_t i = 0; i < g.size(); ++i) EXPECT_EQ(g[i], g_kept[i]) << i;
+      EXPECT_EQ(f, f_kept);
+      EXPECT_GT(f, 0.0);
+      EXPECT_EQ(jac.objective_gradient, jac_kept.objective_gradient);
+      EXPECT_EQ(jac.row_start, jac_kept.row_start);
+      EXPECT_EQ(jac.entries, jac_kept.entries);
+      ASSERT_FALSE(jac.entries.empty());
+      // The same x-step from the kept linearization and from a solver that
+      // linearizes, from the same band.
+      const std::vector<Pose2> poses = s.band.poses();
+      const std::vector<double> dts = s.band.dts();
+      BandedLmOptions o;
+      o.max_iterations = iterations;
+      const BandedLmSummary a = kept.Solve(o);
+      EXPECT_FALSE(kept.has_kept_linearization());  // used up
+      const std::vector<Pose2> poses_kept = s.band.poses();
+      const std::vector<double> dts_kept = s.band.dts();
+      std::copy(poses.begin(), poses.end(), s.band.poses().begin());
+      std::copy(dts.begin(), dts.end(), s.band.dts().begin());
+      const BandedLmSummary b = fresh.Solve(o);
+      EXPECT_GT(a.successful_steps, 0);
+      EXPECT_EQ(a.initial_cost, b.initial_cost);
+      EXPECT_EQ(a.final_cost, b.final_cost);
+      EXPECT_EQ(a.iterations, b.iterations);
+      EXPECT_EQ(a.final_trust_region_radius, b.final_trust_region_radius);
+      EXPECT_EQ(dts_kept, s.band.dts());
+      for (size_t i = 0; i < poses.size(); ++i) {
+        EXPECT_EQ(poses_kept[i].x(), s.band.poses()[i].x()) << i;
+        EXPECT_EQ(poses_kept[i].y(), s.band.poses()[i].y()) << i;
+        EXPECT_EQ(poses_kept[i].theta(), s.band.poses()[i].theta()) << i;
+      }
+    }
+    // Dropped, and gone after a reset.
+    std::vector<double> g;
+    double f = 0;
+    SplitJacobian jac;
+    problem.EvaluateSplitKeeping(&kept, &g, &f, &jac);
+    ASSERT_TRUE(kept.has_kept_linearization());
+    kept.DropLinearization();
+    EXPECT_FALSE(kept.has_kept_linearization());
+    problem.EvaluateSplitKeeping(&kept, &g, &f, &jac);
+    problem.ResetBandedSolver(&kept);
+    EXPECT_FALSE(kept.has_kept_linearization());
+  }
 }
 
 // The best iterate: least excess beyond the tolerance, then least objective;

@@ -587,6 +587,11 @@ AdmmIteration Record(const IterationContext& at, TebProblem* problem,
   if (d.primal > rec.primal_tolerance && !penalty_reads) return rec;
   std::vector<double> g;
   double f = 0;
+  // MeasureDual's sums gathered during the evaluation (the rows unstored).
+  jac->fold = true;
+  jac->fold_dv.resize(d.slack_change.size());
+  for (size_t k = 0; k < d.slack_change.size(); ++k)
+    jac->fold_dv[k] = at.rho * d.slack_change[k];
   if (solver != nullptr) {
     problem->EvaluateSplitKeeping(solver, &g, &f, jac);
   } else {
@@ -794,24 +799,34 @@ DualResiduals MeasureDual(const std::vector<SplitComponent>& comps,
                           const SplitJacobian& jac,
                           const std::vector<double>& slack_change, double rho) {
   const size_t n = jac.objective_gradient.size();
-  std::vector<double> jt_dv(n, 0.0), jt_eta(n, 0.0), jt_zeta(n, 0.0);
-  for (size_t k = 0; k < comps.size(); ++k) {
-    std::vector<double>& to = comps[k].equality ? jt_zeta : jt_eta;
-    const double m = *comps[k].multiplier, dv = rho * slack_change[k];
-    for (int e = jac.row_start[k]; e < jac.row_start[k + 1]; ++e) {
-      const auto& [u, value] = jac.entries[e];
-      to[u] += m * value;
-      jt_dv[u] += dv * value;
+  // Folded, the evaluation has summed the rows already
+  // (SplitJacobian::fold), in this loop's order.
+  std::vector<double> jt_dv, jt_eta, jt_zeta;
+  if (!jac.fold) {
+    jt_dv.assign(n, 0.0);
+    jt_eta.assign(n, 0.0);
+    jt_zeta.assign(n, 0.0);
+    for (size_t k = 0; k < comps.size(); ++k) {
+      std::vector<double>& to = comps[k].equality ? jt_zeta : jt_eta;
+      const double m = *comps[k].multiplier, dv = rho * slack_change[k];
+      for (int e = jac.row_start[k]; e < jac.row_start[k + 1]; ++e) {
+        const auto& [u, value] = jac.entries[e];
+        to[u] += m * value;
+        jt_dv[u] += dv * value;
+      }
     }
   }
+  const std::vector<double>& dv = jac.fold ? jac.jt_dv : jt_dv;
+  const std::vector<double>& eta = jac.fold ? jac.jt_eta : jt_eta;
+  const std::vector<double>& zeta = jac.fold ? jac.jt_zeta : jt_zeta;
   DualResiduals out;
   for (size_t u = 0; u < n; ++u) {
     const double f = jac.objective_gradient[u];
-    out.dual = std::max(out.dual, std::abs(jt_dv[u]));
-    out.dual_scale = std::max({out.dual_scale, std::abs(f), std::abs(jt_eta[u]),
-                               std::abs(jt_zeta[u])});
+    out.dual = std::max(out.dual, std::abs(dv[u]));
+    out.dual_scale = std::max(
+        {out.dual_scale, std::abs(f), std::abs(eta[u]), std::abs(zeta[u])});
     out.stationarity =
-        std::max(out.stationarity, std::abs(f + jt_eta[u] + jt_zeta[u]));
+        std::max(out.stationarity, std::abs(f + eta[u] + zeta[u]));
   }
   return out;
 }

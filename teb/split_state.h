@@ -53,6 +53,16 @@ struct SplitJacobian {
   std::vector<double> objective_gradient;
   std::vector<int> row_start;
   std::vector<std::pair<int, double>> entries;
+  // Folded (TEB-VS's dual test, admm/): with `fold` set by the caller, with
+  // fold_dv holding one weight per split component, the rows are not stored
+  // (row_start and entries stay empty). Each entry of row k, scaled as
+  // SplitState::ToConstraintValues scales it, is instead added, in the order
+  // `entries` would hold it, times component k's multiplier to jt_eta
+  // (inequalities) or jt_zeta (equalities) and times fold_dv[k] to jt_dv
+  // (each num_unknowns long): MeasureDual's sums, without the list.
+  bool fold = false;
+  std::vector<double> fold_dv;
+  std::vector<double> jt_eta, jt_zeta, jt_dv;
 };
 
 class SplitState {
@@ -88,6 +98,7 @@ class SplitState {
                     const int* family, int anchor_pose, int obstacle,
                     int block);
   const std::vector<SplitComponent>& components() const { return components_; }
+  bool joint_slack() const { return joint_slack_; }
   // Incremented by BeginProblem: tells the coordinator a problem is new.
   int64_t generation() const { return generation_; }
 

@@ -90,12 +90,7 @@ void TebProblem::EvaluateSplit(std::vector<double>* g, double* objective,
   const std::vector<SplitComponent>& split = split_components();
   g->assign(split.size(), 0.0);
   std::vector<double> r, jac;
-  if (jacobian != nullptr) {
-    jacobian->objective_gradient.assign(std::max(0, 4 * num_intervals_ - 3),
-                                        0.0);
-    jacobian->row_start.assign(1, 0);
-    jacobian->entries.clear();
-  }
+  if (jacobian != nullptr) StartJacobian(jacobian);
   double f = 0.0;
   size_t next = 0;  // split_ is ordered by block
   for (int b = 0; b < static_cast<int>(band_blocks_.size()); ++b) {
@@ -110,8 +105,24 @@ void TebProblem::EvaluateSplit(std::vector<double>* g, double* objective,
                          jacobian);
     }
   }
-  if (split_ != nullptr) split_->ToConstraintValues(g, jacobian);
+  if (split_ != nullptr)
+    split_->ToConstraintValues(
+        g, jacobian != nullptr && !jacobian->fold ? jacobian : nullptr);
   *objective = f;
+}
+
+void TebProblem::StartJacobian(SplitJacobian* jacobian) const {
+  const size_t n = std::max(0, 4 * num_intervals_ - 3);
+  jacobian->objective_gradient.assign(n, 0.0);
+  jacobian->entries.clear();
+  if (jacobian->fold) {
+    jacobian->row_start.clear();
+    jacobian->jt_eta.assign(n, 0.0);
+    jacobian->jt_zeta.assign(n, 0.0);
+    jacobian->jt_dv.assign(n, 0.0);
+  } else {
+    jacobian->row_start.assign(1, 0);
+  }
 }
 
 void TebProblem::EvaluateSplitKeeping(BandedLevenbergMarquardt* solver,
@@ -139,14 +150,13 @@ void TebProblem::EvaluateSplitKeeping(BandedLevenbergMarquardt* solver,
   sink.g = g;
   sink.jacobian = jacobian;
   g->assign(split_components().size(), 0.0);
-  jacobian->objective_gradient.assign(std::max(0, 4 * num_intervals_ - 3), 0.0);
-  jacobian->row_start.assign(1, 0);
-  jacobian->entries.clear();
+  StartJacobian(jacobian);
   if (!solver->LinearizeAndKeep(&sink)) {
     EvaluateSplit(g, objective, jacobian);
     return;
   }
-  if (split_ != nullptr) split_->ToConstraintValues(g, jacobian);
+  if (split_ != nullptr)
+    split_->ToConstraintValues(g, jacobian->fold ? nullptr : jacobian);
   *objective = sink.f;
 }
 
@@ -187,6 +197,35 @@ void TebProblem::AccumulateJacobian(const BandResidualBlock& blk,
     }
   }
   const std::vector<SplitComponent>& split = split_components();
+  if (out->fold) {
+    // Row c scaled as ToConstraintValues scales it (unscaled without a
+    // split state, which then scales nothing), summed as MeasureDual sums
+    // the stored rows: component by component, entry by entry.
+    const double sqrt_rho = split_ != nullptr ? std::sqrt(split_->rho) : 1.0;
+    const double sqrt_gamma =
+        split_ != nullptr ? std::sqrt(split_->gamma) : 1.0;
+    const bool joint = split_ != nullptr && split_->joint_slack();
+    for (size_t c = first; c < end; ++c) {
+      const SplitComponent& sc = split[c];
+      const int i = sc.component;
+      const double root = sc.equality ? sqrt_gamma : sqrt_rho;
+      const bool zero_row = !sc.equality && joint && r[i] <= 0.0;
+      std::vector<double>& to = sc.equality ? out->jt_zeta : out->jt_eta;
+      const double mu = *sc.multiplier, dv = out->fold_dv[c];
+      for (int k = 0, at = 0; k < blk.num_blocks; at += m * blk.size[k], ++k) {
+        if (blk.offset[k] < 0) continue;
+        for (int j = 0; j < blk.size[k]; ++j) {
+          const double d = jac[at + i * blk.size[k] + j];
+          const double value =
+              split_ == nullptr ? d : (zero_row ? 0.0 : d / root);
+          const int u = blk.offset[k] + j;
+          to[u] += mu * value;
+          out->jt_dv[u] += dv * value;
+        }
+      }
+    }
+    return;
+  }
   for (size_t c = first; c < end; ++c) {
     const int i = split[c].component;
     for (int k = 0, at = 0; k < blk.num_blocks; at += m * blk.size[k], ++k) {

@@ -190,6 +190,8 @@ class TebProblem {
                              std::vector<double>* g, double* f);
   // Adds block `blk`'s share to `out`: J^T r of its unsplit components to the
   // objective gradient, the rows of split components first .. end - 1.
+  // Sizes and clears `jacobian` for an evaluation (its fold mode kept).
+  void StartJacobian(SplitJacobian* jacobian) const;
   // `jac` holds the block's Jacobian parameter block after parameter block
   // (m x size rows each, held blocks' rows unread).
   void AccumulateJacobian(const BandResidualBlock& blk, const double* r,

@@ -1355,8 +1355,9 @@ TEST(EvaluateSplit, ResidualsOfTheXStepGiveTheSameG) {
 
 // EvaluateSplitKeeping (the dual test's Jacobian from the solver's
 // linearization, kept for the next x-step) gives EvaluateSplit's g, F and
-// Jacobian bit for bit, and the x-step that starts from the kept
-// linearization takes the same step as one that linearizes itself: on
+// Jacobian bit for bit, so does the folded Jacobian (the dual test's sums
+// without the rows) MeasureDual's residuals, and the x-step that starts from
+// the kept linearization takes the same step as one that linearizes itself: on
 // obstacles.json with its obstacle terms and on car_like_turn, after x-steps
 // of 1 and 3 iterations.
 TEST(EvaluateSplit, KeptLinearizationGivesTheSameJacobianAndXStep) {
@@ -1391,6 +1392,39 @@ TEST(EvaluateSplit, KeptLinearizationGivesTheSameJacobianAndXStep) {
       EXPECT_EQ(jac.row_start, jac_kept.row_start);
       EXPECT_EQ(jac.entries, jac_kept.entries);
       ASSERT_FALSE(jac.entries.empty());
+      // Folded (the rows summed during the evaluation, SplitJacobian::fold),
+      // plain and kept: MeasureDual's residuals bit for bit.
+      std::vector<double> change(g.size());
+      for (size_t i = 0; i < change.size(); ++i)
+        change[i] = 1e-3 * static_cast<double>(i % 7) - 2e-3;
+      const double rho = s.split.rho;
+      const DualResiduals rows =
+          MeasureDual(problem.split_components(), jac, change, rho);
+      EXPECT_GT(rows.dual, 0.0);
+      EXPECT_GT(rows.stationarity, 0.0);
+      for (int keep : {0, 1}) {
+        SplitJacobian folded;
+        folded.fold = true;
+        folded.fold_dv.resize(change.size());
+        for (size_t i = 0; i < change.size(); ++i)
+          folded.fold_dv[i] = rho * change[i];
+        std::vector<double> g_fold;
+        double f_fold = -1;
+        BandedLevenbergMarquardt other = problem.MakeBandedSolver();
+        if (keep) {
+          problem.EvaluateSplitKeeping(&other, &g_fold, &f_fold, &folded);
+        } else {
+          problem.EvaluateSplit(&g_fold, &f_fold, &folded);
+        }
+        EXPECT_TRUE(folded.entries.empty());
+        EXPECT_EQ(g_fold, g);
+        EXPECT_EQ(folded.objective_gradient, jac.objective_gradient);
+        const DualResiduals sums =
+            MeasureDual(problem.split_components(), folded, change, rho);
+        EXPECT_EQ(sums.dual, rows.dual) << keep;
+        EXPECT_EQ(sums.dual_scale, rows.dual_scale) << keep;
+        EXPECT_EQ(sums.stationarity, rows.stationarity) << keep;
+      }
       // The same x-step from the kept linearization and from a solver that
       // linearizes, from the same band.
       const std::vector<Pose2> poses = s.band.poses();

@@ -343,15 +343,17 @@ inline constexpr double kParameterMagnitudeLimit = 1e9;
   X(admm, admm, bool, extra_iterations_on_excess, false, 0, 1, false,          \
     "A cold plan's extra iterations run while a split limit is exceeded by "   \
     "more than primal_tolerance (off: while the primal residual is above it)") \
-  /* A cold plan's last round ends at the first iteration (at least the */  \
-  /* round's second) whose primal test passes and whose objective moved by */ \
-  /* less than this relative amount: the dual test never passes */           \
-  /* (docs/design.md, "Why the status stays iteration_limit"), and the */    \
-  /* rest of max_iterations polishes a feasible band (docs/design.md, */      \
-  /* "Cold plans that stop at the primal test"). */                          \
+  /* A cold plan's last round ends at the first iteration (at least the */     \
+  /* round's second) whose primal test passes and whose objective moved by */  \
+  /* less than this relative amount: the dual test never passes */             \
+  /* (docs/design.md, "Why the status stays iteration_limit"), and the */      \
+  /* rest of max_iterations polishes a feasible band. Measured: single */      \
+  /* plans 1.48x classic TEB's instructions instead of 1.68x, but BARN's */    \
+  /* min clearance 0.031 -> 0.008 m, failed plans 3 -> 5 (docs/design.md, */   \
+  /* "Where a cold plan's extra work goes"). */                                \
   X(admm, admm, double, cold_primal_stop, 0.0, 0.0, 1.0, false,                \
-    "A cold plan's last round stops once the primal test passes and the "     \
-    "objective changed by less than this (relative) in that iteration; 0: "   \
+    "A cold plan's last round stops once the primal test passes and the "      \
+    "objective changed by less than this (relative) in that iteration; 0: "    \
     "never")                                                                   \
   X(admm, admm, double, primal_tolerance, 1e-4, 0.0, kParameterMagnitudeLimit, \
     true, "ADMM primal residual tolerance")                                    \

@@ -701,11 +701,8 @@ RoundSummary AdmmCoordinator::SolveRound(const Round& round, Result* result) {
   return out;
 }
 
-// One ADMM iteration, `spent` seconds into the round: false when the round
-// ends here (`out->termination` says why).
-bool AdmmCoordinator::Iterate(const Round& round, int it, double spent,
-                              Result* result, RoundSummary* out,
-                              BestIterate* best) {
+bool AdmmCoordinator::XStep(const Round& round, double spent, Result* result,
+                            RoundSummary* out, int* lm_iterations) {
   TebProblem* const problem = round.problem;
   if (!solver_) {
     solver_.emplace(problem->MakeBandedSolver());
@@ -726,11 +723,17 @@ bool AdmmCoordinator::Iterate(const Round& round, int it, double spent,
               &result->solver_history);
   radius_ = std::max(s.final_trust_region_radius,
                      round.lm.initial_trust_region_radius);
+  *lm_iterations = s.iterations;
   if (s.termination == BandedLmSummary::Termination::kFailure) {
     out->termination = RoundTermination::kFailed;
     out->message = "the band could not be evaluated";
     return false;
   }
+  return true;
+}
+
+double AdmmCoordinator::SplitAtX(const Round& round) {
+  TebProblem* const problem = round.problem;
   // Moving obstacles follow the band's stamps from iteration to iteration,
   // so that the split clearance holds where the obstacle is when the robot
   // gets there (the round's prediction goes stale as the band re-times): g
@@ -739,7 +742,6 @@ bool AdmmCoordinator::Iterate(const Round& round, int it, double spent,
   if (options_.repredict_moving_obstacles) {
     problem->Repredict(round.band->TimeStamps());
   }
-  const auto& comps = problem->split_components();
   double objective = 0;
   // g at the new x: from the residuals the x-step left, unless the moving
   // obstacles were just predicted anew (the same values: the blocks are not
@@ -749,6 +751,19 @@ bool AdmmCoordinator::Iterate(const Round& round, int it, double spent,
       !problem->SplitFromResiduals(*at_x, &g_, &objective)) {
     problem->EvaluateSplit(&g_, &objective);
   }
+  return objective;
+}
+
+// One ADMM iteration, `spent` seconds into the round: false when the round
+// ends here (`out->termination` says why).
+bool AdmmCoordinator::Iterate(const Round& round, int it, double spent,
+                              Result* result, RoundSummary* out,
+                              BestIterate* best) {
+  TebProblem* const problem = round.problem;
+  int lm_iterations = 0;
+  if (!XStep(round, spent, result, out, &lm_iterations)) return false;
+  const double objective = SplitAtX(round);
+  const auto& comps = problem->split_components();
   const DualUpdate d = UpdateMultipliers(comps, g_, objective, state_.gamma,
                                          state_.rho, options_.over_relaxation);
   clearance_excess_ = d.clearance_excess;
@@ -773,7 +788,7 @@ bool AdmmCoordinator::Iterate(const Round& round, int it, double spent,
   double dual_scale = 0;
   const AdmmIteration rec =
       Record({options_, iterations_, state_.rho, fixed_rho_}, problem,
-             x_step_follows ? &*solver_ : nullptr, d, objective, s.iterations,
+             x_step_follows ? &*solver_ : nullptr, d, objective, lm_iterations,
              &jac_, &dual_scale);
   kept_rho_ = state_.rho;
   kept_gamma_ = state_.gamma;

@@ -124,6 +124,12 @@ class AdmmCoordinator : public RoundSolver {
   // ADMM iteration `it` (0-based) of the round.
   bool Iterate(const Round& round, int it, double spent, Result* result,
                RoundSummary* out, BestIterate* best);
+  // Iterate's x-step: false when the band could not be evaluated.
+  bool XStep(const Round& round, double spent, Result* result,
+             RoundSummary* out, int* lm_iterations);
+  // Iterate's g(x) of the split components into g_, after the x-step;
+  // returns the objective.
+  double SplitAtX(const Round& round);
   void Save(TebProblem* problem, const Band& band);
   bool FromMovingObstacle(const CollisionScene* scene, int k) const;
 

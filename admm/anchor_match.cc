@@ -150,13 +150,9 @@ double EdgeOffset(int64_t lo, int64_t hi, double v) {
 
 }  // namespace
 
-bool AnchorMatcher::Gather(uint64_t group, const ColumnKey& key,
-                           const char* term, const Pose2& a, int64_t cy,
-                           double heading_scale, bool prune, double* least) {
-  num_candidates_ = 0;
-  *least = std::numeric_limits<double>::infinity();
-  double cut = *least;
-  const double radius2 = kRadius * kRadius * (1.0 + 1e-9);
+int AnchorMatcher::Segments(uint64_t group, const ColumnKey& key,
+                            const Pose2& a, int64_t cy, bool prune,
+                            Segment* segments) {
   const int64_t y_low = Offset(cy, -1), y_high = Offset(cy, 1);
   const int* columns = ColumnsAround(group, key);
   // The entries to visit as (first, stop): each column's from cell y y_low
@@ -167,13 +163,7 @@ bool AnchorMatcher::Gather(uint64_t group, const ColumnKey& key,
   // When pruning, each segment but the anchor's own cell also has a lower
   // bound of its entries' planar distances: a segment whose bound is above
   // the cut holds no candidate (each of its entries would be pruned as
-  // `planar > cut` below), so it is left out whole.
-  struct Segment {
-    const Entry *first, *stop;
-    int64_t cx;
-    double bound;  // <= every entry's planar (0: none known)
-  };
-  Segment segments[5];
+  // `planar > cut` in Gather), so it is left out whole.
   int num_segments = 0;
   const bool own_first = prune && y_low < cy && cy < y_high;
   // Bounds only where no entry left out could have turned up a NaN planar
@@ -211,6 +201,19 @@ bool AnchorMatcher::Gather(uint64_t group, const ColumnKey& key,
   } else {
     for (int i = 0; i < 3; ++i) add(i, false);
   }
+  return num_segments;
+}
+
+bool AnchorMatcher::Gather(uint64_t group, const ColumnKey& key,
+                           const char* term, const Pose2& a, int64_t cy,
+                           double heading_scale, bool prune, double* least) {
+  num_candidates_ = 0;
+  *least = std::numeric_limits<double>::infinity();
+  double cut = *least;
+  const double radius2 = kRadius * kRadius * (1.0 + 1e-9);
+  const int64_t y_high = Offset(cy, 1);
+  Segment segments[5];
+  const int num_segments = Segments(group, key, a, cy, prune, segments);
   for (int g = 0; g < num_segments; ++g) {
     if (segments[g].bound > cut && segments[g].bound > 1e-200) continue;
     const int64_t x = segments[g].cx;

@@ -134,6 +134,17 @@ class AnchorMatcher {
   bool Gather(uint64_t group, const ColumnKey& key, const char* term,
               const Pose2& a, int64_t cy, double heading_scale, bool prune,
               double* least);
+  // A run of entries Gather visits, with a lower bound of their planar
+  // distances (0: none known).
+  struct Segment {
+    const Entry *first, *stop;
+    int64_t cx;
+    double bound;  // <= every entry's planar
+  };
+  // Gather's runs, in its visiting order, into `out` (at most 5); returns how
+  // many.
+  int Segments(uint64_t group, const ColumnKey& key, const Pose2& a, int64_t cy,
+               bool prune, Segment* out);
   // std::hash of a term's text, remembered for the last pointer.
   size_t TermHashOf(const char* term) {
     if (term != last_term_) {

@@ -8,10 +8,16 @@
 //   p(s) = (a_xy + s (b_xy - a_xy), th_a + s wrap(th_b - th_a)),
 //   g = min_obstacle_dist - d(p(s)) <= 0
 // with d the exact signed distance of the footprint at p(s) (core/geometry.h).
-// The "clearance" family: TEB-VS splits it with the pose terms. s moves with
-// the poses (autodiff through it; for a point robot or a circle footprint d is
-// smallest at s, so its derivative there is zero and the gradient is that of
-// d at fixed s). No inflation component: the pose terms carry the buffer.
+// The "clearance" family: TEB-VS splits it with the pose terms. s is taken as
+// a constant of the derivatives: for a point robot or a circle footprint d is
+// smallest at an interior s, so d's derivative in s is zero there and the
+// gradient is the same; differentiated through, s's slope grows as 1 / |b -
+// a|^2 and, with the heading interpolated, so did the Jacobian of a polygon
+// footprint on a short turning segment. Exact for a point or circle robot; for
+// another footprint s is where the robot's origin passes nearest, one sample
+// of the segment, which can miss where the footprint passes nearest. No
+// inflation component (the pose terms carry the buffer) and no
+// obstacle_cost_exponent (a linear penalty).
 #ifndef TEBVS_COSTS_SEGMENT_OBSTACLE_H_
 #define TEBVS_COSTS_SEGMENT_OBSTACLE_H_
 
@@ -32,22 +38,22 @@ struct SegmentObstacleConstraint {
   double min_obstacle_dist;     // [m]
 
   // The position of the segment a -> b nearest the obstacle's vertex, as a
-  // fraction of the segment in [0, 1] (0.5 for a segment of no length).
+  // fraction of the segment in [0, 1] (0.5 for a segment of no length), from
+  // the poses' values only: a constant for the derivatives.
   template <typename T>
-  T Fraction(const T* a, const T* b) const {
-    const T ex = b[0] - a[0], ey = b[1] - a[1];
-    const T len2 = ex * ex + ey * ey;
-    if (!(len2 > T(1e-18))) return T(0.5);
+  double Fraction(const T* a, const T* b) const {
+    const double ax = ScalarPart(a[0]), ay = ScalarPart(a[1]);
+    const double ex = ScalarPart(b[0]) - ax, ey = ScalarPart(b[1]) - ay;
+    const double len2 = ex * ex + ey * ey;
+    if (!(len2 > 1e-18)) return 0.5;
     const Vec2& c = obstacle->vertices[0];
-    T s = ((T(c.x) - a[0]) * ex + (T(c.y) - a[1]) * ey) / len2;
-    if (s < T(0)) s = T(0);
-    if (s > T(1)) s = T(1);
-    return s;
+    const double s = ((c.x - ax) * ex + (c.y - ay) * ey) / len2;
+    return s < 0.0 ? 0.0 : (s > 1.0 ? 1.0 : s);
   }
 
   template <typename T>
   bool operator()(const T* a, const T* b, T* g) const {
-    const T s = Fraction(a, b);
+    const double s = Fraction(a, b);
     const T p[3] = {a[0] + s * (b[0] - a[0]), a[1] + s * (b[1] - a[1]),
                     a[2] + s * NormalizeAngle(b[2] - a[2])};
     g[0] = T(min_obstacle_dist) - footprint->SignedDistanceTo(p, *obstacle);

@@ -161,8 +161,7 @@ void TebProblem::EvaluateSplitKeeping(BandedLevenbergMarquardt* solver,
 }
 
 bool TebProblem::SplitFromResiduals(const std::vector<double>& all,
-                                    std::vector<double>* g,
-                                    double* objective) const {
+                                    std::vector<double>* g, double* objective) {
   const std::vector<SplitComponent>& split = split_components();
   // Where SplitBlock finds the components' residuals and the objective's,
   // once per problem: then g and F are the same copies and the same sum in
@@ -367,11 +366,13 @@ TebProblem::TebProblem(Band* band, const Problem& p,
 
   heading_trig_.assign(n + 1, HeadingTrig());
   // About six blocks per interval and two per associated obstacle (the
-  // obstacle term and velocity_obstacle_ratio): reserved, not grown.
+  // obstacle term and velocity_obstacle_ratio), two more with
+  // segment_clearance (the segments on either side): reserved, not grown.
   size_t expected = 6 * static_cast<size_t>(n) + 8 + p.via_points.size();
+  const size_t per_obstacle = p.config.obstacles.segment_clearance ? 4 : 2;
   if (obstacles != nullptr && obstacles->association != nullptr) {
     for (const std::vector<int>& a : *obstacles->association)
-      expected += 2 * a.size();
+      expected += per_obstacle * a.size();
   }
   costs_.reserve(expected);
   terms_.reserve(expected);

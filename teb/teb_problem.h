@@ -155,7 +155,7 @@ class TebProblem {
   // BandedLevenbergMarquardt::residuals_at_x() holds after a Solve). False,
   // and nothing written, when their count is not the blocks'.
   bool SplitFromResiduals(const std::vector<double>& residuals,
-                          std::vector<double>* g, double* objective) const;
+                          std::vector<double>* g, double* objective);
 
   // The same residual blocks for BandedLevenbergMarquardt, unknowns ordered
   // along the band: dt_k at 4k, pose i (1 <= i < n) at 4i - 3 .. 4i - 1; start
@@ -230,9 +230,9 @@ class TebProblem {
   // on this problem's components (split_->generation()): the residual count,
   // each split component's index in it (those its blocks' residuals give g
   // to), the other residuals' indices in order (the objective's terms).
-  mutable int64_t split_layout_for_ = -1;
-  mutable size_t split_layout_total_ = 0;
-  mutable std::vector<size_t> split_at_, objective_at_;
+  int64_t split_layout_for_ = -1;
+  size_t split_layout_total_ = 0;
+  std::vector<size_t> split_at_, objective_at_;
 };
 
 }  // namespace tebvs

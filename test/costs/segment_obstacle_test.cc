@@ -108,12 +108,14 @@ TEST(SegmentObstaclePenalty, ZeroWhenSatisfied) {
   EXPECT_EQ(Evaluate(*cost, {{0, 0, 0}, {0, 0, 0}})[0], 0.0);  // no length
 }
 
+// For a point or circle robot the distance is smallest at s, so taking s as a
+// constant gives the derivative of g itself.
 TEST(SegmentObstacleConstraint, JacobianMatchesNumericDifferentiation) {
-  const Footprint robot = Circle(0.15);
-  const Footprint box = Box();
+  const Footprint circle_robot = Circle(0.15);
+  const Footprint point_robot = Footprint::From(FootprintSpec{});
   const ConvexShape point = Point(0.4, 0.3);
   const ConvexShape circle = Point(-0.5, 0.6, 0.1);
-  for (const Footprint* f : {&robot, &box}) {
+  for (const Footprint* f : {&circle_robot, &point_robot}) {
     for (const ConvexShape* o : {&point, &circle}) {
       const SegmentObstacleConstraint c{f, o, 0.2};
       std::unique_ptr<ceres::CostFunction> value(
@@ -122,6 +124,28 @@ TEST(SegmentObstacleConstraint, JacobianMatchesNumericDifferentiation) {
           CreateSegmentObstaclePenalty(c, MakeSpec<1>({50}, {0.0})));
       testing::ExpectJacobiansMatchNumericOnRandomSegments(
           {value.get(), penalty.get()}, 11, /*with_dt=*/false);
+    }
+  }
+}
+
+// A polygon robot on a short turning segment: s is a constant of the
+// derivatives, so the Jacobian does not grow as 1 / length^2 (differentiated
+// through s it was 368 at 1 cm and 3.8e6 at 0.1 mm).
+TEST(SegmentObstacleConstraint, PolygonJacobianStaysBoundedOnShortSegments) {
+  const Footprint box = Box();
+  const ConvexShape point = Point(0.005e-2, 0.45);
+  const SegmentObstacleConstraint c{&box, &point, 0.2};
+  std::unique_ptr<ceres::CostFunction> value(
+      MakeValueCost<SegmentObstacleConstraint, 3, 3>(c));
+  for (double len : {1e-2, 1e-4, 1e-6}) {
+    std::vector<double> a = {0, 0, 0.4}, b = {len, 0, -0.4};
+    const double* params[2] = {a.data(), b.data()};
+    double g, ja[3], jb[3];
+    double* jac[2] = {ja, jb};
+    ASSERT_TRUE(value->Evaluate(params, &g, jac));
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_LT(std::abs(ja[k]), 2.0) << "length " << len;
+      EXPECT_LT(std::abs(jb[k]), 2.0) << "length " << len;
     }
   }
 }

@@ -107,7 +107,7 @@ INSTANTIATE_TEST_SUITE_P(
 
 // reference_B's slalom (points 0.1 m off the straight line): the obstacle
 // terms act at the poses, so a segment may pass a point closer than
-// min_obstacle_dist; obstacles.segment_clearance keeps it between the poses
+// min_obstacle_dist; obstacle_options.segment_clearance keeps it between the poses
 // too, for both methods.
 Problem Slalom(bool segments, Method method) {
   StatusOr<Problem> p = ParseProblem(

@@ -108,14 +108,16 @@ TEST(SegmentObstaclePenalty, ZeroWhenSatisfied) {
   EXPECT_EQ(Evaluate(*cost, {{0, 0, 0}, {0, 0, 0}})[0], 0.0);  // no length
 }
 
-// For a point or circle robot the distance is smallest at s, so taking s as a
-// constant gives the derivative of g itself.
+// Segments of 0.1-0.7 m: the derivatives go through s (for a point or circle
+// robot d's derivative in s is zero at an interior s; for a box the heading
+// moves with s).
 TEST(SegmentObstacleConstraint, JacobianMatchesNumericDifferentiation) {
   const Footprint circle_robot = Circle(0.15);
   const Footprint point_robot = Footprint::From(FootprintSpec{});
+  const Footprint box = Box();
   const ConvexShape point = Point(0.4, 0.3);
   const ConvexShape circle = Point(-0.5, 0.6, 0.1);
-  for (const Footprint* f : {&circle_robot, &point_robot}) {
+  for (const Footprint* f : {&circle_robot, &point_robot, &box}) {
     for (const ConvexShape* o : {&point, &circle}) {
       const SegmentObstacleConstraint c{f, o, 0.2};
       std::unique_ptr<ceres::CostFunction> value(
@@ -128,9 +130,9 @@ TEST(SegmentObstacleConstraint, JacobianMatchesNumericDifferentiation) {
   }
 }
 
-// A polygon robot on a short turning segment: s is a constant of the
-// derivatives, so the Jacobian does not grow as 1 / length^2 (differentiated
-// through s it was 368 at 1 cm and 3.8e6 at 0.1 mm).
+// A polygon robot on a short turning segment (below kDifferentiatedLength): s
+// is a constant of the derivatives, so the Jacobian does not grow as 1 /
+// length^2 (differentiated through s it was 368 at 1 cm and 3.8e6 at 0.1 mm).
 TEST(SegmentObstacleConstraint, PolygonJacobianStaysBoundedOnShortSegments) {
   const Footprint box = Box();
   const ConvexShape point = Point(0.005e-2, 0.45);

@@ -15,7 +15,7 @@
 // shorter segment s is a constant of them: its slope grows as 1 / |b - a|^2,
 // and a polygon footprint's Jacobian on a short turning segment with it (368
 // at 1 cm, 3.8e6 at 0.1 mm). Taking s as a constant everywhere drove worse:
-// BARN with perception, TEB-VS, 307 failed plans instead of 3 (docs/design.md,
+// BARN with perception, TEB-VS, 307 failed plans instead of 2 (docs/design.md,
 // "Clearance between poses"). Exact for a point or circle robot; for another
 // footprint s is where the robot's origin passes nearest, one sample of the
 // segment, which can miss where the footprint passes nearest. No inflation

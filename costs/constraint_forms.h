@@ -33,6 +33,7 @@
 #include "ceres/jet.h"
 #include "costs/cost_arena.h"
 #include "costs/penalty_spec.h"
+#include "costs/window_jacobian.h"
 
 namespace tebvs {
 
@@ -271,7 +272,8 @@ bool EvaluateAutoDiff(const Functor& functor, double const* const* parameters,
 // instead of on the autodiff Jets (docs/design.md, "Speed (issue 17)").
 template <class Constraint, int... Blocks>
 class PenaltyCost final
-    : public ceres::SizedCostFunction<Constraint::kNumConstraints, Blocks...> {
+    : public ceres::SizedCostFunction<Constraint::kNumConstraints, Blocks...>,
+      public WindowJacobianCost {
  public:
   static constexpr int kNum = Constraint::kNumConstraints;
   PenaltyCost(const Constraint& c, const PenaltySpec<kNum>& spec)
@@ -294,6 +296,59 @@ class PenaltyCost final
     }
     return EvaluateAutoDiff<kNum, Blocks...>(form_, parameters, residuals,
                                              jacobians);
+  }
+  // Evaluate with every Jacobian, the Jets' derivatives written by reversed
+  // window column instead of Take1stOrderParts' per-block rows: the same
+  // steps as ceres::internal::AutoDifferentiate (Ceres 2.1) up to there, so
+  // the same values bit for bit.
+  bool EvaluateWindow(double const* const* parameters, double* residuals,
+                      double* rv, int stride, const int* first) const override {
+    constexpr int kSizes[] = {Blocks...};
+    constexpr int kNumBlocks = sizeof...(Blocks);
+    double* row[kNum];
+    for (int i = 0; i < kNum; ++i) row[i] = rv + i * stride;
+    if (Inactive(parameters)) {
+      for (int i = 0; i < kNum; ++i) residuals[i] = 0.0;
+#pragma GCC unroll 8
+      for (int k = 0; k < kNumBlocks; ++k) {
+        const int f = first[k];
+#pragma GCC unroll 4
+        for (int a = 0; a < kSizes[k]; ++a) {
+#pragma GCC unroll 4
+          for (int i = 0; i < kNum; ++i) row[i][f - a] = 0.0;
+        }
+      }
+      return true;
+    }
+    using Dims =
+        typename ceres::SizedCostFunction<kNum, Blocks...>::ParameterDims;
+    using JetT = ceres::Jet<double, Dims::kNumParameters>;
+    JetT x[Dims::kNumParameters];
+    std::array<JetT*, Dims::kNumParameterBlocks> unpacked =
+        Dims::GetUnpackedParameters(x);
+    JetT out[kNum];
+    for (int i = 0; i < kNum; ++i) {
+      out[i].a = ceres::kImpossibleValue;
+      out[i].v.setConstant(ceres::kImpossibleValue);
+    }
+    ceres::internal::Make1stOrderPerturbations<
+        typename Dims::Parameters>::Apply(parameters, x);
+    if (!ceres::internal::VariadicEvaluate<Dims>(form_, unpacked.data(), out)) {
+      return false;
+    }
+    for (int i = 0; i < kNum; ++i) residuals[i] = out[i].a;
+    int j = 0;
+#pragma GCC unroll 8
+    for (int k = 0; k < kNumBlocks; ++k) {
+      const int f = first[k];
+#pragma GCC unroll 4
+      for (int a = 0; a < kSizes[k]; ++a) {
+#pragma GCC unroll 4
+        for (int i = 0; i < kNum; ++i) row[i][f - a] = out[i].v[j + a];
+      }
+      j += kSizes[k];
+    }
+    return true;
   }
 
  private:
@@ -345,7 +400,10 @@ ceres::CostFunction* MakePenaltyCost(
   using Cost = PenaltyCost<Constraint, Blocks...>;
   static_assert(alignof(Cost) <= alignof(std::max_align_t));
   if (spec.arena == nullptr) return new Cost(c, spec);
-  return new (spec.arena->Allocate(sizeof(Cost), alignof(Cost))) Cost(c, spec);
+  Cost* cost =
+      new (spec.arena->Allocate(sizeof(Cost), alignof(Cost))) Cost(c, spec);
+  spec.arena->NoteWindow(cost, cost);
+  return cost;
 }
 
 template <class Constraint, int... Blocks>

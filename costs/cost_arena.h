@@ -11,7 +11,13 @@
 #include <memory>
 #include <vector>
 
+namespace ceres {
+class CostFunction;
+}
+
 namespace tebvs {
+
+class WindowJacobianCost;
 
 class CostArena {
  public:
@@ -49,6 +55,20 @@ class CostArena {
   void Rewind() {
     chunk_ = 0;
     used_ = 0;
+    noted_cost_ = nullptr;
+    noted_window_ = nullptr;
+  }
+  // The cost function just placed here is also `window` (MakePenaltyCost);
+  // TakeWindow gives it back for that cost function only, once.
+  void NoteWindow(const ceres::CostFunction* cost,
+                  const WindowJacobianCost* window) {
+    noted_cost_ = cost;
+    noted_window_ = window;
+  }
+  const WindowJacobianCost* TakeWindow(const ceres::CostFunction* cost) {
+    if (cost == nullptr || cost != noted_cost_) return nullptr;
+    noted_cost_ = nullptr;
+    return noted_window_;
   }
 
  private:
@@ -59,6 +79,8 @@ class CostArena {
   std::vector<Chunk> chunks_;
   size_t chunk_ = 0;  // the chunk being filled
   size_t used_ = 0;   // bytes of it in use
+  const ceres::CostFunction* noted_cost_ = nullptr;
+  const WindowJacobianCost* noted_window_ = nullptr;
 };
 
 }  // namespace tebvs

@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "ceres/cost_function.h"
+#include "costs/window_jacobian.h"
 #include "teb/dt_manifold.h"
 
 #if defined(__SSE2__)
@@ -321,6 +322,7 @@ void BandedLevenbergMarquardt::Setup(int num_unknowns,
   wide_available_ = __builtin_cpu_supports("avx");
 #endif
   wide_ = wide_available_;
+  window_jacobians_ = true;
   is_dt_.assign(is_dt.begin(), is_dt.end());
   value_of_.assign(num_unknowns, nullptr);
   dt_manifold_ = dt_manifold;
@@ -658,6 +660,61 @@ void AccumulateActive(bool wide, double* const* jac, double* rv, int stride,
   }
 }
 
+// AccumulateActive on a Jacobian already by reversed window column, rows 0 ..
+// m - 1 of rv (WindowJacobianCost::EvaluateWindow): the active rows moved up
+// to rows 0 .. na - 1, so the kernel reads what AccumulateActive's copy
+// gives it (a row's entries are the values ZeroRow tests there).
+template <int S>
+void AccumulateActiveRows(bool wide, double* rv, int stride, const double* r,
+                          int lo, int w1, double* h, double* g) {
+  constexpr Shape kS = kShapes[S];
+  static_assert(!kShapeGaps[S]);
+  double ra[kS.m];
+  int na = 0;
+  for (int i = 0; i < kS.m; ++i) {
+    double* row = rv + i * stride;
+    if (r[i] == 0.0) {
+      bool zero = true;
+#pragma GCC unroll 12
+      for (int c = 0; c < kS.span; ++c) zero = zero && row[c] == 0.0;
+      if (zero) continue;
+    }
+    if (na != i) std::copy(row, row + kS.span, rv + na * stride);
+    ra[na++] = r[i];
+  }
+  switch (na) {
+    case 0:
+      return;
+    case 1:
+      return AccumulateReversedOn<1, kS.span>(wide, rv, stride, ra, kS.span, lo,
+                                              w1, h, g);
+    case 2:
+      return AccumulateReversedOn<2, kS.span>(wide, rv, stride, ra, kS.span, lo,
+                                              w1, h, g);
+    case 3:
+      return AccumulateReversedOn<3, kS.span>(wide, rv, stride, ra, kS.span, lo,
+                                              w1, h, g);
+    default:
+      return AccumulateReversedOn<4, kS.span>(wide, rv, stride, ra, kS.span, lo,
+                                              w1, h, g);
+  }
+}
+
+// Evaluates block `blk` of shape S into rv by reversed window column and
+// accumulates it (AccumulateActiveRows).
+template <int S>
+bool LinearizeWindow(const BandResidualBlock& blk, bool wide, double* r,
+                     double* rv, int stride, int lo, int w1, double* h,
+                     double* g) {
+  constexpr Shape kS = kShapes[S];
+  int first[BandResidualBlock::kMaxBlocks];
+  for (int k = 0; k < kS.num_blocks; ++k) first[k] = kS.span - 1 - kS.rel[k];
+  if (!blk.window->EvaluateWindow(blk.values.data(), r, rv, stride, first))
+    return false;
+  AccumulateActiveRows<S>(wide, rv, stride, r, lo, w1, h, g);
+  return true;
+}
+
 template <int M>
 void AccumulateWindow(bool gaps, const double* jt, const double* r,
                       const char* used, int span, int lo, int w1, double* h,
@@ -780,6 +837,19 @@ void BandedLevenbergMarquardt::Accumulate(size_t b, double* const* jac) {
   }
 }
 
+// The blocks Linearize evaluates through LinearizeWindow.
+bool BandedLevenbergMarquardt::WindowPath(size_t b) const {
+  const Window& w = windows_[b];
+  return blocks_[b].window != nullptr && window_jacobians_ && w.shape >= 0 &&
+         w.shape <= 2 && !w.overlap;
+}
+
+int BandedLevenbergMarquardt::window_blocks() const {
+  int n = 0;
+  for (size_t b = 0; b < blocks_.size(); ++b) n += WindowPath(b) ? 1 : 0;
+  return n;
+}
+
 bool BandedLevenbergMarquardt::Linearize(double* cost, BlockSink* sink) {
   std::fill(h_.begin(), h_.end(), 0.0);
   std::fill(g_.begin(), g_.end(), 0.0);
@@ -788,6 +858,32 @@ bool BandedLevenbergMarquardt::Linearize(double* cost, BlockSink* sink) {
   for (size_t b = 0; b < blocks_.size(); ++b) {
     const BandResidualBlock& blk = blocks_[b];
     const int m = blk.cost->num_residuals();
+    if (sink == nullptr && WindowPath(b)) {
+      const Window& w = windows_[b];
+      // The common layouts without the copy from Ceres's layout: the
+      // residuals and Jacobian Evaluate gives, the same sums (Accumulate).
+      double* r = residuals_.data();
+      double* rv = window_jac_.data();
+      const int w1 = bandwidth_ + 1;
+      bool ok = false;
+      switch (w.shape) {
+        case 0:
+          ok = LinearizeWindow<0>(blk, wide_, r, rv, window_stride_, w.lo, w1,
+                                  h_.data(), g_.data());
+          break;
+        case 1:
+          ok = LinearizeWindow<1>(blk, wide_, r, rv, window_stride_, w.lo, w1,
+                                  h_.data(), g_.data());
+          break;
+        default:
+          ok = LinearizeWindow<2>(blk, wide_, r, rv, window_stride_, w.lo, w1,
+                                  h_.data(), g_.data());
+          break;
+      }
+      if (!ok) return false;
+      for (int i = 0; i < m; ++i) c += r[i] * r[i];
+      continue;
+    }
     double* next = jacobian_storage_.data();
     for (int k = 0; k < blk.num_blocks; ++k) {
       jac[k] = blk.offset[k] < 0 ? nullptr : next;

@@ -28,6 +28,7 @@ class CostFunction;
 namespace tebvs {
 
 class DtLowerBoundManifold;
+class WindowJacobianCost;
 
 // One residual block: its cost function and, per parameter block, where its
 // values live and where its unknowns start in the band ordering (-1: held
@@ -35,6 +36,9 @@ class DtLowerBoundManifold;
 struct BandResidualBlock {
   static constexpr int kMaxBlocks = 5;
   const ceres::CostFunction* cost = nullptr;
+  // `cost` itself, when it can write its Jacobian in the window layout
+  // (costs/window_jacobian.h); null: Ceres's layout, copied.
+  const WindowJacobianCost* window = nullptr;
   int num_blocks = 0;
   std::array<double*, kMaxBlocks> values{};
   std::array<int, kMaxBlocks> offset{};
@@ -109,6 +113,13 @@ class BandedLevenbergMarquardt {
   // construction) set it back to that default.
   bool wide_kernels() const { return wide_; }
   void set_wide_kernels(bool on) { wide_ = on && wide_available_; }
+  // Whether the common block layouts take their Jacobian straight in the
+  // window layout from blocks that offer it (BandResidualBlock::window; the
+  // same band bit for bit). On by default; tests turn it off. Reset (and
+  // construction) set it back to on.
+  void set_window_jacobians(bool on) { window_jacobians_ = on; }
+  // How many blocks a linearization without a sink evaluates that way.
+  int window_blocks() const;
 
   // Receives each residual block's residuals and Jacobian as a linearization
   // evaluates them: block b (in the order of the blocks given), its
@@ -168,6 +179,9 @@ class BandedLevenbergMarquardt {
   void Setup(int num_unknowns, const std::vector<bool>& is_dt,
              const DtLowerBoundManifold* dt_manifold);
   void MakeWindows();
+  // Whether Linearize without a sink takes block b's Jacobian in the window
+  // layout (BandResidualBlock::window).
+  bool WindowPath(size_t b) const;
   // Adds block b's J^T J (lower band) and J^T r from its Jacobian `jac`.
   void Accumulate(size_t b, double* const* jac);
   void AccumulateGeneral(const BandResidualBlock& blk, double* const* jac);
@@ -212,6 +226,7 @@ class BandedLevenbergMarquardt {
   double kept_cost_ = 0.0;
   bool wide_ = false;              // see wide_kernels()
   bool wide_available_ = false;    // the CPU has AVX
+  bool window_jacobians_ = true;   // see set_window_jacobians()
   std::vector<Window> windows_;    // one per block
   std::vector<char> window_used_;  // the windows' used[] flags
   // A block's Jacobian by window column, or (no gaps) by reversed window

@@ -293,11 +293,12 @@ void CostDeleter::operator()(ceres::CostFunction* cost) const {
 
 void TebProblem::Add(const char* term, ceres::CostFunction* cost,
                      std::initializer_list<double*> blocks) {
-  const CostArena* arena = cost_arena();
+  CostArena* arena = cost_arena();
   costs_.emplace_back(cost, CostDeleter{arena != nullptr && arena->Owns(cost)});
   terms_.push_back(term);
   BandResidualBlock b;
   b.cost = cost;
+  b.window = arena != nullptr ? arena->TakeWindow(cost) : nullptr;
   // The term table's blocks (code, not input) stay within the bound the
   // split bookkeeping relies on.
   assert(cost->num_residuals() <= kMaxBlockResiduals);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <cmath>
 #include <optional>
 #include <random>
 
@@ -528,6 +529,64 @@ TEST(BandedLevenbergMarquardt, AResetSolverAndRecycledBuffersSolveAsNewOnes) {
   EXPECT_EQ(got.successful_steps, want.successful_steps);
   EXPECT_EQ(got.final_cost, want.final_cost);
   EXPECT_EQ(got.final_trust_region_radius, want.final_trust_region_radius);
+  for (int i = 0; i < a.num_poses(); ++i) {
+    EXPECT_EQ(a.pose(i).x(), b.pose(i).x());
+    EXPECT_EQ(a.pose(i).y(), b.pose(i).y());
+    EXPECT_EQ(a.pose(i).theta(), b.pose(i).theta());
+  }
+  for (int i = 0; i < a.num_intervals(); ++i) EXPECT_EQ(a.dt(i), b.dt(i));
+}
+
+// The penalty blocks of the common layouts write their Jacobian straight in
+// the window layout (a problem with an arena, as a plan builds it): the same
+// band and gradient bit for bit as through Ceres's layout, with active and
+// inactive residuals, and the same solve.
+TEST(BandedLevenbergMarquardt, WindowJacobiansGiveTheSameBandBitForBit) {
+  const Problem p = PaperCase();
+  TebProblemBuffers buffers;
+  Band a = TwoCopies::Straight(p);
+  for (int i = 1; i + 1 < a.num_poses(); ++i) {
+    const Pose2& q = a.pose(i);
+    a.poses()[i] = Pose2(q.x() + 0.05 * std::sin(1.7 * i),
+                         q.y() + 0.08 * std::cos(2.3 * i),
+                         q.theta() + 0.3 * std::sin(0.9 * i));
+  }
+  for (int i = 0; i < a.num_intervals(); i += 2) a.dts()[i] *= 0.4;
+  Band b = a;
+  TebProblem teb(&a, p, {}, DtLowerBound::kManifold, nullptr, nullptr,
+                 &buffers);
+  ASSERT_NE(teb.cost_arena(), nullptr);
+  BandedLevenbergMarquardt on = teb.MakeBandedSolver();
+  BandedLevenbergMarquardt off = teb.MakeBandedSolver();
+  off.set_window_jacobians(false);
+  EXPECT_GT(on.window_blocks(), teb.num_residual_blocks() / 3);
+  EXPECT_EQ(off.window_blocks(), 0);
+  std::vector<double> h_on, g_on, h_off, g_off;
+  ASSERT_TRUE(on.LinearizeAt(&h_on, &g_on));
+  ASSERT_TRUE(off.LinearizeAt(&h_off, &g_off));
+  ASSERT_EQ(h_on.size(), h_off.size());
+  ASSERT_EQ(g_on.size(), g_off.size());
+  int nonzero = 0;
+  for (size_t i = 0; i < h_on.size(); ++i) {
+    EXPECT_EQ(h_on[i], h_off[i]) << i;
+    EXPECT_EQ(std::signbit(h_on[i]), std::signbit(h_off[i])) << i;
+    nonzero += h_on[i] != 0.0;
+  }
+  for (size_t i = 0; i < g_on.size(); ++i) {
+    EXPECT_EQ(g_on[i], g_off[i]) << i;
+    EXPECT_EQ(std::signbit(g_on[i]), std::signbit(g_off[i])) << i;
+  }
+  EXPECT_GT(nonzero, static_cast<int>(h_on.size()) / 2);
+  // The same solve from the same band.
+  TebProblem other(&b, p, {}, DtLowerBound::kManifold);
+  BandedLevenbergMarquardt plain = other.MakeBandedSolver();
+  plain.set_window_jacobians(false);
+  BandedLmOptions lm;
+  lm.max_iterations = 8;
+  const BandedLmSummary got = on.Solve(lm);
+  const BandedLmSummary want = plain.Solve(lm);
+  EXPECT_EQ(got.iterations, want.iterations);
+  EXPECT_EQ(got.final_cost, want.final_cost);
   for (int i = 0; i < a.num_poses(); ++i) {
     EXPECT_EQ(a.pose(i).x(), b.pose(i).x());
     EXPECT_EQ(a.pose(i).y(), b.pose(i).y());

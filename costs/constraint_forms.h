@@ -249,9 +249,13 @@ class ValueForm {
 
 // The body of ceres::AutoDiffCostFunction<Functor, kNumResiduals,
 // Blocks...>::Evaluate (Ceres 2.1's header) on a functor the caller holds:
-// plain evaluation without Jacobians, autodiff Jets with them. The one place
-// tebvs calls Ceres's internal autodiff functions (VariadicEvaluate,
-// AutoDifferentiate; a Ceres upgrade that moves them breaks only this).
+// plain evaluation without Jacobians, autodiff Jets with them. One of the two
+// places tebvs calls Ceres's internal autodiff functions (VariadicEvaluate,
+// AutoDifferentiate; PenaltyCost::EvaluateWindow below repeats
+// AutoDifferentiate's steps with Make1stOrderPerturbations and ParameterDims):
+// a Ceres upgrade that moves them breaks only these two, and EvaluateWindow's
+// equivalence with Ceres 2.1's AutoDifferentiate must then be checked again
+// (BandedLevenbergMarquardt.WindowJacobiansGiveTheSameBandBitForBit).
 template <int kNumResiduals, int... Blocks, class Functor>
 bool EvaluateAutoDiff(const Functor& functor, double const* const* parameters,
                       double* residuals, double** jacobians) {

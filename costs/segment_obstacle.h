@@ -40,9 +40,6 @@ struct SegmentObstacleConstraint {
   const ConvexShape* obstacle;  // world frame
   double min_obstacle_dist;     // [m]
 
-  // The position of the segment a -> b nearest the obstacle's vertex, as a
-  // fraction of the segment in [0, 1] (0.5 for a segment of no length), from
-  // the poses' values only: a constant for the derivatives.
   // Below this length [m] s is a constant of the derivatives (above it they
   // go through s).
   static constexpr double kDifferentiatedLength = 0.05;

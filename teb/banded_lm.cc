@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cassert>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -331,6 +332,10 @@ void BandedLevenbergMarquardt::Setup(int num_unknowns,
   int max_jac = 0;
   int total_residuals = 0;
   for (const BandResidualBlock& b : blocks_) {
+    // A block's window Jacobian is its own cost's (TebProblem::Add; checked
+    // in debug builds only, without a cast per block in Release).
+    assert(b.window == nullptr ||
+           dynamic_cast<const WindowJacobianCost*>(b.cost) == b.window);
     total_residuals += b.cost->num_residuals();
     int lo = n_, hi = -1, cols = 0;
     for (int k = 0; k < b.num_blocks; ++k) {

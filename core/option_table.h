@@ -154,7 +154,7 @@ inline constexpr double kParameterMagnitudeLimit = 1e9;
   X(obstacles, obstacles, int, obstacle_poses_affected, 25, 0, 10000, false,   \
     "Legacy association: poses around the nearest one an obstacle acts on")    \
   /* tebvs: the obstacle terms act at the poses, so a band may pass a point */ \
-  /* between two poses closer than min_obstacle_dist (docs/design.md, */        \
+  /* between two poses closer than min_obstacle_dist (docs/design.md, */       \
   /* "Clearance between poses"). */                                            \
   X(obstacles, obstacles, bool, segment_clearance, false, 0, 1, false,         \
     "Also keep min_obstacle_dist between poses from static points and "        \

@@ -107,8 +107,8 @@ INSTANTIATE_TEST_SUITE_P(
 
 // reference_B's slalom (points 0.1 m off the straight line): the obstacle
 // terms act at the poses, so a segment may pass a point closer than
-// min_obstacle_dist; obstacle_options.segment_clearance keeps it between the poses
-// too, for both methods.
+// min_obstacle_dist; obstacle_options.segment_clearance keeps it between the
+// poses too, for both methods.
 Problem Slalom(bool segments, Method method) {
   StatusOr<Problem> p = ParseProblem(
       R"({"start": {"x": 2, "y": 5, "theta": 0}, "goal": {"x": 9, "y": 5, "theta": 0},
